@@ -26,6 +26,7 @@ export DEBIAN_FRONTEND=noninteractive
 
 say()  { printf '[install-dependencies] %s\n' "$*"; }
 fail() { printf '[install-dependencies] ERROR: %s\n' "$*" >&2; exit 1; }
+trap 'fail "unexpected failure at line $LINENO: $BASH_COMMAND"' ERR
 
 usage() {
     sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'
@@ -107,14 +108,17 @@ step_openfoam_headers() {
     fi
 
     say "openfoam-headers: extracting the needed trees of $(basename "$tarball")"
-    local top
-    top=$(tar tjf "$tarball" | head -n1 | cut -d/ -f1)
-    [ -n "$top" ] || fail "openfoam-headers: cannot read $tarball"
-    rm -rf "$CACHE/$top"
-    tar xjf "$tarball" -C "$CACHE" --wildcards \
+    local stage="$CACHE/extract.tmp" top
+    rm -rf "$stage" && mkdir -p "$stage"
+    tar xjf "$tarball" -C "$stage" --wildcards \
         '*/src/OpenFOAM/*' '*/src/OSspecific/*' '*/src/finiteVolume/*' \
         '*/src/meshTools/*' '*/src/lagrangian/basic/*' '*/wmake/*' '*/etc/*' '*/bin/tools/*' \
         || fail "openfoam-headers: extracting $tarball failed"
+    top=$(cd "$stage" && ls)
+    [ -n "$top" ] && [ -d "$stage/$top/src/OpenFOAM" ] \
+        || fail "openfoam-headers: $tarball does not hold one top folder with src/OpenFOAM"
+    rm -rf "${CACHE:?}/$top"
+    mv "$stage/$top" "$CACHE/$top" && rmdir "$stage"
     ln -sfn "$top" "$HEADERS_DIR"
 
     say "openfoam-headers: creating lnInclude folders"
