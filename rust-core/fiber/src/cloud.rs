@@ -1,0 +1,250 @@
+//! A cloud of independent fibres stepped together.
+
+use crate::fiber::Fiber;
+use crate::{
+    CloudParams, Error, FiberDiagnostics, FiberSpec, FlowField, SegmentState, TimeStepLimits,
+};
+
+/// What one step did.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct StepReport {
+    /// Cloud time after the step, s.
+    pub time: f64,
+    /// Largest number of sub-steps any fibre took.
+    pub max_substeps: u32,
+    /// Sub-steps summed over fibres.
+    pub total_substeps: u64,
+}
+
+/// A cloud of fibres in one fluid.
+pub struct Cloud {
+    params: CloudParams,
+    fibers: Vec<Fiber>,
+    active: Vec<bool>,
+    time: f64,
+}
+
+impl Cloud {
+    /// An empty cloud; the parameters are checked.
+    pub fn new(params: CloudParams) -> Result<Cloud, Error> {
+        params.validate()?;
+        Ok(Cloud {
+            params,
+            fibers: Vec::new(),
+            active: Vec::new(),
+            time: 0.0,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &CloudParams {
+        &self.params
+    }
+
+    /// Adds a fibre in its equilibrium shape at rest; returns its index.
+    pub fn add_fiber(&mut self, spec: &FiberSpec) -> Result<usize, Error> {
+        let fiber = Fiber::new(spec, &self.params)?;
+        self.fibers.push(fiber);
+        self.active.push(true);
+        Ok(self.fibers.len() - 1)
+    }
+
+    /// Fibres ever added (active or not).
+    pub fn fiber_count(&self) -> usize {
+        self.fibers.len()
+    }
+
+    /// Whether fibre `fiber` is still stepped.
+    pub fn is_active(&self, fiber: usize) -> bool {
+        self.active.get(fiber).copied().unwrap_or(false)
+    }
+
+    /// Stops stepping and reporting a fibre (it left the domain). Its index stays valid.
+    pub fn deactivate(&mut self, fiber: usize) -> Result<(), Error> {
+        self.check_index(fiber)?;
+        self.active[fiber] = false;
+        Ok(())
+    }
+
+    /// Segments of the active fibres.
+    pub fn active_segment_count(&self) -> usize {
+        self.active_fibers().map(|f| self.fibers[f].len()).sum()
+    }
+
+    /// Indices of the active fibres, in order.
+    pub fn active_fibers(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.fibers.len()).filter(|&f| self.active[f])
+    }
+
+    /// Cloud time, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Sets the cloud time (restart), s.
+    pub fn set_time(&mut self, time: f64) {
+        self.time = time;
+    }
+
+    /// The specification fibre `fiber` was built from.
+    pub fn spec(&self, fiber: usize) -> Result<&FiberSpec, Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].spec())
+    }
+
+    /// The segment states of one fibre.
+    pub fn segments(&self, fiber: usize) -> Result<&[SegmentState], Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].states())
+    }
+
+    /// Segment lengths of one fibre, m.
+    pub fn segment_lengths(&self, fiber: usize) -> Result<&[f64], Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].lengths())
+    }
+
+    /// Segment diameters of one fibre, m.
+    pub fn segment_diameters(&self, fiber: usize) -> Result<&[f64], Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].diameters())
+    }
+
+    /// Per joint of one fibre, the deviation of (bend, twist) from equilibrium, rad. Joint j
+    /// joins segments j and j+1.
+    pub fn joint_deviations(&self, fiber: usize) -> Result<Vec<(f64, f64)>, Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].joint_deviations())
+    }
+
+    /// Writes the centres of all active segments, 3 values each, into `out`.
+    pub fn segment_centres(&self, out: &mut [f64]) -> Result<(), Error> {
+        let n = self.active_segment_count();
+        if out.len() != 3 * n {
+            return Err(Error::BufferLength {
+                name: "centres",
+                expected: 3 * n,
+                got: out.len(),
+            });
+        }
+        let mut k = 0;
+        for f in self.active_fibers() {
+            for s in self.fibers[f].states() {
+                out[3 * k..3 * k + 3].copy_from_slice(s.position.as_slice());
+                k += 1;
+            }
+        }
+        Ok(())
+    }
+
+    /// Overwrites the state of one fibre (restart). The chain must be closed within 1e-6 of the
+    /// fibre length and the frames orthonormal within 1e-6; both are then made exact.
+    pub fn restore_fiber(&mut self, fiber: usize, states: &[SegmentState]) -> Result<(), Error> {
+        self.check_index(fiber)?;
+        self.fibers[fiber].restore(states)
+    }
+
+    /// Diagnostics of one fibre.
+    pub fn diagnostics(&self, fiber: usize) -> Result<FiberDiagnostics, Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].diagnostics())
+    }
+
+    /// Time-step limits of one fibre.
+    pub fn time_step_limits(&self, fiber: usize) -> Result<TimeStepLimits, Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].time_step_limits())
+    }
+
+    /// Advances every active fibre by `dt`, sub-stepping as the parameters say. The flow is
+    /// sampled at each segment's current centre at every sub-step. On error no fibre changes.
+    pub fn step(&mut self, dt: f64, flow: &dyn FlowField) -> Result<StepReport, Error> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(Error::invalid("dt", dt, "a finite time step > 0 s"));
+        }
+        let time = self.time;
+        let params = self.params;
+        // Global index of each fibre's first segment in the active-segment order.
+        let mut offsets = Vec::with_capacity(self.fibers.len());
+        let mut k = 0;
+        for (f, fiber) in self.fibers.iter().enumerate() {
+            offsets.push(k);
+            if self.active[f] {
+                k += fiber.len();
+            }
+        }
+        let active = &self.active;
+        let jobs: Vec<(usize, &mut Fiber)> = self
+            .fibers
+            .iter_mut()
+            .enumerate()
+            .filter(|(f, _)| active[*f])
+            .collect();
+        let threads = match params.threads {
+            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
+            t => t,
+        }
+        .min(jobs.len().max(1));
+        let run = |chunk: Vec<(usize, &mut Fiber)>| -> Result<(), Error> {
+            for (f, fiber) in chunk {
+                fiber.advance(f, offsets[f], dt, time, flow, &params)?;
+            }
+            Ok(())
+        };
+        let result = if threads <= 1 {
+            run(jobs)
+        } else {
+            let mut chunks: Vec<Vec<(usize, &mut Fiber)>> =
+                (0..threads).map(|_| Vec::new()).collect();
+            // Round-robin keeps the work balanced when fibres differ in size.
+            for (i, job) in jobs.into_iter().enumerate() {
+                chunks[i % threads].push(job);
+            }
+            std::thread::scope(|scope| {
+                let handles: Vec<_> = chunks
+                    .into_iter()
+                    .map(|c| scope.spawn(move || run(c)))
+                    .collect();
+                let mut first = Ok(());
+                for h in handles {
+                    let r = h.join().unwrap_or_else(|p| std::panic::resume_unwind(p));
+                    if first.is_ok() {
+                        first = r;
+                    }
+                }
+                first
+            })
+        };
+        if let Err(e) = result {
+            for fiber in &mut self.fibers {
+                fiber.rollback();
+            }
+            return Err(e);
+        }
+        for fiber in &mut self.fibers {
+            fiber.commit();
+        }
+        self.time += dt;
+        let mut report = StepReport {
+            time: self.time,
+            ..Default::default()
+        };
+        for f in self.active_fibers() {
+            let s = self.fibers[f].last_substeps();
+            report.max_substeps = report.max_substeps.max(s);
+            report.total_substeps += s as u64;
+        }
+        Ok(report)
+    }
+
+    fn check_index(&self, fiber: usize) -> Result<(), Error> {
+        if fiber < self.fibers.len() {
+            Ok(())
+        } else {
+            Err(Error::FiberIndex {
+                index: fiber,
+                count: self.fibers.len(),
+            })
+        }
+    }
+}

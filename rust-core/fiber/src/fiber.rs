@@ -1,0 +1,513 @@
+//! One fibre: its constant properties, its state, and its workspace.
+
+use crate::drag_viscous::{SpheroidCoefficients, ViscousResistance};
+use crate::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
+use crate::frame::{frame_from_axis, joint_rotation, orthonormalize};
+use crate::inertia::SegmentInertia;
+use crate::tridiagonal::BlockTridiagonal;
+use crate::{
+    CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec, FlowField, Mat3,
+    SegmentState, TimeStepLimits, Vec3,
+};
+use std::f64::consts::PI;
+
+/// Constant properties of one segment.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct SegmentProps {
+    pub length: f64,
+    pub half: f64,
+    pub diameter: f64,
+    pub inertia: SegmentInertia,
+    pub viscous: ViscousResistance,
+    /// Weight minus buoyancy per unit gravitational acceleration, kg: (rho_f - rho) V.
+    pub buoyant_mass: f64,
+    pub clamped: bool,
+}
+
+/// Where the position correction holds the chain.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Anchor {
+    /// This segment keeps its integrated centre; the others are placed to close every joint.
+    Segment(usize),
+    /// The start point of segment 0 stays at this point.
+    Start(Vec3),
+    /// The end point of the last segment stays at this point.
+    End(Vec3),
+}
+
+/// Scratch space of a step, sized once.
+#[derive(Clone, Debug)]
+pub(crate) struct Workspace {
+    pub torque: Vec<Vec3>,
+    pub mobility_trans: Vec<Mat3>,
+    pub mobility_rot: Vec<Mat3>,
+    pub end_compliance: Vec<Mat3>,
+    pub free_trans: Vec<Vec3>,
+    pub free_rot: Vec<Vec3>,
+    pub system: BlockTridiagonal,
+}
+
+pub(crate) struct Fiber {
+    spec: FiberSpec,
+    lengths: Vec<f64>,
+    diameters: Vec<f64>,
+    pub(crate) props: Vec<SegmentProps>,
+    pub(crate) joints: Vec<Joint>,
+    pub(crate) states: Vec<SegmentState>,
+    saved: Vec<SegmentState>,
+    pub(crate) work: Workspace,
+    pub(crate) anchor: Anchor,
+    pub(crate) total_length: f64,
+    limits: TimeStepLimits,
+    last_substeps: u32,
+    saved_substeps: u32,
+}
+
+impl Fiber {
+    pub(crate) fn new(spec: &FiberSpec, params: &CloudParams) -> Result<Fiber, Error> {
+        spec.validate()?;
+        let n = spec.segments;
+        let lengths = spec.lengths();
+        let diameters = spec.diameters();
+        let eta = params.fluid.viscosity;
+        let rho = params.fluid.density;
+        let clamped =
+            |i: usize| matches!(spec.constraint, Constraint::Clamped { segment } if segment == i);
+        let props: Vec<SegmentProps> = (0..n)
+            .map(|i| {
+                let (l, d) = (lengths[i], diameters[i]);
+                let coeffs = SpheroidCoefficients::for_cylinder(l / d);
+                let inertia = SegmentInertia::cylinder(spec.density, l, d);
+                let volume = PI * 0.25 * d * d * l;
+                SegmentProps {
+                    length: l,
+                    half: 0.5 * l,
+                    diameter: d,
+                    inertia,
+                    viscous: ViscousResistance::new(eta, l, &coeffs),
+                    buoyant_mass: (spec.density - rho) * volume,
+                    clamped: clamped(i),
+                }
+            })
+            .collect();
+
+        // Equilibrium joint angles.
+        let angles: Vec<(f64, f64)> = match &spec.shape {
+            EquilibriumShape::Straight => vec![(0.0, 0.0); n.saturating_sub(1)],
+            EquilibriumShape::Arc { radius } => (0..n.saturating_sub(1))
+                .map(|j| {
+                    // Consecutive chords of a circle turn by half of each one's central angle.
+                    let half_angle = |l: f64| (0.5 * l / radius).asin();
+                    (0.0, half_angle(lengths[j]) + half_angle(lengths[j + 1]))
+                })
+                .collect(),
+            EquilibriumShape::JointAngles(a) => a.clone(),
+        };
+        let young = spec.youngs_modulus;
+        let shear = spec.shear_modulus_or_default();
+        let joints: Vec<Joint> = (0..n.saturating_sub(1))
+            .map(|j| {
+                let area_moment = |d: f64| PI * d.powi(4) / 64.0;
+                let (i0, i1) = (area_moment(diameters[j]), area_moment(diameters[j + 1]));
+                let (l0, l1) = (lengths[j], lengths[j + 1]);
+                // A clamped neighbour does not bend: the joint is the free segment's half alone.
+                let (k_bend, k_twist) = if clamped(j) {
+                    (young * i1 / (0.5 * l1), shear * 2.0 * i1 / (0.5 * l1))
+                } else if clamped(j + 1) {
+                    (young * i0 / (0.5 * l0), shear * 2.0 * i0 / (0.5 * l0))
+                } else {
+                    (
+                        young * (i0 + i1) / (l0 + l1),
+                        shear * 2.0 * (i0 + i1) / (l0 + l1),
+                    )
+                };
+                Joint {
+                    k_bend,
+                    k_twist,
+                    rest_rotation: joint_rotation(angles[j].0, angles[j].1),
+                }
+            })
+            .collect();
+
+        // Build the equilibrium chain in a local frame (segment 0 along z), then place it.
+        let mut frames = Vec::with_capacity(n);
+        frames.push(Mat3::identity());
+        for j in 0..n.saturating_sub(1) {
+            let mut f = frames[j] * joints[j].rest_rotation;
+            orthonormalize(&mut f);
+            frames.push(f);
+        }
+        let mut centres = Vec::with_capacity(n);
+        let mut p = Vec3::zeros();
+        for i in 0..n {
+            let z = frames[i].column(2).into_owned();
+            centres.push(p + z * (0.5 * lengths[i]));
+            p += z * lengths[i];
+        }
+        let chord = p;
+        let chord_mid = 0.5 * p;
+        let local_dir = if chord.norm() > 1e-12 * lengths.iter().sum::<f64>() {
+            chord.normalize()
+        } else {
+            Vec3::z()
+        };
+        // The local bend plane normal is segment 0's y axis (bends are about y). The chord maps
+        // exactly onto `direction`, the normal as close as it can onto `bend_plane_normal`.
+        let local = frame_from_axis(&local_dir, &Vec3::y());
+        let dir = spec.direction.normalize();
+        let normal_hint = spec.bend_plane_normal.unwrap_or_else(|| {
+            if dir.z.abs() < 0.9 {
+                Vec3::z()
+            } else {
+                Vec3::y()
+            }
+        });
+        let global = frame_from_axis(&dir, &normal_hint);
+        let q = global * local.transpose();
+        let states: Vec<SegmentState> = (0..n)
+            .map(|i| {
+                let mut frame = q * frames[i];
+                orthonormalize(&mut frame);
+                SegmentState {
+                    position: q * (centres[i] - chord_mid) + spec.centre,
+                    frame,
+                    velocity: Vec3::zeros(),
+                    angular_velocity: Vec3::zeros(),
+                }
+            })
+            .collect();
+
+        let anchor = match spec.constraint {
+            Constraint::Free => Anchor::Segment(n / 2),
+            Constraint::Clamped { segment } => Anchor::Segment(segment),
+            Constraint::PinnedStart => {
+                Anchor::Start(states[0].position - states[0].axis() * (0.5 * lengths[0]))
+            }
+            Constraint::PinnedEnd => {
+                Anchor::End(states[n - 1].position + states[n - 1].axis() * (0.5 * lengths[n - 1]))
+            }
+        };
+        let rows = n + 1;
+        let work = Workspace {
+            torque: vec![Vec3::zeros(); n],
+            mobility_trans: vec![Mat3::zeros(); n],
+            mobility_rot: vec![Mat3::zeros(); n],
+            end_compliance: vec![Mat3::zeros(); n],
+            free_trans: vec![Vec3::zeros(); n],
+            free_rot: vec![Vec3::zeros(); n],
+            system: BlockTridiagonal::with_rows(rows),
+        };
+        let total_length = lengths.iter().sum();
+        let mut fiber = Fiber {
+            spec: spec.clone(),
+            lengths,
+            diameters,
+            props,
+            joints,
+            saved: states.clone(),
+            states,
+            work,
+            anchor,
+            total_length,
+            limits: TimeStepLimits {
+                bending: f64::INFINITY,
+                twisting: f64::INFINITY,
+                inertial_relaxation: f64::INFINITY,
+            },
+            last_substeps: 0,
+            saved_substeps: 0,
+        };
+        fiber.limits = fiber.compute_limits(params);
+        Ok(fiber)
+    }
+
+    pub(crate) fn len(&self) -> usize {
+        self.states.len()
+    }
+
+    pub(crate) fn spec(&self) -> &FiberSpec {
+        &self.spec
+    }
+
+    pub(crate) fn states(&self) -> &[SegmentState] {
+        &self.states
+    }
+
+    pub(crate) fn lengths(&self) -> &[f64] {
+        &self.lengths
+    }
+
+    pub(crate) fn diameters(&self) -> &[f64] {
+        &self.diameters
+    }
+
+    pub(crate) fn last_substeps(&self) -> u32 {
+        self.last_substeps
+    }
+
+    pub(crate) fn time_step_limits(&self) -> TimeStepLimits {
+        self.limits
+    }
+
+    /// The equilibrium frame of segment j+1 given segment j's current frame.
+    #[inline]
+    pub(crate) fn rest_frame(&self, j: usize) -> Mat3 {
+        self.states[j].frame * self.joints[j].rest_rotation
+    }
+
+    pub(crate) fn joint_deviations(&self) -> Vec<(f64, f64)> {
+        (0..self.joints.len())
+            .map(|j| {
+                let rest = self.rest_frame(j);
+                let next = &self.states[j + 1];
+                let c = line_of_centres(&self.states[j].position, &next.position);
+                (
+                    bend_vector(&rest, &next.frame).norm(),
+                    twist_angle(&rest, &next.frame, &c),
+                )
+            })
+            .collect()
+    }
+
+    pub(crate) fn diagnostics(&self) -> FiberDiagnostics {
+        let n = self.len();
+        let s = &self.states;
+        let start = s[0].position - s[0].axis() * self.props[0].half;
+        let end = s[n - 1].position + s[n - 1].axis() * self.props[n - 1].half;
+        let mut gaps = 0.0;
+        for j in 0..n - 1 {
+            let a = s[j].position + s[j].axis() * self.props[j].half;
+            let b = s[j + 1].position - s[j + 1].axis() * self.props[j + 1].half;
+            gaps += (a - b).norm();
+        }
+        let (mut max_bend, mut max_twist) = (0.0f64, 0.0f64);
+        for (b, t) in self.joint_deviations() {
+            max_bend = max_bend.max(b);
+            max_twist = max_twist.max(t.abs());
+        }
+        FiberDiagnostics {
+            end_to_end: end - start,
+            length_error: gaps / self.total_length,
+            max_bend_angle: max_bend,
+            max_twist_angle: max_twist,
+            substeps: self.last_substeps,
+        }
+    }
+
+    /// Stability limits of the explicit elastic torques (see the module docs of
+    /// [`crate::TimeStepLimits`] and `docs/stability.md`).
+    ///
+    /// With the torque explicit and drag and inertia implicit, a joint mode of stiffness k_eff
+    /// against rotational drag zeta and inertia a obeys
+    /// `(a/h + zeta) w_n = a/h w_{n-1} - k_eff theta_{n-1}`, `theta_n = theta_{n-1} + h w_n`,
+    /// which is stable for `k_eff h^2 < 2 (2 a + zeta h)`, i.e.
+    /// `h < (zeta + sqrt(zeta^2 + 4 a k_eff)) / k_eff`. The stiffest mode of a chain is the
+    /// zig-zag one, where segments turn about their centres (no translation) and each segment
+    /// feels its two joints: k_eff <= k_{j-1} + 2 k_j + k_{j+1} (Gershgorin), 4 k for a uniform
+    /// chain, and zeta is the transverse (bending) or axial (twisting) rotational drag.
+    fn compute_limits(&self, params: &CloudParams) -> TimeStepLimits {
+        let inertia = params.physics.inertia;
+        let nj = self.joints.len();
+        let limit = |stiff: &dyn Fn(usize) -> f64,
+                     drag: &dyn Fn(usize) -> f64,
+                     inert: &dyn Fn(usize) -> f64| {
+            let mut best = f64::INFINITY;
+            for j in 0..nj {
+                let k_eff = 2.0 * stiff(j)
+                    + if j > 0 { stiff(j - 1) } else { 0.0 }
+                    + if j + 1 < nj { stiff(j + 1) } else { 0.0 };
+                if k_eff <= 0.0 {
+                    continue;
+                }
+                let (a, b) = (j, j + 1);
+                let free: Vec<usize> = [a, b]
+                    .into_iter()
+                    .filter(|&i| !self.props[i].clamped)
+                    .collect();
+                let zeta = free.iter().map(|&i| drag(i)).fold(f64::INFINITY, f64::min);
+                let mass = if inertia {
+                    free.iter().map(|&i| inert(i)).fold(f64::INFINITY, f64::min)
+                } else {
+                    0.0
+                };
+                if !zeta.is_finite() {
+                    continue;
+                }
+                let h = (zeta + (zeta * zeta + 4.0 * mass * k_eff).sqrt()) / k_eff;
+                best = best.min(h);
+            }
+            best
+        };
+        let bending = limit(
+            &|j| self.joints[j].k_bend,
+            &|i| self.props[i].viscous.rot_perp,
+            &|i| self.props[i].inertia.perp,
+        );
+        let twisting = if params.physics.twisting {
+            limit(
+                &|j| self.joints[j].k_twist,
+                &|i| self.props[i].viscous.rot_axial,
+                &|i| self.props[i].inertia.axial,
+            )
+        } else {
+            f64::INFINITY
+        };
+        let inertial_relaxation = if inertia {
+            self.props
+                .iter()
+                .map(|p| p.inertia.mass / p.viscous.trans_perp)
+                .fold(f64::INFINITY, f64::min)
+        } else {
+            f64::INFINITY
+        };
+        TimeStepLimits {
+            bending,
+            twisting,
+            inertial_relaxation,
+        }
+    }
+
+    pub(crate) fn restore(&mut self, states: &[SegmentState]) -> Result<(), Error> {
+        if states.len() != self.len() {
+            return Err(Error::BufferLength {
+                name: "states",
+                expected: self.len(),
+                got: states.len(),
+            });
+        }
+        for s in states {
+            let finite = s
+                .position
+                .iter()
+                .chain(s.frame.iter())
+                .chain(s.velocity.iter())
+                .chain(s.angular_velocity.iter())
+                .all(|v| v.is_finite());
+            if !finite {
+                return Err(Error::invalid(
+                    "restart state",
+                    "a non-finite value",
+                    "finite positions, frames and velocities",
+                ));
+            }
+            let ortho = (s.frame.transpose() * s.frame - Mat3::identity())
+                .abs()
+                .max();
+            if ortho > 1e-6 || s.frame.determinant() < 0.0 {
+                return Err(Error::invalid(
+                    "restart state frame",
+                    format!("orthonormality error {ortho:e}"),
+                    "a rotation matrix (error <= 1e-6)",
+                ));
+            }
+        }
+        let old = std::mem::replace(&mut self.states, states.to_vec());
+        for s in &mut self.states {
+            orthonormalize(&mut s.frame);
+        }
+        let gaps = self.diagnostics().length_error;
+        if gaps > 1e-6 {
+            self.states = old;
+            return Err(Error::invalid(
+                "restart state positions",
+                format!("joint gaps {gaps:e} of the length"),
+                "a closed chain (gaps <= 1e-6 of the fibre length)",
+            ));
+        }
+        self.anchor = match self.anchor {
+            Anchor::Segment(i) => Anchor::Segment(i),
+            Anchor::Start(_) => {
+                Anchor::Start(self.states[0].position - self.states[0].axis() * self.props[0].half)
+            }
+            Anchor::End(_) => {
+                let n = self.len();
+                Anchor::End(
+                    self.states[n - 1].position
+                        + self.states[n - 1].axis() * self.props[n - 1].half,
+                )
+            }
+        };
+        self.correct_positions();
+        self.saved.copy_from_slice(&self.states);
+        Ok(())
+    }
+
+    /// Sub-steps for a requested step.
+    fn substeps_for(&self, fiber: usize, dt: f64, params: &CloudParams) -> Result<u32, Error> {
+        let sub = &params.substepping;
+        if !sub.automatic {
+            return Ok(1);
+        }
+        let limit = self.limits.binding() * sub.safety;
+        if !limit.is_finite() {
+            return Ok(1);
+        }
+        let needed = (dt / limit).ceil().max(1.0);
+        if needed > sub.max_substeps as f64 {
+            return Err(Error::TooManySubsteps {
+                fiber,
+                needed: needed.min(u64::MAX as f64) as u64,
+                max: sub.max_substeps,
+                dt,
+                limit: self.limits.binding(),
+            });
+        }
+        Ok(needed as u32)
+    }
+
+    /// Advances by `dt` in stable sub-steps. `offset` is the global index of segment 0.
+    pub(crate) fn advance(
+        &mut self,
+        fiber: usize,
+        offset: usize,
+        dt: f64,
+        time: f64,
+        flow: &dyn FlowField,
+        params: &CloudParams,
+    ) -> Result<(), Error> {
+        self.saved.copy_from_slice(&self.states);
+        self.saved_substeps = self.last_substeps;
+        let n = self.substeps_for(fiber, dt, params)?;
+        let h = dt / n as f64;
+        for k in 0..n {
+            self.substep(fiber, offset, h, time + k as f64 * h, flow, params)?;
+        }
+        self.last_substeps = n;
+        Ok(())
+    }
+
+    pub(crate) fn rollback(&mut self) {
+        self.states.copy_from_slice(&self.saved);
+        self.last_substeps = self.saved_substeps;
+    }
+
+    pub(crate) fn commit(&mut self) {}
+
+    /// Closes every joint exactly from the anchor outwards, keeping the frames.
+    pub(crate) fn correct_positions(&mut self) {
+        let n = self.len();
+        let (start, first) = match self.anchor {
+            Anchor::Segment(a) => (a, None),
+            Anchor::Start(p) => (0, Some(p + self.states[0].axis() * self.props[0].half)),
+            Anchor::End(p) => (
+                n - 1,
+                Some(p - self.states[n - 1].axis() * self.props[n - 1].half),
+            ),
+        };
+        if let Some(c) = first {
+            self.states[start].position = c;
+        }
+        for i in start + 1..n {
+            let prev = self.states[i - 1];
+            self.states[i].position = prev.position
+                + prev.axis() * self.props[i - 1].half
+                + self.states[i].axis() * self.props[i].half;
+        }
+        for i in (0..start).rev() {
+            let next = self.states[i + 1];
+            self.states[i].position = next.position
+                - next.axis() * self.props[i + 1].half
+                - self.states[i].axis() * self.props[i].half;
+        }
+    }
+}

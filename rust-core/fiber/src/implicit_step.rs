@@ -1,0 +1,281 @@
+//! The implicit step of one fibre (paper Eqs. 22, 24, 25 and 27): drag, inertia and the
+//! connectivity forces implicit, elastic torques explicit; then the frame rotation and the
+//! position correction.
+//!
+//! Unknowns per segment i: velocity v_i and angular velocity w_i; per joint k (between
+//! segments k-1 and k) the connectivity force G_k that segment k exerts on segment k-1.
+//! Segment i feels `G_{i+1} - G_i` and the torque `(l_i/2) z_i x (G_{i+1} + G_i)`. Eliminating
+//! v and w, the velocity-level joint closure
+//! `v_{k-1} + (l_{k-1}/2) w_{k-1} x z_{k-1} = v_k - (l_k/2) w_k x z_k`
+//! (the time derivative of Eq. 3; the printed Eq. 4 has the sign of its right-hand side
+//! reversed) becomes a block-tridiagonal system in the G_k, solved in O(N). A pinned end adds the
+//! joint k = 0 or k = N, whose far side is the fixed point.
+
+use crate::drag_inertial::{cross_flow_speed, InertialResistance};
+use crate::drag_viscous::axisymmetric;
+use crate::elasticity::{bend_vector, line_of_centres, twist_angle};
+use crate::fiber::{Anchor, Fiber};
+use crate::frame::{orthonormalize, rotation_from_vector};
+use crate::inertia::inertia_rate;
+use crate::{CloudParams, Error, FlowField, InertialDrag, Mat3, SegmentRef, Vec3};
+
+/// A joint that turns by more than this in one sub-step signals an unstable step.
+const MAX_JOINT_TURN_PER_STEP: f64 = 0.5;
+
+/// The inverse of `perp (I - zz) + axial zz`.
+#[inline]
+fn axisymmetric_inverse(perp: f64, axial: f64, z: &Vec3) -> Mat3 {
+    axisymmetric(1.0 / perp, 1.0 / axial, z)
+}
+
+impl Fiber {
+    /// One sub-step of size `h` from `time`.
+    pub(crate) fn substep(
+        &mut self,
+        fiber: usize,
+        offset: usize,
+        h: f64,
+        time: f64,
+        flow: &dyn FlowField,
+        params: &CloudParams,
+    ) -> Result<(), Error> {
+        let n = self.states.len();
+        let physics = &params.physics;
+        let eta = params.fluid.viscosity;
+        let rho = params.fluid.density;
+
+        // 1. Explicit elastic torques from the state at the start of the step.
+        let work = &mut self.work;
+        for t in work.torque.iter_mut() {
+            *t = Vec3::zeros();
+        }
+        for j in 0..self.joints.len() {
+            let joint = &self.joints[j];
+            let rest = self.states[j].frame * joint.rest_rotation;
+            let next = &self.states[j + 1];
+            let mut t = bend_vector(&rest, &next.frame) * joint.k_bend;
+            if physics.twisting && joint.k_twist > 0.0 {
+                let c = line_of_centres(&self.states[j].position, &next.position);
+                t += c * (joint.k_twist * twist_angle(&rest, &next.frame, &c));
+            }
+            work.torque[j + 1] += t;
+            work.torque[j] -= t;
+        }
+
+        // 2. Per segment: the mobilities and the free (unconstrained) velocities.
+        for i in 0..n {
+            let p = &self.props[i];
+            let st = &self.states[i];
+            let z = st.axis();
+            let zx = z.cross_matrix();
+            if p.clamped {
+                work.mobility_trans[i] = Mat3::zeros();
+                work.mobility_rot[i] = Mat3::zeros();
+                work.end_compliance[i] = Mat3::zeros();
+                work.free_trans[i] = Vec3::zeros();
+                work.free_rot[i] = Vec3::zeros();
+                continue;
+            }
+            let sample = flow.sample(
+                SegmentRef {
+                    fiber,
+                    segment: i,
+                    global: offset + i,
+                },
+                &st.position,
+            );
+            let u = sample.velocity;
+            let grad = sample.gradient;
+            let strain = 0.5 * (grad + grad.transpose());
+            let vorticity_half = 0.5
+                * Vec3::new(
+                    grad[(2, 1)] - grad[(1, 2)],
+                    grad[(0, 2)] - grad[(2, 0)],
+                    grad[(1, 0)] - grad[(0, 1)],
+                );
+
+            let mut trans_perp = p.viscous.trans_perp;
+            let mut rot_perp = p.viscous.rot_perp;
+            let mut strain_coupling = p.viscous.strain;
+            let use_inertial = match physics.inertial_drag {
+                InertialDrag::Off => None,
+                InertialDrag::On => Some(cross_flow_speed(&z, &(u - st.velocity))),
+                InertialDrag::Auto => {
+                    let v_perp = cross_flow_speed(&z, &(u - st.velocity));
+                    (rho * p.diameter * v_perp > physics.auto_reynolds * eta).then_some(v_perp)
+                }
+            };
+            if let Some(v_perp) = use_inertial {
+                let r = InertialResistance::new(
+                    physics.drag_coefficient,
+                    rho,
+                    p.length,
+                    p.diameter,
+                    v_perp,
+                );
+                trans_perp += r.trans_perp;
+                rot_perp += r.rot_perp;
+                strain_coupling += r.rot_perp;
+            }
+            let trans_axial = p.viscous.trans_axial;
+            let rot_axial = p.viscous.rot_axial;
+            let resistance_trans = axisymmetric(trans_perp, trans_axial, &z);
+            let resistance_rot = axisymmetric(rot_perp, rot_axial, &z);
+
+            // Translation: (m/h + A) v = m/h v_old + A u + F_body + G_{i+1} - G_i.
+            let mut force = resistance_trans * u;
+            let (mob_t, mob_r, mut torque);
+            torque = resistance_rot * vorticity_half
+                + strain_coupling * z.cross(&(strain * z))
+                + work.torque[i];
+            if let Some(g) = &physics.gravity {
+                force += g * p.buoyant_mass;
+            }
+            if physics.inertia {
+                let m_h = p.inertia.mass / h;
+                force += st.velocity * m_h;
+                mob_t = axisymmetric_inverse(trans_perp + m_h, trans_axial + m_h, &z);
+                // Rotation: (dI/dt + I/h + C) w = I/h w_old + C Omega + H:E + torques.
+                let inertia = p.inertia.tensor(&z);
+                torque += inertia * st.angular_velocity / h;
+                let m = inertia_rate(&inertia, &st.angular_velocity) + inertia / h + resistance_rot;
+                mob_r = m.try_inverse().unwrap_or_else(Mat3::zeros);
+            } else {
+                mob_t = axisymmetric_inverse(trans_perp, trans_axial, &z);
+                mob_r = axisymmetric_inverse(rot_perp, rot_axial, &z);
+            }
+            work.mobility_trans[i] = mob_t;
+            work.mobility_rot[i] = mob_r;
+            // K_i = -(l/2)^2 [z]x M_r^-1 [z]x: how a force at an end moves that end by rotation.
+            work.end_compliance[i] = -(p.half * p.half) * (zx * mob_r * zx);
+            work.free_trans[i] = mob_t * force;
+            work.free_rot[i] = mob_r * torque;
+        }
+
+        // 3. Assemble the joint closure rows k_lo..=k_hi (row r = k - k_lo).
+        let k_lo = usize::from(!matches!(self.anchor, Anchor::Start(_)));
+        let k_hi = if matches!(self.anchor, Anchor::End(_)) {
+            n
+        } else {
+            n - 1
+        };
+        let rows = (k_hi + 1).saturating_sub(k_lo);
+        let sys = &mut work.system;
+        for k in k_lo..=k_hi.max(k_lo) {
+            if rows == 0 {
+                break;
+            }
+            let r = k - k_lo;
+            let mut diag = Mat3::zeros();
+            let mut lower = Mat3::zeros();
+            let mut upper = Mat3::zeros();
+            let mut rhs = Vec3::zeros();
+            if k >= 1 {
+                // Segment k-1, its + end.
+                let i = k - 1;
+                let (mt, kc) = (work.mobility_trans[i], work.end_compliance[i]);
+                diag += mt + kc;
+                lower = kc - mt;
+                let hz = self.states[i].axis() * self.props[i].half;
+                // p+ = v_free - (l/2) z x w_free
+                rhs -= work.free_trans[i] - hz.cross(&work.free_rot[i]);
+            }
+            if k < n {
+                // Segment k, its - end.
+                let i = k;
+                let (mt, kc) = (work.mobility_trans[i], work.end_compliance[i]);
+                diag += mt + kc;
+                upper = kc - mt;
+                let hz = self.states[i].axis() * self.props[i].half;
+                // p- = v_free + (l/2) z x w_free
+                rhs += work.free_trans[i] + hz.cross(&work.free_rot[i]);
+            }
+            sys.diag[r] = diag;
+            sys.lower[r] = lower;
+            sys.upper[r] = upper;
+            sys.rhs[r] = rhs;
+        }
+        if !sys.solve(rows, params.regularisation) {
+            return Err(Error::NonFinite {
+                fiber,
+                segment: 0,
+                time,
+                quantity: "connectivity force (singular joint system)",
+            });
+        }
+        let force_at = |k: usize| -> Vec3 {
+            if k < k_lo || k > k_hi || rows == 0 {
+                Vec3::zeros()
+            } else {
+                sys.solution[k - k_lo]
+            }
+        };
+
+        // 4. Velocities, then positions and frames.
+        for i in 0..n {
+            if self.props[i].clamped {
+                let st = &mut self.states[i];
+                st.velocity = Vec3::zeros();
+                st.angular_velocity = Vec3::zeros();
+                continue;
+            }
+            let (g_minus, g_plus) = (force_at(i), force_at(i + 1));
+            let z = self.states[i].axis();
+            let half = self.props[i].half;
+            let v = work.free_trans[i] + work.mobility_trans[i] * (g_plus - g_minus);
+            let w =
+                work.free_rot[i] + work.mobility_rot[i] * ((z * half).cross(&(g_plus + g_minus)));
+            if !(v.iter().all(|c| c.is_finite())) {
+                return Err(Error::NonFinite {
+                    fiber,
+                    segment: i,
+                    time,
+                    quantity: "velocity",
+                });
+            }
+            if !(w.iter().all(|c| c.is_finite())) {
+                return Err(Error::NonFinite {
+                    fiber,
+                    segment: i,
+                    time,
+                    quantity: "angular velocity",
+                });
+            }
+            let st = &mut self.states[i];
+            st.velocity = v;
+            st.angular_velocity = w;
+            st.position += v * h;
+            st.frame = rotation_from_vector(&(w * h)) * st.frame;
+            orthonormalize(&mut st.frame);
+        }
+
+        // 5. Position correction: close every joint exactly from the anchor.
+        self.correct_positions();
+
+        // 6. Detect an unstable step before it turns into garbage or NaN.
+        for j in 0..self.joints.len() {
+            let dw =
+                (self.states[j + 1].angular_velocity - self.states[j].angular_velocity).norm() * h;
+            if !(dw <= MAX_JOINT_TURN_PER_STEP) {
+                return Err(Error::Unstable {
+                    fiber,
+                    joint: j,
+                    time,
+                    dt: h,
+                    limit: self.time_step_limits().binding(),
+                });
+            }
+        }
+        for (i, st) in self.states.iter().enumerate() {
+            if !st.position.iter().all(|c| c.is_finite()) {
+                return Err(Error::NonFinite {
+                    fiber,
+                    segment: i,
+                    time,
+                    quantity: "position",
+                });
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,67 @@
+//! fiberfoam-core: the flexible-fibre model of Andric et al. (ICMF 2013).
+//!
+//! A fibre is a chain of rigid cylindrical segments. Each segment feels viscous drag (Kim &
+//! Karrila spheroid tensors with Cox's equivalent aspect ratio), optional inertial drag, bending
+//! and twisting torques from its neighbours, and the connectivity forces that hold the chain
+//! together. The connectivity forces and the velocities are solved implicitly, in O(N) per fibre.
+//!
+//! The coupling is one-way: the caller provides the fluid velocity and velocity gradient at the
+//! segment centres through a [`FlowField`], the fibres move.
+//!
+//! Conventions: SI units; a velocity gradient is `L_ij = dv_i/dx_j` (so `v(x+dx) = v(x) + L dx`);
+//! a segment frame is a rotation matrix whose columns are the segment's x, y and z axes, z along
+//! the segment.
+
+mod cloud;
+mod constraints;
+mod diagnostics;
+mod drag_inertial;
+mod drag_viscous;
+mod elasticity;
+mod error;
+mod fiber;
+mod fiber_spec;
+mod flow;
+mod frame;
+mod implicit_step;
+mod inertia;
+mod params;
+mod stability;
+mod tridiagonal;
+
+pub use cloud::{Cloud, StepReport};
+pub use constraints::Constraint;
+pub use diagnostics::FiberDiagnostics;
+pub use drag_viscous::{
+    cox_equivalent_aspect_ratio, SpheroidCoefficients, MIN_SEGMENT_ASPECT_RATIO,
+};
+pub use error::Error;
+pub use fiber_spec::{EquilibriumShape, FiberSpec};
+pub use flow::{AnalyticFlow, FlowField, FlowSample, SampledFlow, SegmentRef};
+pub use params::{CloudParams, Fluid, InertialDrag, Physics, Substepping};
+pub use stability::TimeStepLimits;
+
+/// A 3-vector of f64.
+pub type Vec3 = nalgebra::Vector3<f64>;
+/// A 3x3 matrix of f64.
+pub type Mat3 = nalgebra::Matrix3<f64>;
+
+/// The state of one segment: what is integrated in time and what a restart needs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SegmentState {
+    /// Centre of mass, m.
+    pub position: Vec3,
+    /// Orientation: columns are the segment's x, y, z axes (z along the segment).
+    pub frame: Mat3,
+    /// Velocity of the centre, m/s.
+    pub velocity: Vec3,
+    /// Angular velocity, rad/s.
+    pub angular_velocity: Vec3,
+}
+
+impl SegmentState {
+    /// The unit vector along the segment.
+    pub fn axis(&self) -> Vec3 {
+        self.frame.column(2).into_owned()
+    }
+}

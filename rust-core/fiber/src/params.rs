@@ -1,0 +1,185 @@
+//! Parameters of a fibre cloud: the fluid, which physics terms are on, sub-stepping.
+
+use crate::{Error, Vec3};
+
+/// The carrier fluid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fluid {
+    /// Dynamic viscosity eta, Pa s. Default 1.0: the paper's shear cases are characterised by the
+    /// shear stress eta * gamma_dot, so a unit viscosity makes the shear rate equal that stress.
+    pub viscosity: f64,
+    /// Density rho, kg/m3. Default 1000 (water). Used by inertial drag and buoyancy only.
+    pub density: f64,
+}
+
+impl Default for Fluid {
+    fn default() -> Self {
+        Fluid {
+            viscosity: 1.0,
+            density: 1000.0,
+        }
+    }
+}
+
+/// Whether the inertial (form) drag of Eqs. (15)-(19) is computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InertialDrag {
+    /// Never: the segment Reynolds numbers are small (the default, the paper's shear cases).
+    Off,
+    /// Always.
+    On,
+    /// Per segment and step, when the cross-flow segment Reynolds number
+    /// `rho d v_perp / eta` exceeds [`Physics::auto_reynolds`].
+    Auto,
+}
+
+/// Which physics terms are on. A term that is off is not computed at all.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Physics {
+    /// Segment mass and rotational inertia (Eqs. 22-24). Default on: the paper's model. Off gives
+    /// the overdamped (Stokes) limit, which is what the segment's inertial time scale m/(eta l)
+    /// (Eq. 32, about 1e-8 s for the paper's fibres) suggests for slow flows.
+    pub inertia: bool,
+    /// Inertial drag. Default [`InertialDrag::Off`]: the paper's cases run at Re_s << 1.
+    pub inertial_drag: InertialDrag,
+    /// Cross-flow drag coefficient C_D of the inertial drag. Default 1 (Tritton, for
+    /// 1e2 <= Re <= 3e5, as the paper).
+    pub drag_coefficient: f64,
+    /// Segment Reynolds number above which [`InertialDrag::Auto`] switches the inertial drag on.
+    /// Default 0.1: Lindstrom & Uesaka found the viscous drag alone adequate for Re_s <= 0.1.
+    pub auto_reynolds: f64,
+    /// Twisting torques about the joints (Eq. 21). Default on. Off leaves the spin of each
+    /// segment about its axis to the fluid alone (and lifts the twisting time-step limit).
+    pub twisting: bool,
+    /// Gravitational acceleration, m/s2, with buoyancy from the fluid density. Default none: the
+    /// paper's equations have no body force.
+    pub gravity: Option<Vec3>,
+}
+
+impl Default for Physics {
+    fn default() -> Self {
+        Physics {
+            inertia: true,
+            inertial_drag: InertialDrag::Off,
+            drag_coefficient: 1.0,
+            auto_reynolds: 0.1,
+            twisting: true,
+            gravity: None,
+        }
+    }
+}
+
+/// How a requested time step is split into stable sub-steps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Substepping {
+    /// Split each requested step so that every sub-step is below `safety` times the binding
+    /// stability limit of the fibre ([`crate::TimeStepLimits`]). Default on. Off takes the
+    /// requested step as it is; an instability is then detected and reported as an error.
+    pub automatic: bool,
+    /// Fraction of the derived stability limit used per sub-step. Default 0.5: the limits are
+    /// derived for the worst (zig-zag) mode of a uniform chain; half of it leaves a margin for
+    /// non-uniform chains and large deflections.
+    pub safety: f64,
+    /// Upper bound on the sub-steps of one fibre in one requested step. Default 10_000_000, so
+    /// that a mistaken stiffness fails with an error instead of running for days.
+    pub max_substeps: u32,
+}
+
+impl Default for Substepping {
+    fn default() -> Self {
+        Substepping {
+            automatic: true,
+            safety: 0.5,
+            max_substeps: 10_000_000,
+        }
+    }
+}
+
+/// All parameters of a cloud.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CloudParams {
+    pub fluid: Fluid,
+    pub physics: Physics,
+    pub substepping: Substepping,
+    /// Tikhonov parameter of the dimensionless connectivity system, relative to the mean
+    /// diagonal of the system. Default 1e-12: far below the smallest relative eigenvalue of a
+    /// well-posed chain (so results do not depend on it, as the tests show), large enough to keep
+    /// a degenerate chain (all segments clamped) solvable.
+    pub regularisation: f64,
+    /// Worker threads for stepping fibres in parallel. 0 means all available cores. Default 1:
+    /// inside a CFD solver the cores are usually taken by the solver's own MPI ranks.
+    pub threads: usize,
+}
+
+impl Default for CloudParams {
+    fn default() -> Self {
+        CloudParams {
+            fluid: Fluid::default(),
+            physics: Physics::default(),
+            substepping: Substepping::default(),
+            regularisation: 1e-12,
+            threads: 1,
+        }
+    }
+}
+
+pub(crate) fn check_positive(key: &str, v: f64) -> Result<(), Error> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(key, v, "a finite number > 0"))
+    }
+}
+
+pub(crate) fn check_non_negative(key: &str, v: f64) -> Result<(), Error> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(key, v, "a finite number >= 0"))
+    }
+}
+
+pub(crate) fn check_finite_vec(key: &str, v: &Vec3) -> Result<(), Error> {
+    if v.iter().all(|c| c.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            key,
+            format!("[{}, {}, {}]", v.x, v.y, v.z),
+            "three finite numbers",
+        ))
+    }
+}
+
+impl CloudParams {
+    /// Checks every entry; the error names the entry.
+    pub fn validate(&self) -> Result<(), Error> {
+        check_positive("fluid.viscosity", self.fluid.viscosity)?;
+        check_non_negative("fluid.density", self.fluid.density)?;
+        check_positive("physics.drag_coefficient", self.physics.drag_coefficient)?;
+        check_non_negative("physics.auto_reynolds", self.physics.auto_reynolds)?;
+        if let Some(g) = &self.physics.gravity {
+            check_finite_vec("physics.gravity", g)?;
+        }
+        let s = self.substepping.safety;
+        if !(s.is_finite() && s > 0.0 && s <= 1.0) {
+            return Err(Error::invalid(
+                "substepping.safety",
+                s,
+                "a number in (0, 1]",
+            ));
+        }
+        if self.substepping.max_substeps == 0 {
+            return Err(Error::invalid(
+                "substepping.max_substeps",
+                0,
+                "an integer >= 1",
+            ));
+        }
+        let r = self.regularisation;
+        if !(r.is_finite() && (0.0..1e-3).contains(&r)) {
+            return Err(Error::invalid("regularisation", r, "a number in [0, 1e-3)"));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,1 @@
+//! Fibre output (placeholder, being written).
