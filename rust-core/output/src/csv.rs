@@ -1,0 +1,128 @@
+//! `fibers.csv`: one row per active fibre per write time.
+
+use crate::series::SERIES_TIME_TOLERANCE;
+use fiberfoam_core::Cloud;
+use std::fs::{self, File, OpenOptions};
+use std::io::{self, BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+/// The header line of `fibers.csv`. Units: time s, end-to-end vector and distance m, angles
+/// rad, length error dimensionless (joint gaps / fibre length), sub-steps of the fibre's last
+/// step.
+pub const CSV_HEADER: &str = "time,fiber,end_to_end_x,end_to_end_y,end_to_end_z,\
+end_to_end_distance,length_error,max_bend_angle,max_twist_angle,substeps";
+
+/// Writes `fibers.csv`. Every [`CsvWriter::write`] ends with a flush, so the file holds whole
+/// rows for every write time so far, also when the run fails later.
+///
+/// Numbers are written with Rust's shortest round-trip formatting (`{:e}`, and `{:?}` for the
+/// time), so reading them back gives the same f64 bits.
+pub struct CsvWriter {
+    out: BufWriter<File>,
+    path: PathBuf,
+    rows: u64,
+}
+
+fn named(path: &Path, e: io::Error) -> io::Error {
+    io::Error::new(e.kind(), format!("{}: {e}", path.display()))
+}
+
+impl CsvWriter {
+    /// Creates (or truncates) the file and writes the header.
+    pub fn create(path: &Path) -> io::Result<CsvWriter> {
+        let file = File::create(path).map_err(|e| named(path, e))?;
+        let mut w = CsvWriter {
+            out: BufWriter::new(file),
+            path: path.to_path_buf(),
+            rows: 0,
+        };
+        writeln!(w.out, "{CSV_HEADER}").map_err(|e| named(path, e))?;
+        w.out.flush().map_err(|e| named(path, e))?;
+        Ok(w)
+    }
+
+    /// Continues an existing file for a run restarted at `time`: the rows at times >= `time`
+    /// (within [`crate::SERIES_TIME_TOLERANCE`]) are dropped, the others kept. A missing file is
+    /// created; a file with another header is an error naming it.
+    pub fn resume(path: &Path, time: f64) -> io::Result<CsvWriter> {
+        let text = match fs::read_to_string(path) {
+            Ok(t) => t,
+            Err(e) if e.kind() == io::ErrorKind::NotFound => return CsvWriter::create(path),
+            Err(e) => return Err(named(path, e)),
+        };
+        let mut lines = text.lines();
+        if lines.next() != Some(CSV_HEADER) {
+            return Err(io::Error::new(
+                io::ErrorKind::InvalidData,
+                format!(
+                    "{}: not a fibre CSV file (its first line is not '{CSV_HEADER}')",
+                    path.display()
+                ),
+            ));
+        }
+        let cut = time - SERIES_TIME_TOLERANCE * time.abs();
+        let mut kept = String::from(CSV_HEADER);
+        kept.push('\n');
+        let mut rows = 0;
+        for line in lines {
+            let t = line.split(',').next().and_then(|t| t.parse::<f64>().ok());
+            // A truncated last line (a run killed mid-write) parses as a time too; keep whole
+            // rows only.
+            if matches!(t, Some(t) if t < cut) && line.split(',').count() == 10 {
+                kept.push_str(line);
+                kept.push('\n');
+                rows += 1;
+            }
+        }
+        let tmp = path.with_extension("csv.tmp");
+        fs::write(&tmp, kept).map_err(|e| named(&tmp, e))?;
+        fs::rename(&tmp, path).map_err(|e| named(path, e))?;
+        let file = OpenOptions::new()
+            .append(true)
+            .open(path)
+            .map_err(|e| named(path, e))?;
+        Ok(CsvWriter {
+            out: BufWriter::new(file),
+            path: path.to_path_buf(),
+            rows,
+        })
+    }
+
+    /// Appends one row per active fibre at `time` (s) and flushes; returns the rows written.
+    pub fn write(&mut self, cloud: &Cloud, time: f64) -> io::Result<usize> {
+        let mut n = 0;
+        for f in cloud.active_fibers() {
+            let d = cloud
+                .diagnostics(f)
+                .map_err(|e| io::Error::other(e.to_string()))?;
+            let e = d.end_to_end;
+            writeln!(
+                self.out,
+                "{time:?},{f},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{}",
+                e.x,
+                e.y,
+                e.z,
+                e.norm(),
+                d.length_error,
+                d.max_bend_angle,
+                d.max_twist_angle,
+                d.substeps
+            )
+            .map_err(|e| named(&self.path, e))?;
+            n += 1;
+        }
+        self.out.flush().map_err(|e| named(&self.path, e))?;
+        self.rows += n as u64;
+        Ok(n)
+    }
+
+    /// Data rows in the file (without the header).
+    pub fn rows(&self) -> u64 {
+        self.rows
+    }
+
+    /// The file's path.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
