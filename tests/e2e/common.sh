@@ -1,0 +1,51 @@
+# Shared by the end-to-end tests: sourced, not run.
+#
+#   e2e_init NAME          set E2E_NAME, E2E_ROOT (the repository), E2E_TMP (a scratch
+#                          folder, removed on success, kept and printed on failure)
+#   e2e_copy_cases         copy tutorials/shearBox (without run output) into $E2E_TMP
+#   e2e_pass MESSAGE       print "PASS: NAME: MESSAGE", exit 0
+#   e2e_fail MESSAGE       print "FAIL: NAME: MESSAGE", exit 1
+#   e2e_need COMMAND...    fail unless every command exists
+set -euo pipefail
+
+E2E_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+export FIBERFOAM_ROOT="$E2E_ROOT"
+
+e2e_init() {
+    E2E_NAME="$1"
+    E2E_TMP="$(mktemp -d "${TMPDIR:-/tmp}/fiberfoam-e2e-$E2E_NAME.XXXXXX")"
+    E2E_START=$SECONDS
+}
+
+e2e_copy_cases() {
+    local src="$E2E_ROOT/tutorials/shearBox"
+    mkdir -p "$E2E_TMP/shearBox"
+    cp "$src/shearBoxFunctions" "$E2E_TMP/shearBox/"
+    cp -r "$src/tools" "$E2E_TMP/shearBox/"
+    local c
+    for c in rigid rigidSimpleFoam; do
+        mkdir -p "$E2E_TMP/shearBox/$c"
+        (cd "$src/$c" && tar cf - Allrun Allclean 0.orig constant system \
+            $( [ -d validation ] && echo validation ) \
+            --exclude=polyMesh --exclude=testMode --exclude=output) \
+            | (cd "$E2E_TMP/shearBox/$c" && tar xf -)
+    done
+}
+
+e2e_pass() {
+    echo "PASS: $E2E_NAME: $* ($((SECONDS - E2E_START)) s)"
+    rm -rf "$E2E_TMP"
+    exit 0
+}
+
+e2e_fail() {
+    echo "FAIL: $E2E_NAME: $* ($((SECONDS - E2E_START)) s; files kept in $E2E_TMP)"
+    exit 1
+}
+
+e2e_need() {
+    local c
+    for c in "$@"; do
+        command -v "$c" >/dev/null 2>&1 || e2e_fail "'$c' not found (tools/install-dependencies.sh)"
+    done
+}

@@ -1,0 +1,247 @@
+#!/usr/bin/env python3
+"""Validation of the shear-box case 'rigid': prints PASS/FAIL with the numbers.
+
+    validation/validate.py [--test] [--case DIR] [--shear-rate-factor F]
+
+1. Coupled against standalone. The fibre of system/fiberCloud is run by the
+   standalone runner (`fiberfoam run`, rust-core/cli) in the analytic simple shear
+   with the case's shear rate, fluid and time step; its end-to-end vector is
+   compared with the one the function object wrote at every time step:
+       max_t |e_coupled(t) - e_standalone(t)| / L  <=  1e-6.
+   Both integrate the same linear flow: OpenFOAM keeps the exact shear (Allrun
+   checks it to round-off), cell-point interpolation and the Gauss gradient of a
+   linear field are exact, and the core carries the sampled velocity across a
+   step with the sampled gradient (v + L dx), exact for a linear flow. What is
+   left is round-off (expected about 1e-12 of L after thousands of steps on a
+   neutrally stable orbit). A 0.1 % change of the shear rate moves the fibre by
+   about 0.1 L at the flip: 1e-6 separates the two by orders of magnitude
+   (--shear-rate-factor 1.001 makes the standalone run differ on purpose; the
+   comparison must then FAIL).
+2. Orbit period (full run only). From the times at which the end-to-end x
+   component changes sign (a quarter and three quarters of an orbit), the period
+   is compared with Jeffery's for Cox's equivalent aspect ratio,
+       T_J = 2 pi (r_e + 1/r_e) / gamma_dot,  r_e = 1.24 r_f / sqrt(ln r_f),
+   r_f = L/d. Andric et al. (2013) report the one-way coupled chain about 20 %
+   slower: PASS when 1.15 <= T/T_J <= 1.25.
+Also printed: the largest length error and bend angle (rigid: both small).
+
+The standalone runner is `cargo run --release -p fiberfoam-cli --` in the
+repository, or the command in $FIBERFOAM_CLI. Its output goes to
+validation/output/standalone/. Exit code 0 when every check passes.
+"""
+
+import argparse
+import math
+import os
+import shlex
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+import fiberSeries  # noqa: E402
+
+TRAJECTORY_TOLERANCE = 1e-6     # of the fibre length, see above
+PERIOD_RATIO_RANGE = (1.15, 1.25)
+
+
+def fail(message):
+    print(f"validate.py: ERROR: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def foam_value(case, path, entry):
+    try:
+        out = subprocess.run(["foamDictionary", "-entry", entry, "-value", path],
+                             cwd=case, capture_output=True, text=True, check=True)
+    except FileNotFoundError:
+        fail("foamDictionary not found (source tools/foam-env.sh)")
+    except subprocess.CalledProcessError as e:
+        fail(f"foamDictionary -entry {entry} {path}: {e.stderr.strip()[-400:]}")
+    return out.stdout.strip()
+
+
+def foam_scalar(case, path, entry):
+    text = foam_value(case, path, entry)
+    try:
+        return float(text)
+    except ValueError:
+        fail(f"{path}: entry {entry} is '{text}', not a number")
+
+
+def foam_vector(case, path, entry):
+    text = foam_value(case, path, entry).strip("() ")
+    try:
+        return [float(v) for v in text.split()]
+    except ValueError:
+        fail(f"{path}: entry {entry} is '{text}', not a vector")
+
+
+def case_setup(case):
+    cd = "system/controlDict"
+    fo = "functions.fibers"
+    fibres = foam_value(case, cd, f"{fo}.fibers").strip()
+    names = [line.strip() for line in
+             subprocess.run(["foamDictionary", "-entry", f"{fo}.fibers", "-keywords", cd],
+                            cwd=case, capture_output=True, text=True, check=True)
+             .stdout.split()]
+    if len(names) != 1:
+        fail(f"{cd}: expected one fibre in {fo}.fibers, found {names} ({fibres[:80]})")
+    props = f"{fo}.fiberProperties"
+    s = {
+        "shear_rate": foam_scalar(case, "system/shearBoxParameters", "shearRate"),
+        "rho": foam_scalar(case, cd, f"{fo}.rhoInf"),
+        "nu": foam_scalar(case, "constant/transportProperties", "nu"),
+        "dt": foam_scalar(case, cd, "deltaT"),
+        "end": foam_scalar(case, cd, "endTime"),
+        "segments": int(foam_scalar(case, cd, f"{props}.segments")),
+        "length": foam_scalar(case, cd, f"{props}.length"),
+        "diameter": foam_scalar(case, cd, f"{props}.diameter"),
+        "density": foam_scalar(case, cd, f"{props}.density"),
+        "youngs_modulus": foam_scalar(case, cd, f"{props}.youngsModulus"),
+        "centre": foam_vector(case, cd, f"{fo}.fibers.{names[0]}.centre"),
+        "direction": foam_vector(case, cd, f"{fo}.fibers.{names[0]}.direction"),
+    }
+    return s
+
+
+def scene_toml(s, shear_rate):
+    def vec(v):
+        return "[" + ", ".join(repr(float(c)) for c in v) + "]"
+    return f"""# The fibre of system/fiberCloud in the analytic simple shear of the case
+# (written by validation/validate.py)
+
+[fluid]
+viscosity = {s['nu'] * s['rho']!r}
+density = {s['rho']!r}
+
+[flow]
+type = "shear"
+shear_rate = {shear_rate!r}
+
+[time]
+dt = {s['dt']!r}
+end = {s['end']!r}
+write_interval = {s['dt']!r}
+
+[[fiber]]
+segments = {s['segments']}
+length = {s['length']!r}
+diameter = {s['diameter']!r}
+density = {s['density']!r}
+youngs_modulus = {s['youngs_modulus']!r}
+centre = {vec(s['centre'])}
+direction = {vec(s['direction'])}
+"""
+
+
+def run_standalone(scene, out):
+    root = os.environ.get("FIBERFOAM_ROOT", os.path.abspath(os.path.join(HERE, "..", "..", "..", "..")))
+    cli = os.environ.get("FIBERFOAM_CLI")
+    command = shlex.split(cli) if cli else \
+        ["cargo", "run", "--release", "--quiet", "-p", "fiberfoam-cli", "--"]
+    command += ["run", scene, "--out", out]
+    print(f"standalone: {' '.join(command)}", flush=True)
+    result = subprocess.run(command, cwd=root, capture_output=True, text=True)
+    with open(os.path.join(os.path.dirname(out), "log.standalone"), "w") as f:
+        f.write(result.stdout + result.stderr)
+    if result.returncode != 0:
+        fail(f"the standalone runner failed (exit {result.returncode}):\n"
+             f"{(result.stdout + result.stderr).strip()[-2000:]}")
+
+
+def compare(coupled, standalone, length, dt):
+    by_time = {round(r["time"] / dt): r for r in standalone}
+    worst = 0.0
+    worst_time = None
+    matched = 0
+    for r in coupled:
+        k = round(r["time"] / dt)
+        s = by_time.get(k)
+        if s is None or abs(s["time"] - r["time"]) > 1e-6 * dt:
+            continue
+        matched += 1
+        d = math.sqrt(sum((a - b) ** 2 for a, b in zip(r["end_to_end"], s["end_to_end"])))
+        if d / length >= worst:
+            worst, worst_time = d / length, r["time"]
+    return matched, worst, worst_time
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--test", action="store_true", help="short run: no period check")
+    parser.add_argument("--case", default=os.path.join(HERE, ".."))
+    parser.add_argument("--shear-rate-factor", type=float, default=1.0,
+                        help="run the standalone fibre at this multiple of the shear rate")
+    args = parser.parse_args()
+    case = os.path.abspath(args.case)
+
+    s = case_setup(case)
+    rate = s["shear_rate"]
+    out_dir = os.path.join(case, "validation", "output")
+    os.makedirs(out_dir, exist_ok=True)
+    scene = os.path.join(out_dir, "scene.toml")
+    with open(scene, "w") as f:
+        f.write(scene_toml(s, rate * args.shear_rate_factor))
+    run_standalone(scene, os.path.join(out_dir, "standalone"))
+
+    try:
+        _, coupled_all = fiberSeries.coupled_series(case)
+        standalone_all = fiberSeries.standalone_series(
+            os.path.join(out_dir, "standalone", "fibers.csv"))
+    except (fiberSeries.SeriesError, OSError) as e:
+        fail(str(e))
+    coupled = coupled_all.get(0)
+    standalone = standalone_all.get(0)
+    if not coupled or not standalone:
+        fail(f"no fibre 0 in the coupled ({sorted(coupled_all)}) or standalone "
+             f"({sorted(standalone_all)}) series")
+
+    ok = True
+    L = s["length"]
+    matched, worst, at = compare(coupled, standalone, L, s["dt"])
+    last = coupled[-1]["time"]
+    if matched < 0.9 * len(coupled) or last < s["end"] - 0.5 * s["dt"]:
+        print(f"FAIL: coupled vs standalone: only {matched} of {len(coupled)} coupled rows have a"
+              f" standalone row at the same time; coupled series ends at t = {last:g} s"
+              f" (endTime {s['end']:g} s)")
+        ok = False
+    else:
+        verdict = "PASS" if worst <= TRAJECTORY_TOLERANCE else "FAIL"
+        ok &= verdict == "PASS"
+        print(f"{verdict}: coupled vs standalone end-to-end vector: max |e_c - e_s| / L ="
+              f" {worst:.3e} (at t = {at:g} s) over {matched} steps to t = {last:g} s;"
+              f" tolerance {TRAJECTORY_TOLERANCE:g}"
+              + ("" if args.shear_rate_factor == 1.0 else
+                 f" [standalone at {args.shear_rate_factor:g} x the shear rate]"))
+
+    r_f = L / s["diameter"]
+    r_e = 1.24 * r_f / math.sqrt(math.log(r_f))
+    t_j = 2 * math.pi * (r_e + 1 / r_e) / rate
+    crossings = fiberSeries.zero_crossings(coupled)
+    if args.test:
+        print(f"period: not checked in test mode (Jeffery + Cox T_J = {t_j:.2f} s;"
+              f" crossings of e_x so far at {[round(c, 3) for c in crossings]} s)")
+    elif len(crossings) < 2:
+        print(f"FAIL: orbit period: the end-to-end x component changed sign"
+              f" {len(crossings)} times up to t = {last:g} s (need 2; T_J = {t_j:.2f} s)")
+        ok = False
+    else:
+        period = 2 * (crossings[-1] - crossings[0]) / (len(crossings) - 1)
+        ratio = period / t_j
+        lo, hi = PERIOD_RATIO_RANGE
+        verdict = "PASS" if lo <= ratio <= hi else "FAIL"
+        ok &= verdict == "PASS"
+        print(f"{verdict}: orbit period T = {period:.3f} s from e_x sign changes at"
+              f" {', '.join(f'{c:.3f}' for c in crossings)} s; Jeffery + Cox"
+              f" (r_f = {r_f:.1f}, r_e = {r_e:.2f}) T_J = {t_j:.3f} s; T/T_J = {ratio:.4f}"
+              f" (paper: about 1.2; accepted {lo:g} to {hi:g})")
+
+    print(f"rigidity: max length error {max(r['length_error'] for r in coupled):.3e},"
+          f" max bend angle {max(r['max_bend_angle'] for r in coupled):.3e} rad,"
+          f" largest sub-step count per step {max(r['substeps'] for r in coupled):.0f}")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
