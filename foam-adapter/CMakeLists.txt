@@ -1,0 +1,61 @@
+# Builds libfiberFoam.so, the OpenFOAM function-object library of fiberfoam (type
+# `fiberCloud`), against OpenFOAM (see ../cmake/FindOpenFOAM.cmake) and the Rust core's
+# C ABI (staticlib built by cargo, see ../cmake/Cargo.cmake).
+#
+#   source tools/foam-env.sh
+#   cmake -S foam-adapter -B build && cmake --build build
+#
+# or simply tools/build-adapter.sh.
+cmake_minimum_required(VERSION 3.16)
+project(fiberFoam LANGUAGES C CXX)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/../cmake")
+get_filename_component(FIBERFOAM_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# OpenFOAM's libraries are built with -std=c++11: match it.
+set(CMAKE_CXX_STANDARD 11)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(OpenFOAM REQUIRED)
+message(STATUS "OpenFOAM ${OpenFOAM_API}: headers ${OpenFOAM_SRC}, libraries ${OpenFOAM_LIBBIN}")
+
+include(Cargo)
+fiberfoam_cargo_staticlib(fiberfoam_capi
+    PACKAGE fiberfoam-capi
+    LIBNAME fiberfoam_capi
+    WORKSPACE "${FIBERFOAM_ROOT}"
+    INCLUDE_DIR "${FIBERFOAM_ROOT}/rust-core/capi/include")
+
+add_library(fiberFoam SHARED
+    src/fiberCloudFunctionObject.C
+    src/FiberCoupling.C
+    src/FiberDictionary.C
+    src/FlowSampler.C
+    src/FiberCloudWriter.C)
+set_source_files_properties(
+    src/fiberCloudFunctionObject.C src/FiberCoupling.C src/FiberDictionary.C
+    src/FlowSampler.C src/FiberCloudWriter.C
+    PROPERTIES LANGUAGE CXX)
+
+target_include_directories(fiberFoam PRIVATE src)
+target_compile_options(fiberFoam PRIVATE -Wall -Wextra)
+target_link_libraries(fiberFoam PRIVATE
+    OpenFOAM::lagrangian OpenFOAM::finiteVolume OpenFOAM::meshTools OpenFOAM::OpenFOAM
+    fiberfoam_capi)
+# The Rust library's symbols stay inside libfiberFoam.so: no clash with other libraries.
+target_link_options(fiberFoam PRIVATE "LINKER:--exclude-libs,ALL")
+set_target_properties(fiberFoam PROPERTIES OUTPUT_NAME fiberFoam PREFIX lib)
+
+add_custom_command(TARGET fiberFoam POST_BUILD
+    COMMAND "${CMAKE_COMMAND}" -DLIBRARY=$<TARGET_FILE:fiberFoam>
+            "-DSEARCH_DIRS=${OpenFOAM_LIBBIN}"
+            -P "${FIBERFOAM_ROOT}/cmake/CheckUndefinedSymbols.cmake"
+    COMMENT "Checking libfiberFoam.so for undefined symbols"
+    VERBATIM)
+
+install(TARGETS fiberFoam LIBRARY DESTINATION lib)

@@ -1,0 +1,474 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "FiberCloudWriter.H"
+#include "FiberCoupling.H"
+#include "IOField.H"
+#include "IOdictionary.H"
+#include "passiveParticleCloud.H"
+
+// * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+const word propertiesName("fiberCloudProperties");
+
+fileName uniformLocal(const word& cloudName)
+{
+    return fileName("uniform")/cloud::prefix/cloudName;
+}
+
+vector toVector(const double v[3])
+{
+    return vector(v[0], v[1], v[2]);
+}
+
+void fromVector(const vector& v, double out[3])
+{
+    out[0] = v.x();
+    out[1] = v.y();
+    out[2] = v.z();
+}
+
+//- Read one per-segment field of the cloud on this processor (empty if none)
+template<class Type>
+tmp<Field<Type>> readCloudField
+(
+    const passiveParticleCloud& cloud,
+    const word& fieldName
+)
+{
+    IOobject io(cloud.fieldIOobject(fieldName, IOobject::MUST_READ));
+    if (!io.typeHeaderOk<IOField<Type>>(true))
+    {
+        if (cloud.size())
+        {
+            FatalErrorInFunction
+                << "Restart: the cloud in " << io.path() << " has "
+                << cloud.size() << " particles but no field '" << fieldName
+                << "'. Remove the folder to start from the dictionary."
+                << exit(FatalError);
+        }
+        return tmp<Field<Type>>(new Field<Type>());
+    }
+    IOField<Type> fld(io);
+    if (fld.size() != cloud.size())
+    {
+        FatalErrorInFunction
+            << "Restart: field " << io.objectPath() << " has " << fld.size()
+            << " values for " << cloud.size() << " particles."
+            << exit(FatalError);
+    }
+    return tmp<Field<Type>>(new Field<Type>(std::move(fld)));
+}
+
+//- Every processor's list, concatenated in processor order, on all
+template<class Type>
+List<Type> allProcessors(const List<Type>& local)
+{
+    List<List<Type>> lists(Pstream::nProcs());
+    lists[Pstream::myProcNo()] = local;
+    Pstream::gatherList(lists);
+    Pstream::scatterList(lists);
+    label n = 0;
+    forAll(lists, proci)
+    {
+        n += lists[proci].size();
+    }
+    List<Type> all(n);
+    n = 0;
+    forAll(lists, proci)
+    {
+        for (const Type& v : lists[proci])
+        {
+            all[n++] = v;
+        }
+    }
+    return all;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+Foam::fiberFoam::FiberCloudWriter::FiberCloudWriter
+(
+    const fvMesh& mesh,
+    const word& name,
+    const word& cloudName,
+    const dictionary& dict,
+    const bool writeVTK,
+    const label maxFiberFiles
+)
+:
+    mesh_(mesh),
+    cloudName_(cloudName),
+    writeVTK_(writeVTK),
+    maxFiberFiles_(maxFiberFiles),
+    files_(mesh, name, dict),
+    fiberFiles_(),
+    allFile_(),
+    removedFile_(),
+    removed_()
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::fiberFoam::FiberCloudWriter::writeSeriesHeader
+(
+    Ostream& os,
+    const bool withFiberColumn
+) const
+{
+    files_.writeCommented(os, "Time");
+    if (withFiberColumn)
+    {
+        files_.writeTabbed(os, "fiber");
+    }
+    files_.writeTabbed(os, "fiberTime");
+    files_.writeTabbed(os, "endToEnd_x");
+    files_.writeTabbed(os, "endToEnd_y");
+    files_.writeTabbed(os, "endToEnd_z");
+    files_.writeTabbed(os, "lengthError");
+    files_.writeTabbed(os, "maxBendAngle");
+    files_.writeTabbed(os, "maxTwistAngle");
+    files_.writeTabbed(os, "substeps");
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fiberFoam::FiberCloudWriter::writeSeries
+(
+    const FiberCoupling& coupling,
+    const std::vector<word>& names
+)
+{
+    if (!Pstream::master() || !files_.writeToFile())
+    {
+        return;
+    }
+
+    const label nFibers = label(coupling.fiberCount());
+    const bool perFiber = nFibers <= maxFiberFiles_;
+    const double fiberTime = coupling.cloudTime();
+
+    if (!perFiber && !allFile_.valid())
+    {
+        allFile_ = files_.createFile("fibers");
+        files_.writeHeader(allFile_(), "Fibre time series");
+        files_.writeHeaderValue(allFile_(), "fibres", nFibers);
+        writeSeriesHeader(allFile_(), true);
+    }
+    if (perFiber && fiberFiles_.size() != nFibers)
+    {
+        fiberFiles_.setSize(nFibers);
+    }
+
+    for (label fi = 0; fi < nFibers; ++fi)
+    {
+        if (!coupling.fiberActive(size_t(fi)))
+        {
+            continue;
+        }
+        const fiberfoam_fiber_diagnostics d = coupling.diagnostics(size_t(fi));
+
+        OFstream* osPtr = nullptr;
+        if (perFiber)
+        {
+            if (!fiberFiles_.set(fi))
+            {
+                autoPtr<OFstream> f = files_.createFile("fiber" + Foam::name(fi));
+                files_.writeHeader(f(), "Fibre " + Foam::name(fi) + " time series");
+                files_.writeHeaderValue(f(), "name", names[fi]);
+                writeSeriesHeader(f(), false);
+                fiberFiles_.set(fi, f.ptr());
+            }
+            osPtr = &fiberFiles_[fi];
+        }
+        else
+        {
+            osPtr = &allFile_();
+        }
+
+        OFstream& os = *osPtr;
+        files_.writeCurrentTime(os);
+        if (!perFiber)
+        {
+            os  << tab << fi;
+        }
+        os  << tab << fiberTime
+            << tab << d.end_to_end[0]
+            << tab << d.end_to_end[1]
+            << tab << d.end_to_end[2]
+            << tab << d.length_error
+            << tab << d.max_bend_angle
+            << tab << d.max_twist_angle
+            << tab << d.substeps
+            << endl;
+    }
+}
+
+
+void Foam::fiberFoam::FiberCloudWriter::recordRemoval
+(
+    const label fiber,
+    const word& fiberName,
+    const label segment,
+    const point& position
+)
+{
+    removed_.append(fiber);
+
+    if (!Pstream::master() || !files_.writeToFile())
+    {
+        return;
+    }
+    if (!removedFile_.valid())
+    {
+        removedFile_ = files_.createFile("removedFibers");
+        files_.writeHeader(removedFile_(), "Fibres removed from the cloud");
+        files_.writeCommented(removedFile_(), "Time");
+        files_.writeTabbed(removedFile_(), "fiber");
+        files_.writeTabbed(removedFile_(), "name");
+        files_.writeTabbed(removedFile_(), "segment");
+        files_.writeTabbed(removedFile_(), "position");
+        removedFile_() << endl;
+    }
+    files_.writeCurrentTime(removedFile_());
+    removedFile_()
+        << tab << fiber << tab << fiberName << tab << segment
+        << tab << position << endl;
+}
+
+
+void Foam::fiberFoam::FiberCloudWriter::writeCloud
+(
+    const FiberCoupling& coupling,
+    const std::vector<fiberfoam_segment_state>& states,
+    const labelUList& cells
+)
+{
+    passiveParticleCloud cloud(mesh_, cloudName_, IDLList<passiveParticle>());
+
+    label np = 0;
+    forAll(cells, i)
+    {
+        if (cells[i] >= 0)
+        {
+            ++np;
+        }
+    }
+
+    IOField<label> fiberId(cloud.fieldIOobject("fiberId", IOobject::NO_READ), np);
+    IOField<label> segmentIndex
+    (
+        cloud.fieldIOobject("segmentIndex", IOobject::NO_READ), np
+    );
+    IOField<scalar> diameter(cloud.fieldIOobject("diameter", IOobject::NO_READ), np);
+    IOField<scalar> length(cloud.fieldIOobject("length", IOobject::NO_READ), np);
+    IOField<scalar> bendAngle
+    (
+        cloud.fieldIOobject("bendAngle", IOobject::NO_READ), np
+    );
+    IOField<scalar> twistAngle
+    (
+        cloud.fieldIOobject("twistAngle", IOobject::NO_READ), np
+    );
+    IOField<vector> velocity(cloud.fieldIOobject("velocity", IOobject::NO_READ), np);
+    IOField<vector> angularVelocity
+    (
+        cloud.fieldIOobject("angularVelocity", IOobject::NO_READ), np
+    );
+    IOField<tensor> orientation
+    (
+        cloud.fieldIOobject("orientation", IOobject::NO_READ), np
+    );
+
+    label k = 0;
+    forAll(cells, i)
+    {
+        if (cells[i] < 0)
+        {
+            continue;
+        }
+        const fiberfoam_segment_state& s = states[i];
+        cloud.addParticle
+        (
+            new passiveParticle(mesh_, toVector(s.position), cells[i])
+        );
+        fiberId[k] = label(s.fiber);
+        segmentIndex[k] = label(s.segment);
+        diameter[k] = s.diameter;
+        length[k] = s.length;
+        bendAngle[k] = s.bend_angle;
+        twistAngle[k] = s.twist_angle;
+        velocity[k] = toVector(s.velocity);
+        angularVelocity[k] = toVector(s.angular_velocity);
+        const double* f = s.frame;
+        orientation[k] =
+            tensor(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8]);
+        ++k;
+    }
+
+    const bool valid = np > 0;
+    cloud.write();
+    fiberId.write(valid);
+    segmentIndex.write(valid);
+    diameter.write(valid);
+    length.write(valid);
+    bendAngle.write(valid);
+    twistAngle.write(valid);
+    velocity.write(valid);
+    angularVelocity.write(valid);
+    orientation.write(valid);
+
+    // For restarts: the fibre time and the removed fibres
+    IOdictionary props
+    (
+        IOobject
+        (
+            propertiesName,
+            mesh_.time().timeName(),
+            uniformLocal(cloudName_),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    props.add("fiberTime", coupling.cloudTime());
+    props.add("removedFibers", removed_);
+    props.regIOobject::write();
+
+    if (writeVTK_ && Pstream::master())
+    {
+        coupling.writeVTK
+        (
+            mesh_.time().globalPath()/"VTK"/cloudName_,
+            cloudName_,
+            mesh_.time().value()
+        );
+    }
+}
+
+
+bool Foam::fiberFoam::FiberCloudWriter::readCloud
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const label nFibers,
+    RestartState& state
+)
+{
+    IOobject probe
+    (
+        "fiberId",
+        mesh.time().timeName(),
+        cloud::prefix/cloudName,
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    const bool here = probe.typeHeaderOk<IOField<label>>(true);
+    if (!returnReduce(here, orOp<bool>()))
+    {
+        return false;
+    }
+
+    passiveParticleCloud cloud(mesh, cloudName, false);
+
+    List<point> positions(cloud.size());
+    {
+        label i = 0;
+        for (const passiveParticle& p : cloud)
+        {
+            positions[i++] = p.position();
+        }
+    }
+    const List<point> pos = allProcessors(positions);
+    const labelList fiberId = allProcessors<label>(readCloudField<label>(cloud, "fiberId")());
+    const labelList segmentIndex =
+        allProcessors<label>(readCloudField<label>(cloud, "segmentIndex")());
+    const List<vector> velocity =
+        allProcessors<vector>(readCloudField<vector>(cloud, "velocity")());
+    const List<vector> angularVelocity =
+        allProcessors<vector>(readCloudField<vector>(cloud, "angularVelocity")());
+    const List<tensor> orientation =
+        allProcessors<tensor>(readCloudField<tensor>(cloud, "orientation")());
+
+    state.fibers.assign(size_t(nFibers), std::vector<fiberfoam_segment_state>());
+    forAll(fiberId, i)
+    {
+        const label fi = fiberId[i];
+        if (fi < 0 || fi >= nFibers)
+        {
+            FatalErrorInFunction
+                << "Restart: cloud '" << cloudName << "' at time "
+                << mesh.time().timeName() << " holds fibre " << fi
+                << " but the dictionary defines " << nFibers << " fibres"
+                << " (0 to " << nFibers - 1 << ")." << nl
+                << "    The dictionary must describe the same fibres as the"
+                << " run that wrote the cloud." << exit(FatalError);
+        }
+        fiberfoam_segment_state s = fiberfoam_segment_state();
+        s.fiber = size_t(fi);
+        s.segment = size_t(segmentIndex[i]);
+        fromVector(pos[i], s.position);
+        fromVector(velocity[i], s.velocity);
+        fromVector(angularVelocity[i], s.angular_velocity);
+        const tensor& t = orientation[i];
+        const double f[9] =
+            {t.xx(), t.xy(), t.xz(), t.yx(), t.yy(), t.yz(), t.zx(), t.zy(), t.zz()};
+        for (int c = 0; c < 9; ++c)
+        {
+            s.frame[c] = f[c];
+        }
+        state.fibers[size_t(fi)].push_back(s);
+    }
+    // Segment order within each fibre (processors may have split a fibre)
+    for (auto& segs : state.fibers)
+    {
+        std::sort
+        (
+            segs.begin(), segs.end(),
+            [](const fiberfoam_segment_state& a, const fiberfoam_segment_state& b)
+            {
+                return a.segment < b.segment;
+            }
+        );
+    }
+
+    // Fibre time and removed fibres
+    state.fiberTime = mesh.time().value();
+    state.removed.clear();
+    IOobject propsIO
+    (
+        propertiesName,
+        mesh.time().timeName(),
+        uniformLocal(cloudName),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (propsIO.typeHeaderOk<IOdictionary>(true))
+    {
+        IOdictionary props(propsIO);
+        state.fiberTime = props.getOrDefault<scalar>("fiberTime", state.fiberTime);
+        state.removed = props.getOrDefault<labelList>("removedFibers", labelList());
+    }
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,171 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::fiberFoam::FiberCloudWriter
+
+Description
+    Output of a fibre cloud:
+    - postProcessing/<name>/<startTime>/fiber<i>.dat: per fibre the time
+      series Time, fibre time, end-to-end vector, length error, largest bend
+      angle, largest twist angle, sub-steps (functionObjects::writeFile
+      convention; with more fibres than maxFiberFiles one file fibers.dat
+      with a column for the fibre);
+    - postProcessing/<name>/<startTime>/removedFibers.dat: fibres removed
+      because they left the mesh;
+    - <time>/lagrangian/<cloudName>/: the segments as an OpenFOAM lagrangian
+      cloud (positions of a passiveParticleCloud) with the per-segment fields
+      fiberId, segmentIndex (label), diameter, length, bendAngle, twistAngle
+      (scalar), velocity, angularVelocity (vector) and orientation (tensor:
+      the segment's frame, its columns are the segment's x, y, z axes),
+      and <time>/uniform/lagrangian/<cloudName>/fiberCloudProperties (the
+      fibre time and the removed fibres) for restarts;
+    - <case>/VTK/<cloudName>/<cloudName>_<i>.vtp and <cloudName>.vtp.series:
+      the fibres as polylines (written by the core).
+
+    Also reads a cloud written this way back, for restarts.
+
+SourceFiles
+    FiberCloudWriter.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberFoam_FiberCloudWriter_H
+#define fiberFoam_FiberCloudWriter_H
+
+#include "fvMesh.H"
+#include "writeFile.H"
+#include "OFstream.H"
+#include "PtrList.H"
+#include "fiberfoam.h"
+
+#include <memory>
+#include <vector>
+
+namespace Foam
+{
+namespace fiberFoam
+{
+
+class FiberCoupling;
+
+//- The fibre state read back from a written cloud
+struct RestartState
+{
+    scalar fiberTime;
+    //- Per fibre index: its segments' states (empty: no segment written)
+    std::vector<std::vector<fiberfoam_segment_state>> fibers;
+    labelList removed;
+};
+
+
+class FiberCloudWriter
+{
+    //- writeFile with its file creation made available
+    class SeriesFiles
+    :
+        public functionObjects::writeFile
+    {
+    public:
+        SeriesFiles
+        (
+            const objectRegistry& obr,
+            const word& prefix,
+            const dictionary& dict
+        )
+        :
+            functionObjects::writeFile(obr, prefix, "fibers", true)
+        {
+            // Options only: the files are created on demand
+            read(dict);
+        }
+
+        using functionObjects::writeFile::createFile;
+    };
+
+
+    // Private data
+
+        const fvMesh& mesh_;
+        const word cloudName_;
+        const bool writeVTK_;
+        const label maxFiberFiles_;
+        SeriesFiles files_;
+
+        //- Per-fibre files (master only), or one file for all
+        PtrList<OFstream> fiberFiles_;
+        autoPtr<OFstream> allFile_;
+        autoPtr<OFstream> removedFile_;
+
+        //- Fibres removed so far (written for restarts)
+        labelList removed_;
+
+
+    // Private Member Functions
+
+        void writeSeriesHeader(Ostream& os, const bool withFiberColumn) const;
+
+
+public:
+
+    // Constructors
+
+        FiberCloudWriter
+        (
+            const fvMesh& mesh,
+            const word& name,
+            const word& cloudName,
+            const dictionary& dict,
+            const bool writeVTK,
+            const label maxFiberFiles
+        );
+
+
+    // Member Functions
+
+        //- One row per active fibre in the time series (master writes)
+        void writeSeries
+        (
+            const FiberCoupling& coupling,
+            const std::vector<word>& names
+        );
+
+        //- Record a fibre removed at the current time (master writes)
+        void recordRemoval
+        (
+            const label fiber,
+            const word& fiberName,
+            const label segment,
+            const point& position
+        );
+
+        //- Note fibres already removed before a restart
+        void setRemoved(const labelList& removed) { removed_ = removed; }
+
+        //- Write the cloud into the current time folder: the segments on this
+        //  processor (cells[i] >= 0) as a lagrangian cloud, and the VTK file
+        //  (master)
+        void writeCloud
+        (
+            const FiberCoupling& coupling,
+            const std::vector<fiberfoam_segment_state>& states,
+            const labelUList& cells
+        );
+
+        //- Read a cloud of this name in the current time folder (all
+        //  processors combined); false when there is none
+        static bool readCloud
+        (
+            const fvMesh& mesh,
+            const word& cloudName,
+            const label nFibers,
+            RestartState& state
+        );
+};
+
+
+} // End namespace fiberFoam
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,565 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "FiberCoupling.H"
+#include "FiberCloudWriter.H"
+#include "FlowSampler.H"
+#include "Time.H"
+
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::fiberFoam::checkStatus
+(
+    fiberfoam_status status,
+    const char* what,
+    const fiberfoam_cloud* cloud,
+    const dictionary* dict
+)
+{
+    if (status == FIBERFOAM_OK)
+    {
+        return;
+    }
+
+    char buf[4096];
+    size_t written = 0;
+    const fiberfoam_status got =
+        cloud
+      ? fiberfoam_cloud_last_error(cloud, buf, sizeof(buf), &written)
+      : fiberfoam_last_error(buf, sizeof(buf), &written);
+    const std::string message =
+        (got == FIBERFOAM_OK && written > 0)
+      ? std::string(buf, std::min(written, sizeof(buf) - 1))
+      : std::string("(no message from the core)");
+    const char* desc = fiberfoam_status_description(status);
+
+    if (dict)
+    {
+        FatalIOErrorInFunction(*dict)
+            << "fiberfoam core: " << what << " failed with status "
+            << int(status) << " (" << (desc ? desc : "unknown status")
+            << "):" << nl << "    " << message.c_str() << nl
+            << exit(FatalIOError);
+    }
+    else
+    {
+        FatalErrorInFunction
+            << "fiberfoam core: " << what << " failed with status "
+            << int(status) << " (" << (desc ? desc : "unknown status")
+            << "):" << nl << "    " << message.c_str() << nl
+            << exit(FatalError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+Foam::fiberFoam::FiberCoupling::FiberCoupling
+(
+    const fvMesh& mesh,
+    const word& name,
+    const dictionary& dict
+)
+:
+    mesh_(mesh),
+    name_(name),
+    config_(mesh, dict, name),
+    cloud_(),
+    fiberSegments_(),
+    fiberSlotStart_(),
+    sampler_(new FlowSampler(mesh, config_.UName())),
+    writer_
+    (
+        new FiberCloudWriter
+        (
+            mesh, name, config_.cloudName(), dict, config_.writeVTK(),
+            config_.maxFiberFiles()
+        )
+    ),
+    fieldsChecked_(false),
+    lastReport_(),
+    lastWriteIndex_(-1)
+{
+    fiberfoam_cloud* raw = nullptr;
+    checkStatus
+    (
+        fiberfoam_cloud_new(&config_.cloudParams(), &raw),
+        "fiberfoam_cloud_new", nullptr, &dict
+    );
+    if (!raw)
+    {
+        FatalIOErrorInFunction(dict)
+            << "fiberfoam core: fiberfoam_cloud_new returned no cloud"
+            << exit(FatalIOError);
+    }
+    cloud_.reset(raw);
+
+    const bool restored = build(dict);
+    if (!restored)
+    {
+        // The initial state, in the start time folder
+        writeCloud();
+    }
+}
+
+
+Foam::fiberFoam::FiberCoupling::~FiberCoupling()
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::fiberFoam::FiberCoupling::check
+(
+    fiberfoam_status status,
+    const char* what
+) const
+{
+    checkStatus(status, what, cloud_.get(), nullptr);
+}
+
+
+bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
+{
+    const std::vector<FiberSpec>& specs = config_.fibers();
+    label slot = 0;
+    for (size_t i = 0; i < specs.size(); ++i)
+    {
+        size_t index = 0;
+        const fiberfoam_status status =
+            fiberfoam_cloud_add_fiber(cloud_.get(), &specs[i].params, &index);
+        if (status != FIBERFOAM_OK)
+        {
+            const std::string what =
+                "adding fibre " + std::to_string(i) + " ('" + specs[i].name
+              + "')";
+            checkStatus(status, what.c_str(), cloud_.get(), &dict);
+        }
+        if (index != i)
+        {
+            FatalIOErrorInFunction(dict)
+                << "fiberfoam core: fibre " << label(i) << " got index "
+                << label(index) << exit(FatalIOError);
+        }
+        fiberSegments_.push_back(label(specs[i].params.segments));
+        fiberSlotStart_.push_back(slot);
+        slot += label(specs[i].params.segments);
+    }
+
+    RestartState restart;
+    const label nFibers = label(specs.size());
+    if
+    (
+        FiberCloudWriter::readCloud
+        (
+            mesh_, config_.cloudName(), nFibers, restart
+        )
+    )
+    {
+        label nRestored = 0;
+        for (label fi = 0; fi < nFibers; ++fi)
+        {
+            const std::vector<fiberfoam_segment_state>& segs =
+                restart.fibers[size_t(fi)];
+            if (label(segs.size()) == fiberSegments_[fi])
+            {
+                const std::string what =
+                    "restoring fibre " + std::to_string(fi) + " ('"
+                  + specs[fi].name + "')";
+                checkStatus
+                (
+                    fiberfoam_cloud_restore_fiber
+                    (
+                        cloud_.get(), size_t(fi), segs.data(), segs.size()
+                    ),
+                    what.c_str(), cloud_.get(), &dict
+                );
+                ++nRestored;
+            }
+            else
+            {
+                if (!restart.removed.found(fi) && Pstream::master())
+                {
+                    WarningInFunction
+                        << "Restart: fibre " << fi << " (" << specs[fi].name
+                        << ") has " << label(segs.size()) << " of "
+                        << fiberSegments_[fi] << " segments in "
+                        << mesh_.time().timeName() << "/lagrangian/"
+                        << config_.cloudName() << ": it is removed." << endl;
+                }
+                check
+                (
+                    fiberfoam_cloud_deactivate_fiber(cloud_.get(), size_t(fi)),
+                    "fiberfoam_cloud_deactivate_fiber"
+                );
+            }
+        }
+        check
+        (
+            fiberfoam_cloud_set_time(cloud_.get(), restart.fiberTime),
+            "fiberfoam_cloud_set_time"
+        );
+        writer_->setRemoved(restart.removed);
+        Info<< "fiberCloud " << name_ << ": restored " << nRestored << " of "
+            << nFibers << " fibres from " << mesh_.time().timeName()
+            << "/lagrangian/" << config_.cloudName() << ", fibre time "
+            << restart.fiberTime << nl << endl;
+        return true;
+    }
+
+    // Transient: the fibres share the solver's clock. Steady: fibre time
+    // starts at zero and advances by fiberDeltaT per iteration.
+    const double t0 = config_.steady() ? 0.0 : mesh_.time().value();
+    check
+    (
+        fiberfoam_cloud_set_time(cloud_.get(), t0),
+        "fiberfoam_cloud_set_time"
+    );
+    Info<< "fiberCloud " << name_ << ": placed " << nFibers << " fibres ("
+        << label(segmentCount()) << " segments)" << nl << endl;
+    return false;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::activeSegments
+(
+    List<point>& centres,
+    labelList& slots,
+    labelList& fiberOfSegment,
+    labelList& segmentOfSegment
+) const
+{
+    const label n = label(segmentCount());
+    std::vector<double> c(size_t(3*n));
+    if (n > 0)
+    {
+        check
+        (
+            fiberfoam_cloud_segment_centres(cloud_.get(), c.data(), c.size()),
+            "fiberfoam_cloud_segment_centres"
+        );
+    }
+
+    centres.setSize(n);
+    slots.setSize(n);
+    fiberOfSegment.setSize(n);
+    segmentOfSegment.setSize(n);
+
+    label k = 0;
+    const label nFibers = label(fiberSegments_.size());
+    for (label fi = 0; fi < nFibers; ++fi)
+    {
+        if (!fiberActive(size_t(fi)))
+        {
+            continue;
+        }
+        for (label s = 0; s < fiberSegments_[fi]; ++s)
+        {
+            if (k >= n)
+            {
+                break;
+            }
+            centres[k] = point(c[3*k], c[3*k + 1], c[3*k + 2]);
+            slots[k] = fiberSlotStart_[fi] + s;
+            fiberOfSegment[k] = fi;
+            segmentOfSegment[k] = s;
+            ++k;
+        }
+    }
+    if (k != n)
+    {
+        FatalErrorInFunction
+            << "fiberfoam core reports " << n << " active segments, the"
+            << " active fibres hold " << k << exit(FatalError);
+    }
+}
+
+
+Foam::label Foam::fiberFoam::FiberCoupling::activeFibers() const
+{
+    label n = 0;
+    for (size_t fi = 0; fi < fiberSegments_.size(); ++fi)
+    {
+        if (fiberActive(fi))
+        {
+            ++n;
+        }
+    }
+    return n;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::writeCloud()
+{
+    if (lastWriteIndex_ == mesh_.time().timeIndex())
+    {
+        return;
+    }
+    lastWriteIndex_ = mesh_.time().timeIndex();
+
+    List<point> centres;
+    labelList slots, fiberOf, segmentOf;
+    activeSegments(centres, slots, fiberOf, segmentOf);
+
+    std::vector<fiberfoam_segment_state> states;
+    segmentStates(states);
+
+    labelList cells;
+    sampler_->locate(centres, slots, cells);
+    writer_->writeCloud(*this, states, cells);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fiberFoam::FiberCoupling::read(const dictionary&)
+{
+    // The fibres, their material and the physics are set when the run
+    // starts; a changed dictionary takes effect at the next (re)start.
+}
+
+
+void Foam::fiberFoam::FiberCoupling::execute(const bool log)
+{
+    if (!fieldsChecked_)
+    {
+        sampler_->checkFields();
+        fieldsChecked_ = true;
+    }
+
+    const scalar dt = config_.fiberDeltaT(mesh_.time().deltaTValue());
+
+    List<point> centres;
+    labelList slots, fiberOf, segmentOf;
+    activeSegments(centres, slots, fiberOf, segmentOf);
+
+    List<vector> U;
+    List<tensor> gradU;
+    labelList found;
+    sampler_->sample(centres, slots, U, gradU, found);
+
+    // Segments outside the mesh (not found on any processor)
+    const std::vector<FiberSpec>& specs = config_.fibers();
+    std::vector<bool> remove(fiberSegments_.size(), false);
+    forAll(found, i)
+    {
+        if (found[i] > 0)
+        {
+            continue;
+        }
+        const label fi = fiberOf[i];
+        if (config_.outOfMeshPolicy() == OutOfMeshPolicy::fatal)
+        {
+            FatalErrorInFunction
+                << "fiberCloud " << name_ << ": segment " << segmentOf[i]
+                << " of fibre " << fi << " (" << specs[fi].name << ") is"
+                << " outside the mesh at position " << centres[i]
+                << ", time " << mesh_.time().timeName() << nl
+                << "    (outOfMeshPolicy fatal; with 'remove' the fibre is"
+                << " removed and the run goes on)" << exit(FatalError);
+        }
+        if (!remove[fi])
+        {
+            remove[fi] = true;
+            if (Pstream::master())
+            {
+                WarningInFunction
+                    << "fiberCloud " << name_ << ": fibre " << fi << " ("
+                    << specs[fi].name << ") left the mesh (segment "
+                    << segmentOf[i] << " at " << centres[i] << ", time "
+                    << mesh_.time().timeName() << "): removed" << endl;
+            }
+            writer_->recordRemoval(fi, specs[fi].name, segmentOf[i], centres[i]);
+            check
+            (
+                fiberfoam_cloud_deactivate_fiber(cloud_.get(), size_t(fi)),
+                "fiberfoam_cloud_deactivate_fiber"
+            );
+        }
+    }
+
+    // Flow at the segments of the fibres that remain
+    std::vector<double> velocity;
+    std::vector<double> grad;
+    velocity.reserve(size_t(3*U.size()));
+    grad.reserve(size_t(9*U.size()));
+    forAll(U, i)
+    {
+        if (remove[fiberOf[i]])
+        {
+            continue;
+        }
+        for (direction c = 0; c < vector::nComponents; ++c)
+        {
+            velocity.push_back(U[i][c]);
+        }
+        // OpenFOAM's order: grad(U)_ij = dU_j/dx_i, row-major
+        for (direction c = 0; c < tensor::nComponents; ++c)
+        {
+            grad.push_back(gradU[i][c]);
+        }
+    }
+
+    fiberfoam_step_report report = fiberfoam_step_report();
+    if (velocity.empty())
+    {
+        check
+        (
+            fiberfoam_cloud_set_time(cloud_.get(), cloudTime() + dt),
+            "fiberfoam_cloud_set_time"
+        );
+        report.time = cloudTime();
+    }
+    else
+    {
+        check
+        (
+            fiberfoam_cloud_step
+            (
+                cloud_.get(), dt,
+                velocity.data(), velocity.size(),
+                grad.data(), grad.size(),
+                &report
+            ),
+            "fiberfoam_cloud_step"
+        );
+    }
+    lastReport_ = report;
+
+    if (log)
+    {
+        Info<< "fiberCloud " << name_ << ": " << activeFibers() << " fibres, "
+            << label(segmentCount()) << " segments, substeps "
+            << report.max_substeps << nl << endl;
+    }
+
+    // The cloud goes into every time folder the solver writes
+    if (mesh_.time().writeTime())
+    {
+        writeCloud();
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::write()
+{
+    std::vector<word> names;
+    names.reserve(config_.fibers().size());
+    for (const FiberSpec& s : config_.fibers())
+    {
+        names.push_back(s.name);
+    }
+    writer_->writeSeries(*this, names);
+}
+
+
+void Foam::fiberFoam::FiberCoupling::end()
+{
+    if (mesh_.time().writeTime())
+    {
+        writeCloud();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Core access * * * * * * * * * * * * * * * //
+
+size_t Foam::fiberFoam::FiberCoupling::fiberCount() const
+{
+    size_t n = 0;
+    check
+    (
+        fiberfoam_cloud_fiber_count(cloud_.get(), &n),
+        "fiberfoam_cloud_fiber_count"
+    );
+    return n;
+}
+
+
+size_t Foam::fiberFoam::FiberCoupling::segmentCount() const
+{
+    size_t n = 0;
+    check
+    (
+        fiberfoam_cloud_segment_count(cloud_.get(), &n),
+        "fiberfoam_cloud_segment_count"
+    );
+    return n;
+}
+
+
+bool Foam::fiberFoam::FiberCoupling::fiberActive(size_t fiber) const
+{
+    int32_t active = 0;
+    check
+    (
+        fiberfoam_cloud_fiber_active(cloud_.get(), fiber, &active),
+        "fiberfoam_cloud_fiber_active"
+    );
+    return active != 0;
+}
+
+
+double Foam::fiberFoam::FiberCoupling::cloudTime() const
+{
+    double t = 0;
+    check(fiberfoam_cloud_time(cloud_.get(), &t), "fiberfoam_cloud_time");
+    return t;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::segmentStates
+(
+    std::vector<fiberfoam_segment_state>& states
+) const
+{
+    states.assign(segmentCount(), fiberfoam_segment_state());
+    if (!states.empty())
+    {
+        check
+        (
+            fiberfoam_cloud_segment_states
+            (
+                cloud_.get(), states.data(), states.size()
+            ),
+            "fiberfoam_cloud_segment_states"
+        );
+    }
+}
+
+
+::fiberfoam_fiber_diagnostics Foam::fiberFoam::FiberCoupling::diagnostics
+(
+    size_t fiber
+) const
+{
+    fiberfoam_fiber_diagnostics d = fiberfoam_fiber_diagnostics();
+    check
+    (
+        fiberfoam_cloud_fiber_diagnostics(cloud_.get(), fiber, &d),
+        "fiberfoam_cloud_fiber_diagnostics"
+    );
+    return d;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::writeVTK
+(
+    const fileName& dir,
+    const word& name,
+    double time
+) const
+{
+    check
+    (
+        fiberfoam_cloud_write_vtk(cloud_.get(), dir.c_str(), name.c_str(), time),
+        "fiberfoam_cloud_write_vtk"
+    );
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::fiberFoam::FiberDictionary
+
+Description
+    Reads and checks the dictionary of the fiberCloud function object (see
+    fiberCloudFunctionObject.H for the entries and their defaults) and turns it
+    into the parameter structs of the fiberfoam C ABI.
+
+    Every configuration mistake stops the run with a FatalIOError that names the
+    entry, the value given and what is allowed. Every entry set to a value other
+    than its default is logged once.
+
+SourceFiles
+    FiberDictionary.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberFoam_FiberDictionary_H
+#define fiberFoam_FiberDictionary_H
+
+#include "fvMesh.H"
+#include "dictionary.H"
+#include "fiberfoam.h"
+
+#include <vector>
+
+namespace Foam
+{
+namespace fiberFoam
+{
+
+//- What happens to a fibre with a segment centre outside the mesh
+enum class OutOfMeshPolicy
+{
+    remove,     //!< the fibre is removed, with a warning and a record
+    fatal       //!< the run stops, naming fibre, segment and position
+};
+
+//- One fibre to place: its name (for messages) and its parameters
+struct FiberSpec
+{
+    word name;
+    fiberfoam_fiber_params params;
+};
+
+
+class FiberDictionary
+{
+    // Private data
+
+        word UName_;
+        word cloudName_;
+        fiberfoam_cloud_params cloudParams_;
+        std::vector<FiberSpec> fibers_;
+        OutOfMeshPolicy outOfMeshPolicy_;
+        bool steady_;
+        scalar fiberDeltaT_;     // <= 0: use the solver's time step
+        bool writeVTK_;
+        label maxFiberFiles_;
+
+
+    // Private Member Functions
+
+        void readFluid(const fvMesh& mesh, const dictionary& dict);
+        void readPhysics(const dictionary& dict);
+        void readSubstepping(const dictionary& dict);
+        void readTimeStep(const fvMesh& mesh, const dictionary& dict);
+        void readFibers(const fvMesh& mesh, const dictionary& dict);
+        void readGenerated
+        (
+            const fvMesh& mesh,
+            const dictionary& genDict,
+            const dictionary& propsDict
+        );
+        fiberfoam_fiber_params readFiberParams
+        (
+            const dictionary& fiberDict,
+            const dictionary& propsDict
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Read and check the function object's dictionary
+        FiberDictionary
+        (
+            const fvMesh& mesh,
+            const dictionary& dict,
+            const word& functionObjectName
+        );
+
+
+    // Member Functions
+
+        const word& UName() const { return UName_; }
+        const word& cloudName() const { return cloudName_; }
+        const fiberfoam_cloud_params& cloudParams() const { return cloudParams_; }
+        const std::vector<FiberSpec>& fibers() const { return fibers_; }
+        OutOfMeshPolicy outOfMeshPolicy() const { return outOfMeshPolicy_; }
+
+        //- The solver's ddt scheme is steadyState
+        bool steady() const { return steady_; }
+
+        //- Physical time the fibres advance per solver time step
+        //  (the solver's deltaT unless fiberDeltaT is given)
+        scalar fiberDeltaT(const scalar solverDeltaT) const
+        {
+            return fiberDeltaT_ > 0 ? fiberDeltaT_ : solverDeltaT;
+        }
+
+        bool writeVTK() const { return writeVTK_; }
+        label maxFiberFiles() const { return maxFiberFiles_; }
+};
+
+
+} // End namespace fiberFoam
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,219 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::fiberCloud
+
+Group
+    grpLagrangianFunctionObjects
+
+Description
+    Flexible fibres carried by the flow (one-way coupling): each fibre is a
+    chain of rigid segments joined elastically (bending and twisting), moved by
+    the hydrodynamic force and torque of the flow at its segment centres.
+
+    Each time step the velocity U and its gradient grad(U) are interpolated
+    (cellPoint) at the segment centres and the fibres are advanced by the
+    solver's time step (or by fiberDeltaT, required with a steadyState ddt
+    scheme, e.g. simpleFoam: the physical time per iteration), with as many
+    sub-steps as the fibres' stiffness requires.
+
+    Output
+    - postProcessing/<name>/<startTime>/fiber<i>.dat: per fibre: Time, fibre
+      time, end-to-end vector, length error, largest bend and twist angle,
+      sub-steps; with more than maxFiberFiles fibres one file fibers.dat
+      with a fibre column. removedFibers.dat: fibres that left the mesh.
+    - <time>/lagrangian/<cloudName>/ in every time folder the solver writes
+      (the start time included): the segment centres as a lagrangian cloud
+      (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK)
+      with fields fiberId, segmentIndex, diameter, length, bendAngle,
+      twistAngle, velocity, angularVelocity and orientation (the segment
+      frame: its columns are the segment's x, y, z axes).
+    - VTK/<cloudName>/<cloudName>_<i>.vtp and <cloudName>.vtp.series: the
+      fibres as lines, one file per written time (open the .series file).
+
+    Restart: when the start time folder holds lagrangian/<cloudName>/ with
+    these fields, the fibres are restored from it instead of being placed from
+    the dictionary (which must still describe the same fibres).
+
+    Parallel: every processor holds all fibres; each interpolates at the
+    segment centres in its part of the mesh and the values are combined.
+
+Usage
+    Example of function object specification (in system/controlDict):
+    \verbatim
+    fibers
+    {
+        type            fiberCloud;
+        libs            ("libfiberFoam.so");
+
+        rhoInf          1000;       // fluid density; nu from transportProperties
+
+        fiberProperties             // shared by all fibres, each may override
+        {
+            segments        10;
+            length          2e-3;
+            diameter        1e-4;
+            density         1380;
+            youngsModulus   2e9;
+        }
+
+        fibers
+        {
+            fiber1
+            {
+                centre      (0.005 0.005 0.005);
+                direction   (1 0 0);
+            }
+        }
+
+        generate                    // optional: more fibres
+        {
+            number          20;
+            seed            1;
+            positions       random; // or a list of 'number' points
+            directions      random; // or a list of vectors; or: direction (1 0 0);
+        }
+
+        inertialDrag    auto;
+        outOfMeshPolicy remove;
+    }
+    \endverbatim
+
+    Where the entries comprise:
+    \table
+        Property      | Description                          | Required | Default
+        type          | Type name: fiberCloud                | yes |
+        libs          | Library: "libfiberFoam.so" or an absolute path | yes |
+        U             | Name of the velocity field           | no  | U
+        cloudName     | Name of the cloud (output folders)   | no  | the function object name
+        rhoInf        | Fluid density [kg/m3]                | yes |
+        nu            | Kinematic viscosity [m2/s]           | no  | nu of constant/transportProperties
+        fiberProperties | Geometry and material shared by the fibres | no |
+        fibers        | Dictionary of named fibres           | one of fibers, generate |
+        generate      | Generator of N fibres                | one of fibers, generate |
+        inertia       | Fibre inertia                        | no  | yes
+        inertialDrag  | Drag quadratic in the slip: off, on, auto | no | off
+        dragCoefficient | C_D of the inertial drag (on, auto) | no | 1
+        autoReynolds  | Segment Reynolds number above which auto turns it on | no | 0.1
+        twisting      | Twisting about the fibre axis        | no  | yes
+        gravity       | Gravity and buoyancy                 | no  | no
+        g             | Gravity [m/s2] (gravity yes)         | with gravity |
+        fiberDeltaT   | Fibre time [s] per solver time step  | steadyState ddt | the solver's deltaT
+        automaticSubstepping | Sub-steps from the stability limits | no | yes
+        substepSafety | Fraction of the stability limit, (0, 1] | no | 0.5
+        maxSubsteps   | Largest number of sub-steps per step | no  | 10000000
+        regularisation | Regularisation of the joint solve   | no  | 1e-12
+        threads       | Threads of the core (0: all cores)   | no  | 1
+        outOfMeshPolicy | remove (warning, record) or fatal  | no  | remove
+        writeVTK      | Write the VTK polylines              | no  | yes
+        maxFiberFiles | Most fibres with a file of their own | no  | 100
+        log           | Write one line per step              | no  | yes
+    \endtable
+
+    Entries of a fibre (in fibers/<name>, generate or fiberProperties; a
+    fibre's own entry wins over generate's, which wins over fiberProperties'):
+    \table
+        Property      | Description                          | Required | Default
+        centre        | Centre of the fibre [m] (fibers/<name>) | yes |
+        direction     | First end to last end (fibers/<name>) | yes |
+        segments      | Number of segments                   | yes |
+        length        | Length of the whole fibre [m]        | yes |
+        diameter      | Diameter [m]                         | yes |
+        density       | Density [kg/m3]                      | no  | 1380
+        youngsModulus | Young's modulus [Pa]                 | no  | 2e9
+        shearModulus  | Shear modulus [Pa]                   | no  | E/(2 (1 + 0.35))
+        curvatureRadius | Radius of the unstressed shape [m], 0: straight | no | 0
+        bendPlaneNormal | Normal of the plane of that curvature | no | chosen by the core
+        constraint    | free, clamped, pinnedStart, pinnedEnd | no  | free
+        clampedSegment | Segment held fixed (constraint clamped) | with clamped |
+    \endtable
+
+    Entries of generate:
+    \table
+        Property      | Description                          | Required | Default
+        number        | Number of fibres                     | yes |
+        seed          | Seed of the random numbers           | no  | 1
+        positions     | random, or a list of 'number' centres | no | random
+        box           | ((min) (max)) of the random centres  | no  | mesh bounds less length/2
+        directions    | random, or a list of 'number' vectors | no | random
+        direction     | One direction for all fibres         | no  |
+    \endtable
+
+    The usual function object entries (executeControl, writeControl, ...)
+    apply: writeControl controls the time series files; the cloud is written
+    at the solver's write times.
+
+Note
+    Configuration mistakes stop the run (FatalIOError naming the entry). The
+    viscosity passed to the fibres is nu*rhoInf (incompressible solvers).
+
+SourceFiles
+    fiberCloudFunctionObject.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_fiberCloud_H
+#define functionObjects_fiberCloud_H
+
+#include "fvMeshFunctionObject.H"
+
+#include <memory>
+
+namespace Foam
+{
+
+namespace fiberFoam
+{
+    class FiberCoupling;
+}
+
+namespace functionObjects
+{
+
+class fiberCloud
+:
+    public fvMeshFunctionObject
+{
+    // Private data
+
+        std::unique_ptr<fiberFoam::FiberCoupling> coupling_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("fiberCloud");
+
+
+    // Constructors
+
+        fiberCloud
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+        fiberCloud(const fiberCloud&) = delete;
+        void operator=(const fiberCloud&) = delete;
+
+
+    //- Destructor
+    virtual ~fiberCloud();
+
+
+    // Member Functions
+
+        virtual bool read(const dictionary& dict);
+        virtual bool execute();
+        virtual bool write();
+        virtual bool end();
+};
+
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
