@@ -6,7 +6,9 @@ use std::path::Path;
 use fiberfoam_core::{Cloud, Mat3, SampledFlow, SegmentState, Vec3};
 
 use crate::params::{fiberfoam_cloud_params, fiberfoam_fiber_params};
-use crate::status::{copy_message, fiberfoam_status, guard, set_thread_error, ErrorSlot, Failure, Sink};
+use crate::status::{
+    copy_message, fiberfoam_status, guard, set_thread_error, ErrorSlot, Failure, Sink,
+};
 
 /// A cloud of fibres in one fluid. Opaque: created by `fiberfoam_cloud_new`, owned by the
 /// caller, released with `fiberfoam_cloud_free`. One thread at a time may call a function that
@@ -140,7 +142,12 @@ fn check_out<T>(p: *mut T, name: &str) -> Result<(), Failure> {
 ///
 /// # Safety
 /// `p` must be NULL or valid for reading `len` values.
-unsafe fn input<'a, T>(p: *const T, len: usize, name: &str, expected: usize) -> Result<&'a [T], Failure> {
+unsafe fn input<'a, T>(
+    p: *const T,
+    len: usize,
+    name: &str,
+    expected: usize,
+) -> Result<&'a [T], Failure> {
     if p.is_null() && len != 0 {
         return Err(Failure::null(name));
     }
@@ -158,7 +165,12 @@ unsafe fn input<'a, T>(p: *const T, len: usize, name: &str, expected: usize) -> 
 ///
 /// # Safety
 /// `p` must be NULL or valid for writing `len` values.
-unsafe fn output<'a, T>(p: *mut T, len: usize, name: &str, expected: usize) -> Result<&'a mut [T], Failure> {
+unsafe fn output<'a, T>(
+    p: *mut T,
+    len: usize,
+    name: &str,
+    expected: usize,
+) -> Result<&'a mut [T], Failure> {
     if p.is_null() && len != 0 {
         return Err(Failure::null(name));
     }

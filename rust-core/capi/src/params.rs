@@ -159,7 +159,7 @@ fn vec3(v: &[f64; 3]) -> Vec3 {
 
 impl fiberfoam_cloud_params {
     /// The core's parameters (which the core then validates).
-    pub(crate) fn to_core(&self) -> Result<CloudParams, Failure> {
+    pub(crate) fn to_core(self) -> Result<CloudParams, Failure> {
         let mut p = CloudParams::default();
         p.fluid.viscosity = self.viscosity;
         p.fluid.density = self.fluid_density;
@@ -181,8 +181,10 @@ impl fiberfoam_cloud_params {
         p.physics.twisting = flag("cloud_params.twisting", self.twisting)?;
         p.physics.gravity =
             flag("cloud_params.gravity", self.gravity)?.then(|| vec3(&self.gravity_vector));
-        p.substepping.automatic =
-            flag("cloud_params.automatic_substepping", self.automatic_substepping)?;
+        p.substepping.automatic = flag(
+            "cloud_params.automatic_substepping",
+            self.automatic_substepping,
+        )?;
         p.substepping.safety = self.substep_safety;
         p.substepping.max_substeps = self.max_substeps;
         p.regularisation = self.regularisation;
@@ -193,7 +195,7 @@ impl fiberfoam_cloud_params {
 
 impl fiberfoam_fiber_params {
     /// The core's fibre specification (which the core then validates).
-    pub(crate) fn to_core(&self) -> Result<FiberSpec, Failure> {
+    pub(crate) fn to_core(self) -> Result<FiberSpec, Failure> {
         let mut s = FiberSpec::straight(self.segments as usize, self.length, self.diameter);
         s.density = self.density;
         s.youngs_modulus = self.youngs_modulus;

@@ -51,10 +51,7 @@ impl Failure {
     }
 
     pub(crate) fn null(name: &str) -> Failure {
-        Failure::new(
-            FIBERFOAM_NULL_POINTER,
-            format!("argument '{name}' is NULL"),
-        )
+        Failure::new(FIBERFOAM_NULL_POINTER, format!("argument '{name}' is NULL"))
     }
 
     pub(crate) fn buffer_length(name: &str, expected: usize, got: usize) -> Failure {

@@ -1,1 +1,1030 @@
+//! Tests of the exported functions, called as a C caller would.
 
+use std::ffi::{c_char, CStr};
+use std::ptr::{null, null_mut};
+
+use crate::fiberfoam_status::*;
+use crate::*;
+
+/// A cloud and its fibres, freed on drop.
+struct Owned(*mut fiberfoam_cloud);
+
+impl Drop for Owned {
+    fn drop(&mut self) {
+        unsafe { fiberfoam_cloud_free(self.0) };
+    }
+}
+
+fn cloud_params() -> fiberfoam_cloud_params {
+    let mut p = fiberfoam_cloud_params::default();
+    assert_eq!(
+        unsafe { fiberfoam_cloud_params_default(&mut p) },
+        FIBERFOAM_OK
+    );
+    p
+}
+
+/// A fibre of 4 segments (aspect ratio 5 each), 1 mm long, along `direction`.
+fn fiber_params(direction: [f64; 3], centre: [f64; 3]) -> fiberfoam_fiber_params {
+    let mut p = fiberfoam_fiber_params::default();
+    assert_eq!(
+        unsafe { fiberfoam_fiber_params_default(&mut p) },
+        FIBERFOAM_OK
+    );
+    p.segments = 4;
+    p.length = 1e-3;
+    p.diameter = 5e-5;
+    p.youngs_modulus = 1e6;
+    p.direction = direction;
+    p.centre = centre;
+    p
+}
+
+fn new_cloud(params: &fiberfoam_cloud_params) -> Owned {
+    let mut c = null_mut();
+    assert_eq!(unsafe { fiberfoam_cloud_new(params, &mut c) }, FIBERFOAM_OK);
+    assert!(!c.is_null());
+    Owned(c)
+}
+
+fn add(cloud: &Owned, p: &fiberfoam_fiber_params) -> usize {
+    let mut f = usize::MAX;
+    let st = unsafe { fiberfoam_cloud_add_fiber(cloud.0, p, &mut f) };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(cloud));
+    f
+}
+
+fn last_error(cloud: &Owned) -> String {
+    let mut buf = [0 as c_char; 512];
+    let mut n = usize::MAX;
+    let st = unsafe { fiberfoam_cloud_last_error(cloud.0, buf.as_mut_ptr(), buf.len(), &mut n) };
+    assert_eq!(st, FIBERFOAM_OK);
+    let s = unsafe { CStr::from_ptr(buf.as_ptr()) }
+        .to_str()
+        .unwrap()
+        .to_string();
+    assert_eq!(s.len(), n);
+    s
+}
+
+fn thread_error() -> String {
+    let mut buf = [0 as c_char; 512];
+    let mut n = usize::MAX;
+    assert_eq!(
+        unsafe { fiberfoam_last_error(buf.as_mut_ptr(), buf.len(), &mut n) },
+        FIBERFOAM_OK
+    );
+    let s = unsafe { CStr::from_ptr(buf.as_ptr()) }
+        .to_str()
+        .unwrap()
+        .to_string();
+    assert_eq!(s.len(), n);
+    s
+}
+
+fn segment_count(cloud: &Owned) -> usize {
+    let mut n = usize::MAX;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_segment_count(cloud.0, &mut n) },
+        FIBERFOAM_OK
+    );
+    n
+}
+
+fn states(cloud: &Owned) -> Vec<fiberfoam_segment_state> {
+    let n = segment_count(cloud);
+    let mut s = vec![fiberfoam_segment_state::default(); n];
+    let st = unsafe { fiberfoam_cloud_segment_states(cloud.0, s.as_mut_ptr(), n) };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(cloud));
+    s
+}
+
+/// Simple shear `U = (rate y, 0, 0)` sampled at the current centres, in OpenFOAM's convention:
+/// `grad(U)_yx = dU_x/dy = rate`, i.e. component 3 of the row-major tensor.
+fn shear_inputs(cloud: &Owned, rate: f64) -> (Vec<f64>, Vec<f64>) {
+    let n = segment_count(cloud);
+    let mut centres = vec![0.0; 3 * n];
+    let st = unsafe { fiberfoam_cloud_segment_centres(cloud.0, centres.as_mut_ptr(), 3 * n) };
+    assert_eq!(st, FIBERFOAM_OK);
+    let mut velocity = vec![0.0; 3 * n];
+    let mut grad_u = vec![0.0; 9 * n];
+    for s in 0..n {
+        velocity[3 * s] = rate * centres[3 * s + 1];
+        grad_u[9 * s + 3] = rate;
+    }
+    (velocity, grad_u)
+}
+
+fn step(cloud: &Owned, dt: f64, v: &[f64], g: &[f64]) -> (fiberfoam_status, fiberfoam_step_report) {
+    let mut r = fiberfoam_step_report::default();
+    let st = unsafe {
+        fiberfoam_cloud_step(
+            cloud.0,
+            dt,
+            v.as_ptr(),
+            v.len(),
+            g.as_ptr(),
+            g.len(),
+            &mut r,
+        )
+    };
+    (st, r)
+}
+
+fn end_to_end(cloud: &Owned, fiber: usize) -> [f64; 3] {
+    let mut d = fiberfoam_fiber_diagnostics::default();
+    let st = unsafe { fiberfoam_cloud_fiber_diagnostics(cloud.0, fiber, &mut d) };
+    assert_eq!(st, FIBERFOAM_OK);
+    d.end_to_end
+}
+
+#[test]
+fn create_and_free() {
+    let c = new_cloud(&cloud_params());
+    assert_eq!(segment_count(&c), 0);
+    let mut n = usize::MAX;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_fiber_count(c.0, &mut n) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(n, 0);
+    assert_eq!(last_error(&c), "");
+    drop(c);
+    // NULL is accepted.
+    unsafe { fiberfoam_cloud_free(null_mut()) };
+}
+
+#[test]
+fn defaults_are_the_core_defaults() {
+    let p = cloud_params();
+    assert_eq!(p.to_core().unwrap(), fiberfoam_core::CloudParams::default());
+    let f = fiber_params([1.0, 0.0, 0.0], [0.0; 3]);
+    let spec = f.to_core().unwrap();
+    let mut expected = fiberfoam_core::FiberSpec::straight(4, 1e-3, 5e-5);
+    expected.youngs_modulus = 1e6;
+    assert_eq!(spec, expected);
+    let d = fiberfoam_fiber_params::default();
+    assert_eq!((d.segments, d.length, d.diameter), (0, 0.0, 0.0));
+    assert_eq!((d.density, d.youngs_modulus), (1380.0, 2e9));
+}
+
+#[test]
+fn null_pointers_are_reported() {
+    let p = cloud_params();
+    // Functions without a handle report in the thread slot.
+    assert_eq!(
+        unsafe { fiberfoam_cloud_params_default(null_mut()) },
+        FIBERFOAM_NULL_POINTER
+    );
+    assert!(thread_error().contains("params_out"), "{}", thread_error());
+    assert_eq!(
+        unsafe { fiberfoam_fiber_params_default(null_mut()) },
+        FIBERFOAM_NULL_POINTER
+    );
+    let mut c = null_mut();
+    assert_eq!(
+        unsafe { fiberfoam_cloud_new(null(), &mut c) },
+        FIBERFOAM_NULL_POINTER
+    );
+    assert!(thread_error().contains("'params'"), "{}", thread_error());
+    assert!(c.is_null());
+    assert_eq!(
+        unsafe { fiberfoam_cloud_new(&p, null_mut()) },
+        FIBERFOAM_NULL_POINTER
+    );
+    assert!(thread_error().contains("cloud_out"), "{}", thread_error());
+
+    // A NULL handle, for every function that takes one.
+    let f = fiber_params([1.0, 0.0, 0.0], [0.0; 3]);
+    let (mut n, mut active, mut t) = (0usize, 0i32, 0.0f64);
+    let mut buf = [0 as c_char; 8];
+    let nc: *mut fiberfoam_cloud = null_mut();
+    let statuses = unsafe {
+        [
+            fiberfoam_cloud_add_fiber(nc, &f, &mut n),
+            fiberfoam_cloud_fiber_count(nc, &mut n),
+            fiberfoam_cloud_segment_count(nc, &mut n),
+            fiberfoam_cloud_fiber_active(nc, 0, &mut active),
+            fiberfoam_cloud_deactivate_fiber(nc, 0),
+            fiberfoam_cloud_time(nc, &mut t),
+            fiberfoam_cloud_set_time(nc, 1.0),
+            fiberfoam_cloud_segment_centres(nc, null_mut(), 0),
+            fiberfoam_cloud_step(nc, 1.0, null(), 0, null(), 0, null_mut()),
+            fiberfoam_cloud_segment_states(nc, null_mut(), 0),
+            fiberfoam_cloud_restore_fiber(nc, 0, null(), 0),
+            fiberfoam_cloud_fiber_diagnostics(nc, 0, null_mut()),
+            fiberfoam_cloud_time_step_limits(nc, 0, null_mut()),
+            fiberfoam_cloud_write_vtk(nc, c"d".as_ptr(), c"n".as_ptr(), 0.0),
+            fiberfoam_cloud_last_error(nc, buf.as_mut_ptr(), buf.len(), &mut n),
+        ]
+    };
+    for (i, st) in statuses.iter().enumerate() {
+        assert_eq!(*st, FIBERFOAM_NULL_POINTER, "function {i}");
+    }
+    assert_eq!(thread_error(), "argument 'cloud' is NULL");
+
+    // NULL outputs on a live handle are reported on the handle.
+    let c = new_cloud(&p);
+    let f0 = add(&c, &f);
+    type Call<'a> = Box<dyn Fn() -> fiberfoam_status + 'a>;
+    let (cc, cp) = (c.0, &f as *const fiberfoam_fiber_params);
+    let cases: Vec<(Call, &str)> = unsafe {
+        vec![
+            (
+                Box::new(|| fiberfoam_cloud_add_fiber(cc, null(), &mut 0)),
+                "params",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_add_fiber(cc, cp, null_mut())),
+                "fiber_out",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_fiber_count(cc, null_mut())),
+                "count_out",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_segment_count(cc, null_mut())),
+                "count_out",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_fiber_active(cc, f0, null_mut())),
+                "active_out",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_time(cc, null_mut())),
+                "time_out",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_segment_centres(cc, null_mut(), 12)),
+                "centres",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_step(cc, 1e-3, null(), 12, null(), 36, null_mut())),
+                "velocity",
+            ),
+            (
+                Box::new(|| {
+                    let v = [0.0; 12];
+                    fiberfoam_cloud_step(cc, 1e-3, v.as_ptr(), 12, null(), 36, null_mut())
+                }),
+                "grad_u",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_segment_states(cc, null_mut(), 4)),
+                "states",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_restore_fiber(cc, f0, null(), 4)),
+                "states",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_fiber_diagnostics(cc, f0, null_mut())),
+                "diagnostics_out",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_time_step_limits(cc, f0, null_mut())),
+                "limits_out",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_write_vtk(cc, null(), c"n".as_ptr(), 0.0)),
+                "directory",
+            ),
+            (
+                Box::new(|| fiberfoam_cloud_write_vtk(cc, c"d".as_ptr(), null(), 0.0)),
+                "name",
+            ),
+        ]
+    };
+    for (call, name) in cases {
+        assert_eq!(call(), FIBERFOAM_NULL_POINTER, "{name}");
+        assert_eq!(last_error(&c), format!("argument '{name}' is NULL"));
+    }
+    // The last-error functions themselves.
+    assert_eq!(
+        unsafe { fiberfoam_cloud_last_error(c.0, null_mut(), 8, &mut n) },
+        FIBERFOAM_NULL_POINTER
+    );
+    assert_eq!(
+        unsafe { fiberfoam_cloud_last_error(c.0, buf.as_mut_ptr(), 8, null_mut()) },
+        FIBERFOAM_NULL_POINTER
+    );
+    assert_eq!(
+        unsafe { fiberfoam_cloud_last_error(c.0, buf.as_mut_ptr(), 0, &mut n) },
+        FIBERFOAM_BUFFER_LENGTH
+    );
+    assert_eq!(
+        unsafe { fiberfoam_last_error(null_mut(), 8, &mut n) },
+        FIBERFOAM_NULL_POINTER
+    );
+    // ... which leave the stored message alone.
+    assert_eq!(last_error(&c), "argument 'name' is NULL");
+}
+
+#[test]
+fn wrong_lengths_name_the_buffer() {
+    let c = new_cloud(&cloud_params());
+    let f0 = add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
+    add(&c, &fiber_params([0.0, 1.0, 0.0], [0.0, 0.0, 1e-3]));
+    assert_eq!(segment_count(&c), 8);
+    let mut centres = vec![7.0; 25];
+    let st = unsafe { fiberfoam_cloud_segment_centres(c.0, centres.as_mut_ptr(), 25) };
+    assert_eq!(st, FIBERFOAM_BUFFER_LENGTH);
+    assert_eq!(
+        last_error(&c),
+        "buffer 'centres' has length 25, expected 24"
+    );
+    assert!(
+        centres.iter().all(|&v| v == 7.0),
+        "output written on failure"
+    );
+
+    let v = vec![0.0; 24];
+    let g = vec![0.0; 72];
+    let (st, _) = step(&c, 1e-3, &v[..21], &g);
+    assert_eq!(st, FIBERFOAM_BUFFER_LENGTH);
+    assert_eq!(
+        last_error(&c),
+        "buffer 'velocity' has length 21, expected 24"
+    );
+    let (st, _) = step(&c, 1e-3, &v, &g[..71]);
+    assert_eq!(st, FIBERFOAM_BUFFER_LENGTH);
+    assert_eq!(last_error(&c), "buffer 'grad_u' has length 71, expected 72");
+
+    let mut s = vec![fiberfoam_segment_state::default(); 9];
+    let st = unsafe { fiberfoam_cloud_segment_states(c.0, s.as_mut_ptr(), 9) };
+    assert_eq!(st, FIBERFOAM_BUFFER_LENGTH);
+    assert_eq!(last_error(&c), "buffer 'states' has length 9, expected 8");
+    assert!(s.iter().all(|x| *x == fiberfoam_segment_state::default()));
+
+    let good = states(&c);
+    let st = unsafe { fiberfoam_cloud_restore_fiber(c.0, f0, good.as_ptr(), 3) };
+    assert_eq!(st, FIBERFOAM_BUFFER_LENGTH);
+    assert_eq!(last_error(&c), "buffer 'states' has length 3, expected 4");
+
+    let mut buf = [1 as c_char; 4];
+    let mut n = 99;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_last_error(c.0, buf.as_mut_ptr(), 4, &mut n) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(n, 3, "truncated to buf_len - 1 bytes");
+    assert_eq!(
+        unsafe { CStr::from_ptr(buf.as_ptr()) }.to_str().unwrap(),
+        "buf"
+    );
+}
+
+#[test]
+fn bad_parameters_name_the_field() {
+    let base = cloud_params();
+    let cases: Vec<(fiberfoam_cloud_params, &str)> = vec![
+        (
+            fiberfoam_cloud_params { inertia: 2, ..base },
+            "'cloud_params.inertia' = 2",
+        ),
+        (
+            fiberfoam_cloud_params {
+                inertial_drag: 3,
+                ..base
+            },
+            "'cloud_params.inertial_drag' = 3",
+        ),
+        (
+            fiberfoam_cloud_params {
+                twisting: -1,
+                ..base
+            },
+            "'cloud_params.twisting' = -1",
+        ),
+        (
+            fiberfoam_cloud_params { gravity: 5, ..base },
+            "'cloud_params.gravity' = 5",
+        ),
+        (
+            fiberfoam_cloud_params {
+                automatic_substepping: 7,
+                ..base
+            },
+            "'cloud_params.automatic_substepping' = 7",
+        ),
+        (
+            fiberfoam_cloud_params {
+                viscosity: -1.0,
+                ..base
+            },
+            "'fluid.viscosity' = -1",
+        ),
+        (
+            fiberfoam_cloud_params {
+                substep_safety: 2.0,
+                ..base
+            },
+            "'substepping.safety' = 2",
+        ),
+        (
+            fiberfoam_cloud_params {
+                max_substeps: 0,
+                ..base
+            },
+            "'substepping.max_substeps' = 0",
+        ),
+        (
+            fiberfoam_cloud_params {
+                gravity: 1,
+                gravity_vector: [0.0, f64::NAN, 0.0],
+                ..base
+            },
+            "'physics.gravity'",
+        ),
+    ];
+    for (p, expected) in cases {
+        let mut c = std::ptr::dangling_mut::<fiberfoam_cloud>();
+        assert_eq!(
+            unsafe { fiberfoam_cloud_new(&p, &mut c) },
+            FIBERFOAM_INVALID_PARAMETER
+        );
+        assert_eq!(
+            c,
+            std::ptr::dangling_mut::<fiberfoam_cloud>(),
+            "cloud_out written on failure"
+        );
+        let e = thread_error();
+        assert!(e.contains(expected), "`{e}` should contain `{expected}`");
+    }
+
+    let c = new_cloud(&base);
+    let f = fiber_params([1.0, 0.0, 0.0], [0.0; 3]);
+    let cases: Vec<(fiberfoam_fiber_params, &str)> = vec![
+        (fiberfoam_fiber_params::default(), "'fiber.segments' = 0"),
+        (
+            fiberfoam_fiber_params { diameter: 0.0, ..f },
+            "'fiber.diameter' = 0",
+        ),
+        (
+            fiberfoam_fiber_params {
+                has_shear_modulus: 2,
+                ..f
+            },
+            "'fiber.has_shear_modulus' = 2",
+        ),
+        (
+            fiberfoam_fiber_params {
+                has_bend_plane_normal: 9,
+                ..f
+            },
+            "'fiber.has_bend_plane_normal' = 9",
+        ),
+        (
+            fiberfoam_fiber_params { constraint: 4, ..f },
+            "'fiber.constraint' = 4",
+        ),
+        (
+            fiberfoam_fiber_params {
+                constraint: 1,
+                clamped_segment: 4,
+                ..f
+            },
+            "'fiber.clamped' = 4",
+        ),
+        (
+            fiberfoam_fiber_params {
+                curvature_radius: -1.0,
+                ..f
+            },
+            "'fiber.curvature_radius' = -1",
+        ),
+        (
+            fiberfoam_fiber_params {
+                curvature_radius: f64::NAN,
+                ..f
+            },
+            "'fiber.curvature_radius' = NaN",
+        ),
+        (
+            fiberfoam_fiber_params {
+                direction: [0.0; 3],
+                ..f
+            },
+            "'fiber.direction'",
+        ),
+    ];
+    for (p, expected) in cases {
+        let mut idx = 77;
+        let st = unsafe { fiberfoam_cloud_add_fiber(c.0, &p, &mut idx) };
+        assert_eq!(st, FIBERFOAM_INVALID_PARAMETER, "{expected}");
+        assert_eq!(idx, 77, "fiber_out written on failure");
+        let e = last_error(&c);
+        assert!(e.contains(expected), "`{e}` should contain `{expected}`");
+    }
+    let mut n = 9;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_fiber_count(c.0, &mut n) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(n, 0, "a rejected fibre was added");
+
+    assert_eq!(
+        unsafe { fiberfoam_cloud_set_time(c.0, f64::INFINITY) },
+        FIBERFOAM_INVALID_PARAMETER
+    );
+    assert!(
+        last_error(&c).contains("'time' = inf"),
+        "{}",
+        last_error(&c)
+    );
+
+    // Translation of the enum-like fields.
+    let p = fiberfoam_cloud_params {
+        inertial_drag: FIBERFOAM_INERTIAL_DRAG_AUTO,
+        ..base
+    };
+    assert_eq!(
+        p.to_core().unwrap().physics.inertial_drag,
+        fiberfoam_core::InertialDrag::Auto
+    );
+    let s = fiberfoam_fiber_params {
+        curvature_radius: 0.1,
+        constraint: 1,
+        clamped_segment: 2,
+        ..f
+    }
+    .to_core()
+    .unwrap();
+    assert_eq!(
+        s.shape,
+        fiberfoam_core::EquilibriumShape::Arc { radius: 0.1 }
+    );
+    assert_eq!(
+        s.constraint,
+        fiberfoam_core::Constraint::Clamped { segment: 2 }
+    );
+}
+
+/// In simple shear `U = (rate y, 0, 0)` a fibre in the x-y plane at 45 degrees turns towards
+/// the flow direction (clockwise seen from +z, as the vorticity -rate e_z says). Getting the
+/// gradient convention wrong (not transposing OpenFOAM's grad(U)) turns it the other way.
+#[test]
+fn shear_step_turns_a_fibre_the_right_way() {
+    let mut p = cloud_params();
+    p.inertia = 0;
+    let c = new_cloud(&p);
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    let f0 = add(&c, &fiber_params([s, s, 0.0], [0.0, 0.0, 0.0]));
+    let f1 = add(&c, &fiber_params([s, -s, 0.0], [0.0, 2e-3, 0.0]));
+    let rate = 10.0;
+    let angle = |e: [f64; 3]| e[1].atan2(e[0]);
+    let (a0, a1) = (angle(end_to_end(&c, f0)), angle(end_to_end(&c, f1)));
+    let mut time = 0.0;
+    for _ in 0..50 {
+        let (v, g) = shear_inputs(&c, rate);
+        let (st, r) = step(&c, 1e-3, &v, &g);
+        assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+        time += 1e-3;
+        assert!((r.time - time).abs() < 1e-12);
+        assert!(r.max_substeps >= 1 && r.total_substeps >= 2);
+    }
+    let (b0, b1) = (angle(end_to_end(&c, f0)), angle(end_to_end(&c, f1)));
+    // Jeffery: d(phi)/dt = -rate (r^2 sin^2 phi + cos^2 phi) / (r^2 + 1) ~ -rate/2 at +-45
+    // degrees for any aspect ratio r; over 0.05 s that is about -0.25 rad.
+    for (before, after) in [(a0, b0), (a1, b1)] {
+        let turn = after - before;
+        assert!(
+            turn < -0.1 && turn > -0.4,
+            "turned by {turn} rad from {before}"
+        );
+    }
+    // The second fibre sits at y = 2 mm: it is also carried along x at rate * y.
+    let st = states(&c);
+    let mean_x: f64 = st[4..].iter().map(|s| s.position[0]).sum::<f64>() / 4.0;
+    assert!(
+        (mean_x - rate * 2e-3 * 0.05).abs() < 0.1 * rate * 2e-3 * 0.05,
+        "x = {mean_x}"
+    );
+    for s in &st {
+        assert!(s
+            .position
+            .iter()
+            .chain(&s.frame)
+            .chain(&s.velocity)
+            .all(|v| v.is_finite()));
+        assert!(s.position[2].abs() < 1e-12, "left the x-y plane");
+    }
+    let mut t = 0.0;
+    assert_eq!(unsafe { fiberfoam_cloud_time(c.0, &mut t) }, FIBERFOAM_OK);
+    assert!((t - 0.05).abs() < 1e-12);
+}
+
+#[test]
+fn frames_are_row_major_with_the_axes_as_columns() {
+    let c = new_cloud(&cloud_params());
+    let d = [0.6, 0.0, 0.8];
+    add(&c, &fiber_params(d, [1.0, 2.0, 3.0]));
+    for s in states(&c) {
+        // Column 2 (entries 2, 5, 8) is the segment axis, here the fibre direction.
+        let axis = [s.frame[2], s.frame[5], s.frame[8]];
+        for k in 0..3 {
+            assert!((axis[k] - d[k]).abs() < 1e-12, "axis {axis:?}");
+        }
+        assert!((s.length - 2.5e-4).abs() < 1e-15);
+        assert_eq!(s.diameter, 5e-5);
+        assert_eq!((s.bend_angle, s.twist_angle), (0.0, 0.0));
+    }
+}
+
+/// A two-segment fibre whose second segment is turned by 0.1 rad about the joint reports that
+/// bend on segment 1 and none on segment 0; restoring the states read back is the identity.
+#[test]
+fn restore_round_trip_and_bend_angles() {
+    let c = new_cloud(&cloud_params());
+    let mut f = fiber_params([1.0, 0.0, 0.0], [0.0; 3]);
+    f.segments = 2;
+    f.length = 4e-4;
+    let f0 = add(&c, &f);
+    let mut s = states(&c);
+    assert_eq!(s.len(), 2);
+    let theta: f64 = 0.1;
+    let (co, si) = (theta.cos(), theta.sin());
+    // Rotation about z by theta, applied to segment 1 about the joint at x = 0.
+    let rot = |v: [f64; 3]| [co * v[0] - si * v[1], si * v[0] + co * v[1], v[2]];
+    s[1].position = rot(s[1].position);
+    let mut frame = [0.0; 9];
+    for j in 0..3 {
+        let col = rot([s[1].frame[j], s[1].frame[3 + j], s[1].frame[6 + j]]);
+        for i in 0..3 {
+            frame[3 * i + j] = col[i];
+        }
+    }
+    s[1].frame = frame;
+    s[0].velocity = [1e-3, 2e-3, -3e-3];
+    s[1].angular_velocity = [0.5, -0.25, 2.0];
+    let st = unsafe { fiberfoam_cloud_restore_fiber(c.0, f0, s.as_ptr(), 2) };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+    let back = states(&c);
+    assert_eq!(back[0].bend_angle, 0.0);
+    assert!(
+        (back[1].bend_angle - theta).abs() < 1e-9,
+        "bend {}",
+        back[1].bend_angle
+    );
+    assert!(back[1].twist_angle.abs() < 1e-9);
+    for (a, b) in s.iter().zip(&back) {
+        assert_eq!((a.fiber, a.segment), (b.fiber, b.segment));
+        let pairs = a
+            .position
+            .iter()
+            .zip(&b.position)
+            .chain(a.frame.iter().zip(&b.frame));
+        for (x, y) in pairs.chain(a.velocity.iter().zip(&b.velocity)) {
+            assert!((x - y).abs() < 1e-12 * (1.0 + x.abs()), "{x} != {y}");
+        }
+        assert_eq!(a.angular_velocity, b.angular_velocity);
+    }
+    // The states read back restore to themselves.
+    let st = unsafe { fiberfoam_cloud_restore_fiber(c.0, f0, back.as_ptr(), 2) };
+    assert_eq!(st, FIBERFOAM_OK);
+    let again = states(&c);
+    for (a, b) in back.iter().zip(&again) {
+        for (x, y) in a
+            .position
+            .iter()
+            .zip(&b.position)
+            .chain(a.frame.iter().zip(&b.frame))
+        {
+            assert!((x - y).abs() < 1e-15, "{x} != {y}");
+        }
+    }
+
+    // Mismatched indices, a NaN, a broken chain: rejected, fibre unchanged.
+    let mut bad = back.clone();
+    bad[1].segment = 0;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_restore_fiber(c.0, f0, bad.as_ptr(), 2) },
+        FIBERFOAM_INVALID_PARAMETER
+    );
+    assert!(
+        last_error(&c).contains("'states[1].segment' = 0"),
+        "{}",
+        last_error(&c)
+    );
+    let mut bad = back.clone();
+    bad[0].fiber = 3;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_restore_fiber(c.0, f0, bad.as_ptr(), 2) },
+        FIBERFOAM_INVALID_PARAMETER
+    );
+    assert!(
+        last_error(&c).contains("'states[0].fiber' = 3"),
+        "{}",
+        last_error(&c)
+    );
+    let mut bad = back.clone();
+    bad[1].velocity[2] = f64::NAN;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_restore_fiber(c.0, f0, bad.as_ptr(), 2) },
+        FIBERFOAM_NON_FINITE
+    );
+    assert!(
+        last_error(&c).contains("states[1].velocity"),
+        "{}",
+        last_error(&c)
+    );
+    let mut bad = back.clone();
+    bad[1].position[1] += 1e-4;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_restore_fiber(c.0, f0, bad.as_ptr(), 2) },
+        FIBERFOAM_INVALID_PARAMETER
+    );
+    assert!(
+        last_error(&c).contains("restart state positions"),
+        "{}",
+        last_error(&c)
+    );
+    assert_eq!(states(&c), again);
+    assert_eq!(
+        unsafe { fiberfoam_cloud_restore_fiber(c.0, 5, back.as_ptr(), 2) },
+        FIBERFOAM_FIBER_INDEX
+    );
+}
+
+#[test]
+fn failed_steps_change_nothing() {
+    let mut p = cloud_params();
+    p.inertia = 0;
+    let c = new_cloud(&p);
+    add(&c, &fiber_params([1.0, 1.0, 0.0], [0.0; 3]));
+    add(&c, &fiber_params([1.0, 0.0, 1.0], [0.0, 1e-3, 0.0]));
+    let (v, g) = shear_inputs(&c, 10.0);
+    assert_eq!(step(&c, 1e-3, &v, &g).0, FIBERFOAM_OK);
+    let before = states(&c);
+    let (v, g) = shear_inputs(&c, 10.0);
+
+    let sentinel = fiberfoam_step_report {
+        time: -7.0,
+        max_substeps: 7,
+        total_substeps: 7,
+    };
+    let try_step = |dt: f64, v: &[f64], g: &[f64]| {
+        let mut r = sentinel;
+        let st = unsafe {
+            fiberfoam_cloud_step(c.0, dt, v.as_ptr(), v.len(), g.as_ptr(), g.len(), &mut r)
+        };
+        assert_eq!(r, sentinel, "report written on failure");
+        st
+    };
+    let mut bad_v = v.clone();
+    bad_v[3 * 5 + 1] = f64::NAN;
+    assert_eq!(try_step(1e-3, &bad_v, &g), FIBERFOAM_NON_FINITE);
+    let e = last_error(&c);
+    assert!(
+        e.contains("'velocity'") && e.contains("active segment 5"),
+        "{e}"
+    );
+    let mut bad_g = g.clone();
+    bad_g[9 * 7 + 4] = f64::INFINITY;
+    assert_eq!(try_step(1e-3, &v, &bad_g), FIBERFOAM_NON_FINITE);
+    let e = last_error(&c);
+    assert!(
+        e.contains("'grad_u'") && e.contains("active segment 7"),
+        "{e}"
+    );
+    assert_eq!(try_step(0.0, &v, &g), FIBERFOAM_INVALID_PARAMETER);
+    assert!(last_error(&c).contains("'dt' = 0"), "{}", last_error(&c));
+    assert_eq!(try_step(f64::NAN, &v, &g), FIBERFOAM_INVALID_PARAMETER);
+    assert_eq!(states(&c), before);
+    let mut t = 0.0;
+    assert_eq!(unsafe { fiberfoam_cloud_time(c.0, &mut t) }, FIBERFOAM_OK);
+    assert!((t - 1e-3).abs() < 1e-15);
+}
+
+/// Too many sub-steps in the stiffer fibre: the step fails as a whole and neither fibre moves.
+///
+/// Pins a bug of `fiberfoam_core::Cloud::step`: after the first fibre fails, every fibre is
+/// rolled back to the copy saved when it was last advanced, so a fibre the failing step never
+/// reached (the second one here), or an inactive one, loses its previous step.
+#[test]
+#[ignore = "fiberfoam-core: Cloud::step rolls back fibres the failing step did not advance"]
+fn too_many_substeps_changes_no_fibre() {
+    let mut p = cloud_params();
+    p.inertia = 0;
+    p.max_substeps = 1;
+    let c = new_cloud(&p);
+    let mut stiff = fiber_params([1.0, 1.0, 0.0], [0.0; 3]);
+    stiff.youngs_modulus = 2e9;
+    let mut soft = fiber_params([1.0, 0.0, 1.0], [0.0, 1e-3, 0.0]);
+    soft.youngs_modulus = 0.0;
+    let f0 = add(&c, &stiff);
+    add(&c, &soft);
+    let mut limits = fiberfoam_time_step_limits::default();
+    let st = unsafe { fiberfoam_cloud_time_step_limits(c.0, f0, &mut limits) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert_eq!(limits.binding, limits.bending.min(limits.twisting));
+    let small = 0.25 * limits.binding;
+    let (v, g) = shear_inputs(&c, 10.0);
+    assert_eq!(
+        step(&c, small, &v, &g).0,
+        FIBERFOAM_OK,
+        "{}",
+        last_error(&c)
+    );
+    let before = states(&c);
+    let (v, g) = shear_inputs(&c, 10.0);
+    assert_eq!(
+        step(&c, 100.0 * limits.binding, &v, &g).0,
+        FIBERFOAM_TOO_MANY_SUBSTEPS
+    );
+    assert!(
+        last_error(&c).contains("max_substeps = 1"),
+        "{}",
+        last_error(&c)
+    );
+    assert_eq!(states(&c), before, "a failed step changed the cloud");
+}
+
+#[test]
+fn deactivation_and_indices() {
+    let c = new_cloud(&cloud_params());
+    let f0 = add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
+    let f1 = add(&c, &fiber_params([0.0, 1.0, 0.0], [0.0, 0.0, 1e-3]));
+    assert_eq!((f0, f1), (0, 1));
+    assert_eq!(
+        unsafe { fiberfoam_cloud_deactivate_fiber(c.0, f0) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(segment_count(&c), 4);
+    let mut active = 7;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_fiber_active(c.0, f0, &mut active) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(active, 0);
+    assert_eq!(
+        unsafe { fiberfoam_cloud_fiber_active(c.0, f1, &mut active) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(active, 1);
+    let s = states(&c);
+    assert!(s.iter().all(|x| x.fiber == 1));
+    assert_eq!(
+        s.iter().map(|x| x.segment).collect::<Vec<_>>(),
+        [0, 1, 2, 3]
+    );
+    let mut n = 0;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_fiber_count(c.0, &mut n) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(n, 2);
+    active = 7;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_fiber_active(c.0, 2, &mut active) },
+        FIBERFOAM_FIBER_INDEX
+    );
+    assert_eq!(active, 7);
+    assert!(
+        last_error(&c).contains("fibre index 2"),
+        "{}",
+        last_error(&c)
+    );
+    assert_eq!(
+        unsafe { fiberfoam_cloud_deactivate_fiber(c.0, 9) },
+        FIBERFOAM_FIBER_INDEX
+    );
+    let mut d = fiberfoam_fiber_diagnostics::default();
+    assert_eq!(
+        unsafe { fiberfoam_cloud_fiber_diagnostics(c.0, 2, &mut d) },
+        FIBERFOAM_FIBER_INDEX
+    );
+    assert_eq!(d, fiberfoam_fiber_diagnostics::default());
+    let mut l = fiberfoam_time_step_limits::default();
+    assert_eq!(
+        unsafe { fiberfoam_cloud_time_step_limits(c.0, 2, &mut l) },
+        FIBERFOAM_FIBER_INDEX
+    );
+    // The inactive fibre still has its diagnostics.
+    assert_eq!(
+        unsafe { fiberfoam_cloud_fiber_diagnostics(c.0, f0, &mut d) },
+        FIBERFOAM_OK
+    );
+    assert!((d.end_to_end[0] - 1e-3).abs() < 1e-15);
+}
+
+#[test]
+fn write_vtk_files_and_string_errors() {
+    let c = new_cloud(&cloud_params());
+    add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
+    let dir = std::env::temp_dir().join(format!("fiberfoam-capi-vtk-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let cdir = std::ffi::CString::new(dir.to_str().unwrap()).unwrap();
+    for (i, t) in [0.0, 0.5].iter().enumerate() {
+        let st = unsafe { fiberfoam_cloud_write_vtk(c.0, cdir.as_ptr(), c"fibers".as_ptr(), *t) };
+        assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+        assert!(dir.join(format!("fibers_{i}.vtp")).is_file());
+    }
+    let series = std::fs::read_to_string(dir.join("fibers.vtp.series")).unwrap();
+    assert!(series.contains("fibers_1.vtp"), "{series}");
+
+    let bad = [0x66u8, 0xff, 0x00];
+    let st = unsafe { fiberfoam_cloud_write_vtk(c.0, cdir.as_ptr(), bad.as_ptr().cast(), 1.0) };
+    assert_eq!(st, FIBERFOAM_INVALID_UTF8);
+    assert!(
+        last_error(&c).contains("'name' is not valid UTF-8"),
+        "{}",
+        last_error(&c)
+    );
+    let st = unsafe { fiberfoam_cloud_write_vtk(c.0, cdir.as_ptr(), c"a/b".as_ptr(), 1.0) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert!(last_error(&c).contains("'name'"), "{}", last_error(&c));
+    let st = unsafe { fiberfoam_cloud_write_vtk(c.0, cdir.as_ptr(), c"f".as_ptr(), f64::NAN) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    // A directory that cannot be created: a regular file is in the way.
+    let blocker = dir.join("file");
+    std::fs::write(&blocker, "x").unwrap();
+    let cblock = std::ffi::CString::new(blocker.join("sub").to_str().unwrap()).unwrap();
+    let st = unsafe { fiberfoam_cloud_write_vtk(c.0, cblock.as_ptr(), c"f".as_ptr(), 1.0) };
+    assert_eq!(st, FIBERFOAM_IO);
+    assert!(last_error(&c).contains("file/sub"), "{}", last_error(&c));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn status_descriptions_and_version() {
+    let mut seen = std::collections::HashSet::new();
+    for code in 0..=9 {
+        let d = unsafe { CStr::from_ptr(fiberfoam_status_description(code)) };
+        let d = d.to_str().unwrap();
+        assert!(!d.is_empty() && d != "unknown status code", "code {code}");
+        assert!(
+            seen.insert(d.to_string()),
+            "duplicate description for {code}"
+        );
+    }
+    assert_eq!(FIBERFOAM_PANIC as i32, 8);
+    assert_eq!(FIBERFOAM_INVALID_UTF8 as i32, 9);
+    for code in [-1, 10, 1000] {
+        let d = unsafe { CStr::from_ptr(fiberfoam_status_description(code)) };
+        assert_eq!(d.to_str().unwrap(), "unknown status code");
+    }
+    let v = unsafe { CStr::from_ptr(fiberfoam_version()) }
+        .to_str()
+        .unwrap();
+    assert_eq!(v, env!("CARGO_PKG_VERSION"));
+    assert_eq!(
+        v,
+        format!("{FIBERFOAM_VERSION_MAJOR}.{FIBERFOAM_VERSION_MINOR}.{FIBERFOAM_VERSION_PATCH}")
+    );
+    assert_eq!(
+        FIBERFOAM_VERSION_MAJOR.to_string(),
+        env!("CARGO_PKG_VERSION_MAJOR")
+    );
+    assert_eq!(
+        FIBERFOAM_VERSION_MINOR.to_string(),
+        env!("CARGO_PKG_VERSION_MINOR")
+    );
+    assert_eq!(
+        FIBERFOAM_VERSION_PATCH.to_string(),
+        env!("CARGO_PKG_VERSION_PATCH")
+    );
+}
+
+#[test]
+fn panics_become_a_status() {
+    use crate::status::{guard, ErrorSlot, Sink};
+    let slot = ErrorSlot::default();
+    let st = guard(Sink::Handle(&slot), || panic!("deliberate"));
+    assert_eq!(st, FIBERFOAM_PANIC);
+    assert_eq!(slot.get(), "internal error (panic): deliberate");
+    let st = guard(Sink::Thread, || panic!("{}", String::from("formatted")));
+    assert_eq!(st, FIBERFOAM_PANIC);
+    assert_eq!(thread_error(), "internal error (panic): formatted");
+}
+
+#[test]
+fn too_many_substeps_is_reported_and_changes_nothing() {
+    let mut p = cloud_params();
+    p.inertia = 0;
+    p.max_substeps = 3;
+    let c = new_cloud(&p);
+    let mut stiff = fiber_params([1.0, 1.0, 0.0], [0.0; 3]);
+    stiff.youngs_modulus = 2e9;
+    let f0 = add(&c, &stiff);
+    let mut limits = fiberfoam_time_step_limits::default();
+    assert_eq!(
+        unsafe { fiberfoam_cloud_time_step_limits(c.0, f0, &mut limits) },
+        FIBERFOAM_OK
+    );
+    assert!(limits.binding > 0.0 && limits.binding.is_finite());
+    let (v, g) = shear_inputs(&c, 10.0);
+    let (st, r) = step(&c, limits.binding, &v, &g);
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+    assert_eq!(r.max_substeps, 2, "safety 0.5 halves the binding limit");
+    let before = states(&c);
+    let (v, g) = shear_inputs(&c, 10.0);
+    let (st, _) = step(&c, 100.0 * limits.binding, &v, &g);
+    assert_eq!(st, FIBERFOAM_TOO_MANY_SUBSTEPS);
+    let e = last_error(&c);
+    assert!(
+        e.contains("fibre 0") && e.contains("max_substeps = 3"),
+        "{e}"
+    );
+    assert_eq!(states(&c), before);
+}

@@ -28,7 +28,10 @@ fn checked_in_header_is_up_to_date() {
         return;
     }
     let checked_in = std::fs::read_to_string(&path).unwrap_or_else(|e| {
-        panic!("cannot read {}: {e}; generate it with `{REFRESH}`", path.display())
+        panic!(
+            "cannot read {}: {e}; generate it with `{REFRESH}`",
+            path.display()
+        )
     });
     if checked_in != generated {
         let line = checked_in
