@@ -40,8 +40,8 @@ void badEntry
 )
 {
     FatalIOErrorInFunction(dict)
-        << "Entry '" << key << "' = " << value << " in dictionary "
-        << dict.name() << " is not allowed: " << allowed << nl
+        << "Entry '" << key << "' = " << value.c_str() << " in dictionary "
+        << dict.name() << " is not allowed: " << allowed.c_str() << nl
         << exit(FatalIOError);
 }
 
