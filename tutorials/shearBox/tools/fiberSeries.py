@@ -11,6 +11,11 @@ time, end_to_end (a 3-tuple, m), length_error, max_bend_angle, substeps.
 
 As a script:
     fiberSeries.py summary CASE     print what the function object wrote
+    fiberSeries.py flip CASE        print the fibre time of the first sign change
+                                    of end_to_end_x (the flip of the first fibre)
+    fiberSeries.py compare CASE1 CASE2 TOLERANCE
+                                    largest |e1 - e2| / |e| of the first fibre at
+                                    the fibre times both series hold; PASS/FAIL
 """
 
 import csv
@@ -172,12 +177,44 @@ def summary(case):
               f" max bend angle {max(r['max_bend_angle'] for r in rows):.3g} rad")
 
 
+def flip(case):
+    _, series = coupled_series(case)
+    crossings = zero_crossings(series[min(series)])
+    if not crossings:
+        raise SeriesError(f"{case}: the end-to-end x component never changed sign")
+    print(f"{crossings[0]:.9g}")
+
+
+def compare(case1, case2, tolerance):
+    _, s1 = coupled_series(case1)
+    _, s2 = coupled_series(case2)
+    a, b = s1[min(s1)], s2[min(s2)]
+    length = math.sqrt(sum(c * c for c in a[0]["end_to_end"]))
+    by_time = {round(r["time"], 6): r for r in a}
+    worst, matched = 0.0, 0
+    for r in b:
+        other = by_time.get(round(r["time"], 6))
+        if other is None:
+            continue
+        matched += 1
+        worst = max(worst, math.dist(other["end_to_end"], r["end_to_end"]) / length)
+    ok = matched > 0 and worst <= tolerance
+    print(f"{'PASS' if ok else 'FAIL'}: {matched} common fibre times from {b[0]['time']:g} to"
+          f" {b[-1]['time']:g} s; max |e1 - e2| / |e| = {worst:.3e} (tolerance {tolerance:g})")
+    return 0 if ok else 1
+
+
 def main(argv):
-    if len(argv) != 3 or argv[1] != "summary":
-        print(__doc__, file=sys.stderr)
-        return 2
     try:
-        summary(argv[2])
+        if len(argv) == 3 and argv[1] == "summary":
+            summary(argv[2])
+        elif len(argv) == 3 and argv[1] == "flip":
+            flip(argv[2])
+        elif len(argv) == 5 and argv[1] == "compare":
+            return compare(argv[2], argv[3], float(argv[4]))
+        else:
+            print(__doc__, file=sys.stderr)
+            return 2
     except (SeriesError, OSError) as e:
         print(f"fiberSeries.py: ERROR: {e}", file=sys.stderr)
         return 1

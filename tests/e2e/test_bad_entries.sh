@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# End-to-end test 3: a mistake in the fibre dictionary stops the run with a
+# non-zero exit code and a message that names the entry and the value.
+. "$(dirname "$0")/common.sh"
+e2e_init bad_entries
+e2e_need pisoFoam simpleFoam blockMesh postProcess foamDictionary python3
+e2e_copy_cases
+
+# name | case | text in system/fiberCloud | replaced by | text expected in the log
+checks=(
+    "negative diameter|rigid|diameter        7.8e-6;|diameter        -7.8e-6;|Entry 'diameter' = -7.8e-06"
+    "unknown inertialDrag word|rigid|rhoInf          \$density;|rhoInf \$density; inertialDrag sometimes;|Entry 'inertialDrag' = sometimes"
+    "zero segments|rigid|segments        10;|segments        0;|Entry 'segments' = 0"
+    "zero direction vector|rigid|direction   (1 0 0);|direction   (0 0 0);|Entry 'direction'"
+    "simpleFoam without fiberDeltaT|rigidSimpleFoam|fiberDeltaT     0.05;||'fiberDeltaT"
+)
+
+failures=()
+n=0
+for check in "${checks[@]}"; do
+    IFS='|' read -r name base old new expected <<< "$check"
+    n=$((n + 1))
+    dir="$E2E_TMP/shearBox/bad$n"
+    cp -r "$E2E_TMP/shearBox/$base" "$dir"
+    python3 - "$dir/system/fiberCloud" "$old" "$new" <<'PY' || e2e_fail "$name: cannot edit system/fiberCloud"
+import sys
+path, old, new = sys.argv[1:]
+text = open(path).read()
+if text.count(old) != 1:
+    sys.exit(f"'{old}' found {text.count(old)} times in {path}")
+open(path, "w").write(text.replace(old, new))
+PY
+    app="$(foamDictionary -entry application -value "$dir/system/controlDict")"
+    set +e
+    "$dir/Allrun" -test > "$dir/Allrun.log" 2>&1
+    rc=$?
+    set -e
+    log="$dir/log.$app"
+    if [ "$rc" -eq 0 ]; then
+        echo "$name: the run succeeded (exit 0)"
+        failures+=("$name: not rejected")
+    elif [ ! -f "$log" ]; then
+        echo "$name: Allrun failed before $app ran:"; tail -n 10 "$dir/Allrun.log"
+        failures+=("$name: failed before $app")
+    elif ! grep -qF -- "$expected" "$log"; then
+        echo "$name: $app failed but its log lacks '$expected':"; grep -A6 "FATAL" "$log" | head -n 12
+        failures+=("$name: message lacks '$expected'")
+    else
+        echo "$name: rejected, exit $rc, $app says:"
+        grep -F -- "$expected" "$log" | head -n 2 | sed 's/^/    /'
+    fi
+done
+
+[ "${#failures[@]}" -eq 0 ] || e2e_fail "${failures[*]}"
+e2e_pass "$n bad entries each stopped the run with a message naming the entry"
