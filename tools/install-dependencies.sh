@@ -29,7 +29,7 @@ fail() { printf '[install-dependencies] ERROR: %s\n' "$*" >&2; exit 1; }
 trap 'fail "unexpected failure at line $LINENO: $BASH_COMMAND"' ERR
 
 usage() {
-    sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'
+    awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
 }
 
 # Run a command as root (directly, or through sudo when available).
