@@ -560,17 +560,26 @@ fn bad_parameters_name_the_field() {
     );
 }
 
-/// In simple shear `U = (rate y, 0, 0)` a fibre in the x-y plane at 45 degrees turns towards
-/// the flow direction (clockwise seen from +z, as the vorticity -rate e_z says). Getting the
-/// gradient convention wrong (not transposing OpenFOAM's grad(U)) turns it the other way.
+/// Jeffery's orbit in simple shear `U = (rate y, 0, 0)`, from the angle `phi0` in the x-y
+/// plane: `atan(r tan phi) = atan(r tan phi0) - rate t r / (r^2 + 1)`.
+fn jeffery_angle(r: f64, phi0: f64, strain: f64) -> f64 {
+    (((r * phi0.tan()).atan() - strain * r / (r * r + 1.0)).tan() / r).atan()
+}
+
+/// In simple shear a fibre in the x-y plane at 45 degrees turns towards the flow direction
+/// (clockwise seen from +z) as Jeffery's orbit says, with Cox's equivalent aspect ratio of
+/// l/d = 20. A single segment turns through the velocity gradient alone, so it also checks the
+/// gradient convention: OpenFOAM's grad(U) passed without the transpose turns it the other way.
 #[test]
-fn shear_step_turns_a_fibre_the_right_way() {
+fn shear_step_turns_fibres_as_jeffery_says() {
     let mut p = cloud_params();
     p.inertia = 0;
     let c = new_cloud(&p);
     let s = std::f64::consts::FRAC_1_SQRT_2;
     let f0 = add(&c, &fiber_params([s, s, 0.0], [0.0, 0.0, 0.0]));
-    let f1 = add(&c, &fiber_params([s, -s, 0.0], [0.0, 2e-3, 0.0]));
+    let mut single = fiber_params([s, -s, 0.0], [0.0, 2e-3, 0.0]);
+    single.segments = 1;
+    let f1 = add(&c, &single);
     let rate = 10.0;
     let angle = |e: [f64; 3]| e[1].atan2(e[0]);
     let (a0, a1) = (angle(end_to_end(&c, f0)), angle(end_to_end(&c, f1)));
@@ -583,30 +592,29 @@ fn shear_step_turns_a_fibre_the_right_way() {
         assert!((r.time - time).abs() < 1e-12);
         assert!(r.max_substeps >= 1 && r.total_substeps >= 2);
     }
-    let (b0, b1) = (angle(end_to_end(&c, f0)), angle(end_to_end(&c, f1)));
-    // Jeffery: d(phi)/dt = -rate (r^2 sin^2 phi + cos^2 phi) / (r^2 + 1) ~ -rate/2 at +-45
-    // degrees for any aspect ratio r; over 0.05 s that is about -0.25 rad.
-    for (before, after) in [(a0, b0), (a1, b1)] {
-        let turn = after - before;
+    let r_e = fiberfoam_core::cox_equivalent_aspect_ratio(20.0);
+    for (fiber, before) in [(f0, a0), (f1, a1)] {
+        let after = angle(end_to_end(&c, fiber));
+        let expected = jeffery_angle(r_e, before, rate * time);
+        let (turn, expected_turn) = (after - before, expected - before);
+        assert!(expected_turn < -0.19, "Jeffery turn {expected_turn}");
+        let tol = if fiber == f1 { 0.01 } else { 0.02 };
         assert!(
-            turn < -0.1 && turn > -0.4,
-            "turned by {turn} rad from {before}"
+            (turn - expected_turn).abs() < tol * expected_turn.abs(),
+            "fibre {fiber} turned by {turn} rad, Jeffery {expected_turn} rad"
         );
     }
-    // The second fibre sits at y = 2 mm: it is also carried along x at rate * y.
+    // The single segment sits at y = 2 mm: it is carried along x at rate * y.
     let st = states(&c);
-    let mean_x: f64 = st[4..].iter().map(|s| s.position[0]).sum::<f64>() / 4.0;
+    assert_eq!(st.len(), 5);
+    let x = st[4].position[0];
     assert!(
-        (mean_x - rate * 2e-3 * 0.05).abs() < 0.1 * rate * 2e-3 * 0.05,
-        "x = {mean_x}"
+        (x - rate * 2e-3 * time).abs() < 0.01 * rate * 2e-3 * time,
+        "x = {x}"
     );
     for s in &st {
-        assert!(s
-            .position
-            .iter()
-            .chain(&s.frame)
-            .chain(&s.velocity)
-            .all(|v| v.is_finite()));
+        let all = s.position.iter().chain(&s.frame).chain(&s.velocity);
+        assert!(all.chain(&s.angular_velocity).all(|v| v.is_finite()));
         assert!(s.position[2].abs() < 1e-12, "left the x-y plane");
     }
     let mut t = 0.0;
