@@ -1,0 +1,272 @@
+//! `fiberfoam run`: the time loop, the writes and the summary.
+
+use crate::progress::Progress;
+use crate::scene::{Scene, SceneError};
+use fiberfoam_core::Cloud;
+use fiberfoam_output::{read_series, write_vtk, CsvWriter};
+use std::fmt::Write as _;
+use std::fs;
+use std::io;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+/// The VTK series name in the output directory.
+pub const VTK_NAME: &str = "fibers";
+
+/// Why a run stopped.
+#[derive(Debug)]
+pub enum RunError {
+    /// The scene is invalid (exit status 2).
+    Scene(SceneError),
+    /// The run failed: a core error during a step, or an output error (exit status 1).
+    Failed(String),
+}
+
+/// Counters of a run.
+#[derive(Clone, Debug, Default)]
+pub struct Stats {
+    pub steps: u64,
+    /// Sub-steps summed over fibres.
+    pub substeps: u64,
+    /// Sub-steps times segments, summed over fibres.
+    pub segment_substeps: u64,
+    /// Largest sub-step count of a fibre in one step.
+    pub max_substeps: u32,
+    pub writes: usize,
+    /// Time of the last write, s.
+    pub last_write: f64,
+    pub stepping: Duration,
+    pub output: Duration,
+    pub wall: Duration,
+}
+
+struct Writer<'a> {
+    out: &'a Path,
+    csv: CsvWriter,
+}
+
+impl Writer<'_> {
+    fn write(&mut self, cloud: &Cloud, time: f64, stats: &mut Stats) -> Result<(), RunError> {
+        let start = Instant::now();
+        self.csv
+            .write(cloud, time)
+            .map_err(|e| RunError::Failed(format!("writing fibers.csv: {e}")))?;
+        write_vtk(cloud, self.out, VTK_NAME, time)
+            .map_err(|e| RunError::Failed(format!("writing the VTK series: {e}")))?;
+        stats.writes += 1;
+        stats.last_write = time;
+        stats.output += start.elapsed();
+        Ok(())
+    }
+}
+
+/// Removes the `.vtp` files that an earlier run's series in `out` names: a new run starts its
+/// series at t = 0 and would otherwise leave files of a longer earlier run behind.
+fn remove_previous_series(out: &Path) -> io::Result<()> {
+    let series = out.join(format!("{VTK_NAME}.vtp.series"));
+    for e in read_series(&series)? {
+        let name = Path::new(&e.name);
+        // Only plain file names in the directory itself.
+        if name.components().count() == 1 && e.name.ends_with(".vtp") {
+            match fs::remove_file(out.join(name)) {
+                Err(err) if err.kind() != io::ErrorKind::NotFound => return Err(err),
+                _ => {}
+            }
+        }
+    }
+    match fs::remove_file(&series) {
+        Err(err) if err.kind() != io::ErrorKind::NotFound => Err(err),
+        _ => Ok(()),
+    }
+}
+
+/// Runs `scene` and writes into `out`. Returns the counters, also of a failed run (with the
+/// error).
+pub fn run(
+    scene: &Scene,
+    scene_path: &Path,
+    scene_text: &str,
+    out: &Path,
+    show_progress: bool,
+) -> (Stats, Result<(), RunError>) {
+    let mut stats = Stats::default();
+    let wall = Instant::now();
+    let result = run_inner(
+        scene,
+        scene_path,
+        scene_text,
+        out,
+        show_progress,
+        &mut stats,
+    );
+    stats.wall = wall.elapsed();
+    (stats, result)
+}
+
+fn run_inner(
+    scene: &Scene,
+    scene_path: &Path,
+    scene_text: &str,
+    out: &Path,
+    show_progress: bool,
+    stats: &mut Stats,
+) -> Result<(), RunError> {
+    let mut cloud = scene.build_cloud().map_err(RunError::Scene)?;
+    let io_err = |what: &str, p: &Path, e: io::Error| {
+        RunError::Failed(format!("{what} {}: {e}", p.display()))
+    };
+    fs::create_dir_all(out).map_err(|e| io_err("creating", out, e))?;
+    remove_previous_series(out).map_err(|e| io_err("clearing the old series in", out, e))?;
+    let copy = out.join("scene.toml");
+    if fs::canonicalize(&copy).ok() != fs::canonicalize(scene_path).ok() {
+        fs::write(&copy, scene_text).map_err(|e| io_err("writing", &copy, e))?;
+    }
+    let csv_path = out.join("fibers.csv");
+    let csv = CsvWriter::create(&csv_path).map_err(|e| io_err("creating", &csv_path, e))?;
+    let mut writer = Writer { out, csv };
+    writer.write(&cloud, 0.0, stats)?;
+
+    // Segments per fibre, when all fibres have the same count (the common case): then the
+    // segment sub-steps follow from the step report without asking each fibre.
+    let sizes: Vec<usize> = cloud
+        .active_fibers()
+        .map(|f| cloud.segments(f).map_or(0, |s| s.len()))
+        .collect();
+    let uniform = sizes
+        .first()
+        .copied()
+        .filter(|&n| sizes.iter().all(|&m| m == n));
+
+    let dt = scene.time.dt;
+    let mut progress = Progress::new(show_progress, scene.time.end);
+    let mut t = 0.0;
+    for tw in scene.time.write_times() {
+        let t0 = t;
+        let mut k: u64 = 1;
+        while t < tw {
+            // Step times are t0 + k dt, the last one shortened to land on the write time; a
+            // remainder below 1e-9 dt (round-off) is merged into the step before it.
+            let mut target = t0 + k as f64 * dt;
+            if target > tw - 1e-9 * dt {
+                target = tw;
+            }
+            let h = target - t;
+            let start = Instant::now();
+            let report = cloud.step(h, &scene.flow);
+            stats.stepping += start.elapsed();
+            let report = match report {
+                Ok(r) => r,
+                Err(e) => {
+                    progress.finish();
+                    return Err(RunError::Failed(format!(
+                        "step {} from t = {t:?} s to {target:?} s failed: {e}; {} holds the \
+                         output up to t = {:?} s",
+                        stats.steps + 1,
+                        out.display(),
+                        stats.last_write
+                    )));
+                }
+            };
+            cloud.set_time(target);
+            t = target;
+            k += 1;
+            stats.steps += 1;
+            stats.substeps += report.total_substeps;
+            stats.max_substeps = stats.max_substeps.max(report.max_substeps);
+            stats.segment_substeps += match uniform {
+                Some(n) => report.total_substeps * n as u64,
+                None => cloud
+                    .active_fibers()
+                    .zip(&sizes)
+                    .map(|(f, &n)| {
+                        cloud
+                            .diagnostics(f)
+                            .map_or(0, |d| u64::from(d.substeps) * n as u64)
+                    })
+                    .sum(),
+            };
+            progress.update(t);
+        }
+        if let Err(e) = writer.write(&cloud, tw, stats) {
+            progress.finish();
+            return Err(e);
+        }
+    }
+    progress.finish();
+    Ok(())
+}
+
+/// The summary of a run, as printed and written to `summary.txt`.
+pub fn summary(
+    scene: &Scene,
+    scene_path: &Path,
+    out: &Path,
+    stats: &Stats,
+    result: &Result<(), RunError>,
+) -> String {
+    let mut s = String::new();
+    let segments: usize = scene.fibers.iter().map(|f| f.spec.segments).sum();
+    let _ = writeln!(s, "fiberfoam {} run summary", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(s, "scene:              {}", scene_path.display());
+    let _ = writeln!(s, "output:             {}", out.display());
+    let _ = writeln!(
+        s,
+        "fibres:             {} ({segments} segments)",
+        scene.fibers.len()
+    );
+    let _ = writeln!(
+        s,
+        "time:               0 to {:?} s, dt = {:?} s, write interval {:?} s",
+        scene.time.end, scene.time.dt, scene.time.write_interval
+    );
+    let _ = writeln!(s, "steps:              {}", stats.steps);
+    let _ = writeln!(
+        s,
+        "sub-steps:          {} summed over fibres (at most {} per step for one fibre)",
+        stats.substeps, stats.max_substeps
+    );
+    let _ = writeln!(
+        s,
+        "segment-steps:      {} (sub-steps x segments)",
+        stats.segment_substeps
+    );
+    let stepping = stats.stepping.as_secs_f64();
+    let rate = if stepping > 0.0 {
+        stats.segment_substeps as f64 / stepping
+    } else {
+        0.0
+    };
+    let _ = writeln!(
+        s,
+        "wall time:          {:.3} s (stepping {:.3} s, output {:.3} s)",
+        stats.wall.as_secs_f64(),
+        stepping,
+        stats.output.as_secs_f64()
+    );
+    if rate > 0.0 {
+        let _ = writeln!(
+            s,
+            "segment-steps/s:    {rate:.4e} ({:.4} us per segment-step)",
+            1e6 / rate
+        );
+    }
+    let _ = writeln!(
+        s,
+        "writes:             {} (last at t = {:?} s): fibers.csv, {VTK_NAME}.vtp.series",
+        stats.writes, stats.last_write
+    );
+    match result {
+        Ok(()) => {
+            let _ = writeln!(s, "status:             ok");
+        }
+        Err(RunError::Failed(m)) | Err(RunError::Scene(SceneError { message: m, .. })) => {
+            let _ = writeln!(s, "status:             failed: {m}");
+        }
+    }
+    s
+}
+
+/// Where the summary goes.
+pub fn summary_path(out: &Path) -> PathBuf {
+    out.join("summary.txt")
+}

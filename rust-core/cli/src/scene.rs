@@ -1,0 +1,993 @@
+//! A scene: the TOML document mapped onto the core's parameters. See SCENES.md for every key.
+
+use crate::toml::{self, Document, Entry, Table, Value};
+use fiberfoam_core::{
+    AnalyticFlow, Cloud, CloudParams, Constraint, EquilibriumShape, Error, FiberSpec, InertialDrag,
+    Mat3, Vec3,
+};
+use std::fmt;
+
+/// A scene error: what is wrong and, where known, the line of the scene file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneError {
+    pub line: Option<usize>,
+    pub message: String,
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(l) => write!(f, "line {l}: {}", self.message),
+            None => write!(f, "{}", self.message),
+        }
+    }
+}
+
+impl From<toml::ParseError> for SceneError {
+    fn from(e: toml::ParseError) -> Self {
+        SceneError {
+            line: Some(e.line),
+            message: e.message,
+        }
+    }
+}
+
+fn scene_err<T>(line: Option<usize>, message: impl Into<String>) -> Result<T, SceneError> {
+    Err(SceneError {
+        line,
+        message: message.into(),
+    })
+}
+
+/// Time control of a standalone run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimeControl {
+    /// Requested time step, s.
+    pub dt: f64,
+    /// End time, s (the run starts at 0).
+    pub end: f64,
+    /// Interval between writes, s.
+    pub write_interval: f64,
+}
+
+impl TimeControl {
+    /// The write times after 0: k * write_interval (rounded to 15 significant digits, so that
+    /// 3 * 0.1 is written as 0.3), then `end`. A write time within 1e-9 write intervals of
+    /// `end` is `end`.
+    pub fn write_times(&self) -> Vec<f64> {
+        let mut out = Vec::new();
+        let mut k: u64 = 1;
+        loop {
+            let t = round15(k as f64 * self.write_interval);
+            if t >= self.end - 1e-9 * self.write_interval {
+                out.push(self.end);
+                return out;
+            }
+            out.push(t);
+            k += 1;
+        }
+    }
+}
+
+/// Rounds to 15 significant digits.
+fn round15(x: f64) -> f64 {
+    format!("{x:.14e}").parse().unwrap_or(x)
+}
+
+/// One `[[fiber]]` table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FiberEntry {
+    pub spec: FiberSpec,
+    /// Line of its `[[fiber]]` header.
+    pub line: usize,
+    /// Lines of its keys, for errors from the core.
+    pub key_lines: Vec<(String, usize)>,
+}
+
+/// A whole scene.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub params: CloudParams,
+    pub flow: AnalyticFlow,
+    pub time: TimeControl,
+    pub fibers: Vec<FiberEntry>,
+    /// Lines of the cloud-level keys ("fluid.viscosity" -> line), for errors from the core.
+    key_lines: Vec<(String, usize)>,
+}
+
+const TABLES: &[&str] = &[
+    "fluid",
+    "flow",
+    "time",
+    "physics",
+    "substepping",
+    "solver",
+    "fiber",
+];
+
+/// Reads the keys of one table, rejecting unknown ones.
+struct Reader<'a> {
+    table: &'a Table,
+    label: String,
+}
+
+impl<'a> Reader<'a> {
+    fn new(table: &'a Table, label: String, known: &[&str]) -> Result<Reader<'a>, SceneError> {
+        for e in &table.entries {
+            if !known.contains(&e.key.as_str()) {
+                return scene_err(
+                    Some(e.line),
+                    format!(
+                        "unknown key '{}' in {label}; the keys of {label} are: {}",
+                        e.key,
+                        known.join(", ")
+                    ),
+                );
+            }
+        }
+        Ok(Reader { table, label })
+    }
+
+    fn entry(&self, key: &str) -> Option<&'a Entry> {
+        self.table.get(key)
+    }
+
+    fn name(&self, key: &str) -> String {
+        format!("{}.{key}", self.table.name)
+    }
+
+    fn wrong(&self, e: &Entry, allowed: &str) -> SceneError {
+        SceneError {
+            line: Some(e.line),
+            message: format!(
+                "invalid '{}' = {} ({}): allowed is {allowed}",
+                self.name(&e.key),
+                e.value,
+                e.value.kind()
+            ),
+        }
+    }
+
+    fn missing(&self, key: &str, allowed: &str) -> SceneError {
+        SceneError {
+            line: (self.table.line > 0).then_some(self.table.line),
+            message: format!("{} needs the key '{key}' ({allowed})", self.label),
+        }
+    }
+
+    fn f64(&self, key: &str, allowed: &str) -> Result<Option<f64>, SceneError> {
+        match self.entry(key) {
+            None => Ok(None),
+            Some(e) => number(&e.value)
+                .map(Some)
+                .ok_or_else(|| self.wrong(e, allowed)),
+        }
+    }
+
+    fn req_f64(&self, key: &str, allowed: &str) -> Result<f64, SceneError> {
+        self.f64(key, allowed)?
+            .ok_or_else(|| self.missing(key, allowed))
+    }
+
+    fn int(&self, key: &str, allowed: &str) -> Result<Option<u64>, SceneError> {
+        match self.entry(key) {
+            None => Ok(None),
+            Some(e) => match e.value {
+                Value::Integer(i) if i >= 0 => Ok(Some(i as u64)),
+                _ => Err(self.wrong(e, allowed)),
+            },
+        }
+    }
+
+    fn bool(&self, key: &str) -> Result<Option<bool>, SceneError> {
+        match self.entry(key) {
+            None => Ok(None),
+            Some(e) => match e.value {
+                Value::Bool(b) => Ok(Some(b)),
+                _ => Err(self.wrong(e, "true or false")),
+            },
+        }
+    }
+
+    fn string(&self, key: &str, allowed: &str) -> Result<Option<&'a str>, SceneError> {
+        match self.entry(key) {
+            None => Ok(None),
+            Some(e) => match &e.value {
+                Value::String(s) => Ok(Some(s.as_str())),
+                _ => Err(self.wrong(e, allowed)),
+            },
+        }
+    }
+
+    fn numbers(&self, key: &str, allowed: &str) -> Result<Option<Vec<f64>>, SceneError> {
+        match self.entry(key) {
+            None => Ok(None),
+            Some(e) => match &e.value {
+                Value::Array(a) => a
+                    .iter()
+                    .map(number)
+                    .collect::<Option<Vec<f64>>>()
+                    .map(Some)
+                    .ok_or_else(|| self.wrong(e, allowed)),
+                _ => Err(self.wrong(e, allowed)),
+            },
+        }
+    }
+
+    fn vec3(&self, key: &str, what: &str) -> Result<Option<Vec3>, SceneError> {
+        let allowed = format!("an array of 3 numbers ({what})");
+        match self.numbers(key, &allowed)? {
+            None => Ok(None),
+            Some(v) if v.len() == 3 => Ok(Some(Vec3::new(v[0], v[1], v[2]))),
+            Some(_) => Err(self.wrong(self.entry(key).expect("present"), &allowed)),
+        }
+    }
+
+    fn lines(&self) -> Vec<(String, usize)> {
+        self.table
+            .entries
+            .iter()
+            .map(|e| (self.name(&e.key), e.line))
+            .collect()
+    }
+}
+
+fn number(v: &Value) -> Option<f64> {
+    match *v {
+        Value::Float(x) => Some(x),
+        Value::Integer(i) => Some(i as f64),
+        _ => None,
+    }
+}
+
+impl Scene {
+    /// Parses and maps a scene; the values are not yet checked by the core (see
+    /// [`Scene::build_cloud`]).
+    pub fn parse(text: &str) -> Result<Scene, SceneError> {
+        let doc = toml::parse(text)?;
+        Scene::from_document(&doc)
+    }
+
+    fn from_document(doc: &Document) -> Result<Scene, SceneError> {
+        if let Some(e) = doc.tables[0].entries.first() {
+            return scene_err(
+                Some(e.line),
+                format!(
+                    "key '{}' outside of a table; every key belongs to one of [{}]",
+                    e.key,
+                    TABLES.join("], [")
+                ),
+            );
+        }
+        for t in &doc.tables[1..] {
+            if !TABLES.contains(&t.name.as_str()) {
+                return scene_err(
+                    Some(t.line),
+                    format!(
+                        "unknown table [{}]; the tables are [{}] and [[fiber]]",
+                        t.name,
+                        TABLES[..TABLES.len() - 1].join("], [")
+                    ),
+                );
+            }
+            if t.name == "fiber" && !t.is_array_element {
+                return scene_err(
+                    Some(t.line),
+                    "fibres are given as [[fiber]] (one such table per fibre), not [fiber]",
+                );
+            }
+            if t.name != "fiber" && t.is_array_element {
+                return scene_err(
+                    Some(t.line),
+                    format!(
+                        "[[{}]]: only fibres come as [[fiber]]; write [{}]",
+                        t.name, t.name
+                    ),
+                );
+            }
+        }
+        let empty = |name: &str| Table {
+            name: name.to_string(),
+            is_array_element: false,
+            line: 0,
+            entries: Vec::new(),
+        };
+        let table = |name: &str| doc.table(name).cloned().unwrap_or_else(|| empty(name));
+        let mut params = CloudParams::default();
+        let mut key_lines = Vec::new();
+
+        let fluid_t = table("fluid");
+        let fluid = Reader::new(&fluid_t, "[fluid]".into(), &["viscosity", "density"])?;
+        if let Some(v) = fluid.f64("viscosity", "a number > 0 (dynamic viscosity, Pa s)")? {
+            params.fluid.viscosity = v;
+        }
+        if let Some(v) = fluid.f64("density", "a number >= 0 (kg/m3)")? {
+            params.fluid.density = v;
+        }
+        key_lines.extend(fluid.lines());
+
+        let physics_t = table("physics");
+        let physics = Reader::new(
+            &physics_t,
+            "[physics]".into(),
+            &[
+                "inertia",
+                "inertial_drag",
+                "drag_coefficient",
+                "auto_reynolds",
+                "twisting",
+                "gravity",
+            ],
+        )?;
+        if let Some(b) = physics.bool("inertia")? {
+            params.physics.inertia = b;
+        }
+        let drag_allowed = "one of \"off\", \"on\", \"auto\"";
+        if let Some(s) = physics.string("inertial_drag", drag_allowed)? {
+            params.physics.inertial_drag = match s {
+                "off" => InertialDrag::Off,
+                "on" => InertialDrag::On,
+                "auto" => InertialDrag::Auto,
+                _ => {
+                    let e = physics.entry("inertial_drag").expect("present");
+                    return Err(physics.wrong(e, drag_allowed));
+                }
+            };
+        }
+        if let Some(v) = physics.f64("drag_coefficient", "a number > 0")? {
+            params.physics.drag_coefficient = v;
+        }
+        if let Some(v) = physics.f64("auto_reynolds", "a number >= 0")? {
+            params.physics.auto_reynolds = v;
+        }
+        if let Some(b) = physics.bool("twisting")? {
+            params.physics.twisting = b;
+        }
+        if let Some(g) = physics.vec3("gravity", "gx, gy, gz in m/s2")? {
+            params.physics.gravity = Some(g);
+        }
+        key_lines.extend(physics.lines());
+
+        let sub_t = table("substepping");
+        let sub = Reader::new(
+            &sub_t,
+            "[substepping]".into(),
+            &["automatic", "safety", "max_substeps"],
+        )?;
+        if let Some(b) = sub.bool("automatic")? {
+            params.substepping.automatic = b;
+        }
+        if let Some(v) = sub.f64("safety", "a number in (0, 1]")? {
+            params.substepping.safety = v;
+        }
+        let max_allowed = "an integer in 1..=4294967295";
+        if let Some(v) = sub.int("max_substeps", max_allowed)? {
+            params.substepping.max_substeps = u32::try_from(v)
+                .map_err(|_| sub.wrong(sub.entry("max_substeps").expect("present"), max_allowed))?;
+        }
+        key_lines.extend(sub.lines());
+
+        let solver_t = table("solver");
+        let solver = Reader::new(&solver_t, "[solver]".into(), &["regularisation", "threads"])?;
+        if let Some(v) = solver.f64("regularisation", "a number in [0, 1e-3)")? {
+            params.regularisation = v;
+        }
+        if let Some(v) = solver.int("threads", "an integer >= 0 (0 = all cores)")? {
+            params.threads = v as usize;
+        }
+        // The core names this key without its table.
+        key_lines.extend(solver.lines().into_iter().map(|(k, l)| {
+            (
+                k.strip_prefix("solver.")
+                    .filter(|k| *k == "regularisation")
+                    .map_or(k.clone(), str::to_string),
+                l,
+            )
+        }));
+
+        let flow = Scene::flow(&table("flow"))?;
+        let time = Scene::time(doc.table("time"))?;
+
+        let fibers: Vec<FiberEntry> = doc
+            .array("fiber")
+            .enumerate()
+            .map(|(i, t)| Scene::fiber(i, t))
+            .collect::<Result<_, _>>()?;
+        if fibers.is_empty() {
+            return scene_err(None, "the scene has no fibre: add a [[fiber]] table");
+        }
+        Ok(Scene {
+            params,
+            flow,
+            time,
+            fibers,
+            key_lines,
+        })
+    }
+
+    fn flow(t: &Table) -> Result<AnalyticFlow, SceneError> {
+        let types = "one of \"uniform\", \"shear\", \"planar_extension\", \"linear\"";
+        if t.line == 0 {
+            // No [flow] table: the fluid is at rest.
+            return Ok(AnalyticFlow::Uniform {
+                velocity: Vec3::zeros(),
+            });
+        }
+        let all = ["type", "velocity", "shear_rate", "rate", "gradient"];
+        let r = Reader::new(t, "[flow]".into(), &all)?;
+        let kind = r
+            .string("type", types)?
+            .ok_or_else(|| r.missing("type", types))?;
+        let keys: &[&str] = match kind {
+            "uniform" => &["type", "velocity"],
+            "shear" => &["type", "shear_rate"],
+            "planar_extension" => &["type", "rate"],
+            "linear" => &["type", "velocity", "gradient"],
+            _ => return Err(r.wrong(r.entry("type").expect("present"), types)),
+        };
+        let label = format!("[flow] of type \"{kind}\"");
+        let r = Reader::new(t, label, keys)?;
+        Ok(match kind {
+            "uniform" => AnalyticFlow::Uniform {
+                velocity: r
+                    .vec3("velocity", "m/s")?
+                    .ok_or_else(|| r.missing("velocity", "an array of 3 numbers, m/s"))?,
+            },
+            "shear" => AnalyticFlow::Shear {
+                shear_rate: r.req_f64("shear_rate", "a number (1/s), v = (shear_rate y, 0, 0)")?,
+            },
+            "planar_extension" => AnalyticFlow::PlanarExtension {
+                rate: r.req_f64("rate", "a number (1/s), v = (rate x, -rate y, 0)")?,
+            },
+            _ => {
+                let g_allowed = "an array of 9 numbers (1/s), row-major L_ij = dv_i/dx_j";
+                let g = r
+                    .numbers("gradient", g_allowed)?
+                    .ok_or_else(|| r.missing("gradient", g_allowed))?;
+                if g.len() != 9 {
+                    return Err(r.wrong(r.entry("gradient").expect("present"), g_allowed));
+                }
+                AnalyticFlow::Linear {
+                    velocity: r.vec3("velocity", "m/s")?.unwrap_or_else(Vec3::zeros),
+                    gradient: Mat3::from_row_slice(&g),
+                }
+            }
+        })
+    }
+
+    fn time(t: Option<&Table>) -> Result<TimeControl, SceneError> {
+        let Some(t) = t else {
+            return scene_err(
+                None,
+                "the scene has no [time] table: it needs at least 'dt' and 'end' (s)",
+            );
+        };
+        let r = Reader::new(t, "[time]".into(), &["dt", "end", "write_interval"])?;
+        let positive = |key: &str, v: f64| -> Result<f64, SceneError> {
+            if v > 0.0 {
+                Ok(v)
+            } else {
+                scene_err(
+                    r.entry(key).map(|e| e.line),
+                    format!("invalid 'time.{key}' = {v:?}: allowed is a number > 0 (s)"),
+                )
+            }
+        };
+        let dt = positive("dt", r.req_f64("dt", "a number > 0, s")?)?;
+        let end = positive("end", r.req_f64("end", "a number > 0, s")?)?;
+        let write_interval = match r.f64("write_interval", "a number > 0, s")? {
+            Some(w) => positive("write_interval", w)?,
+            None => end,
+        };
+        let writes = (end / write_interval).ceil();
+        if writes > 1e7 {
+            return scene_err(
+                r.entry("write_interval").map(|e| e.line),
+                format!(
+                    "invalid 'time.write_interval' = {write_interval:?}: {writes:e} writes up to \
+                     time.end = {end:?} s; allowed is at most 1e7 writes"
+                ),
+            );
+        }
+        Ok(TimeControl {
+            dt,
+            end,
+            write_interval,
+        })
+    }
+
+    fn fiber(index: usize, t: &Table) -> Result<FiberEntry, SceneError> {
+        let label = format!("[[fiber]] {index} (line {})", t.line);
+        let r = Reader::new(
+            t,
+            label,
+            &[
+                "segments",
+                "length",
+                "segment_lengths",
+                "diameter",
+                "segment_diameters",
+                "density",
+                "youngs_modulus",
+                "shear_modulus",
+                "centre",
+                "direction",
+                "curvature_radius",
+                "bend_plane_normal",
+                "joint_angles",
+                "clamped",
+                "pinned",
+            ],
+        )?;
+        let seg_allowed = "an integer >= 1";
+        let segments = r
+            .int("segments", seg_allowed)?
+            .ok_or_else(|| r.missing("segments", seg_allowed))?;
+        let segments = usize::try_from(segments)
+            .map_err(|_| r.wrong(r.entry("segments").expect("present"), seg_allowed))?;
+        let lengths = r.numbers("segment_lengths", "an array of numbers > 0, m")?;
+        let length = match (r.f64("length", "a number > 0, m")?, &lengths) {
+            (Some(l), None) => l,
+            (None, Some(_)) => 0.0,
+            (None, None) => {
+                return Err(r.missing("length", "the whole fibre's length, m"));
+            }
+            (Some(_), Some(_)) => {
+                return scene_err(
+                    r.entry("segment_lengths").map(|e| e.line),
+                    format!(
+                        "{}: give either 'length' or 'segment_lengths', not both",
+                        r.label
+                    ),
+                );
+            }
+        };
+        let diameters = r.numbers("segment_diameters", "an array of numbers > 0, m")?;
+        let diameter = match (r.f64("diameter", "a number > 0, m")?, &diameters) {
+            (Some(d), None) => d,
+            (None, Some(_)) => 0.0,
+            (None, None) => {
+                return Err(r.missing("diameter", "the segment diameter, m"));
+            }
+            (Some(_), Some(_)) => {
+                return scene_err(
+                    r.entry("segment_diameters").map(|e| e.line),
+                    format!(
+                        "{}: give either 'diameter' or 'segment_diameters', not both",
+                        r.label
+                    ),
+                );
+            }
+        };
+        let mut spec = FiberSpec::straight(segments, length, diameter);
+        spec.segment_lengths = lengths;
+        spec.segment_diameters = diameters;
+        if let Some(v) = r.f64("density", "a number > 0, kg/m3")? {
+            spec.density = v;
+        }
+        if let Some(v) = r.f64("youngs_modulus", "a number >= 0, Pa")? {
+            spec.youngs_modulus = v;
+        }
+        spec.shear_modulus = r.f64("shear_modulus", "a number >= 0, Pa")?;
+        if let Some(v) = r.vec3("centre", "m")? {
+            spec.centre = v;
+        }
+        if let Some(v) = r.vec3("direction", "first end -> last end")? {
+            spec.direction = v;
+        }
+        spec.bend_plane_normal = r.vec3("bend_plane_normal", "a direction")?;
+        let radius = r.f64("curvature_radius", "a number > 0, m")?;
+        let angles = match r.entry("joint_angles") {
+            None => None,
+            Some(e) => Some(joint_angles(&e.value).ok_or_else(|| {
+                r.wrong(
+                    e,
+                    "[[twist, bend], ...] or a flat [twist0, bend0, twist1, bend1, ...] of \
+                     numbers, rad",
+                )
+            })?),
+        };
+        spec.shape = match (radius, angles) {
+            (None, None) => EquilibriumShape::Straight,
+            (Some(radius), None) => EquilibriumShape::Arc { radius },
+            (None, Some(a)) => EquilibriumShape::JointAngles(a),
+            (Some(_), Some(_)) => {
+                return scene_err(
+                    r.entry("joint_angles").map(|e| e.line),
+                    format!(
+                        "{}: give either 'curvature_radius' or 'joint_angles', not both",
+                        r.label
+                    ),
+                );
+            }
+        };
+        let clamped = r.int("clamped", "a segment index (an integer >= 0)")?;
+        let pinned_allowed = "\"start\" or \"end\"";
+        let pinned = r.string("pinned", pinned_allowed)?;
+        spec.constraint = match (clamped, pinned) {
+            (None, None) => Constraint::Free,
+            (Some(s), None) => Constraint::Clamped {
+                segment: usize::try_from(s).unwrap_or(usize::MAX),
+            },
+            (None, Some("start")) => Constraint::PinnedStart,
+            (None, Some("end")) => Constraint::PinnedEnd,
+            (None, Some(_)) => {
+                return Err(r.wrong(r.entry("pinned").expect("present"), pinned_allowed));
+            }
+            (Some(_), Some(_)) => {
+                return scene_err(
+                    r.entry("pinned").map(|e| e.line),
+                    format!("{}: give either 'clamped' or 'pinned', not both", r.label),
+                );
+            }
+        };
+        Ok(FiberEntry {
+            spec,
+            line: t.line,
+            key_lines: r.lines(),
+        })
+    }
+
+    /// The line of a core key, for cloud-level errors.
+    fn cloud_line(&self, key: &str) -> Option<usize> {
+        self.key_lines
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|&(_, l)| l)
+    }
+
+    /// Builds the cloud: the core checks every value, and its error is returned naming the
+    /// key, the fibre and the line.
+    pub fn build_cloud(&self) -> Result<Cloud, SceneError> {
+        let mut cloud = Cloud::new(self.params).map_err(|e| {
+            let line = match &e {
+                Error::InvalidParameter { key, .. } => self.cloud_line(key),
+                _ => None,
+            };
+            SceneError {
+                line,
+                message: e.to_string(),
+            }
+        })?;
+        for (i, f) in self.fibers.iter().enumerate() {
+            cloud.add_fiber(&f.spec).map_err(|e| {
+                let line = match &e {
+                    Error::InvalidParameter { key, .. } => f
+                        .key_lines
+                        .iter()
+                        .find(|(k, _)| k == key)
+                        .map(|&(_, l)| l)
+                        .or(Some(f.line)),
+                    _ => Some(f.line),
+                };
+                SceneError {
+                    line,
+                    message: format!("[[fiber]] {i}: {e}"),
+                }
+            })?;
+        }
+        Ok(cloud)
+    }
+}
+
+/// `[[t, b], ...]` or `[t, b, t, b, ...]`.
+fn joint_angles(v: &Value) -> Option<Vec<(f64, f64)>> {
+    let Value::Array(items) = v else {
+        return None;
+    };
+    if items.iter().all(|i| matches!(i, Value::Array(_))) {
+        items
+            .iter()
+            .map(|p| match p {
+                Value::Array(pair) if pair.len() == 2 => {
+                    Some((number(&pair[0])?, number(&pair[1])?))
+                }
+                _ => None,
+            })
+            .collect()
+    } else {
+        if items.len() % 2 != 0 {
+            return None;
+        }
+        let flat: Option<Vec<f64>> = items.iter().map(number).collect();
+        let flat = flat?;
+        Some(flat.chunks(2).map(|c| (c[0], c[1])).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MINIMAL: &str = "\
+[flow]
+type = \"shear\"
+shear_rate = 4.69
+[time]
+dt = 0.01
+end = 2
+write_interval = 0.5
+[[fiber]]
+segments = 10
+length = 1.4e-3
+diameter = 7.8e-6
+";
+
+    #[test]
+    fn a_minimal_scene_takes_the_core_defaults() {
+        let s = Scene::parse(MINIMAL).unwrap();
+        assert_eq!(s.params, CloudParams::default());
+        assert_eq!(s.flow, AnalyticFlow::Shear { shear_rate: 4.69 });
+        assert_eq!(
+            s.time,
+            TimeControl {
+                dt: 0.01,
+                end: 2.0,
+                write_interval: 0.5
+            }
+        );
+        assert_eq!(s.fibers.len(), 1);
+        assert_eq!(s.fibers[0].spec, FiberSpec::straight(10, 1.4e-3, 7.8e-6));
+        assert_eq!(s.fibers[0].line, 8);
+        s.build_cloud().unwrap();
+    }
+
+    #[test]
+    fn every_key_maps_onto_the_core() {
+        let text = "\
+[fluid]
+viscosity = 0.5
+density = 1200
+[flow]
+type = \"linear\"
+velocity = [1, 0, 0]
+gradient = [0, 1, 0,  0, 0, 0,  0, 0, 0]
+[time]
+dt = 1e-3
+end = 1
+[physics]
+inertia = false
+inertial_drag = \"auto\"
+drag_coefficient = 1.2
+auto_reynolds = 0.2
+twisting = false
+gravity = [0, -9.81, 0]
+[substepping]
+automatic = false
+safety = 0.25
+max_substeps = 1000
+[solver]
+regularisation = 1e-10
+threads = 2
+[[fiber]]
+segments = 3
+segment_lengths = [1e-4, 2e-4, 1e-4]
+segment_diameters = [1e-5, 1e-5, 2e-5]
+density = 1000
+youngs_modulus = 1e9
+shear_modulus = 4e8
+centre = [1e-3, 0, 0]
+direction = [0, 1, 0]
+bend_plane_normal = [0, 0, 1]
+joint_angles = [[0.0, 0.1], [0.2, -0.1]]
+pinned = \"end\"
+[[fiber]]
+segments = 3
+length = 1e-3
+diameter = 1e-5
+curvature_radius = 0.1
+clamped = 1
+";
+        let s = Scene::parse(text).unwrap();
+        let p = s.params;
+        assert_eq!((p.fluid.viscosity, p.fluid.density), (0.5, 1200.0));
+        assert!(!p.physics.inertia && !p.physics.twisting);
+        assert_eq!(p.physics.inertial_drag, InertialDrag::Auto);
+        assert_eq!(p.physics.drag_coefficient, 1.2);
+        assert_eq!(p.physics.auto_reynolds, 0.2);
+        assert_eq!(p.physics.gravity, Some(Vec3::new(0.0, -9.81, 0.0)));
+        assert!(!p.substepping.automatic);
+        assert_eq!(p.substepping.safety, 0.25);
+        assert_eq!(p.substepping.max_substeps, 1000);
+        assert_eq!(p.regularisation, 1e-10);
+        assert_eq!(p.threads, 2);
+        let (u0, l) = s.flow.as_linear();
+        assert_eq!(u0, Vec3::x());
+        assert_eq!(l[(0, 1)], 1.0);
+        assert_eq!(l.iter().filter(|&&x| x != 0.0).count(), 1);
+        assert_eq!(s.time.write_interval, 1.0, "defaults to end");
+        let a = &s.fibers[0].spec;
+        assert_eq!(a.segment_lengths, Some(vec![1e-4, 2e-4, 1e-4]));
+        assert_eq!(a.segment_diameters, Some(vec![1e-5, 1e-5, 2e-5]));
+        assert_eq!((a.density, a.youngs_modulus), (1000.0, 1e9));
+        assert_eq!(a.shear_modulus, Some(4e8));
+        assert_eq!(a.centre, Vec3::new(1e-3, 0.0, 0.0));
+        assert_eq!(a.direction, Vec3::y());
+        assert_eq!(a.bend_plane_normal, Some(Vec3::z()));
+        assert_eq!(
+            a.shape,
+            EquilibriumShape::JointAngles(vec![(0.0, 0.1), (0.2, -0.1)])
+        );
+        assert_eq!(a.constraint, Constraint::PinnedEnd);
+        let b = &s.fibers[1].spec;
+        assert_eq!(b.shape, EquilibriumShape::Arc { radius: 0.1 });
+        assert_eq!(b.constraint, Constraint::Clamped { segment: 1 });
+        s.build_cloud().unwrap();
+    }
+
+    #[test]
+    fn flat_joint_angles() {
+        let text = MINIMAL.replace(
+            "segments = 10",
+            "segments = 3\njoint_angles = [0.0, 0.1, 0.2, 0.3]",
+        );
+        let s = Scene::parse(&text).unwrap();
+        assert_eq!(
+            s.fibers[0].spec.shape,
+            EquilibriumShape::JointAngles(vec![(0.0, 0.1), (0.2, 0.3)])
+        );
+    }
+
+    fn error(text: &str) -> SceneError {
+        match Scene::parse(text) {
+            Err(e) => e,
+            Ok(s) => s.build_cloud().err().expect("the scene was accepted"),
+        }
+    }
+
+    #[test]
+    fn errors_name_the_key_and_the_line() {
+        let cases: Vec<(String, Option<usize>, &[&str])> = vec![
+            (
+                MINIMAL.replace("segments = 10", "segments = 0"),
+                Some(9),
+                &["fiber.segments", "= 0", ">= 1"],
+            ),
+            (
+                MINIMAL.replace("segments = 10", "segments = 2.5"),
+                Some(9),
+                &["fiber.segments", "2.5", "an integer >= 1"],
+            ),
+            (
+                MINIMAL.replace("length = 1.4e-3", "length = -1.4e-3"),
+                Some(10),
+                &["fiber.length", "-0.0014", "> 0"],
+            ),
+            (
+                format!("[fluid]\nviscosity = -1\n{MINIMAL}"),
+                Some(2),
+                &["fluid.viscosity", "-1", "> 0"],
+            ),
+            (
+                MINIMAL.replace("segments = 10", "segments = 100"),
+                Some(8),
+                &["[[fiber]] 0", "aspect ratio", "1.79", "fewer segments"],
+            ),
+            (
+                MINIMAL.replace("diameter = 7.8e-6", "diameter = 7.8e-6\ncolour = \"red\""),
+                Some(12),
+                &["unknown key 'colour'", "segments, length", "pinned"],
+            ),
+            (
+                MINIMAL.replace("shear_rate = 4.69", "shear_rate = nan"),
+                Some(3),
+                &["flow.shear_rate", "nan", "finite"],
+            ),
+            (
+                MINIMAL.replace("shear_rate = 4.69", "rate = 4.69"),
+                Some(3),
+                &[
+                    "unknown key 'rate'",
+                    "[flow] of type \"shear\"",
+                    "type, shear_rate",
+                ],
+            ),
+            (
+                MINIMAL.replace("shear_rate = 4.69\n", ""),
+                Some(1),
+                &["[flow]", "needs the key 'shear_rate'"],
+            ),
+            (
+                MINIMAL.replace("end = 2\n", ""),
+                Some(4),
+                &["[time]", "needs the key 'end'"],
+            ),
+            (
+                MINIMAL.replace("type = \"shear\"", "type = \"couette\""),
+                Some(2),
+                &["flow.type", "couette", "\"planar_extension\""],
+            ),
+            (
+                MINIMAL.replace("dt = 0.01", "dt = -0.01"),
+                Some(5),
+                &["time.dt", "-0.01", "> 0"],
+            ),
+            (
+                format!("[physics]\ngravity = [0, -9.81]\n{MINIMAL}"),
+                Some(2),
+                &["physics.gravity", "3 numbers"],
+            ),
+            (
+                format!("[substepping]\nsafety = 2\n{MINIMAL}"),
+                Some(2),
+                &["substepping.safety", "(0, 1]"],
+            ),
+            (
+                format!("[solver]\nregularisation = 0.1\n{MINIMAL}"),
+                Some(2),
+                &["regularisation", "[0, 1e-3)"],
+            ),
+            (
+                format!("[physics]\ninertia = 1\n{MINIMAL}"),
+                Some(2),
+                &["physics.inertia", "true or false", "an integer"],
+            ),
+            (
+                format!("[output]\nx = 1\n{MINIMAL}"),
+                Some(1),
+                &["unknown table [output]", "[fluid]"],
+            ),
+            (
+                MINIMAL.replace("[[fiber]]", "[fiber]"),
+                Some(8),
+                &["[[fiber]]"],
+            ),
+            (
+                MINIMAL.replace("segments = 10", "segments = 10\nclamped = 10"),
+                Some(10),
+                &["fiber.clamped", "10", "0..10"],
+            ),
+            (
+                MINIMAL.replace("segments = 10", "segments = 10\npinned = \"middle\""),
+                Some(10),
+                &["fiber.pinned", "middle", "\"start\" or \"end\""],
+            ),
+            (
+                MINIMAL.replace("segments = 10", "segments = 10\njoint_angles = [[0, 1]]"),
+                Some(10),
+                &["fiber.joint_angles", "one (twist, bend) pair per joint (9)"],
+            ),
+            (
+                MINIMAL.split("[[fiber]]").next().unwrap().to_string(),
+                None,
+                &["no fibre"],
+            ),
+            (
+                format!("x = 1\n{MINIMAL}"),
+                Some(1),
+                &["outside of a table"],
+            ),
+        ];
+        for (text, line, parts) in cases {
+            let e = error(&text);
+            assert_eq!(e.line, line, "{e}\n{text}");
+            for p in parts {
+                assert!(e.to_string().contains(p), "'{p}' not in: {e}\n{text}");
+            }
+        }
+    }
+
+    #[test]
+    fn write_times_end_exactly_and_round_the_multiples() {
+        let t = TimeControl {
+            dt: 0.03,
+            end: 0.5,
+            write_interval: 0.1,
+        };
+        assert_eq!(t.write_times(), vec![0.1, 0.2, 0.3, 0.4, 0.5]);
+        let t = TimeControl {
+            dt: 1.0,
+            end: 2.5,
+            write_interval: 1.0,
+        };
+        assert_eq!(t.write_times(), vec![1.0, 2.0, 2.5]);
+        let t = TimeControl {
+            dt: 1.0,
+            end: 200.0,
+            write_interval: 1.0,
+        };
+        let w = t.write_times();
+        assert_eq!(w.len(), 200);
+        assert_eq!(w[199], 200.0);
+    }
+}
