@@ -379,7 +379,20 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
         IOobject::NO_WRITE,
         false
     );
-    const bool here = probe.typeHeaderOk<IOField<label>>(true);
+    IOobject propsIO
+    (
+        propertiesName,
+        mesh.time().timeName(),
+        uniformLocal(cloudName),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    // A cloud written by this function object: its fields, or (when every
+    // fibre had been removed) only its properties
+    const bool hasProps = propsIO.typeHeaderOk<IOdictionary>(true);
+    const bool here = probe.typeHeaderOk<IOField<label>>(true) || hasProps;
     if (!returnReduce(here, orOp<bool>()))
     {
         return false;
@@ -451,17 +464,7 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
     // Fibre time and removed fibres
     state.fiberTime = mesh.time().value();
     state.removed.clear();
-    IOobject propsIO
-    (
-        propertiesName,
-        mesh.time().timeName(),
-        uniformLocal(cloudName),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    if (propsIO.typeHeaderOk<IOdictionary>(true))
+    if (hasProps)
     {
         IOdictionary props(propsIO);
         state.fiberTime = props.getOrDefault<scalar>("fiberTime", state.fiberTime);

@@ -9,6 +9,8 @@
 #include "Time.H"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
@@ -207,7 +209,8 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         Info<< "fiberCloud " << name_ << ": restored " << nRestored << " of "
             << nFibers << " fibres from " << mesh_.time().timeName()
             << "/lagrangian/" << config_.cloudName() << ", fibre time "
-            << restart.fiberTime << nl << endl;
+            << restart.fiberTime << nl;
+        logTimeStepLimits();
         return true;
     }
 
@@ -220,7 +223,8 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         "fiberfoam_cloud_set_time"
     );
     Info<< "fiberCloud " << name_ << ": placed " << nFibers << " fibres ("
-        << label(segmentCount()) << " segments)" << nl << endl;
+        << label(segmentCount()) << " segments)" << nl;
+    logTimeStepLimits();
     return false;
 }
 
@@ -279,6 +283,49 @@ void Foam::fiberFoam::FiberCoupling::activeSegments
 }
 
 
+void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
+{
+    // The stiffest fibre sets the sub-step: say which and how small
+    double binding = std::numeric_limits<double>::infinity();
+    label stiffest = -1;
+    double relaxation = std::numeric_limits<double>::infinity();
+    for (size_t fi = 0; fi < fiberSegments_.size(); ++fi)
+    {
+        if (!fiberActive(fi))
+        {
+            continue;
+        }
+        fiberfoam_time_step_limits l = fiberfoam_time_step_limits();
+        check
+        (
+            fiberfoam_cloud_time_step_limits(cloud_.get(), fi, &l),
+            "fiberfoam_cloud_time_step_limits"
+        );
+        if (l.binding < binding)
+        {
+            binding = l.binding;
+            stiffest = label(fi);
+        }
+        relaxation = std::min(relaxation, l.inertial_relaxation);
+    }
+    if (stiffest >= 0 && std::isfinite(binding))
+    {
+        const scalar dt = config_.fiberDeltaT(mesh_.time().deltaTValue());
+        Info<< "    stability limit of the fibre time step " << binding
+            << " s (fibre " << stiffest << ", "
+            << config_.fibers()[stiffest].name << "); fibre time step " << dt
+            << " s, so about " << label(std::ceil(dt/binding))
+            << " sub-steps per step at the limit";
+        if (std::isfinite(relaxation))
+        {
+            Info<< "; inertial relaxation time " << relaxation << " s";
+        }
+        Info<< nl;
+    }
+    Info<< endl;
+}
+
+
 Foam::label Foam::fiberFoam::FiberCoupling::activeFibers() const
 {
     label n = 0;
@@ -320,6 +367,8 @@ void Foam::fiberFoam::FiberCoupling::read(const dictionary&)
 {
     // The fibres, their material and the physics are set when the run
     // starts; a changed dictionary takes effect at the next (re)start.
+    Info<< "fiberCloud " << name_ << ": the dictionary changed; the changes"
+        << " take effect when the run is restarted" << endl;
 }
 
 

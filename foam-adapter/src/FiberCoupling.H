@@ -113,6 +113,9 @@ class FiberCoupling
         //- Active fibre count
         label activeFibers() const;
 
+        //- Log the smallest stability limit of the fibre time step
+        void logTimeStepLimits() const;
+
         //- Write the cloud (lagrangian, VTK) at the current time
         void writeCloud();
 

@@ -94,6 +94,16 @@ void Foam::fiberFoam::FlowSampler::sample
 )
 {
     const label n = points.size();
+    U.clear();
+    gradU.clear();
+    found.clear();
+    if (n == 0)
+    {
+        // The same on every processor (all hold the same fibres): nothing
+        // to interpolate, no mesh-wide work
+        return;
+    }
+
     labelList cells;
     locate(points, slots, cells);
 
