@@ -295,3 +295,15 @@ fn a_run_that_fails_mid_way_exits_1_and_keeps_valid_output() {
         "{summary}"
     );
 }
+
+#[test]
+fn the_tutorial_scene_is_valid() {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tutorials/standalone/shear.toml");
+    let o = run(&["check", scene.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stdout).contains("10 segments"),
+        "{}",
+        text(&o.stdout)
+    );
+}

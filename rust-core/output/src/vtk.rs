@@ -19,8 +19,8 @@ fn core_error(e: Error) -> io::Error {
 ///
 /// Point data: `fiber` (index in the cloud), `point` (0..=N along the fibre), `arc_length` (m),
 /// `bend_angle` and `twist_angle` (rad, deviation from equilibrium at a joint, 0 at the ends),
-/// `diameter` (m, for ParaView's Tube filter), `velocity` (m/s, rigid-body velocity of the
-/// segments at the point).
+/// `radius` (m, for ParaView's Tube filter, "By Absolute Scalar"), `diameter` (m), `velocity`
+/// (m/s, rigid-body velocity of the segments at the point).
 ///
 /// Cell data: `fiber`, `segments`, `length_error` (joint gaps / fibre length),
 /// `max_bend_angle`, `max_twist_angle` (rad), `end_to_end_distance` (m), `substeps` (of the last
@@ -75,6 +75,8 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
             Attribute::scalars("arc_length", 1).with_data(p_arc),
             Attribute::scalars("bend_angle", 1).with_data(p_bend),
             Attribute::scalars("twist_angle", 1).with_data(p_twist),
+            Attribute::scalars("radius", 1)
+                .with_data(p_diameter.iter().map(|d| 0.5 * d).collect::<Vec<f64>>()),
             Attribute::scalars("diameter", 1).with_data(p_diameter),
             Attribute::vectors("velocity").with_data(p_velocity),
         ],

@@ -102,9 +102,11 @@ fn vtp_has_one_polyline_per_active_fibre_through_its_ends_and_joints() {
     let arc = f64s(field(&piece.data.point, "arc_length"));
     assert!((arc[10] - 1.4e-3).abs() < 1e-15 && (arc[15] - 0.5e-3).abs() < 1e-15);
     assert_eq!(f64s(field(&piece.data.point, "velocity")).len(), 3 * 16);
-    for name in ["bend_angle", "twist_angle", "diameter", "point"] {
+    for name in ["bend_angle", "twist_angle", "diameter", "radius", "point"] {
         assert_eq!(f64s(field(&piece.data.point, name)).len(), 16, "{name}");
     }
+    let r = f64s(field(&piece.data.point, "radius"));
+    assert!(r.iter().all(|&r| r == 0.5 * 7.8e-6), "{r:?}");
     assert_eq!(f64s(field(&piece.data.cell, "fiber")), vec![0.0, 1.0]);
     assert_eq!(f64s(field(&piece.data.cell, "segments")), vec![10.0, 4.0]);
     let dist = f64s(field(&piece.data.cell, "end_to_end_distance"));
