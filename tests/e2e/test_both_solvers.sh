@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end test 4: both solvers run the tutorial (test mode, 60 s of fibre
+# End-to-end test 4: both solvers run the tutorial (test mode, 45 s of fibre
 # motion): shearBox/rigid with pisoFoam, shearBox/rigidSimpleFoam with simpleFoam,
 # where each iteration advances the fibre by fiberDeltaT. Both keep the exact shear
 # and step the fibre by the same 0.05 s, so their fibre trajectories agree within

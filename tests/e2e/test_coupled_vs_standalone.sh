@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end test 1: the tutorial shearBox/rigid runs in OpenFOAM (pisoFoam, test
-# mode: 60 s, past the first flip of the fibre) and the fibre trajectory written by
+# mode: 45 s, past the first flip of the fibre at 38 s) and the fibre trajectory written by
 # the fiberCloud function object equals the standalone runner's in the same analytic
 # shear within 1e-6 of the fibre length (validation/validate.py explains the
 # tolerance). The comparison is also shown to fail when the standalone fibre sees

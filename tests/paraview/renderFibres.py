@@ -22,7 +22,7 @@ import sys
 from paraview import servermanager
 from paraview.simple import (
     GetActiveViewOrCreate, Render, SaveScreenshot, Show, Transform,
-    Tube, XMLPolyDataReader, a3DText,
+    Text, Tube, XMLPolyDataReader, a3DText,
 )
 
 
@@ -68,6 +68,8 @@ def main():
     parser.add_argument("--out", required=True)
     parser.add_argument("--cloud", default=None)
     parser.add_argument("--frames", type=int, default=7)
+    parser.add_argument("--title-case", default=None,
+                        help="case name for the title (default: the --case folder)")
     args = parser.parse_args()
 
     series = read_series(args.case, args.cloud)
@@ -113,7 +115,7 @@ def main():
         view.UseColorPaletteForBackground = 0
     except AttributeError:
         pass
-    view.ViewSize = [300 * len(chosen), 420]
+    view.ViewSize = [300 * len(chosen), 480]
 
     length = None
     for i, (time, turned, path, reader) in enumerate(chosen):
@@ -125,23 +127,34 @@ def main():
         shift = Transform(Input=reader)
         shift.Transform.Translate = [1.3 * length * i - centre[0], -centre[1], -centre[2]]
         tube = Tube(Input=shift)
-        tube.Radius = 0.02 * length
+        tube.Radius = 0.015 * length
         tube.NumberofSides = 16
         display = Show(tube, view)
         display.DiffuseColor = [0.1, 0.25, 0.6]
         display.AmbientColor = [0.1, 0.25, 0.6]
-        label = a3DText(Text=f"t = {time:.1f} s")
+        label = a3DText(Text=f"t = {time:.2f} s")
         label_display = Show(label, view)
         label_display.DiffuseColor = [0.0, 0.0, 0.0]
-        label_display.Scale = [0.11 * length] * 3
-        label_display.Position = [1.3 * length * i - 0.3 * length, -0.75 * length, 0.0]
+        label_display.Scale = [0.1 * length] * 3
+        label_display.Position = [1.3 * length * i - 0.35 * length, -0.7 * length, 0.0]
         print(f"frame {i}: t = {time:g} s, turned by {math.degrees(turned):.1f} degrees ({path})")
 
+    title = Text(Text=f"{os.path.basename(os.path.abspath(args.title_case or args.case))}:"
+                      " the fibre over half an orbit, x-y plane (flow along +x above"
+                      " the centre, -x below)")
+    title_display = Show(title, view)
+    title_display.Color = [0.0, 0.0, 0.0]
+    title_display.FontSize = 14
+    title_display.WindowLocation = "Upper Center"
+
+    Render(view)    # the first render resets the camera: set it afterwards
     view.CameraPosition = [1.3 * length * (len(chosen) - 1) / 2, -0.1 * length, 10 * length]
     view.CameraFocalPoint = [1.3 * length * (len(chosen) - 1) / 2, -0.1 * length, 0.0]
     view.CameraViewUp = [0.0, 1.0, 0.0]
     view.CameraParallelProjection = 1
-    view.CameraParallelScale = 0.75 * length
+    # Half the visible height; the width (aspect 300/480 per frame) then holds
+    # 1.3 fibre lengths per frame.
+    view.CameraParallelScale = 1.1 * length
     Render(view)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     SaveScreenshot(args.out, view, ImageResolution=view.ViewSize)
