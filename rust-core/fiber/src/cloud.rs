@@ -173,6 +173,11 @@ impl Cloud {
                 k += fiber.len();
             }
         }
+        // Every fibre saves its state first, so that a failure anywhere rolls all of them back
+        // to the state before this call, whichever fibres the failing thread reached.
+        for fiber in &mut self.fibers {
+            fiber.save();
+        }
         let active = &self.active;
         let jobs: Vec<(usize, &mut Fiber)> = self
             .fibers

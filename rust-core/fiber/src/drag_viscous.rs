@@ -12,8 +12,9 @@ pub fn cox_equivalent_aspect_ratio(r_c: f64) -> f64 {
     1.24 * r_c / r_c.ln().sqrt()
 }
 
-/// Dimensionless resistance functions of a prolate spheroid of eccentricity e. All tend to 1 as
-/// e -> 0 (a sphere).
+/// Dimensionless resistance functions of a prolate spheroid of eccentricity e. X^A, Y^A, X^C and
+/// Y^C tend to 1 as e -> 0 (a sphere); Y^H = Y^C e^2 / (2 - e^2) tends to 0 there, as a sphere
+/// has no shape coupling to the strain rate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SpheroidCoefficients {
     pub e: f64,
@@ -92,4 +93,47 @@ impl ViscousResistance {
 pub(crate) fn axisymmetric(perp: f64, axial: f64, z: &Vec3) -> Mat3 {
     let zz = z * z.transpose();
     Mat3::from_diagonal_element(perp) + zz * (axial - perp)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coefficients_tend_to_one_for_a_sphere() {
+        for e in [1e-2, 3e-3] {
+            let c = SpheroidCoefficients::from_eccentricity(e);
+            for (name, v) in [
+                ("XA", c.xa),
+                ("YA", c.ya),
+                ("XC", c.xc),
+                ("YC", c.yc),
+            ] {
+                // The leading corrections are O(e^2) with coefficients below 2 (X^C's is 6/5);
+                // the closed forms' round-off grows as 1e-16 / e^3.
+                assert!(
+                    (v - 1.0).abs() < 2.0 * e * e + 1e-16 / e.powi(3),
+                    "{name}({e}) = {v}"
+                );
+            }
+            // Y^H = Y^C e^2 / (2 - e^2) vanishes for a sphere (no shape coupling), like e^2 / 2.
+            assert!((c.yh / (0.5 * e * e) - 1.0).abs() < 2.0 * e * e + 1e-16 / e.powi(5));
+        }
+    }
+
+    #[test]
+    fn shape_factor_is_brethertons() {
+        for r_c in [2.0, 3.0, 10.0, 180.0, 1000.0] {
+            let r_e = cox_equivalent_aspect_ratio(r_c);
+            let c = SpheroidCoefficients::for_cylinder(r_c);
+            let e2 = c.e * c.e;
+            assert!((c.yh / c.yc - e2 / (2.0 - e2)).abs() < 1e-13);
+            let bretherton = (r_e * r_e - 1.0) / (r_e * r_e + 1.0);
+            assert!((c.shape_factor() - bretherton).abs() < 1e-12, "r_c {r_c}");
+            // All resistances positive (the printed Y^C would be negative).
+            assert!(c.xa > 0.0 && c.ya > 0.0 && c.xc > 0.0 && c.yc > 0.0 && c.yh > 0.0);
+            // A prolate body: easier to move along its axis than across.
+            assert!(c.xa < c.ya);
+        }
+    }
 }

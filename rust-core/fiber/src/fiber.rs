@@ -465,8 +465,6 @@ impl Fiber {
         flow: &dyn FlowField,
         params: &CloudParams,
     ) -> Result<(), Error> {
-        self.saved.copy_from_slice(&self.states);
-        self.saved_substeps = self.last_substeps;
         let n = self.substeps_for(fiber, dt, params)?;
         let h = dt / n as f64;
         for k in 0..n {
@@ -474,6 +472,12 @@ impl Fiber {
         }
         self.last_substeps = n;
         Ok(())
+    }
+
+    /// Keeps the current state for [`Fiber::rollback`].
+    pub(crate) fn save(&mut self) {
+        self.saved.copy_from_slice(&self.states);
+        self.saved_substeps = self.last_substeps;
     }
 
     pub(crate) fn rollback(&mut self) {

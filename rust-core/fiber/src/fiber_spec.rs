@@ -132,7 +132,7 @@ impl FiberSpec {
         }
         for (l, d) in self.lengths().iter().zip(self.diameters()) {
             let r = l / d;
-            if !(r >= MIN_SEGMENT_ASPECT_RATIO) {
+            if r.is_nan() || r < MIN_SEGMENT_ASPECT_RATIO {
                 return Err(Error::invalid(
                     "fiber.length / (fiber.segments * fiber.diameter)",
                     format!("{r:.4}"),
@@ -161,7 +161,7 @@ impl FiberSpec {
         }
         check_finite_vec("fiber.centre", &self.centre)?;
         check_finite_vec("fiber.direction", &self.direction)?;
-        if !(self.direction.norm() > 0.0) {
+        if self.direction.norm() == 0.0 {
             return Err(Error::invalid(
                 "fiber.direction",
                 "[0, 0, 0]",
@@ -172,7 +172,7 @@ impl FiberSpec {
             check_finite_vec("fiber.bend_plane_normal", n)?;
             let dir = self.direction.normalize();
             let perp = n - dir * n.dot(&dir);
-            if !(perp.norm() > 1e-9 * n.norm()) {
+            if perp.norm() <= 1e-9 * n.norm() {
                 return Err(Error::invalid(
                     "fiber.bend_plane_normal",
                     format!("[{}, {}, {}]", n.x, n.y, n.z),

@@ -225,7 +225,7 @@ impl Fiber {
             let v = work.free_trans[i] + work.mobility_trans[i] * (g_plus - g_minus);
             let w =
                 work.free_rot[i] + work.mobility_rot[i] * ((z * half).cross(&(g_plus + g_minus)));
-            if !(v.iter().all(|c| c.is_finite())) {
+            if !v.iter().all(|c| c.is_finite()) {
                 return Err(Error::NonFinite {
                     fiber,
                     segment: i,
@@ -233,7 +233,7 @@ impl Fiber {
                     quantity: "velocity",
                 });
             }
-            if !(w.iter().all(|c| c.is_finite())) {
+            if !w.iter().all(|c| c.is_finite()) {
                 return Err(Error::NonFinite {
                     fiber,
                     segment: i,
@@ -256,7 +256,7 @@ impl Fiber {
         for j in 0..self.joints.len() {
             let dw =
                 (self.states[j + 1].angular_velocity - self.states[j].angular_velocity).norm() * h;
-            if !(dw <= MAX_JOINT_TURN_PER_STEP) {
+            if dw.is_nan() || dw > MAX_JOINT_TURN_PER_STEP {
                 return Err(Error::Unstable {
                     fiber,
                     joint: j,

@@ -134,8 +134,10 @@ fn length_and_orthonormality_are_conserved_over_1e5_steps() {
 #[test]
 fn results_do_not_depend_on_the_regularisation() {
     let run = |eps: f64| {
-        let mut p = CloudParams::default();
-        p.regularisation = eps;
+        let p = CloudParams {
+            regularisation: eps,
+            ..Default::default()
+        };
         let mut spec = flexible_spec();
         spec.direction = Vec3::new(1.0, 0.4, 0.1);
         spec.constraint = Constraint::Free;

@@ -1,0 +1,98 @@
+//! Bad input is rejected with an error that names the entry.
+
+use fiberfoam_core::*;
+
+fn key_of(e: Error) -> String {
+    match e {
+        Error::InvalidParameter { key, .. } => key,
+        other => panic!("expected an invalid parameter, got {other}"),
+    }
+}
+
+fn add(spec: FiberSpec) -> String {
+    let mut c = Cloud::new(CloudParams::default()).unwrap();
+    key_of(c.add_fiber(&spec).unwrap_err())
+}
+
+#[test]
+fn bad_fibres_name_the_entry() {
+    let base = FiberSpec::straight(10, 1.4e-3, 7.8e-6);
+    let mut s = base.clone();
+    s.segments = 0;
+    assert_eq!(add(s), "fiber.segments");
+    let mut s = base.clone();
+    s.length = -1.0;
+    assert_eq!(add(s), "fiber.length");
+    let mut s = base.clone();
+    s.diameter = f64::NAN;
+    assert_eq!(add(s), "fiber.diameter");
+    let mut s = base.clone();
+    s.segments = 100; // l/d = 1.8 < 2
+    assert!(add(s).contains("fiber.segments"));
+    let mut s = base.clone();
+    s.direction = Vec3::zeros();
+    assert_eq!(add(s), "fiber.direction");
+    let mut s = base.clone();
+    s.centre = Vec3::new(0.0, f64::INFINITY, 0.0);
+    assert_eq!(add(s), "fiber.centre");
+    let mut s = base.clone();
+    s.youngs_modulus = -2e9;
+    assert_eq!(add(s), "fiber.youngs_modulus");
+    let mut s = base.clone();
+    s.shape = EquilibriumShape::Arc { radius: 1e-4 };
+    assert_eq!(add(s), "fiber.curvature_radius");
+    let mut s = base.clone();
+    s.constraint = Constraint::Clamped { segment: 10 };
+    assert_eq!(add(s), "fiber.clamped");
+    let mut s = base;
+    s.bend_plane_normal = Some(Vec3::new(2.0, 0.0, 0.0));
+    assert_eq!(add(s), "fiber.bend_plane_normal");
+}
+
+#[test]
+fn bad_cloud_parameters_name_the_entry() {
+    let check = |f: &dyn Fn(&mut CloudParams), key: &str| {
+        let mut p = CloudParams::default();
+        f(&mut p);
+        let e = Cloud::new(p).err().expect("accepted");
+        let text = e.to_string();
+        assert_eq!(key_of(e), key);
+        assert!(text.contains(key) && text.contains("allowed"), "{text}");
+    };
+    check(&|p| p.fluid.viscosity = -1.0, "fluid.viscosity");
+    check(&|p| p.fluid.viscosity = f64::NAN, "fluid.viscosity");
+    check(&|p| p.fluid.density = -1.0, "fluid.density");
+    check(&|p| p.substepping.safety = 1.5, "substepping.safety");
+    check(
+        &|p| p.substepping.max_substeps = 0,
+        "substepping.max_substeps",
+    );
+    check(
+        &|p| p.physics.drag_coefficient = 0.0,
+        "physics.drag_coefficient",
+    );
+    check(
+        &|p| p.physics.gravity = Some(Vec3::new(f64::NAN, 0.0, 0.0)),
+        "physics.gravity",
+    );
+    check(&|p| p.regularisation = 1.0, "regularisation");
+}
+
+#[test]
+fn bad_time_steps_and_buffers_are_rejected() {
+    let mut c = Cloud::new(CloudParams::default()).unwrap();
+    c.add_fiber(&FiberSpec::straight(4, 1e-3, 1e-5)).unwrap();
+    let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
+    for dt in [0.0, -1.0, f64::NAN] {
+        assert_eq!(key_of(c.step(dt, &flow).unwrap_err()), "dt");
+    }
+    let mut short = vec![0.0; 5];
+    assert!(matches!(
+        c.segment_centres(&mut short),
+        Err(Error::BufferLength { expected: 12, .. })
+    ));
+    assert!(matches!(
+        c.diagnostics(3),
+        Err(Error::FiberIndex { index: 3, count: 1 })
+    ));
+}

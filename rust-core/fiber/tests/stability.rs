@@ -1,0 +1,152 @@
+//! Stiff and badly stepped fibres: sub-stepping keeps them finite, and without it an instability
+//! is reported, never written out.
+
+mod common;
+use common::*;
+use fiberfoam_core::*;
+
+fn stiff_spec() -> FiberSpec {
+    let mut spec = FiberSpec::straight(50, 1.4e-3, 7.8e-6);
+    spec.youngs_modulus = 2e11;
+    spec.direction = Vec3::new(1.0, 1.0, 0.0);
+    spec
+}
+
+#[test]
+fn very_stiff_fibre_in_shear_stays_finite_and_keeps_its_length() {
+    let mut cloud = single(CloudParams::default(), &stiff_spec());
+    let limits = cloud.time_step_limits(0).unwrap();
+    println!("stiff fibre limits: {limits:?}");
+    let flow = AnalyticFlow::Shear { shear_rate: 4.69 };
+    let dt = 2e-6;
+    let mut substeps = 0;
+    for _ in 0..5 {
+        let r = cloud.step(dt, &flow).unwrap();
+        substeps = r.max_substeps;
+    }
+    assert!(substeps > 1, "a stiff fibre must be sub-stepped");
+    let d = cloud.diagnostics(0).unwrap();
+    assert!(d.length_error < 1e-12, "length error {:e}", d.length_error);
+    // At 45 degrees in shear it turns; a rigid fibre barely bends.
+    assert!(d.max_bend_angle < 1e-6, "bend {:e}", d.max_bend_angle);
+    for s in cloud.segments(0).unwrap() {
+        assert!(s
+            .position
+            .iter()
+            .chain(s.angular_velocity.iter())
+            .all(|v| v.is_finite()));
+    }
+    let w = cloud.segments(0).unwrap()[25].angular_velocity.z;
+    assert!(
+        w < 0.0,
+        "the fibre must turn clockwise in this shear, w_z = {w}"
+    );
+}
+
+#[test]
+fn without_substepping_an_unstable_step_is_reported_and_the_state_kept() {
+    let mut p = CloudParams::default();
+    p.substepping.automatic = false;
+    p.physics.twisting = false;
+    let mut spec = stiff_spec();
+    spec.segments = 20;
+    spec.youngs_modulus = 2e9;
+    // Slightly bent, so the bending modes are excited.
+    spec.shape = EquilibriumShape::Arc { radius: 1e-2 };
+    let mut cloud = single(p, &spec);
+    // A second, soft fibre that would step fine: it must be rolled back too.
+    let mut soft = FiberSpec::straight(2, 1e-3, 1e-5);
+    soft.centre = Vec3::new(0.0, 1e-3, 0.0);
+    cloud.add_fiber(&soft).unwrap();
+    let limit = cloud.time_step_limits(0).unwrap().binding();
+    let flow = AnalyticFlow::Shear { shear_rate: 100.0 };
+    // Stable below the limit ...
+    for _ in 0..50 {
+        cloud.step(0.9 * limit, &flow).unwrap();
+    }
+    // ... and reported well above it, within a few steps.
+    let snapshot = |c: &Cloud| -> Vec<Vec<SegmentState>> {
+        (0..2).map(|f| c.segments(f).unwrap().to_vec()).collect()
+    };
+    let mut last_good = snapshot(&cloud);
+    let mut t_good = cloud.time();
+    let mut reported = None;
+    for step in 0..200 {
+        match cloud.step(4.0 * limit, &flow) {
+            Ok(_) => {
+                for f in 0..2 {
+                    for s in cloud.segments(f).unwrap() {
+                        assert!(
+                            s.position.iter().all(|v| v.is_finite()),
+                            "NaN written at step {step}"
+                        );
+                    }
+                }
+                last_good = snapshot(&cloud);
+                t_good = cloud.time();
+            }
+            Err(e) => {
+                reported = Some(e);
+                break;
+            }
+        }
+    }
+    let err = reported.expect("an unstable step was not detected");
+    println!("reported: {err}");
+    assert!(matches!(
+        err,
+        Error::Unstable { fiber: 0, .. } | Error::NonFinite { fiber: 0, .. }
+    ));
+    // The failed call changed nothing: the state is the one after the last good call.
+    assert_eq!(cloud.time(), t_good);
+    assert_eq!(snapshot(&cloud), last_good);
+}
+
+#[test]
+fn a_failed_step_leaves_every_fibre_as_it_was() {
+    // Regression: a failure in one fibre rolled other fibres back by one extra step.
+    let mut p = CloudParams::default();
+    p.substepping.max_substeps = 1000;
+    let mut cloud = Cloud::new(p).unwrap();
+    cloud
+        .add_fiber(&FiberSpec::straight(2, 1e-3, 1e-5))
+        .unwrap();
+    let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
+    cloud.step(1e-3, &flow).unwrap();
+    // A stiff fibre added later cannot take a long step within 1000 sub-steps.
+    cloud.add_fiber(&stiff_spec()).unwrap();
+    let soft_before = cloud.segments(0).unwrap().to_vec();
+    let err = cloud.step(1e-2, &flow).unwrap_err();
+    assert!(
+        matches!(err, Error::TooManySubsteps { fiber: 1, .. }),
+        "{err}"
+    );
+    assert_eq!(cloud.segments(0).unwrap(), &soft_before[..]);
+}
+
+#[test]
+fn derived_limits_scale_as_the_theory_says() {
+    // Without inertia the limit is 2 zeta / k_eff, k_eff = 4 k_b in the interior of a uniform
+    // chain: inversely proportional to the modulus.
+    let mut p = CloudParams::default();
+    p.physics.inertia = false;
+    let mut a = FiberSpec::straight(10, 1e-3, 1e-5);
+    a.youngs_modulus = 1e9;
+    let mut b = a.clone();
+    b.youngs_modulus = 4e9;
+    let la = single(p, &a).time_step_limits(0).unwrap();
+    let lb = single(p, &b).time_step_limits(0).unwrap();
+    assert!((la.bending / lb.bending - 4.0).abs() < 1e-12);
+    assert!((la.twisting / lb.twisting - 4.0).abs() < 1e-12);
+    // Uniform chain: bending limit = zeta / (2 k_b) with zeta = pi eta l^3 Y^C, k_b = E I / l.
+    let l = 1e-4;
+    let c = SpheroidCoefficients::for_cylinder(l / 1e-5);
+    let zeta = std::f64::consts::PI * l.powi(3) * c.yc;
+    let k_b = 1e9 * std::f64::consts::PI * 1e-20 / 64.0 / l;
+    let expected = zeta / (2.0 * k_b);
+    assert!(
+        (la.bending / expected - 1.0).abs() < 1e-12,
+        "{} vs {expected}",
+        la.bending
+    );
+}
