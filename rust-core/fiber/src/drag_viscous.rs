@@ -103,12 +103,7 @@ mod tests {
     fn coefficients_tend_to_one_for_a_sphere() {
         for e in [1e-2, 3e-3] {
             let c = SpheroidCoefficients::from_eccentricity(e);
-            for (name, v) in [
-                ("XA", c.xa),
-                ("YA", c.ya),
-                ("XC", c.xc),
-                ("YC", c.yc),
-            ] {
+            for (name, v) in [("XA", c.xa), ("YA", c.ya), ("XC", c.xc), ("YC", c.yc)] {
                 // The leading corrections are O(e^2) with coefficients below 2 (X^C's is 6/5);
                 // the closed forms' round-off grows as 1e-16 / e^3.
                 assert!(
