@@ -10,6 +10,9 @@ set -euo pipefail
 
 E2E_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 export FIBERFOAM_ROOT="$E2E_ROOT"
+# OpenFOAM's environment (WM_PROJECT_DIR) for foamDictionary and the solvers.
+# shellcheck source=/dev/null
+. "$E2E_ROOT/tools/foam-env.sh"
 
 e2e_init() {
     E2E_NAME="$1"
@@ -25,9 +28,8 @@ e2e_copy_cases() {
     local c
     for c in rigid rigidSimpleFoam; do
         mkdir -p "$E2E_TMP/shearBox/$c"
-        (cd "$src/$c" && tar cf - Allrun Allclean 0.orig constant system \
-            $( [ -d validation ] && echo validation ) \
-            --exclude=polyMesh --exclude=testMode --exclude=output) \
+        (cd "$src/$c" && tar cf - --exclude=polyMesh --exclude=testMode --exclude=output \
+            Allrun Allclean 0.orig constant system $( [ -d validation ] && echo validation )) \
             | (cd "$E2E_TMP/shearBox/$c" && tar xf -)
     done
 }
@@ -48,4 +50,23 @@ e2e_need() {
     for c in "$@"; do
         command -v "$c" >/dev/null 2>&1 || e2e_fail "'$c' not found (tools/install-dependencies.sh)"
     done
+}
+
+# e2e_pvbatch LOG SCRIPT [ARGS...]: xvfb-run -a pvbatch, output to LOG, exit code as
+# pvbatch's. Two xvfb-run started at the same moment can pick the same display; the
+# loser stops with "bad X server connection": that case is retried (3 tries).
+e2e_pvbatch() {
+    local log="$1"
+    shift
+    local try rc=1
+    for try in 1 2 3; do
+        set +e
+        xvfb-run -a pvbatch "$@" > "$log" 2>&1
+        rc=$?
+        set -e
+        [ "$rc" -ne 0 ] && grep -q "bad X server connection" "$log" || break
+        echo "(X display taken by another process: retrying pvbatch)"
+        sleep 2
+    done
+    return "$rc"
 }

@@ -21,17 +21,22 @@ for test in "$here"/test_*.sh; do
     name="$(basename "$test" .sh)"
     case "$name" in *"$pattern"*) ;; *) continue ;; esac
     log="$logs/$name.log"
-    if bash "$test" > "$log" 2>&1; then
+    bash "$test" > "$log" 2>&1
+    rc=$?
+    # The test's own verdict line; a test without one, or whose exit code
+    # disagrees with it, has failed.
+    verdict="$(grep -E "^(PASS|FAIL): ${name#test_}: " "$log" | tail -n 1)"
+    if [ -z "$verdict" ]; then
+        verdict="FAIL: $name: no verdict line, exit code $rc (see $log)"
+        tail -n 20 "$log"
+    elif [ "$rc" -ne 0 ] && [ "${verdict#PASS}" != "$verdict" ]; then
+        verdict="FAIL: $name: exit code $rc after '$verdict' (see $log)"
+    fi
+    if [ "$rc" -eq 0 ] && [ "${verdict#PASS}" != "$verdict" ]; then
         passed=$((passed + 1))
     else
         failed=$((failed + 1))
         failures+=("$name")
-    fi
-    # The test's own verdict line; a test that died without one says so.
-    verdict="$(grep -E '^(PASS|FAIL): ' "$log" | tail -n 1)"
-    if [ -z "$verdict" ]; then
-        verdict="FAIL: $name: no verdict line (see $log)"
-        tail -n 20 "$log"
     fi
     echo "$verdict"
 done

@@ -16,11 +16,9 @@ if ! "$case/Allrun" -test > "$E2E_TMP/Allrun.log" 2>&1; then
 fi
 segments="$(foamDictionary -entry functions.fibers.fiberProperties.segments -value "$case/system/controlDict")"
 length="$(foamDictionary -entry functions.fibers.fiberProperties.length -value "$case/system/controlDict")"
-set +e
-xvfb-run -a pvbatch "$E2E_ROOT/tests/paraview/checkCase.py" --case "$case" --cloud fibers \
-    --segments "$segments" --fibres 1 --length "$length" > "$E2E_TMP/pvbatch.log" 2>&1
-rc=$?
-set -e
+rc=0
+e2e_pvbatch "$E2E_TMP/pvbatch.log" "$E2E_ROOT/tests/paraview/checkCase.py" --case "$case" \
+    --cloud fibers --segments "$segments" --fibres 1 --length "$length" || rc=$?
 cat "$E2E_TMP/pvbatch.log"
 line="$(grep -E '^(PASS|FAIL): ' "$E2E_TMP/pvbatch.log" | tail -n 1)"
 if [ "$rc" -ne 0 ] || [ "${line#PASS}" = "$line" ]; then

@@ -2,6 +2,7 @@
 """Validation of the shear-box case 'rigid': prints PASS/FAIL with the numbers.
 
     validation/validate.py [--test] [--case DIR] [--shear-rate-factor F]
+                           [--standalone-only | --skip-standalone]
 
 1. Coupled against standalone. The fibre of system/fiberCloud is run by the
    standalone runner (`fiberfoam run`, rust-core/cli) in the analytic simple shear
@@ -27,7 +28,9 @@ Also printed: the largest length error and bend angle (rigid: both small).
 
 The standalone runner is `cargo run --release -p fiberfoam-cli --` in the
 repository, or the command in $FIBERFOAM_CLI. Its output goes to
-validation/output/standalone/. Exit code 0 when every check passes.
+validation/output/standalone/. Allrun runs it beside the solver
+(--standalone-only) and then compares (--skip-standalone).
+Exit code 0 when every check passes.
 """
 
 import argparse
@@ -173,6 +176,11 @@ def main():
     parser.add_argument("--case", default=os.path.join(HERE, ".."))
     parser.add_argument("--shear-rate-factor", type=float, default=1.0,
                         help="run the standalone fibre at this multiple of the shear rate")
+    phase = parser.add_mutually_exclusive_group()
+    phase.add_argument("--standalone-only", action="store_true",
+                       help="only run the standalone fibre (Allrun runs it beside the solver)")
+    phase.add_argument("--skip-standalone", action="store_true",
+                       help="use the standalone output of an earlier --standalone-only")
     args = parser.parse_args()
     case = os.path.abspath(args.case)
 
@@ -181,9 +189,23 @@ def main():
     out_dir = os.path.join(case, "validation", "output")
     os.makedirs(out_dir, exist_ok=True)
     scene = os.path.join(out_dir, "scene.toml")
-    with open(scene, "w") as f:
-        f.write(scene_toml(s, rate * args.shear_rate_factor))
-    run_standalone(scene, os.path.join(out_dir, "standalone"))
+    text = scene_toml(s, rate * args.shear_rate_factor)
+    if args.skip_standalone:
+        try:
+            with open(scene) as f:
+                same = f.read() == text
+        except OSError:
+            same = False
+        if not same:
+            fail(f"{scene} is missing or not the scene of this case now:"
+                 " run without --skip-standalone")
+    else:
+        with open(scene, "w") as f:
+            f.write(text)
+        run_standalone(scene, os.path.join(out_dir, "standalone"))
+        if args.standalone_only:
+            print(f"standalone run done: {out_dir}/standalone/fibers.csv")
+            return 0
 
     try:
         _, coupled_all = fiberSeries.coupled_series(case)
