@@ -1,7 +1,7 @@
 //! Bending and twisting torques at the joints (paper Eqs. 20-21), with angles from cross and
 //! dot products so that they stay accurate at the 1e-8 rad a stiff fibre bends by.
 
-use crate::frame::rotation_vector_between;
+use crate::frame::{angle_over_sine, rotation_vector_between};
 use crate::{Mat3, Vec3};
 
 /// Constants of one joint (between segments j and j+1).
@@ -33,7 +33,8 @@ pub(crate) fn twist_angle(rest: &Mat3, frame_next: &Mat3, c: &Vec3) -> f64 {
     let project = |y: Vec3| y - c * c.dot(&y);
     let y = project(frame_next.column(1).into_owned());
     let y_rest = project(rest.column(1).into_owned());
-    y.cross(&y_rest).dot(c).atan2(y.dot(&y_rest))
+    let sine = y.cross(&y_rest).dot(c);
+    sine * angle_over_sine(sine.abs(), y.dot(&y_rest))
 }
 
 /// The unit vector from one centre to the next.

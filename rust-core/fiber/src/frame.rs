@@ -35,14 +35,28 @@ pub(crate) fn rotation_from_vector(phi: &Vec3) -> Mat3 {
 }
 
 /// Gram-Schmidt on (z, x), y = z cross x: removes the round-off drift of repeated rotations.
+#[inline]
 pub(crate) fn orthonormalize(frame: &mut Mat3) {
-    let z = frame.column(2).normalize();
-    let x0 = frame.column(0).into_owned();
-    let x = (x0 - z * z.dot(&x0)).normalize();
-    let y = z.cross(&x);
-    frame.set_column(0, &x);
-    frame.set_column(1, &y);
-    frame.set_column(2, &z);
+    let m = frame.as_slice(); // column-major: x = m[0..3], y = m[3..6], z = m[6..9]
+    let (zx, zy, zz) = (m[6], m[7], m[8]);
+    let zi = 1.0 / (zx * zx + zy * zy + zz * zz).sqrt();
+    let (zx, zy, zz) = (zx * zi, zy * zi, zz * zi);
+    let (xx, xy, xz) = (m[0], m[1], m[2]);
+    let d = xx * zx + xy * zy + xz * zz;
+    let (xx, xy, xz) = (xx - d * zx, xy - d * zy, xz - d * zz);
+    let xi = 1.0 / (xx * xx + xy * xy + xz * xz).sqrt();
+    let (xx, xy, xz) = (xx * xi, xy * xi, xz * xi);
+    *frame = Mat3::new(
+        xx,
+        zy * xz - zz * xy,
+        zx,
+        xy,
+        zz * xx - zx * xz,
+        zy,
+        xz,
+        zx * xy - zy * xx,
+        zz,
+    );
 }
 
 /// A right-handed frame with z along `z` and x as close as possible to `x_hint`.
@@ -65,12 +79,26 @@ pub(crate) fn frame_from_axis(z: &Vec3, x_hint: &Vec3) -> Mat3 {
 /// The angle between unit vectors a and b and the unit axis of the rotation from a to b, as the
 /// rotation vector `angle * axis`. Accurate at tiny angles (a stiff fibre bends by 1e-8 rad),
 /// where arccos of the dot product loses every digit.
+#[inline]
 pub(crate) fn rotation_vector_between(a: &Vec3, b: &Vec3) -> Vec3 {
     let c = a.cross(b);
     let s = c.norm();
     let d = a.dot(b);
-    if s < 1e-300 {
-        return Vec3::zeros();
+    c * angle_over_sine(s, d)
+}
+
+/// `atan2(s, d) / s` for `s = |sin| >= 0`, `d = cos`: the factor that turns a cross product into
+/// a rotation vector. Small angles (the common case) use the series, which avoids atan2 and is
+/// exact to round-off there: atan(t)/t = 1 - t^2/3 + t^4/5 - ..., truncated below 1e-17 for
+/// t < 1e-3.
+#[inline]
+pub(crate) fn angle_over_sine(s: f64, d: f64) -> f64 {
+    if d > 0.0 && s < 1e-3 * d {
+        let t2 = (s / d) * (s / d);
+        (1.0 - t2 / 3.0 + t2 * t2 / 5.0) / d
+    } else if s < 1e-300 {
+        0.0
+    } else {
+        s.atan2(d) / s
     }
-    c * (s.atan2(d) / s)
 }

@@ -1,0 +1,122 @@
+//! Seeded benchmark of the fibre step: prints segment-steps per second.
+//!
+//! `cargo bench -p fiberfoam-core --bench fiber_step` runs
+//! 1. 1000 fibres of 20 segments in shear on one thread and on all threads;
+//! 2. the cost per segment-step for N = 5 ... 200 segments (it must stay flat: the step is O(N));
+//! 3. the cost of each optional term (inertia, inertial drag, twisting, gravity) on and off.
+//!
+//! Each case takes one sub-step per step (dt at the fibres' binding limit times the safety), so
+//! the figures are per segment and sub-step.
+
+use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, InertialDrag, Vec3};
+use std::time::Instant;
+
+/// SplitMix64, for reproducible fibre placements.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn cloud(params: CloudParams, fibers: usize, segments: usize, seed: u64) -> Cloud {
+    let mut rng = Rng(seed);
+    let mut c = Cloud::new(params).unwrap();
+    for _ in 0..fibers {
+        // Segment aspect ratio 10 whatever N, so that every case is a valid, flexible fibre.
+        let d = 1e-5;
+        let mut spec = FiberSpec::straight(segments, 10.0 * d * segments as f64, d);
+        spec.youngs_modulus = 1e9;
+        spec.centre = Vec3::new(rng.next(), rng.next(), rng.next()) * 1e-2;
+        spec.direction = Vec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5);
+        c.add_fiber(&spec).unwrap();
+    }
+    c
+}
+
+/// Nanoseconds per segment-step, and segment-steps per second.
+fn measure(mut c: Cloud, min_segment_steps: f64) -> (f64, f64) {
+    let flow = AnalyticFlow::Shear { shear_rate: 10.0 };
+    let p = *c.params();
+    let dt = (0..c.fiber_count())
+        .map(|f| c.time_step_limits(f).unwrap().binding())
+        .fold(f64::INFINITY, f64::min)
+        .min(1e-3)
+        * p.substepping.safety;
+    let segments = c.active_segment_count() as f64;
+    c.step(dt, &flow).unwrap(); // warm up
+    let steps = (min_segment_steps / segments).ceil().max(3.0) as usize;
+    let start = Instant::now();
+    let mut sub = 0u64;
+    for _ in 0..steps {
+        sub += c.step(dt, &flow).unwrap().total_substeps;
+    }
+    let secs = start.elapsed().as_secs_f64();
+    let seg_steps = sub as f64 / c.fiber_count() as f64 * segments;
+    (secs * 1e9 / seg_steps, seg_steps / secs)
+}
+
+fn main() {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!("fiberfoam-core step benchmark (seeded), {cores} cores available");
+    println!();
+    println!("1000 fibres x 20 segments, simple shear, default physics:");
+    for threads in [1, 0] {
+        let p = CloudParams {
+            threads,
+            ..Default::default()
+        };
+        let (ns, rate) = measure(cloud(p, 1000, 20, 1), 2e7);
+        let label = if threads == 1 {
+            "1 thread".to_string()
+        } else {
+            format!("{cores} threads")
+        };
+        println!("  {label:>10}: {ns:7.1} ns per segment-step, {rate:.3e} segment-steps/s");
+    }
+    println!();
+    println!("cost against segments per fibre (1 thread, 1e7 segment-steps each):");
+    println!("  {:>5} {:>8} {:>16}", "N", "fibres", "ns/segment-step");
+    for n in [5, 10, 20, 50, 100, 200] {
+        let fibers = (20_000 / n).max(1);
+        let (ns, _) = measure(cloud(CloudParams::default(), fibers, n, 2), 1e7);
+        println!("  {n:>5} {fibers:>8} {ns:>16.1}");
+    }
+    println!();
+    println!("cost of each optional term (1000 x 20, 1 thread):");
+    let base = CloudParams {
+        physics: fiberfoam_core::Physics {
+            inertia: false,
+            inertial_drag: InertialDrag::Off,
+            twisting: false,
+            gravity: None,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let (ns0, _) = measure(cloud(base, 1000, 20, 3), 1e7);
+    println!("  {:<28} {ns0:7.1} ns", "all optional terms off");
+    let cases: [(&str, fn(&mut CloudParams)); 5] = [
+        ("inertia on", |p| p.physics.inertia = true),
+        ("inertial drag on", |p| {
+            p.physics.inertial_drag = InertialDrag::On
+        }),
+        ("inertial drag auto", |p| {
+            p.physics.inertial_drag = InertialDrag::Auto
+        }),
+        ("twisting on", |p| p.physics.twisting = true),
+        ("gravity on", |p| {
+            p.physics.gravity = Some(Vec3::new(0.0, -9.81, 0.0))
+        }),
+    ];
+    for (name, set) in cases {
+        let mut p = base;
+        set(&mut p);
+        let (ns, _) = measure(cloud(p, 1000, 20, 3), 1e7);
+        println!("  {name:<28} {ns:7.1} ns ({:+.1} ns)", ns - ns0);
+    }
+}
