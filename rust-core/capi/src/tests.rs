@@ -806,11 +806,10 @@ fn failed_steps_change_nothing() {
 
 /// Too many sub-steps in the stiffer fibre: the step fails as a whole and neither fibre moves.
 ///
-/// Pins a bug of `fiberfoam_core::Cloud::step`: after the first fibre fails, every fibre is
-/// rolled back to the copy saved when it was last advanced, so a fibre the failing step never
-/// reached (the second one here), or an inactive one, loses its previous step.
+/// Regression: `Cloud::step` used to roll every fibre back to the copy saved when it was last
+/// advanced, so a fibre the failing step never reached (the second one here), or an inactive
+/// one, lost its previous step.
 #[test]
-#[ignore = "fiberfoam-core: Cloud::step rolls back fibres the failing step did not advance"]
 fn too_many_substeps_changes_no_fibre() {
     let mut p = cloud_params();
     p.inertia = 0;
