@@ -21,6 +21,8 @@ pub struct Cloud {
     params: CloudParams,
     fibers: Vec<Fiber>,
     active: Vec<bool>,
+    /// Global index of each fibre's first segment in the active-segment order.
+    offsets: Vec<usize>,
     time: f64,
 }
 
@@ -32,6 +34,7 @@ impl Cloud {
             params,
             fibers: Vec::new(),
             active: Vec::new(),
+            offsets: Vec::new(),
             time: 0.0,
         })
     }
@@ -46,6 +49,7 @@ impl Cloud {
         let fiber = Fiber::new(spec, &self.params)?;
         self.fibers.push(fiber);
         self.active.push(true);
+        self.update_offsets();
         Ok(self.fibers.len() - 1)
     }
 
@@ -63,7 +67,19 @@ impl Cloud {
     pub fn deactivate(&mut self, fiber: usize) -> Result<(), Error> {
         self.check_index(fiber)?;
         self.active[fiber] = false;
+        self.update_offsets();
         Ok(())
+    }
+
+    fn update_offsets(&mut self) {
+        self.offsets.clear();
+        let mut k = 0;
+        for (fiber, &active) in self.fibers.iter().zip(&self.active) {
+            self.offsets.push(k);
+            if active {
+                k += fiber.len();
+            }
+        }
     }
 
     /// Segments of the active fibres.
@@ -164,51 +180,38 @@ impl Cloud {
         }
         let time = self.time;
         let params = self.params;
-        // Global index of each fibre's first segment in the active-segment order.
-        let mut offsets = Vec::with_capacity(self.fibers.len());
-        let mut k = 0;
-        for (f, fiber) in self.fibers.iter().enumerate() {
-            offsets.push(k);
-            if self.active[f] {
-                k += fiber.len();
-            }
-        }
         // Every fibre saves its state first, so that a failure anywhere rolls all of them back
         // to the state before this call, whichever fibres the failing thread reached.
         for fiber in &mut self.fibers {
             fiber.save();
         }
-        let active = &self.active;
-        let jobs: Vec<(usize, &mut Fiber)> = self
-            .fibers
-            .iter_mut()
-            .enumerate()
-            .filter(|(f, _)| active[*f])
-            .collect();
         let threads = match params.threads {
             0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
             t => t,
         }
-        .min(jobs.len().max(1));
-        let run = |chunk: Vec<(usize, &mut Fiber)>| -> Result<(), Error> {
-            for (f, fiber) in chunk {
-                fiber.advance(f, offsets[f], dt, time, flow, &params)?;
+        .min(self.fibers.len().max(1));
+        let active = &self.active;
+        let offsets = &self.offsets;
+        // Contiguous chunks of fibres, one per thread; nothing is allocated on one thread.
+        let run = |first: usize, chunk: &mut [Fiber]| -> Result<(), Error> {
+            for (k, fiber) in chunk.iter_mut().enumerate() {
+                let f = first + k;
+                if active[f] {
+                    fiber.advance(f, offsets[f], dt, time, flow, &params)?;
+                }
             }
             Ok(())
         };
         let result = if threads <= 1 {
-            run(jobs)
+            run(0, &mut self.fibers)
         } else {
-            let mut chunks: Vec<Vec<(usize, &mut Fiber)>> =
-                (0..threads).map(|_| Vec::new()).collect();
-            // Round-robin keeps the work balanced when fibres differ in size.
-            for (i, job) in jobs.into_iter().enumerate() {
-                chunks[i % threads].push(job);
-            }
+            let per = self.fibers.len().div_ceil(threads);
             std::thread::scope(|scope| {
-                let handles: Vec<_> = chunks
-                    .into_iter()
-                    .map(|c| scope.spawn(move || run(c)))
+                let handles: Vec<_> = self
+                    .fibers
+                    .chunks_mut(per)
+                    .enumerate()
+                    .map(|(c, chunk)| scope.spawn(move || run(c * per, chunk)))
                     .collect();
                 let mut first = Ok(());
                 for h in handles {

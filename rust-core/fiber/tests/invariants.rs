@@ -193,3 +193,33 @@ fn results_scale_with_the_units() {
         assert!(d < 1e-8, "unit change moved a segment by {d:e} mm");
     }
 }
+
+#[test]
+fn threads_give_the_same_result_as_one() {
+    let run = |threads: usize| {
+        let p = CloudParams {
+            threads,
+            ..Default::default()
+        };
+        let mut c = Cloud::new(p).unwrap();
+        let mut rng = Rng::new(7);
+        for _ in 0..9 {
+            let mut spec = flexible_spec();
+            spec.direction = rng.unit_vector();
+            spec.centre = Vec3::new(rng.uniform(-1e-3, 1e-3), rng.uniform(-1e-3, 1e-3), 0.0);
+            c.add_fiber(&spec).unwrap();
+        }
+        c.deactivate(4).unwrap();
+        let flow = AnalyticFlow::Shear { shear_rate: 5.0 };
+        for _ in 0..50 {
+            c.step(5e-3, &flow).unwrap();
+        }
+        (0..9)
+            .map(|f| c.segments(f).unwrap().to_vec())
+            .collect::<Vec<_>>()
+    };
+    let one = run(1);
+    assert_eq!(one, run(2));
+    assert_eq!(one, run(4));
+    assert_eq!(one, run(0));
+}
