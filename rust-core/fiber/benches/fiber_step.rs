@@ -100,7 +100,8 @@ fn main() {
     };
     let (ns0, _) = measure(cloud(base, 1000, 20, 3), 1e7);
     println!("  {:<28} {ns0:7.1} ns", "all optional terms off");
-    let cases: [(&str, fn(&mut CloudParams)); 5] = [
+    type Switch = fn(&mut CloudParams);
+    let cases: [(&str, Switch); 5] = [
         ("inertia on", |p| p.physics.inertia = true),
         ("inertial drag on", |p| {
             p.physics.inertial_drag = InertialDrag::On
