@@ -5,12 +5,12 @@
 
 Reads the VTK PolyData series the fiberCloud function object writes,
 CASE/VTK/<cloud>/<cloud>.vtp.series (one polyline per fibre), picks N frames
-(default 7) at which the first fibre's end-to-end vector has turned by
-0, 30, 60, ... 180 degrees from its start in the flow-gradient (x-y) plane, and
+(default 7) at which the first fibre's end-to-end vector is at 0, 30, 60, ...
+180 degrees from the flow direction (x) in the flow-gradient (x-y) plane, and
 draws them side by side from left to right like a time series of photographs,
 each labelled with its time. The fibre diameter is exaggerated for visibility.
-Exits non-zero with a message when the series is missing or the fibre never
-turns by 180 degrees (then the frames span the angle it reached).
+Exits non-zero with a message when the series is missing or the fibre turns by
+less than 90 degrees (the frames span the angles the fibre passes through).
 """
 
 import argparse
@@ -74,31 +74,40 @@ def main():
 
     series = read_series(args.case, args.cloud)
 
-    # The turning angle of the first fibre at every write time (unwrapped).
+    # The angle of the first fibre from the flow direction at every write time,
+    # counted in its sense of rotation (clockwise in the x-y plane for this shear),
+    # unwrapped; the start is taken modulo 180 degrees (the fibre has no head).
     angles = []
     previous = None
     turn = 0.0
     for time, path in series:
         reader = XMLPolyDataReader(FileName=[path])
         (x0, y0, _), (x1, y1, _) = first_fibre_points(reader)
-        angle = math.atan2(y1 - y0, x1 - x0)
-        if previous is not None:
+        angle = -math.atan2(y1 - y0, x1 - x0)
+        if previous is None:
+            turn = angle % math.pi
+            if turn > 0.5 * math.pi:
+                turn -= math.pi
+        else:
             step = angle - previous
             step -= 2.0 * math.pi * round(step / (2.0 * math.pi))
             turn += step
         previous = angle
-        angles.append((time, abs(turn), path, reader))
+        angles.append((time, turn, path, reader))
+    first = angles[0][1]
     reached = max(a for _, a, _, _ in angles)
-    if reached < 0.5 * math.pi:
-        fail(f"the fibre turned by {math.degrees(reached):.1f} degrees only")
-    span = min(math.pi, reached)
-    if span < math.pi:
-        print(f"renderFibres.py: the fibre turned by {math.degrees(reached):.1f} degrees only;"
+    if reached - first < 0.5 * math.pi:
+        fail(f"the fibre turned from {math.degrees(first):.1f} to"
+             f" {math.degrees(reached):.1f} degrees only")
+    lo, hi = max(0.0, first), min(math.pi, reached)
+    if hi - lo < math.pi:
+        print(f"renderFibres.py: the fibre is at {math.degrees(first):.1f} degrees from the"
+              f" flow direction at first and turns to {math.degrees(reached):.1f} degrees;"
               " the frames span that", file=sys.stderr)
 
     chosen = []
     for k in range(args.frames):
-        target = span * k / (args.frames - 1)
+        target = lo + (hi - lo) * k / (args.frames - 1)
         best = min(angles, key=lambda a: abs(a[1] - target))
         # Only the first frame reaching the target: the fibre rests aligned for long.
         for a in angles:
@@ -137,7 +146,8 @@ def main():
         label_display.DiffuseColor = [0.0, 0.0, 0.0]
         label_display.Scale = [0.1 * length] * 3
         label_display.Position = [1.3 * length * i - 0.35 * length, -0.7 * length, 0.0]
-        print(f"frame {i}: t = {time:g} s, turned by {math.degrees(turned):.1f} degrees ({path})")
+        print(f"frame {i}: t = {time:g} s, {math.degrees(turned):.1f} degrees from the flow"
+              f" direction ({path})")
 
     title = Text(Text=f"{os.path.basename(os.path.abspath(args.title_case or args.case))}:"
                       " the fibre over half an orbit, x-y plane (flow along +x above"

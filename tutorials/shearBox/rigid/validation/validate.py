@@ -13,9 +13,11 @@
    checks it to round-off), cell-point interpolation and the Gauss gradient of a
    linear field are exact, and the core carries the sampled velocity across a
    step with the sampled gradient (v + L dx), exact for a linear flow. What is
-   left is round-off (expected about 1e-12 of L after thousands of steps on a
-   neutrally stable orbit). A 0.1 % change of the shear rate moves the fibre by
-   about 0.1 L at the flip: 1e-6 separates the two by orders of magnitude
+   left is round-off, amplified at the flip: the time of the flip depends on the
+   tiny angle the fibre has when it leaves the flow direction, so a relative
+   difference of 1e-15 in a step becomes about 1e-9 of L at the flip (seen: 2e-11
+   over 45 s, 2e-9 over 160 s). A 0.1 % change of the shear rate moves the fibre
+   by 0.175 L at the flip: 1e-6 lies orders of magnitude from both
    (--shear-rate-factor 1.001 makes the standalone run differ on purpose; the
    comparison must then FAIL).
 2. Orbit period (full run only). From the times at which the end-to-end x
