@@ -36,7 +36,7 @@ e2e_copy_cases() {
 
 e2e_pass() {
     echo "PASS: $E2E_NAME: $* ($((SECONDS - E2E_START)) s)"
-    rm -rf "$E2E_TMP"
+    rm -rf "$E2E_TMP" || echo "(could not remove all of $E2E_TMP)"
     exit 0
 }
 

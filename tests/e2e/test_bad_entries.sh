@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end test 3: a mistake in the fibre dictionary stops the run with a
-# non-zero exit code and a message that names the entry and the value.
+# non-zero exit code and a message that names the entry and the value. Also: a
+# library that cannot be loaded (OpenFOAM itself only warns and runs on without the
+# function object) stops Allrun.
 . "$(dirname "$0")/common.sh"
 e2e_init bad_entries
 e2e_need pisoFoam simpleFoam blockMesh postProcess foamDictionary python3
@@ -13,6 +15,7 @@ checks=(
     "zero segments|rigid|segments        10;|segments        0;|Entry 'segments' = 0"
     "zero direction vector|rigid|direction   (1 0 0);|direction   (0 0 0);|Entry 'direction'"
     "simpleFoam without fiberDeltaT|rigidSimpleFoam|fiberDeltaT     0.05;||'fiberDeltaT"
+    "library that does not exist|rigid|(\"libfiberFoam.so\")|(\"libnoSuchFiberLibrary.so\")|Unknown function type fiberCloud"
 )
 
 failures=()
@@ -52,4 +55,4 @@ PY
 done
 
 [ "${#failures[@]}" -eq 0 ] || e2e_fail "${failures[*]}"
-e2e_pass "$n bad entries each stopped the run with a message naming the entry"
+e2e_pass "$n bad entries each stopped the run with a message naming the entry (or, for the library, OpenFOAM's warning)"
