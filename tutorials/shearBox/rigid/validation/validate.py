@@ -16,7 +16,7 @@
    left is round-off, amplified at the flip: the time of the flip depends on the
    tiny angle the fibre has when it leaves the flow direction, so a relative
    difference of 1e-15 in a step becomes up to about 1e-9 of L at the flip (seen:
-   1.7e-9, and 1.6e-11 with an earlier build of the runner). A 0.1 % change of the shear rate moves the fibre
+   1.6e-11 to 1.7e-9 with different builds of the core and the runner). A 0.1 % change of the shear rate moves the fibre
    by 0.175 L at the flip: 1e-6 lies orders of magnitude from both
    (--shear-rate-factor 1.001 makes the standalone run differ on purpose; the
    comparison must then FAIL).
