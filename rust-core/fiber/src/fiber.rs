@@ -45,6 +45,12 @@ pub(crate) struct Workspace {
     pub free_trans: Vec<Vec3>,
     pub free_rot: Vec<Vec3>,
     pub system: BlockTridiagonal,
+    /// The implicit twist: per joint the twist angle, the line of centres' projections on the
+    /// two segment axes; per segment the scalar spin system and its solution.
+    pub twist: Vec<f64>,
+    pub twist_axis_prev: Vec<f64>,
+    pub twist_axis_next: Vec<f64>,
+    pub spin: crate::tridiagonal::ScalarTridiagonal,
 }
 
 pub(crate) struct Fiber {
@@ -196,6 +202,10 @@ impl Fiber {
             free_trans: vec![Vec3::zeros(); n],
             free_rot: vec![Vec3::zeros(); n],
             system: BlockTridiagonal::with_rows(rows),
+            twist: vec![0.0; n.saturating_sub(1)],
+            twist_axis_prev: vec![0.0; n.saturating_sub(1)],
+            twist_axis_next: vec![0.0; n.saturating_sub(1)],
+            spin: crate::tridiagonal::ScalarTridiagonal::with_rows(n),
         };
         let total_length = lengths.iter().sum();
         let mut fiber = Fiber {
@@ -343,7 +353,7 @@ impl Fiber {
             &|i| self.props[i].viscous.rot_perp,
             &|i| self.props[i].inertia.perp,
         );
-        let twisting = if params.physics.twisting {
+        let twisting = if params.physics.twisting && !params.physics.implicit_twisting {
             limit(
                 &|j| self.joints[j].k_twist,
                 &|i| self.props[i].viscous.rot_axial,

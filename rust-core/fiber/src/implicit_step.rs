@@ -41,6 +41,7 @@ impl Fiber {
     ) -> Result<(), Error> {
         let n = self.states.len();
         let physics = &params.physics;
+        let implicit_twist = physics.twisting && physics.implicit_twisting && n > 1;
         let eta = params.fluid.viscosity;
         let rho = params.fluid.density;
 
@@ -53,13 +54,27 @@ impl Fiber {
             let joint = &self.joints[j];
             let rest = self.states[j].frame * joint.rest_rotation;
             let next = &self.states[j + 1];
-            let mut t = bend_vector(&rest, &next.frame) * joint.k_bend;
+            let bend = bend_vector(&rest, &next.frame) * joint.k_bend;
+            work.torque[j + 1] += bend;
+            work.torque[j] -= bend;
             if physics.twisting && joint.k_twist > 0.0 {
                 let c = line_of_centres(&self.states[j].position, &next.position);
-                t += c * (joint.k_twist * twist_angle(&rest, &next.frame, &c));
+                let alpha = twist_angle(&rest, &next.frame, &c);
+                let t = c * (joint.k_twist * alpha);
+                if implicit_twist {
+                    // Only the part normal to each segment's axis stays explicit; the axial
+                    // part is solved with the spins below.
+                    let (z0, z1) = (self.states[j].axis(), next.axis());
+                    work.twist[j] = alpha;
+                    work.twist_axis_prev[j] = z0.dot(&c);
+                    work.twist_axis_next[j] = z1.dot(&c);
+                    work.torque[j + 1] += t - z1 * z1.dot(&t);
+                    work.torque[j] -= t - z0 * z0.dot(&t);
+                } else {
+                    work.torque[j + 1] += t;
+                    work.torque[j] -= t;
+                }
             }
-            work.torque[j + 1] += t;
-            work.torque[j] -= t;
         }
 
         // 2. Per segment: the mobilities and the free (unconstrained) velocities.
@@ -74,6 +89,14 @@ impl Fiber {
                 work.end_compliance[i] = Mat3::zeros();
                 work.free_trans[i] = Vec3::zeros();
                 work.free_rot[i] = Vec3::zeros();
+                if implicit_twist {
+                    // A clamped segment does not spin: the row s_i = 0.
+                    let spin = &mut work.spin;
+                    spin.diag[i] = 1.0;
+                    spin.rhs[i] = 0.0;
+                    spin.lower[i] = 0.0;
+                    spin.upper[i] = 0.0;
+                }
                 continue;
             }
             let sample = flow.sample(
@@ -144,6 +167,22 @@ impl Fiber {
                 mob_t = axisymmetric_inverse(trans_perp, trans_axial, &z);
                 mob_r = axisymmetric_inverse(rot_perp, rot_axial, &z);
             }
+            if implicit_twist {
+                // Spin about the axis: (I_a/h + C_a) s = I_a/h s_old + C_a Omega.z + z.torque,
+                // plus the implicit twist of the joints (assembled below).
+                let i_h = if physics.inertia {
+                    p.inertia.axial / h
+                } else {
+                    0.0
+                };
+                let spin = &mut work.spin;
+                spin.diag[i] = i_h + rot_axial;
+                spin.rhs[i] = i_h * st.angular_velocity.dot(&z)
+                    + rot_axial * vorticity_half.dot(&z)
+                    + work.torque[i].dot(&z);
+                spin.lower[i] = 0.0;
+                spin.upper[i] = 0.0;
+            }
             work.mobility_trans[i] = mob_t;
             work.mobility_rot[i] = mob_r;
             // K_i = -(l/2)^2 [z]x M_r^-1 [z]x: how a force at an end moves that end by rotation.
@@ -211,6 +250,40 @@ impl Fiber {
             }
         };
 
+        // 3b. The spins about the axes with the twisting torque implicit: the twist of joint j
+        // after the step is alpha_j + h (a_j s_j - b_j s_{j+1}), a = z_j.c, b = z_{j+1}.c.
+        if implicit_twist {
+            let spin = &mut work.spin;
+            for j in 0..self.joints.len() {
+                let k = self.joints[j].k_twist;
+                if k <= 0.0 {
+                    continue;
+                }
+                let a = work.twist_axis_prev[j];
+                let b = work.twist_axis_next[j];
+                let alpha = work.twist[j];
+                // Segment j feels -k alpha_new a, segment j+1 feels +k alpha_new b.
+                if !self.props[j].clamped {
+                    spin.diag[j] += h * k * a * a;
+                    spin.upper[j] -= h * k * a * b;
+                    spin.rhs[j] -= k * a * alpha;
+                }
+                if !self.props[j + 1].clamped {
+                    spin.diag[j + 1] += h * k * b * b;
+                    spin.lower[j + 1] -= h * k * a * b;
+                    spin.rhs[j + 1] += k * b * alpha;
+                }
+            }
+            if !spin.solve(n) {
+                return Err(Error::NonFinite {
+                    fiber,
+                    segment: 0,
+                    time,
+                    quantity: "spin (singular twist system)",
+                });
+            }
+        }
+
         // 4. Velocities, then positions and frames.
         for i in 0..n {
             if self.props[i].clamped {
@@ -223,8 +296,11 @@ impl Fiber {
             let z = self.states[i].axis();
             let half = self.props[i].half;
             let v = work.free_trans[i] + work.mobility_trans[i] * (g_plus - g_minus);
-            let w =
+            let mut w =
                 work.free_rot[i] + work.mobility_rot[i] * ((z * half).cross(&(g_plus + g_minus)));
+            if implicit_twist {
+                w += z * (work.spin.solution[i] - w.dot(&z));
+            }
             if !v.iter().all(|c| c.is_finite()) {
                 return Err(Error::NonFinite {
                     fiber,

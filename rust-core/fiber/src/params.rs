@@ -51,6 +51,14 @@ pub struct Physics {
     /// Twisting torques about the joints (Eq. 21). Default on. Off leaves the spin of each
     /// segment about its axis to the fluid alone (and lifts the twisting time-step limit).
     pub twisting: bool,
+    /// Treat the twisting torque implicitly in the segments' spin about their axes. Default on.
+    /// The explicit torque of the paper limits the time step to about `pi eta l^3 X^C / k_t`
+    /// (the small axial rotational drag against the twisting stiffness), 40 times below the
+    /// bending limit for the paper's fibres. The spin about the axis does not enter the
+    /// connectivity system (a joint force has no torque about the segment's own axis), so the
+    /// implicit twist costs one scalar tridiagonal solve per fibre and lifts that limit.
+    /// Off: the paper's explicit torque, with [`crate::TimeStepLimits::twisting`] binding.
+    pub implicit_twisting: bool,
     /// Gravitational acceleration, m/s2, with buoyancy from the fluid density. Default none: the
     /// paper's equations have no body force.
     pub gravity: Option<Vec3>,
@@ -64,6 +72,7 @@ impl Default for Physics {
             drag_coefficient: 1.0,
             auto_reynolds: 0.1,
             twisting: true,
+            implicit_twisting: true,
             gravity: None,
         }
     }

@@ -5,7 +5,8 @@
 pub struct TimeStepLimits {
     /// Explicit bending torque against the implicit rotational drag and inertia.
     pub bending: f64,
-    /// Explicit twisting torque against the axial rotational drag and inertia.
+    /// Explicit twisting torque against the axial rotational drag and inertia. Infinite with
+    /// [`crate::Physics::implicit_twisting`] (the default), which has no such limit.
     pub twisting: f64,
     /// Paper Eq. 32, m/(eta l): the relaxation time of segment velocity. With implicit drag this
     /// is an accuracy scale for inertial transients, not a stability limit.

@@ -72,3 +72,53 @@ impl BlockTridiagonal {
         true
     }
 }
+
+/// A scalar tridiagonal system `lower_k x_{k-1} + diag_k x_k + upper_k x_{k+1} = rhs_k`.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ScalarTridiagonal {
+    pub lower: Vec<f64>,
+    pub diag: Vec<f64>,
+    pub upper: Vec<f64>,
+    pub rhs: Vec<f64>,
+    c_prime: Vec<f64>,
+    pub solution: Vec<f64>,
+}
+
+impl ScalarTridiagonal {
+    pub(crate) fn with_rows(n: usize) -> Self {
+        ScalarTridiagonal {
+            lower: vec![0.0; n],
+            diag: vec![0.0; n],
+            upper: vec![0.0; n],
+            rhs: vec![0.0; n],
+            c_prime: vec![0.0; n],
+            solution: vec![0.0; n],
+        }
+    }
+
+    /// Thomas' algorithm on the first `n` rows; the systems solved here are diagonally
+    /// dominant, so no pivoting is needed. Returns false on a zero pivot.
+    pub(crate) fn solve(&mut self, n: usize) -> bool {
+        if n == 0 {
+            return true;
+        }
+        let mut den = self.diag[0];
+        if den == 0.0 {
+            return false;
+        }
+        self.c_prime[0] = self.upper[0] / den;
+        self.solution[0] = self.rhs[0] / den;
+        for k in 1..n {
+            den = self.diag[k] - self.lower[k] * self.c_prime[k - 1];
+            if den == 0.0 {
+                return false;
+            }
+            self.c_prime[k] = self.upper[k] / den;
+            self.solution[k] = (self.rhs[k] - self.lower[k] * self.solution[k - 1]) / den;
+        }
+        for k in (0..n - 1).rev() {
+            self.solution[k] -= self.c_prime[k] * self.solution[k + 1];
+        }
+        true
+    }
+}

@@ -130,6 +130,7 @@ fn derived_limits_scale_as_the_theory_says() {
     // chain: inversely proportional to the modulus.
     let mut p = CloudParams::default();
     p.physics.inertia = false;
+    p.physics.implicit_twisting = false;
     let mut a = FiberSpec::straight(10, 1e-3, 1e-5);
     a.youngs_modulus = 1e9;
     let mut b = a.clone();
@@ -149,4 +150,70 @@ fn derived_limits_scale_as_the_theory_says() {
         "{} vs {expected}",
         la.bending
     );
+}
+
+/// A fibre whose segments are turned about their axes relaxes its twist in a fluid at rest.
+fn twisted_relaxation(implicit: bool, dt: f64, t_end: f64) -> Vec<SegmentState> {
+    let mut p = CloudParams::default();
+    p.physics.implicit_twisting = implicit;
+    p.physics.inertia = false;
+    let mut spec = FiberSpec::straight(6, 1.2e-3, 2e-5);
+    spec.youngs_modulus = 1e8;
+    spec.shape = EquilibriumShape::Arc { radius: 3e-3 };
+    let mut cloud = single(p, &spec);
+    let mut states = cloud.segments(0).unwrap().to_vec();
+    for (i, s) in states.iter_mut().enumerate() {
+        let z = s.axis();
+        let turn = nalgebra::Rotation3::from_axis_angle(
+            &nalgebra::Unit::new_normalize(z),
+            if i % 2 == 0 { 0.05 } else { -0.05 },
+        );
+        s.frame = turn.into_inner() * s.frame;
+    }
+    cloud.restore_fiber(0, &states).unwrap();
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    let steps = (t_end / dt).round() as usize;
+    let initial = cloud.diagnostics(0).unwrap().max_twist_angle;
+    assert!(initial > 0.09);
+    for _ in 0..steps {
+        cloud.step(dt, &flow).unwrap();
+    }
+    cloud.segments(0).unwrap().to_vec()
+}
+
+#[test]
+fn implicit_twist_relaxes_like_the_explicit_one_at_far_larger_steps() {
+    let mut p = CloudParams::default();
+    p.physics.inertia = false;
+    p.physics.implicit_twisting = false;
+    let mut spec = FiberSpec::straight(6, 1.2e-3, 2e-5);
+    spec.youngs_modulus = 1e8;
+    let limits = single(p, &spec).time_step_limits(0).unwrap();
+    assert!(limits.twisting < limits.bending);
+    // The twist relaxes on the scale of the explicit limit: compare mid-way and at the end.
+    println!("limits: {limits:?}");
+    for t_end in [40.0 * limits.twisting, 400.0 * limits.twisting] {
+        let explicit = twisted_relaxation(false, 0.2 * limits.twisting, t_end);
+        // Implicit: twice the explicit twisting limit and more, within the bending limit.
+        let dt = (t_end / 20.0).min(0.5 * limits.bending);
+        println!(
+            "implicit step {:.1} x the explicit twisting limit",
+            dt / limits.twisting
+        );
+        assert!(dt >= 2.0 * limits.twisting);
+        let implicit = twisted_relaxation(true, dt, t_end);
+        let mut worst = 0.0f64;
+        for (a, b) in explicit.iter().zip(&implicit) {
+            worst = worst.max((a.frame - b.frame).abs().max());
+        }
+        println!("t = {t_end:.2e} s: largest frame difference {worst:.2e}");
+        // First-order schemes at different steps: agreement to a few per cent of the 0.05 rad
+        // initial twist mid-way, and to round-off once relaxed.
+        assert!(
+            worst < 5e-3,
+            "implicit and explicit twist differ by {worst}"
+        );
+    }
 }
