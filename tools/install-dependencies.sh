@@ -150,12 +150,18 @@ step_cmake() {
 }
 
 step_paraview() {
-    if command -v pvbatch >/dev/null 2>&1 && command -v xvfb-run >/dev/null 2>&1; then
-        say "paraview: present (pvbatch, xvfb-run)"
+    # pvbatch alone is not enough: without python3-paraview it cannot import paraview.simple.
+    local pkgs=(paraview python3-paraview xvfb xauth) missing=() p
+    for p in "${pkgs[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    if [ "${#missing[@]}" -eq 0 ] && command -v pvbatch >/dev/null 2>&1 \
+        && command -v xvfb-run >/dev/null 2>&1; then
+        say "paraview: present (pvbatch with paraview.simple, xvfb-run)"
         return
     fi
-    say "paraview: installing ParaView, its Python and a virtual X server (about 440 MB)"
-    apt_install paraview python3-paraview xvfb xauth
+    say "paraview: installing ${missing[*]:-paraview} (ParaView, its Python and a virtual X server; about 440 MB)"
+    apt_install "${missing[@]:-paraview}"
     command -v pvbatch >/dev/null 2>&1 || fail "paraview: installed, but pvbatch is still missing"
 }
 
