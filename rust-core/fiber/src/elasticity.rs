@@ -14,6 +14,8 @@ pub(crate) struct Joint {
     pub k_twist: f64,
     /// Equilibrium frame of segment j+1 relative to segment j's frame.
     pub rest_rotation: Mat3,
+    /// The rest rotation is the identity (a straight, untwisted joint): skip the product.
+    pub straight: bool,
 }
 
 /// The bend of joint j: the rotation vector that takes segment j+1's axis to its equilibrium

@@ -131,6 +131,7 @@ impl Fiber {
                     k_bend,
                     k_twist,
                     rest_rotation: joint_rotation(angles[j].0, angles[j].1),
+                    straight: angles[j] == (0.0, 0.0),
                 }
             })
             .collect();

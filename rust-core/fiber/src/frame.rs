@@ -20,20 +20,6 @@ pub(crate) fn joint_rotation(twist: f64, bend: f64) -> Mat3 {
     rot_z(twist) * rot_y(bend)
 }
 
-/// Rotation by the rotation vector `phi` (axis * angle), Rodrigues' formula; exact for any
-/// angle and orthonormal to round-off.
-pub(crate) fn rotation_from_vector(phi: &Vec3) -> Mat3 {
-    let theta2 = phi.norm_squared();
-    let k = phi.cross_matrix();
-    if theta2 < 1e-16 {
-        // Series to second order; the error is below round-off at these angles.
-        return Mat3::identity() + k + k * k * 0.5;
-    }
-    let theta = theta2.sqrt();
-    let (s, c) = theta.sin_cos();
-    Mat3::identity() + k * (s / theta) + k * k * ((1.0 - c) / theta2)
-}
-
 /// Gram-Schmidt on (z, x), y = z cross x: removes the round-off drift of repeated rotations.
 #[inline]
 pub(crate) fn orthonormalize(frame: &mut Mat3) {
@@ -101,4 +87,28 @@ pub(crate) fn angle_over_sine(s: f64, d: f64) -> f64 {
     } else {
         s.atan2(d) / s
     }
+}
+
+/// Rotates the frame by the rotation vector `phi` (axis * angle) with Rodrigues' formula applied
+/// to its x and z axes (y follows from them in [`orthonormalize`]), then re-orthonormalises.
+#[inline]
+pub(crate) fn rotate_frame(frame: &mut Mat3, phi: &Vec3) {
+    let theta2 = phi.norm_squared();
+    // v' = v + a (phi x v) + b phi x (phi x v), a = sin(t)/t, b = (1 - cos(t))/t^2.
+    let (a, b) = if theta2 < 1e-16 {
+        (1.0 - theta2 / 6.0, 0.5 - theta2 / 24.0)
+    } else {
+        let theta = theta2.sqrt();
+        let (s, c) = theta.sin_cos();
+        (s / theta, (1.0 - c) / theta2)
+    };
+    let turn = |v: Vec3| {
+        let pv = phi.cross(&v);
+        v + pv * a + phi.cross(&pv) * b
+    };
+    let x = turn(frame.column(0).into_owned());
+    let z = turn(frame.column(2).into_owned());
+    frame.set_column(0, &x);
+    frame.set_column(2, &z);
+    orthonormalize(frame);
 }

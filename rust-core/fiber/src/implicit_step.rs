@@ -15,8 +15,7 @@ use crate::drag_inertial::{cross_flow_speed, InertialResistance};
 use crate::drag_viscous::axisymmetric;
 use crate::elasticity::{bend_vector, line_of_centres, twist_angle};
 use crate::fiber::{Anchor, Fiber};
-use crate::frame::{orthonormalize, rotation_from_vector};
-use crate::inertia::inertia_rate;
+use crate::frame::rotate_frame;
 use crate::{CloudParams, Error, FlowField, InertialDrag, Mat3, SegmentRef, Vec3};
 
 /// A joint that turns by more than this in one sub-step signals an unstable step.
@@ -26,6 +25,30 @@ const MAX_JOINT_TURN_PER_STEP: f64 = 0.5;
 #[inline]
 fn axisymmetric_inverse(perp: f64, axial: f64, z: &Vec3) -> Mat3 {
     axisymmetric(1.0 / perp, 1.0 / axial, z)
+}
+
+/// The inverse M_r^-1 of the rotational matrix `alpha (I - zz) + beta zz + gamma (q z^T + z q^T)`
+/// (q normal to z) and the end compliance `K = -half^2 [z]x M_r^-1 [z]x`, in closed form: in the
+/// basis (z, q, z x q) the matrix is block diagonal.
+#[inline]
+fn rotational_mobility(
+    alpha: f64,
+    beta: f64,
+    gamma: f64,
+    z: &Vec3,
+    q: &Vec3,
+    half: f64,
+) -> (Mat3, Mat3) {
+    let det = alpha * beta - gamma * gamma * q.norm_squared();
+    let zz = z * z.transpose();
+    let qq = q * q.transpose();
+    let zq = z * q.transpose();
+    let perp = Mat3::identity() - zz;
+    let g2 = gamma * gamma / (alpha * det);
+    let mobility =
+        perp / alpha + zz * (alpha / det) - (zq + zq.transpose()) * (gamma / det) + qq * g2;
+    let end_compliance = (perp * (beta / det) - qq * g2) * (half * half);
+    (mobility, end_compliance)
 }
 
 impl Fiber {
@@ -52,7 +75,11 @@ impl Fiber {
         }
         for j in 0..self.joints.len() {
             let joint = &self.joints[j];
-            let rest = self.states[j].frame * joint.rest_rotation;
+            let rest = if joint.straight {
+                self.states[j].frame
+            } else {
+                self.states[j].frame * joint.rest_rotation
+            };
             let next = &self.states[j + 1];
             let bend = bend_vector(&rest, &next.frame) * joint.k_bend;
             work.torque[j + 1] += bend;
@@ -82,7 +109,6 @@ impl Fiber {
             let p = &self.props[i];
             let st = &self.states[i];
             let z = st.axis();
-            let zx = z.cross_matrix();
             if p.clamped {
                 work.mobility_trans[i] = Mat3::zeros();
                 work.mobility_rot[i] = Mat3::zeros();
@@ -142,31 +168,38 @@ impl Fiber {
             }
             let trans_axial = p.viscous.trans_axial;
             let rot_axial = p.viscous.rot_axial;
-            let resistance_trans = axisymmetric(trans_perp, trans_axial, &z);
-            let resistance_rot = axisymmetric(rot_perp, rot_axial, &z);
+            // `perp (I - zz) + axial zz` applied to v, without forming the matrix.
+            let axi = |perp: f64, axial: f64, v: &Vec3| v * perp + z * ((axial - perp) * z.dot(v));
 
             // Translation: (m/h + A) v = m/h v_old + A u + F_body + G_{i+1} - G_i.
-            let mut force = resistance_trans * u;
-            let (mob_t, mob_r, mut torque);
-            torque = resistance_rot * vorticity_half
+            let mut force = axi(trans_perp, trans_axial, &u);
+            let mut torque = axi(rot_perp, rot_axial, &vorticity_half)
                 + strain_coupling * z.cross(&(strain * z))
                 + work.torque[i];
             if let Some(g) = &physics.gravity {
                 force += g * p.buoyant_mass;
             }
-            if physics.inertia {
+            // Rotation: (dI/dt + I/h + C) w = I/h w_old + C Omega + H:E + torques, with
+            // dI/dt = (I_a - I_p)(q z^T + z q^T), q = w_old x z (see inertia::inertia_rate).
+            // In the basis (z, q, z x q) this matrix is block diagonal, which gives its inverse
+            // M_r^-1 and the end compliance K = -(l/2)^2 [z]x M_r^-1 [z]x in closed form.
+            let (m_h, alpha, beta, gamma, q) = if physics.inertia {
                 let m_h = p.inertia.mass / h;
+                let (ip, ia) = (p.inertia.perp / h, p.inertia.axial / h);
                 force += st.velocity * m_h;
-                mob_t = axisymmetric_inverse(trans_perp + m_h, trans_axial + m_h, &z);
-                // Rotation: (dI/dt + I/h + C) w = I/h w_old + C Omega + H:E + torques.
-                let inertia = p.inertia.tensor(&z);
-                torque += inertia * st.angular_velocity / h;
-                let m = inertia_rate(&inertia, &st.angular_velocity) + inertia / h + resistance_rot;
-                mob_r = m.try_inverse().unwrap_or_else(Mat3::zeros);
+                torque += axi(ip, ia, &st.angular_velocity);
+                (
+                    m_h,
+                    rot_perp + ip,
+                    rot_axial + ia,
+                    p.inertia.axial - p.inertia.perp,
+                    st.angular_velocity.cross(&z),
+                )
             } else {
-                mob_t = axisymmetric_inverse(trans_perp, trans_axial, &z);
-                mob_r = axisymmetric_inverse(rot_perp, rot_axial, &z);
-            }
+                (0.0, rot_perp, rot_axial, 0.0, Vec3::zeros())
+            };
+            let mob_t = axisymmetric_inverse(trans_perp + m_h, trans_axial + m_h, &z);
+            let (mob_r, end_compliance) = rotational_mobility(alpha, beta, gamma, &z, &q, p.half);
             if implicit_twist {
                 // Spin about the axis: (I_a/h + C_a) s = I_a/h s_old + C_a Omega.z + z.torque,
                 // plus the implicit twist of the joints (assembled below).
@@ -185,8 +218,8 @@ impl Fiber {
             }
             work.mobility_trans[i] = mob_t;
             work.mobility_rot[i] = mob_r;
-            // K_i = -(l/2)^2 [z]x M_r^-1 [z]x: how a force at an end moves that end by rotation.
-            work.end_compliance[i] = -(p.half * p.half) * (zx * mob_r * zx);
+            // K_i: how a force at an end moves that end by rotation.
+            work.end_compliance[i] = end_compliance;
             work.free_trans[i] = mob_t * force;
             work.free_rot[i] = mob_r * torque;
         }
@@ -321,8 +354,7 @@ impl Fiber {
             st.velocity = v;
             st.angular_velocity = w;
             st.position += v * h;
-            st.frame = rotation_from_vector(&(w * h)) * st.frame;
-            orthonormalize(&mut st.frame);
+            rotate_frame(&mut st.frame, &(w * h));
         }
 
         // 5. Position correction: close every joint exactly from the anchor.
@@ -353,5 +385,34 @@ impl Fiber {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::inertia::{inertia_rate, SegmentInertia};
+
+    #[test]
+    fn closed_form_rotational_mobility_matches_the_general_inverse() {
+        let m = SegmentInertia::cylinder(1380.0, 1e-3, 1e-4);
+        let z = Vec3::new(0.2, -0.6, 0.7).normalize();
+        let w = Vec3::new(3.0, -1.0, 2.0);
+        let (h, c_perp, c_axial, half) = (1e-6, 2e-12, 3e-14, 5e-4);
+        let general =
+            inertia_rate(&m, &z, &w) + m.tensor(&z) / h + axisymmetric(c_perp, c_axial, &z);
+        let inverse = general.try_inverse().unwrap();
+        let zx = z.cross_matrix();
+        let k = -(half * half) * (zx * inverse * zx);
+        let (mob, kc) = rotational_mobility(
+            c_perp + m.perp / h,
+            c_axial + m.axial / h,
+            m.axial - m.perp,
+            &z,
+            &w.cross(&z),
+            half,
+        );
+        assert!((mob - inverse).abs().max() < 1e-10 * inverse.abs().max());
+        assert!((kc - k).abs().max() < 1e-10 * k.abs().max());
     }
 }

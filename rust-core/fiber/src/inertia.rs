@@ -1,5 +1,6 @@
 //! Mass and rotational inertia of a solid cylindrical segment (paper Eqs. 22-24).
 
+#[cfg(test)]
 use crate::{Mat3, Vec3};
 
 /// Mass properties of one segment.
@@ -26,16 +27,35 @@ impl SegmentInertia {
     }
 
     /// The inertia tensor in the global frame for a segment along `z`.
-    #[inline]
+    #[cfg(test)]
     pub(crate) fn tensor(&self, z: &Vec3) -> Mat3 {
         crate::drag_viscous::axisymmetric(self.perp, self.axial, z)
     }
 }
 
-/// Time derivative of a body-fixed inertia tensor rotating at `omega`:
-/// dI/dt = [omega]x I - I [omega]x (paper Eq. 23).
-#[inline]
-pub(crate) fn inertia_rate(inertia: &Mat3, omega: &Vec3) -> Mat3 {
-    let w = omega.cross_matrix();
-    w * inertia - inertia * w
+/// Time derivative of the inertia tensor of a segment along `z` rotating at `omega`
+/// (paper Eq. 23): dI/dt = [omega]x I - I [omega]x, which for the axisymmetric
+/// I = I_perp (1 - zz) + I_axial zz is (I_axial - I_perp) (u z^T + z u^T), u = omega x z.
+#[cfg(test)]
+pub(crate) fn inertia_rate(inertia: &SegmentInertia, z: &Vec3, omega: &Vec3) -> Mat3 {
+    let u = omega.cross(z);
+    let uz = u * z.transpose();
+    (uz + uz.transpose()) * (inertia.axial - inertia.perp)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inertia_rate_is_the_commutator() {
+        let m = SegmentInertia::cylinder(1380.0, 1e-3, 1e-4);
+        let z = Vec3::new(0.3, -0.5, 0.8).normalize();
+        let w = Vec3::new(1.0, 2.0, -0.7);
+        let i = m.tensor(&z);
+        let k = w.cross_matrix();
+        let expected = k * i - i * k;
+        let got = inertia_rate(&m, &z, &w);
+        assert!((expected - got).abs().max() < 1e-12 * expected.abs().max());
+    }
 }
