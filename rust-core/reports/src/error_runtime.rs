@@ -1,0 +1,760 @@
+//! Report `error-vs-runtime`: how much accuracy a second of CPU time buys, for (a) the rigid
+//! fibre's Jeffery period, (b) a springy fibre's shape after a fixed strain, (c) the two-segment
+//! pendulum. Sweeps of the time step and of the number of segments.
+
+use crate::svg::{Plot, Series, Style};
+use crate::util::*;
+use fiberfoam_core::{
+    cox_equivalent_aspect_ratio, AnalyticFlow, CloudParams, Constraint, EquilibriumShape, Error,
+    FiberSpec, Vec3,
+};
+use std::f64::consts::{PI, TAU};
+
+/// One run of a sweep.
+#[derive(Clone, Debug)]
+pub struct Point {
+    pub segments: usize,
+    /// The time step actually integrated with (requested step / sub-steps), s.
+    pub dt: f64,
+    pub cpu: f64,
+    pub wall: f64,
+    pub substeps: u64,
+    /// What was measured: a period (s) or a shape (unused, 0).
+    pub value: f64,
+    /// Relative error against the stated reference.
+    pub error: f64,
+}
+
+/// The rigid fibre's period as N segments, one time-step sweep.
+#[derive(Clone, Debug)]
+pub struct PeriodSweep {
+    pub segments: usize,
+    pub points: Vec<Point>,
+    /// Richardson extrapolation of the two finest runs with the observed order, s.
+    pub richardson: f64,
+    /// Observed order of convergence from the three finest runs.
+    pub observed_order: f64,
+    pub jeffery_cox: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct Data {
+    pub quick: bool,
+    /// (a) one segment, against Jeffery + Cox.
+    pub one_segment: Vec<Point>,
+    pub one_segment_jeffery: f64,
+    /// (a) N segments, against the model's Richardson-extrapolated period.
+    pub n_segments: Vec<PeriodSweep>,
+    /// (b) time-step sweeps at fixed N, against the finest step of the same N.
+    pub shape_dt: Vec<(usize, Vec<Point>)>,
+    /// (b) segment sweep at the automatic step, against the largest N.
+    pub shape_n: Vec<Point>,
+    pub shape_reference_n: usize,
+    /// Largest joint bend angle at the end of the finest shape run, rad.
+    pub shape_max_bend: f64,
+    /// (c) pendulum time-step sweep against the exact period.
+    pub pendulum: PendulumSweep,
+}
+
+// The paper's fibres (Table 1) and shear rates (the printed eta * gamma_dot scaled by 0.01,
+// see docs/README.md), eta = 1 Pa s.
+pub const RIGID_LENGTH: f64 = 1.4e-3;
+pub const SPRINGY_LENGTH: f64 = 2.42e-3;
+pub const DIAMETER: f64 = 7.8e-6;
+pub const RIGID_SHEAR: f64 = 4.69;
+pub const SPRINGY_SHEAR: f64 = 4.45;
+/// Strain after which the springy fibre's shape is compared.
+pub const SHAPE_STRAIN: f64 = 6.0;
+/// Start angle of the springy fibre, from the flow direction (into the compressional quadrant).
+pub const SHAPE_START_ANGLE: f64 = -PI / 8.0;
+
+fn planar_params() -> CloudParams {
+    let mut p = CloudParams::default();
+    p.physics.twisting = false; // planar motion never twists
+    p
+}
+
+fn rigid_spec(n: usize) -> FiberSpec {
+    FiberSpec::straight(n, RIGID_LENGTH, DIAMETER)
+}
+
+/// (a) The one-segment fibre against Jeffery + Cox.
+pub fn one_segment_sweep(levels: usize) -> Result<(Vec<Point>, f64), Error> {
+    let expected = jeffery_period(
+        cox_equivalent_aspect_ratio(RIGID_LENGTH / DIAMETER),
+        RIGID_SHEAR,
+    );
+    let mut out = Vec::new();
+    for k in 0..levels {
+        // At most 0.2 rad per step in the flip (angular speed up to gamma_dot).
+        let dt = 0.2 / RIGID_SHEAR / 2f64.powi(k as i32);
+        let mut cloud = single(planar_params(), &rigid_spec(1))?;
+        let r = run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)?;
+        let t = r.period.unwrap_or(f64::NAN);
+        out.push(Point {
+            segments: 1,
+            dt: r.effective_dt,
+            cpu: r.cpu,
+            wall: r.wall,
+            substeps: r.substeps,
+            value: t,
+            error: (t - expected).abs() / expected,
+        });
+    }
+    Ok((out, expected))
+}
+
+/// (a) The paper's rigid fibre as `n` segments: time-step sweep from the automatic sub-step
+/// (half the binding limit) down by factors of 2.
+pub fn n_segment_sweep(n: usize, levels: usize) -> Result<PeriodSweep, Error> {
+    let expected = jeffery_period(
+        cox_equivalent_aspect_ratio(RIGID_LENGTH / DIAMETER),
+        RIGID_SHEAR,
+    );
+    let probe = single(planar_params(), &rigid_spec(n))?;
+    let h0 = 0.5 * probe.time_step_limits(0)?.binding();
+    let mut points = Vec::new();
+    for k in 0..levels {
+        let dt = h0.min(0.2 / RIGID_SHEAR) / 2f64.powi(k as i32);
+        let mut cloud = single(planar_params(), &rigid_spec(n))?;
+        let r = run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)?;
+        points.push(Point {
+            segments: n,
+            dt: r.effective_dt,
+            cpu: r.cpu,
+            wall: r.wall,
+            substeps: r.substeps,
+            value: r.period.unwrap_or(f64::NAN),
+            error: f64::NAN,
+        });
+    }
+    let m = points.len();
+    let (t1, t2) = (points[m - 2].value, points[m - 1].value);
+    let observed_order = if m >= 3 {
+        let t0 = points[m - 3].value;
+        ((t0 - t1) / (t1 - t2)).abs().log2()
+    } else {
+        f64::NAN
+    };
+    // Richardson with the observed order (first order if it cannot be measured).
+    let p = if (0.5..=4.0).contains(&observed_order) {
+        observed_order
+    } else {
+        1.0
+    };
+    let richardson = t2 + (t2 - t1) / (2f64.powf(p) - 1.0);
+    for p in &mut points {
+        p.error = (p.value - richardson).abs() / richardson;
+    }
+    Ok(PeriodSweep {
+        segments: n,
+        points,
+        richardson,
+        observed_order,
+        jeffery_cox: expected,
+    })
+}
+
+fn springy_spec(n: usize) -> FiberSpec {
+    let mut spec = FiberSpec::straight(n, SPRINGY_LENGTH, DIAMETER);
+    spec.shape = EquilibriumShape::Arc {
+        radius: 100.0 * SPRINGY_LENGTH,
+    };
+    spec.bend_plane_normal = Some(Vec3::z());
+    spec.direction = Vec3::new(SHAPE_START_ANGLE.cos(), SHAPE_START_ANGLE.sin(), 0.0);
+    spec
+}
+
+/// Stations on the centre line at which shapes are compared.
+const STATIONS: usize = 101;
+
+/// Runs the springy fibre with `n` segments and sub-step `h` (or less) to the fixed strain;
+/// returns the centre line, the run's point and the final largest bend angle.
+fn springy_run(n: usize, h: f64) -> Result<(Vec<Vec3>, Point, f64), Error> {
+    let t_end = SHAPE_STRAIN / SPRINGY_SHEAR;
+    let steps = (t_end / h).ceil().max(1.0) as usize;
+    let dt = t_end / steps as f64;
+    let mut cloud = single(planar_params(), &springy_spec(n))?;
+    let flow = AnalyticFlow::Shear {
+        shear_rate: SPRINGY_SHEAR,
+    };
+    let clock = Stopwatch::start();
+    let mut substeps = 0;
+    for _ in 0..steps {
+        substeps += cloud.step(dt, &flow)?.total_substeps;
+    }
+    let (cpu, wall) = clock.elapsed();
+    let bend = cloud.diagnostics(0)?.max_bend_angle;
+    Ok((
+        centre_line(&cloud, STATIONS),
+        Point {
+            segments: n,
+            dt: t_end / substeps as f64,
+            cpu,
+            wall,
+            substeps,
+            value: 0.0,
+            error: f64::NAN,
+        },
+        bend,
+    ))
+}
+
+fn rms_over_length(a: &[Vec3], b: &[Vec3]) -> f64 {
+    let s: f64 = a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum();
+    (s / a.len() as f64).sqrt() / SPRINGY_LENGTH
+}
+
+fn auto_step(n: usize) -> Result<f64, Error> {
+    let c = single(planar_params(), &springy_spec(n))?;
+    Ok(0.5 * c.time_step_limits(0)?.binding())
+}
+
+/// (b) Time-step sweep at fixed N, against the finest step.
+pub fn shape_dt_sweep(n: usize, levels: usize) -> Result<(Vec<Point>, f64), Error> {
+    let h0 = auto_step(n)?;
+    let runs: Vec<(Vec<Vec3>, Point, f64)> = (0..levels)
+        .map(|k| springy_run(n, h0 / 2f64.powi(k as i32)))
+        .collect::<Result<_, _>>()?;
+    let reference = runs.last().expect("levels >= 1").0.clone();
+    let bend = runs.last().expect("levels >= 1").2;
+    let points = runs
+        .into_iter()
+        .take(levels - 1)
+        .map(|(line, mut p, _)| {
+            p.error = rms_over_length(&line, &reference);
+            p
+        })
+        .collect();
+    Ok((points, bend))
+}
+
+/// (b) Segment sweep at the automatic step, against the largest N.
+pub fn shape_n_sweep(ns: &[usize]) -> Result<Vec<Point>, Error> {
+    let runs: Vec<(Vec<Vec3>, Point, f64)> = ns
+        .iter()
+        .map(|&n| springy_run(n, auto_step(n)?))
+        .collect::<Result<_, _>>()?;
+    let reference = runs.last().expect("one N at least").0.clone();
+    Ok(runs
+        .into_iter()
+        .take(ns.len() - 1)
+        .map(|(line, mut p, _)| {
+            p.error = rms_over_length(&line, &reference);
+            p
+        })
+        .collect())
+}
+
+/// Pendulum: rod length l of each segment, diameter, gravity.
+pub const PENDULUM_LENGTH: f64 = 0.1;
+pub const PENDULUM_DIAMETER: f64 = 1e-3;
+pub const GRAVITY: f64 = 9.81;
+
+/// Arithmetic-geometric mean.
+fn agm(mut a: f64, mut b: f64) -> f64 {
+    for _ in 0..60 {
+        let (a1, b1) = (0.5 * (a + b), (a * b).sqrt());
+        a = a1;
+        b = b1;
+        if (a - b).abs() < 1e-16 * a {
+            break;
+        }
+    }
+    a
+}
+
+/// Exact period of a uniform solid cylinder (length l, diameter d) swinging about one end with
+/// amplitude `amplitude`: `T0 2 K(sin(amplitude/2)) / pi`, `T0 = 2 pi sqrt(I / (m g l/2))`,
+/// `I = m (d^2/16 + l^2/3)`. Returns (exact, small-amplitude thin-rod 2 pi sqrt(2l/(3g))).
+pub fn pendulum_periods(amplitude: f64) -> (f64, f64) {
+    let (l, d, g) = (PENDULUM_LENGTH, PENDULUM_DIAMETER, GRAVITY);
+    let i_over_m = d * d / 16.0 + l * l / 3.0;
+    let t0 = TAU * (i_over_m / (g * l / 2.0)).sqrt();
+    let k = (0.5 * amplitude).sin();
+    let big_k = PI / (2.0 * agm(1.0, (1.0 - k * k).sqrt()));
+    (t0 * 2.0 * big_k / PI, TAU * (2.0 * l / (3.0 * g)).sqrt())
+}
+
+/// One pendulum run: the period from the first to the fifth zero crossing of the free
+/// segment's swing angle (two periods), and the amplitude at the start.
+pub fn pendulum_run(dt: f64) -> Result<(f64, f64, Point), Error> {
+    let mut p = CloudParams::default();
+    p.fluid.viscosity = 1e-9; // negligible drag
+    p.fluid.density = 0.0; // no buoyancy
+    p.physics.gravity = Some(Vec3::new(0.0, -GRAVITY, 0.0));
+    let mut spec = FiberSpec::straight(2, 2.0 * PENDULUM_LENGTH, PENDULUM_DIAMETER);
+    spec.direction = -Vec3::y();
+    spec.bend_plane_normal = Some(Vec3::z());
+    spec.youngs_modulus = 0.0; // a free hinge
+    spec.shape = EquilibriumShape::JointAngles(vec![(0.0, 0.1)]);
+    spec.constraint = Constraint::Clamped { segment: 0 };
+    let mut cloud = single(p, &spec)?;
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    let swing = |c: &fiberfoam_core::Cloud| {
+        let z = c.segments(0).expect("fibre 0")[1].axis();
+        z.x.atan2(-z.y)
+    };
+    let a0 = swing(&cloud);
+    let clock = Stopwatch::start();
+    let (mut t, mut prev, mut crossings, mut substeps) = (0.0, a0, Vec::new(), 0u64);
+    while crossings.len() < 5 && t < 10.0 {
+        substeps += cloud.step(dt, &flow)?.total_substeps;
+        t += dt;
+        let a = swing(&cloud);
+        if (a > 0.0) != (prev > 0.0) {
+            crossings.push(t - dt + dt * prev.abs() / (prev.abs() + a.abs()));
+        }
+        prev = a;
+    }
+    let (cpu, wall) = clock.elapsed();
+    let period = if crossings.len() == 5 {
+        (crossings[4] - crossings[0]) / 2.0
+    } else {
+        f64::NAN
+    };
+    Ok((
+        period,
+        a0.abs(),
+        Point {
+            segments: 2,
+            dt,
+            cpu,
+            wall,
+            substeps,
+            value: period,
+            error: f64::NAN,
+        },
+    ))
+}
+
+/// (c) Pendulum time-step sweep from T/16 down by factors of 2. Steps at which the core reports
+/// an error are kept as failures (step, message) instead of points.
+pub fn pendulum_sweep(levels: usize) -> Result<PendulumSweep, Error> {
+    let (_, t_thin) = pendulum_periods(0.0);
+    let mut points = Vec::new();
+    let mut failures = Vec::new();
+    let mut amplitude = 0.0;
+    for k in 0..levels {
+        let dt = t_thin / 16.0 / 2f64.powi(k as i32);
+        match pendulum_run(dt) {
+            Ok((period, a0, mut pt)) => {
+                amplitude = a0;
+                let (exact, _) = pendulum_periods(a0);
+                pt.error = (period - exact).abs() / exact;
+                points.push(pt);
+            }
+            Err(e) => failures.push((dt, e.to_string())),
+        }
+    }
+    let (exact, small) = pendulum_periods(amplitude);
+    Ok(PendulumSweep {
+        points,
+        failures,
+        exact,
+        small_amplitude: small,
+        amplitude,
+    })
+}
+
+/// The pendulum sweep.
+#[derive(Clone, Debug)]
+pub struct PendulumSweep {
+    pub points: Vec<Point>,
+    /// Steps at which a run failed, with the core's message.
+    pub failures: Vec<(f64, String)>,
+    pub exact: f64,
+    pub small_amplitude: f64,
+    pub amplitude: f64,
+}
+
+pub fn run(quick: bool) -> Result<Data, Error> {
+    let say = |s: &str| eprintln!("  error-vs-runtime: {s}");
+    say("one segment");
+    let (one_segment, one_segment_jeffery) = one_segment_sweep(if quick { 6 } else { 11 })?;
+    let plan: &[(usize, usize)] = if quick {
+        &[(3, 4)]
+    } else {
+        &[(3, 6), (5, 6), (10, 4)]
+    };
+    let mut n_segments = Vec::new();
+    for &(n, levels) in plan {
+        say(&format!("{n} segments"));
+        n_segments.push(n_segment_sweep(n, levels)?);
+    }
+    say("springy fibre shape");
+    let dt_plan: &[usize] = if quick { &[10] } else { &[20, 40] };
+    let mut shape_dt = Vec::new();
+    let mut shape_max_bend = 0.0;
+    for &n in dt_plan {
+        let (pts, bend) = shape_dt_sweep(n, if quick { 4 } else { 6 })?;
+        shape_max_bend = bend;
+        shape_dt.push((n, pts));
+    }
+    let ns: &[usize] = if quick {
+        &[5, 10, 20]
+    } else {
+        &[5, 10, 20, 40, 80]
+    };
+    let shape_n = shape_n_sweep(ns)?;
+    say("pendulum");
+    let pendulum = pendulum_sweep(if quick { 8 } else { 13 })?;
+    Ok(Data {
+        quick,
+        one_segment,
+        one_segment_jeffery,
+        n_segments,
+        shape_dt,
+        shape_n,
+        shape_reference_n: *ns.last().expect("non-empty"),
+        shape_max_bend,
+        pendulum,
+    })
+}
+
+/// One row of `docs/data/coupled-runtime.csv`.
+#[derive(Clone, Debug)]
+pub struct CoupledRow {
+    pub case: String,
+    pub segments: usize,
+    pub dt: f64,
+    pub cpu: f64,
+    pub wall: f64,
+    pub error: f64,
+}
+
+/// Parses the coupled-run CSV (header `case,segments,dt,cpu_seconds,wall_seconds,error`).
+pub fn parse_coupled(text: &str) -> Result<Vec<CoupledRow>, String> {
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
+    let header = lines.next().ok_or("empty file")?;
+    let expected = "case,segments,dt,cpu_seconds,wall_seconds,error";
+    if header.replace(' ', "") != expected {
+        return Err(format!("header '{header}', expected '{expected}'"));
+    }
+    lines
+        .enumerate()
+        .map(|(i, l)| {
+            let f: Vec<&str> = l.split(',').map(str::trim).collect();
+            if f.len() != 6 {
+                return Err(format!("row {}: {} fields, expected 6", i + 1, f.len()));
+            }
+            let num = |k: usize| {
+                f[k].parse::<f64>()
+                    .map_err(|_| format!("row {}: '{}' is not a number", i + 1, f[k]))
+            };
+            Ok(CoupledRow {
+                case: f[0].to_string(),
+                segments: f[1]
+                    .parse()
+                    .map_err(|_| format!("row {}: segments '{}'", i + 1, f[1]))?,
+                dt: num(2)?,
+                cpu: num(3)?,
+                wall: num(4)?,
+                error: num(5)?,
+            })
+        })
+        .collect()
+}
+
+fn rows(points: &[Point]) -> Vec<Vec<String>> {
+    points
+        .iter()
+        .map(|p| {
+            vec![
+                p.segments.to_string(),
+                e3(p.dt),
+                p.substeps.to_string(),
+                if p.value != 0.0 {
+                    g3(p.value)
+                } else {
+                    "-".into()
+                },
+                e3(p.error),
+                g3(p.cpu),
+                g3(p.wall),
+            ]
+        })
+        .collect()
+}
+
+const HEADER: [&str; 7] = [
+    "N",
+    "time step (s)",
+    "sub-steps",
+    "value",
+    "error",
+    "CPU (s)",
+    "wall (s)",
+];
+
+/// Observed order of the error from the last two halvings.
+pub fn order(points: &[Point]) -> f64 {
+    let m = points.len();
+    if m < 3 {
+        return f64::NAN;
+    }
+    0.5 * (points[m - 3].error / points[m - 1].error).log2()
+}
+
+fn xy(points: &[Point]) -> Vec<(f64, f64)> {
+    points.iter().map(|p| (p.cpu, p.error)).collect()
+}
+
+/// The markdown and the plots. `coupled` is the content of `docs/data/coupled-runtime.csv`.
+pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, String)> {
+    let mut md = info.header("Error against run time", "error-vs-runtime");
+    md.push_str(
+        "How much accuracy a second of CPU time buys, for three cases. Every error is relative \
+         and says what it is measured against. The time step is the one actually integrated \
+         with (the requested step divided by the automatic sub-steps, which keep every \
+         sub-step below half the binding stability limit). Fixed inputs, no randomness. One \
+         thread.\n\n",
+    );
+    // (a)
+    md.push_str("## (a) Rigid fibre: Jeffery period\n\n");
+    md.push_str(&format!(
+        "The paper's rigid fibre: L = {} mm, d = {} um (r_f = {:.1}), E = 2 GPa, \
+         eta = 1 Pa s, gamma_dot = {} 1/s, starting along the flow; twisting off (planar motion \
+         never twists), inertia on. The period is the time to turn by a full 2 pi from the \
+         start angle.\n\n",
+        RIGID_LENGTH * 1e3,
+        DIAMETER * 1e6,
+        RIGID_LENGTH / DIAMETER,
+        RIGID_SHEAR
+    ));
+    md.push_str(&format!(
+        "**One segment** (r_c = 180): error against the analytic Jeffery period with Cox's \
+         equivalent aspect ratio, T = {:.4} s. Observed order of the period error: {:.2} (the \
+         step is first order; the error of a full orbit, measured from the start angle back \
+         to it, cancels to second order).\n\n",
+        d.one_segment_jeffery,
+        order(&d.one_segment)
+    ));
+    md.push_str(&table(&HEADER, &rows(&d.one_segment)));
+    md.push_str(
+        "\n**N segments**: the chain's period differs from Jeffery + Cox by the model's own \
+         discretisation (report `segments`), so the time-step error is measured against the \
+         model's converged period for the same N: the Richardson extrapolation \
+         `T(h) + (T(h) - T(2h)) / (2^p - 1)` of the two finest runs, p the order observed on \
+         the three finest. The largest step is the automatic sub-step \
+         (half the bending limit); the scheme cannot run with a larger one.\n\n",
+    );
+    let mut summary = Vec::new();
+    for s in &d.n_segments {
+        md.push_str(&format!(
+            "N = {}: Richardson period {:.4} s (Jeffery + Cox {:.4} s), observed order {:.2}.\n\n",
+            s.segments, s.richardson, s.jeffery_cox, s.observed_order
+        ));
+        md.push_str(&table(&HEADER, &rows(&s.points)));
+        md.push('\n');
+        summary.push((s.segments, s.richardson / s.jeffery_cox - 1.0));
+    }
+    let mut plot = Plot::new(
+        "Rigid fibre: period error vs CPU time",
+        "CPU time (s)",
+        "relative period error",
+        true,
+        true,
+    );
+    plot.add(Series::new(
+        "1 segment vs Jeffery+Cox",
+        xy(&d.one_segment),
+        Style::LineMarkers,
+    ));
+    for s in &d.n_segments {
+        plot.add(Series::new(
+            &format!("{} segments vs Richardson", s.segments),
+            xy(&s.points),
+            Style::LineMarkers,
+        ));
+    }
+    md.push_str("![period error against CPU time](error-vs-runtime-period.svg)\n\n");
+    // (b)
+    md.push_str("## (b) Springy fibre: shape after a fixed strain\n\n");
+    md.push_str(&format!(
+        "The paper's springy fibre: L = {} mm, d = {} um, E = 2 GPa, U-shaped equilibrium \
+         R_u = 100 L bending in the flow-gradient plane, eta = 1 Pa s, gamma_dot = {} 1/s, \
+         starting at {:.1} degrees from the flow (in the compressional quadrant), twisting \
+         off. The shape is compared after gamma_dot t = {}: error = RMS over {} equally spaced \
+         arc-length stations of the centre-line position difference, divided by L. At the \
+         end of the finest run the largest joint bend angle is {:.3} rad (the fibre is bent, \
+         not straight).\n\n",
+        SPRINGY_LENGTH * 1e3,
+        DIAMETER * 1e6,
+        SPRINGY_SHEAR,
+        SHAPE_START_ANGLE.to_degrees(),
+        SHAPE_STRAIN,
+        STATIONS,
+        d.shape_max_bend
+    ));
+    let mut plot_b = Plot::new(
+        "Springy fibre: shape error vs CPU time",
+        "CPU time (s)",
+        "RMS position error / L",
+        true,
+        true,
+    );
+    for (n, pts) in &d.shape_dt {
+        md.push_str(&format!(
+            "Time-step sweep, N = {n}: against the finest step of the same N (the last, \
+             {}x smaller than the first).\n\n",
+            2usize.pow(pts.len() as u32)
+        ));
+        md.push_str(&table(&HEADER, &rows(pts)));
+        md.push('\n');
+        plot_b.add(Series::new(
+            &format!("N = {n}, dt sweep"),
+            xy(pts),
+            Style::LineMarkers,
+        ));
+    }
+    md.push_str(&format!(
+        "Segment sweep at the automatic step (half the bending limit of each N): against \
+         N = {} (the finest discretisation run). The time-step error at each N (above) is \
+         well below the discretisation error in N, so this column is the error of the \
+         discretisation.\n\n",
+        d.shape_reference_n
+    ));
+    md.push_str(&table(&HEADER, &rows(&d.shape_n)));
+    md.push('\n');
+    plot_b.add(Series::new(
+        &format!("N sweep vs N = {}", d.shape_reference_n),
+        xy(&d.shape_n),
+        Style::LineMarkers,
+    ));
+    md.push_str("![shape error against CPU time](error-vs-runtime-shape.svg)\n\n");
+    // (c)
+    md.push_str("## (c) Two-segment pendulum\n\n");
+    md.push_str(&format!(
+        "Segment 0 clamped, segment 1 (l = {} m, d = {} m) free about the joint, E = 0 (a free \
+         hinge), gravity {} m/s2, viscosity 1e-9 Pa s, fluid density 0 (no buoyancy), start \
+         amplitude {:.4} rad. The period is measured over two periods (first to fifth zero \
+         crossing); observed order of the error {:.2}. Error against the exact period of a solid cylinder about its end at this \
+         amplitude, T = {:.6} s (2 pi sqrt(I/(m g l/2)) 2 K(sin(a/2))/pi with \
+         I = m (d^2/16 + l^2/3)); the thin-rod small-amplitude formula 2 pi sqrt(2 l/(3 g)) = \
+         {:.6} s differs from it by {:.1e}.\n\n",
+        PENDULUM_LENGTH,
+        PENDULUM_DIAMETER,
+        GRAVITY,
+        d.pendulum.amplitude,
+        order(&d.pendulum.points),
+        d.pendulum.exact,
+        d.pendulum.small_amplitude,
+        (d.pendulum.exact / d.pendulum.small_amplitude - 1.0).abs()
+    ));
+    md.push_str(&table(&HEADER, &rows(&d.pendulum.points)));
+    if !d.pendulum.failures.is_empty() {
+        md.push_str(
+            "\nSteps at which the run failed (the core reported an error; no state was written):\n\n",
+        );
+        let f: Vec<Vec<String>> = d
+            .pendulum
+            .failures
+            .iter()
+            .map(|(dt, e)| vec![e3(*dt), e.clone()])
+            .collect();
+        md.push_str(&table(&["time step (s)", "error"], &f));
+        md.push_str(
+            "\nThis is a limitation of the core's implicit rotational inertia, not of the \
+             pendulum: the matrix `dI/dt + I/h + C` of a segment (implicit_step.rs) contains \
+             `dI/dt = [w]x I - I [w]x`, which is symmetric but indefinite. With negligible \
+             drag (C ~ 0), its 2x2 block in the plane of the segment axis and the rotation is \
+             `[[a/h, a w], [a w, b/h]]` (a, b the transverse and axial moments of inertia), \
+             singular when |w| h = sqrt(b/a) (here about d/l * 1.22 = 0.012). The automatic \
+             sub-stepping does not know this limit (the derived limits are infinite for E = 0). \
+             Physically `(dI/dt) w = w x (I w)` vanishes for w normal to the axis; the spurious \
+             coupling comes from applying the matrix to the new angular velocity.\n",
+        );
+    }
+    let mut plot_c = Plot::new(
+        "Pendulum: period error vs CPU time",
+        "CPU time (s)",
+        "relative period error",
+        true,
+        true,
+    );
+    plot_c.add(Series::new(
+        "2 segments vs exact",
+        xy(&d.pendulum.points),
+        Style::LineMarkers,
+    ));
+    md.push_str("\n![pendulum error against CPU time](error-vs-runtime-pendulum.svg)\n\n");
+    // Coupled.
+    md.push_str("## Coupled OpenFOAM run\n\n");
+    md.push_str(
+        "Filled from `docs/data/coupled-runtime.csv` when that file exists (written by the \
+         coupled tutorial runs, not by this generator). Format: a header line \
+         `case,segments,dt,cpu_seconds,wall_seconds,error`, then one row per run: case name, \
+         segments per fibre, fibre time step (s), CPU and wall time of the whole solver run \
+         (s), relative error of the case's measured quantity against the reference the case \
+         states. Lines starting with `#` are comments.\n\n",
+    );
+    match coupled.map(parse_coupled) {
+        None => {
+            md.push_str("No coupled-run data yet (`docs/data/coupled-runtime.csv` is absent).\n")
+        }
+        Some(Err(e)) => md.push_str(&format!(
+            "`docs/data/coupled-runtime.csv` could not be read: {e}.\n"
+        )),
+        Some(Ok(rows)) => {
+            let body: Vec<Vec<String>> = rows
+                .iter()
+                .map(|r| {
+                    vec![
+                        r.case.clone(),
+                        r.segments.to_string(),
+                        e3(r.dt),
+                        g3(r.cpu),
+                        g3(r.wall),
+                        e3(r.error),
+                    ]
+                })
+                .collect();
+            md.push_str(&table(
+                &["case", "N", "dt (s)", "CPU (s)", "wall (s)", "error"],
+                &body,
+            ));
+            plot.add(Series::new(
+                "coupled OpenFOAM runs",
+                rows.iter().map(|r| (r.cpu, r.error)).collect(),
+                Style::Markers,
+            ));
+        }
+    }
+    md.push_str("\n## Summary\n\n");
+    if let (Some(first), Some(last)) = (d.one_segment.first(), d.one_segment.last()) {
+        md.push_str(&format!(
+            "- One segment vs Jeffery + Cox: error {} at dt = {} s ({} s CPU) down to {} at \
+             dt = {} s ({} s CPU).\n",
+            e3(first.error),
+            e3(first.dt),
+            g3(first.cpu),
+            e3(last.error),
+            e3(last.dt),
+            g3(last.cpu)
+        ));
+    }
+    for (n, dev) in summary {
+        md.push_str(&format!(
+            "- {n} segments: converged period {:+.1} % from Jeffery + Cox.\n",
+            100.0 * dev
+        ));
+    }
+    if let Some(last) = d.pendulum.points.last() {
+        md.push_str(&format!(
+            "- Pendulum: error {} at the finest step {} s.\n",
+            e3(last.error),
+            e3(last.dt)
+        ));
+    }
+    vec![
+        ("error-vs-runtime.md".into(), md),
+        ("error-vs-runtime-period.svg".into(), plot.render()),
+        ("error-vs-runtime-shape.svg".into(), plot_b.render()),
+        ("error-vs-runtime-pendulum.svg".into(), plot_c.render()),
+    ]
+}

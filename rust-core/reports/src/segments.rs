@@ -1,0 +1,173 @@
+//! Report `segments`: the rigid fibre's orbit period against Jeffery + Cox for N segments.
+
+use crate::error_runtime::{DIAMETER, RIGID_LENGTH, RIGID_SHEAR};
+use crate::svg::{Plot, Series, Style};
+use crate::util::*;
+use fiberfoam_core::{cox_equivalent_aspect_ratio, CloudParams, Error, FiberSpec};
+
+#[derive(Clone, Debug)]
+pub struct Row {
+    pub segments: usize,
+    /// Segment aspect ratio l/d.
+    pub aspect: f64,
+    /// Effective (sub-)step, s.
+    pub dt: f64,
+    pub period: f64,
+    /// Period with half the step, when run.
+    pub period_half_step: Option<f64>,
+    pub cpu: f64,
+    pub wall: f64,
+    /// Largest joint bend angle during the orbit, rad.
+    pub max_bend: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct Data {
+    pub quick: bool,
+    pub rows: Vec<Row>,
+    pub jeffery_cox: f64,
+}
+
+/// The paper's deviation of its rigid fibre's period from Jeffery + Cox.
+pub const PAPER_DEVIATION: f64 = 0.20;
+
+fn params() -> CloudParams {
+    let mut p = CloudParams::default();
+    p.physics.twisting = false; // planar motion never twists
+    p
+}
+
+/// One orbit of the rigid fibre as `n` segments with the step `h` (at most the automatic one).
+pub fn period(n: usize, step_factor: f64) -> Result<(PeriodRun, f64), Error> {
+    let expected = jeffery_period(
+        cox_equivalent_aspect_ratio(RIGID_LENGTH / DIAMETER),
+        RIGID_SHEAR,
+    );
+    let spec = FiberSpec::straight(n, RIGID_LENGTH, DIAMETER);
+    let mut cloud = single(params(), &spec)?;
+    let h = (0.5 * cloud.time_step_limits(0)?.binding()).min(0.2 / RIGID_SHEAR) * step_factor;
+    let r = run_period(&mut cloud, RIGID_SHEAR, h, 3.0 * expected)?;
+    Ok((r, expected))
+}
+
+pub fn run(quick: bool) -> Result<Data, Error> {
+    let ns: &[usize] = if quick {
+        &[1, 2, 3, 5]
+    } else {
+        &[1, 2, 3, 5, 10, 15, 20]
+    };
+    let mut rows = Vec::new();
+    let mut jeffery_cox = f64::NAN;
+    for &n in ns {
+        eprintln!("  segments: N = {n}");
+        let (r, expected) = period(n, 1.0)?;
+        jeffery_cox = expected;
+        // The half-step run doubles the cost: skipped for the most expensive case.
+        let half = if n < 20 {
+            period(n, 0.5)?.0.period
+        } else {
+            None
+        };
+        rows.push(Row {
+            segments: n,
+            aspect: RIGID_LENGTH / (n as f64 * DIAMETER),
+            dt: r.effective_dt,
+            period: r.period.unwrap_or(f64::NAN),
+            period_half_step: half,
+            cpu: r.cpu,
+            wall: r.wall,
+            max_bend: r.max_bend,
+        });
+    }
+    Ok(Data {
+        quick,
+        rows,
+        jeffery_cox,
+    })
+}
+
+pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
+    let mut md = info.header("Orbit period against the number of segments", "segments");
+    md.push_str(&format!(
+        "The paper's rigid fibre (L = {} mm, d = {} um, r_f = {:.0}, E = 2 GPa, eta = 1 Pa s, \
+         gamma_dot = {} 1/s) starts along the flow and is followed for one full orbit: the \
+         period is the time its end-to-end vector takes to turn by 2 pi from its START angle \
+         (not from 0), interpolated between steps. Twisting off (planar motion never twists), \
+         inertia on, automatic step (half the bending limit). Reference: Jeffery's period with \
+         Cox's equivalent aspect ratio of the whole fibre, r_e = 1.24 r_f / sqrt(ln r_f) = \
+         {:.2}, T = {:.4} s. The paper reports its simulated period about {:.0} % above this \
+         (one-way coupling, its discretisation).\n\n",
+        RIGID_LENGTH * 1e3,
+        DIAMETER * 1e6,
+        RIGID_LENGTH / DIAMETER,
+        RIGID_SHEAR,
+        cox_equivalent_aspect_ratio(RIGID_LENGTH / DIAMETER),
+        d.jeffery_cox,
+        100.0 * PAPER_DEVIATION
+    ));
+    let body: Vec<Vec<String>> = d
+        .rows
+        .iter()
+        .map(|r| {
+            let half = r
+                .period_half_step
+                .map(|t| e3((t - r.period).abs() / r.period))
+                .unwrap_or_else(|| "not run".into());
+            vec![
+                r.segments.to_string(),
+                g3(r.aspect),
+                e3(r.dt),
+                format!("{:.4}", r.period),
+                format!("{:+.2} %", 100.0 * (r.period / d.jeffery_cox - 1.0)),
+                half,
+                e3(r.max_bend),
+                g3(r.cpu),
+                g3(r.wall),
+            ]
+        })
+        .collect();
+    md.push_str(&table(
+        &[
+            "N",
+            "segment l/d",
+            "time step (s)",
+            "period (s)",
+            "vs Jeffery + Cox",
+            "change at half the step",
+            "max bend (rad)",
+            "CPU (s)",
+            "wall (s)",
+        ],
+        &body,
+    ));
+    md.push_str(
+        "\nThe column 'change at half the step' is the relative change of the period when the \
+         step is halved: the time-step error of the row, far below the differences between \
+         rows. 'max bend' is the largest joint bend angle during the orbit: the fibre stays \
+         straight (a straight fibre in shear has no seed to buckle from). One segment is Jeffery + \
+         Cox exactly: the model reduces to a single Cox spheroid.\n\n",
+    );
+    let mut plot = Plot::new(
+        "Rigid fibre: period / (Jeffery + Cox) vs N",
+        "segments N",
+        "period / Jeffery+Cox",
+        true,
+        false,
+    );
+    plot.add(Series::new(
+        "this model",
+        d.rows
+            .iter()
+            .map(|r| (r.segments as f64, r.period / d.jeffery_cox))
+            .collect(),
+        Style::LineMarkers,
+    ));
+    plot.h_lines.push((1.0, "Jeffery + Cox".into()));
+    plot.h_lines
+        .push((1.0 + PAPER_DEVIATION, "paper (~20 %)".into()));
+    md.push_str("![period against N](segments-period.svg)\n");
+    vec![
+        ("segments.md".into(), md),
+        ("segments-period.svg".into(), plot.render()),
+    ]
+}

@@ -1,0 +1,932 @@
+//! Report `stability`: sweeps of stiffness, segment aspect ratio, segments per fibre and
+//! segment Reynolds number, with time steps from far below to far above the derived limits.
+//! Automatic sub-stepping on: nothing may blow up. Off: the largest stable step, found by
+//! bisection, against the derived binding limit.
+
+use crate::svg::{Plot, Series, Style};
+use crate::util::*;
+use fiberfoam_core::{
+    AnalyticFlow, CloudParams, Constraint, Error, FiberSpec, InertialDrag, TimeStepLimits, Vec3,
+};
+
+/// One point of the sweeps.
+#[derive(Clone, Debug)]
+pub struct Case {
+    /// Which sweep: "E", "l/d", "N", "Re_s".
+    pub group: &'static str,
+    pub segments: usize,
+    /// Segment aspect ratio l/d.
+    pub aspect: f64,
+    pub young: f64,
+    /// Segment Reynolds number of the cross flow (inertial drag on), for the Re_s sweep.
+    pub reynolds: Option<f64>,
+}
+
+/// Base case: N = 20 segments of l/d = 20, d = 10 um, E = 1 GPa, in water.
+pub const BASE_SEGMENTS: usize = 20;
+pub const BASE_ASPECT: f64 = 20.0;
+pub const BASE_YOUNG: f64 = 1e9;
+pub const DIAMETER: f64 = 1e-5;
+pub const WATER_VISCOSITY: f64 = 1e-3;
+/// Shear rate of the automatic sub-stepping runs, 1/s.
+pub const SHEAR: f64 = 10.0;
+/// Re_s sweep: cross-flow speed, m/s, and stiffness (stiff enough that the drag bends the
+/// fibre by about a percent of its length even at Re_s = 1e4).
+pub const CROSS_FLOW: f64 = 1e-4;
+pub const RE_YOUNG: f64 = 1e11;
+/// Amplitude of the seeded random rotation of every segment, rad.
+pub const PERTURBATION: f64 = 1e-3;
+pub const SEED: u64 = 2013;
+
+impl Case {
+    fn base(group: &'static str) -> Case {
+        Case {
+            group,
+            segments: BASE_SEGMENTS,
+            aspect: BASE_ASPECT,
+            young: BASE_YOUNG,
+            reynolds: None,
+        }
+    }
+
+    pub fn label(&self) -> String {
+        match self.group {
+            "E" => format!("E = {:.0e} Pa", self.young),
+            "l/d" => format!("l/d = {}", self.aspect),
+            "N" => format!("N = {}", self.segments),
+            _ => format!("Re_s = {:.0e}", self.reynolds.unwrap_or(0.0)),
+        }
+    }
+
+    /// Parameters, fibre, the flow of the bisection and the flow of the automatic runs.
+    pub fn scene(&self, twist: Twist) -> (CloudParams, FiberSpec, AnalyticFlow, AnalyticFlow) {
+        let mut p = CloudParams::default();
+        p.fluid.viscosity = WATER_VISCOSITY;
+        p.fluid.density = 1000.0;
+        p.physics.twisting = twist != Twist::Off;
+        p.physics.implicit_twisting = twist == Twist::Implicit;
+        let n = self.segments;
+        let mut spec = FiberSpec::straight(n, self.aspect * DIAMETER * n as f64, DIAMETER);
+        spec.youngs_modulus = self.young;
+        match self.reynolds {
+            Some(re) => {
+                // Re_s = rho d U / eta, set through the fluid density at a fixed slow cross
+                // flow: the inertial drag sees Re_s, the viscous drag and the fibre do not
+                // change along the sweep.
+                p.fluid.density = re * WATER_VISCOSITY / (DIAMETER * CROSS_FLOW);
+                p.physics.inertial_drag = InertialDrag::On;
+                spec.direction = Vec3::y();
+                spec.constraint = Constraint::Clamped { segment: n / 2 };
+                let flow = AnalyticFlow::Uniform {
+                    velocity: Vec3::new(CROSS_FLOW, 0.0, 0.0),
+                };
+                (p, spec, flow, flow)
+            }
+            None => {
+                spec.direction = Vec3::new(1.0, -1.0, 0.0);
+                (
+                    p,
+                    spec,
+                    AnalyticFlow::Uniform {
+                        velocity: Vec3::zeros(),
+                    },
+                    AnalyticFlow::Shear { shear_rate: SHEAR },
+                )
+            }
+        }
+    }
+}
+
+/// How the twisting torque is treated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Twist {
+    Off,
+    /// The core's default: implicit in the segments' axial spin (no time-step limit).
+    Implicit,
+    /// The paper's explicit torque, with its own limit.
+    Explicit,
+}
+
+/// The sweeps (one parameter at a time around the base case).
+pub fn cases(quick: bool) -> Vec<Case> {
+    let mut out = Vec::new();
+    let youngs: &[f64] = if quick {
+        &[1e5, 1e9, 1e12]
+    } else {
+        &[1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12]
+    };
+    for &e in youngs {
+        out.push(Case {
+            young: e,
+            ..Case::base("E")
+        });
+    }
+    let aspects: &[f64] = if quick {
+        &[3.0, 1000.0]
+    } else {
+        &[3.0, 5.0, 10.0, 30.0, 100.0, 300.0, 1000.0]
+    };
+    for &a in aspects {
+        out.push(Case {
+            aspect: a,
+            ..Case::base("l/d")
+        });
+    }
+    let ns: &[usize] = if quick {
+        &[2, 3, 200]
+    } else {
+        &[2, 3, 5, 10, 50, 100, 200, 400]
+    };
+    for &n in ns {
+        out.push(Case {
+            segments: n,
+            ..Case::base("N")
+        });
+    }
+    let res: &[f64] = if quick {
+        &[1e-4, 1.0, 1e4]
+    } else {
+        &[1e-4, 1e-2, 1.0, 1e2, 1e4]
+    };
+    for &re in res {
+        out.push(Case {
+            reynolds: Some(re),
+            young: RE_YOUNG,
+            ..Case::base("Re_s")
+        });
+    }
+    out
+}
+
+/// Result of a bisection for the largest stable step without sub-stepping.
+#[derive(Clone, Debug)]
+pub struct Bisection {
+    /// The derived limit it is compared with, s.
+    pub predicted: f64,
+    /// Largest step found stable and smallest found unstable, s. `unstable` is infinite when no
+    /// instability was found up to the largest step tried.
+    pub stable: f64,
+    pub unstable: f64,
+    /// The error that reported the instability at `unstable`.
+    pub error_kind: String,
+    /// Successful steps after which a state held a non-finite number (must be 0).
+    pub nan_after_ok: usize,
+    pub trials: usize,
+}
+
+impl Bisection {
+    pub fn measured(&self) -> f64 {
+        if self.unstable.is_finite() {
+            (self.stable * self.unstable).sqrt()
+        } else {
+            f64::INFINITY
+        }
+    }
+    pub fn ratio(&self) -> f64 {
+        self.measured() / self.predicted
+    }
+}
+
+fn error_kind(e: &Error) -> String {
+    match e {
+        Error::Unstable { .. } => "Unstable".into(),
+        Error::NonFinite { quantity, .. } => format!("NonFinite ({quantity})"),
+        Error::TooManySubsteps { .. } => "TooManySubsteps".into(),
+        other => other.to_string(),
+    }
+}
+
+/// Runs `steps` steps of `h` without sub-stepping from the seeded perturbation. Ok(()) if every
+/// step succeeded with a finite state; the error kind otherwise. Counts successful steps that
+/// left a non-finite state in `nan_after_ok`.
+fn trial(
+    case: &Case,
+    twisting: Twist,
+    h: f64,
+    steps: usize,
+    nan_after_ok: &mut usize,
+) -> Result<(), String> {
+    let (mut p, spec, flow, _) = case.scene(twisting);
+    p.substepping.automatic = false;
+    let mut cloud = single(p, &spec).map_err(|e| error_kind(&e))?;
+    perturb_fiber(&mut cloud, 0, PERTURBATION, SEED).map_err(|e| error_kind(&e))?;
+    for _ in 0..steps {
+        cloud.step(h, &flow).map_err(|e| error_kind(&e))?;
+        if !state_is_finite(&cloud) {
+            *nan_after_ok += 1;
+            return Err("non-finite state after a successful step".into());
+        }
+    }
+    Ok(())
+}
+
+/// Bisection (geometric) for the largest stable step, to relative width `tol`.
+pub fn bisect(case: &Case, twisting: Twist, predicted: f64, steps: usize, tol: f64) -> Bisection {
+    let mut nan = 0;
+    let mut trials = 0;
+    let mut run = |h: f64, nan: &mut usize| {
+        trials += 1;
+        trial(case, twisting, h, steps, nan)
+    };
+    let mut lo = 0.05 * predicted;
+    while run(lo, &mut nan).is_err() && lo > 1e-6 * predicted {
+        lo *= 0.25;
+    }
+    let mut hi = 2.0 * predicted;
+    let mut kind = loop {
+        match run(hi, &mut nan) {
+            Err(k) => break Some(k),
+            Ok(()) => {
+                lo = hi;
+                if hi > 1e4 * predicted {
+                    break None;
+                }
+                hi *= 4.0;
+            }
+        }
+    };
+    if kind.is_none() {
+        return Bisection {
+            predicted,
+            stable: lo,
+            unstable: f64::INFINITY,
+            error_kind: "none".into(),
+            nan_after_ok: nan,
+            trials,
+        };
+    }
+    while hi / lo > 1.0 + tol {
+        let mid = (lo * hi).sqrt();
+        match run(mid, &mut nan) {
+            Ok(()) => lo = mid,
+            Err(k) => {
+                hi = mid;
+                kind = Some(k);
+            }
+        }
+    }
+    Bisection {
+        predicted,
+        stable: lo,
+        unstable: hi,
+        error_kind: kind.unwrap_or_default(),
+        nan_after_ok: nan,
+        trials,
+    }
+}
+
+/// Growth rate, 1/s, of the fastest compression-driven bending mode that the segments can
+/// represent (wavenumbers pi/L .. pi/l), for the shear scene of the automatic runs (fibre at
+/// -45 degrees: compression rate gamma_dot/2). Local drag per length 3 pi eta Y^A across,
+/// 3 pi eta X^A along; compression T = zeta_par (gamma_dot/2) L^2/8 at the centre; growth
+/// (T k^2 - E I k^4) / zeta_perp. The derived limits know nothing of this physical time scale:
+/// a sub-step h with growth * h >> 1 cannot follow the crumpling, and the core reports it.
+pub fn compression_growth_rate(case: &Case) -> f64 {
+    if case.reynolds.is_some() {
+        return 0.0; // cross flow on a clamped fibre: no compression from the flow
+    }
+    let l = case.aspect * DIAMETER;
+    let big_l = l * case.segments as f64;
+    let c = fiberfoam_core::SpheroidCoefficients::for_cylinder(case.aspect);
+    let zeta_perp = 3.0 * std::f64::consts::PI * WATER_VISCOSITY * c.ya;
+    let zeta_par = 3.0 * std::f64::consts::PI * WATER_VISCOSITY * c.xa;
+    let t = zeta_par * 0.5 * SHEAR * big_l * big_l / 8.0;
+    let ei = case.young * std::f64::consts::PI * DIAMETER.powi(4) / 64.0;
+    let (k_lo, k_hi) = (std::f64::consts::PI / big_l, std::f64::consts::PI / l);
+    let k = (t / (2.0 * ei)).sqrt().clamp(k_lo, k_hi);
+    ((t * k * k - ei * k.powi(4)) / zeta_perp).max(0.0)
+}
+
+/// One run with automatic sub-stepping.
+#[derive(Clone, Debug)]
+pub struct AutoRun {
+    /// The requested step, as a label relative to the limit it was chosen from.
+    pub label: String,
+    pub dt: f64,
+    pub steps: usize,
+    pub substeps: u32,
+    pub ok: bool,
+    pub error: String,
+    /// Every state after every step finite.
+    pub finite: bool,
+    pub length_error: f64,
+    pub max_bend: f64,
+    /// [`compression_growth_rate`] times the sub-step the run took.
+    pub growth_times_substep: f64,
+}
+
+/// Requested steps of the automatic runs: multiples of the binding limit and of Eq. 32.
+pub const BINDING_FACTORS: [f64; 5] = [1e-2, 0.5, 2.0, 10.0, 1e3];
+pub const RELAXATION_FACTORS: [f64; 3] = [1e-2, 1.0, 1e2];
+
+fn auto_run(case: &Case, label: String, dt: f64, budget: f64) -> AutoRun {
+    let (p, spec, _, flow) = case.scene(Twist::Implicit);
+    let mut out = AutoRun {
+        label,
+        dt,
+        steps: 0,
+        substeps: 0,
+        ok: false,
+        error: String::new(),
+        finite: true,
+        length_error: 0.0,
+        max_bend: 0.0,
+        growth_times_substep: f64::NAN,
+    };
+    let mut cloud = match single(p, &spec) {
+        Ok(c) => c,
+        Err(e) => {
+            out.error = e.to_string();
+            return out;
+        }
+    };
+    if let Err(e) = perturb_fiber(&mut cloud, 0, PERTURBATION, SEED) {
+        out.error = e.to_string();
+        return out;
+    }
+    let limit = cloud
+        .time_step_limits(0)
+        .map(|l| l.binding())
+        .unwrap_or(f64::NAN);
+    let per_step = (dt / (p.substepping.safety * limit)).ceil().max(1.0);
+    out.growth_times_substep = compression_growth_rate(case) * dt / per_step;
+    let steps = (budget / (per_step * case.segments as f64)).clamp(3.0, 100.0) as usize;
+    out.steps = steps;
+    for _ in 0..steps {
+        match cloud.step(dt, &flow) {
+            Ok(r) => {
+                out.substeps = out.substeps.max(r.max_substeps);
+                if !state_is_finite(&cloud) {
+                    out.finite = false;
+                    out.error = "non-finite state after a successful step".into();
+                    return out;
+                }
+                if let Ok(d) = cloud.diagnostics(0) {
+                    out.length_error = out.length_error.max(d.length_error);
+                    out.max_bend = d.max_bend_angle;
+                }
+            }
+            Err(e) => {
+                out.error = error_kind(&e);
+                return out;
+            }
+        }
+    }
+    out.ok = true;
+    out
+}
+
+impl Case {
+    /// Whether the drag is viscous (Re_s < 1): the derived limits leave the inertial drag out.
+    pub fn is_viscous(&self) -> bool {
+        self.reynolds.is_none_or(|re| re < 1.0)
+    }
+}
+
+impl CaseResult {
+    /// The three bisections.
+    pub fn bisections(&self) -> [&Bisection; 3] {
+        [&self.twist_on, &self.twist_explicit, &self.twist_off]
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct CaseResult {
+    pub case: Case,
+    /// Limits with the default (implicit) twisting.
+    pub limits: TimeStepLimits,
+    /// Limits with the explicit twisting torque.
+    pub explicit_limits: TimeStepLimits,
+    /// Bending limit with twisting off.
+    pub bending_only: f64,
+    /// Bisections: default (implicit) twisting, explicit twisting, twisting off.
+    pub twist_on: Bisection,
+    pub twist_explicit: Bisection,
+    pub twist_off: Bisection,
+    pub auto: Vec<AutoRun>,
+}
+
+/// One row of the N^4 measurement.
+#[derive(Clone, Debug)]
+pub struct ScalingRow {
+    pub segments: usize,
+    pub limit: f64,
+    /// Sub-steps the automatic sub-stepping takes per simulated second.
+    pub substeps_per_second: f64,
+    /// CPU seconds per simulated second.
+    pub cpu_per_second: f64,
+    /// Largest stable step without sub-stepping (bisection), s.
+    pub measured_step: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct Data {
+    pub quick: bool,
+    pub steps: usize,
+    pub tolerance: f64,
+    pub results: Vec<CaseResult>,
+    pub scaling: Vec<ScalingRow>,
+    pub slope_substeps: f64,
+    pub slope_measured: f64,
+    pub slope_cpu: f64,
+}
+
+/// The fixed fibre of the N^4 measurement: the paper's springy fibre, eta = 1 Pa s.
+fn scaling_case(n: usize) -> (CloudParams, FiberSpec) {
+    let mut p = CloudParams::default();
+    p.physics.twisting = false;
+    let spec = FiberSpec::straight(n, 2.42e-3, 7.8e-6);
+    (p, spec)
+}
+
+fn scaling_row(n: usize, steps: usize, tol: f64) -> Result<ScalingRow, Error> {
+    let (p, mut spec) = scaling_case(n);
+    spec.direction = Vec3::new(1.0, -1.0, 0.0);
+    let mut cloud = single(p, &spec)?;
+    let limit = cloud.time_step_limits(0)?.binding();
+    perturb_fiber(&mut cloud, 0, PERTURBATION, SEED)?;
+    let flow = AnalyticFlow::Shear { shear_rate: 4.45 };
+    let dt = 0.01;
+    let clock = Stopwatch::start();
+    let r = cloud.step(dt, &flow)?;
+    let (cpu, _) = clock.elapsed();
+    // Bisection without sub-stepping, in still fluid, as for the sweeps.
+    let mut nan = 0;
+    let mut run = |h: f64| -> bool {
+        let (mut p, spec) = scaling_case(n);
+        p.substepping.automatic = false;
+        let Ok(mut c) = single(p, &spec) else {
+            return false;
+        };
+        if perturb_fiber(&mut c, 0, PERTURBATION, SEED).is_err() {
+            return false;
+        }
+        let still = AnalyticFlow::Uniform {
+            velocity: Vec3::zeros(),
+        };
+        for _ in 0..steps {
+            if c.step(h, &still).is_err() {
+                return false;
+            }
+            if !state_is_finite(&c) {
+                nan += 1;
+                return false;
+            }
+        }
+        true
+    };
+    let (mut lo, mut hi) = (0.25 * limit, 4.0 * limit);
+    if !run(lo) || run(hi) {
+        return Ok(ScalingRow {
+            segments: n,
+            limit,
+            substeps_per_second: r.max_substeps as f64 / dt,
+            cpu_per_second: cpu / dt,
+            measured_step: f64::NAN,
+        });
+    }
+    while hi / lo > 1.0 + tol {
+        let mid = (lo * hi).sqrt();
+        if run(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(ScalingRow {
+        segments: n,
+        limit,
+        substeps_per_second: r.max_substeps as f64 / dt,
+        cpu_per_second: cpu / dt,
+        measured_step: (lo * hi).sqrt(),
+    })
+}
+
+pub fn run(quick: bool) -> Result<Data, Error> {
+    let steps = if quick { 200 } else { 1000 };
+    let tol = if quick { 0.03 } else { 0.01 };
+    let budget = if quick { 2e5 } else { 2e6 };
+    let mut results = Vec::new();
+    for case in cases(quick) {
+        eprintln!("  stability: {} {}", case.group, case.label());
+        let limits_of = |t: Twist| -> Result<TimeStepLimits, Error> {
+            let (p, spec, _, _) = case.scene(t);
+            single(p, &spec)?.time_step_limits(0)
+        };
+        let limits = limits_of(Twist::Implicit)?;
+        let explicit_limits = limits_of(Twist::Explicit)?;
+        let bending_only = limits_of(Twist::Off)?.bending;
+        let twist_on = bisect(&case, Twist::Implicit, limits.binding(), steps, tol);
+        let twist_explicit = bisect(
+            &case,
+            Twist::Explicit,
+            explicit_limits.binding(),
+            steps,
+            tol,
+        );
+        let twist_off = bisect(&case, Twist::Off, bending_only, steps, tol);
+        let mut auto = Vec::new();
+        for f in BINDING_FACTORS {
+            auto.push(auto_run(
+                &case,
+                format!("{f:e} x binding"),
+                f * limits.binding(),
+                budget,
+            ));
+        }
+        if limits.inertial_relaxation.is_finite() {
+            for g in RELAXATION_FACTORS {
+                let dt = g * limits.inertial_relaxation;
+                // Keep one step within the budget: far above the binding limit this many
+                // sub-steps say nothing the binding multiples do not.
+                if dt / limits.binding() > 1e5 {
+                    continue;
+                }
+                auto.push(auto_run(&case, format!("{g:e} x Eq. 32"), dt, budget));
+            }
+        }
+        results.push(CaseResult {
+            case,
+            limits,
+            explicit_limits,
+            bending_only,
+            twist_on,
+            twist_explicit,
+            twist_off,
+            auto,
+        });
+    }
+    eprintln!("  stability: N^4 scaling");
+    let ns: &[usize] = if quick {
+        &[5, 10, 20]
+    } else {
+        &[5, 10, 20, 40, 80]
+    };
+    let scaling: Vec<ScalingRow> = ns
+        .iter()
+        .map(|&n| scaling_row(n, steps, tol))
+        .collect::<Result<_, _>>()?;
+    let fit = |f: &dyn Fn(&ScalingRow) -> f64| {
+        let pts: Vec<(f64, f64)> = scaling
+            .iter()
+            .filter(|r| f(r).is_finite() && f(r) > 0.0)
+            .map(|r| ((r.segments as f64).ln(), f(r).ln()))
+            .collect();
+        slope(&pts)
+    };
+    let slope_substeps = fit(&|r| r.substeps_per_second);
+    let slope_measured = fit(&|r| r.measured_step);
+    let slope_cpu = fit(&|r| r.cpu_per_second);
+    Ok(Data {
+        quick,
+        steps,
+        tolerance: tol,
+        results,
+        scaling,
+        slope_substeps,
+        slope_measured,
+        slope_cpu,
+    })
+}
+
+/// Band in which the measured/predicted ratio of the viscous cases must lie (the tests assert
+/// it for Re_s < 1; above, the inertial drag the limit leaves out makes the scheme more stable
+/// than predicted, and only the lower bound is asserted).
+pub const RATIO_BAND: (f64, f64) = (0.5, 2.5);
+
+pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
+    let mut md = info.header(
+        "Stability: derived limits against measured ones",
+        "stability",
+    );
+    md.push_str(&format!(
+        "Each case is one parameter changed from the base case: N = {BASE_SEGMENTS} segments \
+         of l/d = {BASE_ASPECT}, d = {} um, E = {BASE_YOUNG:.0e} Pa, fibre density 1380 kg/m3, \
+         water (eta = 1e-3 Pa s, rho = 1000 kg/m3), inertia on. Every segment starts turned by \
+         a seeded random rotation (components uniform in +-{PERTURBATION:e} rad, seed {SEED}), \
+         which excites every bending and twisting mode.\n\n\
+         - **Automatic sub-stepping on** (the default): requested steps of {:?} x the binding \
+         limit and {:?} x the paper's Eq. 32 scale m/(eta l) (`inertial_relaxation`), in simple \
+         shear (gamma_dot = {SHEAR} 1/s, fibre at -45 degrees, in the compressional \
+         quadrant). A run passes when every step succeeds and every state after every step is \
+         finite.\n\
+         - **Sub-stepping off**: the largest stable step, by geometric bisection to {:.0} %: a \
+         step size is stable when {} steps from the perturbed state in still fluid all succeed \
+         (an instability must come back as `Error::Unstable` or `Error::NonFinite`; every state \
+         after every successful step is checked for NaN). Three treatments of twisting: the \
+         core's default (twisting torque implicit in the axial spin: no twisting limit, the \
+         bending limit binds), the paper's explicit torque (`implicit_twisting = false`: the \
+         binding limit is min(bending, twisting)), and twisting off. Each is compared with the \
+         derived binding limit `Cloud::time_step_limits(..).binding()` of its own \
+         configuration. The derivation (fiber.rs, `compute_limits`) bounds the zig-zag mode \
+         of a uniform chain by Gershgorin, so measured/predicted should be about 1, or a little \
+         above where the chain's ends make the true stiffest mode softer than the bound.\n\
+         - **Re_s sweep**: the fibre is held by its middle segment (clamped) across a uniform \
+         flow U = {CROSS_FLOW:e} m/s, inertial drag on, E = {RE_YOUNG:.0e} Pa; Re_s = rho d U / \
+         eta is set through the fluid density (not a physical fluid; it makes only the \
+         inertial drag change along the sweep), both for the bisection and the automatic runs.\n\n",
+        DIAMETER * 1e6,
+        BINDING_FACTORS,
+        RELAXATION_FACTORS,
+        100.0 * d.tolerance,
+        d.steps,
+    ));
+    // Main table.
+    let mut rows = Vec::new();
+    for r in &d.results {
+        let all_ok = r.auto.iter().all(|a| a.ok && a.finite);
+        let max_sub = r.auto.iter().map(|a| a.substeps).max().unwrap_or(0);
+        let len_err = r.auto.iter().map(|a| a.length_error).fold(0.0, f64::max);
+        rows.push(vec![
+            r.case.group.to_string(),
+            r.case.label(),
+            e3(r.limits.bending),
+            e3(r.explicit_limits.twisting),
+            e3(r.limits.inertial_relaxation),
+            e3(r.twist_on.measured()),
+            g3(r.twist_on.ratio()),
+            e3(r.twist_explicit.measured()),
+            g3(r.twist_explicit.ratio()),
+            e3(r.twist_off.measured()),
+            g3(r.twist_off.ratio()),
+            r.twist_on.error_kind.clone(),
+            format!(
+                "{} ({} runs, max {} sub-steps, length error {})",
+                if all_ok { "all pass" } else { "FAIL" },
+                r.auto.len(),
+                max_sub,
+                e3(len_err)
+            ),
+            r.bisections()
+                .iter()
+                .map(|b| b.nan_after_ok)
+                .sum::<usize>()
+                .to_string(),
+        ]);
+    }
+    md.push_str("## Results\n\n");
+    md.push_str(&table(
+        &[
+            "sweep",
+            "case",
+            "bending limit (s)",
+            "explicit twisting limit (s)",
+            "Eq. 32 (s)",
+            "measured, default twisting (s)",
+            "measured / bending",
+            "measured, explicit twisting (s)",
+            "measured / min(bending, twisting)",
+            "measured, twisting off (s)",
+            "measured / bending",
+            "reported as",
+            "automatic sub-stepping",
+            "NaN after Ok",
+        ],
+        &rows,
+    ));
+    let n_auto: usize = d.results.iter().map(|r| r.auto.len()).sum();
+    let n_fail: usize = d
+        .results
+        .iter()
+        .flat_map(|r| r.auto.iter())
+        .filter(|a| !(a.ok && a.finite))
+        .count();
+    let nan: usize = d
+        .results
+        .iter()
+        .flat_map(|r| r.bisections().into_iter().map(|b| b.nan_after_ok))
+        .sum();
+    let viscous: Vec<f64> = d
+        .results
+        .iter()
+        .filter(|r| r.case.is_viscous())
+        .flat_map(|r| r.bisections().into_iter().map(|b| b.ratio()))
+        .collect();
+    let (rmin, rmax) = viscous
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    md.push_str(&format!(
+        "\n**Summary.** Automatic sub-stepping: {} of {n_auto} runs failed or blew up. \
+         Without sub-stepping every instability was reported as an error; non-finite states \
+         after a successful step: {nan}. Measured/predicted largest stable step, over the \
+         cases with Re_s < 1 (all three twisting treatments): {} to {} (band asserted by the tests: \
+         {:?}).\n\n",
+        n_fail,
+        g3(rmin),
+        g3(rmax),
+        RATIO_BAND
+    ));
+    // Failures in detail.
+    let fails: Vec<Vec<String>> = d
+        .results
+        .iter()
+        .flat_map(|r| {
+            r.auto.iter().filter(|a| !(a.ok && a.finite)).map(move |a| {
+                vec![
+                    r.case.label(),
+                    a.label.clone(),
+                    a.error.clone(),
+                    g3(a.growth_times_substep),
+                ]
+            })
+        })
+        .collect();
+    if !fails.is_empty() {
+        md.push_str("Failed automatic runs:\n\n");
+        md.push_str(&table(
+            &[
+                "case",
+                "requested step",
+                "error",
+                "compression growth x sub-step",
+            ],
+            &fails,
+        ));
+        md.push_str(
+            "\nEvery failure came back as an error (the state before the step kept), none as a \
+             NaN. They are the very flexible fibres whose compression in the shear's \
+             compressional quadrant makes the segment-scale bending modes grow physically \
+             faster than a sub-step can follow (last column: growth rate of the fastest \
+             compression-driven mode the segments can represent, times the sub-step; see \
+             `compression_growth_rate` in `rust-core/reports/src/stability.rs`). The derived \
+             limits are elastic only: the sub-stepping has no limit from the flow, so it does \
+             not split these steps. A flow-based sub-step limit (e.g. on that growth rate, or \
+             on |grad v| h) is missing in the core.\n",
+        );
+        md.push('\n');
+    }
+    // Automatic runs in detail.
+    md.push_str("### Automatic sub-stepping, every run\n\n");
+    let mut arows = Vec::new();
+    for r in &d.results {
+        for a in &r.auto {
+            arows.push(vec![
+                r.case.label(),
+                a.label.clone(),
+                e3(a.dt),
+                a.steps.to_string(),
+                a.substeps.to_string(),
+                if a.ok && a.finite {
+                    "ok".to_string()
+                } else {
+                    a.error.clone()
+                },
+                e3(a.length_error),
+                e3(a.max_bend),
+                g3(a.growth_times_substep),
+            ]);
+        }
+    }
+    md.push_str(&table(
+        &[
+            "case",
+            "requested step",
+            "dt (s)",
+            "steps",
+            "sub-steps per step",
+            "result",
+            "max length error",
+            "final max bend (rad)",
+            "compression growth x sub-step",
+        ],
+        &arows,
+    ));
+    // Ratio plot per sweep.
+    let mut svgs = Vec::new();
+    for (group, x_label) in [
+        ("E", "Young's modulus E (Pa)"),
+        ("l/d", "segment aspect ratio l/d"),
+        ("N", "segments N"),
+        ("Re_s", "segment Reynolds number Re_s"),
+    ] {
+        let sel: Vec<&CaseResult> = d.results.iter().filter(|r| r.case.group == group).collect();
+        let x = |r: &CaseResult| match group {
+            "E" => r.case.young,
+            "l/d" => r.case.aspect,
+            "N" => r.case.segments as f64,
+            _ => r.case.reynolds.unwrap_or(f64::NAN),
+        };
+        let mut plot = Plot::new(
+            &format!("Largest stable step / derived limit ({group} sweep)"),
+            x_label,
+            "measured / predicted",
+            true,
+            true,
+        );
+        plot.add(Series::new(
+            "default twisting / bending",
+            sel.iter().map(|r| (x(r), r.twist_on.ratio())).collect(),
+            Style::LineMarkers,
+        ));
+        plot.add(Series::new(
+            "explicit twisting / binding",
+            sel.iter()
+                .map(|r| (x(r), r.twist_explicit.ratio()))
+                .collect(),
+            Style::LineMarkers,
+        ));
+        plot.add(Series::new(
+            "twisting off / bending",
+            sel.iter().map(|r| (x(r), r.twist_off.ratio())).collect(),
+            Style::LineMarkers,
+        ));
+        plot.h_lines.push((1.0, "derived limit".into()));
+        let file = format!(
+            "stability-ratio-{}.svg",
+            match group {
+                "l/d" => "aspect",
+                "Re_s" => "reynolds",
+                g => g,
+            }
+        );
+        md.push_str(&format!("\n![{group} sweep]({file})\n"));
+        svgs.push((file, plot.render()));
+    }
+    // N^4.
+    md.push_str(
+        "\n## Step count against N at fixed stiffness\n\n\
+         The paper's springy fibre (L = 2.42 mm, d = 7.8 um, E = 2 GPa, eta = 1 Pa s, twisting \
+         off) cut into N segments. The bending limit is zeta / k_eff with zeta = pi eta l^3 Y^C \
+         and k = E I / l: it falls as l^4 (times the slow change of Y^C with l/d), so the \
+         explicit bending needs N^4 sub-steps per simulated second, and N^5 segment-steps. \
+         Sub-steps per second: counted by the automatic sub-stepping in one requested step \
+         of 0.01 s in shear (4.45 1/s). Measured stable step: bisection without sub-stepping \
+         as above.\n\n",
+    );
+    let srows: Vec<Vec<String>> = d
+        .scaling
+        .iter()
+        .map(|r| {
+            vec![
+                r.segments.to_string(),
+                e3(r.limit),
+                e3(r.limit * (r.segments as f64).powi(4)),
+                e3(r.measured_step),
+                g3(r.measured_step / r.limit),
+                e3(r.substeps_per_second),
+                e3(r.cpu_per_second),
+            ]
+        })
+        .collect();
+    md.push_str(&table(
+        &[
+            "N",
+            "bending limit (s)",
+            "limit x N^4 (s)",
+            "measured stable step (s)",
+            "measured / limit",
+            "sub-steps per simulated s",
+            "CPU s per simulated s",
+        ],
+        &srows,
+    ));
+    md.push_str(&format!(
+        "\nLog-log slopes against N: sub-steps per simulated second {:.2}, measured stable step \
+         {:.2}, CPU time per simulated second {:.2} (N^4 steps of O(N) cost: 5 expected).\n",
+        d.slope_substeps, d.slope_measured, d.slope_cpu
+    ));
+    let mut plot = Plot::new(
+        "Sub-steps per simulated second vs N (fixed fibre)",
+        "segments N",
+        "sub-steps per simulated second",
+        true,
+        true,
+    );
+    plot.add(Series::new(
+        "automatic sub-stepping",
+        d.scaling
+            .iter()
+            .map(|r| (r.segments as f64, r.substeps_per_second))
+            .collect(),
+        Style::LineMarkers,
+    ));
+    plot.add(Series::new(
+        "1 / measured stable step",
+        d.scaling
+            .iter()
+            .map(|r| (r.segments as f64, 1.0 / r.measured_step))
+            .collect(),
+        Style::LineMarkers,
+    ));
+    if let Some(first) = d.scaling.first() {
+        let n0 = first.segments as f64;
+        plot.add(Series::new(
+            "N^4",
+            d.scaling
+                .iter()
+                .map(|r| {
+                    (
+                        r.segments as f64,
+                        first.substeps_per_second * (r.segments as f64 / n0).powi(4),
+                    )
+                })
+                .collect(),
+            Style::Dashed,
+        ));
+    }
+    md.push_str("\n![steps against N](stability-n4.svg)\n");
+    svgs.push(("stability-n4.svg".into(), plot.render()));
+    let mut out = vec![("stability.md".to_string(), md)];
+    out.extend(svgs);
+    out
+}

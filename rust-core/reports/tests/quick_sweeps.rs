@@ -1,0 +1,179 @@
+//! The reports' quick sweeps, with the assertions that keep the published reports honest.
+//! No timing is asserted (timing belongs in the reports).
+
+use fiberfoam_reports::{buckling, error_runtime, segments, stability};
+
+/// Above this, a sub-step cannot follow the compression-driven crumpling of a very flexible
+/// fibre (see `stability::compression_growth_rate`); the core has no flow-based limit yet.
+const FOLLOWABLE: f64 = 1.0;
+
+#[test]
+fn stability_quick_sweep() {
+    let d = stability::run(true).expect("stability sweep");
+    let (lo, hi) = stability::RATIO_BAND;
+    let mut beyond = 0;
+    for r in &d.results {
+        let label = r.case.label();
+        for a in &r.auto {
+            // Never a NaN in a state after a successful step.
+            assert!(a.finite, "{label}, {}: non-finite state", a.label);
+            if a.growth_times_substep <= FOLLOWABLE {
+                // Automatic sub-stepping: no run fails.
+                assert!(
+                    a.ok,
+                    "{label}, {}: automatic sub-stepping failed: {}",
+                    a.label, a.error
+                );
+                assert!(
+                    a.length_error < 1e-9,
+                    "{label}, {}: length error {}",
+                    a.label,
+                    a.length_error
+                );
+            } else {
+                beyond += 1;
+                // Beyond what a sub-step can follow: a failure must be a reported error.
+                assert!(
+                    a.ok || a.error == "Unstable" || a.error.starts_with("NonFinite"),
+                    "{label}, {}: {}",
+                    a.label,
+                    a.error
+                );
+            }
+        }
+        for (what, b) in ["default twisting", "explicit twisting", "twisting off"]
+            .iter()
+            .zip(r.bisections())
+        {
+            // Without sub-stepping an instability is found and reported as an error, never
+            // as a NaN in the state.
+            assert_eq!(
+                b.nan_after_ok, 0,
+                "{label}, {what}: NaN after a successful step"
+            );
+            assert!(
+                b.unstable.is_finite(),
+                "{label}, {what}: no instability up to {:e} s",
+                b.stable
+            );
+            assert!(
+                b.error_kind == "Unstable" || b.error_kind.starts_with("NonFinite"),
+                "{label}, {what}: reported as {}",
+                b.error_kind
+            );
+            let ratio = b.ratio();
+            // The derived limit predicts the measured one where the drag is viscous; from
+            // Re_s = 1 the inertial drag (not in the limit) adds damping.
+            if r.case.is_viscous() {
+                assert!(
+                    (lo..=hi).contains(&ratio),
+                    "{label}, {what}: measured/predicted {ratio} outside {lo}..{hi}"
+                );
+            } else {
+                assert!(
+                    ratio >= lo,
+                    "{label}, {what}: measured/predicted {ratio} < {lo}"
+                );
+            }
+        }
+    }
+    // The quick sweep contains one fibre beyond the followable growth (l/d = 1000): the check
+    // above must have run.
+    assert!(
+        beyond > 0,
+        "no case beyond the followable compression growth"
+    );
+    // Explicit bending at fixed stiffness: the step count grows as N^4 (within the slow change
+    // of the drag coefficients with l/d).
+    assert!(
+        (3.5..4.5).contains(&d.slope_substeps),
+        "sub-steps grow as N^{}",
+        d.slope_substeps
+    );
+    assert!(
+        (-4.5..-3.5).contains(&d.slope_measured),
+        "measured stable step falls as N^{}",
+        d.slope_measured
+    );
+}
+
+#[test]
+fn pendulum_matches_the_physical_pendulum() {
+    let sweep = error_runtime::pendulum_sweep(8).expect("pendulum");
+    let (points, exact, amplitude) = (&sweep.points, sweep.exact, sweep.amplitude);
+    assert!(
+        amplitude > 0.01,
+        "the pendulum must swing ({amplitude} rad)"
+    );
+    let finest = points.last().expect("points");
+    assert!(
+        finest.error < 0.01,
+        "pendulum period error {} at dt {} (exact {exact} s)",
+        finest.error,
+        finest.dt
+    );
+    // First order: the error falls with the step.
+    assert!(points.first().expect("points").error > 4.0 * finest.error);
+}
+
+#[test]
+fn one_segment_period_error_falls_with_the_step() {
+    let (points, _) = error_runtime::one_segment_sweep(6).expect("sweep");
+    for w in points.windows(2) {
+        assert!(
+            w[1].error < w[0].error,
+            "error {} at dt {} not below {} at dt {}",
+            w[1].error,
+            w[1].dt,
+            w[0].error,
+            w[0].dt
+        );
+    }
+    // And towards Jeffery + Cox: first order, so the finest of six halvings is within 1e-3.
+    assert!(points.last().expect("points").error < 1e-3);
+}
+
+#[test]
+fn springy_shape_error_falls_with_the_step() {
+    let (points, bend) = error_runtime::shape_dt_sweep(10, 4).expect("sweep");
+    assert!(bend > 1e-3, "the springy fibre must bend ({bend} rad)");
+    for w in points.windows(2) {
+        assert!(w[1].error < w[0].error, "{points:?}");
+    }
+}
+
+#[test]
+fn rigid_fibre_period_against_jeffery_cox() {
+    // One segment is Jeffery + Cox; chains orbit slower (the model's discretisation).
+    let (one, expected) = segments::period(1, 1.0).expect("one segment");
+    let t1 = one.period.expect("a full turn");
+    assert!(
+        (t1 / expected - 1.0).abs() < 2e-3,
+        "one segment {t1} vs {expected}"
+    );
+    let (three, _) = segments::period(3, 1.0).expect("three segments");
+    let t3 = three.period.expect("a full turn");
+    assert!(t3 > t1 * 1.01, "3 segments {t3} not slower than one {t1}");
+}
+
+#[test]
+fn buckling_threshold_within_a_factor_of_the_prediction() {
+    // The linear theory reproduces the slender-body value (153.2 in planar extension).
+    let sbt = buckling::continuum_threshold(0.5, 60, buckling::Parity::Any);
+    assert!(
+        (sbt / 153.2 - 1.0).abs() < 0.01,
+        "slender-body threshold {sbt}"
+    );
+    let c = buckling::chain_sweep(10, true, 60, 6.0).expect("chain sweep");
+    assert!(c.measured.is_finite(), "no threshold found: {:?}", c.points);
+    // Below the threshold the perturbation decays, above it grows.
+    assert!(c.points.first().expect("points").1 < 0.0);
+    assert!(c.points.last().expect("points").1 > 0.0);
+    let ratio = c.measured / c.predicted;
+    assert!(
+        (0.5..2.5).contains(&ratio),
+        "measured threshold {} vs model prediction {} (ratio {ratio})",
+        c.measured,
+        c.predicted
+    );
+}
