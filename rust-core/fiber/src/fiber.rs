@@ -67,6 +67,10 @@ pub(crate) struct Fiber {
     limits: TimeStepLimits,
     last_substeps: u32,
     saved_substeps: u32,
+    /// The connectivity forces' time-step limit found in the last sub-step, s.
+    pub(crate) geometric_limit: f64,
+    /// The largest velocity-gradient norm |L| at the segments in the last sub-step, 1/s.
+    pub(crate) flow_rate: f64,
 }
 
 impl Fiber {
@@ -227,6 +231,8 @@ impl Fiber {
             },
             last_substeps: 0,
             saved_substeps: 0,
+            geometric_limit: f64::INFINITY,
+            flow_rate: 0.0,
         };
         fiber.limits = fiber.compute_limits(params);
         Ok(fiber)
@@ -443,13 +449,27 @@ impl Fiber {
         Ok(())
     }
 
-    /// Sub-steps for a requested step.
-    fn substeps_for(&self, fiber: usize, dt: f64, params: &CloudParams) -> Result<u32, Error> {
+    /// Sub-steps for a requested step: below `safety` times the binding elastic limit, and
+    /// below `max_strain_per_substep / |L|` for the largest velocity gradient `rate` the fibre
+    /// sees at the start of the step.
+    fn substeps_for(
+        &self,
+        fiber: usize,
+        dt: f64,
+        rate: f64,
+        params: &CloudParams,
+    ) -> Result<u32, Error> {
         let sub = &params.substepping;
         if !sub.automatic {
             return Ok(1);
         }
-        let limit = self.limits.binding() * sub.safety;
+        let elastic = self.limits.binding() * sub.safety;
+        let flow = if rate > 0.0 {
+            sub.max_strain_per_substep / rate
+        } else {
+            f64::INFINITY
+        };
+        let limit = elastic.min(flow);
         if !limit.is_finite() {
             return Ok(1);
         }
@@ -460,7 +480,7 @@ impl Fiber {
                 needed: needed.min(u64::MAX as f64) as u64,
                 max: sub.max_substeps,
                 dt,
-                limit: self.limits.binding(),
+                limit: limit / sub.safety.min(1.0),
             });
         }
         Ok(needed as u32)
@@ -476,12 +496,46 @@ impl Fiber {
         flow: &dyn FlowField,
         params: &CloudParams,
     ) -> Result<(), Error> {
-        let n = self.substeps_for(fiber, dt, params)?;
-        let h = dt / n as f64;
-        for k in 0..n {
-            self.substep(fiber, offset, h, time + k as f64 * h, flow, params)?;
+        // The flow rate seen in the last sub-step; a sub-step that finds a faster flow is
+        // rejected and retried shorter (see substep).
+        let n = self.substeps_for(fiber, dt, self.flow_rate, params)?;
+        let mut h = dt / n as f64;
+        if params.substepping.automatic {
+            // Start from the connectivity forces' limit of the previous step (see substep).
+            let geometric = params.substepping.safety * self.geometric_limit;
+            if geometric < h {
+                h = dt / (dt / geometric).ceil();
+            }
         }
-        self.last_substeps = n;
+        // Equal sub-steps; a rejected one (too long for its connectivity forces) splits the
+        // rest of the step into equal shorter ones.
+        let mut t = 0.0;
+        let mut count: u64 = 0;
+        let mut remaining = ((dt / h).round() as u64).max(1);
+        while remaining > 0 {
+            let this = if remaining == 1 { dt - t } else { h };
+            match self.substep(fiber, offset, this, time + t, flow, params)? {
+                None => {
+                    t += this;
+                    count += 1;
+                    remaining -= 1;
+                }
+                Some(allowed) => {
+                    remaining = ((dt - t) / allowed).ceil().max(1.0) as u64;
+                    h = (dt - t) / remaining as f64;
+                }
+            }
+            if count + remaining > params.substepping.max_substeps as u64 {
+                return Err(Error::TooManySubsteps {
+                    fiber,
+                    needed: count + remaining,
+                    max: params.substepping.max_substeps,
+                    dt,
+                    limit: h / params.substepping.safety,
+                });
+            }
+        }
+        self.last_substeps = count as u32;
         Ok(())
     }
 

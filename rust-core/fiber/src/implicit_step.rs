@@ -61,7 +61,7 @@ impl Fiber {
         time: f64,
         flow: &dyn FlowField,
         params: &CloudParams,
-    ) -> Result<(), Error> {
+    ) -> Result<Option<f64>, Error> {
         let n = self.states.len();
         let physics = &params.physics;
         let implicit_twist = physics.twisting && physics.implicit_twisting && n > 1;
@@ -105,6 +105,7 @@ impl Fiber {
         }
 
         // 2. Per segment: the mobilities and the free (unconstrained) velocities.
+        let mut rate = 0.0f64;
         for i in 0..n {
             let p = &self.props[i];
             let st = &self.states[i];
@@ -135,6 +136,7 @@ impl Fiber {
             );
             let u = sample.velocity;
             let grad = sample.gradient;
+            rate = rate.max(grad.norm());
             let strain = 0.5 * (grad + grad.transpose());
             let vorticity_half = 0.5
                 * Vec3::new(
@@ -224,6 +226,13 @@ impl Fiber {
             work.free_rot[i] = mob_r * torque;
         }
 
+        // A flow faster than the one this sub-step length was chosen for: retry shorter.
+        self.flow_rate = rate;
+        let max_strain = params.substepping.max_strain_per_substep;
+        if params.substepping.automatic && h * rate > 1.5 * max_strain {
+            return Ok(Some(max_strain / rate));
+        }
+
         // 3. Assemble the joint closure rows k_lo..=k_hi (row r = k - k_lo).
         let k_lo = usize::from(!matches!(self.anchor, Anchor::Start(_)));
         let k_hi = if matches!(self.anchor, Anchor::End(_)) {
@@ -282,6 +291,38 @@ impl Fiber {
                 sys.solution[k - k_lo]
             }
         };
+
+        // 3a. The connectivity forces' own time-step limit (geometric stiffness): a force G at
+        // the ends of a segment turned by theta exerts the torque (l/2)|G| theta per end, a
+        // stiffness k = (l/2)(|G_i| + |G_{i+1}|) in the zig-zag mode, restoring in tension and
+        // driving buckling in compression. Both need h below the limit of the bending analysis
+        // with this k. Computed from the forces just solved; a sub-step that is too long is
+        // rejected before anything changes, and the caller retries with the returned length.
+        if params.substepping.automatic {
+            let mut limit = f64::INFINITY;
+            for i in 0..n {
+                let pr = &self.props[i];
+                if pr.clamped {
+                    continue;
+                }
+                let k = pr.half * (force_at(i).norm() + force_at(i + 1).norm());
+                if k > 0.0 {
+                    let zeta = pr.viscous.rot_perp;
+                    let a = if physics.inertia {
+                        pr.inertia.perp
+                    } else {
+                        0.0
+                    };
+                    limit = limit.min((zeta + (zeta * zeta + 4.0 * a * k).sqrt()) / k);
+                }
+            }
+            let allowed = params.substepping.safety * limit;
+            self.geometric_limit = limit;
+            // Some slack, so that slowly growing forces do not make every step a retry.
+            if h > 1.5 * allowed {
+                return Ok(Some(allowed));
+            }
+        }
 
         // 3b. The spins about the axes with the twisting torque implicit: the twist of joint j
         // after the step is alpha_j + h (a_j s_j - b_j s_{j+1}), a = z_j.c, b = z_{j+1}.c.
@@ -384,7 +425,7 @@ impl Fiber {
                 });
             }
         }
-        Ok(())
+        Ok(None)
     }
 }
 

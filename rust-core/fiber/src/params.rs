@@ -92,6 +92,13 @@ pub struct Substepping {
     /// Upper bound on the sub-steps of one fibre in one requested step. Default 10_000_000, so
     /// that a mistaken stiffness fails with an error instead of running for days.
     pub max_substeps: u32,
+    /// Largest flow strain per sub-step, `|L| h` (|L| the Frobenius norm of the velocity
+    /// gradient at the fibre's segments at the start of the step). Default 0.1. The elastic
+    /// limits say nothing about the flow: a long, soft fibre may have an elastic limit of
+    /// seconds, while a sub-step must still resolve its turning and buckling in the flow, which
+    /// happen on the time scale 1/|L| (the scheme's orientation update is first order in
+    /// |L| h). At 0.1 a sub-step turns a segment by at most about 0.05 rad.
+    pub max_strain_per_substep: f64,
 }
 
 impl Default for Substepping {
@@ -100,6 +107,7 @@ impl Default for Substepping {
             automatic: true,
             safety: 0.5,
             max_substeps: 10_000_000,
+            max_strain_per_substep: 0.1,
         }
     }
 }
@@ -176,6 +184,14 @@ impl CloudParams {
                 "substepping.safety",
                 s,
                 "a number in (0, 1]",
+            ));
+        }
+        let m = self.substepping.max_strain_per_substep;
+        if !(m.is_finite() && m > 0.0) {
+            return Err(Error::invalid(
+                "substepping.max_strain_per_substep",
+                m,
+                "a finite number > 0",
             ));
         }
         if self.substepping.max_substeps == 0 {

@@ -217,3 +217,42 @@ fn implicit_twist_relaxes_like_the_explicit_one_at_far_larger_steps() {
         );
     }
 }
+
+#[test]
+fn long_soft_segments_in_compression_are_sub_stepped_by_the_flow() {
+    // Regression: with l/d = 1000 the elastic limit is seconds, and a step at that limit turned
+    // the buckling fibre by radians per sub-step (reported as unstable). The flow-strain limit
+    // keeps |L| h <= 0.1.
+    let mut p = CloudParams::default();
+    p.fluid.viscosity = 1e-3;
+    let d = 1e-5;
+    let mut spec = FiberSpec::straight(20, 20.0 * 1000.0 * d, d);
+    spec.youngs_modulus = 1e9;
+    spec.direction = Vec3::new(1.0, -1.0, 0.0); // the compressional quadrant of the shear
+    let mut rng = Rng::new(2013);
+    spec.shape = EquilibriumShape::JointAngles(
+        (0..19)
+            .map(|_| (rng.uniform(-1e-3, 1e-3), rng.uniform(-1e-3, 1e-3)))
+            .collect(),
+    );
+    let mut cloud = single(p, &spec);
+    let elastic = cloud.time_step_limits(0).unwrap().binding();
+    let g = 10.0;
+    let flow = AnalyticFlow::Shear { shear_rate: g };
+    let dt = 0.2 / g; // two strain units per requested step... at most 0.1 per sub-step
+    assert!(
+        dt < elastic,
+        "the elastic limit {elastic} must not bind here"
+    );
+    for _ in 0..20 {
+        let r = cloud.step(dt, &flow).unwrap();
+        assert!(r.max_substeps >= 2);
+    }
+    let d = cloud.diagnostics(0).unwrap();
+    assert!(d.length_error < 1e-12);
+    assert!(cloud
+        .segments(0)
+        .unwrap()
+        .iter()
+        .all(|s| s.position.iter().all(|v| v.is_finite())));
+}
