@@ -352,13 +352,21 @@ impl Scene {
         let sub = Reader::new(
             &sub_t,
             "[substepping]".into(),
-            &["automatic", "safety", "max_substeps"],
+            &[
+                "automatic",
+                "safety",
+                "max_substeps",
+                "max_strain_per_substep",
+            ],
         )?;
         if let Some(b) = sub.bool("automatic")? {
             params.substepping.automatic = b;
         }
         if let Some(v) = sub.f64("safety", "a number in (0, 1]")? {
             params.substepping.safety = v;
+        }
+        if let Some(v) = sub.f64("max_strain_per_substep", "a finite number > 0")? {
+            params.substepping.max_strain_per_substep = v;
         }
         let max_allowed = "an integer in 1..=4294967295";
         if let Some(v) = sub.int("max_substeps", max_allowed)? {
