@@ -63,10 +63,18 @@ pub const SPRINGY_LENGTH: f64 = 2.42e-3;
 pub const DIAMETER: f64 = 7.8e-6;
 pub const RIGID_SHEAR: f64 = 4.69;
 pub const SPRINGY_SHEAR: f64 = 4.45;
-/// Strain after which the springy fibre's shape is compared.
-pub const SHAPE_STRAIN: f64 = 6.0;
-/// Start angle of the springy fibre, from the flow direction (into the compressional quadrant).
-pub const SHAPE_START_ANGLE: f64 = -PI / 8.0;
+/// Strain after which the springy fibre's shape is compared: early in its first flip, when it
+/// is bent (largest joint bend about 0.05 rad).
+pub const SHAPE_STRAIN: f64 = 18.0;
+/// Start angle of the springy fibre, from the flow direction (just into the compressional
+/// quadrant, as a fibre that was aligned with the flow).
+pub const SHAPE_START_ANGLE: f64 = -0.05;
+
+/// The largest sub-step the core takes in a flow of velocity-gradient norm `rate`
+/// (`Substepping::max_strain_per_substep / |L|`).
+pub fn flow_step(rate: f64) -> f64 {
+    fiberfoam_core::Substepping::default().max_strain_per_substep / rate
+}
 
 fn planar_params() -> CloudParams {
     let mut p = CloudParams::default();
@@ -86,8 +94,8 @@ pub fn one_segment_sweep(levels: usize) -> Result<(Vec<Point>, f64), Error> {
     );
     let mut out = Vec::new();
     for k in 0..levels {
-        // At most 0.2 rad per step in the flip (angular speed up to gamma_dot).
-        let dt = 0.2 / RIGID_SHEAR / 2f64.powi(k as i32);
+        // From the core's flow-strain limit |L| h = 0.1 (the largest step it takes unsplit).
+        let dt = flow_step(RIGID_SHEAR) / 2f64.powi(k as i32);
         let mut cloud = single(planar_params(), &rigid_spec(1))?;
         let r = run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)?;
         let t = r.period.unwrap_or(f64::NAN);
@@ -115,7 +123,7 @@ pub fn n_segment_sweep(n: usize, levels: usize) -> Result<PeriodSweep, Error> {
     let h0 = 0.5 * probe.time_step_limits(0)?.binding();
     let mut points = Vec::new();
     for k in 0..levels {
-        let dt = h0.min(0.2 / RIGID_SHEAR) / 2f64.powi(k as i32);
+        let dt = h0.min(flow_step(RIGID_SHEAR)) / 2f64.powi(k as i32);
         let mut cloud = single(planar_params(), &rigid_spec(n))?;
         let r = run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)?;
         points.push(Point {
@@ -385,11 +393,15 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         n_segments.push(n_segment_sweep(n, levels)?);
     }
     say("springy fibre shape");
-    let dt_plan: &[usize] = if quick { &[10] } else { &[20, 40] };
+    let dt_plan: &[(usize, usize)] = if quick {
+        &[(10, 4)]
+    } else {
+        &[(20, 6), (40, 4)]
+    };
     let mut shape_dt = Vec::new();
     let mut shape_max_bend = 0.0;
-    for &n in dt_plan {
-        let (pts, bend) = shape_dt_sweep(n, if quick { 4 } else { 6 })?;
+    for &(n, levels) in dt_plan {
+        let (pts, bend) = shape_dt_sweep(n, levels)?;
         shape_max_bend = bend;
         shape_dt.push((n, pts));
     }
@@ -469,7 +481,7 @@ fn rows(points: &[Point]) -> Vec<Vec<String>> {
                 e3(p.dt),
                 p.substeps.to_string(),
                 if p.value != 0.0 {
-                    g3(p.value)
+                    format!("{:.6}", p.value)
                 } else {
                     "-".into()
                 },
@@ -511,7 +523,8 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
         "How much accuracy a second of CPU time buys, for three cases. Every error is relative \
          and says what it is measured against. The time step is the one actually integrated \
          with (the requested step divided by the automatic sub-steps, which keep every \
-         sub-step below half the binding stability limit). Fixed inputs, no randomness. One \
+         sub-step below half the binding elastic stability limit and below the flow-strain \
+         limit |L| h <= 0.1). Fixed inputs, no randomness. One \
          thread.\n\n",
     );
     // (a)
@@ -541,8 +554,22 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
          model's converged period for the same N: the Richardson extrapolation \
          `T(h) + (T(h) - T(2h)) / (2^p - 1)` of the two finest runs, p the order observed on \
          the three finest. The largest step is the automatic sub-step \
-         (half the bending limit); the scheme cannot run with a larger one.\n\n",
+         (half the bending limit, and at most the flow-strain limit 0.1 / gamma_dot); the \
+         scheme cannot run with a larger one.\n\n",
     );
+    let worst = d
+        .n_segments
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.error))
+        .fold(0.0f64, f64::max);
+    md.push_str(&format!(
+        "Largest time-step error of any N-segment run: {}. For these stiff chains the step \
+         that stability allows (half the bending limit) already gives a period converged to \
+         about that: the cost of a rigid chain is set by the stability limit, not by accuracy, \
+         and halving the step buys nothing (the error columns are at the resolution of the \
+         period measurement, so the observed orders below say nothing).\n\n",
+        e3(worst)
+    ));
     let mut summary = Vec::new();
     for s in &d.n_segments {
         md.push_str(&format!(
@@ -578,18 +605,21 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
     md.push_str(&format!(
         "The paper's springy fibre: L = {} mm, d = {} um, E = 2 GPa, U-shaped equilibrium \
          R_u = 100 L bending in the flow-gradient plane, eta = 1 Pa s, gamma_dot = {} 1/s, \
-         starting at {:.1} degrees from the flow (in the compressional quadrant), twisting \
-         off. The shape is compared after gamma_dot t = {}: error = RMS over {} equally spaced \
-         arc-length stations of the centre-line position difference, divided by L. At the \
-         end of the finest run the largest joint bend angle is {:.3} rad (the fibre is bent, \
-         not straight).\n\n",
+         starting at {:.1} degrees from the flow (just into the compressional quadrant), \
+         twisting off. The shape is compared after gamma_dot t = {}, early in the first flip: \
+         error = RMS over {} equally spaced arc-length stations of the centre-line position \
+         difference, divided by L. At the end of the finest time-step run the largest joint \
+         bend angle (from the U-shaped equilibrium) is {} rad: the fibre is bent. The bending \
+         here grows from the imperfection in the compressional quadrant (the fibre is far past \
+         its buckling threshold), so the shape at a fixed strain is sensitive: small changes \
+         of the orbit rate or of the growth show up amplified.\n\n",
         SPRINGY_LENGTH * 1e3,
         DIAMETER * 1e6,
         SPRINGY_SHEAR,
         SHAPE_START_ANGLE.to_degrees(),
         SHAPE_STRAIN,
         STATIONS,
-        d.shape_max_bend
+        e3(d.shape_max_bend)
     ));
     let mut plot_b = Plot::new(
         "Springy fibre: shape error vs CPU time",

@@ -45,7 +45,9 @@ pub fn period(n: usize, step_factor: f64) -> Result<(PeriodRun, f64), Error> {
     );
     let spec = FiberSpec::straight(n, RIGID_LENGTH, DIAMETER);
     let mut cloud = single(params(), &spec)?;
-    let h = (0.5 * cloud.time_step_limits(0)?.binding()).min(0.2 / RIGID_SHEAR) * step_factor;
+    let h = (0.5 * cloud.time_step_limits(0)?.binding())
+        .min(crate::error_runtime::flow_step(RIGID_SHEAR))
+        * step_factor;
     let r = run_period(&mut cloud, RIGID_SHEAR, h, 3.0 * expected)?;
     Ok((r, expected))
 }
@@ -93,7 +95,8 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          gamma_dot = {} 1/s) starts along the flow and is followed for one full orbit: the \
          period is the time its end-to-end vector takes to turn by 2 pi from its START angle \
          (not from 0), interpolated between steps. Twisting off (planar motion never twists), \
-         inertia on, automatic step (half the bending limit). Reference: Jeffery's period with \
+         inertia on, automatic step (half the bending limit, at most the flow-strain limit \
+         0.1 / gamma_dot). Reference: Jeffery's period with \
          Cox's equivalent aspect ratio of the whole fibre, r_e = 1.24 r_f / sqrt(ln r_f) = \
          {:.2}, T = {:.4} s. The paper reports its simulated period about {:.0} % above this \
          (one-way coupling, its discretisation).\n\n",
@@ -146,6 +149,43 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          rows. 'max bend' is the largest joint bend angle during the orbit: the fibre stays \
          straight (a straight fibre in shear has no seed to buckle from). One segment is Jeffery + \
          Cox exactly: the model reduces to a single Cox spheroid.\n\n",
+    );
+    // Where the paper's deviation falls among the N run.
+    let dev = |r: &Row| r.period / d.jeffery_cox - 1.0;
+    let bracket = d
+        .rows
+        .windows(2)
+        .find(|w| dev(&w[0]) <= PAPER_DEVIATION && dev(&w[1]) > PAPER_DEVIATION);
+    if let (Some(first), Some(last)) = (d.rows.first(), d.rows.last()) {
+        md.push_str(&format!(
+            "**Result.** N = {} gives Jeffery + Cox to {:+.2} %; the period then grows with N, to \
+             {:+.1} % at N = {}. ",
+            first.segments,
+            100.0 * dev(first),
+            100.0 * dev(last),
+            last.segments
+        ));
+    }
+    match bracket {
+        Some(w) => md.push_str(&format!(
+            "The paper's ~{:.0} % lies between N = {} ({:+.1} %) and N = {} ({:+.1} %); the \
+             paper does not state its N. ",
+            100.0 * PAPER_DEVIATION,
+            w[0].segments,
+            100.0 * dev(&w[0]),
+            w[1].segments,
+            100.0 * dev(&w[1])
+        )),
+        None => md.push_str("The paper's ~20 % is not bracketed by the N run here. "),
+    }
+    md.push_str(
+        "The chain does not converge to Jeffery + Cox of the whole fibre as N grows: each \
+         segment is a Cox spheroid of its own aspect ratio l/d, and the chain's rotation in \
+         shear is set by these segment coefficients, whose logarithms of l/d fall with N. The \
+         orbit period is a property of the discretisation, so a user should choose N for the \
+         period they need (or calibrate against the whole fibre's Jeffery + Cox), not expect \
+         it to converge. The cost grows steeply: the bending limit falls as about N^-4 \
+         (report `stability`), so the CPU time of one orbit grows as about N^5.\n\n",
     );
     let mut plot = Plot::new(
         "Rigid fibre: period / (Jeffery + Cox) vs N",

@@ -297,6 +297,21 @@ pub fn compression_growth_rate(case: &Case) -> f64 {
     ((t * k * k - ei * k.powi(4)) / zeta_perp).max(0.0)
 }
 
+/// The elastoviscous number of the automatic runs' shear, `8 pi eta gamma_dot L^4 / (E I c)`,
+/// `c = -ln(eps^2 e)`, eps = d / (2 L) (Becker & Shelley's, whose first buckling is at 306).
+pub fn elastoviscous_number(case: &Case) -> f64 {
+    let big_l = case.aspect * DIAMETER * case.segments as f64;
+    let eps = DIAMETER / (2.0 * big_l);
+    let c = -(eps * eps * std::f64::consts::E).ln();
+    let ei = case.young * std::f64::consts::PI * DIAMETER.powi(4) / 64.0;
+    8.0 * std::f64::consts::PI * WATER_VISCOSITY * SHEAR * big_l.powi(4) / (ei * c)
+}
+
+/// Up to this elastoviscous number the automatic runs must all pass (tests); above, a fibre
+/// coils in the shear, and the derived limits (small deflections of a straight chain) may not
+/// bound the stiffest mode of the coil.
+pub const COIL_NUMBER: f64 = 1e6;
+
 /// One run with automatic sub-stepping.
 #[derive(Clone, Debug)]
 pub struct AutoRun {
@@ -310,8 +325,9 @@ pub struct AutoRun {
     /// Every state after every step finite.
     pub finite: bool,
     pub length_error: f64,
+    /// Largest joint bend angle of the last good state, rad.
     pub max_bend: f64,
-    /// [`compression_growth_rate`] times the sub-step the run took.
+    /// [`compression_growth_rate`] times the shortest sub-step the run took.
     pub growth_times_substep: f64,
 }
 
@@ -349,7 +365,7 @@ fn auto_run(case: &Case, label: String, dt: f64, budget: f64) -> AutoRun {
         .map(|l| l.binding())
         .unwrap_or(f64::NAN);
     let per_step = (dt / (p.substepping.safety * limit)).ceil().max(1.0);
-    out.growth_times_substep = compression_growth_rate(case) * dt / per_step;
+    let growth = compression_growth_rate(case);
     let steps = (budget / (per_step * case.segments as f64)).clamp(3.0, 100.0) as usize;
     out.steps = steps;
     for _ in 0..steps {
@@ -365,6 +381,7 @@ fn auto_run(case: &Case, label: String, dt: f64, budget: f64) -> AutoRun {
                     out.length_error = out.length_error.max(d.length_error);
                     out.max_bend = d.max_bend_angle;
                 }
+                out.growth_times_substep = growth * dt / f64::from(out.substeps.max(1));
             }
             Err(e) => {
                 out.error = error_kind(&e);
@@ -640,6 +657,11 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         rows.push(vec![
             r.case.group.to_string(),
             r.case.label(),
+            if r.case.reynolds.is_some() {
+                "-".to_string()
+            } else {
+                e3(elastoviscous_number(&r.case))
+            },
             e3(r.limits.bending),
             e3(r.explicit_limits.twisting),
             e3(r.limits.inertial_relaxation),
@@ -669,6 +691,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         &[
             "sweep",
             "case",
+            "mu_bar in the shear",
             "bending limit (s)",
             "explicit twisting limit (s)",
             "Eq. 32 (s)",
@@ -744,14 +767,18 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         ));
         md.push_str(
             "\nEvery failure came back as an error (the state before the step kept), none as a \
-             NaN. They are the very flexible fibres whose compression in the shear's \
-             compressional quadrant makes the segment-scale bending modes grow physically \
-             faster than a sub-step can follow (last column: growth rate of the fastest \
-             compression-driven mode the segments can represent, times the sub-step; see \
-             `compression_growth_rate` in `rust-core/reports/src/stability.rs`). The derived \
-             limits are elastic only: the sub-stepping has no limit from the flow, so it does \
-             not split these steps. A flow-based sub-step limit (e.g. on that growth rate, or \
-             on |grad v| h) is missing in the core.\n",
+             NaN. All are the very flexible fibre with 1 cm segments of 10 um (l/d = 1000, a \
+             20 cm thread in water) after a long run in shear: it has coiled (joint bends of \
+             radians, column 'largest bend'), and the derived limits, worked out for small \
+             deflections of a straight chain, no longer bound the stiffest mode of the coil. \
+             The last column is the growth rate of the fastest compression-driven bending mode \
+             of the straight fibre times the sub-step taken (`compression_growth_rate` in \
+             `rust-core/reports/src/stability.rs`): it stays near 1 because of the core's \
+             flow-strain limit |L| h <= 0.1; it is not what fails. What is missing in the core: \
+             a sub-step limit for a strongly deformed chain (or a retry after `Unstable` with \
+             a shorter sub-step). The tests require every automatic run to pass up to \
+             mu_bar = 1e6 in the shear (column 'mu_bar in the shear'; Becker & Shelley's first \
+             buckling is at 306), and beyond it every failure to be a reported error.\n",
         );
         md.push('\n');
     }
@@ -787,7 +814,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
             "result",
             "max length error",
             "final max bend (rad)",
-            "compression growth x sub-step",
+            "compression growth x shortest sub-step",
         ],
         &arows,
     ));

@@ -345,7 +345,13 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          adds its cost when on, and the sum of the single-term costs ({:+.1} ns) is close to \
          the difference all-on minus baseline ({:+.1} ns), so a term left off leaves nothing \
          behind in the cost of the others. Inertial drag `Auto` that never fires (Re_s below \
-         `auto_reynolds`) costs {:+.1} ns: the cross-flow speed it checks per segment.\n\n",
+         `auto_reynolds`) costs {:+.1} ns: the cross-flow speed it checks per segment.\n\n\
+         Per segment-step the implicit twisting (the core's default) costs more than the \
+         paper's explicit torque (its scalar tridiagonal solve per fibre), but per simulated \
+         second it is far cheaper: the explicit torque's own time-step limit is 2 to 13 000 times \
+         below the bending limit in the `stability` sweeps (14 for its base case), and every \
+         one of those sub-steps \
+         costs a full segment-step. Gravity is one multiply-add per segment: below the noise.\n\n",
         terms
             .iter()
             .map(|(_, alone, _)| find(d, alone).median() - base)

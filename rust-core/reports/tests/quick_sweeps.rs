@@ -3,10 +3,6 @@
 
 use fiberfoam_reports::{buckling, error_runtime, segments, stability};
 
-/// Above this, a sub-step cannot follow the compression-driven crumpling of a very flexible
-/// fibre (see `stability::compression_growth_rate`); the core has no flow-based limit yet.
-const FOLLOWABLE: f64 = 1.0;
-
 #[test]
 fn stability_quick_sweep() {
     let d = stability::run(true).expect("stability sweep");
@@ -17,7 +13,7 @@ fn stability_quick_sweep() {
         for a in &r.auto {
             // Never a NaN in a state after a successful step.
             assert!(a.finite, "{label}, {}: non-finite state", a.label);
-            if a.growth_times_substep <= FOLLOWABLE {
+            if a.ok || stability::elastoviscous_number(&r.case) <= stability::COIL_NUMBER {
                 // Automatic sub-stepping: no run fails.
                 assert!(
                     a.ok,
@@ -32,9 +28,9 @@ fn stability_quick_sweep() {
                 );
             } else {
                 beyond += 1;
-                // Beyond what a sub-step can follow: a failure must be a reported error.
+                // A thread far past buckling coils; it may fail, but only as a reported error.
                 assert!(
-                    a.ok || a.error == "Unstable" || a.error.starts_with("NonFinite"),
+                    a.error == "Unstable" || a.error.starts_with("NonFinite"),
                     "{label}, {}: {}",
                     a.label,
                     a.error
@@ -77,12 +73,9 @@ fn stability_quick_sweep() {
             }
         }
     }
-    // The quick sweep contains one fibre beyond the followable growth (l/d = 1000): the check
-    // above must have run.
-    assert!(
-        beyond > 0,
-        "no case beyond the followable compression growth"
-    );
+    // Known: the l/d = 1000 thread (mu_bar ~ 4e7) coils in long runs and then fails
+    // (reported). Printed, so that the day the core handles coils this shows.
+    println!("{beyond} automatic runs of coiling threads failed (reported as errors)");
     // Explicit bending at fixed stiffness: the step count grows as N^4 (within the slow change
     // of the drag coefficients with l/d).
     assert!(
