@@ -731,6 +731,24 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
             "`docs/data/coupled-runtime.csv` could not be read: {e}.\n"
         )),
         Some(Ok(rows)) => {
+            let notes: Vec<&str> = coupled
+                .unwrap_or_default()
+                .lines()
+                .filter_map(|l| l.strip_prefix('#'))
+                .map(str::trim)
+                .collect();
+            if !notes.is_empty() {
+                md.push_str("What the file says about its runs:\n\n> ");
+                md.push_str(&notes.join("\n> "));
+                md.push_str("\n\n");
+            }
+            md.push_str(
+                "Their error is against the reference the file states, which may differ from \
+                 the references of the curves above (the N-segment curves are against the \
+                 model's own converged period): in the period plot they are separate markers, \
+                 comparable with the one-segment curve or with the converged N-segment \
+                 deviations in the summary below only when the references agree.\n\n",
+            );
             let body: Vec<Vec<String>> = rows
                 .iter()
                 .map(|r| {

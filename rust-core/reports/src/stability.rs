@@ -749,6 +749,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
                     r.case.label(),
                     a.label.clone(),
                     a.error.clone(),
+                    e3(a.max_bend),
                     g3(a.growth_times_substep),
                 ]
             })
@@ -761,6 +762,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
                 "case",
                 "requested step",
                 "error",
+                "largest bend of the last good state (rad)",
                 "compression growth x sub-step",
             ],
             &fails,
@@ -768,8 +770,8 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         md.push_str(
             "\nEvery failure came back as an error (the state before the step kept), none as a \
              NaN. All are the very flexible fibre with 1 cm segments of 10 um (l/d = 1000, a \
-             20 cm thread in water) after a long run in shear: it has coiled (joint bends of \
-             radians, column 'largest bend'), and the derived limits, worked out for small \
+             20 cm thread in water) after a long run in shear: it coils (column 'largest bend'; \
+             0 where the first requested step already failed), and the derived limits, worked out for small \
              deflections of a straight chain, no longer bound the stiffest mode of the coil. \
              The last column is the growth rate of the fastest compression-driven bending mode \
              of the straight fibre times the sub-step taken (`compression_growth_rate` in \
@@ -880,6 +882,15 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          of 0.01 s in shear (4.45 1/s). Measured stable step: bisection without sub-stepping \
          as above.\n\n",
     );
+    let drift = slope(
+        &d.scaling
+            .iter()
+            .map(|r| {
+                let n = r.segments as f64;
+                (n.ln(), (r.limit * n.powi(4)).ln())
+            })
+            .collect::<Vec<_>>(),
+    );
     let srows: Vec<Vec<String>> = d
         .scaling
         .iter()
@@ -909,8 +920,15 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
     ));
     md.push_str(&format!(
         "\nLog-log slopes against N: sub-steps per simulated second {:.2}, measured stable step \
-         {:.2}, CPU time per simulated second {:.2} (N^4 steps of O(N) cost: 5 expected).\n",
-        d.slope_substeps, d.slope_measured, d.slope_cpu
+         {:.2}, CPU time per simulated second {:.2}. Expected: 4 for the steps and 5 for the \
+         CPU time (N^4 steps of O(N) cost), less the drift of limit x N^4 (slope {:.2}, from \
+         Y^C growing as the segments get shorter), i.e. {:.2} and {:.2}.\n",
+        d.slope_substeps,
+        d.slope_measured,
+        d.slope_cpu,
+        drift,
+        4.0 - drift,
+        5.0 - drift
     ));
     let mut plot = Plot::new(
         "Sub-steps per simulated second vs N (fixed fibre)",
