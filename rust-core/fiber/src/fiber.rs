@@ -51,6 +51,9 @@ pub(crate) struct Workspace {
     pub twist_axis_prev: Vec<f64>,
     pub twist_axis_next: Vec<f64>,
     pub spin: crate::tridiagonal::ScalarTridiagonal,
+    /// Velocities of the sub-step being computed, stored only once it is accepted.
+    pub new_velocity: Vec<Vec3>,
+    pub new_angular_velocity: Vec<Vec3>,
 }
 
 pub(crate) struct Fiber {
@@ -211,6 +214,8 @@ impl Fiber {
             twist_axis_prev: vec![0.0; n.saturating_sub(1)],
             twist_axis_next: vec![0.0; n.saturating_sub(1)],
             spin: crate::tridiagonal::ScalarTridiagonal::with_rows(n),
+            new_velocity: vec![Vec3::zeros(); n],
+            new_angular_velocity: vec![Vec3::zeros(); n],
         };
         let total_length = lengths.iter().sum();
         let mut fiber = Fiber {

@@ -27,30 +27,6 @@ fn axisymmetric_inverse(perp: f64, axial: f64, z: &Vec3) -> Mat3 {
     axisymmetric(1.0 / perp, 1.0 / axial, z)
 }
 
-/// The inverse M_r^-1 of the rotational matrix `alpha (I - zz) + beta zz + gamma (q z^T + z q^T)`
-/// (q normal to z) and the end compliance `K = -half^2 [z]x M_r^-1 [z]x`, in closed form: in the
-/// basis (z, q, z x q) the matrix is block diagonal.
-#[inline]
-fn rotational_mobility(
-    alpha: f64,
-    beta: f64,
-    gamma: f64,
-    z: &Vec3,
-    q: &Vec3,
-    half: f64,
-) -> (Mat3, Mat3) {
-    let det = alpha * beta - gamma * gamma * q.norm_squared();
-    let zz = z * z.transpose();
-    let qq = q * q.transpose();
-    let zq = z * q.transpose();
-    let perp = Mat3::identity() - zz;
-    let g2 = gamma * gamma / (alpha * det);
-    let mobility =
-        perp / alpha + zz * (alpha / det) - (zq + zq.transpose()) * (gamma / det) + qq * g2;
-    let end_compliance = (perp * (beta / det) - qq * g2) * (half * half);
-    (mobility, end_compliance)
-}
-
 impl Fiber {
     /// One sub-step of size `h` from `time`.
     pub(crate) fn substep(
@@ -185,23 +161,26 @@ impl Fiber {
             // dI/dt = (I_a - I_p)(q z^T + z q^T), q = w_old x z (see inertia::inertia_rate).
             // In the basis (z, q, z x q) this matrix is block diagonal, which gives its inverse
             // M_r^-1 and the end compliance K = -(l/2)^2 [z]x M_r^-1 [z]x in closed form.
-            let (m_h, alpha, beta, gamma, q) = if physics.inertia {
+            let (m_h, alpha, beta) = if physics.inertia {
                 let m_h = p.inertia.mass / h;
                 let (ip, ia) = (p.inertia.perp / h, p.inertia.axial / h);
                 force += st.velocity * m_h;
-                torque += axi(ip, ia, &st.angular_velocity);
-                (
-                    m_h,
-                    rot_perp + ip,
-                    rot_axial + ia,
-                    p.inertia.axial - p.inertia.perp,
-                    st.angular_velocity.cross(&z),
-                )
+                let w = &st.angular_velocity;
+                // The gyroscopic term (dI/dt) w = (I_a - I_p) (z.w) (w x z) (Eq. 23) is taken
+                // at the old angular velocity. Applied to the new one, as (dI/dt)_{n-1} w_n, it
+                // couples w_n with a matrix that is singular at |w| h = sqrt(I_a / I_p) when
+                // drag is small (a pendulum, a fibre in air), although (dI/dt) w vanishes for
+                // every w normal to the axis.
+                torque +=
+                    axi(ip, ia, w) - w.cross(&z) * ((p.inertia.axial - p.inertia.perp) * z.dot(w));
+                (m_h, rot_perp + ip, rot_axial + ia)
             } else {
-                (0.0, rot_perp, rot_axial, 0.0, Vec3::zeros())
+                (0.0, rot_perp, rot_axial)
             };
             let mob_t = axisymmetric_inverse(trans_perp + m_h, trans_axial + m_h, &z);
-            let (mob_r, end_compliance) = rotational_mobility(alpha, beta, gamma, &z, &q, p.half);
+            let mob_r = axisymmetric_inverse(alpha, beta, &z);
+            // K = -(l/2)^2 [z]x M_r^-1 [z]x = (l/2)^2 (I - zz) / alpha.
+            let end_compliance = axisymmetric(p.half * p.half / alpha, 0.0, &z);
             if implicit_twist {
                 // Spin about the axis: (I_a/h + C_a) s = I_a/h s_old + C_a Omega.z + z.torque,
                 // plus the implicit twist of the joints (assembled below).
@@ -358,12 +337,11 @@ impl Fiber {
             }
         }
 
-        // 4. Velocities, then positions and frames.
+        // 4. New velocities (not yet stored: a rejected sub-step must leave the state as it was).
         for i in 0..n {
             if self.props[i].clamped {
-                let st = &mut self.states[i];
-                st.velocity = Vec3::zeros();
-                st.angular_velocity = Vec3::zeros();
+                work.new_velocity[i] = Vec3::zeros();
+                work.new_angular_velocity[i] = Vec3::zeros();
                 continue;
             }
             let (g_minus, g_plus) = (force_at(i), force_at(i + 1));
@@ -391,30 +369,48 @@ impl Fiber {
                     quantity: "angular velocity",
                 });
             }
+            work.new_velocity[i] = v;
+            work.new_angular_velocity[i] = w;
+        }
+
+        // 5. A joint that would turn by more than half a radian: with automatic sub-stepping the
+        // sub-step is retried shorter (aiming at a quarter radian), else the step is unstable.
+        // This covers what the limits derived for small bends of a straight chain do not (a
+        // coiling fibre).
+        let mut worst = 0.0f64;
+        let mut worst_joint = 0;
+        for j in 0..self.joints.len() {
+            let turn = (work.new_angular_velocity[j + 1] - work.new_angular_velocity[j]).norm() * h;
+            if turn.is_nan() || turn > worst {
+                worst = if turn.is_nan() { f64::INFINITY } else { turn };
+                worst_joint = j;
+            }
+        }
+        if worst > MAX_JOINT_TURN_PER_STEP {
+            if params.substepping.automatic && worst.is_finite() {
+                return Ok(Some(h * 0.5 * MAX_JOINT_TURN_PER_STEP / worst));
+            }
+            return Err(Error::Unstable {
+                fiber,
+                joint: worst_joint,
+                time,
+                dt: h,
+                limit: self.time_step_limits().binding(),
+            });
+        }
+
+        // 6. Positions and frames, then the position correction from the anchor.
+        for i in 0..n {
+            let (v, w) = (work.new_velocity[i], work.new_angular_velocity[i]);
             let st = &mut self.states[i];
             st.velocity = v;
             st.angular_velocity = w;
-            st.position += v * h;
-            rotate_frame(&mut st.frame, &(w * h));
-        }
-
-        // 5. Position correction: close every joint exactly from the anchor.
-        self.correct_positions();
-
-        // 6. Detect an unstable step before it turns into garbage or NaN.
-        for j in 0..self.joints.len() {
-            let dw =
-                (self.states[j + 1].angular_velocity - self.states[j].angular_velocity).norm() * h;
-            if dw.is_nan() || dw > MAX_JOINT_TURN_PER_STEP {
-                return Err(Error::Unstable {
-                    fiber,
-                    joint: j,
-                    time,
-                    dt: h,
-                    limit: self.time_step_limits().binding(),
-                });
+            if !self.props[i].clamped {
+                st.position += v * h;
+                rotate_frame(&mut st.frame, &(w * h));
             }
         }
+        self.correct_positions();
         for (i, st) in self.states.iter().enumerate() {
             if !st.position.iter().all(|c| c.is_finite()) {
                 return Err(Error::NonFinite {
@@ -426,34 +422,5 @@ impl Fiber {
             }
         }
         Ok(None)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::inertia::{inertia_rate, SegmentInertia};
-
-    #[test]
-    fn closed_form_rotational_mobility_matches_the_general_inverse() {
-        let m = SegmentInertia::cylinder(1380.0, 1e-3, 1e-4);
-        let z = Vec3::new(0.2, -0.6, 0.7).normalize();
-        let w = Vec3::new(3.0, -1.0, 2.0);
-        let (h, c_perp, c_axial, half) = (1e-6, 2e-12, 3e-14, 5e-4);
-        let general =
-            inertia_rate(&m, &z, &w) + m.tensor(&z) / h + axisymmetric(c_perp, c_axial, &z);
-        let inverse = general.try_inverse().unwrap();
-        let zx = z.cross_matrix();
-        let k = -(half * half) * (zx * inverse * zx);
-        let (mob, kc) = rotational_mobility(
-            c_perp + m.perp / h,
-            c_axial + m.axial / h,
-            m.axial - m.perp,
-            &z,
-            &w.cross(&z),
-            half,
-        );
-        assert!((mob - inverse).abs().max() < 1e-10 * inverse.abs().max());
-        assert!((kc - k).abs().max() < 1e-10 * k.abs().max());
     }
 }

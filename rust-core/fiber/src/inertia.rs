@@ -57,5 +57,8 @@ mod tests {
         let expected = k * i - i * k;
         let got = inertia_rate(&m, &z, &w);
         assert!((expected - got).abs().max() < 1e-12 * expected.abs().max());
+        // The gyroscopic torque the step uses: (dI/dt) w = (I_a - I_p) (z.w) (w x z).
+        let gyro = w.cross(&z) * ((m.axial - m.perp) * z.dot(&w));
+        assert!((got * w - gyro).norm() < 1e-12 * gyro.norm());
     }
 }

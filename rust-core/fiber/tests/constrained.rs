@@ -105,3 +105,28 @@ fn cantilever_in_a_slow_cross_flow_deflects_as_euler_bernoulli() {
         assert!(err < 0.05, "tip deflection error {err}");
     }
 }
+
+#[test]
+fn pendulum_with_long_steps_stays_solvable() {
+    // Regression: the gyroscopic term applied to the new angular velocity made the rotational
+    // matrix singular at |w| h = sqrt(I_a / I_p) (here dt = 0.0259 s failed at step 4).
+    let (l, d, g) = (0.1, 1e-3, 9.81);
+    let mut p = CloudParams::default();
+    p.fluid.viscosity = 1e-9;
+    p.fluid.density = 0.0;
+    p.physics.gravity = Some(Vec3::new(0.0, -g, 0.0));
+    let mut spec = FiberSpec::straight(2, 2.0 * l, d);
+    spec.direction = -Vec3::y();
+    spec.bend_plane_normal = Some(Vec3::z());
+    spec.youngs_modulus = 0.0;
+    spec.shape = EquilibriumShape::JointAngles(vec![(0.0, 0.1)]);
+    spec.constraint = Constraint::Clamped { segment: 0 };
+    let mut cloud = single(p, &spec);
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    for _ in 0..100 {
+        cloud.step(0.0259, &flow).unwrap();
+    }
+    assert!(cloud.diagnostics(0).unwrap().length_error < 1e-12);
+}

@@ -256,3 +256,45 @@ fn long_soft_segments_in_compression_are_sub_stepped_by_the_flow() {
         .iter()
         .all(|s| s.position.iter().all(|v| v.is_finite())));
 }
+
+#[test]
+fn a_perturbed_long_thread_takes_steps_far_beyond_the_bending_limit() {
+    // A 20 cm thread (l/d = 1000), every segment turned by a small random rotation, in shear
+    // at requested steps of 10 x its bending limit: the sub-stepping (elastic, flow-strain,
+    // geometric and joint-turn limits) keeps it finite and closed.
+    let mut p = CloudParams::default();
+    p.fluid.viscosity = 1e-3;
+    let d = 1e-5;
+    let l = 1000.0 * d;
+    let mut spec = FiberSpec::straight(20, 20.0 * l, d);
+    spec.youngs_modulus = 1e9;
+    spec.direction = Vec3::new(1.0, -1.0, 0.0);
+    let mut cloud = single(p, &spec);
+    let mut rng = Rng::new(2013);
+    let mut states = cloud.segments(0).unwrap().to_vec();
+    for s in states.iter_mut() {
+        let phi = Vec3::new(
+            rng.uniform(-1e-3, 1e-3),
+            rng.uniform(-1e-3, 1e-3),
+            rng.uniform(-1e-3, 1e-3),
+        );
+        let turn = nalgebra::Rotation3::new(phi).into_inner();
+        s.frame = turn * s.frame;
+    }
+    // Close the chain again from segment 0.
+    for i in 1..states.len() {
+        let prev = states[i - 1];
+        states[i].position = prev.position + prev.axis() * (0.5 * l) + states[i].axis() * (0.5 * l);
+    }
+    cloud.restore_fiber(0, &states).unwrap();
+    let flow = AnalyticFlow::Shear { shear_rate: 10.0 };
+    let dt = 10.0 * cloud.time_step_limits(0).unwrap().binding();
+    let mut most_bent = 0.0f64;
+    for _ in 0..3 {
+        cloud.step(dt, &flow).unwrap();
+        let diag = cloud.diagnostics(0).unwrap();
+        assert!(diag.length_error < 1e-12);
+        most_bent = most_bent.max(diag.max_bend_angle);
+    }
+    println!("largest bend at the step ends {most_bent:.3e}");
+}
