@@ -8,31 +8,27 @@
 //! Each case takes one sub-step per step (dt at the fibres' binding limit times the safety), so
 //! the figures are per segment and sub-step.
 
-use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, InertialDrag, Vec3};
+use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, InertialDrag, SeededRng, Vec3};
 use std::time::Instant;
 
-/// SplitMix64, for reproducible fibre placements.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 fn cloud(params: CloudParams, fibers: usize, segments: usize, seed: u64) -> Cloud {
-    let mut rng = Rng(seed);
+    let mut rng = SeededRng::new(seed);
     let mut c = Cloud::new(params).unwrap();
     for _ in 0..fibers {
         // Segment aspect ratio 10 whatever N, so that every case is a valid, flexible fibre.
         let d = 1e-5;
         let mut spec = FiberSpec::straight(segments, 10.0 * d * segments as f64, d);
         spec.youngs_modulus = 1e9;
-        spec.centre = Vec3::new(rng.next(), rng.next(), rng.next()) * 1e-2;
-        spec.direction = Vec3::new(rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5);
+        spec.centre = Vec3::new(
+            rng.uniform(0.0, 1.0),
+            rng.uniform(0.0, 1.0),
+            rng.uniform(0.0, 1.0),
+        ) * 1e-2;
+        spec.direction = Vec3::new(
+            rng.uniform(0.0, 1.0) - 0.5,
+            rng.uniform(0.0, 1.0) - 0.5,
+            rng.uniform(0.0, 1.0) - 0.5,
+        );
         c.add_fiber(&spec).unwrap();
     }
     c

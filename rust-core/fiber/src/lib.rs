@@ -26,6 +26,7 @@ mod frame;
 mod implicit_step;
 mod inertia;
 mod params;
+mod seeded_rng;
 mod stability;
 mod tridiagonal;
 
@@ -39,6 +40,7 @@ pub use error::Error;
 pub use fiber_spec::{EquilibriumShape, FiberSpec};
 pub use flow::{AnalyticFlow, FlowField, FlowSample, SampledFlow, SegmentRef};
 pub use params::{CloudParams, Fluid, InertialDrag, Physics, Substepping};
+pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;
 
 /// A 3-vector of f64.

@@ -2,25 +2,21 @@
 //! measurements.
 #![allow(dead_code)]
 
-use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, Mat3, Vec3};
+use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, Mat3, SeededRng, Vec3};
 
-/// SplitMix64: a small, seeded, reproducible generator for property tests.
-pub struct Rng(u64);
+/// The core's seeded generator, with the vectors and rotations the property tests draw.
+pub struct Rng(SeededRng);
 
 impl Rng {
     pub fn new(seed: u64) -> Rng {
-        Rng(seed)
+        Rng(SeededRng::new(seed))
     }
     pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.0.next_u64()
     }
     /// Uniform in [lo, hi).
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+        self.0.uniform(lo, hi)
     }
     pub fn unit_vector(&mut self) -> Vec3 {
         loop {
