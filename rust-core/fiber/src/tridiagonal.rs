@@ -102,19 +102,21 @@ impl ScalarTridiagonal {
         if n == 0 {
             return true;
         }
-        let mut den = self.diag[0];
-        if den == 0.0 {
+        if self.diag[0] == 0.0 {
             return false;
         }
-        self.c_prime[0] = self.upper[0] / den;
-        self.solution[0] = self.rhs[0] / den;
+        // One division per row: the recurrence is latency-bound on it.
+        let inv = 1.0 / self.diag[0];
+        self.c_prime[0] = self.upper[0] * inv;
+        self.solution[0] = self.rhs[0] * inv;
         for k in 1..n {
-            den = self.diag[k] - self.lower[k] * self.c_prime[k - 1];
+            let den = self.diag[k] - self.lower[k] * self.c_prime[k - 1];
             if den == 0.0 {
                 return false;
             }
-            self.c_prime[k] = self.upper[k] / den;
-            self.solution[k] = (self.rhs[k] - self.lower[k] * self.solution[k - 1]) / den;
+            let inv = 1.0 / den;
+            self.c_prime[k] = self.upper[k] * inv;
+            self.solution[k] = (self.rhs[k] - self.lower[k] * self.solution[k - 1]) * inv;
         }
         for k in (0..n - 1).rev() {
             self.solution[k] -= self.c_prime[k] * self.solution[k + 1];
