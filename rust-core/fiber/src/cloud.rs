@@ -1,6 +1,6 @@
 //! A cloud of independent fibres stepped together.
 
-use crate::fiber::Fiber;
+use crate::fiber::{Fiber, StepContext, Workspace};
 use crate::{
     CloudParams, Error, FiberDiagnostics, FiberSpec, FlowField, SegmentState, TimeStepLimits,
 };
@@ -23,6 +23,9 @@ pub struct Cloud {
     active: Vec<bool>,
     /// Global index of each fibre's first segment in the active-segment order.
     offsets: Vec<usize>,
+    /// Scratch space of a step, one per worker thread, sized for the longest fibre: shared by
+    /// the fibres a thread steps, so the cloud's working set is its state alone.
+    workspaces: Vec<Workspace>,
     time: f64,
 }
 
@@ -35,6 +38,7 @@ impl Cloud {
             fibers: Vec::new(),
             active: Vec::new(),
             offsets: Vec::new(),
+            workspaces: Vec::new(),
             time: 0.0,
         })
     }
@@ -190,28 +194,43 @@ impl Cloud {
             t => t,
         }
         .min(self.fibers.len().max(1));
+        let longest = self.fibers.iter().map(Fiber::len).max().unwrap_or(0);
+        if self.workspaces.len() < threads {
+            self.workspaces
+                .resize_with(threads, || Workspace::for_segments(longest));
+        }
+        for w in &mut self.workspaces {
+            w.fit(longest);
+        }
         let active = &self.active;
         let offsets = &self.offsets;
         // Contiguous chunks of fibres, one per thread; nothing is allocated on one thread.
-        let run = |first: usize, chunk: &mut [Fiber]| -> Result<(), Error> {
+        let run = |first: usize, chunk: &mut [Fiber], work: &mut Workspace| -> Result<(), Error> {
             for (k, fiber) in chunk.iter_mut().enumerate() {
                 let f = first + k;
                 if active[f] {
-                    fiber.advance(f, offsets[f], dt, time, flow, &params)?;
+                    let ctx = StepContext {
+                        params: &params,
+                        flow,
+                        fiber: f,
+                        offset: offsets[f],
+                    };
+                    fiber.advance(&ctx, dt, time, work)?;
                 }
             }
             Ok(())
         };
         let result = if threads <= 1 {
-            run(0, &mut self.fibers)
+            run(0, &mut self.fibers, &mut self.workspaces[0])
         } else {
             let per = self.fibers.len().div_ceil(threads);
             std::thread::scope(|scope| {
                 let handles: Vec<_> = self
                     .fibers
                     .chunks_mut(per)
+                    .zip(self.workspaces.iter_mut())
                     .enumerate()
-                    .map(|(c, chunk)| scope.spawn(move || run(c * per, chunk)))
+                    .map(|(c, (chunk, work))| scope.spawn(move || run(c * per, chunk, work)))
                     .collect();
                 let mut first = Ok(());
                 for h in handles {

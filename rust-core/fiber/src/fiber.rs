@@ -1,4 +1,4 @@
-//! One fibre: its constant properties, its state, and its workspace.
+//! One fibre: its constant properties and its state; the scratch space of a step.
 
 use crate::drag_viscous::{SpheroidCoefficients, ViscousResistance};
 use crate::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
@@ -56,6 +56,44 @@ pub(crate) struct Workspace {
     pub new_angular_velocity: Vec<Vec3>,
 }
 
+/// What a fibre's step needs from the cloud.
+pub(crate) struct StepContext<'a> {
+    pub params: &'a CloudParams,
+    pub flow: &'a dyn FlowField,
+    /// The fibre's index.
+    pub fiber: usize,
+    /// Global index of its segment 0 among the active segments.
+    pub offset: usize,
+}
+
+impl Workspace {
+    /// Scratch space for fibres of up to `n` segments.
+    pub(crate) fn for_segments(n: usize) -> Workspace {
+        Workspace {
+            torque: vec![Vec3::zeros(); n],
+            mobility_trans: vec![Mat3::zeros(); n],
+            mobility_rot: vec![Mat3::zeros(); n],
+            end_compliance: vec![Mat3::zeros(); n],
+            free_trans: vec![Vec3::zeros(); n],
+            free_rot: vec![Vec3::zeros(); n],
+            system: BlockTridiagonal::with_rows(n + 1),
+            twist: vec![0.0; n],
+            twist_axis_prev: vec![0.0; n],
+            twist_axis_next: vec![0.0; n],
+            spin: crate::tridiagonal::ScalarTridiagonal::with_rows(n),
+            new_velocity: vec![Vec3::zeros(); n],
+            new_angular_velocity: vec![Vec3::zeros(); n],
+        }
+    }
+
+    /// Grows (never shrinks) to fibres of `n` segments.
+    pub(crate) fn fit(&mut self, n: usize) {
+        if self.torque.len() < n {
+            *self = Workspace::for_segments(n);
+        }
+    }
+}
+
 pub(crate) struct Fiber {
     spec: FiberSpec,
     lengths: Vec<f64>,
@@ -64,7 +102,6 @@ pub(crate) struct Fiber {
     pub(crate) joints: Vec<Joint>,
     pub(crate) states: Vec<SegmentState>,
     saved: Vec<SegmentState>,
-    pub(crate) work: Workspace,
     pub(crate) anchor: Anchor,
     pub(crate) total_length: f64,
     limits: TimeStepLimits,
@@ -201,22 +238,6 @@ impl Fiber {
                 Anchor::End(states[n - 1].position + states[n - 1].axis() * (0.5 * lengths[n - 1]))
             }
         };
-        let rows = n + 1;
-        let work = Workspace {
-            torque: vec![Vec3::zeros(); n],
-            mobility_trans: vec![Mat3::zeros(); n],
-            mobility_rot: vec![Mat3::zeros(); n],
-            end_compliance: vec![Mat3::zeros(); n],
-            free_trans: vec![Vec3::zeros(); n],
-            free_rot: vec![Vec3::zeros(); n],
-            system: BlockTridiagonal::with_rows(rows),
-            twist: vec![0.0; n.saturating_sub(1)],
-            twist_axis_prev: vec![0.0; n.saturating_sub(1)],
-            twist_axis_next: vec![0.0; n.saturating_sub(1)],
-            spin: crate::tridiagonal::ScalarTridiagonal::with_rows(n),
-            new_velocity: vec![Vec3::zeros(); n],
-            new_angular_velocity: vec![Vec3::zeros(); n],
-        };
         let total_length = lengths.iter().sum();
         let mut fiber = Fiber {
             spec: spec.clone(),
@@ -226,7 +247,6 @@ impl Fiber {
             joints,
             saved: states.clone(),
             states,
-            work,
             anchor,
             total_length,
             limits: TimeStepLimits {
@@ -494,13 +514,12 @@ impl Fiber {
     /// Advances by `dt` in stable sub-steps. `offset` is the global index of segment 0.
     pub(crate) fn advance(
         &mut self,
-        fiber: usize,
-        offset: usize,
+        ctx: &StepContext,
         dt: f64,
         time: f64,
-        flow: &dyn FlowField,
-        params: &CloudParams,
+        work: &mut Workspace,
     ) -> Result<(), Error> {
+        let (fiber, params) = (ctx.fiber, ctx.params);
         // The flow rate seen in the last sub-step; a sub-step that finds a faster flow is
         // rejected and retried shorter (see substep).
         let n = self.substeps_for(fiber, dt, self.flow_rate, params)?;
@@ -519,7 +538,7 @@ impl Fiber {
         let mut remaining = ((dt / h).round() as u64).max(1);
         while remaining > 0 {
             let this = if remaining == 1 { dt - t } else { h };
-            match self.substep(fiber, offset, this, time + t, flow, params)? {
+            match self.substep(ctx, this, time + t, work)? {
                 None => {
                     t += this;
                     count += 1;

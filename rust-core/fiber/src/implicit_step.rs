@@ -14,9 +14,9 @@
 use crate::drag_inertial::{cross_flow_speed, InertialResistance};
 use crate::drag_viscous::axisymmetric;
 use crate::elasticity::{bend_vector, line_of_centres, twist_angle};
-use crate::fiber::{Anchor, Fiber};
+use crate::fiber::{Anchor, Fiber, StepContext, Workspace};
 use crate::frame::rotate_frame;
-use crate::{CloudParams, Error, FlowField, InertialDrag, Mat3, SegmentRef, Vec3};
+use crate::{Error, InertialDrag, Mat3, SegmentRef, Vec3};
 
 /// A joint that turns by more than this in one sub-step signals an unstable step.
 const MAX_JOINT_TURN_PER_STEP: f64 = 0.5;
@@ -31,13 +31,12 @@ impl Fiber {
     /// One sub-step of size `h` from `time`.
     pub(crate) fn substep(
         &mut self,
-        fiber: usize,
-        offset: usize,
+        ctx: &StepContext,
         h: f64,
         time: f64,
-        flow: &dyn FlowField,
-        params: &CloudParams,
+        work: &mut Workspace,
     ) -> Result<Option<f64>, Error> {
+        let (fiber, offset, flow, params) = (ctx.fiber, ctx.offset, ctx.flow, ctx.params);
         let n = self.states.len();
         let physics = &params.physics;
         let implicit_twist = physics.twisting && physics.implicit_twisting && n > 1;
@@ -45,7 +44,6 @@ impl Fiber {
         let rho = params.fluid.density;
 
         // 1. Explicit elastic torques from the state at the start of the step.
-        let work = &mut self.work;
         for t in work.torque.iter_mut() {
             *t = Vec3::zeros();
         }
