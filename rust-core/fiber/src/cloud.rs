@@ -248,9 +248,6 @@ impl Cloud {
             }
             return Err(e);
         }
-        for fiber in &mut self.fibers {
-            fiber.commit();
-        }
         self.time += dt;
         let mut report = StepReport {
             time: self.time,

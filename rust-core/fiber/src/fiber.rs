@@ -574,8 +574,6 @@ impl Fiber {
         self.last_substeps = self.saved_substeps;
     }
 
-    pub(crate) fn commit(&mut self) {}
-
     /// Closes every joint exactly from the anchor outwards, keeping the frames.
     pub(crate) fn correct_positions(&mut self) {
         let n = self.len();
