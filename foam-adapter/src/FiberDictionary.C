@@ -358,6 +358,29 @@ void Foam::fiberFoam::FiberDictionary::readFluid
 
 void Foam::fiberFoam::FiberDictionary::readPhysics(const dictionary& dict)
 {
+    {
+        // Always logged: the choice changes every hydrodynamic time scale.
+        const word w = dict.getOrDefault<word>("hydrodynamics", "slenderBody");
+        if (w == "slenderBody")
+        {
+            cloudParams_.hydrodynamics = FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY;
+        }
+        else if (w == "segments")
+        {
+            cloudParams_.hydrodynamics = FIBERFOAM_HYDRODYNAMICS_SEGMENTS;
+        }
+        else
+        {
+            badEntry
+            (
+                dict, "hydrodynamics", w,
+                "slenderBody (the whole fibre's slender-body resistance) or"
+                " segments (the paper's model)"
+            );
+        }
+        Info<< "    hydrodynamics " << w << nl;
+    }
+
     cloudParams_.inertia =
         getSwitchOr(dict, "inertia", cloudParams_.inertia != 0);
 
@@ -532,6 +555,15 @@ void Foam::fiberFoam::FiberDictionary::readTimeStep
         if (d.found("curvatureRadius", keyType::LITERAL))
         {
             p.curvature_radius = getScalar(d, "curvatureRadius", 0, true);
+        }
+    }
+    {
+        const dictionary& d = source(fd, pd, "initialCurvatureRadius");
+        if (d.found("initialCurvatureRadius", keyType::LITERAL))
+        {
+            p.has_initial_shape = 1;
+            p.initial_curvature_radius =
+                getScalar(d, "initialCurvatureRadius", 0, true);
         }
     }
     {

@@ -93,6 +93,7 @@ Usage
         fiberProperties | Geometry and material shared by the fibres | no |
         fibers        | Dictionary of named fibres           | one of fibers, generate |
         generate      | Generator of N fibres                | one of fibers, generate |
+        hydrodynamics | slenderBody (whole-fibre resistance, independent of segments) or segments (the paper's model) | no | slenderBody
         inertia       | Fibre inertia                        | no  | yes
         inertialDrag  | Drag quadratic in the slip: off, on, auto | no | off
         dragCoefficient | C_D of the inertial drag (on, auto) | no | 1
@@ -125,6 +126,7 @@ Usage
         youngsModulus | Young's modulus [Pa]                 | no  | 2e9
         shearModulus  | Shear modulus [Pa]                   | no  | E/(2 (1 + 0.35))
         curvatureRadius | Radius of the unstressed shape [m], 0: straight | no | 0
+        initialCurvatureRadius | Radius of the shape the fibre starts in [m], 0: straight | no | the unstressed shape
         bendPlaneNormal | Normal of the plane of that curvature | no | chosen by the core
         constraint    | free, clamped, pinnedStart, pinnedEnd | no  | free
         clampedSegment | Segment held fixed (constraint clamped) | with clamped |

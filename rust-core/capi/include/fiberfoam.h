@@ -29,6 +29,14 @@
 // `auto_reynolds`.
 #define FIBERFOAM_INERTIAL_DRAG_AUTO 2
 
+// `fiberfoam_cloud_params.hydrodynamics`: each segment carries its share of the whole fibre's
+// slender-body resistance (results independent of the number of segments; the default).
+#define FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY 0
+
+// `fiberfoam_cloud_params.hydrodynamics`: the paper's model, each segment an isolated Cox
+// spheroid of its own aspect ratio.
+#define FIBERFOAM_HYDRODYNAMICS_SEGMENTS 1
+
 // `fiberfoam_fiber_params.constraint`: a free fibre.
 #define FIBERFOAM_CONSTRAINT_FREE 0
 
@@ -105,6 +113,8 @@ typedef struct fiberfoam_cloud_params {
   double regularisation;
   // Worker threads, 0 = all cores (default 1).
   uint32_t threads;
+  // One of FIBERFOAM_HYDRODYNAMICS_* (default FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY).
+  int32_t hydrodynamics;
 } fiberfoam_cloud_params;
 
 // One fibre. Fill it with `fiberfoam_fiber_params_default`, then set at least `segments`,
@@ -141,6 +151,11 @@ typedef struct fiberfoam_fiber_params {
   int32_t constraint;
   // The held segment, used when `constraint` = FIBERFOAM_CONSTRAINT_CLAMPED (default 0).
   uint32_t clamped_segment;
+  // 0: the fibre starts in its stress-free shape; 1: it starts as a circular arc of
+  // `initial_curvature_radius` (default 0).
+  int32_t has_initial_shape;
+  // Radius of the arc the fibre starts in, m; 0 = straight. Used when `has_initial_shape` = 1.
+  double initial_curvature_radius;
 } fiberfoam_fiber_params;
 
 // Step report: what one `fiberfoam_cloud_step` did.

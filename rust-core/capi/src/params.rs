@@ -1,6 +1,8 @@
 //! The C parameter structs, their defaults, and their translation into the core's types.
 
-use fiberfoam_core::{CloudParams, Constraint, EquilibriumShape, FiberSpec, InertialDrag, Vec3};
+use fiberfoam_core::{
+    CloudParams, Constraint, EquilibriumShape, FiberSpec, Hydrodynamics, InertialDrag, Vec3,
+};
 
 use crate::status::{fiberfoam_status, guard, Failure, Sink};
 
@@ -11,6 +13,13 @@ pub const FIBERFOAM_INERTIAL_DRAG_ON: i32 = 1;
 /// `fiberfoam_cloud_params.inertial_drag`: per segment, when its Reynolds number exceeds
 /// `auto_reynolds`.
 pub const FIBERFOAM_INERTIAL_DRAG_AUTO: i32 = 2;
+
+/// `fiberfoam_cloud_params.hydrodynamics`: each segment carries its share of the whole fibre's
+/// slender-body resistance (results independent of the number of segments; the default).
+pub const FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY: i32 = 0;
+/// `fiberfoam_cloud_params.hydrodynamics`: the paper's model, each segment an isolated Cox
+/// spheroid of its own aspect ratio.
+pub const FIBERFOAM_HYDRODYNAMICS_SEGMENTS: i32 = 1;
 
 /// `fiberfoam_fiber_params.constraint`: a free fibre.
 pub const FIBERFOAM_CONSTRAINT_FREE: i32 = 0;
@@ -56,6 +65,8 @@ pub struct fiberfoam_cloud_params {
     pub regularisation: f64,
     /// Worker threads, 0 = all cores (default 1).
     pub threads: u32,
+    /// One of FIBERFOAM_HYDRODYNAMICS_* (default FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY).
+    pub hydrodynamics: i32,
 }
 
 /// One fibre. Fill it with `fiberfoam_fiber_params_default`, then set at least `segments`,
@@ -94,6 +105,11 @@ pub struct fiberfoam_fiber_params {
     pub constraint: i32,
     /// The held segment, used when `constraint` = FIBERFOAM_CONSTRAINT_CLAMPED (default 0).
     pub clamped_segment: u32,
+    /// 0: the fibre starts in its stress-free shape; 1: it starts as a circular arc of
+    /// `initial_curvature_radius` (default 0).
+    pub has_initial_shape: i32,
+    /// Radius of the arc the fibre starts in, m; 0 = straight. Used when `has_initial_shape` = 1.
+    pub initial_curvature_radius: f64,
 }
 
 impl Default for fiberfoam_cloud_params {
@@ -119,6 +135,10 @@ impl Default for fiberfoam_cloud_params {
             max_substeps: p.substepping.max_substeps,
             regularisation: p.regularisation,
             threads: u32::try_from(p.threads).unwrap_or(u32::MAX),
+            hydrodynamics: match p.physics.hydrodynamics {
+                Hydrodynamics::SlenderBody => FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY,
+                Hydrodynamics::Segments => FIBERFOAM_HYDRODYNAMICS_SEGMENTS,
+            },
         }
     }
 }
@@ -141,6 +161,8 @@ impl Default for fiberfoam_fiber_params {
             bend_plane_normal: s.bend_plane_normal.map_or([0.0; 3], |n| [n.x, n.y, n.z]),
             constraint: FIBERFOAM_CONSTRAINT_FREE,
             clamped_segment: 0,
+            has_initial_shape: s.initial_shape.is_some().into(),
+            initial_curvature_radius: 0.0,
         }
     }
 }
@@ -150,6 +172,21 @@ fn flag(key: &str, v: i32) -> Result<bool, Failure> {
         0 => Ok(false),
         1 => Ok(true),
         _ => Err(Failure::invalid(key, v, "0 or 1")),
+    }
+}
+
+/// A radius of 0 is straight, a finite positive one an arc.
+fn arc_or_straight(key: &str, r: f64) -> Result<EquilibriumShape, Failure> {
+    if r == 0.0 {
+        Ok(EquilibriumShape::Straight)
+    } else if r.is_finite() && r > 0.0 {
+        Ok(EquilibriumShape::Arc { radius: r })
+    } else {
+        Err(Failure::invalid(
+            key,
+            r,
+            "0 (straight) or a finite radius > 0 m",
+        ))
     }
 }
 
@@ -173,6 +210,17 @@ impl fiberfoam_cloud_params {
                     "cloud_params.inertial_drag",
                     v,
                     "FIBERFOAM_INERTIAL_DRAG_OFF (0), _ON (1) or _AUTO (2)",
+                ))
+            }
+        };
+        p.physics.hydrodynamics = match self.hydrodynamics {
+            FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY => Hydrodynamics::SlenderBody,
+            FIBERFOAM_HYDRODYNAMICS_SEGMENTS => Hydrodynamics::Segments,
+            v => {
+                return Err(Failure::invalid(
+                    "cloud_params.hydrodynamics",
+                    v,
+                    "FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY (0) or _SEGMENTS (1)",
                 ))
             }
         };
@@ -203,17 +251,14 @@ impl fiberfoam_fiber_params {
             flag("fiber.has_shear_modulus", self.has_shear_modulus)?.then_some(self.shear_modulus);
         s.centre = vec3(&self.centre);
         s.direction = vec3(&self.direction);
-        let r = self.curvature_radius;
-        s.shape = if r == 0.0 {
-            EquilibriumShape::Straight
-        } else if r.is_finite() && r > 0.0 {
-            EquilibriumShape::Arc { radius: r }
+        s.shape = arc_or_straight("fiber.curvature_radius", self.curvature_radius)?;
+        s.initial_shape = if flag("fiber.has_initial_shape", self.has_initial_shape)? {
+            Some(arc_or_straight(
+                "fiber.initial_curvature_radius",
+                self.initial_curvature_radius,
+            )?)
         } else {
-            return Err(Failure::invalid(
-                "fiber.curvature_radius",
-                r,
-                "0 (straight) or a finite radius > 0 m",
-            ));
+            None
         };
         s.bend_plane_normal = flag("fiber.has_bend_plane_normal", self.has_bend_plane_normal)?
             .then(|| vec3(&self.bend_plane_normal));

@@ -2,8 +2,8 @@
 
 use crate::toml::{self, Document, Entry, Table, Value};
 use fiberfoam_core::{
-    AnalyticFlow, Cloud, CloudParams, Constraint, EquilibriumShape, Error, FiberSpec, InertialDrag,
-    Mat3, Vec3,
+    AnalyticFlow, Cloud, CloudParams, Constraint, EquilibriumShape, Error, FiberSpec,
+    Hydrodynamics, InertialDrag, Mat3, Vec3,
 };
 use std::fmt;
 
@@ -311,6 +311,7 @@ impl Scene {
             &physics_t,
             "[physics]".into(),
             &[
+                "hydrodynamics",
                 "inertia",
                 "inertial_drag",
                 "drag_coefficient",
@@ -319,6 +320,17 @@ impl Scene {
                 "gravity",
             ],
         )?;
+        let hydro_allowed = "one of \"slender_body\", \"segments\"";
+        if let Some(s) = physics.string("hydrodynamics", hydro_allowed)? {
+            params.physics.hydrodynamics = match s {
+                "slender_body" => Hydrodynamics::SlenderBody,
+                "segments" => Hydrodynamics::Segments,
+                _ => {
+                    let e = physics.entry("hydrodynamics").expect("present");
+                    return Err(physics.wrong(e, hydro_allowed));
+                }
+            };
+        }
         if let Some(b) = physics.bool("inertia")? {
             params.physics.inertia = b;
         }
@@ -523,6 +535,8 @@ impl Scene {
                 "curvature_radius",
                 "bend_plane_normal",
                 "joint_angles",
+                "initial_curvature_radius",
+                "initial_joint_angles",
                 "clamped",
                 "pinned",
             ],
@@ -584,31 +598,8 @@ impl Scene {
             spec.direction = v;
         }
         spec.bend_plane_normal = r.vec3("bend_plane_normal", "a direction")?;
-        let radius = r.f64("curvature_radius", "a number > 0, m")?;
-        let angles = match r.entry("joint_angles") {
-            None => None,
-            Some(e) => Some(joint_angles(&e.value).ok_or_else(|| {
-                r.wrong(
-                    e,
-                    "[[twist, bend], ...] or a flat [twist0, bend0, twist1, bend1, ...] of \
-                     numbers, rad",
-                )
-            })?),
-        };
-        spec.shape = match (radius, angles) {
-            (None, None) => EquilibriumShape::Straight,
-            (Some(radius), None) => EquilibriumShape::Arc { radius },
-            (None, Some(a)) => EquilibriumShape::JointAngles(a),
-            (Some(_), Some(_)) => {
-                return scene_err(
-                    r.entry("joint_angles").map(|e| e.line),
-                    format!(
-                        "{}: give either 'curvature_radius' or 'joint_angles', not both",
-                        r.label
-                    ),
-                );
-            }
-        };
+        spec.shape = shape(&r, "curvature_radius", "joint_angles")?.unwrap_or_default();
+        spec.initial_shape = shape(&r, "initial_curvature_radius", "initial_joint_angles")?;
         let clamped = r.int("clamped", "a segment index (an integer >= 0)")?;
         let pinned_allowed = "\"start\" or \"end\"";
         let pinned = r.string("pinned", pinned_allowed)?;
@@ -679,6 +670,39 @@ impl Scene {
 }
 
 /// `[[t, b], ...]` or `[t, b, t, b, ...]`.
+/// A shape from a radius key or a joint-angles key (at most one of them); None if neither.
+fn shape(
+    r: &Reader,
+    radius_key: &str,
+    angles_key: &str,
+) -> Result<Option<EquilibriumShape>, SceneError> {
+    let radius = r.f64(radius_key, "a number > 0, m")?;
+    let angles = match r.entry(angles_key) {
+        None => None,
+        Some(e) => Some(joint_angles(&e.value).ok_or_else(|| {
+            r.wrong(
+                e,
+                "[[twist, bend], ...] or a flat [twist0, bend0, twist1, bend1, ...] of \
+                     numbers, rad",
+            )
+        })?),
+    };
+    Ok(match (radius, angles) {
+        (None, None) => None,
+        (Some(radius), None) => Some(EquilibriumShape::Arc { radius }),
+        (None, Some(a)) => Some(EquilibriumShape::JointAngles(a)),
+        (Some(_), Some(_)) => {
+            return scene_err(
+                r.entry(angles_key).map(|e| e.line),
+                format!(
+                    "{}: give either '{radius_key}' or '{angles_key}', not both",
+                    r.label
+                ),
+            );
+        }
+    })
+}
+
 fn joint_angles(v: &Value) -> Option<Vec<(f64, f64)>> {
     let Value::Array(items) = v else {
         return None;
@@ -754,6 +778,7 @@ gradient = [0, 1, 0,  0, 0, 0,  0, 0, 0]
 dt = 1e-3
 end = 1
 [physics]
+hydrodynamics = \"segments\"
 inertia = false
 inertial_drag = \"auto\"
 drag_coefficient = 1.2
@@ -778,18 +803,21 @@ centre = [1e-3, 0, 0]
 direction = [0, 1, 0]
 bend_plane_normal = [0, 0, 1]
 joint_angles = [[0.0, 0.1], [0.2, -0.1]]
+initial_curvature_radius = 2e-3
 pinned = \"end\"
 [[fiber]]
 segments = 3
 length = 1e-3
 diameter = 1e-5
 curvature_radius = 0.1
+initial_joint_angles = [0.0, 0.0, 0.0, 0.05]
 clamped = 1
 ";
         let s = Scene::parse(text).unwrap();
         let p = s.params;
         assert_eq!((p.fluid.viscosity, p.fluid.density), (0.5, 1200.0));
         assert!(!p.physics.inertia && !p.physics.twisting);
+        assert_eq!(p.physics.hydrodynamics, Hydrodynamics::Segments);
         assert_eq!(p.physics.inertial_drag, InertialDrag::Auto);
         assert_eq!(p.physics.drag_coefficient, 1.2);
         assert_eq!(p.physics.auto_reynolds, 0.2);
@@ -816,9 +844,17 @@ clamped = 1
             a.shape,
             EquilibriumShape::JointAngles(vec![(0.0, 0.1), (0.2, -0.1)])
         );
+        assert_eq!(
+            a.initial_shape,
+            Some(EquilibriumShape::Arc { radius: 2e-3 })
+        );
         assert_eq!(a.constraint, Constraint::PinnedEnd);
         let b = &s.fibers[1].spec;
         assert_eq!(b.shape, EquilibriumShape::Arc { radius: 0.1 });
+        assert_eq!(
+            b.initial_shape,
+            Some(EquilibriumShape::JointAngles(vec![(0.0, 0.0), (0.0, 0.05)]))
+        );
         assert_eq!(b.constraint, Constraint::Clamped { segment: 1 });
         s.build_cloud().unwrap();
     }

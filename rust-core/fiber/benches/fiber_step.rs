@@ -79,7 +79,7 @@ fn main() {
     println!("  {:>5} {:>8} {:>16}", "N", "fibres", "ns/segment-step");
     for n in [5, 10, 20, 50, 100, 200] {
         let fibers = (20_000 / n).max(1);
-        let (ns, _) = measure(cloud(CloudParams::default(), fibers, n, 2), 1e7);
+        let (ns, _) = measure(cloud(CloudParams::paper(), fibers, n, 2), 1e7);
         println!("  {n:>5} {fibers:>8} {ns:>16.1}");
     }
     println!();

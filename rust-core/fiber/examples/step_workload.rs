@@ -3,7 +3,7 @@
 use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, Vec3};
 
 fn main() {
-    let mut c = Cloud::new(CloudParams::default()).unwrap();
+    let mut c = Cloud::new(CloudParams::paper()).unwrap();
     for k in 0..100 {
         let a = k as f64 * 0.7;
         let mut spec = FiberSpec::straight(20, 2e-3, 1e-5);

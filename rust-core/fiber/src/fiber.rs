@@ -1,13 +1,14 @@
 //! One fibre: its constant properties and its state; the scratch space of a step.
 
+use crate::drag_slender_body::{slender_body_resistances, MIN_SLENDER_ASPECT_RATIO};
 use crate::drag_viscous::{SpheroidCoefficients, ViscousResistance};
 use crate::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
 use crate::frame::{frame_from_axis, joint_rotation, orthonormalize};
 use crate::inertia::SegmentInertia;
 use crate::tridiagonal::BlockTridiagonal;
 use crate::{
-    CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec, FlowField, Mat3,
-    SegmentState, TimeStepLimits, Vec3,
+    CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec, FlowField,
+    Hydrodynamics, Mat3, SegmentState, TimeStepLimits, Vec3,
 };
 use std::f64::consts::PI;
 
@@ -19,7 +20,7 @@ pub(crate) struct SegmentProps {
     pub diameter: f64,
     pub inertia: SegmentInertia,
     pub viscous: ViscousResistance,
-    /// Weight minus buoyancy per unit gravitational acceleration, kg: (rho_f - rho) V.
+    /// Weight minus buoyancy per unit gravitational acceleration, kg: (rho_fibre - rho_fluid) V.
     pub buoyant_mass: f64,
     pub clamped: bool,
 }
@@ -113,6 +114,22 @@ pub(crate) struct Fiber {
     pub(crate) flow_rate: f64,
 }
 
+/// The `(twist, bend)` angles of each joint of a shape.
+fn joint_angles(shape: &EquilibriumShape, lengths: &[f64]) -> Vec<(f64, f64)> {
+    let joints = lengths.len().saturating_sub(1);
+    match shape {
+        EquilibriumShape::Straight => vec![(0.0, 0.0); joints],
+        EquilibriumShape::Arc { radius } => (0..joints)
+            .map(|j| {
+                // Consecutive chords of a circle turn by half of each one's central angle.
+                let half_angle = |l: f64| (0.5 * l / radius).asin();
+                (0.0, half_angle(lengths[j]) + half_angle(lengths[j + 1]))
+            })
+            .collect(),
+        EquilibriumShape::JointAngles(a) => a.clone(),
+    }
+}
+
 impl Fiber {
     pub(crate) fn new(spec: &FiberSpec, params: &CloudParams) -> Result<Fiber, Error> {
         spec.validate()?;
@@ -123,10 +140,34 @@ impl Fiber {
         let rho = params.fluid.density;
         let clamped =
             |i: usize| matches!(spec.constraint, Constraint::Clamped { segment } if segment == i);
+        let viscous: Vec<ViscousResistance> = match params.physics.hydrodynamics {
+            Hydrodynamics::Segments => lengths
+                .iter()
+                .zip(&diameters)
+                .map(|(&l, &d)| {
+                    ViscousResistance::new(eta, l, &SpheroidCoefficients::for_cylinder(l / d))
+                })
+                .collect(),
+            Hydrodynamics::SlenderBody => {
+                let total: f64 = lengths.iter().sum();
+                let thickest = diameters.iter().cloned().fold(0.0, f64::max);
+                let r = total / thickest;
+                if r.is_nan() || r < MIN_SLENDER_ASPECT_RATIO {
+                    return Err(Error::invalid(
+                        "fiber aspect ratio L/d (length / largest diameter)",
+                        format!("{r:.4}"),
+                        &format!(
+                            "L/d >= {MIN_SLENDER_ASPECT_RATIO} with slender-body hydrodynamics \
+                             (a thicker body is not slender); use hydrodynamics = \"segments\""
+                        ),
+                    ));
+                }
+                slender_body_resistances(eta, &lengths, &diameters)
+            }
+        };
         let props: Vec<SegmentProps> = (0..n)
             .map(|i| {
                 let (l, d) = (lengths[i], diameters[i]);
-                let coeffs = SpheroidCoefficients::for_cylinder(l / d);
                 let inertia = SegmentInertia::cylinder(spec.density, l, d);
                 let volume = PI * 0.25 * d * d * l;
                 SegmentProps {
@@ -134,24 +175,18 @@ impl Fiber {
                     half: 0.5 * l,
                     diameter: d,
                     inertia,
-                    viscous: ViscousResistance::new(eta, l, &coeffs),
+                    viscous: viscous[i],
                     buoyant_mass: (spec.density - rho) * volume,
                     clamped: clamped(i),
                 }
             })
             .collect();
 
-        // Equilibrium joint angles.
-        let angles: Vec<(f64, f64)> = match &spec.shape {
-            EquilibriumShape::Straight => vec![(0.0, 0.0); n.saturating_sub(1)],
-            EquilibriumShape::Arc { radius } => (0..n.saturating_sub(1))
-                .map(|j| {
-                    // Consecutive chords of a circle turn by half of each one's central angle.
-                    let half_angle = |l: f64| (0.5 * l / radius).asin();
-                    (0.0, half_angle(lengths[j]) + half_angle(lengths[j + 1]))
-                })
-                .collect(),
-            EquilibriumShape::JointAngles(a) => a.clone(),
+        // Equilibrium joint angles, and the angles the fibre starts with.
+        let angles = joint_angles(&spec.shape, &lengths);
+        let start_angles = match &spec.initial_shape {
+            Some(shape) => joint_angles(shape, &lengths),
+            None => angles.clone(),
         };
         let young = spec.youngs_modulus;
         let shear = spec.shear_modulus_or_default();
@@ -180,11 +215,11 @@ impl Fiber {
             })
             .collect();
 
-        // Build the equilibrium chain in a local frame (segment 0 along z), then place it.
+        // Build the initial chain in a local frame (segment 0 along z), then place it.
         let mut frames = Vec::with_capacity(n);
         frames.push(Mat3::identity());
         for j in 0..n.saturating_sub(1) {
-            let mut f = frames[j] * joints[j].rest_rotation;
+            let mut f = frames[j] * joint_rotation(start_angles[j].0, start_angles[j].1);
             orthonormalize(&mut f);
             frames.push(f);
         }

@@ -46,8 +46,12 @@ pub struct FiberSpec {
     /// Normal of the plane in which an arc bends. Default None: any normal to `direction`,
     /// preferring the global z axis.
     pub bend_plane_normal: Option<Vec3>,
-    /// Stress-free shape, and the shape the fibre starts in.
+    /// Stress-free (equilibrium) shape. The fibre starts in it unless `initial_shape` is given.
     pub shape: EquilibriumShape,
+    /// The shape the fibre starts in, placed by `centre`, `direction` and `bend_plane_normal`
+    /// like the equilibrium shape. Default None: the equilibrium shape. A fibre started away
+    /// from its equilibrium (bent, with a straight rest shape) relaxes towards it.
+    pub initial_shape: Option<EquilibriumShape>,
     /// Kinematic constraint.
     pub constraint: Constraint,
 }
@@ -71,6 +75,7 @@ impl FiberSpec {
             direction: Vec3::x(),
             bend_plane_normal: None,
             shape: EquilibriumShape::Straight,
+            initial_shape: None,
             constraint: Constraint::Free,
         }
     }
@@ -180,35 +185,13 @@ impl FiberSpec {
                 ));
             }
         }
-        match &self.shape {
-            EquilibriumShape::Straight => {}
-            EquilibriumShape::Arc { radius } => {
-                check_positive("fiber.curvature_radius", *radius)?;
-                let total: f64 = self.lengths().iter().sum();
-                if total >= std::f64::consts::PI * radius * 1.999 {
-                    return Err(Error::invalid(
-                        "fiber.curvature_radius",
-                        radius,
-                        "a radius with fibre length < 2 pi R (an arc shorter than a full circle)",
-                    ));
-                }
-            }
-            EquilibriumShape::JointAngles(a) => {
-                if a.len() + 1 != self.segments {
-                    return Err(Error::invalid(
-                        "fiber.joint_angles",
-                        format!("{} pairs", a.len()),
-                        &format!("one (twist, bend) pair per joint ({})", self.segments - 1),
-                    ));
-                }
-                if a.iter().any(|(t, b)| !t.is_finite() || !b.is_finite()) {
-                    return Err(Error::invalid(
-                        "fiber.joint_angles",
-                        "a non-finite angle",
-                        "finite angles in radians",
-                    ));
-                }
-            }
+        self.validate_shape(&self.shape, "fiber.curvature_radius", "fiber.joint_angles")?;
+        if let Some(shape) = &self.initial_shape {
+            self.validate_shape(
+                shape,
+                "fiber.initial_curvature_radius",
+                "fiber.initial_joint_angles",
+            )?;
         }
         match self.constraint {
             Constraint::Clamped { segment } if segment >= self.segments => {
@@ -219,6 +202,45 @@ impl FiberSpec {
                 ));
             }
             _ => {}
+        }
+        Ok(())
+    }
+
+    fn validate_shape(
+        &self,
+        shape: &EquilibriumShape,
+        radius_key: &str,
+        angles_key: &str,
+    ) -> Result<(), Error> {
+        match shape {
+            EquilibriumShape::Straight => {}
+            EquilibriumShape::Arc { radius } => {
+                check_positive(radius_key, *radius)?;
+                let total: f64 = self.lengths().iter().sum();
+                if total >= std::f64::consts::PI * radius * 1.999 {
+                    return Err(Error::invalid(
+                        radius_key,
+                        radius,
+                        "a radius with fibre length < 2 pi R (an arc shorter than a full circle)",
+                    ));
+                }
+            }
+            EquilibriumShape::JointAngles(a) => {
+                if a.len() + 1 != self.segments {
+                    return Err(Error::invalid(
+                        angles_key,
+                        format!("{} pairs", a.len()),
+                        &format!("one (twist, bend) pair per joint ({})", self.segments - 1),
+                    ));
+                }
+                if a.iter().any(|(t, b)| !t.is_finite() || !b.is_finite()) {
+                    return Err(Error::invalid(
+                        angles_key,
+                        "a non-finite angle",
+                        "finite angles in radians",
+                    ));
+                }
+            }
         }
         Ok(())
     }

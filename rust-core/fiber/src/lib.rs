@@ -16,6 +16,7 @@ mod cloud;
 mod constraints;
 mod diagnostics;
 mod drag_inertial;
+mod drag_slender_body;
 mod drag_viscous;
 mod elasticity;
 mod error;
@@ -33,13 +34,16 @@ mod tridiagonal;
 pub use cloud::{Cloud, StepReport};
 pub use constraints::Constraint;
 pub use diagnostics::FiberDiagnostics;
+pub use drag_slender_body::{
+    cylinder_drag_per_length, fiber_shape_factor, MIN_SLENDER_ASPECT_RATIO,
+};
 pub use drag_viscous::{
     cox_equivalent_aspect_ratio, SpheroidCoefficients, MIN_SEGMENT_ASPECT_RATIO,
 };
 pub use error::Error;
 pub use fiber_spec::{EquilibriumShape, FiberSpec};
 pub use flow::{AnalyticFlow, FlowField, FlowSample, SampledFlow, SegmentRef};
-pub use params::{CloudParams, Fluid, InertialDrag, Physics, Substepping};
+pub use params::{CloudParams, Fluid, Hydrodynamics, InertialDrag, Physics, Substepping};
 pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;
 

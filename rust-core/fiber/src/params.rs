@@ -33,9 +33,29 @@ pub enum InertialDrag {
     Auto,
 }
 
+/// How the fluid's resistance is shared among a fibre's segments.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Hydrodynamics {
+    /// Each segment carries its share of the whole fibre's resistance: the drag per unit length
+    /// of slender-body theory with the fibre's aspect ratio L/d (Cox 1970's constants for a
+    /// cylinder), and a strain coupling that makes a straight rigid fibre of any N turn with
+    /// Jeffery's period for Cox's equivalent aspect ratio of the whole fibre. The default: the
+    /// answers (orbit period, settling speed, bending relaxation, buckling threshold) do not
+    /// depend on the number of segments. Derivation: `rust-core/fiber/src/drag_slender_body.rs`.
+    SlenderBody,
+    /// The paper's model (Andric et al. 2013): each segment is an isolated Cox spheroid of its
+    /// own aspect ratio l/d (Kim & Karrila's resistance functions). Reproduces the paper's
+    /// results; every hydrodynamic time scale of a fibre then changes with N.
+    Segments,
+}
+
 /// Which physics terms are on. A term that is off is not computed at all.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Physics {
+    /// How the resistance is shared among the segments. Default
+    /// [`Hydrodynamics::SlenderBody`]: results independent of N. [`Hydrodynamics::Segments`]
+    /// is the paper's model.
+    pub hydrodynamics: Hydrodynamics,
     /// Segment mass and rotational inertia (Eqs. 22-24). Default on: the paper's model. Off gives
     /// the overdamped (Stokes) limit, which is what the segment's inertial time scale m/(eta l)
     /// (Eq. 32, about 1e-8 s for the paper's fibres) suggests for slow flows.
@@ -67,6 +87,7 @@ pub struct Physics {
 impl Default for Physics {
     fn default() -> Self {
         Physics {
+            hydrodynamics: Hydrodynamics::SlenderBody,
             inertia: true,
             inertial_drag: InertialDrag::Off,
             drag_coefficient: 1.0,
@@ -168,7 +189,26 @@ pub(crate) fn check_finite_vec(key: &str, v: &Vec3) -> Result<(), Error> {
     }
 }
 
+impl Physics {
+    /// The paper's model: [`Hydrodynamics::Segments`], every other term at its default.
+    pub fn paper() -> Physics {
+        Physics {
+            hydrodynamics: Hydrodynamics::Segments,
+            ..Physics::default()
+        }
+    }
+}
+
 impl CloudParams {
+    /// The defaults with the paper's hydrodynamics ([`Physics::paper`]): what reproduces the
+    /// paper's results.
+    pub fn paper() -> CloudParams {
+        CloudParams {
+            physics: Physics::paper(),
+            ..CloudParams::default()
+        }
+    }
+
     /// Checks every entry; the error names the entry.
     pub fn validate(&self) -> Result<(), Error> {
         check_positive("fluid.viscosity", self.fluid.viscosity)?;

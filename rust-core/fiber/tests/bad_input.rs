@@ -10,7 +10,7 @@ fn key_of(e: Error) -> String {
 }
 
 fn add(spec: FiberSpec) -> String {
-    let mut c = Cloud::new(CloudParams::default()).unwrap();
+    let mut c = Cloud::new(CloudParams::paper()).unwrap();
     key_of(c.add_fiber(&spec).unwrap_err())
 }
 
@@ -52,7 +52,7 @@ fn bad_fibres_name_the_entry() {
 #[test]
 fn bad_cloud_parameters_name_the_entry() {
     let check = |f: &dyn Fn(&mut CloudParams), key: &str| {
-        let mut p = CloudParams::default();
+        let mut p = CloudParams::paper();
         f(&mut p);
         let e = Cloud::new(p).err().expect("accepted");
         let text = e.to_string();
@@ -80,7 +80,7 @@ fn bad_cloud_parameters_name_the_entry() {
 
 #[test]
 fn bad_time_steps_and_buffers_are_rejected() {
-    let mut c = Cloud::new(CloudParams::default()).unwrap();
+    let mut c = Cloud::new(CloudParams::paper()).unwrap();
     c.add_fiber(&FiberSpec::straight(4, 1e-3, 1e-5)).unwrap();
     let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
     for dt in [0.0, -1.0, f64::NAN] {

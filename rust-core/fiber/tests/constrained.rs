@@ -7,7 +7,7 @@ use fiberfoam_core::*;
 #[test]
 fn two_segment_pendulum_swings_with_the_physical_pendulum_period() {
     let (l, d, g) = (0.1, 1e-3, 9.81);
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.fluid.viscosity = 1e-9; // negligible drag
     p.fluid.density = 0.0; // no buoyancy
     p.physics.gravity = Some(Vec3::new(0.0, -g, 0.0));
@@ -61,7 +61,7 @@ fn cantilever_in_a_slow_cross_flow_deflects_as_euler_bernoulli() {
     {
         let free = 20usize;
         let (l, d, young, eta, u) = (1e-4, 1e-5, 1e9, 1.0, 1e-7);
-        let mut p = CloudParams::default();
+        let mut p = CloudParams::paper();
         p.fluid.viscosity = eta;
         p.physics.twisting = false;
         // The relaxation takes ~N^4 explicit bending steps: use most of the stable step.
@@ -111,7 +111,7 @@ fn pendulum_with_long_steps_stays_solvable() {
     // Regression: the gyroscopic term applied to the new angular velocity made the rotational
     // matrix singular at |w| h = sqrt(I_a / I_p) (here dt = 0.0259 s failed at step 4).
     let (l, d, g) = (0.1, 1e-3, 9.81);
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.fluid.viscosity = 1e-9;
     p.fluid.density = 0.0;
     p.physics.gravity = Some(Vec3::new(0.0, -g, 0.0));

@@ -23,7 +23,7 @@ fn translates_with_uniform_flow(inertia: bool) {
     let u = Vec3::new(1e-3, -2e-3, 5e-4);
     let mut spec = FiberSpec::straight(6, 1.0e-3, 2.0e-5);
     spec.direction = Vec3::new(1.0, 2.0, -0.5);
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.physics.inertia = inertia;
     let mut cloud = single(p, &spec);
     // Starting at rest, a massive segment lags the flow by its relaxation time m / A.
@@ -86,8 +86,8 @@ fn rotating_the_scene_rotates_the_result() {
             velocity: q * u0,
             gradient: q * grad * q.transpose(),
         };
-        let mut a = single(CloudParams::default(), &spec);
-        let mut b = single(CloudParams::default(), &rotated);
+        let mut a = single(CloudParams::paper(), &spec);
+        let mut b = single(CloudParams::paper(), &rotated);
         for _ in 0..200 {
             a.step(2e-3, &flow).unwrap();
             b.step(2e-3, &flow_q).unwrap();
@@ -109,7 +109,7 @@ fn rotating_the_scene_rotates_the_result() {
 fn length_and_orthonormality_are_conserved_over_1e5_steps() {
     let mut spec = flexible_spec();
     spec.direction = Vec3::new(1.0, 0.3, 0.2);
-    let mut cloud = single(CloudParams::default(), &spec);
+    let mut cloud = single(CloudParams::paper(), &spec);
     let flow = AnalyticFlow::Shear { shear_rate: 10.0 };
     let dt = 0.5 * cloud.time_step_limits(0).unwrap().binding();
     for step in 0..100_000 {
@@ -167,7 +167,7 @@ fn results_scale_with_the_units() {
     // Viscosity Pa s = kg/(m s) -> g/(mm ms): factor 1e3 / (1e3 1e3) = 1e-3.
     // Density kg/m3 -> g/mm3: factor 1e3 / 1e9 = 1e-6. Modulus Pa = kg/(m s2) -> 1e3/(1e3 1e6) = 1e-6.
     let run = |len: f64, time: f64, dens: f64, modulus: f64| {
-        let mut p = CloudParams::default();
+        let mut p = CloudParams::paper();
         p.fluid.density *= dens;
         p.fluid.viscosity *= dens * len * len / time;
         let mut spec = flexible_spec();

@@ -14,7 +14,7 @@ fn single_segment_period_matches_jeffery_with_cox_ratio() {
         let mut spec = FiberSpec::straight(1, l, d);
         // Start in the flow-gradient plane, 0.3 rad from the flow (and tilted out of it).
         spec.direction = Vec3::new(0.3f64.cos(), 0.3f64.sin(), tilt);
-        let mut cloud = single(CloudParams::default(), &spec);
+        let mut cloud = single(CloudParams::paper(), &spec);
         let t = measure_period(&mut cloud, g, 2e-3, 3.0 * expected).expect("no full turn");
         let err = (t - expected).abs() / expected;
         println!("tilt {tilt}: period {t:.5} s, Jeffery {expected:.5} s, error {err:.2e}");
@@ -33,7 +33,7 @@ fn jeffery_angle(r: f64, g: f64, t: f64) -> f64 {
 fn angle_error_at(dt: f64, t_end: f64) -> f64 {
     let (l, d, g) = (1e-4, 1e-5, 1.0);
     let r = cox_equivalent_aspect_ratio(l / d);
-    let mut cloud = single(CloudParams::default(), &FiberSpec::straight(1, l, d));
+    let mut cloud = single(CloudParams::paper(), &FiberSpec::straight(1, l, d));
     let flow = AnalyticFlow::Shear { shear_rate: g };
     let steps = (t_end / dt).round() as usize;
     for _ in 0..steps {
@@ -79,7 +79,7 @@ fn rigid_fibre_of_segments_orbits_slower_than_jeffery() {
     // slower than Jeffery + Cox for the whole fibre (the paper reports about 20 % for its
     // discretisation). This pins the direction and size of the model's departure.
     let (l, d, g) = (1.4e-3, 7.8e-6, 4.69);
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.physics.twisting = false;
     let mut spec = FiberSpec::straight(5, l, d);
     spec.direction = Vec3::new(1.0, 0.02, 0.0);

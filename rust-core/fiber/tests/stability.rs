@@ -14,7 +14,7 @@ fn stiff_spec() -> FiberSpec {
 
 #[test]
 fn very_stiff_fibre_in_shear_stays_finite_and_keeps_its_length() {
-    let mut cloud = single(CloudParams::default(), &stiff_spec());
+    let mut cloud = single(CloudParams::paper(), &stiff_spec());
     let limits = cloud.time_step_limits(0).unwrap();
     println!("stiff fibre limits: {limits:?}");
     let flow = AnalyticFlow::Shear { shear_rate: 4.69 };
@@ -45,7 +45,7 @@ fn very_stiff_fibre_in_shear_stays_finite_and_keeps_its_length() {
 
 #[test]
 fn without_substepping_an_unstable_step_is_reported_and_the_state_kept() {
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.substepping.automatic = false;
     p.physics.twisting = false;
     let mut spec = stiff_spec();
@@ -105,7 +105,7 @@ fn without_substepping_an_unstable_step_is_reported_and_the_state_kept() {
 #[test]
 fn a_failed_step_leaves_every_fibre_as_it_was() {
     // Regression: a failure in one fibre rolled other fibres back by one extra step.
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.substepping.max_substeps = 1000;
     let mut cloud = Cloud::new(p).unwrap();
     cloud
@@ -128,7 +128,7 @@ fn a_failed_step_leaves_every_fibre_as_it_was() {
 fn derived_limits_scale_as_the_theory_says() {
     // Without inertia the limit is 2 zeta / k_eff, k_eff = 4 k_b in the interior of a uniform
     // chain: inversely proportional to the modulus.
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.physics.inertia = false;
     p.physics.implicit_twisting = false;
     let mut a = FiberSpec::straight(10, 1e-3, 1e-5);
@@ -154,7 +154,7 @@ fn derived_limits_scale_as_the_theory_says() {
 
 /// A fibre whose segments are turned about their axes relaxes its twist in a fluid at rest.
 fn twisted_relaxation(implicit: bool, dt: f64, t_end: f64) -> Vec<SegmentState> {
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.physics.implicit_twisting = implicit;
     p.physics.inertia = false;
     let mut spec = FiberSpec::straight(6, 1.2e-3, 2e-5);
@@ -185,7 +185,7 @@ fn twisted_relaxation(implicit: bool, dt: f64, t_end: f64) -> Vec<SegmentState> 
 
 #[test]
 fn implicit_twist_relaxes_like_the_explicit_one_at_far_larger_steps() {
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.physics.inertia = false;
     p.physics.implicit_twisting = false;
     let mut spec = FiberSpec::straight(6, 1.2e-3, 2e-5);
@@ -223,7 +223,7 @@ fn long_soft_segments_in_compression_are_sub_stepped_by_the_flow() {
     // Regression: with l/d = 1000 the elastic limit is seconds, and a step at that limit turned
     // the buckling fibre by radians per sub-step (reported as unstable). The flow-strain limit
     // keeps |L| h <= 0.1.
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.fluid.viscosity = 1e-3;
     let d = 1e-5;
     let mut spec = FiberSpec::straight(20, 20.0 * 1000.0 * d, d);
@@ -262,7 +262,7 @@ fn a_perturbed_long_thread_takes_steps_far_beyond_the_bending_limit() {
     // A 20 cm thread (l/d = 1000), every segment turned by a small random rotation, in shear
     // at requested steps of 10 x its bending limit: the sub-stepping (elastic, flow-strain,
     // geometric and joint-turn limits) keeps it finite and closed.
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.fluid.viscosity = 1e-3;
     let d = 1e-5;
     let l = 1000.0 * d;

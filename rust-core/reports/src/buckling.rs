@@ -158,7 +158,7 @@ pub fn model_drag(n: usize) -> (f64, f64) {
 /// in the linear regime). Also returns the final largest bend angle.
 pub fn chain_growth_rate(n: usize, mu_bar: f64, tau_end: f64) -> Result<(f64, f64), Error> {
     let rate = rate_for(mu_bar);
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.fluid.viscosity = VISCOSITY;
     p.physics.inertia = false;
     p.physics.twisting = false;

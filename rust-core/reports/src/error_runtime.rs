@@ -77,7 +77,7 @@ pub fn flow_step(rate: f64) -> f64 {
 }
 
 fn planar_params() -> CloudParams {
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.physics.twisting = false; // planar motion never twists
     p
 }
@@ -287,7 +287,7 @@ pub fn pendulum_periods(amplitude: f64) -> (f64, f64) {
 /// One pendulum run: the period from the first to the fifth zero crossing of the free
 /// segment's swing angle (two periods), and the amplitude at the start.
 pub fn pendulum_run(dt: f64) -> Result<(f64, f64, Point), Error> {
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.fluid.viscosity = 1e-9; // negligible drag
     p.fluid.density = 0.0; // no buoyancy
     p.physics.gravity = Some(Vec3::new(0.0, -GRAVITY, 0.0));

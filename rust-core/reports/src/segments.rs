@@ -32,7 +32,7 @@ pub struct Data {
 pub const PAPER_DEVIATION: f64 = 0.20;
 
 fn params() -> CloudParams {
-    let mut p = CloudParams::default();
+    let mut p = CloudParams::paper();
     p.physics.twisting = false; // planar motion never twists
     p
 }

@@ -19,7 +19,7 @@ fn all_off() -> Physics {
         inertial_drag: InertialDrag::Off,
         twisting: false,
         gravity: None,
-        ..Physics::default()
+        ..Physics::paper()
     }
 }
 
@@ -29,7 +29,7 @@ fn all_on() -> Physics {
         inertial_drag: InertialDrag::On,
         twisting: true,
         gravity: Some(Vec3::new(0.0, -9.81, 0.0)),
-        ..Physics::default()
+        ..Physics::paper()
     }
 }
 
@@ -133,7 +133,7 @@ pub const SEGMENTS: usize = 20;
 fn scene(physics: Physics) -> Result<Cloud, Error> {
     let mut p = CloudParams {
         physics,
-        ..CloudParams::default()
+        ..CloudParams::paper()
     };
     p.substepping.automatic = false;
     p.threads = 1;
