@@ -13,7 +13,8 @@
 use crate::svg::{Plot, Series, Style};
 use crate::util::*;
 use fiberfoam_core::{
-    AnalyticFlow, CloudParams, Error, FiberSpec, Mat3, SpheroidCoefficients, Vec3,
+    cylinder_drag_per_length, AnalyticFlow, CloudParams, Error, FiberSpec, Hydrodynamics, Mat3,
+    SpheroidCoefficients, Vec3,
 };
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
@@ -146,19 +147,44 @@ pub fn rate_for(mu_bar: f64) -> f64 {
     mu_bar * bending_stiffness() * sbt_c() / (8.0 * PI * VISCOSITY * LENGTH.powi(4))
 }
 
-/// The model's drag per length for N segments: (X^A/Y^A, the factor mu_bar / mu_model).
-/// The chain's transverse drag per length is 3 pi eta Y^A, slender-body theory's 8 pi eta / c.
-pub fn model_drag(n: usize) -> (f64, f64) {
-    let c = SpheroidCoefficients::for_cylinder(LENGTH / (n as f64 * DIAMETER));
-    (c.xa / c.ya, 8.0 / (3.0 * c.ya * sbt_c()))
+/// The model's drag per length for N segments: (zeta_par / zeta_perp, the factor
+/// mu_bar / mu_model = (8 pi eta / c) / zeta_perp). With `Segments` the chain's transverse drag
+/// per length is 3 pi eta Y^A of a segment's Cox spheroid; with `SlenderBody` it is Cox's
+/// slender cylinder's `4 pi eta / (ln 2r + 0.193)` of the whole fibre, for every N.
+pub fn model_drag(n: usize, hydrodynamics: Hydrodynamics) -> (f64, f64) {
+    let sbt = 8.0 * PI * VISCOSITY / sbt_c();
+    match hydrodynamics {
+        Hydrodynamics::Segments => {
+            let c = SpheroidCoefficients::for_cylinder(LENGTH / (n as f64 * DIAMETER));
+            (c.xa / c.ya, sbt / (3.0 * PI * VISCOSITY * c.ya))
+        }
+        Hydrodynamics::SlenderBody => {
+            let (perp, axial) = cylinder_drag_per_length(VISCOSITY, LENGTH / DIAMETER);
+            (axial / perp, sbt / perp)
+        }
+    }
+}
+
+/// The name of a hydrodynamics option, as in scenes.
+pub fn hydrodynamics_name(h: Hydrodynamics) -> &'static str {
+    match h {
+        Hydrodynamics::Segments => "segments",
+        Hydrodynamics::SlenderBody => "slender_body",
+    }
 }
 
 /// Growth rate (units of e) of the largest joint bend angle of the chain at `mu_bar`, fitted
 /// over the second half of tau = e t in [0, tau_end] (and only while the angle is below 1e-2 rad,
 /// in the linear regime). Also returns the final largest bend angle.
-pub fn chain_growth_rate(n: usize, mu_bar: f64, tau_end: f64) -> Result<(f64, f64), Error> {
+pub fn chain_growth_rate(
+    n: usize,
+    hydrodynamics: Hydrodynamics,
+    mu_bar: f64,
+    tau_end: f64,
+) -> Result<(f64, f64), Error> {
     let rate = rate_for(mu_bar);
     let mut p = CloudParams::paper();
+    p.physics.hydrodynamics = hydrodynamics;
     p.fluid.viscosity = VISCOSITY;
     p.physics.inertia = false;
     p.physics.twisting = false;
@@ -223,9 +249,11 @@ pub fn chain_growth_rate(n: usize, mu_bar: f64, tau_end: f64) -> Result<(f64, f6
 #[derive(Clone, Debug)]
 pub struct ChainSweep {
     pub segments: usize,
-    /// X^A / Y^A of the segments.
+    pub hydrodynamics: Hydrodynamics,
+    /// zeta_par / zeta_perp of the model (X^A / Y^A of the segments with `Segments`).
     pub drag_ratio: f64,
-    /// mu_bar / mu_model (how much stronger the model's transverse drag is than SBT's).
+    /// mu_bar / mu_model = (8 pi eta / c) / zeta_perp (how much weaker the model's transverse
+    /// drag is than the leading-order local theory's).
     pub magnitude: f64,
     /// mu_c(X^A/Y^A) / mu_c(1/2): the shift of the threshold from the drag ratio alone.
     pub ratio_effect: f64,
@@ -267,8 +295,14 @@ fn zero_crossing(points: &[(f64, f64, f64)]) -> f64 {
     f64::NAN
 }
 
-pub fn chain_sweep(n: usize, quick: bool, grid: usize, tau_end: f64) -> Result<ChainSweep, Error> {
-    let (r, magnitude) = model_drag(n);
+pub fn chain_sweep(
+    n: usize,
+    hydrodynamics: Hydrodynamics,
+    quick: bool,
+    grid: usize,
+    tau_end: f64,
+) -> Result<ChainSweep, Error> {
+    let (r, magnitude) = model_drag(n, hydrodynamics);
     let mu_c = continuum_threshold(r, grid, Parity::Even);
     let predicted = mu_c * magnitude;
     let ratio_effect = mu_c / continuum_threshold(0.5, grid, Parity::Even);
@@ -281,7 +315,7 @@ pub fn chain_sweep(n: usize, quick: bool, grid: usize, tau_end: f64) -> Result<C
     let mut points = Vec::new();
     for f in factors {
         let mu = f * predicted;
-        let (g, b) = chain_growth_rate(n, mu, tau_end)?;
+        let (g, b) = chain_growth_rate(n, hydrodynamics, mu, tau_end)?;
         points.push((mu, g, b));
     }
     // Refine the bracket by bisection on the sign of the growth rate.
@@ -292,13 +326,14 @@ pub fn chain_sweep(n: usize, quick: bool, grid: usize, tau_end: f64) -> Result<C
             break;
         };
         let mid = (w[0].0 * w[1].0).sqrt();
-        let (g, b) = chain_growth_rate(n, mid, tau_end)?;
+        let (g, b) = chain_growth_rate(n, hydrodynamics, mid, tau_end)?;
         points.push((mid, g, b));
     }
     points.sort_by(|a, b| a.0.total_cmp(&b.0));
     let (cpu, _) = clock.elapsed();
     Ok(ChainSweep {
         segments: n,
+        hydrodynamics,
         drag_ratio: r,
         magnitude,
         ratio_effect,
@@ -326,9 +361,14 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         .collect();
     let ns: &[usize] = if quick { &[10] } else { &[10, 20, 40] };
     let mut chains = Vec::new();
-    for &n in ns {
-        eprintln!("  buckling: chain of {n} segments");
-        chains.push(chain_sweep(n, quick, grid, tau_end)?);
+    for h in [Hydrodynamics::Segments, Hydrodynamics::SlenderBody] {
+        for &n in ns {
+            eprintln!(
+                "  buckling: chain of {n} segments, {}",
+                hydrodynamics_name(h)
+            );
+            chains.push(chain_sweep(n, h, quick, grid, tau_end)?);
+        }
     }
     Ok(Data {
         quick,
@@ -388,7 +428,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         2 * d.grid
     ));
     md.push_str(
-        "## Why this model buckles elsewhere: its drag anisotropy\n\n\
+        "## Why the paper's model buckles elsewhere: its drag anisotropy\n\n\
          In local slender-body theory the drag per length is zeta_perp = 8 pi eta / c across \
          and zeta_par = 4 pi eta / c along the fibre: the ratio is exactly 1/2. The axial drag \
          builds the compression, the transverse drag resists the bending, so the threshold \
@@ -397,7 +437,16 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          is X^A / Y^A of the segment's equivalent aspect ratio, above 1/2 (it tends to 1/2 only \
          as ln r_e -> infinity), and its magnitude carries ln(l/d) of a segment, not ln(L/d) of \
          the fibre. In mu_bar the model's threshold is therefore \
-         mu_c(X^A/Y^A) x 8 / (3 Y^A c), with mu_c(r) from the same linear theory.\n\n",
+         mu_c(X^A/Y^A) x 8 / (3 Y^A c), with mu_c(r) from the same linear theory.\n\n\
+         With `hydrodynamics = \"slender_body\"` the drag per length is Cox's slender \
+         cylinder's with the fibre's L/d for every N: zeta_par / zeta_perp = \
+         (ln 2r + 0.193) / (2 (ln 2r - 0.807)) and zeta_perp = 4 pi eta / (ln 2r + 0.193). Its \
+         predicted threshold is mu_c(zeta_par / zeta_perp) x (8 pi eta / c) / zeta_perp, the \
+         same for every N. The second factor is the O(1) constant of Cox's cylinder against \
+         the leading-order local theory (whose zeta_perp = 8 pi eta / c drops it; Cox's is \
+         smaller): in mu_bar the threshold sits above the local theory's by that factor, \
+         while in the model's own elastoviscous number mu = zeta_perp e L^4 / (E I) it differs \
+         from 153.2 only by the drag-ratio effect.\n\n",
     );
     let crow: Vec<Vec<String>> = d
         .curve
@@ -414,6 +463,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         .iter()
         .map(|c| {
             vec![
+                hydrodynamics_name(c.hydrodynamics).to_string(),
                 c.segments.to_string(),
                 format!("{:.1}", LENGTH / (c.segments as f64 * DIAMETER)),
                 format!("{:.4}", c.drag_ratio),
@@ -423,21 +473,29 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
                 format!("{:.1}", c.measured),
                 format!("{:.3}", c.measured / c.predicted),
                 format!("{:.3}", c.measured / (BECKER_SHELLEY_SHEAR / 2.0)),
+                format!("{:.1}", c.measured / c.magnitude),
+                format!(
+                    "{:.3}",
+                    c.measured / c.magnitude / (BECKER_SHELLEY_SHEAR / 2.0)
+                ),
                 g3(c.cpu),
             ]
         })
         .collect();
     md.push_str(&table(
         &[
+            "hydrodynamics",
             "N",
             "segment l/d",
-            "X^A / Y^A",
-            "mu_c(X^A/Y^A) / mu_c(1/2)",
-            "8 / (3 Y^A c)",
+            "zeta_par / zeta_perp",
+            "mu_c(ratio) / mu_c(1/2)",
+            "(8 pi eta / c) / zeta_perp",
             "model prediction mu_bar_c",
             "measured mu_bar_c",
             "measured / model prediction",
-            "measured / slender-body 153.2",
+            "measured mu_bar_c / 153.2",
+            "measured mu_c (model's zeta_perp)",
+            "measured mu_c / 153.2",
             "CPU (s)",
         ],
         &rows,
@@ -447,14 +505,16 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          'mu_c(X^A/Y^A) / mu_c(1/2)' (a larger axial drag builds more compression: the fibre \
          buckles earlier) and '8 / (3 Y^A c)' (the model's transverse drag per length, with the \
          segment's ln(l/d), is larger than slender-body theory's 8 pi eta / c with the fibre's \
-         ln(L/d): in mu_bar the fibre buckles earlier still). Both shifts grow as the segments \
-         get shorter (smaller l/d), so the model's threshold depends on N.\n",
+         ln(L/d): in mu_bar the fibre buckles earlier still). With `segments` both shifts \
+         grow as the segments get shorter (smaller l/d), so the threshold depends on N; with \
+         `slender_body` neither depends on N.\n",
     );
     md.push_str("\nGrowth rates (in units of the rate e) at every rate run:\n\n");
     let mut prow = Vec::new();
     for c in &d.chains {
         for (mu, g, b) in &c.points {
             prow.push(vec![
+                hydrodynamics_name(c.hydrodynamics).to_string(),
                 c.segments.to_string(),
                 format!("{mu:.1}"),
                 format!("{g:+.4}"),
@@ -463,7 +523,13 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         }
     }
     md.push_str(&table(
-        &["N", "mu_bar", "growth rate / e", "final max bend (rad)"],
+        &[
+            "hydrodynamics",
+            "N",
+            "mu_bar",
+            "growth rate / e",
+            "final max bend (rad)",
+        ],
         &prow,
     ));
     let mut plot = Plot::new(
@@ -475,7 +541,11 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
     );
     for c in &d.chains {
         plot.add(Series::new(
-            &format!("N = {}", c.segments),
+            &format!(
+                "{}, N = {}",
+                hydrodynamics_name(c.hydrodynamics),
+                c.segments
+            ),
             c.points.iter().map(|p| (p.0, p.1)).collect(),
             Style::LineMarkers,
         ));

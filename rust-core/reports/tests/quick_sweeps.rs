@@ -1,6 +1,7 @@
 //! The reports' quick sweeps, with the assertions that keep the published reports honest.
 //! No timing is asserted (timing belongs in the reports).
 
+use fiberfoam_core::Hydrodynamics;
 use fiberfoam_reports::{buckling, error_runtime, segments, stability};
 
 #[test]
@@ -157,7 +158,7 @@ fn buckling_threshold_within_a_factor_of_the_prediction() {
         (sbt / 153.2 - 1.0).abs() < 0.01,
         "slender-body threshold {sbt}"
     );
-    let c = buckling::chain_sweep(10, true, 60, 6.0).expect("chain sweep");
+    let c = buckling::chain_sweep(10, Hydrodynamics::Segments, true, 60, 6.0).expect("chain sweep");
     assert!(c.measured.is_finite(), "no threshold found: {:?}", c.points);
     // Below the threshold the perturbation decays, above it grows.
     assert!(c.points.first().expect("points").1 < 0.0);
@@ -169,4 +170,42 @@ fn buckling_threshold_within_a_factor_of_the_prediction() {
         c.measured,
         c.predicted
     );
+}
+
+#[test]
+fn slender_body_buckling_threshold_is_the_local_theorys_for_any_n() {
+    // Becker & Shelley's local slender-body threshold, 306.4 / 2 = 153.2 on the compressional
+    // axis, in their mu_bar = 8 pi eta e L^4 / (E I c): within 10 %. Cox's cylinder drag
+    // differs from the leading-order local theory's 8 pi eta / c by its O(1) constants, so the
+    // threshold is also checked in the model's own elastoviscous number
+    // mu = zeta_perp e L^4 / (E I), where only the drag ratio zeta_par / zeta_perp (0.585 at
+    // r = 400, against 1/2) moves it: within 10 % too. And it must not depend on N (5 %).
+    let mut thresholds = Vec::new();
+    for n in [10, 20] {
+        let c = buckling::chain_sweep(n, Hydrodynamics::SlenderBody, true, 60, 6.0)
+            .expect("chain sweep");
+        assert!(
+            c.measured.is_finite(),
+            "N = {n}: no threshold: {:?}",
+            c.points
+        );
+        let own = c.measured / c.magnitude;
+        println!(
+            "slender body, N = {n}: mu_bar_c {:.2} ({:.3} of 153.2), in zeta_perp units {own:.2} \
+             ({:.3} of 153.2), predicted {:.2}",
+            c.measured,
+            c.measured / 153.2,
+            own / 153.2,
+            c.predicted
+        );
+        assert!((own / 153.2 - 1.0).abs() < 0.10, "N = {n}: {own}");
+        assert!(
+            (c.measured / 153.2 - 1.0).abs() < 0.10,
+            "N = {n}: {}",
+            c.measured
+        );
+        thresholds.push(c.measured);
+    }
+    let spread = thresholds[1] / thresholds[0] - 1.0;
+    assert!(spread.abs() < 0.05, "N = 10 vs 20: {thresholds:?}");
 }
