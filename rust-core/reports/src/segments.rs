@@ -1,12 +1,14 @@
 //! Report `segments`: the rigid fibre's orbit period against Jeffery + Cox for N segments.
 
+use crate::buckling::hydrodynamics_name;
 use crate::error_runtime::{DIAMETER, RIGID_LENGTH, RIGID_SHEAR};
 use crate::svg::{Plot, Series, Style};
 use crate::util::*;
-use fiberfoam_core::{cox_equivalent_aspect_ratio, CloudParams, Error, FiberSpec};
+use fiberfoam_core::{cox_equivalent_aspect_ratio, CloudParams, Error, FiberSpec, Hydrodynamics};
 
 #[derive(Clone, Debug)]
 pub struct Row {
+    pub hydrodynamics: Hydrodynamics,
     pub segments: usize,
     /// Segment aspect ratio l/d.
     pub aspect: f64,
@@ -31,20 +33,25 @@ pub struct Data {
 /// The paper's deviation of its rigid fibre's period from Jeffery + Cox.
 pub const PAPER_DEVIATION: f64 = 0.20;
 
-fn params() -> CloudParams {
+fn params(hydrodynamics: Hydrodynamics) -> CloudParams {
     let mut p = CloudParams::paper();
+    p.physics.hydrodynamics = hydrodynamics;
     p.physics.twisting = false; // planar motion never twists
     p
 }
 
 /// One orbit of the rigid fibre as `n` segments with the step `h` (at most the automatic one).
-pub fn period(n: usize, step_factor: f64) -> Result<(PeriodRun, f64), Error> {
+pub fn period(
+    n: usize,
+    hydrodynamics: Hydrodynamics,
+    step_factor: f64,
+) -> Result<(PeriodRun, f64), Error> {
     let expected = jeffery_period(
         cox_equivalent_aspect_ratio(RIGID_LENGTH / DIAMETER),
         RIGID_SHEAR,
     );
     let spec = FiberSpec::straight(n, RIGID_LENGTH, DIAMETER);
-    let mut cloud = single(params(), &spec)?;
+    let mut cloud = single(params(hydrodynamics), &spec)?;
     let h = (0.5 * cloud.time_step_limits(0)?.binding())
         .min(crate::error_runtime::flow_step(RIGID_SHEAR))
         * step_factor;
@@ -60,26 +67,29 @@ pub fn run(quick: bool) -> Result<Data, Error> {
     };
     let mut rows = Vec::new();
     let mut jeffery_cox = f64::NAN;
-    for &n in ns {
-        eprintln!("  segments: N = {n}");
-        let (r, expected) = period(n, 1.0)?;
-        jeffery_cox = expected;
-        // The half-step run doubles the cost: skipped for the most expensive case.
-        let half = if n < 20 {
-            period(n, 0.5)?.0.period
-        } else {
-            None
-        };
-        rows.push(Row {
-            segments: n,
-            aspect: RIGID_LENGTH / (n as f64 * DIAMETER),
-            dt: r.effective_dt,
-            period: r.period.unwrap_or(f64::NAN),
-            period_half_step: half,
-            cpu: r.cpu,
-            wall: r.wall,
-            max_bend: r.max_bend,
-        });
+    for h in [Hydrodynamics::Segments, Hydrodynamics::SlenderBody] {
+        for &n in ns {
+            eprintln!("  segments: {}, N = {n}", hydrodynamics_name(h));
+            let (r, expected) = period(n, h, 1.0)?;
+            jeffery_cox = expected;
+            // The half-step run doubles the cost: skipped for the most expensive case.
+            let half = if n < 20 {
+                period(n, h, 0.5)?.0.period
+            } else {
+                None
+            };
+            rows.push(Row {
+                hydrodynamics: h,
+                segments: n,
+                aspect: RIGID_LENGTH / (n as f64 * DIAMETER),
+                dt: r.effective_dt,
+                period: r.period.unwrap_or(f64::NAN),
+                period_half_step: half,
+                cpu: r.cpu,
+                wall: r.wall,
+                max_bend: r.max_bend,
+            });
+        }
     }
     Ok(Data {
         quick,
@@ -117,6 +127,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
                 .map(|t| e3((t - r.period).abs() / r.period))
                 .unwrap_or_else(|| "not run".into());
             vec![
+                hydrodynamics_name(r.hydrodynamics).to_string(),
                 r.segments.to_string(),
                 g3(r.aspect),
                 e3(r.dt),
@@ -131,6 +142,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         .collect();
     md.push_str(&table(
         &[
+            "hydrodynamics",
             "N",
             "segment l/d",
             "time step (s)",
@@ -147,19 +159,26 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         "\nThe column 'change at half the step' is the relative change of the period when the \
          step is halved: the time-step error of the row, far below the differences between \
          rows. 'max bend' is the largest joint bend angle during the orbit: the fibre stays \
-         straight (a straight fibre in shear has no seed to buckle from). One segment is Jeffery + \
-         Cox exactly: the model reduces to a single Cox spheroid.\n\n",
+         straight (a straight fibre in shear has no seed to buckle from). With `segments`, one \
+         segment is Jeffery + Cox exactly: the model reduces to a single Cox spheroid.\n\n",
     );
+    let of = |h: Hydrodynamics| -> Vec<Row> {
+        d.rows
+            .iter()
+            .filter(|r| r.hydrodynamics == h)
+            .cloned()
+            .collect()
+    };
+    let (paper_rows, slender_rows) = (of(Hydrodynamics::Segments), of(Hydrodynamics::SlenderBody));
     // Where the paper's deviation falls among the N run.
     let dev = |r: &Row| r.period / d.jeffery_cox - 1.0;
-    let bracket = d
-        .rows
+    let bracket = paper_rows
         .windows(2)
         .find(|w| dev(&w[0]) <= PAPER_DEVIATION && dev(&w[1]) > PAPER_DEVIATION);
-    if let (Some(first), Some(last)) = (d.rows.first(), d.rows.last()) {
+    if let (Some(first), Some(last)) = (paper_rows.first(), paper_rows.last()) {
         md.push_str(&format!(
-            "**Result.** N = {} gives Jeffery + Cox to {:+.2} %; the period then grows with N, to \
-             {:+.1} % at N = {}. ",
+            "**Result, `segments` (the paper's model).** N = {} gives Jeffery + Cox to \
+             {:+.2} %; the period then grows with N, to {:+.1} % at N = {}. ",
             first.segments,
             100.0 * dev(first),
             100.0 * dev(last),
@@ -187,6 +206,26 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          it to converge. The cost grows steeply: the bending limit falls as about N^-4 \
          (report `stability`), so the CPU time of one orbit grows as about N^5.\n\n",
     );
+    let worst = slender_rows
+        .iter()
+        .map(|r| dev(r).abs())
+        .fold(0.0f64, f64::max);
+    if let (Some(first), Some(last)) = (slender_rows.first(), slender_rows.last()) {
+        md.push_str(&format!(
+            "**Result, `slender_body`.** From N = {} to N = {} the period is Jeffery + Cox of the \
+             whole fibre to within {:.3} % (largest departure over the rows): each segment \
+             carries its share of the whole fibre's slender-body resistance, with the strain \
+             coupling chosen so that a straight rigid chain has Bretherton's factor of the whole \
+             fibre's Cox spheroid for any N (`rust-core/fiber/src/drag_slender_body.rs`). From \
+             N = 3 on, the fibre bends slightly during its flip (column 'max bend'), and the \
+             period departs by about 0.02 %, more than the time-step error: the fibre is not \
+             perfectly rigid (at N = 5 the departure was measured to fall as 1/E: 1.9e-4, \
+             1.9e-5, 1.9e-6 for E = 2e9, 2e10, 2e11 Pa).\n\n",
+            first.segments,
+            last.segments,
+            100.0 * worst
+        ));
+    }
     let mut plot = Plot::new(
         "Rigid fibre: period / (Jeffery + Cox) vs N",
         "segments N",
@@ -194,14 +233,15 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         true,
         false,
     );
-    plot.add(Series::new(
-        "this model",
-        d.rows
-            .iter()
-            .map(|r| (r.segments as f64, r.period / d.jeffery_cox))
-            .collect(),
-        Style::LineMarkers,
-    ));
+    for (label, rows) in [("segments", &paper_rows), ("slender_body", &slender_rows)] {
+        plot.add(Series::new(
+            label,
+            rows.iter()
+                .map(|r| (r.segments as f64, r.period / d.jeffery_cox))
+                .collect(),
+            Style::LineMarkers,
+        ));
+    }
     plot.h_lines.push((1.0, "Jeffery + Cox".into()));
     plot.h_lines
         .push((1.0 + PAPER_DEVIATION, "paper (~20 %)".into()));

@@ -139,13 +139,13 @@ fn springy_shape_error_falls_with_the_step() {
 #[test]
 fn rigid_fibre_period_against_jeffery_cox() {
     // One segment is Jeffery + Cox; chains orbit slower (the model's discretisation).
-    let (one, expected) = segments::period(1, 1.0).expect("one segment");
+    let (one, expected) = segments::period(1, Hydrodynamics::Segments, 1.0).expect("one segment");
     let t1 = one.period.expect("a full turn");
     assert!(
         (t1 / expected - 1.0).abs() < 2e-3,
         "one segment {t1} vs {expected}"
     );
-    let (three, _) = segments::period(3, 1.0).expect("three segments");
+    let (three, _) = segments::period(3, Hydrodynamics::Segments, 1.0).expect("three segments");
     let t3 = three.period.expect("a full turn");
     assert!(t3 > t1 * 1.01, "3 segments {t3} not slower than one {t1}");
 }
