@@ -3,12 +3,15 @@
 //! `cargo bench -p fiberfoam-core --bench fiber_step` runs
 //! 1. 1000 fibres of 20 segments in shear on one thread and on all threads;
 //! 2. the cost per segment-step for N = 5 ... 200 segments (it must stay flat: the step is O(N));
-//! 3. the cost of each optional term (inertia, inertial drag, twisting, gravity) on and off.
+//! 3. the cost of each optional term (inertia, inertial drag, twisting, gravity) on and off;
+//! 4. the cost per segment-step with each hydrodynamics option (slender_body, segments).
 //!
 //! Each case takes one sub-step per step (dt at the fibres' binding limit times the safety), so
 //! the figures are per segment and sub-step.
 
-use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, InertialDrag, SeededRng, Vec3};
+use fiberfoam_core::{
+    AnalyticFlow, Cloud, CloudParams, FiberSpec, Hydrodynamics, InertialDrag, SeededRng, Vec3,
+};
 use std::time::Instant;
 
 fn cloud(params: CloudParams, fibers: usize, segments: usize, seed: u64) -> Cloud {
@@ -116,4 +119,22 @@ fn main() {
         let (ns, _) = measure(cloud(p, 1000, 20, 3), 1e7);
         println!("  {name:<28} {ns:7.1} ns ({:+.1} ns)", ns - ns0);
     }
+    println!();
+    println!("cost per segment-step with each hydrodynamics option (1000 x 20, 1 thread):");
+    let mut costs = Vec::new();
+    for (label, h) in [
+        ("segments (the paper's)", Hydrodynamics::Segments),
+        ("slender_body", Hydrodynamics::SlenderBody),
+    ] {
+        let mut p = CloudParams::default();
+        p.physics.hydrodynamics = h;
+        let (ns, _) = measure(cloud(p, 1000, 20, 4), 1e7);
+        println!("  {label:<28} {ns:7.1} ns");
+        costs.push(ns);
+    }
+    println!(
+        "  {:<28} {:7.3}",
+        "slender_body / segments",
+        costs[1] / costs[0]
+    );
 }
