@@ -209,6 +209,18 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
         u0.as_slice(),
         l.transpose().as_slice()
     );
+    let _ = writeln!(
+        s,
+        "hydrodynamics: {}",
+        match p.physics.hydrodynamics {
+            fiberfoam_core::Hydrodynamics::SlenderBody => {
+                "slender_body (the whole fibre's slender-body resistance, independent of N)"
+            }
+            fiberfoam_core::Hydrodynamics::Segments => {
+                "segments (the paper's model: each segment an isolated Cox spheroid)"
+            }
+        }
+    );
     let writes = t.write_times().len() + 1;
     let _ = writeln!(
         s,
