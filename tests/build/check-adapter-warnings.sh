@@ -10,7 +10,9 @@ if ! "$ROOT/tools/build-adapter.sh" 2>&1 | tee "$log"; then
     echo "FAIL: the function object does not build"
     exit 1
 fi
-if grep -E "warning:" "$log"; then
+# cargo's future-incompatibility notice about dependencies (nom, quick-xml under vtkio) is not a
+# compiler warning from our sources.
+if grep -E "warning:" "$log" | grep -v "packages contain code that will be rejected by a future version of Rust"; then
     echo "FAIL: compiler warnings in the function object build"
     exit 1
 fi
