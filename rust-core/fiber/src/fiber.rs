@@ -5,9 +5,10 @@ use crate::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
 use crate::frame::{frame_from_axis, joint_rotation, orthonormalize};
 use crate::inertia::SegmentInertia;
 use crate::tridiagonal::BlockTridiagonal;
+use crate::tridiagonal6::BlockTridiagonal6;
 use crate::{
-    CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec, FlowField, Mat3,
-    SegmentState, TimeStepLimits, Vec3,
+    Bending, CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec,
+    FlowField, Mat3, SegmentState, TimeStepLimits, Vec3,
 };
 use std::f64::consts::PI;
 
@@ -51,6 +52,15 @@ pub(crate) struct Workspace {
     pub twist_axis_prev: Vec<f64>,
     pub twist_axis_next: Vec<f64>,
     pub spin: crate::tridiagonal::ScalarTridiagonal,
+    /// Implicit bending: per joint k_b D (the linearised bend stiffness) and the rotational
+    /// coupling A_{j,j+1}; per segment the rotational resistance A_ii and the explicit torques;
+    /// the connectivity forces G_0..=G_N and the 6x6 block system.
+    pub bend_stiffness: Vec<Mat3>,
+    pub rot_next: Vec<Mat3>,
+    pub rot_diag: Vec<Mat3>,
+    pub rot_rhs: Vec<Vec3>,
+    pub joint_force: Vec<Vec3>,
+    pub bending_system: BlockTridiagonal6,
     /// Velocities of the sub-step being computed, stored only once it is accepted.
     pub new_velocity: Vec<Vec3>,
     pub new_angular_velocity: Vec<Vec3>,
@@ -81,6 +91,12 @@ impl Workspace {
             twist_axis_prev: vec![0.0; n],
             twist_axis_next: vec![0.0; n],
             spin: crate::tridiagonal::ScalarTridiagonal::with_rows(n),
+            bend_stiffness: vec![Mat3::zeros(); n],
+            rot_next: vec![Mat3::zeros(); n],
+            rot_diag: vec![Mat3::zeros(); n],
+            rot_rhs: vec![Vec3::zeros(); n],
+            joint_force: vec![Vec3::zeros(); n + 1],
+            bending_system: BlockTridiagonal6::with_rows(n + 1),
             new_velocity: vec![Vec3::zeros(); n],
             new_angular_velocity: vec![Vec3::zeros(); n],
         }
@@ -251,6 +267,7 @@ impl Fiber {
             total_length,
             limits: TimeStepLimits {
                 bending: f64::INFINITY,
+                explicit_bending: f64::INFINITY,
                 twisting: f64::INFINITY,
                 inertial_relaxation: f64::INFINITY,
             },
@@ -380,11 +397,17 @@ impl Fiber {
             }
             best
         };
-        let bending = limit(
+        let explicit_bending = limit(
             &|j| self.joints[j].k_bend,
             &|i| self.props[i].viscous.rot_perp,
             &|i| self.props[i].inertia.perp,
         );
+        // Implicit bending has no bending limit (see implicit_bending.rs); a single segment has
+        // no joint, whatever the scheme.
+        let bending = match params.physics.bending {
+            Bending::Explicit => explicit_bending,
+            Bending::Implicit => f64::INFINITY,
+        };
         let twisting = if params.physics.twisting && !params.physics.implicit_twisting {
             limit(
                 &|j| self.joints[j].k_twist,
@@ -404,6 +427,7 @@ impl Fiber {
         };
         TimeStepLimits {
             bending,
+            explicit_bending,
             twisting,
             inertial_relaxation,
         }

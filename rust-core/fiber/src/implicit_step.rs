@@ -10,13 +10,18 @@
 //! (the time derivative of Eq. 3; the printed Eq. 4 has the sign of its right-hand side
 //! reversed) becomes a block-tridiagonal system in the G_k, solved in O(N). A pinned end adds the
 //! joint k = 0 or k = N, whose far side is the fixed point.
+//!
+//! With [`crate::Bending::Implicit`] (the default) the bending torque is linearised about the
+//! start of the sub-step instead, which couples neighbouring angular velocities; steps 3 to 4
+//! then solve one 6x6 block-tridiagonal system in `(w_i, G_i)` (see `implicit_bending.rs`).
 
 use crate::drag_inertial::{cross_flow_speed, InertialResistance};
 use crate::drag_viscous::axisymmetric;
 use crate::elasticity::{bend_vector, line_of_centres, twist_angle};
 use crate::fiber::{Anchor, Fiber, StepContext, Workspace};
 use crate::frame::rotate_frame;
-use crate::{Error, InertialDrag, Mat3, SegmentRef, Vec3};
+use crate::implicit_bending::bend_linearisation;
+use crate::{Bending, Error, InertialDrag, Mat3, SegmentRef, Vec3};
 
 /// A joint that turns by more than this in one sub-step signals an unstable step.
 const MAX_JOINT_TURN_PER_STEP: f64 = 0.5;
@@ -40,6 +45,10 @@ impl Fiber {
         let n = self.states.len();
         let physics = &params.physics;
         let implicit_twist = physics.twisting && physics.implicit_twisting && n > 1;
+        let implicit_bending = physics.bending == Bending::Implicit && n > 1;
+        // The scalar spin solve of the implicit twist; implicit bending solves the spins in its
+        // own system.
+        let spin_solve = implicit_twist && !implicit_bending;
         let eta = params.fluid.viscosity;
         let rho = params.fluid.density;
 
@@ -56,6 +65,10 @@ impl Fiber {
             };
             let next = &self.states[j + 1];
             let bend = bend_vector(&rest, &next.frame) * joint.k_bend;
+            if implicit_bending {
+                let z_rest = rest.column(2).into_owned();
+                work.bend_stiffness[j] = bend_linearisation(&next.axis(), &z_rest) * joint.k_bend;
+            }
             work.torque[j + 1] += bend;
             work.torque[j] -= bend;
             if physics.twisting && joint.k_twist > 0.0 {
@@ -90,7 +103,11 @@ impl Fiber {
                 work.end_compliance[i] = Mat3::zeros();
                 work.free_trans[i] = Vec3::zeros();
                 work.free_rot[i] = Vec3::zeros();
-                if implicit_twist {
+                if implicit_bending {
+                    work.rot_diag[i] = Mat3::zeros();
+                    work.rot_rhs[i] = Vec3::zeros();
+                }
+                if spin_solve {
                     // A clamped segment does not spin: the row s_i = 0.
                     let spin = &mut work.spin;
                     spin.diag[i] = 1.0;
@@ -179,7 +196,11 @@ impl Fiber {
             let mob_r = axisymmetric_inverse(alpha, beta, &z);
             // K = -(l/2)^2 [z]x M_r^-1 [z]x = (l/2)^2 (I - zz) / alpha.
             let end_compliance = axisymmetric(p.half * p.half / alpha, 0.0, &z);
-            if implicit_twist {
+            if implicit_bending {
+                work.rot_diag[i] = axisymmetric(alpha, beta, &z);
+                work.rot_rhs[i] = torque;
+            }
+            if spin_solve {
                 // Spin about the axis: (I_a/h + C_a) s = I_a/h s_old + C_a Omega.z + z.torque,
                 // plus the implicit twist of the joints (assembled below).
                 let i_h = if physics.inertia {
@@ -218,9 +239,25 @@ impl Fiber {
             n - 1
         };
         let rows = (k_hi + 1).saturating_sub(k_lo);
+        if implicit_bending {
+            if !self.solve_implicit_bending(
+                h,
+                implicit_twist,
+                params.regularisation,
+                (k_lo, k_hi),
+                work,
+            ) {
+                return Err(Error::NonFinite {
+                    fiber,
+                    segment: 0,
+                    time,
+                    quantity: "velocities (singular implicit bending system)",
+                });
+            }
+        }
         let sys = &mut work.system;
         for k in k_lo..=k_hi.max(k_lo) {
-            if rows == 0 {
+            if rows == 0 || implicit_bending {
                 break;
             }
             let r = k - k_lo;
@@ -253,7 +290,7 @@ impl Fiber {
             sys.upper[r] = upper;
             sys.rhs[r] = rhs;
         }
-        if !sys.solve(rows, params.regularisation) {
+        if !implicit_bending && !sys.solve(rows, params.regularisation) {
             return Err(Error::NonFinite {
                 fiber,
                 segment: 0,
@@ -261,8 +298,11 @@ impl Fiber {
                 quantity: "connectivity force (singular joint system)",
             });
         }
+        let joint_force = &work.joint_force;
         let force_at = |k: usize| -> Vec3 {
-            if k < k_lo || k > k_hi || rows == 0 {
+            if implicit_bending {
+                joint_force[k]
+            } else if k < k_lo || k > k_hi || rows == 0 {
                 Vec3::zeros()
             } else {
                 sys.solution[k - k_lo]
@@ -303,7 +343,7 @@ impl Fiber {
 
         // 3b. The spins about the axes with the twisting torque implicit: the twist of joint j
         // after the step is alpha_j + h (a_j s_j - b_j s_{j+1}), a = z_j.c, b = z_{j+1}.c.
-        if implicit_twist {
+        if spin_solve {
             let spin = &mut work.spin;
             for j in 0..self.joints.len() {
                 let k = self.joints[j].k_twist;
@@ -336,7 +376,7 @@ impl Fiber {
         }
 
         // 4. New velocities (not yet stored: a rejected sub-step must leave the state as it was).
-        for i in 0..n {
+        for i in (0..n).filter(|_| !implicit_bending) {
             if self.props[i].clamped {
                 work.new_velocity[i] = Vec3::zeros();
                 work.new_angular_velocity[i] = Vec3::zeros();
@@ -348,7 +388,7 @@ impl Fiber {
             let v = work.free_trans[i] + work.mobility_trans[i] * (g_plus - g_minus);
             let mut w =
                 work.free_rot[i] + work.mobility_rot[i] * ((z * half).cross(&(g_plus + g_minus)));
-            if implicit_twist {
+            if spin_solve {
                 w += z * (work.spin.solution[i] - w.dot(&z));
             }
             if !v.iter().all(|c| c.is_finite()) {

@@ -23,12 +23,14 @@ mod fiber;
 mod fiber_spec;
 mod flow;
 mod frame;
+mod implicit_bending;
 mod implicit_step;
 mod inertia;
 mod params;
 mod seeded_rng;
 mod stability;
 mod tridiagonal;
+mod tridiagonal6;
 
 pub use cloud::{Cloud, StepReport};
 pub use constraints::Constraint;
@@ -39,7 +41,7 @@ pub use drag_viscous::{
 pub use error::Error;
 pub use fiber_spec::{EquilibriumShape, FiberSpec};
 pub use flow::{AnalyticFlow, FlowField, FlowSample, SampledFlow, SegmentRef};
-pub use params::{CloudParams, Fluid, InertialDrag, Physics, Substepping};
+pub use params::{Bending, CloudParams, Fluid, InertialDrag, Physics, Substepping};
 pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;
 

@@ -33,6 +33,19 @@ pub enum InertialDrag {
     Auto,
 }
 
+/// How the bending torque enters the step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Bending {
+    /// The bending torques at the end of the sub-step, linearised about its start, solved with
+    /// drag, inertia and the connectivity forces (`implicit_bending.rs`). No bending time-step
+    /// limit: a stiff fibre is sub-stepped only for the flow strain, the connectivity forces and
+    /// the joint turn. The default.
+    Implicit,
+    /// The paper's scheme: the bending torque from the frames at the start of the sub-step, with
+    /// the stability limit [`crate::TimeStepLimits::bending`] (Eq. 36).
+    Explicit,
+}
+
 /// Which physics terms are on. A term that is off is not computed at all.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Physics {
@@ -59,6 +72,10 @@ pub struct Physics {
     /// implicit twist costs one scalar tridiagonal solve per fibre and lifts that limit.
     /// Off: the paper's explicit torque, with [`crate::TimeStepLimits::twisting`] binding.
     pub implicit_twisting: bool,
+    /// The bending scheme. Default [`Bending::Implicit`]: the explicit torque's stability limit,
+    /// not accuracy, sets the cost of every stiff fibre (500 sub-steps per 0.05 s step for the
+    /// paper's rigid fibre). [`Bending::Explicit`] keeps the paper's scheme reproducible.
+    pub bending: Bending,
     /// Gravitational acceleration, m/s2, with buoyancy from the fluid density. Default none: the
     /// paper's equations have no body force.
     pub gravity: Option<Vec3>,
@@ -73,6 +90,7 @@ impl Default for Physics {
             auto_reynolds: 0.1,
             twisting: true,
             implicit_twisting: true,
+            bending: Bending::Implicit,
             gravity: None,
         }
     }

@@ -3,8 +3,12 @@
 /// The time-step limits of one fibre, s. `f64::INFINITY` where a limit does not apply.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TimeStepLimits {
-    /// Explicit bending torque against the implicit rotational drag and inertia.
+    /// Explicit bending torque against the implicit rotational drag and inertia. Infinite with
+    /// [`crate::Bending::Implicit`] (the default), which has no such limit.
     pub bending: f64,
+    /// The bending limit of the explicit scheme, whichever scheme is selected: what
+    /// [`crate::Bending::Explicit`] would need (for reports and `fiberfoam check`).
+    pub explicit_bending: f64,
     /// Explicit twisting torque against the axial rotational drag and inertia. Infinite with
     /// [`crate::Physics::implicit_twisting`] (the default), which has no such limit.
     pub twisting: f64,

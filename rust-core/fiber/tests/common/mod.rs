@@ -86,3 +86,15 @@ pub fn single(params: CloudParams, spec: &FiberSpec) -> Cloud {
     c.add_fiber(spec).unwrap();
     c
 }
+
+/// Both bending schemes: every physics test runs under each.
+pub const SCHEMES: [fiberfoam_core::Bending; 2] = [
+    fiberfoam_core::Bending::Explicit,
+    fiberfoam_core::Bending::Implicit,
+];
+
+/// `params` with the bending scheme `bending`.
+pub fn with_bending(mut params: CloudParams, bending: fiberfoam_core::Bending) -> CloudParams {
+    params.physics.bending = bending;
+    params
+}

@@ -1,0 +1,342 @@
+//! Implicit bending: the bending torques at the end of the sub-step, linearised about its start,
+//! solved together with drag, inertia, the implicit twist and the connectivity forces.
+//!
+//! # Linearisation of the bending torque
+//!
+//! Joint j bends by `b_j = theta n = rotation_vector_between(a, b)`, `a` the axis of segment j+1,
+//! `b` its equilibrium axis (segment j's axis, or segment j's frame times the rest rotation), and
+//! exerts `+k_b b_j` on segment j+1 and `-k_b b_j` on segment j. In a sub-step of length h the
+//! axes turn by `eps_a = h w_{j+1}` and `eps_b = h w_j`. With `s = sin theta`, `m_a = n x a`,
+//! `m_b = n x b`, the exact first variation is
+//!
+//! `db = n n^T (eps_b - eps_a) + (theta/s) (m_a m_b^T eps_b - m_b m_a^T eps_a)`
+//!
+//! (`d theta = n.(eps_b - eps_a)`; the plane normal n turns as either axis leaves the plane).
+//! Here the two in-plane dyads are replaced by their symmetric mean, so that
+//!
+//! `db ~= D (eps_b - eps_a)`, `D = n n^T + (theta/s) (m_a m_a^T + m_b m_b^T) / 2`
+//! `  = f c c^T + (theta/s) (P_a + P_b) / 2`, `c = a x b`, `f = (1 - theta/s)/s^2`, `P_x = I - x x^T`.
+//!
+//! D is symmetric positive semi-definite, exact in the relative rotation of a straight joint
+//! (`D = I - a a^T` at theta = 0) and exact in `d theta` at every angle; what it leaves out is
+//! the turning of the bend vector with a rigid rotation of the whole joint, a term of order
+//! `k_b theta |w| h` that the flow-strain limit keeps small and the explicit scheme also
+//! neglects. The end-of-step torques are then
+//!
+//! `tau_{j+1} + h k_b D (w_j - w_{j+1})` on segment j+1 and `tau_j - h k_b D (w_j - w_{j+1})` on j,
+//!
+//! a stiffness that adds `h k_b D` to the rotational resistance of both segments and `-h k_b D`
+//! between them. The implicit twist (see `Physics::implicit_twisting`) enters the same way, as
+//! `h k_t (a z_j - b z_{j+1})(a z_j - b z_{j+1})^T` with `a = z_j.c`, `b = z_{j+1}.c`.
+//!
+//! # The system
+//!
+//! Per segment i, with `A_i` the rotational resistance (drag, inertia/h, the stiffness above),
+//! `T_i` the explicit torques, `H_i = [(l_i/2) z_i]x`, `M_i` the translational mobility and
+//! `v_i^f` the free velocity:
+//!
+//! `v_i = v_i^f + M_i (G_{i+1} - G_i)`,
+//! `sum_j A_ij w_j - H_i (G_i + G_{i+1}) = T_i` (j = i-1, i, i+1),
+//!
+//! and at each joint k the velocity closure (end "-" of segment k = end "+" of segment k-1):
+//!
+//! `H_k w_k + H_{k-1} w_{k-1} - (M_k + M_{k-1}) G_k + M_k G_{k+1} + M_{k-1} G_{k-1}
+//!  = v_{k-1}^f - v_k^f`.
+//!
+//! The angular velocities are coupled through the stiffness, so they cannot be eliminated per
+//! segment as in the explicit scheme. Grouping the unknowns in blocks `x_b = (w_b, G_b)`,
+//! b = 0..=N (w_N and the joints 0 and N of an unpinned end are dummies fixed at zero), every
+//! equation of block b involves blocks b-1, b and b+1 only: a block-tridiagonal system with 6x6
+//! blocks. As `H^T = -H`, it is symmetric, `[[A, B], [B^T, -S]]` with A positive definite and S
+//! (the joints' compliance `J M^-1 J^T`) positive semi-definite: quasi-definite, so block
+//! elimination without pivoting succeeds (see `tridiagonal6.rs`). The cost is O(N) per fibre.
+//! The unknowns are scaled by `1/sqrt` of the mean diagonal of A and of S, which makes the
+//! blocks O(1) whatever the units.
+//!
+//! # Time-step limits that remain
+//!
+//! No bending limit (nor twisting, when implicit): the linearised stiffness is damped like
+//! backward Euler, unconditionally stable for the linear joint modes with or without inertia.
+//! What stays explicit or is not linearised keeps its check:
+//! - the flow strain `|L| h <= 0.1`: the orientation update is first order in the strain and
+//!   the drag is evaluated at the start-of-step orientation;
+//! - the geometric stiffness of the connectivity forces: the torque `(l/2) z x G` uses the
+//!   start-of-step axis, so a large tension or compression still limits h (checked per sub-step
+//!   from the forces just solved, retried shorter);
+//! - the joint turn (at most 0.5 rad per sub-step): the linearisation is about the start of the
+//!   sub-step and holds for small turns only (a coiling fibre);
+//! - inertia adds no limit: inertia/h is on the diagonal of A; the gyroscopic term is taken at
+//!   the start-of-step angular velocity, as in the explicit scheme.
+//! The explicit parts of the twisting torque (normal to the axes) are unchanged.
+
+use crate::fiber::{Fiber, Workspace};
+use crate::frame::angle_over_sine;
+use crate::tridiagonal6::{Mat6, Vec6};
+use crate::{Mat3, Vec3};
+
+/// The symmetric linearisation D of the bend vector of a joint (see the module docs):
+/// `d bend ~= D (eps_rest - eps_next)` for small rotations `eps` of the equilibrium axis
+/// `z_rest` and of the next segment's axis `z_next`.
+#[inline]
+pub(crate) fn bend_linearisation(z_next: &Vec3, z_rest: &Vec3) -> Mat3 {
+    let c = z_next.cross(z_rest);
+    let s = c.norm();
+    let d = z_next.dot(z_rest);
+    let mean_projection =
+        Mat3::identity() - 0.5 * (z_next * z_next.transpose() + z_rest * z_rest.transpose());
+    if s < 1e-12 {
+        // Straight (or folded back, where the bend direction is undefined): the projection.
+        return mean_projection;
+    }
+    let theta_over_s = angle_over_sine(s, d);
+    // f = (1 - theta/s)/s^2, -1/6 - 3 s^2/40 ... for small s (d > 0).
+    let f = if d > 0.0 && s < 1e-4 {
+        -1.0 / 6.0
+    } else {
+        (1.0 - theta_over_s) / (s * s)
+    };
+    c * c.transpose() * f + mean_projection * theta_over_s
+}
+
+/// `[v]x`, the matrix of the cross product `v x`.
+#[inline]
+fn cross_matrix(v: &Vec3) -> Mat3 {
+    Mat3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+#[inline]
+fn put(m: &mut Mat6, row: usize, col: usize, block: &Mat3) {
+    m.fixed_view_mut::<3, 3>(row, col).copy_from(block);
+}
+
+impl Fiber {
+    /// Solves the implicit-bending system of one sub-step of length `h`. Expects from the step:
+    /// per joint `work.bend_stiffness` (k_b D) and the twist data; per segment
+    /// `work.rot_diag` (drag and inertia resistance), `work.rot_rhs` (explicit torques),
+    /// `work.mobility_trans` and `work.free_trans`. Joint k (0..=N) exists when
+    /// `k_lo <= k <= k_hi`. Fills `work.joint_force` (N+1), `work.new_velocity` and
+    /// `work.new_angular_velocity`. Returns false on a singular or non-finite solve.
+    pub(crate) fn solve_implicit_bending(
+        &self,
+        h: f64,
+        implicit_twist: bool,
+        regularisation: f64,
+        (k_lo, k_hi): (usize, usize),
+        work: &mut Workspace,
+    ) -> bool {
+        let n = self.states.len();
+        let free = |i: usize| i < n && !self.props[i].clamped;
+        let joint = |k: usize| k >= k_lo && k <= k_hi;
+
+        // The rotational resistance with the linearised stiffness: A_ii in rot_diag, A_{j,j+1}
+        // in rot_next (A_{j+1,j} is its transpose).
+        for j in 0..self.joints.len() {
+            let mut coupling = -work.bend_stiffness[j] * h;
+            let mut stiff_prev = work.bend_stiffness[j] * h;
+            let mut stiff_next = stiff_prev;
+            if implicit_twist && self.joints[j].k_twist > 0.0 {
+                let k = self.joints[j].k_twist;
+                let (a, b) = (work.twist_axis_prev[j], work.twist_axis_next[j]);
+                let alpha = work.twist[j];
+                let (z0, z1) = (self.states[j].axis(), self.states[j + 1].axis());
+                stiff_prev += z0 * z0.transpose() * (h * k * a * a);
+                stiff_next += z1 * z1.transpose() * (h * k * b * b);
+                coupling -= z0 * z1.transpose() * (h * k * a * b);
+                if free(j) {
+                    work.rot_rhs[j] -= z0 * (k * a * alpha);
+                }
+                if free(j + 1) {
+                    work.rot_rhs[j + 1] += z1 * (k * b * alpha);
+                }
+            }
+            work.rot_diag[j] += stiff_prev;
+            work.rot_diag[j + 1] += stiff_next;
+            work.rot_next[j] = if free(j) && free(j + 1) {
+                coupling
+            } else {
+                Mat3::zeros()
+            };
+        }
+
+        // Scales: w = sw w', G = sg G', with sw^2 and sg^2 the inverse mean diagonals.
+        let (mut a_sum, mut a_count) = (0.0, 0usize);
+        for i in (0..n).filter(|&i| free(i)) {
+            a_sum += work.rot_diag[i].trace();
+            a_count += 3;
+        }
+        let (mut s_sum, mut s_count) = (0.0, 0usize);
+        for k in (k_lo..=k_hi).filter(|&k| k <= n) {
+            if k >= 1 {
+                s_sum += work.mobility_trans[k - 1].trace();
+            }
+            if k < n {
+                s_sum += work.mobility_trans[k].trace();
+            }
+            s_count += 3;
+        }
+        let a_mean = a_sum / a_count.max(1) as f64;
+        let s_mean = if s_count > 0 {
+            s_sum / s_count as f64
+        } else {
+            1.0
+        };
+        if !(a_mean.is_finite() && a_mean > 0.0 && s_mean.is_finite()) {
+            return false;
+        }
+        // A chain with every mobility zero (a clamped segment alone) has S = 0: any scale will do.
+        let s_mean = if s_mean > 0.0 { s_mean } else { 1.0 / a_mean };
+        let (sw, sg) = (1.0 / a_mean.sqrt(), 1.0 / s_mean.sqrt());
+        let (aa, ag, gg) = (sw * sw, sw * sg, sg * sg);
+
+        let sys = &mut work.bending_system;
+        let eye = Mat3::identity();
+        for b in 0..=n {
+            let mut diag = Mat6::zeros();
+            let mut lower = Mat6::zeros();
+            let mut upper = Mat6::zeros();
+            let mut rhs = Vec6::zeros();
+            // Rotation rows of segment b.
+            if free(b) {
+                let hz = self.states[b].axis() * self.props[b].half;
+                let hm = -cross_matrix(&hz) * ag;
+                put(
+                    &mut diag,
+                    0,
+                    0,
+                    &(work.rot_diag[b] * aa + eye * regularisation),
+                );
+                if joint(b) {
+                    put(&mut diag, 0, 3, &hm);
+                }
+                if b + 1 < n {
+                    put(&mut upper, 0, 0, &(work.rot_next[b] * aa));
+                }
+                if joint(b + 1) {
+                    put(&mut upper, 0, 3, &hm);
+                }
+                if b >= 1 {
+                    put(&mut lower, 0, 0, &(work.rot_next[b - 1].transpose() * aa));
+                }
+                rhs.fixed_rows_mut::<3>(0)
+                    .copy_from(&(work.rot_rhs[b] * sw));
+            } else {
+                // A clamped segment or the dummy w_N: w = 0.
+                put(&mut diag, 0, 0, &eye);
+            }
+            // Closure rows of joint b.
+            if joint(b) {
+                let mut compliance = Mat3::zeros();
+                let mut closure_rhs = Vec3::zeros();
+                if b >= 1 {
+                    let i = b - 1;
+                    compliance += work.mobility_trans[i];
+                    closure_rhs += work.free_trans[i];
+                    if free(i) {
+                        let hz = self.states[i].axis() * self.props[i].half;
+                        put(&mut lower, 3, 0, &(cross_matrix(&hz) * ag));
+                    }
+                    if joint(b - 1) {
+                        put(&mut lower, 3, 3, &(work.mobility_trans[i] * gg));
+                    }
+                }
+                if b < n {
+                    compliance += work.mobility_trans[b];
+                    closure_rhs -= work.free_trans[b];
+                    if free(b) {
+                        let hz = self.states[b].axis() * self.props[b].half;
+                        put(&mut diag, 3, 0, &(cross_matrix(&hz) * ag));
+                    }
+                    if joint(b + 1) {
+                        put(&mut upper, 3, 3, &(work.mobility_trans[b] * gg));
+                    }
+                }
+                put(
+                    &mut diag,
+                    3,
+                    3,
+                    &(-(compliance * gg) - eye * regularisation),
+                );
+                rhs.fixed_rows_mut::<3>(3).copy_from(&(closure_rhs * sg));
+            } else {
+                put(&mut diag, 3, 3, &(-eye));
+            }
+            sys.diag[b] = diag;
+            sys.lower[b] = lower;
+            sys.upper[b] = upper;
+            sys.rhs[b] = rhs;
+        }
+        if !sys.solve(n + 1) {
+            return false;
+        }
+        for b in 0..=n {
+            let x = &sys.solution[b];
+            work.joint_force[b] = if joint(b) {
+                Vec3::new(x[3], x[4], x[5]) * sg
+            } else {
+                Vec3::zeros()
+            };
+        }
+        for i in 0..n {
+            if !free(i) {
+                work.new_velocity[i] = Vec3::zeros();
+                work.new_angular_velocity[i] = Vec3::zeros();
+                continue;
+            }
+            let x = &sys.solution[i];
+            work.new_angular_velocity[i] = Vec3::new(x[0], x[1], x[2]) * sw;
+            work.new_velocity[i] = work.free_trans[i]
+                + work.mobility_trans[i] * (work.joint_force[i + 1] - work.joint_force[i]);
+        }
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frame::rotation_vector_between;
+
+    /// D agrees with finite differences of the bend vector in d theta at every angle, and in
+    /// the relative rotation of a straight joint.
+    #[test]
+    fn linearisation_matches_finite_differences() {
+        let mut rng = crate::SeededRng::new(3);
+        let rot = |phi: &Vec3, v: &Vec3| nalgebra::Rotation3::new(*phi) * v;
+        for &angle in &[0.0, 1e-6, 0.1, 0.7, 1.5] {
+            let a = Vec3::new(0.0, 0.0, 1.0);
+            let b = rot(&Vec3::new(0.0, angle, 0.0), &a);
+            let dm = bend_linearisation(&a, &b);
+            for _ in 0..5 {
+                let eps = Vec3::new(
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.0, 1.0),
+                ) * 1e-7;
+                // Rotate the rest axis only (a relative rotation).
+                let moved = rotation_vector_between(&a, &rot(&eps, &b));
+                let base = rotation_vector_between(&a, &b);
+                let fd = moved - base;
+                let lin = dm * eps;
+                if angle == 0.0 || angle == 1e-6 {
+                    assert!(
+                        (fd - lin).norm() < 1e-3 * eps.norm(),
+                        "{angle}: {fd} vs {lin}"
+                    );
+                } else {
+                    // The bend angle's change is exact.
+                    let n = base.normalize();
+                    assert!(
+                        (fd.dot(&n) - lin.dot(&n)).abs() < 1e-4 * eps.norm(),
+                        "{angle}: {} vs {}",
+                        fd.dot(&n),
+                        lin.dot(&n)
+                    );
+                }
+            }
+            // Symmetric positive semi-definite.
+            assert!((dm - dm.transpose()).amax() < 1e-15);
+            let eig = dm.symmetric_eigenvalues();
+            assert!(eig.iter().all(|&e| e > -1e-12), "{eig}");
+        }
+    }
+}
