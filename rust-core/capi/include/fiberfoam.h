@@ -29,6 +29,13 @@
 // `auto_reynolds`.
 #define FIBERFOAM_INERTIAL_DRAG_AUTO 2
 
+// `fiberfoam_cloud_params.bending`: the bending torque implicit (linearised, solved with the
+// drag and the connectivity forces): no bending time-step limit. The default.
+#define FIBERFOAM_BENDING_IMPLICIT 0
+
+// `fiberfoam_cloud_params.bending`: the paper's explicit bending torque, with its limit.
+#define FIBERFOAM_BENDING_EXPLICIT 1
+
 // `fiberfoam_fiber_params.constraint`: a free fibre.
 #define FIBERFOAM_CONSTRAINT_FREE 0
 
@@ -105,6 +112,8 @@ typedef struct fiberfoam_cloud_params {
   double regularisation;
   // Worker threads, 0 = all cores (default 1).
   uint32_t threads;
+  // One of FIBERFOAM_BENDING_* (default FIBERFOAM_BENDING_IMPLICIT).
+  int32_t bending;
 } fiberfoam_cloud_params;
 
 // One fibre. Fill it with `fiberfoam_fiber_params_default`, then set at least `segments`,
@@ -196,7 +205,8 @@ typedef struct fiberfoam_fiber_diagnostics {
 
 // Time-step limits of one fibre, s; +inf where a limit does not apply.
 typedef struct fiberfoam_time_step_limits {
-  // Explicit bending torque against the implicit rotational drag and inertia.
+  // Explicit bending torque against the implicit rotational drag and inertia; +inf with
+  // FIBERFOAM_BENDING_IMPLICIT, which has no bending limit.
   double bending;
   // Explicit twisting torque against the implicit axial drag and inertia.
   double twisting;
@@ -204,6 +214,9 @@ typedef struct fiberfoam_time_step_limits {
   double inertial_relaxation;
   // The limit that binds: min(bending, twisting).
   double binding;
+  // The bending limit of the explicit scheme, whichever scheme is selected (what
+  // FIBERFOAM_BENDING_EXPLICIT would need).
+  double explicit_bending;
 } fiberfoam_time_step_limits;
 
 #ifdef __cplusplus

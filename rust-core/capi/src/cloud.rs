@@ -84,7 +84,8 @@ pub struct fiberfoam_fiber_diagnostics {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct fiberfoam_time_step_limits {
-    /// Explicit bending torque against the implicit rotational drag and inertia.
+    /// Explicit bending torque against the implicit rotational drag and inertia; +inf with
+    /// FIBERFOAM_BENDING_IMPLICIT, which has no bending limit.
     pub bending: f64,
     /// Explicit twisting torque against the implicit axial drag and inertia.
     pub twisting: f64,
@@ -92,6 +93,9 @@ pub struct fiberfoam_time_step_limits {
     pub inertial_relaxation: f64,
     /// The limit that binds: min(bending, twisting).
     pub binding: f64,
+    /// The bending limit of the explicit scheme, whichever scheme is selected (what
+    /// FIBERFOAM_BENDING_EXPLICIT would need).
+    pub explicit_bending: f64,
 }
 
 /// Runs `body` on a non-NULL handle; a NULL handle is reported in this thread's slot.
@@ -678,6 +682,7 @@ pub unsafe extern "C" fn fiberfoam_cloud_time_step_limits(
             twisting: l.twisting,
             inertial_relaxation: l.inertial_relaxation,
             binding: l.binding(),
+            explicit_bending: l.explicit_bending,
         };
         // SAFETY: non-NULL and writable by the caller's contract.
         unsafe { limits_out.write(out) };

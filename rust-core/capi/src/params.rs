@@ -1,6 +1,8 @@
 //! The C parameter structs, their defaults, and their translation into the core's types.
 
-use fiberfoam_core::{CloudParams, Constraint, EquilibriumShape, FiberSpec, InertialDrag, Vec3};
+use fiberfoam_core::{
+    Bending, CloudParams, Constraint, EquilibriumShape, FiberSpec, InertialDrag, Vec3,
+};
 
 use crate::status::{fiberfoam_status, guard, Failure, Sink};
 
@@ -11,6 +13,12 @@ pub const FIBERFOAM_INERTIAL_DRAG_ON: i32 = 1;
 /// `fiberfoam_cloud_params.inertial_drag`: per segment, when its Reynolds number exceeds
 /// `auto_reynolds`.
 pub const FIBERFOAM_INERTIAL_DRAG_AUTO: i32 = 2;
+
+/// `fiberfoam_cloud_params.bending`: the bending torque implicit (linearised, solved with the
+/// drag and the connectivity forces): no bending time-step limit. The default.
+pub const FIBERFOAM_BENDING_IMPLICIT: i32 = 0;
+/// `fiberfoam_cloud_params.bending`: the paper's explicit bending torque, with its limit.
+pub const FIBERFOAM_BENDING_EXPLICIT: i32 = 1;
 
 /// `fiberfoam_fiber_params.constraint`: a free fibre.
 pub const FIBERFOAM_CONSTRAINT_FREE: i32 = 0;
@@ -56,6 +64,8 @@ pub struct fiberfoam_cloud_params {
     pub regularisation: f64,
     /// Worker threads, 0 = all cores (default 1).
     pub threads: u32,
+    /// One of FIBERFOAM_BENDING_* (default FIBERFOAM_BENDING_IMPLICIT).
+    pub bending: i32,
 }
 
 /// One fibre. Fill it with `fiberfoam_fiber_params_default`, then set at least `segments`,
@@ -119,6 +129,10 @@ impl Default for fiberfoam_cloud_params {
             max_substeps: p.substepping.max_substeps,
             regularisation: p.regularisation,
             threads: u32::try_from(p.threads).unwrap_or(u32::MAX),
+            bending: match p.physics.bending {
+                Bending::Implicit => FIBERFOAM_BENDING_IMPLICIT,
+                Bending::Explicit => FIBERFOAM_BENDING_EXPLICIT,
+            },
         }
     }
 }
@@ -179,6 +193,17 @@ impl fiberfoam_cloud_params {
         p.physics.drag_coefficient = self.drag_coefficient;
         p.physics.auto_reynolds = self.auto_reynolds;
         p.physics.twisting = flag("cloud_params.twisting", self.twisting)?;
+        p.physics.bending = match self.bending {
+            FIBERFOAM_BENDING_IMPLICIT => Bending::Implicit,
+            FIBERFOAM_BENDING_EXPLICIT => Bending::Explicit,
+            v => {
+                return Err(Failure::invalid(
+                    "cloud_params.bending",
+                    v,
+                    "FIBERFOAM_BENDING_IMPLICIT (0) or _EXPLICIT (1)",
+                ))
+            }
+        };
         p.physics.gravity =
             flag("cloud_params.gravity", self.gravity)?.then(|| vec3(&self.gravity_vector));
         p.substepping.automatic = flag(

@@ -397,6 +397,10 @@ fn bad_parameters_name_the_field() {
             "'cloud_params.twisting' = -1",
         ),
         (
+            fiberfoam_cloud_params { bending: 2, ..base },
+            "'cloud_params.bending' = 2",
+        ),
+        (
             fiberfoam_cloud_params { gravity: 5, ..base },
             "'cloud_params.gravity' = 5",
         ),
@@ -814,6 +818,8 @@ fn too_many_substeps_changes_no_fibre() {
     let mut p = cloud_params();
     p.inertia = 0;
     p.max_substeps = 1;
+    // The explicit scheme, whose bending limit needs sub-steps.
+    p.bending = FIBERFOAM_BENDING_EXPLICIT;
     let c = new_cloud(&p);
     let mut stiff = fiber_params([1.0, 1.0, 0.0], [0.0; 3]);
     stiff.youngs_modulus = 2e9;
@@ -1010,6 +1016,8 @@ fn too_many_substeps_is_reported_and_changes_nothing() {
     let mut p = cloud_params();
     p.inertia = 0;
     p.max_substeps = 3;
+    // The explicit scheme, whose bending limit needs sub-steps.
+    p.bending = FIBERFOAM_BENDING_EXPLICIT;
     let c = new_cloud(&p);
     let mut stiff = fiber_params([1.0, 1.0, 0.0], [0.0; 3]);
     stiff.youngs_modulus = 2e9;

@@ -2,8 +2,8 @@
 
 use crate::toml::{self, Document, Entry, Table, Value};
 use fiberfoam_core::{
-    AnalyticFlow, Cloud, CloudParams, Constraint, EquilibriumShape, Error, FiberSpec, InertialDrag,
-    Mat3, Vec3,
+    AnalyticFlow, Bending, Cloud, CloudParams, Constraint, EquilibriumShape, Error, FiberSpec,
+    InertialDrag, Mat3, Vec3,
 };
 use std::fmt;
 
@@ -316,6 +316,7 @@ impl Scene {
                 "drag_coefficient",
                 "auto_reynolds",
                 "twisting",
+                "bending",
                 "gravity",
             ],
         )?;
@@ -342,6 +343,17 @@ impl Scene {
         }
         if let Some(b) = physics.bool("twisting")? {
             params.physics.twisting = b;
+        }
+        let bending_allowed = "one of \"implicit\", \"explicit\"";
+        if let Some(s) = physics.string("bending", bending_allowed)? {
+            params.physics.bending = match s {
+                "implicit" => Bending::Implicit,
+                "explicit" => Bending::Explicit,
+                _ => {
+                    let e = physics.entry("bending").expect("present");
+                    return Err(physics.wrong(e, bending_allowed));
+                }
+            };
         }
         if let Some(g) = physics.vec3("gravity", "gx, gy, gz in m/s2")? {
             params.physics.gravity = Some(g);
@@ -759,6 +771,7 @@ inertial_drag = \"auto\"
 drag_coefficient = 1.2
 auto_reynolds = 0.2
 twisting = false
+bending = \"explicit\"
 gravity = [0, -9.81, 0]
 [substepping]
 automatic = false
@@ -791,6 +804,7 @@ clamped = 1
         assert_eq!((p.fluid.viscosity, p.fluid.density), (0.5, 1200.0));
         assert!(!p.physics.inertia && !p.physics.twisting);
         assert_eq!(p.physics.inertial_drag, InertialDrag::Auto);
+        assert_eq!(p.physics.bending, Bending::Explicit);
         assert_eq!(p.physics.drag_coefficient, 1.2);
         assert_eq!(p.physics.auto_reynolds, 0.2);
         assert_eq!(p.physics.gravity, Some(Vec3::new(0.0, -9.81, 0.0)));
@@ -924,6 +938,11 @@ clamped = 1
                 format!("[solver]\nregularisation = 0.1\n{MINIMAL}"),
                 Some(2),
                 &["regularisation", "[0, 1e-3)"],
+            ),
+            (
+                format!("[physics]\nbending = \"semi\"\n{MINIMAL}"),
+                Some(2),
+                &["physics.bending", "semi", "\"implicit\", \"explicit\""],
             ),
             (
                 format!("[physics]\ninertia = 1\n{MINIMAL}"),

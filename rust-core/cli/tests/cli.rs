@@ -264,7 +264,10 @@ fn a_run_that_fails_mid_way_exits_1_and_keeps_valid_output() {
         .replace("dt = 0.03", "dt = 2e-3")
         .replace("end = 0.5", "end = 1.0")
         .replace("write_interval = 0.1", "write_interval = 0.004")
-        .replace("[physics]", "[substepping]\nautomatic = false\n[physics]")
+        .replace(
+            "[physics]",
+            "[substepping]\nautomatic = false\n[physics]\nbending = \"explicit\"",
+        )
         .replace("segments = 4", "segments = 10");
     fs::write(&scene, &text_scene).unwrap();
     let out = dir.join("out");

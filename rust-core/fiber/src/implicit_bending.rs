@@ -67,6 +67,7 @@
 //!   sub-step and holds for small turns only (a coiling fibre);
 //! - inertia adds no limit: inertia/h is on the diagonal of A; the gyroscopic term is taken at
 //!   the start-of-step angular velocity, as in the explicit scheme.
+//!
 //! The explicit parts of the twisting torque (normal to the axes) are unchanged.
 
 use crate::fiber::{Fiber, Workspace};

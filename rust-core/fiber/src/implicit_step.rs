@@ -239,21 +239,21 @@ impl Fiber {
             n - 1
         };
         let rows = (k_hi + 1).saturating_sub(k_lo);
-        if implicit_bending {
-            if !self.solve_implicit_bending(
+        if implicit_bending
+            && !self.solve_implicit_bending(
                 h,
                 implicit_twist,
                 params.regularisation,
                 (k_lo, k_hi),
                 work,
-            ) {
-                return Err(Error::NonFinite {
-                    fiber,
-                    segment: 0,
-                    time,
-                    quantity: "velocities (singular implicit bending system)",
-                });
-            }
+            )
+        {
+            return Err(Error::NonFinite {
+                fiber,
+                segment: 0,
+                time,
+                quantity: "velocities (singular implicit bending system)",
+            });
         }
         let sys = &mut work.system;
         for k in k_lo..=k_hi.max(k_lo) {
@@ -315,6 +315,10 @@ impl Fiber {
         // driving buckling in compression. Both need h below the limit of the bending analysis
         // with this k. Computed from the forces just solved; a sub-step that is too long is
         // rejected before anything changes, and the caller retries with the returned length.
+        // With implicit bending the segment's mode also feels the implicit bending stiffness
+        // k_b of its joints: `(a/h^2)(r - 1)^2 + (zeta/h)(r^2 - r) + k_b r^2 + k r = 0` has its
+        // root r = -1 at the same limit with k replaced by k - k_b, and none when k <= k_b (a
+        // stiff fibre: no limit from its connectivity forces).
         if params.substepping.automatic {
             let mut limit = f64::INFINITY;
             for i in 0..n {
@@ -322,7 +326,16 @@ impl Fiber {
                 if pr.clamped {
                     continue;
                 }
-                let k = pr.half * (force_at(i).norm() + force_at(i + 1).norm());
+                let mut k = pr.half * (force_at(i).norm() + force_at(i + 1).norm());
+                if implicit_bending {
+                    let left = if i > 0 {
+                        self.joints[i - 1].k_bend
+                    } else {
+                        0.0
+                    };
+                    let right = self.joints.get(i).map_or(0.0, |j| j.k_bend);
+                    k -= left + right;
+                }
                 if k > 0.0 {
                     let zeta = pr.viscous.rot_perp;
                     let a = if physics.inertia {

@@ -14,16 +14,18 @@ fn flexible_spec() -> FiberSpec {
 
 #[test]
 fn straight_fibre_translates_with_a_uniform_flow() {
-    for inertia in [false, true] {
-        translates_with_uniform_flow(inertia);
+    for bending in SCHEMES {
+        for inertia in [false, true] {
+            translates_with_uniform_flow(inertia, bending);
+        }
     }
 }
 
-fn translates_with_uniform_flow(inertia: bool) {
+fn translates_with_uniform_flow(inertia: bool, bending: Bending) {
     let u = Vec3::new(1e-3, -2e-3, 5e-4);
     let mut spec = FiberSpec::straight(6, 1.0e-3, 2.0e-5);
     spec.direction = Vec3::new(1.0, 2.0, -0.5);
-    let mut p = CloudParams::default();
+    let mut p = with_bending(CloudParams::default(), bending);
     p.physics.inertia = inertia;
     let mut cloud = single(p, &spec);
     // Starting at rest, a massive segment lags the flow by its relaxation time m / A.
@@ -57,6 +59,12 @@ fn translates_with_uniform_flow(inertia: bool) {
 /// Runs a random scene and the same scene rotated by Q; the results must be rotated by Q.
 #[test]
 fn rotating_the_scene_rotates_the_result() {
+    for bending in SCHEMES {
+        rotating_the_scene_rotates_the_result_under(bending);
+    }
+}
+
+fn rotating_the_scene_rotates_the_result_under(bending: Bending) {
     let mut rng = Rng::new(0x5eed_0001);
     for case in 0..8 {
         let q = rng.rotation();
@@ -86,8 +94,9 @@ fn rotating_the_scene_rotates_the_result() {
             velocity: q * u0,
             gradient: q * grad * q.transpose(),
         };
-        let mut a = single(CloudParams::default(), &spec);
-        let mut b = single(CloudParams::default(), &rotated);
+        let p = with_bending(CloudParams::default(), bending);
+        let mut a = single(p, &spec);
+        let mut b = single(p, &rotated);
         for _ in 0..200 {
             a.step(2e-3, &flow).unwrap();
             b.step(2e-3, &flow_q).unwrap();
@@ -107,11 +116,18 @@ fn rotating_the_scene_rotates_the_result() {
 
 #[test]
 fn length_and_orthonormality_are_conserved_over_1e5_steps() {
+    for bending in SCHEMES {
+        length_and_orthonormality_are_conserved(bending);
+    }
+}
+
+fn length_and_orthonormality_are_conserved(bending: Bending) {
     let mut spec = flexible_spec();
     spec.direction = Vec3::new(1.0, 0.3, 0.2);
-    let mut cloud = single(CloudParams::default(), &spec);
+    let mut cloud = single(with_bending(CloudParams::default(), bending), &spec);
     let flow = AnalyticFlow::Shear { shear_rate: 10.0 };
-    let dt = 0.5 * cloud.time_step_limits(0).unwrap().binding();
+    // Half the explicit limit, one sub-step per step under both schemes.
+    let dt = 0.5 * cloud.time_step_limits(0).unwrap().explicit_bending;
     for step in 0..100_000 {
         cloud.step(dt, &flow).unwrap();
         if step % 10_000 == 0 || step == 99_999 {
@@ -133,11 +149,20 @@ fn length_and_orthonormality_are_conserved_over_1e5_steps() {
 
 #[test]
 fn results_do_not_depend_on_the_regularisation() {
+    for bending in SCHEMES {
+        results_do_not_depend_on_the_regularisation_under(bending);
+    }
+}
+
+fn results_do_not_depend_on_the_regularisation_under(bending: Bending) {
     let run = |eps: f64| {
-        let p = CloudParams {
-            regularisation: eps,
-            ..Default::default()
-        };
+        let p = with_bending(
+            CloudParams {
+                regularisation: eps,
+                ..Default::default()
+            },
+            bending,
+        );
         let mut spec = flexible_spec();
         spec.direction = Vec3::new(1.0, 0.4, 0.1);
         spec.constraint = Constraint::Free;
@@ -163,11 +188,17 @@ fn results_do_not_depend_on_the_regularisation() {
 
 #[test]
 fn results_scale_with_the_units() {
+    for bending in SCHEMES {
+        results_scale_with_the_units_under(bending);
+    }
+}
+
+fn results_scale_with_the_units_under(bending: Bending) {
     // The same scene in millimetres, milliseconds and grams: positions must scale by 1e3.
     // Viscosity Pa s = kg/(m s) -> g/(mm ms): factor 1e3 / (1e3 1e3) = 1e-3.
     // Density kg/m3 -> g/mm3: factor 1e3 / 1e9 = 1e-6. Modulus Pa = kg/(m s2) -> 1e3/(1e3 1e6) = 1e-6.
     let run = |len: f64, time: f64, dens: f64, modulus: f64| {
-        let mut p = CloudParams::default();
+        let mut p = with_bending(CloudParams::default(), bending);
         p.fluid.density *= dens;
         p.fluid.viscosity *= dens * len * len / time;
         let mut spec = flexible_spec();
@@ -196,11 +227,20 @@ fn results_scale_with_the_units() {
 
 #[test]
 fn threads_give_the_same_result_as_one() {
+    for bending in SCHEMES {
+        threads_give_the_same_result_under(bending);
+    }
+}
+
+fn threads_give_the_same_result_under(bending: Bending) {
     let run = |threads: usize| {
-        let p = CloudParams {
-            threads,
-            ..Default::default()
-        };
+        let p = with_bending(
+            CloudParams {
+                threads,
+                ..Default::default()
+            },
+            bending,
+        );
         let mut c = Cloud::new(p).unwrap();
         let mut rng = Rng::new(7);
         for _ in 0..9 {

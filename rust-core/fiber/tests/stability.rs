@@ -14,7 +14,13 @@ fn stiff_spec() -> FiberSpec {
 
 #[test]
 fn very_stiff_fibre_in_shear_stays_finite_and_keeps_its_length() {
-    let mut cloud = single(CloudParams::default(), &stiff_spec());
+    for bending in SCHEMES {
+        very_stiff_fibre_in_shear(bending);
+    }
+}
+
+fn very_stiff_fibre_in_shear(bending: Bending) {
+    let mut cloud = single(with_bending(CloudParams::default(), bending), &stiff_spec());
     let limits = cloud.time_step_limits(0).unwrap();
     println!("stiff fibre limits: {limits:?}");
     let flow = AnalyticFlow::Shear { shear_rate: 4.69 };
@@ -24,7 +30,12 @@ fn very_stiff_fibre_in_shear_stays_finite_and_keeps_its_length() {
         let r = cloud.step(dt, &flow).unwrap();
         substeps = r.max_substeps;
     }
-    assert!(substeps > 1, "a stiff fibre must be sub-stepped");
+    if bending == Bending::Explicit {
+        assert!(substeps > 1, "a stiff fibre must be sub-stepped");
+    } else {
+        // No bending limit; the flow strain per step is 1e-5.
+        assert_eq!(substeps, 1, "implicit bending needs no sub-step here");
+    }
     let d = cloud.diagnostics(0).unwrap();
     assert!(d.length_error < 1e-12, "length error {:e}", d.length_error);
     // At 45 degrees in shear it turns; a rigid fibre barely bends.
@@ -45,7 +56,8 @@ fn very_stiff_fibre_in_shear_stays_finite_and_keeps_its_length() {
 
 #[test]
 fn without_substepping_an_unstable_step_is_reported_and_the_state_kept() {
-    let mut p = CloudParams::default();
+    // The explicit scheme's instability (implicit bending has no bending limit).
+    let mut p = with_bending(CloudParams::default(), Bending::Explicit);
     p.substepping.automatic = false;
     p.physics.twisting = false;
     let mut spec = stiff_spec();
@@ -104,8 +116,9 @@ fn without_substepping_an_unstable_step_is_reported_and_the_state_kept() {
 
 #[test]
 fn a_failed_step_leaves_every_fibre_as_it_was() {
-    // Regression: a failure in one fibre rolled other fibres back by one extra step.
-    let mut p = CloudParams::default();
+    // Regression: a failure in one fibre rolled other fibres back by one extra step. The
+    // explicit scheme: its bending limit makes the stiff fibre need too many sub-steps.
+    let mut p = with_bending(CloudParams::default(), Bending::Explicit);
     p.substepping.max_substeps = 1000;
     let mut cloud = Cloud::new(p).unwrap();
     cloud
@@ -128,7 +141,7 @@ fn a_failed_step_leaves_every_fibre_as_it_was() {
 fn derived_limits_scale_as_the_theory_says() {
     // Without inertia the limit is 2 zeta / k_eff, k_eff = 4 k_b in the interior of a uniform
     // chain: inversely proportional to the modulus.
-    let mut p = CloudParams::default();
+    let mut p = with_bending(CloudParams::default(), Bending::Explicit);
     p.physics.inertia = false;
     p.physics.implicit_twisting = false;
     let mut a = FiberSpec::straight(10, 1e-3, 1e-5);
@@ -150,11 +163,18 @@ fn derived_limits_scale_as_the_theory_says() {
         "{} vs {expected}",
         la.bending
     );
+    // Implicit bending: no bending limit, the explicit one still reported beside it.
+    let li = single(with_bending(p, Bending::Implicit), &a)
+        .time_step_limits(0)
+        .unwrap();
+    assert_eq!(li.bending, f64::INFINITY);
+    assert_eq!(li.explicit_bending, la.bending);
+    assert_eq!(li.twisting, la.twisting);
 }
 
 /// A fibre whose segments are turned about their axes relaxes its twist in a fluid at rest.
-fn twisted_relaxation(implicit: bool, dt: f64, t_end: f64) -> Vec<SegmentState> {
-    let mut p = CloudParams::default();
+fn twisted_relaxation(implicit: bool, bending: Bending, dt: f64, t_end: f64) -> Vec<SegmentState> {
+    let mut p = with_bending(CloudParams::default(), bending);
     p.physics.implicit_twisting = implicit;
     p.physics.inertia = false;
     let mut spec = FiberSpec::straight(6, 1.2e-3, 2e-5);
@@ -185,7 +205,7 @@ fn twisted_relaxation(implicit: bool, dt: f64, t_end: f64) -> Vec<SegmentState> 
 
 #[test]
 fn implicit_twist_relaxes_like_the_explicit_one_at_far_larger_steps() {
-    let mut p = CloudParams::default();
+    let mut p = with_bending(CloudParams::default(), Bending::Explicit);
     p.physics.inertia = false;
     p.physics.implicit_twisting = false;
     let mut spec = FiberSpec::straight(6, 1.2e-3, 2e-5);
@@ -195,7 +215,7 @@ fn implicit_twist_relaxes_like_the_explicit_one_at_far_larger_steps() {
     // The twist relaxes on the scale of the explicit limit: compare mid-way and at the end.
     println!("limits: {limits:?}");
     for t_end in [40.0 * limits.twisting, 400.0 * limits.twisting] {
-        let explicit = twisted_relaxation(false, 0.2 * limits.twisting, t_end);
+        let explicit = twisted_relaxation(false, Bending::Explicit, 0.2 * limits.twisting, t_end);
         // Implicit: twice the explicit twisting limit and more, within the bending limit.
         let dt = (t_end / 20.0).min(0.5 * limits.bending);
         println!(
@@ -203,27 +223,38 @@ fn implicit_twist_relaxes_like_the_explicit_one_at_far_larger_steps() {
             dt / limits.twisting
         );
         assert!(dt >= 2.0 * limits.twisting);
-        let implicit = twisted_relaxation(true, dt, t_end);
-        let mut worst = 0.0f64;
-        for (a, b) in explicit.iter().zip(&implicit) {
-            worst = worst.max((a.frame - b.frame).abs().max());
+        // With implicit bending too, the same step (the twist is solved in the bending system).
+        for bending in SCHEMES {
+            let implicit = twisted_relaxation(true, bending, dt, t_end);
+            let mut worst = 0.0f64;
+            for (a, b) in explicit.iter().zip(&implicit) {
+                worst = worst.max((a.frame - b.frame).abs().max());
+            }
+            println!(
+                "{bending:?} bending, t = {t_end:.2e} s: largest frame difference {worst:.2e}"
+            );
+            // First-order schemes at different steps: agreement to a few per cent of the
+            // 0.05 rad initial twist mid-way, and to round-off once relaxed.
+            assert!(
+                worst < 5e-3,
+                "implicit and explicit twist differ by {worst}"
+            );
         }
-        println!("t = {t_end:.2e} s: largest frame difference {worst:.2e}");
-        // First-order schemes at different steps: agreement to a few per cent of the 0.05 rad
-        // initial twist mid-way, and to round-off once relaxed.
-        assert!(
-            worst < 5e-3,
-            "implicit and explicit twist differ by {worst}"
-        );
     }
 }
 
 #[test]
 fn long_soft_segments_in_compression_are_sub_stepped_by_the_flow() {
+    for bending in SCHEMES {
+        long_soft_segments_in_compression(bending);
+    }
+}
+
+fn long_soft_segments_in_compression(bending: Bending) {
     // Regression: with l/d = 1000 the elastic limit is seconds, and a step at that limit turned
     // the buckling fibre by radians per sub-step (reported as unstable). The flow-strain limit
     // keeps |L| h <= 0.1.
-    let mut p = CloudParams::default();
+    let mut p = with_bending(CloudParams::default(), bending);
     p.fluid.viscosity = 1e-3;
     let d = 1e-5;
     let mut spec = FiberSpec::straight(20, 20.0 * 1000.0 * d, d);
@@ -259,10 +290,16 @@ fn long_soft_segments_in_compression_are_sub_stepped_by_the_flow() {
 
 #[test]
 fn a_perturbed_long_thread_takes_steps_far_beyond_the_bending_limit() {
+    for bending in SCHEMES {
+        a_perturbed_long_thread(bending);
+    }
+}
+
+fn a_perturbed_long_thread(bending: Bending) {
     // A 20 cm thread (l/d = 1000), every segment turned by a small random rotation, in shear
     // at requested steps of 10 x its bending limit: the sub-stepping (elastic, flow-strain,
     // geometric and joint-turn limits) keeps it finite and closed.
-    let mut p = CloudParams::default();
+    let mut p = with_bending(CloudParams::default(), bending);
     p.fluid.viscosity = 1e-3;
     let d = 1e-5;
     let l = 1000.0 * d;
@@ -288,7 +325,7 @@ fn a_perturbed_long_thread_takes_steps_far_beyond_the_bending_limit() {
     }
     cloud.restore_fiber(0, &states).unwrap();
     let flow = AnalyticFlow::Shear { shear_rate: 10.0 };
-    let dt = 10.0 * cloud.time_step_limits(0).unwrap().binding();
+    let dt = 10.0 * cloud.time_step_limits(0).unwrap().explicit_bending;
     let mut most_bent = 0.0f64;
     for _ in 0..3 {
         cloud.step(dt, &flow).unwrap();
@@ -296,5 +333,5 @@ fn a_perturbed_long_thread_takes_steps_far_beyond_the_bending_limit() {
         assert!(diag.length_error < 1e-12);
         most_bent = most_bent.max(diag.max_bend_angle);
     }
-    println!("largest bend at the step ends {most_bent:.3e}");
+    println!("{bending:?} bending: largest bend at the step ends {most_bent:.3e}");
 }

@@ -159,6 +159,8 @@ pub fn model_drag(n: usize) -> (f64, f64) {
 pub fn chain_growth_rate(n: usize, mu_bar: f64, tau_end: f64) -> Result<(f64, f64), Error> {
     let rate = rate_for(mu_bar);
     let mut p = CloudParams::default();
+    // The paper's explicit bending: the reports measure its limits and costs.
+    p.physics.bending = fiberfoam_core::Bending::Explicit;
     p.fluid.viscosity = VISCOSITY;
     p.physics.inertia = false;
     p.physics.twisting = false;

@@ -78,6 +78,8 @@ pub fn flow_step(rate: f64) -> f64 {
 
 fn planar_params() -> CloudParams {
     let mut p = CloudParams::default();
+    // The paper's explicit bending: the reports measure its limits and costs.
+    p.physics.bending = fiberfoam_core::Bending::Explicit;
     p.physics.twisting = false; // planar motion never twists
     p
 }
@@ -288,6 +290,8 @@ pub fn pendulum_periods(amplitude: f64) -> (f64, f64) {
 /// segment's swing angle (two periods), and the amplitude at the start.
 pub fn pendulum_run(dt: f64) -> Result<(f64, f64, Point), Error> {
     let mut p = CloudParams::default();
+    // The paper's explicit bending: the reports measure its limits and costs.
+    p.physics.bending = fiberfoam_core::Bending::Explicit;
     p.fluid.viscosity = 1e-9; // negligible drag
     p.fluid.density = 0.0; // no buoyancy
     p.physics.gravity = Some(Vec3::new(0.0, -GRAVITY, 0.0));

@@ -33,6 +33,8 @@ pub const PAPER_DEVIATION: f64 = 0.20;
 
 fn params() -> CloudParams {
     let mut p = CloudParams::default();
+    // The paper's explicit bending: the reports measure its limits and costs.
+    p.physics.bending = fiberfoam_core::Bending::Explicit;
     p.physics.twisting = false; // planar motion never twists
     p
 }

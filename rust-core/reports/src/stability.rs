@@ -61,6 +61,8 @@ impl Case {
     /// Parameters, fibre, the flow of the bisection and the flow of the automatic runs.
     pub fn scene(&self, twist: Twist) -> (CloudParams, FiberSpec, AnalyticFlow, AnalyticFlow) {
         let mut p = CloudParams::default();
+        // The paper's explicit bending: the reports measure its limits and costs.
+        p.physics.bending = fiberfoam_core::Bending::Explicit;
         p.fluid.viscosity = WATER_VISCOSITY;
         p.fluid.density = 1000.0;
         p.physics.twisting = twist != Twist::Off;
@@ -451,6 +453,8 @@ pub struct Data {
 /// The fixed fibre of the N^4 measurement: the paper's springy fibre, eta = 1 Pa s.
 fn scaling_case(n: usize) -> (CloudParams, FiberSpec) {
     let mut p = CloudParams::default();
+    // The paper's explicit bending: the reports measure its limits and costs.
+    p.physics.bending = fiberfoam_core::Bending::Explicit;
     p.physics.twisting = false;
     let spec = FiberSpec::straight(n, 2.42e-3, 7.8e-6);
     (p, spec)

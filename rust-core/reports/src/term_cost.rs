@@ -135,6 +135,8 @@ fn scene(physics: Physics) -> Result<Cloud, Error> {
         physics,
         ..CloudParams::default()
     };
+    // The paper's explicit bending: the report's steps are at its limit.
+    p.physics.bending = fiberfoam_core::Bending::Explicit;
     p.substepping.automatic = false;
     p.threads = 1;
     let mut c = Cloud::new(p)?;

@@ -1,0 +1,303 @@
+//! Implicit bending: stable far above the explicit limit, accurate where the step resolves the
+//! motion, the same steady states and orbits as the explicit scheme.
+
+mod common;
+use common::*;
+use fiberfoam_core::*;
+
+/// The stability sweep (one parameter at a time around N = 20, l/d = 20, d = 10 um, E = 1 GPa in
+/// water; the extremes of `docs/stability.md`), every segment turned by a random 1e-3 rad, at
+/// requested steps of 1, 10, 100 and 1000 times the explicit bending limit: no failure, a finite
+/// state, length error below 1e-10. For the softest fibres (E = 1e5 Pa, l/d = 1000) 1000 times
+/// the explicit limit is seconds to minutes, thousands of strain units of the shear, all
+/// sub-stepped by the flow strain alone; the request is capped at 20 strain units there to keep
+/// the test short (the capped factor is printed).
+#[test]
+fn stability_sweep_at_up_to_1000_times_the_explicit_limit() {
+    let d = 1e-5;
+    let base = (20usize, 20.0, 1e9, None::<f64>);
+    let mut cases = vec![base];
+    for e in [1e5, 1e12] {
+        cases.push((base.0, base.1, e, None));
+    }
+    for a in [3.0, 1000.0] {
+        cases.push((base.0, a, base.2, None));
+    }
+    for n in [2, 400] {
+        cases.push((n, base.1, base.2, None));
+    }
+    for re in [1.0, 1e4] {
+        cases.push((base.0, base.1, 1e11, Some(re)));
+    }
+    let mut rng = Rng::new(2013);
+    for &(n, aspect, young, reynolds) in &cases {
+        for factor in [1.0, 10.0, 100.0, 1000.0] {
+            let mut p = CloudParams::default();
+            p.fluid.viscosity = 1e-3;
+            let mut spec = FiberSpec::straight(n, aspect * d * n as f64, d);
+            spec.youngs_modulus = young;
+            let cross_flow = 1e-4;
+            let flow = match reynolds {
+                Some(re) => {
+                    // Re_s = rho d U / eta through the fluid density, inertial drag on, the
+                    // fibre clamped at its middle in a uniform cross flow.
+                    p.fluid.density = re * 1e-3 / (d * cross_flow);
+                    p.physics.inertial_drag = InertialDrag::On;
+                    spec.direction = Vec3::y();
+                    spec.constraint = Constraint::Clamped { segment: n / 2 };
+                    AnalyticFlow::Uniform {
+                        velocity: Vec3::new(cross_flow, 0.0, 0.0),
+                    }
+                }
+                None => {
+                    spec.direction = Vec3::new(1.0, -1.0, 0.0);
+                    AnalyticFlow::Shear { shear_rate: 10.0 }
+                }
+            };
+            let mut cloud = single(p, &spec);
+            let mut states = cloud.segments(0).unwrap().to_vec();
+            let l = spec.length / n as f64;
+            for s in states.iter_mut() {
+                let phi = Vec3::new(
+                    rng.uniform(-1e-3, 1e-3),
+                    rng.uniform(-1e-3, 1e-3),
+                    rng.uniform(-1e-3, 1e-3),
+                );
+                s.frame = nalgebra::Rotation3::new(phi).into_inner() * s.frame;
+            }
+            for i in 1..n {
+                let prev = states[i - 1];
+                states[i].position =
+                    prev.position + prev.axis() * (0.5 * l) + states[i].axis() * (0.5 * l);
+            }
+            cloud.restore_fiber(0, &states).unwrap();
+            let limits = cloud.time_step_limits(0).unwrap();
+            assert_eq!(limits.bending, f64::INFINITY);
+            let dt = (factor * limits.explicit_bending).min(20.0 / 10.0);
+            let label = format!("N {n}, l/d {aspect}, E {young:e}, Re_s {reynolds:?}, {factor} x");
+            let mut substeps = 0;
+            for _ in 0..3 {
+                let r = cloud
+                    .step(dt, &flow)
+                    .unwrap_or_else(|e| panic!("{label}: {e}"));
+                substeps = substeps.max(r.max_substeps);
+            }
+            let diag = cloud.diagnostics(0).unwrap();
+            assert!(
+                diag.length_error < 1e-10,
+                "{label}: length error {:e}",
+                diag.length_error
+            );
+            for s in cloud.segments(0).unwrap() {
+                assert!(
+                    s.position
+                        .iter()
+                        .chain(s.frame.iter())
+                        .chain(s.velocity.iter())
+                        .chain(s.angular_velocity.iter())
+                        .all(|v| v.is_finite()),
+                    "{label}: non-finite state"
+                );
+            }
+            if factor == 1000.0 {
+                println!(
+                    "{label}: dt {dt:.3e} s ({:.0} x), {substeps} sub-steps, bend {:.2e} rad",
+                    dt / limits.explicit_bending,
+                    diag.max_bend_angle
+                );
+            }
+        }
+    }
+}
+
+/// The first free-free bending mode of a straight chain of `n` segments (length l, diameter d)
+/// in a fluid at rest without inertia, from the chain's own equations: generalised coordinates
+/// q = (Y, phi_0 .. phi_{n-1}) (transverse position of the start, segment angles), centre
+/// positions `y_i = Y + l sum_{m<i} phi_m + (l/2) phi_i`, resistance
+/// `R = sum_i zeta_t grad(y_i) grad(y_i)^T + zeta_r e_i e_i^T`, stiffness from the energy
+/// `k_b/2 sum_j (phi_{j+1} - phi_j)^2`; `R q' = -K q`. Returns the decay rate and the joint
+/// angles `phi_{j+1} - phi_j` of the mode.
+fn first_bending_mode(n: usize, l: f64, d: f64, eta: f64, young: f64) -> (f64, Vec<f64>) {
+    let c = SpheroidCoefficients::for_cylinder(l / d);
+    let zeta_t = 3.0 * std::f64::consts::PI * eta * l * c.ya;
+    let zeta_r = std::f64::consts::PI * eta * l.powi(3) * c.yc;
+    let k_b = young * std::f64::consts::PI * d.powi(4) / 64.0 / l;
+    let dim = n + 1;
+    let mut r = nalgebra::DMatrix::<f64>::zeros(dim, dim);
+    let mut k = nalgebra::DMatrix::<f64>::zeros(dim, dim);
+    for i in 0..n {
+        let mut g = nalgebra::DVector::<f64>::zeros(dim);
+        g[0] = 1.0;
+        for m in 0..i {
+            g[1 + m] = l;
+        }
+        g[1 + i] = 0.5 * l;
+        r += &g * g.transpose() * zeta_t;
+        r[(1 + i, 1 + i)] += zeta_r;
+    }
+    for j in 0..n - 1 {
+        let (a, b) = (1 + j, 2 + j);
+        k[(a, a)] += k_b;
+        k[(b, b)] += k_b;
+        k[(a, b)] -= k_b;
+        k[(b, a)] -= k_b;
+    }
+    // R^-1/2 K R^-1/2 by Cholesky: symmetric, the same eigenvalues as R^-1 K.
+    let chol = r.cholesky().unwrap();
+    let l_inv = chol.l().try_inverse().unwrap();
+    let sym = &l_inv * &k * l_inv.transpose();
+    let eig = sym.symmetric_eigen();
+    let scale = eig.eigenvalues.amax();
+    // The two rigid-body modes have zero rate; the first bending mode is the next.
+    let mut order: Vec<usize> = (0..dim).collect();
+    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    assert!(eig.eigenvalues[order[1]].abs() < 1e-9 * scale);
+    let idx = order[2];
+    let q = l_inv.transpose() * eig.eigenvectors.column(idx);
+    let joints = (0..n - 1).map(|j| q[2 + j] - q[1 + j]).collect();
+    (eig.eigenvalues[idx], joints)
+}
+
+#[test]
+fn first_free_free_mode_decays_at_the_exact_rate_at_10_times_the_explicit_limit() {
+    let (n, l, d, eta, young) = (40usize, 1e-4, 1e-5, 1.0, 1e9);
+    let (rate, mode) = first_bending_mode(n, l, d, eta, young);
+    let mut p = CloudParams::default();
+    p.fluid.viscosity = eta;
+    p.physics.inertia = false;
+    p.physics.twisting = false;
+    let mut spec = FiberSpec::straight(n, n as f64 * l, d);
+    spec.youngs_modulus = young;
+    spec.direction = Vec3::x();
+    spec.bend_plane_normal = Some(Vec3::z());
+    let mut cloud = single(p, &spec);
+    // Bend the chain in the x-y plane along the mode, the largest joint angle 1e-4 rad.
+    let peak = mode.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    let amplitude = 1e-4 / peak;
+    let mut states = cloud.segments(0).unwrap().to_vec();
+    let mut angle = 0.0;
+    for i in 0..n {
+        if i > 0 {
+            angle += amplitude * mode[i - 1];
+        }
+        let turn = nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), angle).into_inner();
+        states[i].frame = turn * states[i].frame;
+    }
+    for i in 1..n {
+        let prev = states[i - 1];
+        states[i].position = prev.position + prev.axis() * (0.5 * l) + states[i].axis() * (0.5 * l);
+    }
+    cloud.restore_fiber(0, &states).unwrap();
+    // The mode's amplitude: the joint angles projected on the mode.
+    let projection = |c: &Cloud| {
+        let s = c.segments(0).unwrap();
+        let norm2: f64 = mode.iter().map(|m| m * m).sum();
+        (0..n - 1)
+            .map(|j| {
+                let (a, b) = (s[j].axis(), s[j + 1].axis());
+                a.cross(&b).z.atan2(a.dot(&b)) * mode[j]
+            })
+            .sum::<f64>()
+            / norm2
+    };
+    let explicit_limit = cloud.time_step_limits(0).unwrap().explicit_bending;
+    let h = 10.0 * explicit_limit;
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    let a0 = projection(&cloud);
+    let steps = (1.0 / (rate * h)).ceil() as usize;
+    for _ in 0..steps {
+        let r = cloud.step(h, &flow).unwrap();
+        assert_eq!(r.max_substeps, 1);
+    }
+    let a1 = projection(&cloud);
+    let t = h * steps as f64;
+    let measured = (a0 / a1).ln() / t;
+    let err = (measured - rate).abs() / rate;
+    println!(
+        "first mode: exact rate {rate:.5e} 1/s, measured {measured:.5e} 1/s at h = 10 x the \
+         explicit limit ({h:.3e} s, h rate {:.2e}), error {err:.2e}",
+        h * rate
+    );
+    assert!(err < 0.01, "decay rate error {err}");
+}
+
+#[test]
+fn the_papers_rigid_fibre_in_shear_takes_the_flow_step_with_the_explicit_period() {
+    // The default tutorial's fibre (10 segments, E = 2 GPa) at the flow solver's dt = 0.05 s.
+    let (l, d, g, dt) = (1.4e-3, 7.8e-6, 4.69, 0.05);
+    let run = |bending: Bending| {
+        let mut p = with_bending(CloudParams::default(), bending);
+        p.fluid.density = 1000.0;
+        let mut spec = FiberSpec::straight(10, l, d);
+        spec.youngs_modulus = 2e9;
+        spec.density = 1380.0;
+        spec.direction = Vec3::new(1.0, 0.02, 0.0);
+        let mut cloud = single(p, &spec);
+        let expected = jeffery_period(cox_equivalent_aspect_ratio(l / d), g);
+        // Half a period: the end-to-end angle turns by pi.
+        let flow = AnalyticFlow::Shear { shear_rate: g };
+        let angle = |c: &Cloud| {
+            let e = c.diagnostics(0).unwrap().end_to_end;
+            e.y.atan2(e.x)
+        };
+        let mut prev = angle(&cloud);
+        let mut turned = 0.0;
+        let mut t = 0.0;
+        let mut most = 0;
+        loop {
+            let r = cloud.step(dt, &flow).unwrap();
+            most = most.max(r.max_substeps);
+            t += dt;
+            let a = angle(&cloud);
+            let mut da = a - prev;
+            if da > std::f64::consts::PI {
+                da -= std::f64::consts::TAU;
+            } else if da < -std::f64::consts::PI {
+                da += std::f64::consts::TAU;
+            }
+            let before = turned;
+            turned += da;
+            prev = a;
+            if turned <= -std::f64::consts::PI {
+                let frac = (-std::f64::consts::PI - before) / (turned - before);
+                return (2.0 * (t - dt + frac * dt), most);
+            }
+            assert!(t < 2.0 * expected, "{bending:?}: no half turn");
+        }
+    };
+    let (explicit, explicit_substeps) = run(Bending::Explicit);
+    let (implicit, implicit_substeps) = run(Bending::Implicit);
+    let diff = (implicit - explicit).abs() / explicit;
+    println!(
+        "rigid fibre: period explicit {explicit:.4} s ({explicit_substeps} sub-steps per step), \
+         implicit {implicit:.4} s ({implicit_substeps} sub-steps per step), difference {diff:.1e}"
+    );
+    assert!(implicit_substeps <= 3, "{implicit_substeps} sub-steps");
+    assert!(diff < 1e-3, "periods differ by {diff:e}");
+}
+
+/// Without automatic sub-stepping, implicit bending is stable at steps where the explicit
+/// scheme is reported unstable (the case of `without_substepping_an_unstable_step_is_reported`).
+#[test]
+fn without_substepping_implicit_bending_is_stable_far_above_the_explicit_limit() {
+    let mut p = CloudParams::default();
+    p.substepping.automatic = false;
+    p.physics.twisting = false;
+    let mut spec = FiberSpec::straight(20, 1.4e-3, 7.8e-6);
+    spec.youngs_modulus = 2e9;
+    spec.direction = Vec3::new(1.0, 1.0, 0.0);
+    spec.shape = EquilibriumShape::Arc { radius: 1e-2 };
+    let mut cloud = single(p, &spec);
+    let limit = cloud.time_step_limits(0).unwrap().explicit_bending;
+    let flow = AnalyticFlow::Shear { shear_rate: 100.0 };
+    for factor in [4.0, 40.0] {
+        for _ in 0..100 {
+            cloud.step(factor * limit, &flow).unwrap();
+        }
+    }
+    let diag = cloud.diagnostics(0).unwrap();
+    assert!(diag.length_error < 1e-12);
+    assert!(diag.max_bend_angle.is_finite());
+}
