@@ -37,6 +37,13 @@
 // spheroid of its own aspect ratio.
 #define FIBERFOAM_HYDRODYNAMICS_SEGMENTS 1
 
+// `fiberfoam_cloud_params.bending`: the bending torque implicit (linearised, solved with the
+// drag and the connectivity forces): no bending time-step limit. The default.
+#define FIBERFOAM_BENDING_IMPLICIT 0
+
+// `fiberfoam_cloud_params.bending`: the paper's explicit bending torque, with its limit.
+#define FIBERFOAM_BENDING_EXPLICIT 1
+
 // `fiberfoam_fiber_params.constraint`: a free fibre.
 #define FIBERFOAM_CONSTRAINT_FREE 0
 
@@ -115,6 +122,8 @@ typedef struct fiberfoam_cloud_params {
   uint32_t threads;
   // One of FIBERFOAM_HYDRODYNAMICS_* (default FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY).
   int32_t hydrodynamics;
+  // One of FIBERFOAM_BENDING_* (default FIBERFOAM_BENDING_IMPLICIT).
+  int32_t bending;
 } fiberfoam_cloud_params;
 
 // One fibre. Fill it with `fiberfoam_fiber_params_default`, then set at least `segments`,
@@ -211,7 +220,8 @@ typedef struct fiberfoam_fiber_diagnostics {
 
 // Time-step limits of one fibre, s; +inf where a limit does not apply.
 typedef struct fiberfoam_time_step_limits {
-  // Explicit bending torque against the implicit rotational drag and inertia.
+  // Explicit bending torque against the implicit rotational drag and inertia; +inf with
+  // FIBERFOAM_BENDING_IMPLICIT, which has no bending limit.
   double bending;
   // Explicit twisting torque against the implicit axial drag and inertia.
   double twisting;
@@ -219,6 +229,9 @@ typedef struct fiberfoam_time_step_limits {
   double inertial_relaxation;
   // The limit that binds: min(bending, twisting).
   double binding;
+  // The bending limit of the explicit scheme, whichever scheme is selected (what
+  // FIBERFOAM_BENDING_EXPLICIT would need).
+  double explicit_bending;
 } fiberfoam_time_step_limits;
 
 #ifdef __cplusplus
