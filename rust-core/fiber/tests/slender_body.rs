@@ -46,7 +46,7 @@ fn rigid_period(n: usize, dt: f64) -> f64 {
 #[test]
 fn rigid_period_is_jeffery_cox_of_the_whole_fibre_for_any_n() {
     let expected = jeffery_period(cox_equivalent_aspect_ratio(L / D), SHEAR);
-    for n in [1, 2, 5, 10] {
+    for n in [1, 2, 5, 10, 20, 40, 60] {
         let t = rigid_period(n, 0.02);
         let ratio = t / expected;
         println!("N = {n:>2}: period {t:.4} s, Jeffery + Cox {expected:.4} s, ratio {ratio:.6}");
