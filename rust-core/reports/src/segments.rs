@@ -33,11 +33,23 @@ pub struct Data {
 /// The paper's deviation of its rigid fibre's period from Jeffery + Cox.
 pub const PAPER_DEVIATION: f64 = 0.20;
 
+/// The paper's model with its explicit bending for `Segments`; the defaults (implicit
+/// bending) for `SlenderBody`, which makes its finer chains affordable.
 fn params(hydrodynamics: Hydrodynamics) -> CloudParams {
-    let mut p = CloudParams::paper();
-    p.physics.hydrodynamics = hydrodynamics;
+    let mut p = match hydrodynamics {
+        Hydrodynamics::Segments => CloudParams::paper(),
+        Hydrodynamics::SlenderBody => CloudParams::default(),
+    };
     p.physics.twisting = false; // planar motion never twists
     p
+}
+
+/// The bending scheme of a row.
+pub fn bending_name(hydrodynamics: Hydrodynamics) -> &'static str {
+    match params(hydrodynamics).physics.bending {
+        fiberfoam_core::Bending::Explicit => "explicit",
+        fiberfoam_core::Bending::Implicit => "implicit",
+    }
 }
 
 /// One orbit of the rigid fibre as `n` segments with the step `h` (at most the automatic one).
@@ -60,20 +72,22 @@ pub fn period(
 }
 
 pub fn run(quick: bool) -> Result<Data, Error> {
-    let ns: &[usize] = if quick {
-        &[1, 2, 3, 5]
-    } else {
-        &[1, 2, 3, 5, 10, 15, 20]
+    let ns = |h: Hydrodynamics| -> &[usize] {
+        match (quick, h) {
+            (true, _) => &[1, 2, 3, 5],
+            (false, Hydrodynamics::Segments) => &[1, 2, 3, 5, 10, 15, 20],
+            (false, Hydrodynamics::SlenderBody) => &[1, 2, 3, 5, 10, 15, 20, 40, 60],
+        }
     };
     let mut rows = Vec::new();
     let mut jeffery_cox = f64::NAN;
     for h in [Hydrodynamics::Segments, Hydrodynamics::SlenderBody] {
-        for &n in ns {
+        for &n in ns(h) {
             eprintln!("  segments: {}, N = {n}", hydrodynamics_name(h));
             let (r, expected) = period(n, h, 1.0)?;
             jeffery_cox = expected;
             // The half-step run doubles the cost: skipped for the most expensive case.
-            let half = if n < 20 {
+            let half = if n < 20 || h == Hydrodynamics::SlenderBody {
                 period(n, h, 0.5)?.0.period
             } else {
                 None
@@ -105,8 +119,10 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          gamma_dot = {} 1/s) starts along the flow and is followed for one full orbit: the \
          period is the time its end-to-end vector takes to turn by 2 pi from its START angle \
          (not from 0), interpolated between steps. Twisting off (planar motion never twists), \
-         inertia on, automatic step (half the bending limit, at most the flow-strain limit \
-         0.1 / gamma_dot). Reference: Jeffery's period with \
+         inertia on, automatic step (half the binding limit, at most the flow-strain limit \
+         0.1 / gamma_dot). `segments` runs with the paper's explicit bending (its limit binds); \
+         `slender_body` with the default implicit bending, which has no bending limit, so its \
+         chains of 40 and 60 segments take the flow-strain step. Reference: Jeffery's period with \
          Cox's equivalent aspect ratio of the whole fibre, r_e = 1.24 r_f / sqrt(ln r_f) = \
          {:.2}, T = {:.4} s. The paper reports its simulated period about {:.0} % above this \
          (one-way coupling, its discretisation).\n\n",
@@ -128,6 +144,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
                 .unwrap_or_else(|| "not run".into());
             vec![
                 hydrodynamics_name(r.hydrodynamics).to_string(),
+                bending_name(r.hydrodynamics).to_string(),
                 r.segments.to_string(),
                 g3(r.aspect),
                 e3(r.dt),
@@ -143,6 +160,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
     md.push_str(&table(
         &[
             "hydrodynamics",
+            "bending",
             "N",
             "segment l/d",
             "time step (s)",
