@@ -19,7 +19,7 @@ pub(crate) struct SegmentProps {
     pub diameter: f64,
     pub inertia: SegmentInertia,
     pub viscous: ViscousResistance,
-    /// Weight minus buoyancy per unit gravitational acceleration, kg: (rho_f - rho) V.
+    /// Weight minus buoyancy per unit gravitational acceleration, kg: (rho_fibre - rho_fluid) V.
     pub buoyant_mass: f64,
     pub clamped: bool,
 }
