@@ -19,6 +19,10 @@
 // Patch version of the library.
 #define FIBERFOAM_VERSION_PATCH 0
 
+// Smallest segment aspect ratio l/d inside the range of Cox's fit (the core's
+// `COX_FIT_MIN_ASPECT_RATIO`, tested); fibres are accepted down to l/d = 2.
+#define FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO 3.0
+
 // `fiberfoam_cloud_params.inertial_drag`: never compute the inertial drag.
 #define FIBERFOAM_INERTIAL_DRAG_OFF 0
 
@@ -192,6 +196,12 @@ typedef struct fiberfoam_fiber_diagnostics {
   double max_twist_angle;
   // Sub-steps of the last step.
   uint32_t substeps;
+  // Segments whose aspect ratio l/d lies below FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO: accepted,
+  // but Cox's equivalent aspect ratio is extrapolated there (worth a warning). Constant in
+  // time; 0 when every segment is inside the fit's range.
+  uint32_t extrapolated_drag_segments;
+  // The smallest segment aspect ratio l/d of the fibre.
+  double min_segment_aspect_ratio;
 } fiberfoam_fiber_diagnostics;
 
 // Time-step limits of one fibre, s; +inf where a limit does not apply.

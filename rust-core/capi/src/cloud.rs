@@ -78,7 +78,17 @@ pub struct fiberfoam_fiber_diagnostics {
     pub max_twist_angle: f64,
     /// Sub-steps of the last step.
     pub substeps: u32,
+    /// Segments whose aspect ratio l/d lies below FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO: accepted,
+    /// but Cox's equivalent aspect ratio is extrapolated there (worth a warning). Constant in
+    /// time; 0 when every segment is inside the fit's range.
+    pub extrapolated_drag_segments: u32,
+    /// The smallest segment aspect ratio l/d of the fibre.
+    pub min_segment_aspect_ratio: f64,
 }
+
+/// Smallest segment aspect ratio l/d inside the range of Cox's fit (the core's
+/// `COX_FIT_MIN_ASPECT_RATIO`, tested); fibres are accepted down to l/d = 2.
+pub const FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO: f64 = 3.0;
 
 /// Time-step limits of one fibre, s; +inf where a limit does not apply.
 #[repr(C)]
@@ -651,6 +661,8 @@ pub unsafe extern "C" fn fiberfoam_cloud_fiber_diagnostics(
             max_bend_angle: d.max_bend_angle,
             max_twist_angle: d.max_twist_angle,
             substeps: d.substeps,
+            extrapolated_drag_segments: d.extrapolated_drag_segments,
+            min_segment_aspect_ratio: d.min_segment_aspect_ratio,
         };
         // SAFETY: non-NULL and writable by the caller's contract.
         unsafe { diagnostics_out.write(out) };

@@ -1035,3 +1035,26 @@ fn too_many_substeps_is_reported_and_changes_nothing() {
     );
     assert_eq!(states(&c), before);
 }
+
+#[test]
+fn diagnostics_count_the_segments_below_coxs_fit() {
+    assert_eq!(
+        FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO,
+        fiberfoam_core::COX_FIT_MIN_ASPECT_RATIO
+    );
+    let c = new_cloud(&cloud_params());
+    // 4 segments of 0.25 mm: l/d = 5 (inside the fit) and 2.5 (accepted, extrapolated).
+    let inside = add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
+    let mut thick = fiber_params([0.0, 1.0, 0.0], [0.0, 0.0, 1e-3]);
+    thick.diameter = 1e-4;
+    let below = add(&c, &thick);
+    for (f, count, ratio) in [(inside, 0, 5.0), (below, 4, 2.5)] {
+        let mut d = fiberfoam_fiber_diagnostics::default();
+        assert_eq!(
+            unsafe { fiberfoam_cloud_fiber_diagnostics(c.0, f, &mut d) },
+            FIBERFOAM_OK
+        );
+        assert_eq!(d.extrapolated_drag_segments, count);
+        assert!((d.min_segment_aspect_ratio - ratio).abs() < 1e-12 * ratio);
+    }
+}

@@ -15,4 +15,10 @@ pub struct FiberDiagnostics {
     pub max_twist_angle: f64,
     /// Sub-steps used in the last step.
     pub substeps: u32,
+    /// Segments whose aspect ratio l/d lies below [`crate::COX_FIT_MIN_ASPECT_RATIO`], where
+    /// Cox's equivalent aspect ratio is extrapolated (a property of the fibre, constant in time;
+    /// 0 when every segment is inside the fit's range).
+    pub extrapolated_drag_segments: u32,
+    /// The smallest segment aspect ratio l/d of the fibre.
+    pub min_segment_aspect_ratio: f64,
 }

@@ -7,6 +7,24 @@ use crate::{Mat3, Vec3};
 /// r_c -> 1 and falls below 1 (an oblate "spheroid") for r_c < 1.9. At r_c = 2.0, r_e = 2.98.
 pub const MIN_SEGMENT_ASPECT_RATIO: f64 = 2.0;
 
+/// Smallest segment aspect ratio l/d inside the range of Cox's fit. Cox's formula is a
+/// slender-body result, fitted to cylinders of large aspect ratio; between
+/// [`MIN_SEGMENT_ASPECT_RATIO`] and this value it is extrapolated (r_e = 2.98 at l/d = 2, 3.55 at
+/// l/d = 3) and the segments are accepted with a warning: the runner prints one, the diagnostics
+/// count them (`FiberDiagnostics::extrapolated_drag_segments`, also at the C ABI) and the
+/// function object logs one. 3 is where the model notes put "well above 1"; no published error
+/// bound for the segments exists below l/d = 10 (Lindstrom & Uesaka: period within 3.4 % for
+/// l/d >= 10, two-way coupled).
+pub const COX_FIT_MIN_ASPECT_RATIO: f64 = 3.0;
+
+/// How many of the aspect ratios `l/d` lie below [`COX_FIT_MIN_ASPECT_RATIO`], and the smallest
+/// of them (+inf for none).
+pub(crate) fn extrapolated_drag_segments(aspect_ratios: impl Iterator<Item = f64>) -> (usize, f64) {
+    aspect_ratios.fold((0, f64::INFINITY), |(n, min), r| {
+        (n + usize::from(r < COX_FIT_MIN_ASPECT_RATIO), min.min(r))
+    })
+}
+
 /// Cox's (1971) equivalent spheroid aspect ratio of a cylinder of aspect ratio `r_c = l/d`.
 pub fn cox_equivalent_aspect_ratio(r_c: f64) -> f64 {
     1.24 * r_c / r_c.ln().sqrt()

@@ -1,6 +1,6 @@
 //! One fibre: its constant properties and its state; the scratch space of a step.
 
-use crate::drag_viscous::{SpheroidCoefficients, ViscousResistance};
+use crate::drag_viscous::{extrapolated_drag_segments, SpheroidCoefficients, ViscousResistance};
 use crate::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
 use crate::frame::{frame_from_axis, joint_rotation, orthonormalize};
 use crate::inertia::SegmentInertia;
@@ -327,12 +327,16 @@ impl Fiber {
             max_bend = max_bend.max(b);
             max_twist = max_twist.max(t.abs());
         }
+        let (extrapolated, min_ratio) =
+            extrapolated_drag_segments(self.props.iter().map(|p| p.length / p.diameter));
         FiberDiagnostics {
             end_to_end: end - start,
             length_error: gaps / self.total_length,
             max_bend_angle: max_bend,
             max_twist_angle: max_twist,
             substeps: self.last_substeps,
+            extrapolated_drag_segments: u32::try_from(extrapolated).unwrap_or(u32::MAX),
+            min_segment_aspect_ratio: min_ratio,
         }
     }
 

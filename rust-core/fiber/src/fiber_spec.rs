@@ -91,6 +91,17 @@ impl FiberSpec {
         }
     }
 
+    /// How many segments have an aspect ratio l/d below [`crate::COX_FIT_MIN_ASPECT_RATIO`]
+    /// (accepted, but Cox's fit is extrapolated there: worth a warning), and the smallest l/d.
+    pub fn extrapolated_drag_segments(&self) -> (usize, f64) {
+        crate::drag_viscous::extrapolated_drag_segments(
+            self.lengths()
+                .iter()
+                .zip(self.diameters())
+                .map(|(l, d)| l / d),
+        )
+    }
+
     /// The shear modulus, Pa.
     pub fn shear_modulus_or_default(&self) -> f64 {
         self.shear_modulus

@@ -34,7 +34,8 @@ pub use cloud::{Cloud, StepReport};
 pub use constraints::Constraint;
 pub use diagnostics::FiberDiagnostics;
 pub use drag_viscous::{
-    cox_equivalent_aspect_ratio, SpheroidCoefficients, MIN_SEGMENT_ASPECT_RATIO,
+    cox_equivalent_aspect_ratio, SpheroidCoefficients, COX_FIT_MIN_ASPECT_RATIO,
+    MIN_SEGMENT_ASPECT_RATIO,
 };
 pub use error::Error;
 pub use fiber_spec::{EquilibriumShape, FiberSpec};

@@ -96,3 +96,31 @@ fn bad_time_steps_and_buffers_are_rejected() {
         Err(Error::FiberIndex { index: 3, count: 1 })
     ));
 }
+
+/// Segments with l/d from 2 to 3 are accepted (Cox's fit extrapolated) and counted, by the spec
+/// before the fibre exists and by the diagnostics after.
+#[test]
+fn segments_below_the_range_of_coxs_fit_are_counted() {
+    // 1.4 mm in 10 segments: l = 0.14 mm; l/d = 18 (inside), 2.5 and exactly 3 (inside).
+    let cases = [
+        (7.8e-6, 0, 17.95),
+        (0.056e-3, 10, 2.5),
+        (0.14e-3 / 3.0, 0, 3.0),
+    ];
+    for (d, below, min_ratio) in cases {
+        let spec = FiberSpec::straight(10, 1.4e-3, d);
+        let (n, r) = spec.extrapolated_drag_segments();
+        assert_eq!(n, below, "d = {d}");
+        assert!((r - min_ratio).abs() < 0.01 * min_ratio, "d = {d}: {r}");
+        let mut c = Cloud::new(CloudParams::default()).unwrap();
+        let f = c.add_fiber(&spec).unwrap();
+        let diag = c.diagnostics(f).unwrap();
+        assert_eq!(diag.extrapolated_drag_segments as usize, below);
+        assert_eq!(diag.min_segment_aspect_ratio, r);
+    }
+    // Per-segment diameters: only the thick segments (l/d = 2.5, not 3.75) count.
+    let mut spec = FiberSpec::straight(4, 1.0e-3, 0.0);
+    spec.segment_diameters = Some(vec![0.1e-3, 0.1e-3, 0.1e-3, 0.1e-3 / 1.5]);
+    spec.segment_lengths = Some(vec![0.25e-3; 4]);
+    assert_eq!(spec.extrapolated_drag_segments().0, 3);
+}

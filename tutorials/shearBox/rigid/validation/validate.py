@@ -21,11 +21,24 @@
    (--shear-rate-factor 1.001 makes the standalone run differ on purpose; the
    comparison must then FAIL).
 2. Orbit period (full run only). From the times at which the end-to-end x
-   component changes sign (a quarter and three quarters of an orbit), the period
-   is compared with Jeffery's for Cox's equivalent aspect ratio,
+   component changes sign (a quarter and three quarters of an orbit; half a
+   period apart for any rigid shape, as the shear is symmetric under a half
+   turn), the period T is compared with the model's own value for a rigid chain
+   of the case's N segments and shape (straight, or the arc of curvatureRadius),
+   T_chain of ../../tools/rigidChain.py (the segments' Cox-spheroid resistances
+   summed over the frozen chain):
+       |T / T_chain - 1| <= 1e-4.
+   What separates the two is the fibre's small elastic deformation and the
+   time-step error: measured 1.7e-6 (standalone, the case's fibre) and 8e-7
+   for a straight one. One segment more or fewer moves T_chain by 1.4 % to
+   1.7 %, the R_u = 100 L imperfection by 1.4 %, a 0.1 % change of the shear
+   rate by 0.1 %: each is far outside the tolerance.
+   Printed apart, not checked: the departure from Jeffery's period with Cox's
+   equivalent aspect ratio of the whole fibre,
        T_J = 2 pi (r_e + 1/r_e) / gamma_dot,  r_e = 1.24 r_f / sqrt(ln r_f),
-   r_f = L/d. Andric et al. (2013) report the one-way coupled chain about 20 %
-   slower: PASS when 1.15 <= T/T_J <= 1.25.
+   r_f = L/d, a property of the discretisation (+13.8 % for this case;
+   docs/segments.md: +0 % at N = 1, growing with N). Andric et al. (2013)
+   report their one-way coupled chain about 20 % slower than T_J.
 Also printed: the largest length error and bend angle (rigid: both small).
 
 The standalone runner is `cargo run --release -p fiberfoam-cli --` in the
@@ -45,9 +58,10 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
 import fiberSeries  # noqa: E402
+import rigidChain  # noqa: E402
 
 TRAJECTORY_TOLERANCE = 1e-6     # of the fibre length, see above
-PERIOD_RATIO_RANGE = (1.15, 1.25)
+PERIOD_TOLERANCE = 1e-4         # |T / T_chain - 1|, see above
 
 
 def fail(message):
@@ -82,14 +96,20 @@ def foam_vector(case, path, entry):
         fail(f"{path}: entry {entry} is '{text}', not a vector")
 
 
+def foam_keywords(case, path, entry):
+    try:
+        out = subprocess.run(["foamDictionary", "-entry", entry, "-keywords", path],
+                             cwd=case, capture_output=True, text=True, check=True)
+    except subprocess.CalledProcessError as e:
+        fail(f"foamDictionary -entry {entry} -keywords {path}: {e.stderr.strip()[-400:]}")
+    return [line.strip() for line in out.stdout.split()]
+
+
 def case_setup(case):
     cd = "system/controlDict"
     fo = "functions.fibers"
     fibres = foam_value(case, cd, f"{fo}.fibers").strip()
-    names = [line.strip() for line in
-             subprocess.run(["foamDictionary", "-entry", f"{fo}.fibers", "-keywords", cd],
-                            cwd=case, capture_output=True, text=True, check=True)
-             .stdout.split()]
+    names = foam_keywords(case, cd, f"{fo}.fibers")
     if len(names) != 1:
         fail(f"{cd}: expected one fibre in {fo}.fibers, found {names} ({fibres[:80]})")
     props = f"{fo}.fiberProperties"
@@ -106,7 +126,14 @@ def case_setup(case):
         "youngs_modulus": foam_scalar(case, cd, f"{props}.youngsModulus"),
         "centre": foam_vector(case, cd, f"{fo}.fibers.{names[0]}.centre"),
         "direction": foam_vector(case, cd, f"{fo}.fibers.{names[0]}.direction"),
+        "curvature_radius": None,
+        "bend_plane_normal": None,
     }
+    keys = foam_keywords(case, cd, props)
+    if "curvatureRadius" in keys:
+        s["curvature_radius"] = foam_scalar(case, cd, f"{props}.curvatureRadius")
+    if "bendPlaneNormal" in keys:
+        s["bend_plane_normal"] = foam_vector(case, cd, f"{props}.bendPlaneNormal")
     return s
 
 
@@ -137,7 +164,9 @@ density = {s['density']!r}
 youngs_modulus = {s['youngs_modulus']!r}
 centre = {vec(s['centre'])}
 direction = {vec(s['direction'])}
-"""
+""" + (f"curvature_radius = {s['curvature_radius']!r}\n" if s["curvature_radius"] else "") \
+        + (f"bend_plane_normal = {vec(s['bend_plane_normal'])}\n"
+           if s["bend_plane_normal"] else "")
 
 
 def run_standalone(scene, out):
@@ -240,26 +269,33 @@ def main():
                  f" [standalone at {args.shear_rate_factor:g} x the shear rate]"))
 
     r_f = L / s["diameter"]
-    r_e = 1.24 * r_f / math.sqrt(math.log(r_f))
-    t_j = 2 * math.pi * (r_e + 1 / r_e) / rate
+    r_e = rigidChain.cox_equivalent_aspect_ratio(r_f)
+    t_j = rigidChain.jeffery_cox_period(L, s["diameter"], rate)
+    t_chain = rigidChain.rigid_chain_period(
+        s["segments"], L, s["diameter"], rate, s["nu"] * s["rho"], s["curvature_radius"])
+    shape = ("straight" if not s["curvature_radius"] else
+             f"arc R_u = {s['curvature_radius']:g} m = {s['curvature_radius'] / L:g} L")
     crossings = fiberSeries.zero_crossings(coupled)
     if args.test:
-        print(f"period: not checked in test mode (Jeffery + Cox T_J = {t_j:.2f} s;"
+        print(f"period: not checked in test mode (rigid chain T_chain = {t_chain:.3f} s;"
               f" crossings of e_x so far at {[round(c, 3) for c in crossings]} s)")
     elif len(crossings) < 2:
         print(f"FAIL: orbit period: the end-to-end x component changed sign"
-              f" {len(crossings)} times up to t = {last:g} s (need 2; T_J = {t_j:.2f} s)")
+              f" {len(crossings)} times up to t = {last:g} s (need 2;"
+              f" T_chain = {t_chain:.2f} s)")
         ok = False
     else:
         period = 2 * (crossings[-1] - crossings[0]) / (len(crossings) - 1)
-        ratio = period / t_j
-        lo, hi = PERIOD_RATIO_RANGE
-        verdict = "PASS" if lo <= ratio <= hi else "FAIL"
+        departure = period / t_chain - 1
+        verdict = "PASS" if abs(departure) <= PERIOD_TOLERANCE else "FAIL"
         ok &= verdict == "PASS"
-        print(f"{verdict}: orbit period T = {period:.3f} s from e_x sign changes at"
-              f" {', '.join(f'{c:.3f}' for c in crossings)} s; Jeffery + Cox"
-              f" (r_f = {r_f:.1f}, r_e = {r_e:.2f}) T_J = {t_j:.3f} s; T/T_J = {ratio:.4f}"
-              f" (paper: about 1.2; accepted {lo:g} to {hi:g})")
+        print(f"{verdict}: orbit period T = {period:.4f} s from e_x sign changes at"
+              f" {', '.join(f'{c:.3f}' for c in crossings)} s; the model's rigid chain"
+              f" (N = {s['segments']}, {shape}) T_chain = {t_chain:.4f} s;"
+              f" T/T_chain - 1 = {departure:.2e} (tolerance {PERIOD_TOLERANCE:g})")
+        print(f"Jeffery + Cox (not checked): r_f = {r_f:.1f}, r_e = {r_e:.2f},"
+              f" T_J = {t_j:.3f} s; T/T_J - 1 = {period / t_j - 1:+.2%}"
+              f" (the chain of N = {s['segments']} segments; the paper: about +20 %)")
 
     print(f"rigidity: max length error {max(r['length_error'] for r in coupled):.3e},"
           f" max bend angle {max(r['max_bend_angle'] for r in coupled):.3e} rad,"
