@@ -151,6 +151,7 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         fiberSlotStart_.push_back(slot);
         slot += label(specs[i].params.segments);
     }
+    warnExtrapolatedDrag();
 
     RestartState restart;
     const label nFibers = label(specs.size());
@@ -323,6 +324,46 @@ void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
         Info<< nl;
     }
     Info<< endl;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::warnExtrapolatedDrag() const
+{
+    // One message for the whole cloud (a generated cloud has many fibres
+    // alike): how many fibres, and the first of them
+    label nFibres = 0;
+    label first = -1;
+    fiberfoam_fiber_diagnostics firstDiagnostics = fiberfoam_fiber_diagnostics();
+    double smallest = std::numeric_limits<double>::infinity();
+    for (size_t fi = 0; fi < fiberSegments_.size(); ++fi)
+    {
+        const fiberfoam_fiber_diagnostics d = diagnostics(fi);
+        if (d.extrapolated_drag_segments == 0)
+        {
+            continue;
+        }
+        if (first < 0)
+        {
+            first = label(fi);
+            firstDiagnostics = d;
+        }
+        ++nFibres;
+        smallest = std::min(smallest, d.min_segment_aspect_ratio);
+    }
+    if (nFibres > 0 && Pstream::master())
+    {
+        WarningInFunction
+            << "fiberCloud " << name_ << ": " << nFibres << " of "
+            << label(fiberSegments_.size()) << " fibres have segments with an"
+            << " aspect ratio l/d below " << FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO
+            << " (fibre " << first << ", " << config_.fibers()[first].name
+            << ": " << label(firstDiagnostics.extrapolated_drag_segments)
+            << " of " << fiberSegments_[first] << " segments, l/d "
+            << firstDiagnostics.min_segment_aspect_ratio
+            << "; smallest of all " << smallest << "). Cox's equivalent"
+            << " aspect ratio is extrapolated there, so their drag is less"
+            << " certain; use fewer segments." << endl;
+    }
 }
 
 

@@ -116,6 +116,11 @@ class FiberCoupling
         //- Log the smallest stability limit of the fibre time step
         void logTimeStepLimits() const;
 
+        //- Warn (once, for all fibres) about segments with an aspect ratio
+        //  l/d below FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO: accepted down to 2,
+        //  but Cox's fit is extrapolated there
+        void warnExtrapolatedDrag() const;
+
         //- Write the cloud (lagrangian, VTK) at the current time
         void writeCloud();
 

@@ -71,7 +71,36 @@ fn load(path: &Path) -> Result<(String, Scene), ExitCode> {
     let text = fs::read_to_string(path)
         .map_err(|e| error(&format!("cannot read {}: {e}", path.display()), 2))?;
     let scene = Scene::parse(&text).map_err(|e| scene_error(path, &e))?;
+    for w in drag_fit_warnings(path, &scene) {
+        eprintln!("fiberfoam: warning: {w}");
+    }
     Ok((text, scene))
+}
+
+/// One warning per valid fibre with segments of l/d below the range of Cox's fit (accepted down
+/// to `MIN_SEGMENT_ASPECT_RATIO`, but the fit is extrapolated there). An invalid fibre gets its
+/// error instead, when the cloud is built.
+fn drag_fit_warnings(path: &Path, scene: &Scene) -> Vec<String> {
+    scene
+        .fibers
+        .iter()
+        .enumerate()
+        .filter(|(_, entry)| entry.spec.validate().is_ok())
+        .filter_map(|(f, entry)| {
+            let (below, min_ratio) = entry.spec.extrapolated_drag_segments();
+            (below > 0).then(|| {
+                format!(
+                    "{}:{}: fibre {f}: {below} of {} segments have an aspect ratio l/d below \
+                     {} (smallest {min_ratio:.4}): Cox's equivalent aspect ratio is extrapolated \
+                     there, so their drag is less certain; use fewer segments (SCENES.md)",
+                    path.display(),
+                    entry.line,
+                    entry.spec.segments,
+                    fiberfoam_core::COX_FIT_MIN_ASPECT_RATIO
+                )
+            })
+        })
+        .collect()
 }
 
 fn main() -> ExitCode {
@@ -238,6 +267,14 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
              (minimum)",
             scene.fibers[f].line, spec.segments, length, min_ratio
         );
+        let (below, _) = spec.extrapolated_drag_segments();
+        if below > 0 {
+            let _ = writeln!(
+                s,
+                "  warning: {below} segments have l/d below {}, where Cox's fit is extrapolated",
+                fiberfoam_core::COX_FIT_MIN_ASPECT_RATIO
+            );
+        }
         let Ok(lim) = cloud.time_step_limits(f) else {
             continue;
         };

@@ -254,6 +254,50 @@ fn check_prints_the_time_step_limits() {
     );
 }
 
+/// Segments with l/d from 2 to 3 run, with a warning naming the fibre's line and the ratio;
+/// a fibre inside the range of Cox's fit gets none.
+#[test]
+fn segments_below_coxs_fit_are_run_with_a_warning() {
+    let dir = scratch("cox-fit");
+    // Fibre 1 (line 9): 4 segments of 0.25 mm, d = 0.1 mm: l/d = 2.5.
+    let scene_text = GOOD.replace(
+        "length = 1.0e-3\ndiameter = 7.8e-6",
+        "length = 1.0e-3\ndiameter = 1.0e-4",
+    );
+    assert_ne!(scene_text, GOOD);
+    let scene = dir.join("thick.toml");
+    fs::write(&scene, &scene_text).unwrap();
+    let p = scene.to_str().unwrap();
+    let line = scene_text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| *l == "[[fiber]]")
+        .nth(1)
+        .unwrap()
+        .0
+        + 1;
+    let expected = format!("fiberfoam: warning: {p}:{line}: fibre 1: 4 of 4 segments");
+    let o = run(&["check", p]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let err = text(&o.stderr);
+    assert!(err.contains(&expected), "{err}");
+    assert!(
+        err.contains("smallest 2.5000") && err.contains("below 3"),
+        "{err}"
+    );
+    assert_eq!(err.matches("warning").count(), 1, "{err}");
+    assert!(text(&o.stdout).contains("4 segments have l/d below 3"));
+    let out = dir.join("out");
+    let o = run(&["run", p, "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains(&expected));
+    // The good scene warns about nothing.
+    let good = dir.join("good.toml");
+    fs::write(&good, GOOD).unwrap();
+    let o = run(&["check", good.to_str().unwrap()]);
+    assert!(!text(&o.stderr).contains("warning"), "{}", text(&o.stderr));
+}
+
 #[test]
 fn a_run_that_fails_mid_way_exits_1_and_keeps_valid_output() {
     let dir = scratch("fail");

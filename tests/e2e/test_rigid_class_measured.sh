@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# End-to-end test: the orbit class of the tutorial shearBox/rigid is a measurement.
+# The case carries the paper's U-shaped imperfection (R_u = 100 L), so its check
+# "class rigid" fails when the fibre is soft enough to bend:
+#   soft:          youngsModulus 2e8 (10 times softer, mu_bar = 1157 instead of 116),
+#                  the case otherwise as it is: rigid/Allrun -test must stop at the
+#                  class check, the classifier measuring springy (r_min < 0.95);
+#   soft straight: the same soft fibre without the imperfection (the case as it was
+#                  before): nothing seeds the buckling, the fibre turns as a rod and
+#                  the check passes (class rigid), which is why the case needs the
+#                  imperfection.
+# Both run the tutorial's test mode (45 s, past the flip at 37 s) side by side on two
+# cores: about 1.5 minutes. Then, briefly (2 steps): a fibre with segments of
+# l/d = 2.5 runs, and the function object's log warns that Cox's fit is extrapolated.
+. "$(dirname "$0")/common.sh"
+e2e_init rigid_class_measured
+e2e_need pisoFoam blockMesh postProcess foamDictionary python3 cargo
+e2e_copy_cases
+boxes="$E2E_TMP/shearBox"
+
+# edit_dict FILE OLD NEW: replace the one occurrence of OLD by NEW.
+edit_dict() {
+    python3 - "$@" <<'PY' || e2e_fail "cannot edit $1"
+import sys
+path, old, new = sys.argv[1:]
+text = open(path).read()
+if text.count(old) != 1:
+    sys.exit(f"'{old}' found {text.count(old)} times in {path}")
+open(path, "w").write(text.replace(old, new))
+PY
+}
+
+for c in soft softStraight thick; do
+    cp -r "$boxes/rigid" "$boxes/$c"
+done
+for c in soft softStraight; do
+    edit_dict "$boxes/$c/system/fiberCloud" "youngsModulus   2e9;" "youngsModulus   2e8;"
+done
+edit_dict "$boxes/softStraight/system/fiberCloud" \
+    "        curvatureRadius 0.14;       // m, R_u = 100 L: the unstressed (and initial) arc
+" ""
+edit_dict "$boxes/softStraight/system/fiberCloud" \
+    "        bendPlaneNormal (0 0 1);    // the arc lies in the flow-gradient (x-y) plane
+" ""
+
+rc_soft=0 rc_straight=0
+"$boxes/soft/Allrun" -test > "$E2E_TMP/soft.log" 2>&1 & pid_soft=$!
+"$boxes/softStraight/Allrun" -test > "$E2E_TMP/softStraight.log" 2>&1 & pid_straight=$!
+wait "$pid_soft" || rc_soft=$?
+wait "$pid_straight" || rc_straight=$?
+
+failed=()
+measured=()
+for c in soft softStraight; do
+    echo "---- $c ----"
+    tail -n 12 "$E2E_TMP/$c.log"
+    orbit="$boxes/$c/validation/output/orbit.txt"
+    got="$(sed -n 's/^class: //p' "$orbit" 2>/dev/null || true)"
+    rmin="$(awk '$1 == "r_min" {print $2}' "$orbit" 2>/dev/null || true)"
+    measured+=("$c: ${got:-no class} (r_min ${rmin:-?})")
+    eval "$c=\${got:-none}"
+done
+# The soft fibre with the imperfection: the run gets as far as the class check
+# (the trajectory and restart checks pass) and that check fails, measuring springy.
+if [ "$rc_soft" -eq 0 ]; then
+    failed+=("soft: rigid/Allrun -test passed its class check with a fibre 10 times softer")
+elif ! grep -q '^FAIL: orbit class springy (expected rigid)' "$boxes/soft/log.classifyOrbit" 2>/dev/null; then
+    failed+=("soft: Allrun failed (exit $rc_soft), but not at the class check with springy ($E2E_TMP/soft.log)")
+fi
+grep -q '^PASS: coupled vs standalone' "$boxes/soft/log.validate" 2>/dev/null \
+    || failed+=("soft: no PASS of the trajectory check before the class check")
+# Without the imperfection the same soft fibre passes as rigid.
+if [ "$rc_straight" -ne 0 ] || [ "$softStraight" != rigid ]; then
+    failed+=("softStraight: expected the class check to pass (rigid), got '$softStraight' (exit $rc_straight)")
+fi
+
+# Segments of l/d = 2.5 (d = 56 um, soft so that the sub-steps stay few): the
+# function object warns in the solver log; the soft fibre (l/d = 18) has no warning.
+thick="$boxes/thick"
+edit_dict "$thick/system/fiberCloud" "diameter        7.8e-6;" "diameter        5.6e-5;"
+edit_dict "$thick/system/fiberCloud" "youngsModulus   2e9;" "youngsModulus   2e5;"
+set +e
+(
+    cd "$thick"
+    . ../shearBoxFunctions
+    loadFoamEnvironment
+    useFiberfoamLibrary
+    prepareShearBox > log.prepare
+    printf 'endTime 0.1;\n' > system/testMode
+    runApplication pisoFoam
+)
+rc_thick=$?
+set -e
+warning="1 of 1 fibres have segments with an aspect ratio l/d below 3"
+if [ "$rc_thick" -ne 0 ]; then
+    failed+=("thick: pisoFoam failed (exit $rc_thick; $thick/log.pisoFoam)")
+elif ! grep -qF "$warning" "$thick/log.pisoFoam"; then
+    failed+=("thick: no warning '$warning' in $thick/log.pisoFoam")
+else
+    grep -B2 -A3 -F "$warning" "$thick/log.pisoFoam" | head -n 8
+fi
+if grep -qF "aspect ratio l/d below" "$boxes/soft/log.pisoFoam" 2>/dev/null; then
+    failed+=("soft: a warning about l/d for segments of l/d = 18")
+fi
+
+join() {
+    local out="" item
+    for item in "$@"; do out="${out:+$out; }$item"; done
+    echo "$out"
+}
+[ "${#failed[@]}" -eq 0 ] || e2e_fail "$(join "${failed[@]}") [measured: $(join "${measured[@]}")]"
+e2e_pass "the rigid case's class check fails for a 10 times softer fibre ($(join "${measured[@]}")); segments of l/d = 2.5 are warned about in the solver log"
