@@ -148,6 +148,8 @@ Usage
 Note
     Configuration mistakes stop the run (FatalIOError naming the entry). The
     viscosity passed to the fibres is nu*rhoInf (incompressible solvers).
+    Each segment needs an aspect ratio length/(segments*diameter) of at least
+    2; from 2 to 3 Cox's fit is extrapolated and the log carries a warning.
 
 SourceFiles
     fiberCloudFunctionObject.C

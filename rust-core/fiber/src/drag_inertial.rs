@@ -1,5 +1,23 @@
 //! Inertial (form) drag of a segment in cross flow (paper Eqs. 15-19), from integrating the
 //! drag `1/2 C_D rho d |v_perp| v_perp` over the slices of the cylinder.
+//!
+//! Two limits of this form, the paper's (documented in `rust-core/cli/SCENES.md` too):
+//! - One speed per segment. The coefficient `c = 1/2 C_D rho d v_perp` of both the force and
+//!   the torque takes the cross-flow speed at the segment centre, `|(I - zz)(v_fluid -
+//!   v_segment)|` there. A segment turning end over end about its centre in fluid at rest has
+//!   `v_perp = 0` and feels no inertial torque, though its ends cross the fluid at `|omega| l/2`;
+//!   the slice integral with each slice's own speed would give `C_D rho d l^4 |omega| omega / 64`
+//!   for it. So the inertial torque is underestimated where the relative rotation dominates,
+//!   `|Omega - omega| l / 2` comparable with or above `v_perp`; the model holds where the relative
+//!   motion of the segment is mostly a translation.
+//! - No fluid-acceleration force. The force of the undisturbed flow's pressure gradient on the
+//!   fluid the segment displaces, `rho_fluid V Du/Dt`, is absent (and with it the added mass,
+//!   the history and the lift forces); only the hydrostatic part, buoyancy, is in (with gravity).
+//!   `Du/Dt` is zero in simple shear and in a uniform flow, not in an extension (`rate^2 x` in
+//!   planar extension) or an unsteady flow, where the missing force is `rho_fluid / rho_fibre`
+//!   (0.72 for the default Dacron in water) of the fibre's own inertial force: the inertia terms
+//!   are incomplete wherever they matter, that is where the segment's relaxation time `m/(eta l)`
+//!   is not small against the flow's time scale.
 
 use crate::Vec3;
 
