@@ -3,7 +3,7 @@
 # (pisoFoam, the tutorials' test modes: each runs just past the fibre's flip, restarts
 # through the flip writing every step) and tutorials/shearBox/tools/classifyOrbit.py
 # classifies each orbit from the fibre shapes of those frames:
-#   shearBox/rigid      (L = 1.40 mm, straight)           -> rigid
+#   shearBox/rigid      (L = 1.40 mm, U with R_u = 100 L)  -> rigid
 #   shearBox/springy    (L = 2.42 mm, U with R_u = 100 L)  -> springy
 #   shearBox/snakeLike  (L = 3.23 mm, U with R_u = 1e4 L)  -> snake-like
 # The rule and its thresholds are in classifyOrbit.py. rigid and springy run side by

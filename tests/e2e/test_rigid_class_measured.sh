@@ -12,6 +12,10 @@
 # Both run the tutorial's test mode (45 s, past the flip at 37 s) side by side on two
 # cores: about 1.5 minutes. Then, briefly (2 steps): a fibre with segments of
 # l/d = 2.5 runs, and the function object's log warns that Cox's fit is extrapolated.
+# Last, the period check of validation/validate.py (full runs only) on one orbit of the
+# case's fibre from the standalone runner (a few seconds): it passes against the
+# model's rigid-chain period of the case (N = 10, R_u = 100 L) and fails against that
+# of N = 11 and, for the same fibre without the imperfection, against the arc's.
 . "$(dirname "$0")/common.sh"
 e2e_init rigid_class_measured
 e2e_need pisoFoam blockMesh postProcess foamDictionary python3 cargo
@@ -103,10 +107,53 @@ if grep -qF "aspect ratio l/d below" "$boxes/soft/log.pisoFoam" 2>/dev/null; the
     failed+=("soft: a warning about l/d for segments of l/d = 18")
 fi
 
+# The period check on one orbit of the standalone runner (the case's fibre and
+# flow, dt and output every 0.05 s as in the case).
+periods="$E2E_TMP/periods"
+mkdir -p "$periods"
+for shape in arc straight; do
+    {
+        printf '[fluid]\nviscosity = 1.0\ndensity = 1000.0\n[flow]\ntype = "shear"\nshear_rate = 4.69\n'
+        printf '[time]\ndt = 0.05\nend = 160.0\nwrite_interval = 0.05\n'
+        printf '[[fiber]]\nsegments = 10\nlength = 1.4e-3\ndiameter = 7.8e-6\ndensity = 1380.0\nyoungs_modulus = 2e9\n'
+        [ "$shape" = arc ] && printf 'curvature_radius = 0.14\nbend_plane_normal = [0.0, 0.0, 1.0]\n'
+    } > "$periods/$shape.toml"
+    (cd "$E2E_ROOT" && cargo run --release --quiet -p fiberfoam-cli -- \
+        run "$periods/$shape.toml" --out "$periods/$shape") > "$periods/$shape.log" 2>&1 \
+        || failed+=("standalone run of the $shape fibre failed ($periods/$shape.log)")
+done
+period_check="$(python3 - "$boxes" "$periods" <<'PY' 2>&1
+import os, sys
+boxes, periods = sys.argv[1:]
+sys.path[:0] = [os.path.join(boxes, "tools"), os.path.join(boxes, "rigid", "validation")]
+import fiberSeries, rigidChain, validate
+chain = lambda n, r: rigidChain.rigid_chain_period(n, 1.4e-3, 7.8e-6, 4.69, 1.0, r)
+t = {}
+for shape in ("arc", "straight"):
+    rows = fiberSeries.standalone_series(os.path.join(periods, shape, "fibers.csv"))[0]
+    t[shape] = validate.period_from_crossings(fiberSeries.zero_crossings(rows))
+cases = [("arc vs the arc of N = 10", t["arc"], chain(10, 0.14), True),
+         ("arc vs the arc of N = 11", t["arc"], chain(11, 0.14), False),
+         ("straight vs the arc of N = 10", t["straight"], chain(10, 0.14), False),
+         ("straight vs the straight chain of N = 10", t["straight"], chain(10, None), True)]
+wrong = []
+for name, period, reference, expect in cases:
+    passes, departure = validate.period_matches(period, reference)
+    print(f"{name}: T = {period:.4f} s, T_chain = {reference:.4f} s, T/T_chain - 1 = {departure:.2e}:"
+          f" {'passes' if passes else 'fails'}")
+    if passes != expect:
+        wrong.append(name)
+print("ok" if not wrong else "WRONG: " + ", ".join(wrong))
+PY
+)" || true
+echo "$period_check"
+[ "$(echo "$period_check" | tail -n 1)" = ok ] \
+    || failed+=("the period check does not tell the cases apart: $(echo "$period_check" | tail -n 1)")
+
 join() {
     local out="" item
     for item in "$@"; do out="${out:+$out; }$item"; done
     echo "$out"
 }
 [ "${#failed[@]}" -eq 0 ] || e2e_fail "$(join "${failed[@]}") [measured: $(join "${measured[@]}")]"
-e2e_pass "the rigid case's class check fails for a 10 times softer fibre ($(join "${measured[@]}")); segments of l/d = 2.5 are warned about in the solver log"
+e2e_pass "the rigid case's class check fails for a 10 times softer fibre ($(join "${measured[@]}")); segments of l/d = 2.5 are warned about in the solver log; the period check passes for the case's fibre ($(echo "$period_check" | head -n 1 | sed 's/.*T\/T_chain - 1 = //; s/:.*//')) and fails for N = 11 or without the imperfection"

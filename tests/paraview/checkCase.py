@@ -5,8 +5,11 @@
 Checks, at every time the reader offers:
   - the region lagrangian/<cloud> has N*F points (one per segment), spread along
     the fibre: for a straight fibre the segment centres span (N-1)/N of the
-    end-to-end vector the function object wrote for that time (checked to 1e-6 of
-    the fibre length when the time series is there);
+    end-to-end vector the function object wrote for that time; for an arc of
+    radius R (--curvature-radius, segments turned by a = 2 asin(l / 2R)) they
+    span cos(a/2) sin((N-1) a/2) / sin(N a/2) of it (checked to 1e-6 of the
+    fibre length when the time series is there: the fibre keeps its shape
+    between the flips);
   - the internal mesh is there (1000 cells for the shear box);
 and in VTK/<cloud>/<cloud>.vtp.series: one entry per written time folder, each file
 holding F polylines.
@@ -48,6 +51,8 @@ def main():
     parser.add_argument("--fibres", type=int, default=1)
     parser.add_argument("--length", type=float, default=None,
                         help="fibre length, m (for the shape check)")
+    parser.add_argument("--curvature-radius", type=float, default=None,
+                        help="radius of the fibre's unstressed arc, m (default: straight)")
     args = parser.parse_args()
     case = os.path.abspath(args.case)
     problems = []
@@ -97,9 +102,18 @@ def main():
                 line += " (no time-series row)"
             else:
                 e = math.sqrt(sum(c * c for c in row["end_to_end"]))
-                want = (args.segments - 1) / args.segments * e
+                n = args.segments
+                if args.curvature_radius:
+                    a = 2 * math.asin(0.5 * args.length / n / args.curvature_radius)
+                    ratio = math.cos(a / 2) * math.sin((n - 1) * a / 2) / math.sin(n * a / 2)
+                    shape = f"arc of R = {args.curvature_radius:g} m"
+                else:
+                    ratio = (n - 1) / n
+                    shape = "straight"
+                want = ratio * e
                 err = abs(span - want) / args.length
-                line += f", centres span {span:.6e} m = (N-1)/N |e| {want:.6e} m (error {err:.1e} L)"
+                line += (f", centres span {span:.6e} m = {ratio:.9f} |e| {want:.6e} m"
+                         f" ({shape}; error {err:.1e} L)")
                 if err > 1e-6:
                     problems.append(f"t = {t:g}: segment centres span {span:g} m,"
                                     f" expected {want:g} m from the time series")

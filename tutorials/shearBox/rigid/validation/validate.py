@@ -30,9 +30,9 @@
        |T / T_chain - 1| <= 1e-4.
    What separates the two is the fibre's small elastic deformation and the
    time-step error: measured 1.7e-6 (standalone, the case's fibre) and 8e-7
-   for a straight one. One segment more or fewer moves T_chain by 1.4 % to
-   1.7 %, the R_u = 100 L imperfection by 1.4 %, a 0.1 % change of the shear
-   rate by 0.1 %: each is far outside the tolerance.
+   for a straight one. One segment more or fewer moves T_chain by 1.3 %, the
+   R_u = 100 L imperfection by 1.4 %, a 0.1 % change of the shear rate by
+   0.1 %: each is far outside the tolerance.
    Printed apart, not checked: the departure from Jeffery's period with Cox's
    equivalent aspect ratio of the whole fibre,
        T_J = 2 pi (r_e + 1/r_e) / gamma_dot,  r_e = 1.24 r_f / sqrt(ln r_f),
@@ -201,6 +201,17 @@ def compare(coupled, standalone, length, dt):
     return matched, worst, worst_time
 
 
+def period_from_crossings(crossings):
+    """The period from the sign changes of e_x, half a period apart."""
+    return 2 * (crossings[-1] - crossings[0]) / (len(crossings) - 1)
+
+
+def period_matches(period, t_chain):
+    """(passes, T / T_chain - 1) of the period check."""
+    departure = period / t_chain - 1
+    return abs(departure) <= PERIOD_TOLERANCE, departure
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--test", action="store_true", help="short run: no period check")
@@ -285,9 +296,9 @@ def main():
               f" T_chain = {t_chain:.2f} s)")
         ok = False
     else:
-        period = 2 * (crossings[-1] - crossings[0]) / (len(crossings) - 1)
-        departure = period / t_chain - 1
-        verdict = "PASS" if abs(departure) <= PERIOD_TOLERANCE else "FAIL"
+        period = period_from_crossings(crossings)
+        passes, departure = period_matches(period, t_chain)
+        verdict = "PASS" if passes else "FAIL"
         ok &= verdict == "PASS"
         print(f"{verdict}: orbit period T = {period:.4f} s from e_x sign changes at"
               f" {', '.join(f'{c:.3f}' for c in crossings)} s; the model's rigid chain"
