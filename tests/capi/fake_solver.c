@@ -299,6 +299,10 @@ int main(int argc, char **argv) {
   STATUS(fiberfoam_cloud_fiber_diagnostics(cloud, f0, &d0), FIBERFOAM_OK);
   const double angle0 = atan2(d0.end_to_end[1], d0.end_to_end[0]);
   CHECK(fabs(angle0 - M_PI / 4) < 1e-12);
+  /* Segments of l/d = 0.25 mm / 50 um = 5: inside the range of Cox's fit. */
+  CHECK(d0.extrapolated_drag_segments == 0);
+  CHECK(fabs(d0.min_segment_aspect_ratio - 5.0) < 1e-12);
+  CHECK(FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO == 3.0);
   STATUS(fiberfoam_cloud_fiber_diagnostics(cloud, f1, &d0), FIBERFOAM_OK);
   CHECK(fabs(atan2(d0.end_to_end[1], d0.end_to_end[0]) - M_PI / 4) < 1e-12);
 
