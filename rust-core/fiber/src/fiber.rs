@@ -1,7 +1,7 @@
 //! One fibre: its constant properties and its state; the scratch space of a step.
 
 use crate::drag_slender_body::{slender_body_resistances, MIN_SLENDER_ASPECT_RATIO};
-use crate::drag_viscous::{SpheroidCoefficients, ViscousResistance};
+use crate::drag_viscous::{extrapolated_drag_segments, SpheroidCoefficients, ViscousResistance};
 use crate::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
 use crate::frame::{frame_from_axis, joint_rotation, orthonormalize};
 use crate::inertia::SegmentInertia;
@@ -121,6 +121,8 @@ pub(crate) struct Fiber {
     saved: Vec<SegmentState>,
     pub(crate) anchor: Anchor,
     pub(crate) total_length: f64,
+    /// How the drag was shared among the segments.
+    hydrodynamics: Hydrodynamics,
     limits: TimeStepLimits,
     last_substeps: u32,
     saved_substeps: u32,
@@ -300,6 +302,7 @@ impl Fiber {
             states,
             anchor,
             total_length,
+            hydrodynamics: params.physics.hydrodynamics,
             limits: TimeStepLimits {
                 bending: f64::INFINITY,
                 explicit_bending: f64::INFINITY,
@@ -379,12 +382,20 @@ impl Fiber {
             max_bend = max_bend.max(b);
             max_twist = max_twist.max(t.abs());
         }
+        let (mut extrapolated, min_ratio) =
+            extrapolated_drag_segments(self.props.iter().map(|p| p.length / p.diameter));
+        if self.hydrodynamics == Hydrodynamics::SlenderBody {
+            // Cox's fit for a segment is not used: the drag is the whole fibre's.
+            extrapolated = 0;
+        }
         FiberDiagnostics {
             end_to_end: end - start,
             length_error: gaps / self.total_length,
             max_bend_angle: max_bend,
             max_twist_angle: max_twist,
             substeps: self.last_substeps,
+            extrapolated_drag_segments: u32::try_from(extrapolated).unwrap_or(u32::MAX),
+            min_segment_aspect_ratio: min_ratio,
         }
     }
 

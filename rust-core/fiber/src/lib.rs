@@ -40,7 +40,8 @@ pub use drag_slender_body::{
     cylinder_drag_per_length, fiber_shape_factor, MIN_SLENDER_ASPECT_RATIO,
 };
 pub use drag_viscous::{
-    cox_equivalent_aspect_ratio, SpheroidCoefficients, MIN_SEGMENT_ASPECT_RATIO,
+    cox_equivalent_aspect_ratio, SpheroidCoefficients, COX_FIT_MIN_ASPECT_RATIO,
+    MIN_SEGMENT_ASPECT_RATIO,
 };
 pub use error::Error;
 pub use fiber_spec::{EquilibriumShape, FiberSpec};
