@@ -3,6 +3,7 @@
 
     rigidChain.py --segments N --length L --diameter D --shear-rate G
                   [--viscosity ETA] [--curvature-radius R]
+                  [--hydrodynamics segments|slender_body]
 
 The fibre model of fiberfoam (Andric et al. 2013) with its joints frozen: N
 equal cylindrical segments of length l = L/N and diameter D, each a Cox
@@ -13,7 +14,14 @@ arc of radius R in the flow-gradient plane (consecutive segments turned by
     force   F_i = 3 pi eta l (Y^A I + (X^A - Y^A) p_i p_i) (L x_i - V - w z x x_i)
     torque  T_i = pi eta l^3 (Y^C (Omega - w) + Y^H p_i x (E p_i))
 with L the velocity gradient, E its symmetric part and Omega = -G/2 its
-rotation. A free rigid body has sum F_i = 0 and sum (x_i x F_i + T_i) = 0,
+rotation. With --hydrodynamics slender_body (the core's default,
+rust-core/fiber/src/drag_slender_body.rs) the resistances are instead the
+whole fibre's slender-body shares: 3 pi eta l Y^A -> zeta_perp l and
+3 pi eta l X^A -> zeta_par l (Cox's cylinder drag per length with the fibre's
+L/D), pi eta l^3 Y^C -> zeta_perp l^3 / 12 and pi eta l^3 Y^H ->
+zeta_perp l^3 / 12 - (1 - lambda) zeta_perp (l^3 / 12 + l s_i^2), s_i the
+arclength from the middle, lambda Bretherton's factor of the whole fibre's
+Cox r_e. A straight chain then turns with Jeffery + Cox for any N. A free rigid body has sum F_i = 0 and sum (x_i x F_i + T_i) = 0,
 three linear equations for its velocity V and angular velocity w at each
 orientation phi of its chord; the period is
     T = integral over phi from 0 to 2 pi of d phi / |w(phi)|
@@ -92,26 +100,46 @@ def chain_shape(segments, length, curvature_radius=None):
     return body, [a - chord for a in angles]
 
 
+def segment_resistances(segments, length, diameter, viscosity, hydrodynamics):
+    """Per segment (transverse, axial, rotational, strain-coupling) resistances."""
+    l = length / segments
+    if hydrodynamics == "segments":
+        xa, ya, yc, yh = spheroid_coefficients(l / diameter)
+        t3 = 3.0 * math.pi * viscosity * l
+        r3 = math.pi * viscosity * l ** 3
+        return [(t3 * ya, t3 * xa, r3 * yc, r3 * yh)] * segments
+    if hydrodynamics != "slender_body":
+        raise ValueError(f"hydrodynamics '{hydrodynamics}' (segments or slender_body)")
+    log = math.log(2.0 * length / diameter)
+    perp = 4.0 * math.pi * viscosity / (log + 0.193)
+    axial = 2.0 * math.pi * viscosity / (log - 0.807)
+    r_e = cox_equivalent_aspect_ratio(length / diameter)
+    lam = (r_e * r_e - 1.0) / (r_e * r_e + 1.0)
+    own = perp * l ** 3 / 12.0
+    out = []
+    for i in range(segments):
+        s = (i + 0.5) * l - 0.5 * length
+        out.append((perp * l, axial * l, own, own - (1.0 - lam) * (own + perp * l * s * s)))
+    return out
+
+
 def rigid_chain_period(segments, length, diameter, shear_rate, viscosity=1.0,
-                       curvature_radius=None, resolution=2048):
+                       curvature_radius=None, resolution=2048, hydrodynamics="segments"):
     """The period, s, of the rigid chain described in the module docs."""
     if segments < 1 or length <= 0 or diameter <= 0 or shear_rate <= 0 or viscosity <= 0:
         raise ValueError("segments >= 1 and positive length, diameter, shear rate, viscosity")
-    l = length / segments
-    xa, ya, yc, yh = spheroid_coefficients(l / diameter)
+    resistances = segment_resistances(segments, length, diameter, viscosity, hydrodynamics)
     body, axis_angles = chain_shape(segments, length, curvature_radius)
     g = shear_rate
-    t3 = 3.0 * math.pi * viscosity * l
-    r3 = math.pi * viscosity * l ** 3
 
     def angular_velocity(phi):
         m = [[0.0] * 3 for _ in range(3)]
         b = [0.0] * 3
         c, s = math.cos(phi), math.sin(phi)
-        for (bx, by), alpha in zip(body, axis_angles):
+        for (bx, by), alpha, (perp, axial, rot, strain) in zip(body, axis_angles, resistances):
             x = (c * bx - s * by, s * bx + c * by)
             p = (math.cos(alpha + phi), math.sin(alpha + phi))
-            a = [[t3 * (ya * (i == j) + (xa - ya) * p[i] * p[j]) for j in range(2)]
+            a = [[perp * (i == j) + (axial - perp) * p[i] * p[j] for j in range(2)]
                  for i in range(2)]
             z_cross_x = (-x[1], x[0])
             grad_x = (g * x[1], 0.0)
@@ -124,9 +152,9 @@ def rigid_chain_period(segments, length, diameter, shear_rate, viscosity=1.0,
                 b[i] += a_gx[i]
             m[2][0] += _cross(x, (a[0][0], a[1][0]))
             m[2][1] += _cross(x, (a[0][1], a[1][1]))
-            m[2][2] += _cross(x, a_zx) + r3 * yc
+            m[2][2] += _cross(x, a_zx) + rot
             strain_p = (0.5 * g * p[1], 0.5 * g * p[0])
-            b[2] += _cross(x, a_gx) + r3 * (-0.5 * g * yc + yh * _cross(p, strain_p))
+            b[2] += _cross(x, a_gx) - 0.5 * g * rot + strain * _cross(p, strain_p)
         return _solve3(m, b)[2]
 
     # w(phi + pi) = w(phi): the shear is symmetric under a half turn about z.
@@ -148,10 +176,13 @@ def main():
     parser.add_argument("--shear-rate", type=float, required=True, help="1/s")
     parser.add_argument("--viscosity", type=float, default=1.0, help="Pa s")
     parser.add_argument("--curvature-radius", type=float, default=None, help="m")
+    parser.add_argument("--hydrodynamics", choices=["segments", "slender_body"],
+                        default="segments")
     args = parser.parse_args()
     try:
         t = rigid_chain_period(args.segments, args.length, args.diameter, args.shear_rate,
-                               args.viscosity, args.curvature_radius)
+                               args.viscosity, args.curvature_radius,
+                               hydrodynamics=args.hydrodynamics)
     except ValueError as e:
         print(f"rigidChain.py: error: {e}", file=sys.stderr)
         return 2

@@ -25,8 +25,9 @@
    period apart for any rigid shape, as the shear is symmetric under a half
    turn), the period T is compared with the model's own value for a rigid chain
    of the case's N segments and shape (straight, or the arc of curvatureRadius),
-   T_chain of ../../tools/rigidChain.py (the segments' Cox-spheroid resistances
-   summed over the frozen chain):
+   T_chain of ../../tools/rigidChain.py (the model's resistances, segments or
+   slender_body as the function object's hydrodynamics entry, summed over the
+   frozen chain):
        |T / T_chain - 1| <= 1e-4.
    What separates the two is the fibre's small elastic deformation and the
    time-step error: measured 1.7e-6 (standalone, the case's fibre) and 8e-7
@@ -129,6 +130,14 @@ def case_setup(case):
         "curvature_radius": None,
         "bend_plane_normal": None,
     }
+    # The function object's hydrodynamics (default slenderBody), as the scene's name.
+    s["hydrodynamics"] = "slender_body"
+    if "hydrodynamics" in foam_keywords(case, cd, fo):
+        word = foam_value(case, cd, f"{fo}.hydrodynamics")
+        names = {"slenderBody": "slender_body", "segments": "segments"}
+        if word not in names:
+            fail(f"{cd}: {fo}.hydrodynamics '{word}' is not slenderBody or segments")
+        s["hydrodynamics"] = names[word]
     keys = foam_keywords(case, cd, props)
     if "curvatureRadius" in keys:
         s["curvature_radius"] = foam_scalar(case, cd, f"{props}.curvatureRadius")
@@ -146,6 +155,9 @@ def scene_toml(s, shear_rate):
 [fluid]
 viscosity = {s['nu'] * s['rho']!r}
 density = {s['rho']!r}
+
+[physics]
+hydrodynamics = "{s['hydrodynamics']}"
 
 [flow]
 type = "shear"
@@ -283,7 +295,8 @@ def main():
     r_e = rigidChain.cox_equivalent_aspect_ratio(r_f)
     t_j = rigidChain.jeffery_cox_period(L, s["diameter"], rate)
     t_chain = rigidChain.rigid_chain_period(
-        s["segments"], L, s["diameter"], rate, s["nu"] * s["rho"], s["curvature_radius"])
+        s["segments"], L, s["diameter"], rate, s["nu"] * s["rho"], s["curvature_radius"],
+        hydrodynamics=s["hydrodynamics"])
     shape = ("straight" if not s["curvature_radius"] else
              f"arc R_u = {s['curvature_radius']:g} m = {s['curvature_radius'] / L:g} L")
     crossings = fiberSeries.zero_crossings(coupled)
