@@ -6,7 +6,7 @@ use crate::svg::{Plot, Series, Style};
 use crate::util::*;
 use fiberfoam_core::{
     cox_equivalent_aspect_ratio, AnalyticFlow, CloudParams, Constraint, EquilibriumShape, Error,
-    FiberSpec, Vec3,
+    FiberSpec, Hydrodynamics, Vec3,
 };
 use std::f64::consts::{PI, TAU};
 
@@ -54,6 +54,8 @@ pub struct Data {
     pub shape_max_bend: f64,
     /// (c) pendulum time-step sweep against the exact period.
     pub pendulum: PendulumSweep,
+    /// (d) the model error of each hydrodynamics option next to the time-step error.
+    pub model_error: crate::model_error::Data,
 }
 
 // The paper's fibres (Table 1) and shear rates (the printed eta * gamma_dot scaled by 0.01,
@@ -77,7 +79,13 @@ pub fn flow_step(rate: f64) -> f64 {
 }
 
 fn planar_params() -> CloudParams {
+    planar_params_for(Hydrodynamics::Segments)
+}
+
+/// The paper's model (explicit bending) with the given hydrodynamics, twisting off.
+pub(crate) fn planar_params_for(hydrodynamics: Hydrodynamics) -> CloudParams {
     let mut p = CloudParams::paper();
+    p.physics.hydrodynamics = hydrodynamics;
     p.physics.twisting = false; // planar motion never twists
     p
 }
@@ -179,10 +187,19 @@ const STATIONS: usize = 101;
 /// Runs the springy fibre with `n` segments and sub-step `h` (or less) to the fixed strain;
 /// returns the centre line, the run's point and the final largest bend angle.
 fn springy_run(n: usize, h: f64) -> Result<(Vec<Vec3>, Point, f64), Error> {
+    springy_run_for(Hydrodynamics::Segments, n, h)
+}
+
+/// As [`springy_run`], with the given hydrodynamics.
+pub(crate) fn springy_run_for(
+    hydrodynamics: Hydrodynamics,
+    n: usize,
+    h: f64,
+) -> Result<(Vec<Vec3>, Point, f64), Error> {
     let t_end = SHAPE_STRAIN / SPRINGY_SHEAR;
     let steps = (t_end / h).ceil().max(1.0) as usize;
     let dt = t_end / steps as f64;
-    let mut cloud = single(planar_params(), &springy_spec(n))?;
+    let mut cloud = single(planar_params_for(hydrodynamics), &springy_spec(n))?;
     let flow = AnalyticFlow::Shear {
         shear_rate: SPRINGY_SHEAR,
     };
@@ -208,13 +225,18 @@ fn springy_run(n: usize, h: f64) -> Result<(Vec<Vec3>, Point, f64), Error> {
     ))
 }
 
-fn rms_over_length(a: &[Vec3], b: &[Vec3]) -> f64 {
+pub(crate) fn rms_over_length(a: &[Vec3], b: &[Vec3]) -> f64 {
     let s: f64 = a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum();
     (s / a.len() as f64).sqrt() / SPRINGY_LENGTH
 }
 
 fn auto_step(n: usize) -> Result<f64, Error> {
-    let c = single(planar_params(), &springy_spec(n))?;
+    auto_step_for(Hydrodynamics::Segments, n)
+}
+
+/// Half the binding limit of the springy fibre of `n` segments.
+pub(crate) fn auto_step_for(hydrodynamics: Hydrodynamics, n: usize) -> Result<f64, Error> {
+    let c = single(planar_params_for(hydrodynamics), &springy_spec(n))?;
     Ok(0.5 * c.time_step_limits(0)?.binding())
 }
 
@@ -413,6 +435,8 @@ pub fn run(quick: bool) -> Result<Data, Error> {
     let shape_n = shape_n_sweep(ns)?;
     say("pendulum");
     let pendulum = pendulum_sweep(if quick { 8 } else { 13 })?;
+    say("model error of each hydrodynamics option");
+    let model_error = crate::model_error::run(quick)?;
     Ok(Data {
         quick,
         one_segment,
@@ -423,6 +447,7 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         shape_reference_n: *ns.last().expect("non-empty"),
         shape_max_bend,
         pendulum,
+        model_error,
     })
 }
 
@@ -773,6 +798,8 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
             ));
         }
     }
+    let (model_md, model_plots) = crate::model_error::render(&d.model_error);
+    md.push_str(&model_md);
     md.push_str("\n## Summary\n\n");
     if let (Some(first), Some(last)) = (d.one_segment.first(), d.one_segment.last()) {
         md.push_str(&format!(
@@ -799,10 +826,12 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
             e3(last.dt)
         ));
     }
-    vec![
+    let mut files = vec![
         ("error-vs-runtime.md".into(), md),
         ("error-vs-runtime-period.svg".into(), plot.render()),
         ("error-vs-runtime-shape.svg".into(), plot_b.render()),
         ("error-vs-runtime-pendulum.svg".into(), plot_c.render()),
-    ]
+    ];
+    files.extend(model_plots);
+    files
 }

@@ -5,6 +5,7 @@
 
 pub mod buckling;
 pub mod error_runtime;
+pub mod model_error;
 pub mod segments;
 pub mod stability;
 pub mod svg;

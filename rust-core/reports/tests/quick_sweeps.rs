@@ -209,3 +209,33 @@ fn slender_body_buckling_threshold_is_the_local_theorys_for_any_n() {
     let spread = thresholds[1] / thresholds[0] - 1.0;
     assert!(spread.abs() < 0.05, "N = 10 vs 20: {thresholds:?}");
 }
+
+#[test]
+fn slender_body_removes_the_model_error_that_segments_has() {
+    let d = fiberfoam_reports::model_error::run(true).expect("model error sweep");
+    for r in &d.periods {
+        match r.hydrodynamics {
+            // The paper's chain: a model error far above the time-step error (+6 % at N = 5).
+            Hydrodynamics::Segments => {
+                assert!(r.error > 100.0 * r.step_error, "{r:?}");
+                assert!(r.segments < 3 || r.error > 0.01, "{r:?}");
+            }
+            // The whole fibre's resistance: Jeffery + Cox to the fibre's flexibility (2e-4).
+            Hydrodynamics::SlenderBody => assert!(r.error < 1e-3, "{r:?}"),
+        }
+    }
+    // The slender-body shape converges with N: each doubling at least halves the error.
+    let slender: Vec<f64> = d
+        .shapes
+        .iter()
+        .filter(|r| r.hydrodynamics == Hydrodynamics::SlenderBody)
+        .map(|r| r.error)
+        .collect();
+    println!(
+        "slender-body shape errors against N = {}: {slender:?}",
+        d.shape_reference_n
+    );
+    for w in slender.windows(2) {
+        assert!(w[1] < 0.5 * w[0], "{slender:?}");
+    }
+}
