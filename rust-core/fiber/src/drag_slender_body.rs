@@ -52,11 +52,11 @@
 //! - Translation (settling, drift): exactly Cox's cylinder, for every N.
 //! - Orbit period of a straight rigid fibre: exactly Jeffery + Cox of the whole fibre.
 //! - The rotational resistance C itself is local slender-body theory's `zeta_perp L^3 / 12`, not
-//!   the Cox spheroid's `pi eta L^3 Y^C(r_e)`, which is larger (by 24 % at r = 180: the
+//!   the Cox spheroid's `pi eta L^3 Y^C(r_e)`, which is larger (by 27 % at r = 180: the
 //!   rotation's force distribution, linear along the fibre, interacts less with itself than the
 //!   uniform one of translation, an O(1/ln 2r) effect of the non-local theory). Matching it with
 //!   a rotational resistance per segment (a couple per unit length) would also resist every
-//!   bending mode and slow the relaxation of a bent fibre by about 20 %, and matching it only for
+//!   bending mode and slow the relaxation of a bent fibre by about a fifth, and matching it only for
 //!   the rigid-body rotation needs a term that couples all segments. The period does not depend
 //!   on C (a torque-free fibre turns with Omega + lambda z x E z); C enters only under external
 //!   torques (a clamped or pinned fibre, or gravity on an asymmetric one).
