@@ -114,6 +114,7 @@ mkdir -p "$periods"
 for shape in arc straight; do
     {
         printf '[fluid]\nviscosity = 1.0\ndensity = 1000.0\n[flow]\ntype = "shear"\nshear_rate = 4.69\n'
+        printf '[physics]\nhydrodynamics = "segments"\n'   # as the case
         printf '[time]\ndt = 0.05\nend = 160.0\nwrite_interval = 0.05\n'
         printf '[[fiber]]\nsegments = 10\nlength = 1.4e-3\ndiameter = 7.8e-6\ndensity = 1380.0\nyoungs_modulus = 2e9\n'
         [ "$shape" = arc ] && printf 'curvature_radius = 0.14\nbend_plane_normal = [0.0, 0.0, 1.0]\n'
