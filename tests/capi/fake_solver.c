@@ -144,7 +144,9 @@ static void test_parameters(void) {
   CHECK(cp.auto_reynolds == 0.1 && cp.twisting == 1 && cp.gravity == 0);
   CHECK(cp.automatic_substepping == 1 && cp.substep_safety == 0.5);
   CHECK(cp.max_substeps == 10000000u && cp.regularisation == 1e-12 && cp.threads == 1u);
+  CHECK(cp.hydrodynamics == FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY);
   STATUS(fiberfoam_fiber_params_default(&fp), FIBERFOAM_OK);
+  CHECK(fp.has_initial_shape == 0 && fp.initial_curvature_radius == 0.0);
   CHECK(fp.density == 1380.0 && fp.youngs_modulus == 2e9 && fp.has_shear_modulus == 0);
   CHECK(fp.curvature_radius == 0.0 && fp.constraint == FIBERFOAM_CONSTRAINT_FREE);
   CHECK(fp.direction[0] == 1.0 && fp.direction[1] == 0.0 && fp.direction[2] == 0.0);
@@ -162,6 +164,10 @@ static void test_parameters(void) {
   STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_INVALID_PARAMETER);
   MESSAGE(NULL, "inertial_drag");
   cp.inertial_drag = FIBERFOAM_INERTIAL_DRAG_OFF;
+  cp.hydrodynamics = 5;
+  STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_INVALID_PARAMETER);
+  MESSAGE(NULL, "hydrodynamics");
+  cp.hydrodynamics = FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY;
   cp.viscosity = -1.0;
   STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_INVALID_PARAMETER);
   MESSAGE(NULL, "viscosity");
@@ -209,6 +215,7 @@ static void test_too_many_substeps(void) {
   STATUS(fiberfoam_cloud_params_default(&cp), FIBERFOAM_OK);
   cp.inertia = 0;
   cp.max_substeps = 3;
+  cp.bending = FIBERFOAM_BENDING_EXPLICIT; /* its bending limit makes 100 x a step too long */
   STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_OK);
   if (!cloud) return;
   fiberfoam_fiber_params fp = fibre(1, 1, 0, 0, 0, 0);
@@ -274,6 +281,11 @@ int main(int argc, char **argv) {
   bad.has_shear_modulus = 2;
   STATUS(fiberfoam_cloud_add_fiber(cloud, &bad, &idx), FIBERFOAM_INVALID_PARAMETER);
   MESSAGE(cloud, "fiber.has_shear_modulus");
+  bad = f0p;
+  bad.has_initial_shape = 1;
+  bad.initial_curvature_radius = -2.0;
+  STATUS(fiberfoam_cloud_add_fiber(cloud, &bad, &idx), FIBERFOAM_INVALID_PARAMETER);
+  MESSAGE(cloud, "fiber.initial_curvature_radius");
   bad = f0p;
   bad.diameter = -1.0;
   STATUS(fiberfoam_cloud_add_fiber(cloud, &bad, &idx), FIBERFOAM_INVALID_PARAMETER);
