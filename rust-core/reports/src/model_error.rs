@@ -193,34 +193,31 @@ pub fn render(d: &Data) -> (String, Vec<(String, String)>) {
     );
     for h in OPTIONS {
         let name = hydrodynamics_name(h);
-        let of = |r: &&PeriodRow| r.hydrodynamics == h;
-        plot.add(Series::new(
-            &format!("{name}: period vs Jeffery + Cox"),
-            d.periods
-                .iter()
-                .filter(of)
-                .map(|r| (r.cpu, r.error))
-                .collect(),
-            Style::LineMarkers,
-        ));
-        plot.add(Series::new(
-            &format!("{name}: period time-step error"),
-            d.periods
-                .iter()
-                .filter(of)
-                .map(|r| (r.cpu, r.step_error))
-                .collect(),
-            Style::Markers,
-        ));
-        plot.add(Series::new(
-            &format!("{name}: shape vs finest N"),
-            d.shapes
-                .iter()
-                .filter(|r| r.hydrodynamics == h)
-                .map(|r| (r.cpu, r.error))
-                .collect(),
-            Style::LineMarkers,
-        ));
+        let periods: Vec<&PeriodRow> = d.periods.iter().filter(|r| r.hydrodynamics == h).collect();
+        let series = [
+            (
+                "period vs Jeffery + Cox",
+                periods.iter().map(|r| (r.cpu, r.error)).collect::<Vec<_>>(),
+                Style::LineMarkers,
+            ),
+            (
+                "period time-step error",
+                periods.iter().map(|r| (r.cpu, r.step_error)).collect(),
+                Style::Markers,
+            ),
+            (
+                "shape vs finest N",
+                d.shapes
+                    .iter()
+                    .filter(|r| r.hydrodynamics == h)
+                    .map(|r| (r.cpu, r.error))
+                    .collect(),
+                Style::LineMarkers,
+            ),
+        ];
+        for (what, points, style) in series {
+            plot.add(Series::new(&format!("{name}: {what}"), points, style));
+        }
     }
     md.push_str("\n![model error against CPU time](error-vs-runtime-hydrodynamics.svg)\n\n");
     (
