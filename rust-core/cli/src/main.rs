@@ -1,9 +1,9 @@
 //! fiberfoam: the standalone runner of the flexible-fibre model in analytic flows.
 
+mod document;
 mod progress;
 mod run;
 mod scene;
-mod toml;
 
 use scene::{Scene, SceneError};
 use std::fs;

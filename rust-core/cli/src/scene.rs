@@ -1,6 +1,6 @@
 //! A scene: the TOML document mapped onto the core's parameters. See SCENES.md for every key.
 
-use crate::toml::{self, Document, Entry, Table, Value};
+use crate::document::{self, Entry, Lines, Table, Value};
 use fiberfoam_core::{
     AnalyticFlow, Cloud, CloudParams, Constraint, EquilibriumShape, Error, FiberSpec, InertialDrag,
     Mat3, Vec3,
@@ -19,15 +19,6 @@ impl fmt::Display for SceneError {
         match self.line {
             Some(l) => write!(f, "line {l}: {}", self.message),
             None => write!(f, "{}", self.message),
-        }
-    }
-}
-
-impl From<toml::ParseError> for SceneError {
-    fn from(e: toml::ParseError) -> Self {
-        SceneError {
-            line: Some(e.line),
-            message: e.message,
         }
     }
 }
@@ -95,6 +86,56 @@ pub struct Scene {
     key_lines: Vec<(String, usize)>,
 }
 
+// The known keys, one list per table: a key is added here and read in `from_document`.
+
+const FLUID_KEYS: &[&str] = &["viscosity", "density"];
+
+/// The keys of `[flow]` for each flow type.
+const FLOW_KEYS: &[(&str, &[&str])] = &[
+    ("uniform", &["type", "velocity"]),
+    ("shear", &["type", "shear_rate"]),
+    ("planar_extension", &["type", "rate"]),
+    ("linear", &["type", "velocity", "gradient"]),
+];
+
+const TIME_KEYS: &[&str] = &["dt", "end", "write_interval"];
+
+const PHYSICS_KEYS: &[&str] = &[
+    "inertia",
+    "inertial_drag",
+    "drag_coefficient",
+    "auto_reynolds",
+    "twisting",
+    "gravity",
+];
+
+const SUBSTEPPING_KEYS: &[&str] = &[
+    "automatic",
+    "safety",
+    "max_substeps",
+    "max_strain_per_substep",
+];
+
+const SOLVER_KEYS: &[&str] = &["regularisation", "threads"];
+
+const FIBER_KEYS: &[&str] = &[
+    "segments",
+    "length",
+    "segment_lengths",
+    "diameter",
+    "segment_diameters",
+    "density",
+    "youngs_modulus",
+    "shear_modulus",
+    "centre",
+    "direction",
+    "curvature_radius",
+    "bend_plane_normal",
+    "joint_angles",
+    "clamped",
+    "pinned",
+];
+
 const TABLES: &[&str] = &[
     "fluid",
     "flow",
@@ -105,52 +146,114 @@ const TABLES: &[&str] = &[
     "fiber",
 ];
 
+/// One table of the scene as the reader sees it.
+#[derive(Clone, Copy)]
+struct TableRef<'a> {
+    name: &'a str,
+    /// Line of its header; None when the scene leaves the table out.
+    line: Option<usize>,
+    table: &'a Table,
+}
+
+/// The table a scene leaves out.
+static EMPTY_TABLE: Table = Table {
+    entries: Vec::new(),
+};
+
+impl TableRef<'static> {
+    fn absent(name: &'static str) -> TableRef<'static> {
+        TableRef {
+            name,
+            line: None,
+            table: &EMPTY_TABLE,
+        }
+    }
+}
+
+/// The known name closest to `name` (edit distance at most a third of its length), for "did
+/// you mean" hints.
+pub fn nearest<'k>(name: &str, known: &[&'k str]) -> Option<&'k str> {
+    let distance = |a: &str, b: &str| -> usize {
+        let b: Vec<char> = b.chars().collect();
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.chars().enumerate() {
+            let mut prev = row[0];
+            row[0] = i + 1;
+            for (j, &cb) in b.iter().enumerate() {
+                let cur = row[j + 1];
+                row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
+                prev = cur;
+            }
+        }
+        row[b.len()]
+    };
+    known
+        .iter()
+        .map(|k| (distance(name, k), *k))
+        .min()
+        .filter(|&(d, k)| d > 0 && d <= name.len().max(k.len()).div_ceil(3))
+        .map(|(_, k)| k)
+}
+
 /// Reads the keys of one table, rejecting unknown ones.
 struct Reader<'a> {
-    table: &'a Table,
+    t: TableRef<'a>,
     label: String,
+    lines: &'a Lines,
 }
 
 impl<'a> Reader<'a> {
-    fn new(table: &'a Table, label: String, known: &[&str]) -> Result<Reader<'a>, SceneError> {
-        for e in &table.entries {
+    fn new(
+        t: TableRef<'a>,
+        lines: &'a Lines,
+        label: String,
+        known: &[&str],
+    ) -> Result<Reader<'a>, SceneError> {
+        for e in &t.table.entries {
             if !known.contains(&e.key.as_str()) {
+                let hint = nearest(&e.key, known)
+                    .map(|k| format!(" (did you mean '{k}'?)"))
+                    .unwrap_or_default();
                 return scene_err(
-                    Some(e.line),
+                    Some(lines.line(e.key_span.start)),
                     format!(
-                        "unknown key '{}' in {label}; the keys of {label} are: {}",
+                        "unknown key '{}' in {label}{hint}; the keys of {label} are: {}",
                         e.key,
                         known.join(", ")
                     ),
                 );
             }
         }
-        Ok(Reader { table, label })
+        Ok(Reader { t, label, lines })
     }
 
     fn entry(&self, key: &str) -> Option<&'a Entry> {
-        self.table.get(key)
+        self.t.table.get(key)
+    }
+
+    fn line_of(&self, e: &Entry) -> usize {
+        self.lines.line(e.key_span.start)
     }
 
     fn name(&self, key: &str) -> String {
-        format!("{}.{key}", self.table.name)
+        format!("{}.{key}", self.t.name)
     }
 
     fn wrong(&self, e: &Entry, allowed: &str) -> SceneError {
         SceneError {
-            line: Some(e.line),
+            line: Some(self.line_of(e)),
             message: format!(
                 "invalid '{}' = {} ({}): allowed is {allowed}",
                 self.name(&e.key),
-                e.value,
-                e.value.kind()
+                e.value.value,
+                e.value.value.kind()
             ),
         }
     }
 
     fn missing(&self, key: &str, allowed: &str) -> SceneError {
         SceneError {
-            line: (self.table.line > 0).then_some(self.table.line),
+            line: self.t.line,
             message: format!("{} needs the key '{key}' ({allowed})", self.label),
         }
     }
@@ -158,9 +261,11 @@ impl<'a> Reader<'a> {
     fn f64(&self, key: &str, allowed: &str) -> Result<Option<f64>, SceneError> {
         match self.entry(key) {
             None => Ok(None),
-            Some(e) => number(&e.value)
-                .map(Some)
-                .ok_or_else(|| self.wrong(e, allowed)),
+            Some(e) => match number(&e.value.value) {
+                Some(x) if x.is_finite() => Ok(Some(x)),
+                Some(_) => Err(self.wrong(e, NOT_FINITE)),
+                None => Err(self.wrong(e, allowed)),
+            },
         }
     }
 
@@ -172,7 +277,7 @@ impl<'a> Reader<'a> {
     fn int(&self, key: &str, allowed: &str) -> Result<Option<u64>, SceneError> {
         match self.entry(key) {
             None => Ok(None),
-            Some(e) => match e.value {
+            Some(e) => match e.value.value {
                 Value::Integer(i) if i >= 0 => Ok(Some(i as u64)),
                 _ => Err(self.wrong(e, allowed)),
             },
@@ -182,7 +287,7 @@ impl<'a> Reader<'a> {
     fn bool(&self, key: &str) -> Result<Option<bool>, SceneError> {
         match self.entry(key) {
             None => Ok(None),
-            Some(e) => match e.value {
+            Some(e) => match e.value.value {
                 Value::Bool(b) => Ok(Some(b)),
                 _ => Err(self.wrong(e, "true or false")),
             },
@@ -192,7 +297,7 @@ impl<'a> Reader<'a> {
     fn string(&self, key: &str, allowed: &str) -> Result<Option<&'a str>, SceneError> {
         match self.entry(key) {
             None => Ok(None),
-            Some(e) => match &e.value {
+            Some(e) => match &e.value.value {
                 Value::String(s) => Ok(Some(s.as_str())),
                 _ => Err(self.wrong(e, allowed)),
             },
@@ -202,13 +307,19 @@ impl<'a> Reader<'a> {
     fn numbers(&self, key: &str, allowed: &str) -> Result<Option<Vec<f64>>, SceneError> {
         match self.entry(key) {
             None => Ok(None),
-            Some(e) => match &e.value {
-                Value::Array(a) => a
-                    .iter()
-                    .map(number)
-                    .collect::<Option<Vec<f64>>>()
-                    .map(Some)
-                    .ok_or_else(|| self.wrong(e, allowed)),
+            Some(e) => match &e.value.value {
+                Value::Array(a) => {
+                    let v = a
+                        .iter()
+                        .map(|n| number(&n.value))
+                        .collect::<Option<Vec<f64>>>()
+                        .ok_or_else(|| self.wrong(e, allowed))?;
+                    if v.iter().all(|x| x.is_finite()) {
+                        Ok(Some(v))
+                    } else {
+                        Err(self.wrong(e, NOT_FINITE))
+                    }
+                }
                 _ => Err(self.wrong(e, allowed)),
             },
         }
@@ -224,13 +335,17 @@ impl<'a> Reader<'a> {
     }
 
     fn lines(&self) -> Vec<(String, usize)> {
-        self.table
+        self.t
+            .table
             .entries
             .iter()
-            .map(|e| (self.name(&e.key), e.line))
+            .map(|e| (self.name(&e.key), self.line_of(e)))
             .collect()
     }
 }
+
+/// What a scene allows in place of TOML's `nan` and `inf`.
+const NOT_FINITE: &str = "finite numbers only (nan and inf are not scene values)";
 
 fn number(v: &Value) -> Option<f64> {
     match *v {
@@ -244,60 +359,97 @@ impl Scene {
     /// Parses and maps a scene; the values are not yet checked by the core (see
     /// [`Scene::build_cloud`]).
     pub fn parse(text: &str) -> Result<Scene, SceneError> {
-        let doc = toml::parse(text)?;
-        Scene::from_document(&doc)
+        let lines = Lines::new(text);
+        let root = document::parse(text, &lines).map_err(|e| SceneError {
+            line: e.line,
+            message: e.message,
+        })?;
+        Scene::from_document(&root, &lines)
     }
 
-    fn from_document(doc: &Document) -> Result<Scene, SceneError> {
-        if let Some(e) = doc.tables[0].entries.first() {
-            return scene_err(
-                Some(e.line),
-                format!(
-                    "key '{}' outside of a table; every key belongs to one of [{}]",
-                    e.key,
-                    TABLES.join("], [")
-                ),
-            );
-        }
-        for t in &doc.tables[1..] {
-            if !TABLES.contains(&t.name.as_str()) {
-                return scene_err(
-                    Some(t.line),
-                    format!(
-                        "unknown table [{}]; the tables are [{}] and [[fiber]]",
-                        t.name,
-                        TABLES[..TABLES.len() - 1].join("], [")
-                    ),
-                );
-            }
-            if t.name == "fiber" && !t.is_array_element {
-                return scene_err(
-                    Some(t.line),
-                    "fibres are given as [[fiber]] (one such table per fibre), not [fiber]",
-                );
-            }
-            if t.name != "fiber" && t.is_array_element {
-                return scene_err(
-                    Some(t.line),
-                    format!(
-                        "[[{}]]: only fibres come as [[fiber]]; write [{}]",
-                        t.name, t.name
-                    ),
-                );
-            }
-        }
-        let empty = |name: &str| Table {
-            name: name.to_string(),
-            is_array_element: false,
-            line: 0,
-            entries: Vec::new(),
+    fn from_document(root: &Table, lines: &Lines) -> Result<Scene, SceneError> {
+        let mut tables: Vec<TableRef> = Vec::new();
+        let mut fiber_tables: Vec<TableRef> = Vec::new();
+        let is_table_array = |v: &Value| match v {
+            Value::Array(items) => items.iter().all(|n| matches!(n.value, Value::Table(_))),
+            _ => false,
         };
-        let table = |name: &str| doc.table(name).cloned().unwrap_or_else(|| empty(name));
+        for e in &root.entries {
+            let line = lines.line(e.key_span.start);
+            let Some(&name) = TABLES.iter().find(|&&t| t == e.key) else {
+                if matches!(e.value.value, Value::Table(_)) || is_table_array(&e.value.value) {
+                    let hint = nearest(&e.key, TABLES)
+                        .map(|k| format!(" (did you mean [{k}]?)"))
+                        .unwrap_or_default();
+                    return scene_err(
+                        Some(line),
+                        format!(
+                            "unknown table [{}]{hint}; the tables are [{}] and [[fiber]]",
+                            e.key,
+                            TABLES[..TABLES.len() - 1].join("], [")
+                        ),
+                    );
+                }
+                return scene_err(
+                    Some(line),
+                    format!(
+                        "key '{}' outside of a table; every key belongs to one of [{}]",
+                        e.key,
+                        TABLES.join("], [")
+                    ),
+                );
+            };
+            match &e.value.value {
+                Value::Array(items) if name == "fiber" && is_table_array(&e.value.value) => {
+                    for item in items {
+                        if let Value::Table(table) = &item.value {
+                            fiber_tables.push(TableRef {
+                                name,
+                                line: Some(lines.line(item.span.start)),
+                                table,
+                            });
+                        }
+                    }
+                }
+                Value::Table(_) if name == "fiber" => {
+                    return scene_err(
+                        Some(line),
+                        "fibres are given as [[fiber]] (one such table per fibre), not [fiber]",
+                    );
+                }
+                Value::Table(table) => tables.push(TableRef {
+                    name,
+                    line: Some(line),
+                    table,
+                }),
+                v if is_table_array(v) => {
+                    return scene_err(
+                        Some(line),
+                        format!("[[{name}]]: only fibres come as [[fiber]]; write [{name}]"),
+                    );
+                }
+                v => {
+                    return scene_err(
+                        Some(line),
+                        format!(
+                            "invalid '{name}' = {v} ({}): [{name}] is a table of keys",
+                            v.kind()
+                        ),
+                    );
+                }
+            }
+        }
+        let table = |name: &'static str| {
+            tables
+                .iter()
+                .copied()
+                .find(|t| t.name == name)
+                .unwrap_or(TableRef::absent(name))
+        };
         let mut params = CloudParams::default();
         let mut key_lines = Vec::new();
 
-        let fluid_t = table("fluid");
-        let fluid = Reader::new(&fluid_t, "[fluid]".into(), &["viscosity", "density"])?;
+        let fluid = Reader::new(table("fluid"), lines, "[fluid]".into(), FLUID_KEYS)?;
         if let Some(v) = fluid.f64("viscosity", "a number > 0 (dynamic viscosity, Pa s)")? {
             params.fluid.viscosity = v;
         }
@@ -306,19 +458,7 @@ impl Scene {
         }
         key_lines.extend(fluid.lines());
 
-        let physics_t = table("physics");
-        let physics = Reader::new(
-            &physics_t,
-            "[physics]".into(),
-            &[
-                "inertia",
-                "inertial_drag",
-                "drag_coefficient",
-                "auto_reynolds",
-                "twisting",
-                "gravity",
-            ],
-        )?;
+        let physics = Reader::new(table("physics"), lines, "[physics]".into(), PHYSICS_KEYS)?;
         if let Some(b) = physics.bool("inertia")? {
             params.physics.inertia = b;
         }
@@ -348,16 +488,11 @@ impl Scene {
         }
         key_lines.extend(physics.lines());
 
-        let sub_t = table("substepping");
         let sub = Reader::new(
-            &sub_t,
+            table("substepping"),
+            lines,
             "[substepping]".into(),
-            &[
-                "automatic",
-                "safety",
-                "max_substeps",
-                "max_strain_per_substep",
-            ],
+            SUBSTEPPING_KEYS,
         )?;
         if let Some(b) = sub.bool("automatic")? {
             params.substepping.automatic = b;
@@ -375,8 +510,7 @@ impl Scene {
         }
         key_lines.extend(sub.lines());
 
-        let solver_t = table("solver");
-        let solver = Reader::new(&solver_t, "[solver]".into(), &["regularisation", "threads"])?;
+        let solver = Reader::new(table("solver"), lines, "[solver]".into(), SOLVER_KEYS)?;
         if let Some(v) = solver.f64("regularisation", "a number in [0, 1e-3)")? {
             params.regularisation = v;
         }
@@ -393,13 +527,13 @@ impl Scene {
             )
         }));
 
-        let flow = Scene::flow(&table("flow"))?;
-        let time = Scene::time(doc.table("time"))?;
+        let flow = Scene::flow(table("flow"), lines)?;
+        let time = Scene::time(table("time"), lines)?;
 
-        let fibers: Vec<FiberEntry> = doc
-            .array("fiber")
+        let fibers: Vec<FiberEntry> = fiber_tables
+            .into_iter()
             .enumerate()
-            .map(|(i, t)| Scene::fiber(i, t))
+            .map(|(i, t)| Scene::fiber(i, t, lines))
             .collect::<Result<_, _>>()?;
         if fibers.is_empty() {
             return scene_err(None, "the scene has no fibre: add a [[fiber]] table");
@@ -413,28 +547,33 @@ impl Scene {
         })
     }
 
-    fn flow(t: &Table) -> Result<AnalyticFlow, SceneError> {
+    fn flow(t: TableRef, lines: &Lines) -> Result<AnalyticFlow, SceneError> {
         let types = "one of \"uniform\", \"shear\", \"planar_extension\", \"linear\"";
-        if t.line == 0 {
+        if t.line.is_none() {
             // No [flow] table: the fluid is at rest.
             return Ok(AnalyticFlow::Uniform {
                 velocity: Vec3::zeros(),
             });
         }
-        let all = ["type", "velocity", "shear_rate", "rate", "gradient"];
-        let r = Reader::new(t, "[flow]".into(), &all)?;
+        let all: Vec<&str> = FLOW_KEYS
+            .iter()
+            .flat_map(|(_, k)| k.iter().copied())
+            .collect();
+        let mut all_unique: Vec<&str> = Vec::new();
+        for k in all {
+            if !all_unique.contains(&k) {
+                all_unique.push(k);
+            }
+        }
+        let r = Reader::new(t, lines, "[flow]".into(), &all_unique)?;
         let kind = r
             .string("type", types)?
             .ok_or_else(|| r.missing("type", types))?;
-        let keys: &[&str] = match kind {
-            "uniform" => &["type", "velocity"],
-            "shear" => &["type", "shear_rate"],
-            "planar_extension" => &["type", "rate"],
-            "linear" => &["type", "velocity", "gradient"],
-            _ => return Err(r.wrong(r.entry("type").expect("present"), types)),
+        let Some(&(_, keys)) = FLOW_KEYS.iter().find(|(k, _)| *k == kind) else {
+            return Err(r.wrong(r.entry("type").expect("present"), types));
         };
         let label = format!("[flow] of type \"{kind}\"");
-        let r = Reader::new(t, label, keys)?;
+        let r = Reader::new(t, lines, label, keys)?;
         Ok(match kind {
             "uniform" => AnalyticFlow::Uniform {
                 velocity: r
@@ -463,20 +602,20 @@ impl Scene {
         })
     }
 
-    fn time(t: Option<&Table>) -> Result<TimeControl, SceneError> {
-        let Some(t) = t else {
+    fn time(t: TableRef, lines: &Lines) -> Result<TimeControl, SceneError> {
+        if t.line.is_none() {
             return scene_err(
                 None,
                 "the scene has no [time] table: it needs at least 'dt' and 'end' (s)",
             );
         };
-        let r = Reader::new(t, "[time]".into(), &["dt", "end", "write_interval"])?;
+        let r = Reader::new(t, lines, "[time]".into(), TIME_KEYS)?;
         let positive = |key: &str, v: f64| -> Result<f64, SceneError> {
             if v > 0.0 {
                 Ok(v)
             } else {
                 scene_err(
-                    r.entry(key).map(|e| e.line),
+                    r.entry(key).map(|e| r.line_of(e)),
                     format!("invalid 'time.{key}' = {v:?}: allowed is a number > 0 (s)"),
                 )
             }
@@ -490,7 +629,7 @@ impl Scene {
         let writes = (end / write_interval).ceil();
         if writes > 1e7 {
             return scene_err(
-                r.entry("write_interval").map(|e| e.line),
+                r.entry("write_interval").map(|e| r.line_of(e)),
                 format!(
                     "invalid 'time.write_interval' = {write_interval:?}: {writes:e} writes up to \
                      time.end = {end:?} s; allowed is at most 1e7 writes"
@@ -504,29 +643,10 @@ impl Scene {
         })
     }
 
-    fn fiber(index: usize, t: &Table) -> Result<FiberEntry, SceneError> {
-        let label = format!("[[fiber]] {index} (line {})", t.line);
-        let r = Reader::new(
-            t,
-            label,
-            &[
-                "segments",
-                "length",
-                "segment_lengths",
-                "diameter",
-                "segment_diameters",
-                "density",
-                "youngs_modulus",
-                "shear_modulus",
-                "centre",
-                "direction",
-                "curvature_radius",
-                "bend_plane_normal",
-                "joint_angles",
-                "clamped",
-                "pinned",
-            ],
-        )?;
+    fn fiber(index: usize, t: TableRef, lines: &Lines) -> Result<FiberEntry, SceneError> {
+        let header = t.line.unwrap_or(0);
+        let label = format!("[[fiber]] {index} (line {header})");
+        let r = Reader::new(t, lines, label, FIBER_KEYS)?;
         let seg_allowed = "an integer >= 1";
         let segments = r
             .int("segments", seg_allowed)?
@@ -542,7 +662,7 @@ impl Scene {
             }
             (Some(_), Some(_)) => {
                 return scene_err(
-                    r.entry("segment_lengths").map(|e| e.line),
+                    r.entry("segment_lengths").map(|e| r.line_of(e)),
                     format!(
                         "{}: give either 'length' or 'segment_lengths', not both",
                         r.label
@@ -559,7 +679,7 @@ impl Scene {
             }
             (Some(_), Some(_)) => {
                 return scene_err(
-                    r.entry("segment_diameters").map(|e| e.line),
+                    r.entry("segment_diameters").map(|e| r.line_of(e)),
                     format!(
                         "{}: give either 'diameter' or 'segment_diameters', not both",
                         r.label
@@ -587,7 +707,7 @@ impl Scene {
         let radius = r.f64("curvature_radius", "a number > 0, m")?;
         let angles = match r.entry("joint_angles") {
             None => None,
-            Some(e) => Some(joint_angles(&e.value).ok_or_else(|| {
+            Some(e) => Some(joint_angles(&e.value.value).ok_or_else(|| {
                 r.wrong(
                     e,
                     "[[twist, bend], ...] or a flat [twist0, bend0, twist1, bend1, ...] of \
@@ -601,7 +721,7 @@ impl Scene {
             (None, Some(a)) => EquilibriumShape::JointAngles(a),
             (Some(_), Some(_)) => {
                 return scene_err(
-                    r.entry("joint_angles").map(|e| e.line),
+                    r.entry("joint_angles").map(|e| r.line_of(e)),
                     format!(
                         "{}: give either 'curvature_radius' or 'joint_angles', not both",
                         r.label
@@ -624,14 +744,14 @@ impl Scene {
             }
             (Some(_), Some(_)) => {
                 return scene_err(
-                    r.entry("pinned").map(|e| e.line),
+                    r.entry("pinned").map(|e| r.line_of(e)),
                     format!("{}: give either 'clamped' or 'pinned', not both", r.label),
                 );
             }
         };
         Ok(FiberEntry {
             spec,
-            line: t.line,
+            line: header,
             key_lines: r.lines(),
         })
     }
@@ -683,12 +803,12 @@ fn joint_angles(v: &Value) -> Option<Vec<(f64, f64)>> {
     let Value::Array(items) = v else {
         return None;
     };
-    if items.iter().all(|i| matches!(i, Value::Array(_))) {
+    if items.iter().all(|i| matches!(i.value, Value::Array(_))) {
         items
             .iter()
-            .map(|p| match p {
+            .map(|p| match &p.value {
                 Value::Array(pair) if pair.len() == 2 => {
-                    Some((number(&pair[0])?, number(&pair[1])?))
+                    Some((number(&pair[0].value)?, number(&pair[1].value)?))
                 }
                 _ => None,
             })
@@ -697,7 +817,7 @@ fn joint_angles(v: &Value) -> Option<Vec<(f64, f64)>> {
         if items.len() % 2 != 0 {
             return None;
         }
-        let flat: Option<Vec<f64>> = items.iter().map(number).collect();
+        let flat: Option<Vec<f64>> = items.iter().map(|n| number(&n.value)).collect();
         let flat = flat?;
         Some(flat.chunks(2).map(|c| (c[0], c[1])).collect())
     }
@@ -824,6 +944,27 @@ clamped = 1
     }
 
     #[test]
+    fn toml_forms_map_onto_the_same_scene() {
+        let dotted = "fluid.viscosity = 0.5\n\"time\" = { dt = 0.01, end = 2 }\n\
+                      [flow]\ntype = 'shear'\nshear_rate = 4.69\n\
+                      [[fiber]]\nsegments = 0xA\nlength = 1.4e-3\ndiameter = 7.8e-6\n";
+        let s = Scene::parse(dotted).unwrap();
+        assert_eq!(s.params.fluid.viscosity, 0.5);
+        assert_eq!(s.time.end, 2.0);
+        assert_eq!(s.fibers[0].spec.segments, 10);
+        assert_eq!(s.fibers[0].line, 6);
+    }
+
+    #[test]
+    fn near_misses_are_suggested() {
+        let e = error(&MINIMAL.replace("segments = 10", "segmnets = 10"));
+        assert!(e.message.contains("did you mean 'segments'"), "{e}");
+        let e = error(&MINIMAL.replace("[time]", "[tiem]"));
+        assert!(e.message.contains("did you mean [time]"), "{e}");
+        assert_eq!(nearest("colour", FIBER_KEYS), None);
+    }
+
+    #[test]
     fn flat_joint_angles() {
         let text = MINIMAL.replace(
             "segments = 10",
@@ -839,7 +980,10 @@ clamped = 1
     fn error(text: &str) -> SceneError {
         match Scene::parse(text) {
             Err(e) => e,
-            Ok(s) => s.build_cloud().err().expect("the scene was accepted"),
+            Ok(s) => s
+                .build_cloud()
+                .err()
+                .unwrap_or_else(|| panic!("the scene was accepted:\n{text}")),
         }
     }
 
