@@ -1,59 +1,70 @@
 //! fiberfoam: the standalone runner of the flexible-fibre model in analytic flows.
 
 mod document;
+mod output_dir;
 mod progress;
 mod run;
 mod scene;
 
+use clap::{Parser, Subcommand};
+use output_dir::{OutputDir, Refused};
 use scene::{Scene, SceneError};
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-const HELP: &str = "\
-fiberfoam: flexible fibres (chains of rigid segments) in an analytic flow
+/// fiberfoam: flexible fibres (chains of rigid segments) in an analytic flow.
+///
+/// The scene keys (SI units, defaults) are documented in SCENES.md.
+#[derive(Parser, Debug)]
+#[command(
+    name = "fiberfoam",
+    version,
+    after_help = "Exit status: 0 ok, 1 the run failed, 2 bad input or usage."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
 
-Usage:
-  fiberfoam run SCENE.toml --out DIR   run a scene
-  fiberfoam check SCENE.toml           validate a scene, print the time-step limits
-  fiberfoam --help | --version
-
-Run 'fiberfoam run --help' or 'fiberfoam check --help' for details. The scene keys (SI
-units, defaults) are documented in SCENES.md.
-
-Exit status: 0 ok, 1 the run failed, 2 bad input or usage.
-";
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Run a scene from t = 0 to [time] end and write its output into DIR.
+    #[command(after_help = RUN_HELP)]
+    Run {
+        /// The scene file (TOML).
+        scene: PathBuf,
+        /// The output directory: new, empty, or one an earlier `fiberfoam run` wrote.
+        #[arg(short, long, value_name = "DIR")]
+        out: PathBuf,
+        /// Replace the output of an earlier run in DIR (only the files that run listed).
+        #[arg(long)]
+        force: bool,
+    },
+    /// Validate a scene and print each fibre's time-step limits; writes nothing.
+    #[command(after_help = "Exit status: 0 valid, 2 bad scene or usage.")]
+    Check {
+        /// The scene file (TOML).
+        scene: PathBuf,
+    },
+}
 
 const RUN_HELP: &str = "\
-Usage: fiberfoam run SCENE.toml --out DIR
-
-Runs the scene from t = 0 to [time] end and writes into DIR (created if missing):
+Writes into DIR (created if missing):
   DIR/fibers.csv             one row per fibre at t = 0 and every write interval
   DIR/fibers_<k>.vtp         the fibres as polylines (VTK PolyData), one file per write
   DIR/fibers.vtp.series      the index ParaView opens as one time series
-  DIR/summary.txt            steps, sub-steps, wall time, segment-steps per second
+  DIR/summary.txt            steps, sub-steps, wall time, segment-steps per second, status
   DIR/scene.toml             a copy of the scene
-A previous run's series in DIR is replaced. The summary is also printed on stdout; a
-progress bar is drawn on stderr when stderr is a terminal.
+  DIR/.fiberfoam-run         the list of the files above (what --force may replace)
+DIR must be new, empty, or the output of an earlier run (then --force replaces it). The
+files are written under temporary names and renamed when the run ends: a run that fails
+leaves an earlier run's files as they were, and its summary says that it failed. The
+summary is also printed on stdout; a progress bar is drawn on stderr when stderr is a
+terminal.
 
 Exit status: 0 ok; 1 the run failed (the files written up to the failure stay valid);
-2 bad scene or usage.
-";
-
-const CHECK_HELP: &str = "\
-Usage: fiberfoam check SCENE.toml
-
-Parses the scene, checks every value as 'run' does, and prints for each fibre its
-time-step limits and the sub-steps each requested step will take. Writes nothing.
-
-Exit status: 0 valid, 2 bad scene or usage.
-";
-
-fn usage_error(message: &str) -> ExitCode {
-    eprintln!("fiberfoam: error: {message}");
-    eprintln!("Run 'fiberfoam --help' for usage.");
-    ExitCode::from(2)
-}
+2 bad scene, bad output directory or usage.";
 
 fn error(message: &str, code: u8) -> ExitCode {
     eprintln!("fiberfoam: error: {message}");
@@ -75,121 +86,78 @@ fn load(path: &Path) -> Result<(String, Scene), ExitCode> {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match args.first().map(String::as_str) {
-        None => usage_error("no command given"),
-        Some("-h" | "--help" | "help") => {
-            print!("{HELP}");
-            ExitCode::SUCCESS
-        }
-        Some("-V" | "--version") => {
-            println!("fiberfoam {}", env!("CARGO_PKG_VERSION"));
-            ExitCode::SUCCESS
-        }
-        Some("run") => cmd_run(&args[1..]),
-        Some("check") => cmd_check(&args[1..]),
-        Some(other) => usage_error(&format!(
-            "unknown command '{other}'; the commands are 'run' and 'check'"
-        )),
+    match Cli::parse().command {
+        Command::Run { scene, out, force } => cmd_run(&scene, &out, force),
+        Command::Check { scene } => cmd_check(&scene),
     }
 }
 
-fn cmd_run(args: &[String]) -> ExitCode {
-    let mut scene_path: Option<PathBuf> = None;
-    let mut out: Option<PathBuf> = None;
-    let mut i = 0;
-    while i < args.len() {
-        let a = args[i].as_str();
-        match a {
-            "-h" | "--help" => {
-                print!("{RUN_HELP}");
-                return ExitCode::SUCCESS;
-            }
-            "-o" | "--out" => {
-                let Some(dir) = args.get(i + 1) else {
-                    return usage_error("--out needs a directory");
-                };
-                out = Some(PathBuf::from(dir));
-                i += 1;
-            }
-            _ if a.starts_with("--out=") => out = Some(PathBuf::from(&a["--out=".len()..])),
-            _ if a.starts_with('-') && a.len() > 1 => {
-                return usage_error(&format!(
-                    "unknown option '{a}' for 'run'; the options are --out DIR and --help"
-                ));
-            }
-            _ if scene_path.is_none() => scene_path = Some(PathBuf::from(a)),
-            _ => return usage_error(&format!("'run' takes one scene file; '{a}' is extra")),
-        }
-        i += 1;
-    }
-    let Some(scene_path) = scene_path else {
-        return usage_error("'run' needs a scene file: fiberfoam run SCENE.toml --out DIR");
-    };
-    let Some(out) = out else {
-        return usage_error("'run' needs an output directory: --out DIR");
-    };
-    let (text, scene) = match load(&scene_path) {
-        Ok(s) => s,
-        Err(code) => return code,
-    };
-    let (stats, result) = run::run(
-        &scene,
-        &scene_path,
-        &text,
-        &out,
-        progress::stderr_is_terminal(),
-    );
-    if let Err(run::RunError::Scene(e)) = &result {
-        return scene_error(&scene_path, e);
-    }
-    let summary = run::summary(&scene, &scene_path, &out, &stats, &result);
-    print!("{summary}");
-    let summary_path = run::summary_path(&out);
-    let written = if out.is_dir() {
-        fs::write(&summary_path, &summary)
-    } else {
-        Ok(())
-    };
-    match result {
-        Ok(()) => match written {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => error(&format!("writing {}: {e}", summary_path.display()), 1),
-        },
-        Err(run::RunError::Failed(m)) => error(&m, 1),
-        Err(run::RunError::Scene(e)) => scene_error(&scene_path, &e),
-    }
-}
-
-fn cmd_check(args: &[String]) -> ExitCode {
-    let mut scene_path: Option<PathBuf> = None;
-    for a in args {
-        match a.as_str() {
-            "-h" | "--help" => {
-                print!("{CHECK_HELP}");
-                return ExitCode::SUCCESS;
-            }
-            _ if a.starts_with('-') && a.len() > 1 => {
-                return usage_error(&format!(
-                    "unknown option '{a}' for 'check'; the only option is --help"
-                ));
-            }
-            _ if scene_path.is_none() => scene_path = Some(PathBuf::from(a)),
-            _ => return usage_error(&format!("'check' takes one scene file; '{a}' is extra")),
-        }
-    }
-    let Some(scene_path) = scene_path else {
-        return usage_error("'check' needs a scene file: fiberfoam check SCENE.toml");
-    };
-    let (_, scene) = match load(&scene_path) {
+fn cmd_run(scene_path: &Path, out: &Path, force: bool) -> ExitCode {
+    let (text, scene) = match load(scene_path) {
         Ok(s) => s,
         Err(code) => return code,
     };
     let cloud = match scene.build_cloud() {
         Ok(c) => c,
-        Err(e) => return scene_error(&scene_path, &e),
+        Err(e) => return scene_error(scene_path, &e),
     };
-    print!("{}", check_report(&scene_path, &scene, &cloud));
+    let output = match OutputDir::prepare(out, force) {
+        Ok(o) => o,
+        Err(Refused(m)) => return error(&m, 2),
+    };
+    let (stats, result) = run::run(
+        &scene,
+        cloud,
+        &text,
+        output.staging(),
+        out,
+        progress::stderr_is_terminal(),
+    );
+    let mut summary = run::summary(&scene, scene_path, out, &stats, &result);
+    if result.is_err() && output.keeps_earlier_on_failure() {
+        summary.push_str(&format!(
+            "earlier output:     unchanged in {}; this run's output up to the failure is in {}\n",
+            out.display(),
+            output.staging().display()
+        ));
+    }
+    print!("{summary}");
+    let finished = output.finish(result.is_ok(), &summary);
+    match (result, finished) {
+        (Ok(()), Ok(_)) => ExitCode::SUCCESS,
+        (Ok(()), Err(e)) => error(&format!("moving the output into {}: {e}", out.display()), 1),
+        (Err(run::RunError::Failed(m)), Ok(place)) => {
+            let m = if place == out {
+                m
+            } else {
+                format!(
+                    "{m}; the earlier run's files in {} are unchanged, this run's output is in {}",
+                    out.display(),
+                    place.display()
+                )
+            };
+            error(&m, 1)
+        }
+        (Err(run::RunError::Failed(m)), Err(e)) => error(
+            &format!(
+                "{m}; moving the output into {} failed too: {e}",
+                out.display()
+            ),
+            1,
+        ),
+    }
+}
+
+fn cmd_check(scene_path: &Path) -> ExitCode {
+    let (_, scene) = match load(scene_path) {
+        Ok(s) => s,
+        Err(code) => return code,
+    };
+    let cloud = match scene.build_cloud() {
+        Ok(c) => c,
+        Err(e) => return scene_error(scene_path, &e),
+    };
+    print!("{}", check_report(scene_path, &scene, &cloud));
     ExitCode::SUCCESS
 }
 

@@ -1,13 +1,13 @@
 //! `fiberfoam run`: the time loop, the writes and the summary.
 
 use crate::progress::Progress;
-use crate::scene::{Scene, SceneError};
+use crate::scene::Scene;
 use fiberfoam_core::Cloud;
-use fiberfoam_output::{read_series, write_vtk, CsvWriter};
+use fiberfoam_output::{write_vtk, CsvWriter};
 use std::fmt::Write as _;
 use std::fs;
 use std::io;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 /// The VTK series name in the output directory.
@@ -16,8 +16,6 @@ pub const VTK_NAME: &str = "fibers";
 /// Why a run stopped.
 #[derive(Debug)]
 pub enum RunError {
-    /// The scene is invalid (exit status 2).
-    Scene(SceneError),
     /// The run failed: a core error during a step, or an output error (exit status 1).
     Failed(String),
 }
@@ -60,32 +58,14 @@ impl Writer<'_> {
     }
 }
 
-/// Removes the `.vtp` files that an earlier run's series in `out` names: a new run starts its
-/// series at t = 0 and would otherwise leave files of a longer earlier run behind.
-fn remove_previous_series(out: &Path) -> io::Result<()> {
-    let series = out.join(format!("{VTK_NAME}.vtp.series"));
-    for e in read_series(&series)? {
-        let name = Path::new(&e.name);
-        // Only plain file names in the directory itself.
-        if name.components().count() == 1 && e.name.ends_with(".vtp") {
-            match fs::remove_file(out.join(name)) {
-                Err(err) if err.kind() != io::ErrorKind::NotFound => return Err(err),
-                _ => {}
-            }
-        }
-    }
-    match fs::remove_file(&series) {
-        Err(err) if err.kind() != io::ErrorKind::NotFound => Err(err),
-        _ => Ok(()),
-    }
-}
-
-/// Runs `scene` and writes into `out`. Returns the counters, also of a failed run (with the
+/// Runs `scene` from its `cloud` and writes into `dir` (the staging directory; `out` is where
+/// the files will be, for messages). Returns the counters, also of a failed run (with the
 /// error).
 pub fn run(
     scene: &Scene,
-    scene_path: &Path,
+    cloud: Cloud,
     scene_text: &str,
+    dir: &Path,
     out: &Path,
     show_progress: bool,
 ) -> (Stats, Result<(), RunError>) {
@@ -93,8 +73,9 @@ pub fn run(
     let wall = Instant::now();
     let result = run_inner(
         scene,
-        scene_path,
+        cloud,
         scene_text,
+        dir,
         out,
         show_progress,
         &mut stats,
@@ -105,25 +86,21 @@ pub fn run(
 
 fn run_inner(
     scene: &Scene,
-    scene_path: &Path,
+    mut cloud: Cloud,
     scene_text: &str,
+    dir: &Path,
     out: &Path,
     show_progress: bool,
     stats: &mut Stats,
 ) -> Result<(), RunError> {
-    let mut cloud = scene.build_cloud().map_err(RunError::Scene)?;
     let io_err = |what: &str, p: &Path, e: io::Error| {
         RunError::Failed(format!("{what} {}: {e}", p.display()))
     };
-    fs::create_dir_all(out).map_err(|e| io_err("creating", out, e))?;
-    remove_previous_series(out).map_err(|e| io_err("clearing the old series in", out, e))?;
-    let copy = out.join("scene.toml");
-    if fs::canonicalize(&copy).ok() != fs::canonicalize(scene_path).ok() {
-        fs::write(&copy, scene_text).map_err(|e| io_err("writing", &copy, e))?;
-    }
-    let csv_path = out.join("fibers.csv");
+    let copy = dir.join("scene.toml");
+    fs::write(&copy, scene_text).map_err(|e| io_err("writing", &copy, e))?;
+    let csv_path = dir.join("fibers.csv");
     let csv = CsvWriter::create(&csv_path).map_err(|e| io_err("creating", &csv_path, e))?;
-    let mut writer = Writer { out, csv };
+    let mut writer = Writer { out: dir, csv };
     writer.write(&cloud, 0.0, stats)?;
 
     // Segments per fibre, when all fibres have the same count (the common case): then the
@@ -259,14 +236,9 @@ pub fn summary(
         Ok(()) => {
             let _ = writeln!(s, "status:             ok");
         }
-        Err(RunError::Failed(m)) | Err(RunError::Scene(SceneError { message: m, .. })) => {
+        Err(RunError::Failed(m)) => {
             let _ = writeln!(s, "status:             failed: {m}");
         }
     }
     s
-}
-
-/// Where the summary goes.
-pub fn summary_path(out: &Path) -> PathBuf {
-    out.join("summary.txt")
 }

@@ -62,30 +62,32 @@ fn help_and_usage_errors() {
     let scene = dir.join("s.toml");
     fs::write(&scene, GOOD).unwrap();
     let s = scene.to_str().unwrap();
+    // clap's errors: "error: ..." and a usage line, exit status 2.
     let cases: &[(&[&str], &str)] = &[
-        (&[], "no command"),
-        (&["fly"], "unknown command 'fly'"),
-        (&["run"], "needs a scene file"),
-        (&["run", s], "--out DIR"),
-        (&["run", s, "--out"], "--out needs a directory"),
+        (&[], "Usage: fiberfoam <COMMAND>"),
+        (&["fly"], "unrecognized subcommand 'fly'"),
+        (&["run"], "<SCENE>"),
+        (&["run", s], "--out <DIR>"),
+        (
+            &["run", s, "--out"],
+            "a value is required for '--out <DIR>'",
+        ),
         (
             &["run", s, "--fast", "--out", "x"],
-            "unknown option '--fast'",
+            "unexpected argument '--fast'",
         ),
-        (&["run", s, s, "--out", "x"], "is extra"),
-        (&["check"], "needs a scene file"),
-        (
-            &["check", "/nonexistent/scene.toml"],
-            "cannot read /nonexistent/scene.toml",
-        ),
+        (&["run", s, s, "--out", "x"], "unexpected argument"),
+        (&["check"], "<SCENE>"),
     ];
     for (args, what) in cases {
         let o = run(args);
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         let err = text(&o.stderr);
-        assert!(err.starts_with("fiberfoam: error: "), "{args:?}: {err}");
         assert!(err.contains(what), "{args:?}: {err}");
     }
+    let o = run(&["check", "/nonexistent/scene.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).starts_with("fiberfoam: error: cannot read /nonexistent/scene.toml"));
 }
 
 /// Each bad scene: `check` and `run` exit 2, name the file, the line and the key, and `run`
@@ -222,14 +224,25 @@ fn a_good_scene_writes_every_write_time_exactly() {
     assert_eq!(text(&o.stdout), summary);
     assert_eq!(fs::read_to_string(out.join("scene.toml")).unwrap(), GOOD);
 
-    // A second, shorter run into the same directory replaces the series and its files.
+    // A second, shorter run into the same directory needs --force, then replaces the series
+    // and its files.
     fs::write(&scene, GOOD.replace("end = 0.5", "end = 0.2")).unwrap();
-    let o = run(&[
+    let mut args = vec![
         "run",
         scene.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
-    ]);
+    ];
+    let o = run(&args);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("add --force"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert_eq!(series_times(&out.join("fibers.vtp.series")).len(), 6);
+    args.push("--force");
+    let o = run(&args);
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert_eq!(series_times(&out.join("fibers.vtp.series")).len(), 3);
     assert_eq!(csv_rows(&out.join("fibers.csv")).len(), 2 * 3);

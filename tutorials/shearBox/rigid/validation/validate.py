@@ -145,7 +145,8 @@ def run_standalone(scene, out):
     cli = os.environ.get("FIBERFOAM_CLI")
     command = shlex.split(cli) if cli else \
         ["cargo", "run", "--release", "--quiet", "-p", "fiberfoam-cli", "--"]
-    command += ["run", scene, "--out", out]
+    # The directory is this script's own: an earlier validation's output is replaced.
+    command += ["run", scene, "--out", out, "--force"]
     print(f"standalone: {' '.join(command)}", flush=True)
     result = subprocess.run(command, cwd=root, capture_output=True, text=True)
     with open(os.path.join(os.path.dirname(out), "log.standalone"), "w") as f:
