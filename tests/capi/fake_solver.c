@@ -119,7 +119,7 @@ static void test_version_and_descriptions(void) {
            FIBERFOAM_VERSION_MINOR, FIBERFOAM_VERSION_PATCH);
   CHECK(fiberfoam_version() != NULL);
   CHECK(strcmp(fiberfoam_version(), expected) == 0);
-  for (int code = FIBERFOAM_OK; code <= FIBERFOAM_INVALID_UTF8; ++code) {
+  for (int code = FIBERFOAM_OK; code <= FIBERFOAM_OUT_OF_MEMORY; ++code) {
     const char *d = fiberfoam_status_description(code);
     CHECK(d != NULL && d[0] != '\0' && strcmp(d, "unknown status code") != 0);
   }

@@ -54,7 +54,8 @@ typedef enum fiberfoam_status {
   FIBERFOAM_BUFFER_LENGTH = 3,
   // A fibre index that does not exist.
   FIBERFOAM_FIBER_INDEX = 4,
-  // A non-finite input value, or a step that became non-finite or unstable.
+  // A non-finite input value, or a step that became non-finite, unstable or ran away (a
+  // segment beyond 1e100 m).
   FIBERFOAM_NON_FINITE = 5,
   // A step needs more sub-steps than the configured maximum.
   FIBERFOAM_TOO_MANY_SUBSTEPS = 6,
@@ -64,6 +65,9 @@ typedef enum fiberfoam_status {
   FIBERFOAM_PANIC = 8,
   // A string argument is not valid UTF-8.
   FIBERFOAM_INVALID_UTF8 = 9,
+  // Memory could not be reserved (a fibre or cloud too large for the machine); nothing
+  // changed.
+  FIBERFOAM_OUT_OF_MEMORY = 10,
 } fiberfoam_status;
 
 // A cloud of fibres in one fluid. Opaque: created by `fiberfoam_cloud_new`, owned by the

@@ -21,7 +21,8 @@ pub enum fiberfoam_status {
     FIBERFOAM_BUFFER_LENGTH = 3,
     /// A fibre index that does not exist.
     FIBERFOAM_FIBER_INDEX = 4,
-    /// A non-finite input value, or a step that became non-finite or unstable.
+    /// A non-finite input value, or a step that became non-finite, unstable or ran away (a
+    /// segment beyond 1e100 m).
     FIBERFOAM_NON_FINITE = 5,
     /// A step needs more sub-steps than the configured maximum.
     FIBERFOAM_TOO_MANY_SUBSTEPS = 6,
@@ -31,6 +32,9 @@ pub enum fiberfoam_status {
     FIBERFOAM_PANIC = 8,
     /// A string argument is not valid UTF-8.
     FIBERFOAM_INVALID_UTF8 = 9,
+    /// Memory could not be reserved (a fibre or cloud too large for the machine); nothing
+    /// changed.
+    FIBERFOAM_OUT_OF_MEMORY = 10,
 }
 
 use fiberfoam_status::*;
@@ -79,7 +83,8 @@ impl From<fiberfoam_core::Error> for Failure {
             E::InvalidParameter { .. } => FIBERFOAM_INVALID_PARAMETER,
             E::BufferLength { .. } => FIBERFOAM_BUFFER_LENGTH,
             E::FiberIndex { .. } => FIBERFOAM_FIBER_INDEX,
-            E::NonFinite { .. } | E::Unstable { .. } => FIBERFOAM_NON_FINITE,
+            E::NonFinite { .. } | E::Unstable { .. } | E::Runaway { .. } => FIBERFOAM_NON_FINITE,
+            E::OutOfMemory { .. } => FIBERFOAM_OUT_OF_MEMORY,
             E::TooManySubsteps { .. } => FIBERFOAM_TOO_MANY_SUBSTEPS,
         };
         Failure::new(status, e.to_string())
@@ -200,11 +205,12 @@ pub extern "C" fn fiberfoam_status_description(status: c_int) -> *const c_char {
         2 => c"a parameter is out of its allowed range",
         3 => c"a buffer has the wrong length",
         4 => c"no fibre with this index",
-        5 => c"a value is not finite, or a step became non-finite or unstable",
+        5 => c"a value is not finite, or a step became non-finite, unstable or ran away",
         6 => c"a step needs more sub-steps than max_substeps allows",
         7 => c"reading or writing a file failed",
         8 => c"internal error (a panic was caught at the C boundary)",
         9 => c"a string argument is not valid UTF-8",
+        10 => c"memory could not be reserved (a fibre or cloud too large); nothing changed",
         _ => c"unknown status code",
     };
     text.as_ptr()

@@ -956,7 +956,7 @@ fn write_vtk_files_and_string_errors() {
 #[test]
 fn status_descriptions_and_version() {
     let mut seen = std::collections::HashSet::new();
-    for code in 0..=9 {
+    for code in 0..=10 {
         let d = unsafe { CStr::from_ptr(fiberfoam_status_description(code)) };
         let d = d.to_str().unwrap();
         assert!(!d.is_empty() && d != "unknown status code", "code {code}");
@@ -967,7 +967,8 @@ fn status_descriptions_and_version() {
     }
     assert_eq!(FIBERFOAM_PANIC as i32, 8);
     assert_eq!(FIBERFOAM_INVALID_UTF8 as i32, 9);
-    for code in [-1, 10, 1000] {
+    assert_eq!(FIBERFOAM_OUT_OF_MEMORY as i32, 10);
+    for code in [-1, 11, 1000] {
         let d = unsafe { CStr::from_ptr(fiberfoam_status_description(code)) };
         assert_eq!(d.to_str().unwrap(), "unknown status code");
     }
@@ -1034,4 +1035,47 @@ fn too_many_substeps_is_reported_and_changes_nothing() {
         "{e}"
     );
     assert_eq!(states(&c), before);
+}
+
+#[test]
+fn huge_inputs_are_errors_not_nan_or_aborts() {
+    let c = new_cloud(&cloud_params());
+    // A huge direction is normalised without overflow: finite positions.
+    add(&c, &fiber_params([1e200, 0.0, 0.0], [0.0; 3]));
+    let mut centres = [0.0; 12];
+    let st = unsafe { fiberfoam_cloud_segment_centres(c.0, centres.as_mut_ptr(), 12) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert!(centres.iter().all(|x| x.is_finite()), "{centres:?}");
+    assert!((centres[9] - centres[0] - 0.75e-3).abs() < 1e-15);
+    // A fibre beyond the segment limit is an error, before any allocation.
+    let mut p = fiber_params([1.0, 0.0, 0.0], [0.0; 3]);
+    p.segments = u32::MAX;
+    let mut f = usize::MAX;
+    let st = unsafe { fiberfoam_cloud_add_fiber(c.0, &p, &mut f) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert!(
+        last_error(&c).contains("at most 100000"),
+        "{}",
+        last_error(&c)
+    );
+    assert_eq!(f, usize::MAX);
+    // A huge finite velocity: the step fails, the state is kept.
+    let velocity = [1e300; 12];
+    let grad = [0.0; 36];
+    let st = unsafe {
+        fiberfoam_cloud_step(
+            c.0,
+            1.0,
+            velocity.as_ptr(),
+            12,
+            grad.as_ptr(),
+            36,
+            null_mut(),
+        )
+    };
+    assert_eq!(st, FIBERFOAM_NON_FINITE, "{}", last_error(&c));
+    let mut after = [0.0; 12];
+    let st = unsafe { fiberfoam_cloud_segment_centres(c.0, after.as_mut_ptr(), 12) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert_eq!(after, centres);
 }

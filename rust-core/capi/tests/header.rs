@@ -54,6 +54,7 @@ fn header_declares_the_contract_names() {
     for name in [
         "FIBERFOAM_OK = 0",
         "FIBERFOAM_INVALID_UTF8 = 9",
+        "FIBERFOAM_OUT_OF_MEMORY = 10",
         "FIBERFOAM_INERTIAL_DRAG_OFF 0",
         "FIBERFOAM_INERTIAL_DRAG_ON 1",
         "FIBERFOAM_INERTIAL_DRAG_AUTO 2",

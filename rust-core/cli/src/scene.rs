@@ -65,6 +65,15 @@ fn round15(x: f64) -> f64 {
     format!("{x:.14e}").parse().unwrap_or(x)
 }
 
+/// Most writes of one run: each is a VTK file (a run of 1e5 writes of 1000 fibres is already
+/// tens of GB).
+pub const MAX_WRITES: u64 = 100_000;
+
+/// Most steps of one run (each step is sub-stepped as stability needs, so a larger dt costs
+/// no accuracy): beyond it a run would not end in any useful time, and `dt = 1e-300` would
+/// overflow the step counters.
+pub const MAX_STEPS: u64 = 1_000_000_000;
+
 /// One `[[fiber]]` table.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FiberEntry {
@@ -627,12 +636,27 @@ impl Scene {
             None => end,
         };
         let writes = (end / write_interval).ceil();
-        if writes > 1e7 {
+        if writes.is_nan() || writes > MAX_WRITES as f64 {
             return scene_err(
-                r.entry("write_interval").map(|e| r.line_of(e)),
+                r.entry("write_interval")
+                    .or(r.entry("end"))
+                    .map(|e| r.line_of(e)),
                 format!(
                     "invalid 'time.write_interval' = {write_interval:?}: {writes:e} writes up to \
-                     time.end = {end:?} s; allowed is at most 1e7 writes"
+                     time.end = {end:?} s; allowed is at most {MAX_WRITES} writes (each write is \
+                     a VTK file)"
+                ),
+            );
+        }
+        // Each write interval's steps are counted in u64: their sum must stay exact.
+        let steps = (end / dt).ceil() + writes;
+        if steps.is_nan() || steps > MAX_STEPS as f64 {
+            return scene_err(
+                r.entry("dt").map(|e| r.line_of(e)),
+                format!(
+                    "invalid 'time.dt' = {dt:?}: {steps:.3e} steps up to time.end = {end:?} s; \
+                     allowed is at most {MAX_STEPS} steps (a larger dt: the core sub-steps each \
+                     step as stability needs)"
                 ),
             );
         }

@@ -16,6 +16,10 @@ pub struct StepReport {
     pub total_substeps: u64,
 }
 
+/// Most fibres of one cloud: 1e7 fibres of 10 segments are about 100 GB, more than any machine
+/// this runs on; the limit turns a runaway count into an error instead of an allocation failure.
+pub const MAX_FIBERS: usize = 10_000_000;
+
 /// A cloud of fibres in one fluid.
 pub struct Cloud {
     params: CloudParams,
@@ -49,11 +53,33 @@ impl Cloud {
     }
 
     /// Adds a fibre in its equilibrium shape at rest; returns its index.
+    /// Fails with no change beyond [`MAX_FIBERS`] fibres. Constant time apart from the fibre's
+    /// own set-up, so a cloud of n fibres is built in O(n).
     pub fn add_fiber(&mut self, spec: &FiberSpec) -> Result<usize, Error> {
+        if self.fibers.len() >= MAX_FIBERS {
+            return Err(Error::invalid(
+                "fibers",
+                format!("{} fibres and one more", self.fibers.len()),
+                &format!("at most {MAX_FIBERS} fibres in one cloud"),
+            ));
+        }
+        let grown = self
+            .fibers
+            .try_reserve(1)
+            .and_then(|()| self.active.try_reserve(1))
+            .and_then(|()| self.offsets.try_reserve(1));
+        grown.map_err(|_| Error::OutOfMemory {
+            what: "the cloud's fibre list",
+            bytes: (self.fibers.len() + 1) * std::mem::size_of::<Fiber>(),
+        })?;
         let fiber = Fiber::new(spec, &self.params)?;
+        let offset = match (self.offsets.last(), self.fibers.last(), self.active.last()) {
+            (Some(&o), Some(last), Some(&active)) => o + if active { last.len() } else { 0 },
+            _ => 0,
+        };
         self.fibers.push(fiber);
         self.active.push(true);
-        self.update_offsets();
+        self.offsets.push(offset);
         Ok(self.fibers.len() - 1)
     }
 

@@ -22,6 +22,17 @@ pub enum Error {
         /// What became non-finite (velocity, angular velocity, position, ...).
         quantity: &'static str,
     },
+    /// A step put a segment beyond [`crate::MAX_COORDINATE`]; the cloud keeps its last good
+    /// state.
+    Runaway {
+        fiber: usize,
+        segment: usize,
+        time: f64,
+        /// The segment's largest coordinate after the step, m.
+        distance: f64,
+    },
+    /// Memory for a fibre or the cloud could not be reserved; nothing changed.
+    OutOfMemory { what: &'static str, bytes: usize },
     /// A fibre index that does not exist (or is no longer active).
     FiberIndex { index: usize, count: usize },
     /// A buffer of the wrong length.
@@ -77,6 +88,22 @@ impl fmt::Display for Error {
                 f,
                 "non-finite {quantity} in fibre {fiber}, segment {segment} at time {time:e} s; \
                  the last good state is kept"
+            ),
+            Error::Runaway {
+                fiber,
+                segment,
+                time,
+                distance,
+            } => write!(
+                f,
+                "runaway step: fibre {fiber}, segment {segment} would be at {distance:e} m at \
+                 time {time:e} s (at most {:e} m from the origin); check the flow velocity and \
+                 the time step. The last good state is kept",
+                crate::MAX_COORDINATE
+            ),
+            Error::OutOfMemory { what, bytes } => write!(
+                f,
+                "out of memory: {bytes} bytes for {what} could not be reserved; nothing changed"
             ),
             Error::FiberIndex { index, count } => {
                 write!(f, "fibre index {index} out of range (active fibres: {count})")

@@ -2,7 +2,7 @@
 
 use crate::drag_viscous::{SpheroidCoefficients, ViscousResistance};
 use crate::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
-use crate::frame::{frame_from_axis, joint_rotation, orthonormalize};
+use crate::frame::{frame_from_axis, joint_rotation, orthonormalize, unit_vector};
 use crate::inertia::SegmentInertia;
 use crate::tridiagonal::BlockTridiagonal;
 use crate::{
@@ -94,6 +94,25 @@ impl Workspace {
     }
 }
 
+/// Largest coordinate of a segment centre, m: no flow domain is larger, and beyond it squared
+/// distances come close to overflowing. A step that puts a segment farther away has run away
+/// (a huge velocity or time step) and fails with the state kept.
+pub const MAX_COORDINATE: f64 = 1e100;
+
+/// Upper estimate of the bytes a fibre allocates per segment (its state, properties, joints and
+/// its share of a step workspace).
+const BYTES_PER_SEGMENT: usize = 2048;
+
+/// Fails with [`Error::OutOfMemory`] when `bytes` cannot be reserved now, so that a fibre too
+/// large for the machine is an error to the caller (across the C ABI, a status) rather than an
+/// abort of the host program in the allocator.
+pub(crate) fn reserve_or_fail(what: &'static str, bytes: usize) -> Result<(), Error> {
+    let mut probe: Vec<u8> = Vec::new();
+    probe
+        .try_reserve_exact(bytes)
+        .map_err(|_| Error::OutOfMemory { what, bytes })
+}
+
 pub(crate) struct Fiber {
     spec: FiberSpec,
     lengths: Vec<f64>,
@@ -117,6 +136,7 @@ impl Fiber {
     pub(crate) fn new(spec: &FiberSpec, params: &CloudParams) -> Result<Fiber, Error> {
         spec.validate()?;
         let n = spec.segments;
+        reserve_or_fail("a fibre", n.saturating_mul(BYTES_PER_SEGMENT))?;
         let lengths = spec.lengths();
         let diameters = spec.diameters();
         let eta = params.fluid.viscosity;
@@ -197,22 +217,24 @@ impl Fiber {
         }
         let chord = p;
         let chord_mid = 0.5 * p;
-        let local_dir = if chord.norm() > 1e-12 * lengths.iter().sum::<f64>() {
-            chord.normalize()
-        } else {
-            Vec3::z()
+        let local_dir = match unit_vector(&chord) {
+            Some(u) if chord.amax() > 1e-12 * lengths.iter().sum::<f64>() => u,
+            _ => Vec3::z(),
         };
         // The local bend plane normal is segment 0's y axis (bends are about y). The chord maps
         // exactly onto `direction`, the normal as close as it can onto `bend_plane_normal`.
         let local = frame_from_axis(&local_dir, &Vec3::y());
-        let dir = spec.direction.normalize();
-        let normal_hint = spec.bend_plane_normal.unwrap_or_else(|| {
-            if dir.z.abs() < 0.9 {
-                Vec3::z()
-            } else {
-                Vec3::y()
-            }
-        });
+        let dir = unit_vector(&spec.direction).expect("validated: a finite non-zero direction");
+        let normal_hint = spec
+            .bend_plane_normal
+            .and_then(|n| unit_vector(&n))
+            .unwrap_or_else(|| {
+                if dir.z.abs() < 0.9 {
+                    Vec3::z()
+                } else {
+                    Vec3::y()
+                }
+            });
         let global = frame_from_axis(&dir, &normal_hint);
         let q = global * local.transpose();
         let states: Vec<SegmentState> = (0..n)
@@ -260,7 +282,117 @@ impl Fiber {
             flow_rate: 0.0,
         };
         fiber.limits = fiber.compute_limits(params);
+        fiber.check_derived()?;
         Ok(fiber)
+    }
+
+    /// Every derived quantity finite (a length of 1e308 m or a density of 1e300 kg/m3 is a
+    /// finite input whose mass, inertia or drag is not): the error names the quantity and the
+    /// inputs it comes from.
+    fn check_derived(&self) -> Result<(), Error> {
+        let bad = |what: &str, inputs: &str, value: f64| {
+            Err(Error::InvalidParameter {
+                key: inputs.to_string(),
+                value: format!("a {what} of {value:e}"),
+                allowed: "values whose derived quantities are finite".into(),
+            })
+        };
+        if !self.total_length.is_finite() {
+            return bad("fibre length", "fiber.length", self.total_length);
+        }
+        for p in &self.props {
+            let i = &p.inertia;
+            for (what, v) in [
+                ("segment mass", i.mass),
+                ("moment of inertia", i.perp.max(i.axial)),
+                ("buoyant mass", p.buoyant_mass),
+            ] {
+                if !v.is_finite() {
+                    return bad(what, "fiber.length, fiber.diameter, fiber.density", v);
+                }
+            }
+            let r = &p.viscous;
+            for v in [
+                r.trans_perp,
+                r.trans_axial,
+                r.rot_perp,
+                r.rot_axial,
+                r.strain,
+            ] {
+                if !v.is_finite() {
+                    return bad(
+                        "viscous resistance",
+                        "fiber.length, fiber.diameter, fluid.viscosity",
+                        v,
+                    );
+                }
+            }
+        }
+        for j in &self.joints {
+            for v in [j.k_bend, j.k_twist] {
+                if !v.is_finite() {
+                    return bad(
+                        "joint stiffness",
+                        "fiber.youngs_modulus, fiber.shear_modulus, fiber.diameter",
+                        v,
+                    );
+                }
+            }
+        }
+        for s in &self.states {
+            if !s.frame.iter().all(|c| c.is_finite()) {
+                return bad(
+                    "segment orientation",
+                    "fiber.direction, fiber.bend_plane_normal",
+                    f64::NAN,
+                );
+            }
+            if !s
+                .position
+                .iter()
+                .all(|c| c.is_finite() && c.abs() <= MAX_COORDINATE)
+            {
+                return bad(
+                    "segment position",
+                    "fiber.centre, fiber.length",
+                    s.position.amax(),
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// After a step: every state finite and within [`MAX_COORDINATE`]; else the step failed
+    /// (the cloud then restores the state before it).
+    fn check_result(&self, fiber: usize, time: f64) -> Result<(), Error> {
+        for (segment, s) in self.states.iter().enumerate() {
+            let finite = |v: &Vec3| v.iter().all(|c| c.is_finite());
+            let quantity = if !finite(&s.position) {
+                "position"
+            } else if !finite(&s.velocity) {
+                "velocity"
+            } else if !finite(&s.angular_velocity) {
+                "angular velocity"
+            } else if !s.frame.iter().all(|c| c.is_finite()) {
+                "orientation"
+            } else if s.position.amax() > MAX_COORDINATE {
+                return Err(Error::Runaway {
+                    fiber,
+                    segment,
+                    time,
+                    distance: s.position.amax(),
+                });
+            } else {
+                continue;
+            };
+            return Err(Error::NonFinite {
+                fiber,
+                segment,
+                time,
+                quantity,
+            });
+        }
+        Ok(())
     }
 
     pub(crate) fn len(&self) -> usize {
@@ -559,6 +691,7 @@ impl Fiber {
                 });
             }
         }
+        self.check_result(fiber, time + dt)?;
         self.last_substeps = count as u32;
         Ok(())
     }

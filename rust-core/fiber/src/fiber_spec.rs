@@ -1,7 +1,13 @@
 //! What a user specifies for one fibre: geometry, material, equilibrium shape, placement.
 
+use crate::frame::unit_vector;
 use crate::params::{check_finite_vec, check_positive};
 use crate::{Constraint, Error, Vec3, MIN_SEGMENT_ASPECT_RATIO};
+
+/// Most segments of one fibre. The paper's fibres have 10 to 20; a fibre costs about 1 kB of
+/// state and workspace per segment, so the limit keeps one fibre below about 100 MB and every
+/// index and size product far from overflow. It is checked before anything is allocated.
+pub const MAX_SEGMENTS: usize = 100_000;
 
 /// The stress-free shape of a fibre, as twist and bend angles per joint (paper, Fig. 1).
 #[derive(Clone, Debug, PartialEq, Default)]
@@ -99,8 +105,12 @@ impl FiberSpec {
 
     /// Checks every entry; the error names the entry (`fiber.<key>`).
     pub fn validate(&self) -> Result<(), Error> {
-        if self.segments == 0 {
-            return Err(Error::invalid("fiber.segments", 0, "an integer >= 1"));
+        if self.segments == 0 || self.segments > MAX_SEGMENTS {
+            return Err(Error::invalid(
+                "fiber.segments",
+                self.segments,
+                &format!("an integer >= 1 and at most {MAX_SEGMENTS}"),
+            ));
         }
         if let Some(l) = &self.segment_lengths {
             if l.len() != self.segments {
@@ -130,7 +140,15 @@ impl FiberSpec {
         } else {
             check_positive("fiber.diameter", self.diameter)?;
         }
-        for (l, d) in self.lengths().iter().zip(self.diameters()) {
+        for i in 0..self.segments {
+            let l = self
+                .segment_lengths
+                .as_ref()
+                .map_or(self.length / self.segments as f64, |v| v[i]);
+            let d = self
+                .segment_diameters
+                .as_ref()
+                .map_or(self.diameter, |v| v[i]);
             let r = l / d;
             if r.is_nan() || r < MIN_SEGMENT_ASPECT_RATIO {
                 return Err(Error::invalid(
@@ -161,18 +179,24 @@ impl FiberSpec {
         }
         check_finite_vec("fiber.centre", &self.centre)?;
         check_finite_vec("fiber.direction", &self.direction)?;
-        if self.direction.norm() == 0.0 {
+        let Some(dir) = unit_vector(&self.direction) else {
             return Err(Error::invalid(
                 "fiber.direction",
                 "[0, 0, 0]",
                 "a non-zero vector",
             ));
-        }
+        };
         if let Some(n) = &self.bend_plane_normal {
             check_finite_vec("fiber.bend_plane_normal", n)?;
-            let dir = self.direction.normalize();
-            let perp = n - dir * n.dot(&dir);
-            if perp.norm() <= 1e-9 * n.norm() {
+            let Some(unit) = unit_vector(n) else {
+                return Err(Error::invalid(
+                    "fiber.bend_plane_normal",
+                    "[0, 0, 0]",
+                    "a non-zero vector not parallel to fiber.direction",
+                ));
+            };
+            let perp = unit - dir * unit.dot(&dir);
+            if perp.norm() <= 1e-9 {
                 return Err(Error::invalid(
                     "fiber.bend_plane_normal",
                     format!("[{}, {}, {}]", n.x, n.y, n.z),
@@ -184,7 +208,10 @@ impl FiberSpec {
             EquilibriumShape::Straight => {}
             EquilibriumShape::Arc { radius } => {
                 check_positive("fiber.curvature_radius", *radius)?;
-                let total: f64 = self.lengths().iter().sum();
+                let total: f64 = match &self.segment_lengths {
+                    Some(l) => l.iter().sum(),
+                    None => self.length,
+                };
                 if total >= std::f64::consts::PI * radius * 1.999 {
                     return Err(Error::invalid(
                         "fiber.curvature_radius",

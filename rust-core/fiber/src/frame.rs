@@ -20,6 +20,18 @@ pub(crate) fn joint_rotation(twist: f64, bend: f64) -> Mat3 {
     rot_z(twist) * rot_y(bend)
 }
 
+/// `v / |v|`, computed after scaling by the largest component so that neither a huge (1e200)
+/// nor a tiny (1e-200) finite vector overflows or underflows. None for a zero or non-finite
+/// vector.
+pub fn unit_vector(v: &Vec3) -> Option<Vec3> {
+    let m = v.amax();
+    if !(m.is_finite() && m > 0.0) {
+        return None;
+    }
+    let scaled = v / m;
+    Some(scaled / scaled.norm())
+}
+
 /// Gram-Schmidt on (z, x), y = z cross x: removes the round-off drift of repeated rotations.
 #[inline]
 pub(crate) fn orthonormalize(frame: &mut Mat3) {
@@ -111,4 +123,25 @@ pub(crate) fn rotate_frame(frame: &mut Mat3, phi: &Vec3) {
     frame.set_column(0, &x);
     frame.set_column(2, &z);
     orthonormalize(frame);
+}
+
+#[cfg(test)]
+mod unit_vector_tests {
+    use super::*;
+
+    #[test]
+    fn huge_and_tiny_vectors_normalise() {
+        for v in [
+            Vec3::new(1e200, 0.0, 0.0),
+            Vec3::new(1e308, 1e308, 0.0),
+            Vec3::new(1e-320, 0.0, 0.0),
+            Vec3::new(3.0, 4.0, 0.0),
+        ] {
+            let u = unit_vector(&v).unwrap();
+            assert!((u.norm() - 1.0).abs() < 1e-15, "{v:?} -> {u:?}");
+            assert!(u.dot(&v) > 0.0);
+        }
+        assert_eq!(unit_vector(&Vec3::zeros()), None);
+        assert_eq!(unit_vector(&Vec3::new(f64::NAN, 0.0, 0.0)), None);
+    }
 }

@@ -30,15 +30,17 @@ mod seeded_rng;
 mod stability;
 mod tridiagonal;
 
-pub use cloud::{Cloud, StepReport};
+pub use cloud::{Cloud, StepReport, MAX_FIBERS};
 pub use constraints::Constraint;
 pub use diagnostics::FiberDiagnostics;
 pub use drag_viscous::{
     cox_equivalent_aspect_ratio, SpheroidCoefficients, MIN_SEGMENT_ASPECT_RATIO,
 };
 pub use error::Error;
-pub use fiber_spec::{EquilibriumShape, FiberSpec};
+pub use fiber::MAX_COORDINATE;
+pub use fiber_spec::{EquilibriumShape, FiberSpec, MAX_SEGMENTS};
 pub use flow::{AnalyticFlow, FlowField, FlowSample, SampledFlow, SegmentRef};
+pub use frame::unit_vector;
 pub use params::{CloudParams, Fluid, InertialDrag, Physics, Substepping};
 pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;

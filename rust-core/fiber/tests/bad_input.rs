@@ -96,3 +96,110 @@ fn bad_time_steps_and_buffers_are_rejected() {
         Err(Error::FiberIndex { index: 3, count: 1 })
     ));
 }
+
+#[test]
+fn sizes_are_bounded_before_anything_is_allocated() {
+    for n in [MAX_SEGMENTS + 1, 1_000_000_000, usize::MAX] {
+        let mut s = FiberSpec::straight(10, 1.4e-3, 7.8e-6);
+        s.segments = n;
+        let mut c = Cloud::new(CloudParams::default()).unwrap();
+        let e = c.add_fiber(&s).unwrap_err();
+        assert!(e.to_string().contains("at most 100000"), "{e}");
+        assert_eq!(c.fiber_count(), 0);
+    }
+}
+
+#[test]
+fn huge_and_tiny_directions_are_normalised() {
+    for d in [
+        Vec3::new(1e200, 0.0, 0.0),
+        Vec3::new(1e308, -1e308, 1e308),
+        Vec3::new(0.0, 1e-310, 0.0),
+    ] {
+        let mut s = FiberSpec::straight(4, 1e-3, 1e-5);
+        s.direction = d;
+        s.bend_plane_normal = Some(Vec3::new(0.0, 0.0, 1e300));
+        if d.z != 0.0 {
+            s.bend_plane_normal = None;
+        }
+        let mut c = Cloud::new(CloudParams::default()).unwrap();
+        c.add_fiber(&s).unwrap();
+        let mut centres = vec![0.0; 12];
+        c.segment_centres(&mut centres).unwrap();
+        assert!(centres.iter().all(|x| x.is_finite()), "{d:?}: {centres:?}");
+        // The chord points along d and has the fibre's length.
+        let chord = Vec3::new(
+            centres[9] - centres[0],
+            centres[10] - centres[1],
+            centres[11] - centres[2],
+        );
+        let u = unit_vector(&d).unwrap();
+        assert!((chord.dot(&u) - 0.75e-3).abs() < 1e-15, "{d:?}: {chord:?}");
+    }
+}
+
+#[test]
+fn finite_inputs_with_non_finite_derived_quantities_are_rejected() {
+    let mut s = FiberSpec::straight(10, 1e308, 1e305);
+    s.density = 1.0;
+    let mut c = Cloud::new(CloudParams::default()).unwrap();
+    let e = c.add_fiber(&s).unwrap_err();
+    assert!(
+        e.to_string().contains("derived quantities are finite"),
+        "{e}"
+    );
+    let mut s = FiberSpec::straight(4, 1e-3, 1e-5);
+    s.density = 1e308;
+    let e = c.add_fiber(&s).unwrap_err();
+    assert!(e.to_string().contains("fiber.density"), "{e}");
+    let mut s = FiberSpec::straight(4, 1e-3, 1e-5);
+    s.centre = Vec3::new(1e200, 0.0, 0.0);
+    let e = c.add_fiber(&s).unwrap_err();
+    assert!(e.to_string().contains("fiber.centre"), "{e}");
+    assert_eq!(c.fiber_count(), 0);
+}
+
+#[test]
+fn a_runaway_step_fails_with_the_state_kept() {
+    let mut c = Cloud::new(CloudParams::default()).unwrap();
+    c.add_fiber(&FiberSpec::straight(4, 1e-3, 1e-5)).unwrap();
+    let mut before = vec![0.0; 12];
+    c.segment_centres(&mut before).unwrap();
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::new(1e300, 0.0, 0.0),
+    };
+    let e = c.step(1.0, &flow).unwrap_err();
+    assert!(
+        matches!(e, Error::Runaway { .. } | Error::NonFinite { .. }),
+        "{e}"
+    );
+    let mut after = vec![0.0; 12];
+    c.segment_centres(&mut after).unwrap();
+    assert_eq!(before, after);
+    assert_eq!(c.time(), 0.0);
+    // The same fibre in a sane flow still steps.
+    c.step(1e-3, &AnalyticFlow::Shear { shear_rate: 1.0 })
+        .unwrap();
+}
+
+#[test]
+fn adding_fibres_keeps_the_segment_offsets() {
+    let mut c = Cloud::new(CloudParams::default()).unwrap();
+    for k in 0..5 {
+        let mut s = FiberSpec::straight(2 + k, 1e-3, 1e-5);
+        s.centre = Vec3::new(k as f64, 0.0, 0.0);
+        c.add_fiber(&s).unwrap();
+    }
+    c.deactivate(1).unwrap();
+    let mut s = FiberSpec::straight(3, 1e-3, 1e-5);
+    s.centre = Vec3::new(9.0, 0.0, 0.0);
+    c.add_fiber(&s).unwrap();
+    let n = c.active_segment_count();
+    assert_eq!(n, 2 + 4 + 5 + 6 + 3);
+    let mut centres = vec![0.0; 3 * n];
+    c.segment_centres(&mut centres).unwrap();
+    // The last fibre's segments come last.
+    assert!((centres[3 * (n - 1)] - 9.0).abs() < 1e-3);
+    c.step(1e-3, &AnalyticFlow::Shear { shear_rate: 1.0 })
+        .unwrap();
+}
