@@ -1,6 +1,8 @@
 //! fiberfoam: the standalone runner of the flexible-fibre model in analytic flows.
 
 mod document;
+#[cfg(test)]
+mod fuzz;
 mod output_dir;
 mod progress;
 mod run;
