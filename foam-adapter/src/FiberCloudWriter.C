@@ -18,6 +18,13 @@ using namespace Foam;
 
 const word propertiesName("fiberCloudProperties");
 
+// A restart that cannot be read is a FatalIOError naming the file: OpenFOAM
+// v1912 turns a FatalError thrown while it loads a function object into a
+// warning and runs on without it (functionObjectList::read), while a
+// FatalIOError stops the solver with exit status 1.
+#define FatalRestartErrorIn(file)                                             \
+    ::Foam::FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, (file))
+
 fileName uniformLocal(const word& cloudName)
 {
     return fileName("uniform")/cloud::prefix/cloudName;
@@ -48,21 +55,22 @@ tmp<Field<Type>> readCloudField
     {
         if (cloud.size())
         {
-            FatalErrorInFunction
+            FatalRestartErrorIn(io.objectPath())
                 << "Restart: the cloud in " << io.path() << " has "
                 << cloud.size() << " particles but no field '" << fieldName
                 << "'. Remove the folder to start from the dictionary."
-                << exit(FatalError);
+                << exit(FatalIOError);
         }
         return tmp<Field<Type>>(new Field<Type>());
     }
     IOField<Type> fld(io);
     if (fld.size() != cloud.size())
     {
-        FatalErrorInFunction
-            << "Restart: field " << io.objectPath() << " has " << fld.size()
-            << " values for " << cloud.size() << " particles."
-            << exit(FatalError);
+        FatalRestartErrorIn(io.objectPath())
+            << "Restart: field '" << fieldName << "' (" << io.objectPath()
+            << ") has " << fld.size() << " values for " << cloud.size()
+            << " particles (truncated or from another run)."
+            << exit(FatalIOError);
     }
     return tmp<Field<Type>>(new Field<Type>(std::move(fld)));
 }
@@ -395,6 +403,18 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
     const bool here = probe.typeHeaderOk<IOField<label>>(true) || hasProps;
     if (!returnReduce(here, orOp<bool>()))
     {
+        // A cloud folder without this function object's fields (deleted or
+        // never written): not a restart the fibres could be read from
+        const fileName dir(mesh.time().timePath()/cloud::prefix/cloudName);
+        if (returnReduce(isDir(dir), orOp<bool>()))
+        {
+            FatalRestartErrorIn(probe.objectPath())
+                << "Restart: " << dir << " exists but has no field 'fiberId'"
+                << " (nor " << uniformLocal(cloudName)/propertiesName
+                << "): the cloud's fields are missing." << nl
+                << "    Remove the folder to start the fibres from the"
+                << " dictionary." << exit(FatalIOError);
+        }
         return false;
     }
 
@@ -425,13 +445,13 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
         const label fi = fiberId[i];
         if (fi < 0 || fi >= nFibers)
         {
-            FatalErrorInFunction
-                << "Restart: cloud '" << cloudName << "' at time "
-                << mesh.time().timeName() << " holds fibre " << fi
-                << " but the dictionary defines " << nFibers << " fibres"
-                << " (0 to " << nFibers - 1 << ")." << nl
+            FatalRestartErrorIn(probe.objectPath())
+                << "Restart: field 'fiberId' of cloud '" << cloudName
+                << "' at time " << mesh.time().timeName() << " holds fibre "
+                << fi << " but the dictionary defines " << nFibers
+                << " fibres (0 to " << nFibers - 1 << ")." << nl
                 << "    The dictionary must describe the same fibres as the"
-                << " run that wrote the cloud." << exit(FatalError);
+                << " run that wrote the cloud." << exit(FatalIOError);
         }
         fiberfoam_segment_state s = fiberfoam_segment_state();
         s.fiber = size_t(fi);

@@ -184,14 +184,21 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
             }
             else
             {
-                if (!restart.removed.found(fi) && Pstream::master())
+                if (!restart.removed.found(fi))
                 {
-                    WarningInFunction
-                        << "Restart: fibre " << fi << " (" << specs[fi].name
-                        << ") has " << label(segs.size()) << " of "
-                        << fiberSegments_[fi] << " segments in "
+                    // Not a fibre that had left the mesh: the cloud and the
+                    // dictionary disagree
+                    FatalIOErrorInFunction(dict)
+                        << "Restart: field 'segmentIndex' of "
                         << mesh_.time().timeName() << "/lagrangian/"
-                        << config_.cloudName() << ": it is removed." << endl;
+                        << config_.cloudName() << " holds "
+                        << label(segs.size()) << " segments of fibre " << fi
+                        << " (" << specs[fi].name << ") but the dictionary"
+                        << " gives it " << fiberSegments_[fi] << "." << nl
+                        << "    The dictionary must describe the same fibres"
+                        << " as the run that wrote the cloud; remove the"
+                        << " folder to start from the dictionary."
+                        << exit(FatalIOError);
                 }
                 check
                 (
@@ -222,10 +229,49 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         fiberfoam_cloud_set_time(cloud_.get(), t0),
         "fiberfoam_cloud_set_time"
     );
+    checkInsideMesh(dict);
     Info<< "fiberCloud " << name_ << ": placed " << nFibers << " fibres ("
         << label(segmentCount()) << " segments)" << nl;
     logTimeStepLimits();
     return false;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::checkInsideMesh
+(
+    const dictionary& dict
+) const
+{
+    List<point> centres;
+    labelList slots, fiberOf, segmentOf;
+    activeSegments(centres, slots, fiberOf, segmentOf);
+    // The same segments on every processor (all hold all fibres)
+    boolList inside;
+    inside.setSize(centres.size());
+    forAll(centres, i)
+    {
+        inside[i] = mesh_.findCell(centres[i]) >= 0;
+    }
+    // Found on any processor
+    Pstream::listCombineGather(inside, orEqOp<bool>());
+    Pstream::listCombineScatter(inside);
+    const std::vector<FiberSpec>& specs = config_.fibers();
+    forAll(inside, i)
+    {
+        if (!inside[i])
+        {
+            const label fi = fiberOf[i];
+            FatalIOErrorInFunction(dict)
+                << "Fibre " << fi << " ('" << specs[fi].name << "') is placed"
+                << " outside the mesh: its segment " << segmentOf[i]
+                << " is at " << centres[i] << ", outside "
+                << mesh_.bounds() << " (or in no cell)." << nl
+                << "    Every segment must start inside the mesh; on a"
+                << " two-dimensional mesh (an 'empty' direction) the fibre"
+                << " must lie within the one cell layer." << nl
+                << exit(FatalIOError);
+        }
+    }
 }
 
 

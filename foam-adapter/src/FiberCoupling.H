@@ -101,6 +101,9 @@ class FiberCoupling
         //  cloud in the start time folder; true when restored
         bool build(const dictionary& dict);
 
+        //- FatalIOError naming the first fibre with a segment outside the mesh
+        void checkInsideMesh(const dictionary& dict) const;
+
         //- Active segments: centres and slots, fibre by fibre
         void activeSegments
         (

@@ -160,19 +160,26 @@ int32_t getSwitchOr(const dictionary& dict, const word& key, const bool deflt)
     return v ? 1 : 0;
 }
 
-//- A non-zero finite vector
+//- The largest component magnitude: mag() of (1e200 0 0) overflows (and
+//  traps with FOAM_SIGFPE), this does not
+scalar largestComponent(const vector& v)
+{
+    return cmptMax(cmptMag(v));
+}
+
+//- A non-zero finite vector, scaled so that its largest component is 1
 vector getDirection(const dictionary& dict, const word& key)
 {
     const vector v = dict.get<vector>(key, keyType::LITERAL);
     if
     (
         !isFinite(v.x()) || !isFinite(v.y()) || !isFinite(v.z())
-     || mag(v) <= VSMALL
+     || !(largestComponent(v) > 0)
     )
     {
         badEntry(dict, key, show(v), "a finite, non-zero vector");
     }
-    return v;
+    return v/largestComponent(v);
 }
 
 vector getPoint(const dictionary& dict, const word& key)
@@ -229,6 +236,125 @@ bool isRandom(const dictionary& dict, const word& key)
     return false;
 }
 
+// The known entries, one list per dictionary: an entry is added here and read
+// below. Entries a dictionary does not know are a FatalIOError (a misspelled
+// optional entry would otherwise be ignored and its default used).
+
+//- Entries of every function object (functionObject, timeControl)
+const wordList functionObjectEntries
+({
+    "type", "libs", "enabled", "log", "region", "timeStart", "timeEnd",
+    "executeControl", "executeInterval", "writeControl", "writeInterval",
+    "outputControl", "outputInterval", "controlMode", "deltaTCoeff",
+    "nStepsToStartTimeChange"
+});
+
+//- Entries of the fiberCloud dictionary itself
+const wordList fiberCloudEntries
+({
+    "U", "cloudName", "rhoInf", "nu",
+    "inertia", "inertialDrag", "dragCoefficient", "autoReynolds", "twisting",
+    "gravity", "g",
+    "automaticSubstepping", "substepSafety", "maxSubsteps", "regularisation",
+    "threads",
+    "fiberDeltaT", "outOfMeshPolicy", "writeVTK", "maxFiberFiles",
+    "fiberProperties", "fibers", "generate"
+});
+
+//- Entries of fiberProperties (each fibre and 'generate' may override them)
+const wordList fiberPropertyEntries
+({
+    "segments", "length", "diameter", "density", "youngsModulus",
+    "shearModulus", "curvatureRadius", "bendPlaneNormal", "constraint",
+    "clampedSegment"
+});
+
+//- Entries of one fibre of 'fibers', besides fiberPropertyEntries
+const wordList fiberPlacementEntries({"centre", "direction"});
+
+//- Entries of 'generate', besides fiberPropertyEntries
+const wordList generateEntries
+({
+    "number", "seed", "positions", "box", "direction", "directions"
+});
+
+wordList join(const wordList& a, const wordList& b)
+{
+    wordList all(a);
+    all.append(b);
+    return all;
+}
+
+//- Levenshtein distance, for the nearest known entry
+label editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<label> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = label(j);
+    for (size_t i = 0; i < a.size(); ++i)
+    {
+        label prev = row[0];
+        row[0] = label(i + 1);
+        for (size_t j = 0; j < b.size(); ++j)
+        {
+            const label cur = row[j + 1];
+            row[j + 1] = std::min
+            (
+                prev + (a[i] == b[j] ? 0 : 1),
+                std::min(row[j] + 1, cur + 1)
+            );
+            prev = cur;
+        }
+    }
+    return row[b.size()];
+}
+
+//- FatalIOError for the first entry of dict that is not in known, listing the
+//  known ones and suggesting the nearest
+void checkKnownEntries
+(
+    const dictionary& dict,
+    const wordList& known,
+    const string& what
+)
+{
+    for (const entry& e : dict)
+    {
+        const word key(e.keyword());
+        if (known.found(key))
+        {
+            continue;
+        }
+        word nearest;
+        label best = labelMax;
+        for (const word& k : known)
+        {
+            const label d = editDistance(key, k);
+            if (d < best)
+            {
+                best = d;
+                nearest = k;
+            }
+        }
+        const label len = label(std::max(key.size(), nearest.size()));
+        OStringStream hint;
+        if (best > 0 && best <= (len + 2)/3)
+        {
+            hint<< " (did you mean '" << nearest << "'?)";
+        }
+        OStringStream list;
+        forAll(known, i)
+        {
+            list<< (i ? ", " : "") << known[i];
+        }
+        FatalIOErrorInFunction(dict)
+            << "Unknown entry '" << key << "' in " << what.c_str()
+            << hint.str().c_str() << "." << nl
+            << "    The entries of " << what.c_str() << " are: "
+            << list.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -255,6 +381,12 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     (
         fiberfoam_cloud_params_default(&cloudParams_),
         "fiberfoam_cloud_params_default", nullptr, &dict
+    );
+
+    checkKnownEntries
+    (
+        dict, join(functionObjectEntries, fiberCloudEntries),
+        "the fiberCloud dictionary " + functionObjectName
     );
 
     Info<< "fiberCloud " << functionObjectName
@@ -463,6 +595,17 @@ void Foam::fiberFoam::FiberDictionary::readTimeStep
     }
     steady_ = (ddtScheme == "steadyState");
 
+    if (dict.found("fiberDeltaT", keyType::LITERAL) && !steady_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'fiberDeltaT' in " << dict.name() << " is for steady"
+            << " solvers only (ddt scheme steadyState, e.g. simpleFoam), but"
+            << " the ddt scheme of " << UName_ << " is " << ddtScheme
+            << ": the fibres follow the solver's own time step." << nl
+            << "    Remove 'fiberDeltaT' (with it the fibres would move at a"
+            << " different speed than the flow)." << nl
+            << exit(FatalIOError);
+    }
     if (dict.found("fiberDeltaT", keyType::LITERAL))
     {
         fiberDeltaT_ = getScalar(dict, "fiberDeltaT", 0, false);
@@ -497,9 +640,9 @@ void Foam::fiberFoam::FiberDictionary::readTimeStep
     {
         const dictionary& d = source(fd, pd, "segments");
         const label n = d.get<label>("segments", keyType::LITERAL);
-        if (n < 1 || n > 1000000)
+        if (n < 1 || n > 100000)
         {
-            badEntry(d, "segments", show(n), "an integer from 1 to 1000000");
+            badEntry(d, "segments", show(n), "an integer from 1 to 100000");
         }
         p.segments = uint32_t(n);
     }
@@ -598,6 +741,7 @@ void Foam::fiberFoam::FiberDictionary::readFibers
         dict.found("fiberProperties", keyType::LITERAL)
       ? dict.subDict("fiberProperties")
       : dictionary::null;
+    checkKnownEntries(props, fiberPropertyEntries, "fiberProperties");
 
     const bool hasList = dict.found("fibers", keyType::LITERAL);
     const bool hasGen = dict.found("generate", keyType::LITERAL);
@@ -634,6 +778,11 @@ void Foam::fiberFoam::FiberDictionary::readFibers
                 );
             }
             const dictionary& fd = e.dict();
+            checkKnownEntries
+            (
+                fd, join(fiberPropertyEntries, fiberPlacementEntries),
+                "fibre '" + e.keyword() + "' of 'fibers'"
+            );
             FiberSpec spec;
             spec.name = e.keyword();
             spec.params = readFiberParams(fd, props);
@@ -664,6 +813,10 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
     const dictionary& props
 )
 {
+    checkKnownEntries
+    (
+        gd, join(fiberPropertyEntries, generateEntries), "'generate'"
+    );
     const label n = gd.get<label>("number");
     if (n < 1 || n > 10000000)
     {
@@ -758,12 +911,17 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
         }
         forAll(directions, i)
         {
-            if (mag(directions[i]) <= VSMALL)
+            const vector& v = directions[i];
+            if
+            (
+                !isFinite(v.x()) || !isFinite(v.y()) || !isFinite(v.z())
+             || !(largestComponent(v) > 0)
+            )
             {
                 badEntry
                 (
-                    gd, "directions", "(zero vector at index " + show(i)
-                  + ")", "non-zero vectors"
+                    gd, "directions", "(" + show(v) + " at index " + show(i)
+                  + ")", "finite, non-zero vectors"
                 );
             }
         }
@@ -800,7 +958,8 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
             dir = directions[i];
         }
         copyVector(c, spec.params.centre);
-        copyVector(dir/mag(dir), spec.params.direction);
+        // The core normalises; scaled here only so that nothing overflows
+        copyVector(dir/largestComponent(dir), spec.params.direction);
         fibers_.push_back(spec);
     }
 }

@@ -10,7 +10,9 @@ if ! "$ROOT/tools/build-adapter.sh" 2>&1 | tee "$log"; then
     echo "FAIL: the function object does not build"
     exit 1
 fi
-if grep -E "warning:" "$log"; then
+# Cargo's note about dependencies that a future Rust will reject (printed whenever cargo
+# compiles part of the graph) is not a warning of the function object's build.
+if grep -E "warning:" "$log" | grep -v "packages contain code that will be rejected by a future version of Rust"; then
     echo "FAIL: compiler warnings in the function object build"
     exit 1
 fi

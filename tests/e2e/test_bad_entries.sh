@@ -16,6 +16,15 @@ checks=(
     "zero direction vector|rigid|direction   (1 0 0);|direction   (0 0 0);|Entry 'direction'"
     "simpleFoam without fiberDeltaT|rigidSimpleFoam|fiberDeltaT     0.05;||'fiberDeltaT"
     "library that does not exist|rigid|(\"libfiberFoam.so\")|(\"libnoSuchFiberLibrary.so\")|Unknown function type fiberCloud"
+    "misspelled segments|rigid|segments        10;|segmnets        10;|Unknown entry 'segmnets' in fiberProperties (did you mean 'segments'?)"
+    "misspelled youngsModulus|rigid|youngsModulus   2e9;|youngsModulsu   2e9;|Unknown entry 'youngsModulsu' in fiberProperties (did you mean 'youngsModulus'?)"
+    "misspelled inertialDrag|rigid|rhoInf          \$density;|rhoInf \$density; inertialDarg on;|Unknown entry 'inertialDarg' in the fiberCloud dictionary fibers (did you mean 'inertialDrag'?)"
+    "misspelled curvatureRadius|rigid|direction   (1 0 0);|direction (1 0 0); curvatureRaduis 0.1;|Unknown entry 'curvatureRaduis' in fibre 'rigid' of 'fibers' (did you mean 'curvatureRadius'?)"
+    "unknown entry in generate|rigid|rhoInf          \$density;|rhoInf \$density; generate { number 2; sead 3; }|Unknown entry 'sead' in 'generate' (did you mean 'seed'?)"
+    "fiberDeltaT with pisoFoam|rigid|rhoInf          \$density;|rhoInf \$density; fiberDeltaT 0.05;|'fiberDeltaT' in"
+    "fibre outside the mesh|rigid|centre      (0 0 0);|centre      (1 0 0);|Fibre 0 ('rigid') is placed outside the mesh"
+    "direction with a huge component|rigid|direction   (1 0 0);|direction   (1e200 0 0); length 1e300;|derived quantities are finite"
+    "segments beyond the limit|rigid|segments        10;|segments        1000000000;|Entry 'segments' = 1000000000"
 )
 
 failures=()

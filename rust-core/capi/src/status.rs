@@ -142,12 +142,76 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
     format!("internal error (panic): {text}")
 }
 
-/// Runs `body` inside the panic boundary; records a failure's message in `sink` and returns its
-/// status.
+/// The host's floating-point environment, masked for the duration of a call: a host that traps
+/// floating-point exceptions (OpenFOAM's FOAM_SIGFPE) would otherwise be killed by an overflow
+/// inside the core, whose own checks turn any non-finite result into an error status. The
+/// host's trap mask and flags are restored exactly when the call returns.
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+mod host_fpe {
+    use std::ffi::c_int;
+
+    extern "C" {
+        fn fegetenv(env: *mut FenvBuffer) -> c_int;
+        fn fesetenv(env: *const FenvBuffer) -> c_int;
+        fn fedisableexcept(excepts: c_int) -> c_int;
+    }
+
+    /// Room for glibc's `fenv_t` (32 bytes on x86_64, 8 on aarch64).
+    #[repr(C, align(16))]
+    pub(crate) struct FenvBuffer([u8; 64]);
+
+    #[cfg(any(target_arch = "x86_64", target_arch = "x86"))]
+    const FE_ALL_EXCEPT: c_int = 0x3d;
+    #[cfg(not(any(target_arch = "x86_64", target_arch = "x86")))]
+    const FE_ALL_EXCEPT: c_int = 0x1f;
+
+    pub(crate) struct Masked(Option<Box<FenvBuffer>>);
+
+    impl Masked {
+        pub(crate) fn new() -> Masked {
+            let mut env = Box::new(FenvBuffer([0; 64]));
+            // SAFETY: `env` has room for a fenv_t; the calls change this thread's floating-point
+            // environment only.
+            unsafe {
+                if fegetenv(&mut *env) != 0 {
+                    return Masked(None);
+                }
+                fedisableexcept(FE_ALL_EXCEPT);
+            }
+            Masked(Some(env))
+        }
+    }
+
+    impl Drop for Masked {
+        fn drop(&mut self) {
+            if let Some(env) = &self.0 {
+                // SAFETY: restores the environment saved by `new` on this thread.
+                unsafe {
+                    fesetenv(&**env);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+mod host_fpe {
+    pub(crate) struct Masked;
+
+    impl Masked {
+        pub(crate) fn new() -> Masked {
+            Masked
+        }
+    }
+}
+
+/// Runs `body` inside the panic boundary, with the host's floating-point traps masked; records
+/// a failure's message in `sink` and returns its status.
 pub(crate) fn guard<F>(sink: Sink<'_>, body: F) -> fiberfoam_status
 where
     F: FnOnce() -> Result<(), Failure>,
 {
+    let _fpe = host_fpe::Masked::new();
     let failure = match catch_unwind(AssertUnwindSafe(body)) {
         Ok(Ok(())) => return FIBERFOAM_OK,
         Ok(Err(f)) => f,

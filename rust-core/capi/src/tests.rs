@@ -1079,3 +1079,31 @@ fn huge_inputs_are_errors_not_nan_or_aborts() {
     assert_eq!(st, FIBERFOAM_OK);
     assert_eq!(after, centres);
 }
+
+/// A host that traps floating-point exceptions (OpenFOAM's FOAM_SIGFPE) gets error statuses,
+/// not a SIGFPE, for inputs whose arithmetic overflows inside the core; its trap mask is kept.
+#[cfg(all(target_os = "linux", target_env = "gnu", target_arch = "x86_64"))]
+#[test]
+fn host_floating_point_traps_are_masked_during_calls() {
+    extern "C" {
+        fn feenableexcept(excepts: i32) -> i32;
+        fn fedisableexcept(excepts: i32) -> i32;
+        fn fegetexcept() -> i32;
+    }
+    const TRAPS: i32 = 0x01 | 0x04 | 0x08; // FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW
+    let c = new_cloud(&cloud_params());
+    let mut p = fiber_params([1e200, 0.0, 0.0], [0.0; 3]);
+    p.length = 1e300;
+    p.diameter = 1e-5;
+    let mut f = usize::MAX;
+    let st = unsafe {
+        feenableexcept(TRAPS);
+        let st = fiberfoam_cloud_add_fiber(c.0, &p, &mut f);
+        let kept = fegetexcept();
+        fedisableexcept(TRAPS);
+        assert_eq!(kept & TRAPS, TRAPS, "the host's traps were not restored");
+        st
+    };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER, "{}", last_error(&c));
+    assert!(last_error(&c).contains("derived quantities are finite"));
+}
