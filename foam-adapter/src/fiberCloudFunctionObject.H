@@ -35,7 +35,11 @@ Description
 
     Restart: when the start time folder holds lagrangian/<cloudName>/ with
     these fields, the fibres are restored from it instead of being placed from
-    the dictionary (which must still describe the same fibres).
+    the dictionary (which must still describe the same fibres). A cloud folder
+    whose fields are missing, truncated, or inconsistent with the dictionary
+    (another number of particles per field, fibres or segments the dictionary
+    does not have) stops the solver with a FatalIOError naming the field;
+    remove the folder to start the fibres from the dictionary.
 
     Parallel: every processor holds all fibres; each interpolates at the
     segment centres in its part of the mesh and the values are combined.
@@ -100,7 +104,7 @@ Usage
         twisting      | Twisting about the fibre axis        | no  | yes
         gravity       | Gravity and buoyancy                 | no  | no
         g             | Gravity [m/s2] (gravity yes)         | with gravity |
-        fiberDeltaT   | Fibre time [s] per solver time step  | steadyState ddt | the solver's deltaT
+        fiberDeltaT   | Fibre time [s] per solver iteration (steadyState ddt only; an error otherwise) | steadyState ddt | the solver's deltaT
         automaticSubstepping | Sub-steps from the stability limits | no | yes
         substepSafety | Fraction of the stability limit, (0, 1] | no | 0.5
         maxSubsteps   | Largest number of sub-steps per step | no  | 10000000
@@ -146,8 +150,19 @@ Usage
     at the solver's write times.
 
 Note
-    Configuration mistakes stop the run (FatalIOError naming the entry). The
-    viscosity passed to the fibres is nu*rhoInf (incompressible solvers).
+    Configuration mistakes stop the run (FatalIOError naming the entry). Every
+    dictionary (fiberCloud, fiberProperties, each fibre of fibers, generate)
+    knows exactly the entries of the tables above (fiberCloud also those of
+    every function object: type, libs, enabled, log, region, timeStart,
+    timeEnd, executeControl, executeInterval, writeControl, writeInterval);
+    any other entry is a FatalIOError that lists the known ones and suggests
+    the nearest. A fibre placed with a segment outside the mesh is a
+    FatalIOError naming it (outOfMeshPolicy applies to fibres that leave the
+    mesh later). On a two-dimensional mesh (one cell layer with 'empty'
+    patches) the fibres are integrated in three dimensions: a fibre must be
+    placed within the layer, and one that leaves it (turning out of the plane)
+    has left the mesh and is treated by outOfMeshPolicy. The viscosity passed
+    to the fibres is nu*rhoInf (incompressible solvers).
 
 SourceFiles
     fiberCloudFunctionObject.C
