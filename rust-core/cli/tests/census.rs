@@ -501,6 +501,19 @@ fn scene_cases() -> Vec<SceneCase> {
             "",
         ),
         c(
+            "escapes",
+            edit("type = \"shear\"", "type = \"\\u0073he\\U00000061r\""),
+            0,
+            "",
+        ),
+        c(
+            "octal and binary",
+            format!("[substepping]\nmax_substeps = 0o7777\n[solver]\nthreads = 0b1\n{GOOD}")
+                .into_bytes(),
+            0,
+            "",
+        ),
+        c(
             "literal string",
             edit("type = \"shear\"", "type = 'shear'"),
             0,
@@ -783,4 +796,23 @@ fn census_of_the_command_line_and_output_directories() {
     let report = census.report("the command line and --out");
     println!("{report}");
     assert_eq!(census.clear, census.lines.len(), "{report}");
+}
+
+/// 100 000 fibres are checked (set up in linear time; the time is measured by
+/// `tools/time-check-100k.sh`, not here).
+#[test]
+fn a_scene_of_100000_fibres_is_checked() {
+    let dir = scratch("100k");
+    let mut text =
+        String::from("[flow]\ntype = \"shear\"\nshear_rate = 1.0\n[time]\ndt = 0.01\nend = 1\n");
+    for i in 0..100_000 {
+        text.push_str(&format!(
+            "[[fiber]]\nsegments = 10\nlength = 1.4e-3\ndiameter = 7.8e-6\ncentre = [{:e}, 0, 0]\n",
+            i as f64 * 1e-3
+        ));
+    }
+    let path = dir.join("100k.toml");
+    fs::write(&path, text).unwrap();
+    let o = fiberfoam(&["check", path.to_str().unwrap()], &dir);
+    assert_eq!(o.code, Some(0), "{}", o.stderr);
 }
