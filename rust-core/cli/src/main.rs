@@ -193,6 +193,7 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
         t0 = tw;
     }
     let mut total = 0.0;
+    let mut too_many = false;
     for f in cloud.active_fibers() {
         let spec = &scene.fibers[f].spec;
         let lengths = spec.lengths();
@@ -246,6 +247,23 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
                 t.dt
             );
         }
+        if per_step > f64::from(sub.max_substeps) {
+            // Also a per_step that overflowed (dt = 1e308 against a limit of 1e-4 s).
+            let _ = writeln!(
+                s,
+                "  warning: a step of dt = {:?} s needs {} sub-steps, more than max_substeps = {}: \
+                 the run will stop with an error",
+                t.dt,
+                if per_step.is_finite() {
+                    format!("{per_step:.3e}")
+                } else {
+                    String::from("more than 1e308")
+                },
+                sub.max_substeps
+            );
+            too_many = true;
+            continue;
+        }
         let _ = writeln!(
             s,
             "  sub-steps per step of dt = {:?} s: {per_step} (safety {})",
@@ -253,6 +271,13 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
         );
         total += per_step * steps as f64 * spec.segments as f64;
     }
-    let _ = writeln!(s, "estimated: {steps} steps and {total:.3e} segment-steps");
+    if too_many {
+        let _ = writeln!(
+            s,
+            "estimated: {steps} steps; the run stops at the first (too many sub-steps)"
+        );
+    } else {
+        let _ = writeln!(s, "estimated: {steps} steps and {total:.3e} segment-steps");
+    }
     s
 }
