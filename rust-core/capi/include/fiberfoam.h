@@ -70,9 +70,6 @@ typedef enum fiberfoam_status {
   FIBERFOAM_OUT_OF_MEMORY = 10,
 } fiberfoam_status;
 
-// Room for glibc's `fenv_t` (32 bytes on x86_64, 8 on aarch64).
-typedef struct FenvBuffer FenvBuffer;
-
 // A cloud of fibres in one fluid. Opaque: created by `fiberfoam_cloud_new`, owned by the
 // caller, released with `fiberfoam_cloud_free`. One thread at a time may call a function that
 // takes a non-const `fiberfoam_cloud *`; functions taking a `const fiberfoam_cloud *` may run
@@ -454,12 +451,6 @@ const char *fiberfoam_status_description(int status);
 // # Safety
 // `buf` must point to `buf_len` writable bytes and `written_out` to a writable `size_t`.
 enum fiberfoam_status fiberfoam_last_error(char *buf, size_t buf_len, size_t *written_out);
-
-extern int fegetenv(struct FenvBuffer *env);
-
-extern int fesetenv(const struct FenvBuffer *env);
-
-extern int fedisableexcept(int excepts);
 
 #ifdef __cplusplus
 }  // extern "C"
