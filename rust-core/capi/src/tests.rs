@@ -962,7 +962,7 @@ fn write_vtk_files_and_string_errors() {
 #[test]
 fn status_descriptions_and_version() {
     let mut seen = std::collections::HashSet::new();
-    for code in 0..=9 {
+    for code in 0..=10 {
         let d = unsafe { CStr::from_ptr(fiberfoam_status_description(code)) };
         let d = d.to_str().unwrap();
         assert!(!d.is_empty() && d != "unknown status code", "code {code}");
@@ -973,7 +973,8 @@ fn status_descriptions_and_version() {
     }
     assert_eq!(FIBERFOAM_PANIC as i32, 8);
     assert_eq!(FIBERFOAM_INVALID_UTF8 as i32, 9);
-    for code in [-1, 10, 1000] {
+    assert_eq!(FIBERFOAM_OUT_OF_MEMORY as i32, 10);
+    for code in [-1, 11, 1000] {
         let d = unsafe { CStr::from_ptr(fiberfoam_status_description(code)) };
         assert_eq!(d.to_str().unwrap(), "unknown status code");
     }
@@ -1065,4 +1066,75 @@ fn diagnostics_count_the_segments_below_coxs_fit() {
         assert_eq!(d.extrapolated_drag_segments, count);
         assert!((d.min_segment_aspect_ratio - ratio).abs() < 1e-12 * ratio);
     }
+}
+
+#[test]
+fn huge_inputs_are_errors_not_nan_or_aborts() {
+    let c = new_cloud(&cloud_params());
+    // A huge direction is normalised without overflow: finite positions.
+    add(&c, &fiber_params([1e200, 0.0, 0.0], [0.0; 3]));
+    let mut centres = [0.0; 12];
+    let st = unsafe { fiberfoam_cloud_segment_centres(c.0, centres.as_mut_ptr(), 12) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert!(centres.iter().all(|x| x.is_finite()), "{centres:?}");
+    assert!((centres[9] - centres[0] - 0.75e-3).abs() < 1e-15);
+    // A fibre beyond the segment limit is an error, before any allocation.
+    let mut p = fiber_params([1.0, 0.0, 0.0], [0.0; 3]);
+    p.segments = u32::MAX;
+    let mut f = usize::MAX;
+    let st = unsafe { fiberfoam_cloud_add_fiber(c.0, &p, &mut f) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert!(
+        last_error(&c).contains("at most 100000"),
+        "{}",
+        last_error(&c)
+    );
+    assert_eq!(f, usize::MAX);
+    // A huge finite velocity: the step fails, the state is kept.
+    let velocity = [1e300; 12];
+    let grad = [0.0; 36];
+    let st = unsafe {
+        fiberfoam_cloud_step(
+            c.0,
+            1.0,
+            velocity.as_ptr(),
+            12,
+            grad.as_ptr(),
+            36,
+            null_mut(),
+        )
+    };
+    assert_eq!(st, FIBERFOAM_NON_FINITE, "{}", last_error(&c));
+    let mut after = [0.0; 12];
+    let st = unsafe { fiberfoam_cloud_segment_centres(c.0, after.as_mut_ptr(), 12) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert_eq!(after, centres);
+}
+
+/// A host that traps floating-point exceptions (OpenFOAM's FOAM_SIGFPE) gets error statuses,
+/// not a SIGFPE, for inputs whose arithmetic overflows inside the core; its trap mask is kept.
+#[cfg(all(target_os = "linux", target_env = "gnu", target_arch = "x86_64"))]
+#[test]
+fn host_floating_point_traps_are_masked_during_calls() {
+    extern "C" {
+        fn feenableexcept(excepts: i32) -> i32;
+        fn fedisableexcept(excepts: i32) -> i32;
+        fn fegetexcept() -> i32;
+    }
+    const TRAPS: i32 = 0x01 | 0x04 | 0x08; // FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW
+    let c = new_cloud(&cloud_params());
+    let mut p = fiber_params([1e200, 0.0, 0.0], [0.0; 3]);
+    p.length = 1e300;
+    p.diameter = 1e-5;
+    let mut f = usize::MAX;
+    let st = unsafe {
+        feenableexcept(TRAPS);
+        let st = fiberfoam_cloud_add_fiber(c.0, &p, &mut f);
+        let kept = fegetexcept();
+        fedisableexcept(TRAPS);
+        assert_eq!(kept & TRAPS, TRAPS, "the host's traps were not restored");
+        st
+    };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER, "{}", last_error(&c));
+    assert!(last_error(&c).contains("derived quantities are finite"));
 }

@@ -33,7 +33,7 @@ mod stability;
 mod tridiagonal;
 mod tridiagonal6;
 
-pub use cloud::{Cloud, StepReport};
+pub use cloud::{Cloud, StepReport, MAX_FIBERS};
 pub use constraints::Constraint;
 pub use diagnostics::FiberDiagnostics;
 pub use drag_slender_body::{
@@ -44,8 +44,10 @@ pub use drag_viscous::{
     MIN_SEGMENT_ASPECT_RATIO,
 };
 pub use error::Error;
-pub use fiber_spec::{EquilibriumShape, FiberSpec};
+pub use fiber::MAX_COORDINATE;
+pub use fiber_spec::{EquilibriumShape, FiberSpec, MAX_SEGMENTS};
 pub use flow::{AnalyticFlow, FlowField, FlowSample, SampledFlow, SegmentRef};
+pub use frame::unit_vector;
 pub use params::{Bending, CloudParams, Fluid, Hydrodynamics, InertialDrag, Physics, Substepping};
 pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;
