@@ -1051,7 +1051,10 @@ fn diagnostics_count_the_segments_below_coxs_fit() {
         FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO,
         fiberfoam_core::COX_FIT_MIN_ASPECT_RATIO
     );
-    let c = new_cloud(&cloud_params());
+    // The paper's segment drag, which uses each segment's Cox fit.
+    let mut p = cloud_params();
+    p.hydrodynamics = FIBERFOAM_HYDRODYNAMICS_SEGMENTS;
+    let c = new_cloud(&p);
     // 4 segments of 0.25 mm: l/d = 5 (inside the fit) and 2.5 (accepted, extrapolated).
     let inside = add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
     let mut thick = fiber_params([0.0, 1.0, 0.0], [0.0, 0.0, 1e-3]);

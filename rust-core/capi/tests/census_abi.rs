@@ -211,7 +211,7 @@ fn cases() -> Vec<(&'static str, Call, fiberfoam_status, &'static str)> {
             "step: huge velocity 1e300",
             Box::new(move |c: &Owned| step(c, 1.0, &[1e300; 12], &[0.0; 36])),
             FIBERFOAM_NON_FINITE,
-            "the last good state is kept",
+            "last good state is kept",
         ),
         (
             "step: dt 0",

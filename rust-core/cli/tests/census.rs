@@ -343,6 +343,37 @@ fn scene_cases() -> Vec<SceneCase> {
             "2 pi R",
         ),
         c(
+            "unknown hydrodynamics",
+            edit("twisting = false", "twisting = false\nhydrodynamics = \"slender\""),
+            2,
+            "\"slender_body\", \"segments\"",
+        ),
+        c(
+            "fibre too thick for slender-body drag",
+            // One segment of L/d = 4: a valid segment, not a slender fibre.
+            edit(
+                "segments = 4\nlength = 1.4e-3\ndiameter = 7.8e-6",
+                "segments = 1\nlength = 1.4e-3\ndiameter = 3.5e-4",
+            ),
+            2,
+            "use hydrodynamics = \"segments\"",
+        ),
+        c(
+            "negative initial curvature radius",
+            edit("segments = 4", "segments = 4\ninitial_curvature_radius = -1e-3"),
+            2,
+            "fiber.initial_curvature_radius",
+        ),
+        c(
+            "both initial shapes",
+            edit(
+                "segments = 4",
+                "segments = 4\ninitial_curvature_radius = 1e-2\ninitial_joint_angles = [0, 0.1, 0, 0.1, 0, 0.1]",
+            ),
+            2,
+            "either 'initial_curvature_radius' or 'initial_joint_angles'",
+        ),
+        c(
             "bend plane normal parallel",
             edit(
                 "segments = 4",
@@ -678,7 +709,11 @@ fn census_of_the_command_line_and_output_directories() {
         GOOD.replace("dt = 0.05", "dt = 2e-3")
             .replace("end = 0.2", "end = 1.0")
             .replace("write_interval = 0.1", "write_interval = 0.004")
-            .replace("[physics]", "[substepping]\nautomatic = false\n[physics]")
+            // The explicit bending torque without sub-steps: unstable after a few steps.
+            .replace(
+                "[physics]",
+                "[substepping]\nautomatic = false\n[physics]\nbending = \"explicit\"",
+            )
             .replace("segments = 4", "segments = 10"),
     )
     .unwrap();
