@@ -287,6 +287,7 @@ void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
 {
     // The stiffest fibre sets the sub-step: say which and how small
     double binding = std::numeric_limits<double>::infinity();
+    double explicitBending = std::numeric_limits<double>::infinity();
     label stiffest = -1;
     double relaxation = std::numeric_limits<double>::infinity();
     for (size_t fi = 0; fi < fiberSegments_.size(); ++fi)
@@ -307,10 +308,31 @@ void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
             stiffest = label(fi);
         }
         relaxation = std::min(relaxation, l.inertial_relaxation);
+        explicitBending = std::min(explicitBending, l.explicit_bending);
+    }
+    const scalar dt = config_.fiberDeltaT(mesh_.time().deltaTValue());
+    const bool implicitBending =
+        config_.cloudParams().bending == FIBERFOAM_BENDING_IMPLICIT;
+    // Which limits bind under the selected bending scheme
+    if (implicitBending)
+    {
+        Info<< "    bending implicit: no bending time-step limit";
+        if (std::isfinite(explicitBending))
+        {
+            Info<< " (the explicit scheme's would be " << explicitBending
+                << " s, about " << label(std::ceil(dt/explicitBending))
+                << " sub-steps per step)";
+        }
+        Info<< "; sub-steps are set by the flow strain (|L| h <= "
+            << "0.1), the connectivity forces and the joint turn" << nl;
+    }
+    else
+    {
+        Info<< "    bending explicit (the paper's scheme): its limit binds"
+            << " for stiff fibres" << nl;
     }
     if (stiffest >= 0 && std::isfinite(binding))
     {
-        const scalar dt = config_.fiberDeltaT(mesh_.time().deltaTValue());
         Info<< "    stability limit of the fibre time step " << binding
             << " s (fibre " << stiffest << ", "
             << config_.fibers()[stiffest].name << "); fibre time step " << dt

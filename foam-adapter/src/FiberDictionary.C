@@ -403,6 +403,26 @@ void Foam::fiberFoam::FiberDictionary::readPhysics(const dictionary& dict)
     cloudParams_.twisting =
         getSwitchOr(dict, "twisting", cloudParams_.twisting != 0);
 
+    // The bending scheme: implicit (no bending time-step limit, the default)
+    // or the paper's explicit torque
+    if (dict.found("bending", keyType::LITERAL))
+    {
+        const word w = dict.get<word>("bending");
+        if (w == "implicit")
+        {
+            cloudParams_.bending = FIBERFOAM_BENDING_IMPLICIT;
+        }
+        else if (w == "explicit")
+        {
+            cloudParams_.bending = FIBERFOAM_BENDING_EXPLICIT;
+            logChoice(dict, "bending", w);
+        }
+        else
+        {
+            badEntry(dict, "bending", w, "implicit or explicit");
+        }
+    }
+
     cloudParams_.gravity =
         getSwitchOr(dict, "gravity", cloudParams_.gravity != 0);
     if (cloudParams_.gravity)

@@ -77,6 +77,7 @@ Usage
         }
 
         inertialDrag    auto;
+        bending         implicit;   // or explicit: the paper's scheme
         outOfMeshPolicy remove;
     }
     \endverbatim
@@ -98,6 +99,7 @@ Usage
         dragCoefficient | C_D of the inertial drag (on, auto) | no | 1
         autoReynolds  | Segment Reynolds number above which auto turns it on | no | 0.1
         twisting      | Twisting about the fibre axis        | no  | yes
+        bending       | Bending scheme: implicit (no bending time-step limit) or explicit (the paper's) | no | implicit
         gravity       | Gravity and buoyancy                 | no  | no
         g             | Gravity [m/s2] (gravity yes)         | with gravity |
         fiberDeltaT   | Fibre time [s] per solver time step  | steadyState ddt | the solver's deltaT
