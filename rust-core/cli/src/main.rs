@@ -255,6 +255,51 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
             show(lim.twisting),
             show(lim.binding())
         );
+        // Which limits bind under each bending scheme: the elastic one (explicit bending,
+        // explicit twisting) or the flow strain; the connectivity forces and the joint turn
+        // are checked per sub-step during the run.
+        let rate = l.norm();
+        let strain = if rate > 0.0 {
+            p.substepping.max_strain_per_substep / rate
+        } else {
+            f64::INFINITY
+        };
+        let sub = &p.substepping;
+        let twisting = lim.twisting;
+        let mut selected_per_step = 1.0;
+        for (name, bending) in [
+            ("implicit", f64::INFINITY),
+            ("explicit", lim.explicit_bending),
+        ] {
+            let elastic = bending.min(twisting) * sub.safety;
+            let (binds, h) = if elastic <= strain {
+                if bending <= twisting {
+                    ("bending", elastic)
+                } else {
+                    ("twisting", elastic)
+                }
+            } else {
+                ("flow strain |L| h <= max_strain_per_substep", strain)
+            };
+            let selected = match p.physics.bending {
+                fiberfoam_core::Bending::Implicit => name == "implicit",
+                fiberfoam_core::Bending::Explicit => name == "explicit",
+            };
+            let per_step = if h.is_finite() {
+                (t.dt / h).ceil().max(1.0)
+            } else {
+                1.0
+            };
+            if selected {
+                selected_per_step = per_step;
+            }
+            let _ = writeln!(
+                s,
+                "  bending {name}{}: {binds} binds, sub-step {} ({per_step} per step of dt)",
+                if selected { " (selected)" } else { "" },
+                show(h)
+            );
+        }
         let _ = writeln!(
             s,
             "  inertial relaxation m/(eta l): {} (a time scale, not a limit)",
@@ -263,10 +308,8 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
         let sub = &p.substepping;
         let per_step = if !sub.automatic {
             1.0
-        } else if lim.binding().is_finite() {
-            (t.dt / (sub.safety * lim.binding())).ceil().max(1.0)
         } else {
-            1.0
+            selected_per_step
         };
         if !sub.automatic && t.dt > lim.binding() {
             let _ = writeln!(
