@@ -249,7 +249,11 @@ fn check_prints_the_time_step_limits() {
     assert!(s.contains("twisting none"), "{s}");
     // Both bending schemes, the default one selected, each with what binds.
     assert_eq!(s.matches("bending implicit (selected): ").count(), 2, "{s}");
-    assert_eq!(s.matches("bending explicit: bending binds").count(), 2, "{s}");
+    assert_eq!(
+        s.matches("bending explicit: bending binds").count(),
+        2,
+        "{s}"
+    );
     assert!(s.contains("estimated: 20 steps"), "{s}");
     assert!(
         fs::read_dir(&dir).unwrap().count() == 1,

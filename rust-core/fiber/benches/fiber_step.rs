@@ -2,13 +2,16 @@
 //!
 //! `cargo bench -p fiberfoam-core --bench fiber_step` runs
 //! 1. 1000 fibres of 20 segments in shear on one thread and on all threads;
-//! 2. the cost per segment-step for N = 5 ... 200 segments (it must stay flat: the step is O(N));
+//! 2. the cost per segment-step for N = 5 ... 200 segments (it must stay flat: the step is O(N)),
+//!    with implicit bending (the default) and explicit bending (the paper's scheme);
 //! 3. the cost of each optional term (inertia, inertial drag, twisting, gravity) on and off.
 //!
-//! Each case takes one sub-step per step (dt at the fibres' binding limit times the safety), so
-//! the figures are per segment and sub-step.
+//! Each case takes one sub-step per step (dt at the fibres' explicit elastic limit times the
+//! safety, the same for both bending schemes), so the figures are per segment and sub-step.
 
-use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, InertialDrag, SeededRng, Vec3};
+use fiberfoam_core::{
+    AnalyticFlow, Bending, Cloud, CloudParams, FiberSpec, InertialDrag, SeededRng, Vec3,
+};
 use std::time::Instant;
 
 fn cloud(params: CloudParams, fibers: usize, segments: usize, seed: u64) -> Cloud {
@@ -39,7 +42,10 @@ fn measure(mut c: Cloud, min_segment_steps: f64) -> (f64, f64) {
     let flow = AnalyticFlow::Shear { shear_rate: 10.0 };
     let p = *c.params();
     let dt = (0..c.fiber_count())
-        .map(|f| c.time_step_limits(f).unwrap().binding())
+        .map(|f| {
+            let l = c.time_step_limits(f).unwrap();
+            l.explicit_bending.min(l.twisting)
+        })
         .fold(f64::INFINITY, f64::min)
         .min(1e-3)
         * p.substepping.safety;
@@ -75,12 +81,24 @@ fn main() {
         println!("  {label:>10}: {ns:7.1} ns per segment-step, {rate:.3e} segment-steps/s");
     }
     println!();
-    println!("cost against segments per fibre (1 thread, 1e7 segment-steps each):");
-    println!("  {:>5} {:>8} {:>16}", "N", "fibres", "ns/segment-step");
+    println!("cost against segments per fibre (1 thread, 1e7 segment-steps each), ns per");
+    println!("segment-sub-step with implicit and explicit bending:");
+    println!(
+        "  {:>5} {:>8} {:>10} {:>10} {:>7}",
+        "N", "fibres", "implicit", "explicit", "ratio"
+    );
     for n in [5, 10, 20, 50, 100, 200] {
         let fibers = (20_000 / n).max(1);
-        let (ns, _) = measure(cloud(CloudParams::default(), fibers, n, 2), 1e7);
-        println!("  {n:>5} {fibers:>8} {ns:>16.1}");
+        let scheme = |bending: Bending| {
+            let mut p = CloudParams::default();
+            p.physics.bending = bending;
+            measure(cloud(p, fibers, n, 2), 1e7).0
+        };
+        let (implicit, explicit) = (scheme(Bending::Implicit), scheme(Bending::Explicit));
+        println!(
+            "  {n:>5} {fibers:>8} {implicit:>10.1} {explicit:>10.1} {:>7.2}",
+            implicit / explicit
+        );
     }
     println!();
     println!("cost of each optional term (1000 x 20, 1 thread):");

@@ -72,7 +72,7 @@
 
 use crate::fiber::{Fiber, Workspace};
 use crate::frame::angle_over_sine;
-use crate::tridiagonal6::{Mat6, Vec6};
+use crate::tridiagonal6::{cross_matrix, Coupling, Mat6, Vec6};
 use crate::{Mat3, Vec3};
 
 /// The symmetric linearisation D of the bend vector of a joint (see the module docs):
@@ -97,12 +97,6 @@ pub(crate) fn bend_linearisation(z_next: &Vec3, z_rest: &Vec3) -> Mat3 {
         (1.0 - theta_over_s) / (s * s)
     };
     c * c.transpose() * f + mean_projection * theta_over_s
-}
-
-/// `[v]x`, the matrix of the cross product `v x`.
-#[inline]
-fn cross_matrix(v: &Vec3) -> Mat3 {
-    Mat3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
 }
 
 #[inline]
@@ -193,13 +187,11 @@ impl Fiber {
         let eye = Mat3::identity();
         for b in 0..=n {
             let mut diag = Mat6::zeros();
-            let mut lower = Mat6::zeros();
-            let mut upper = Mat6::zeros();
+            let mut upper = Coupling::default();
             let mut rhs = Vec6::zeros();
             // Rotation rows of segment b.
             if free(b) {
                 let hz = self.states[b].axis() * self.props[b].half;
-                let hm = -cross_matrix(&hz) * ag;
                 put(
                     &mut diag,
                     0,
@@ -207,16 +199,16 @@ impl Fiber {
                     &(work.rot_diag[b] * aa + eye * regularisation),
                 );
                 if joint(b) {
-                    put(&mut diag, 0, 3, &hm);
+                    // -[hz]x and, symmetric, the closure rows' [hz]x.
+                    let h = cross_matrix(&(hz * ag));
+                    put(&mut diag, 0, 3, &(-h));
+                    put(&mut diag, 3, 0, &h);
                 }
                 if b + 1 < n {
-                    put(&mut upper, 0, 0, &(work.rot_next[b] * aa));
+                    upper.rot = work.rot_next[b] * aa;
                 }
                 if joint(b + 1) {
-                    put(&mut upper, 0, 3, &hm);
-                }
-                if b >= 1 {
-                    put(&mut lower, 0, 0, &(work.rot_next[b - 1].transpose() * aa));
+                    upper.lever = hz * ag;
                 }
                 rhs.fixed_rows_mut::<3>(0)
                     .copy_from(&(work.rot_rhs[b] * sw));
@@ -229,26 +221,14 @@ impl Fiber {
                 let mut compliance = Mat3::zeros();
                 let mut closure_rhs = Vec3::zeros();
                 if b >= 1 {
-                    let i = b - 1;
-                    compliance += work.mobility_trans[i];
-                    closure_rhs += work.free_trans[i];
-                    if free(i) {
-                        let hz = self.states[i].axis() * self.props[i].half;
-                        put(&mut lower, 3, 0, &(cross_matrix(&hz) * ag));
-                    }
-                    if joint(b - 1) {
-                        put(&mut lower, 3, 3, &(work.mobility_trans[i] * gg));
-                    }
+                    compliance += work.mobility_trans[b - 1];
+                    closure_rhs += work.free_trans[b - 1];
                 }
                 if b < n {
                     compliance += work.mobility_trans[b];
                     closure_rhs -= work.free_trans[b];
-                    if free(b) {
-                        let hz = self.states[b].axis() * self.props[b].half;
-                        put(&mut diag, 3, 0, &(cross_matrix(&hz) * ag));
-                    }
                     if joint(b + 1) {
-                        put(&mut upper, 3, 3, &(work.mobility_trans[b] * gg));
+                        upper.force = work.mobility_trans[b] * gg;
                     }
                 }
                 put(
@@ -262,7 +242,6 @@ impl Fiber {
                 put(&mut diag, 3, 3, &(-eye));
             }
             sys.diag[b] = diag;
-            sys.lower[b] = lower;
             sys.upper[b] = upper;
             sys.rhs[b] = rhs;
         }

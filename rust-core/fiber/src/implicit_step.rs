@@ -193,13 +193,17 @@ impl Fiber {
                 (0.0, rot_perp, rot_axial)
             };
             let mob_t = axisymmetric_inverse(trans_perp + m_h, trans_axial + m_h, &z);
+            work.mobility_trans[i] = mob_t;
+            work.free_trans[i] = mob_t * force;
+            if implicit_bending {
+                // The rotational resistance itself: the angular velocities are solved together.
+                work.rot_diag[i] = axisymmetric(alpha, beta, &z);
+                work.rot_rhs[i] = torque;
+                continue;
+            }
             let mob_r = axisymmetric_inverse(alpha, beta, &z);
             // K = -(l/2)^2 [z]x M_r^-1 [z]x = (l/2)^2 (I - zz) / alpha.
             let end_compliance = axisymmetric(p.half * p.half / alpha, 0.0, &z);
-            if implicit_bending {
-                work.rot_diag[i] = axisymmetric(alpha, beta, &z);
-                work.rot_rhs[i] = torque;
-            }
             if spin_solve {
                 // Spin about the axis: (I_a/h + C_a) s = I_a/h s_old + C_a Omega.z + z.torque,
                 // plus the implicit twist of the joints (assembled below).
@@ -216,11 +220,9 @@ impl Fiber {
                 spin.lower[i] = 0.0;
                 spin.upper[i] = 0.0;
             }
-            work.mobility_trans[i] = mob_t;
             work.mobility_rot[i] = mob_r;
             // K_i: how a force at an end moves that end by rotation.
             work.end_compliance[i] = end_compliance;
-            work.free_trans[i] = mob_t * force;
             work.free_rot[i] = mob_r * torque;
         }
 

@@ -6,8 +6,9 @@ use nalgebra::{Matrix3, Matrix6, Vector6};
 pub(crate) type Mat6 = Matrix6<f64>;
 pub(crate) type Vec6 = Vector6<f64>;
 
-/// Storage for `lower_b x_{b-1} + diag_b x_b + upper_b x_{b+1} = rhs_b` with 6-vectors
-/// `x_b = (w_b, G_b)`, resized (never shrunk) between steps so a step allocates nothing.
+/// Storage for `U_{b-1}^T x_{b-1} + diag_b x_b + U_b x_{b+1} = rhs_b` with 6-vectors
+/// `x_b = (w_b, G_b)` and couplings `U_b` of the structure [`Coupling`], resized (never shrunk)
+/// between steps so a step allocates nothing.
 ///
 /// The systems solved here are symmetric quasi-definite, `[[A, B], [B^T, -S]]` with A positive
 /// definite (rotational drag, inertia and the linearised elastic stiffness) and S positive
@@ -17,9 +18,8 @@ pub(crate) type Vec6 = Vector6<f64>;
 /// Schur complement.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct BlockTridiagonal6 {
-    pub lower: Vec<Mat6>,
     pub diag: Vec<Mat6>,
-    pub upper: Vec<Mat6>,
+    pub upper: Vec<Coupling>,
     pub rhs: Vec<Vec6>,
     c_prime: Vec<Mat6>,
     d_prime: Vec<Vec6>,
@@ -49,12 +49,79 @@ fn inverse_by_schur(m: &Mat6) -> Option<Mat6> {
     Some(out)
 }
 
+/// The coupling `U_b` of block b to block b+1 in the structure of the implicit-bending system,
+/// `[[C, -[hz]x], [0, M]]` (the lower coupling of block b+1 is its transpose).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Coupling {
+    /// Rotation-rotation coupling C.
+    pub rot: Matrix3<f64>,
+    /// The lever `hz` of the rotation-force coupling `-[hz]x`.
+    pub lever: nalgebra::Vector3<f64>,
+    /// Force-force coupling M (symmetric).
+    pub force: Matrix3<f64>,
+}
+
+impl Coupling {
+    /// `U^T v` = `[C^T v1; hz x v1 + M v2]`.
+    #[inline]
+    fn transpose_mul(&self, v: &Vec6) -> Vec6 {
+        let v1 = v.fixed_rows::<3>(0).into_owned();
+        let v2 = v.fixed_rows::<3>(3).into_owned();
+        let top = self.rot.transpose() * v1;
+        let bottom = self.lever.cross(&v1) + self.force * v2;
+        Vec6::new(top.x, top.y, top.z, bottom.x, bottom.y, bottom.z)
+    }
+
+    /// `U^T Y` for the product `Y = P^-1 U` of [`BlockTridiagonal6::solve`] (symmetric).
+    #[inline]
+    fn transpose_mul_mat(&self, y: &Mat6) -> Mat6 {
+        let y11: Matrix3<f64> = y.fixed_view::<3, 3>(0, 0).into_owned();
+        let y12: Matrix3<f64> = y.fixed_view::<3, 3>(0, 3).into_owned();
+        let y22: Matrix3<f64> = y.fixed_view::<3, 3>(3, 3).into_owned();
+        let ct = self.rot.transpose();
+        let top_left = ct * y11;
+        let top_right = ct * y12;
+        let h = cross_matrix(&self.lever);
+        let bottom_right = h * y12 + self.force * y22;
+        let mut out = Mat6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&top_left);
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&top_right);
+        out.fixed_view_mut::<3, 3>(3, 0)
+            .copy_from(&top_right.transpose());
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&bottom_right);
+        out
+    }
+
+    /// `P^-1 U` from the blocks of the symmetric `P^-1 = [[T, R], [R^T, B]]`.
+    #[inline]
+    fn premul_by(&self, p_inv: &Mat6) -> Mat6 {
+        let t: Matrix3<f64> = p_inv.fixed_view::<3, 3>(0, 0).into_owned();
+        let r: Matrix3<f64> = p_inv.fixed_view::<3, 3>(0, 3).into_owned();
+        let rt: Matrix3<f64> = p_inv.fixed_view::<3, 3>(3, 0).into_owned();
+        let b: Matrix3<f64> = p_inv.fixed_view::<3, 3>(3, 3).into_owned();
+        let h = cross_matrix(&self.lever);
+        let mut out = Mat6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&(t * self.rot));
+        out.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&(r * self.force - t * h));
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&(rt * self.rot));
+        out.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&(b * self.force - rt * h));
+        out
+    }
+}
+
+/// `[v]x`, the matrix of the cross product `v x`.
+#[inline]
+pub(crate) fn cross_matrix(v: &nalgebra::Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
 impl BlockTridiagonal6 {
     pub(crate) fn with_rows(n: usize) -> Self {
         BlockTridiagonal6 {
-            lower: vec![Mat6::zeros(); n],
             diag: vec![Mat6::zeros(); n],
-            upper: vec![Mat6::zeros(); n],
+            upper: vec![Coupling::default(); n],
             rhs: vec![Vec6::zeros(); n],
             c_prime: vec![Mat6::zeros(); n],
             d_prime: vec![Vec6::zeros(); n],
@@ -62,26 +129,33 @@ impl BlockTridiagonal6 {
         }
     }
 
-    /// Solves the first `n` block rows by block Gaussian elimination (block Thomas). The caller
-    /// scales the unknowns so that the blocks are O(1). Returns false when a pivot is singular
-    /// or the solution is not finite.
+    /// Solves the first `n` block rows of the symmetric system (`diag_b` symmetric, the
+    /// coupling of b to b+1 `upper_b`, of b+1 to b its transpose) by block Gaussian elimination
+    /// (block Thomas), using the zero block of the couplings. The caller scales the unknowns so
+    /// that the blocks are O(1). Returns false when a pivot is singular or the solution is not
+    /// finite.
     pub(crate) fn solve(&mut self, n: usize) -> bool {
         if n == 0 {
             return true;
         }
-        let Some(inv) = inverse_by_schur(&self.diag[0]) else {
-            return false;
-        };
-        self.c_prime[0] = inv * self.upper[0];
-        self.d_prime[0] = inv * self.rhs[0];
-        for b in 1..n {
-            let l = &self.lower[b];
-            let den = self.diag[b] - l * self.c_prime[b - 1];
-            let Some(inv) = inverse_by_schur(&den) else {
+        let mut pivot = self.diag[0];
+        for b in 0..n {
+            if b > 0 {
+                let coupling = &self.upper[b - 1];
+                pivot = self.diag[b] - coupling.transpose_mul_mat(&self.c_prime[b - 1]);
+            }
+            let Some(inv) = inverse_by_schur(&pivot) else {
                 return false;
             };
-            self.c_prime[b] = inv * self.upper[b];
-            self.d_prime[b] = inv * (self.rhs[b] - l * self.d_prime[b - 1]);
+            let reduced = if b > 0 {
+                self.rhs[b] - self.upper[b - 1].transpose_mul(&self.d_prime[b - 1])
+            } else {
+                self.rhs[b]
+            };
+            self.d_prime[b] = inv * reduced;
+            if b + 1 < n {
+                self.c_prime[b] = self.upper[b].premul_by(&inv);
+            }
         }
         self.solution[n - 1] = self.d_prime[n - 1];
         for b in (0..n - 1).rev() {
@@ -105,39 +179,43 @@ mod tests {
         let n = 7;
         let mut sys = BlockTridiagonal6::with_rows(n);
         let dim = 6 * n;
-        // Build the dense symmetric matrix first: A blocks SPD-ish, S blocks PSD.
+        // Diagonal blocks symmetric, [[A, B], [B^T, -S]]; couplings [[C, -[hz]x], [0, M]].
         let mut dense = nalgebra::DMatrix::<f64>::zeros(dim, dim);
+        let mut random3 = |scale: f64| Matrix3::from_fn(|_, _| rng.uniform(-scale, scale));
         for b in 0..n {
-            for c in b.saturating_sub(1)..(b + 2).min(n) {
-                if c < b {
-                    continue;
-                }
-                let mut m = Mat6::from_fn(|_, _| rng.uniform(-0.3, 0.3));
-                if c == b {
-                    m = (m + m.transpose()) * 0.5;
-                    for k in 0..3 {
-                        m[(k, k)] += 3.0;
-                        m[(k + 3, k + 3)] -= 3.0;
-                    }
-                } else {
-                    // Off-diagonal coupling keeps the sign structure: A-A and S-S blocks small.
-                    m *= 0.5;
-                }
-                dense.view_mut((6 * b, 6 * c), (6, 6)).copy_from(&m);
+            let mut m = Mat6::zeros();
+            let a = random3(0.3);
+            let s = random3(0.3);
+            let q = random3(0.5);
+            m.fixed_view_mut::<3, 3>(0, 0)
+                .copy_from(&((a + a.transpose()) * 0.5 + Matrix3::identity() * 3.0));
+            m.fixed_view_mut::<3, 3>(3, 3)
+                .copy_from(&(-(s + s.transpose()) * 0.5 - Matrix3::identity() * 3.0));
+            m.fixed_view_mut::<3, 3>(0, 3).copy_from(&q);
+            m.fixed_view_mut::<3, 3>(3, 0).copy_from(&q.transpose());
+            sys.diag[b] = m;
+            dense.view_mut((6 * b, 6 * b), (6, 6)).copy_from(&m);
+            if b + 1 < n {
+                let f = random3(0.2);
+                let c = Coupling {
+                    rot: random3(0.3),
+                    lever: nalgebra::Vector3::new(0.3, -0.2, 0.4),
+                    force: (f + f.transpose()) * 0.5,
+                };
+                let mut u = Mat6::zeros();
+                u.fixed_view_mut::<3, 3>(0, 0).copy_from(&c.rot);
+                u.fixed_view_mut::<3, 3>(0, 3)
+                    .copy_from(&(-cross_matrix(&c.lever)));
+                u.fixed_view_mut::<3, 3>(3, 3).copy_from(&c.force);
+                sys.upper[b] = c;
+                dense.view_mut((6 * b, 6 * (b + 1)), (6, 6)).copy_from(&u);
                 dense
-                    .view_mut((6 * c, 6 * b), (6, 6))
-                    .copy_from(&m.transpose());
+                    .view_mut((6 * (b + 1), 6 * b), (6, 6))
+                    .copy_from(&u.transpose());
             }
         }
         let rhs = nalgebra::DVector::<f64>::from_fn(dim, |_, _| rng.uniform(-1.0, 1.0));
         for b in 0..n {
-            sys.diag[b] = dense.fixed_view::<6, 6>(6 * b, 6 * b).into_owned();
-            if b > 0 {
-                sys.lower[b] = dense.fixed_view::<6, 6>(6 * b, 6 * (b - 1)).into_owned();
-            }
-            if b + 1 < n {
-                sys.upper[b] = dense.fixed_view::<6, 6>(6 * b, 6 * (b + 1)).into_owned();
-            }
             sys.rhs[b] = rhs.fixed_rows::<6>(6 * b).into_owned();
         }
         assert!(sys.solve(n));
