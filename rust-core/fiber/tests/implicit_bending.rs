@@ -301,3 +301,91 @@ fn without_substepping_implicit_bending_is_stable_far_above_the_explicit_limit()
     assert!(diag.length_error < 1e-12);
     assert!(diag.max_bend_angle.is_finite());
 }
+
+/// Every option under both schemes: at a sub-step well below the explicit limit the two agree
+/// (both are first order; their difference is O(h)) for free, clamped and pinned fibres, curved
+/// and straight, with inertia on and off, twisting implicit, explicit and off, inertial drag
+/// and gravity; and the implicit scheme alone stays close at 20 times the explicit limit.
+#[test]
+fn both_schemes_agree_below_the_explicit_limit_with_every_option() {
+    let constraints = [
+        Constraint::Free,
+        Constraint::Clamped { segment: 0 },
+        Constraint::Clamped { segment: 3 },
+        Constraint::PinnedStart,
+        Constraint::PinnedEnd,
+    ];
+    let mut case = 0;
+    for constraint in constraints {
+        for (inertia, twisting, implicit_twisting, inertial_drag, gravity) in [
+            (true, true, true, InertialDrag::Off, false),
+            (false, true, false, InertialDrag::On, true),
+            (true, false, true, InertialDrag::Auto, true),
+        ] {
+            case += 1;
+            let mut p = CloudParams::default();
+            p.fluid.viscosity = 1e-2;
+            p.physics.inertia = inertia;
+            p.physics.twisting = twisting;
+            p.physics.implicit_twisting = implicit_twisting;
+            p.physics.inertial_drag = inertial_drag;
+            p.physics.auto_reynolds = 0.0;
+            p.physics.gravity = gravity.then(|| Vec3::new(0.0, -9.81, 0.0));
+            let mut spec = FiberSpec::straight(8, 1.6e-3, 2e-5);
+            spec.youngs_modulus = 1e7;
+            spec.density = 2500.0;
+            spec.direction = Vec3::new(1.0, 0.3, 0.2);
+            spec.constraint = constraint;
+            spec.shape = if case % 2 == 0 {
+                EquilibriumShape::Arc { radius: 3e-3 }
+            } else {
+                EquilibriumShape::JointAngles((0..7).map(|j| (0.02 * j as f64, 0.05)).collect())
+            };
+            let flow = AnalyticFlow::Linear {
+                velocity: Vec3::new(1e-4, 0.0, 2e-5),
+                gradient: Mat3::new(0.0, 3.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, -0.5),
+            };
+            let limit = single(p, &spec)
+                .time_step_limits(0)
+                .unwrap()
+                .explicit_bending
+                .min(0.02);
+            let t_end = 100.0 * limit;
+            let run = |bending: Bending, dt: f64| {
+                let mut c = single(with_bending(p, bending), &spec);
+                let steps = (t_end / dt).round() as usize;
+                for _ in 0..steps {
+                    c.step(dt, &flow)
+                        .unwrap_or_else(|e| panic!("case {case}: {e}"));
+                }
+                let d = c.diagnostics(0).unwrap();
+                assert!(
+                    d.length_error < 1e-10,
+                    "case {case}: length {:e}",
+                    d.length_error
+                );
+                c.segments(0).unwrap().to_vec()
+            };
+            let reference = run(Bending::Explicit, 0.05 * limit);
+            let difference = |states: &[SegmentState]| {
+                reference
+                    .iter()
+                    .zip(states)
+                    .map(|(a, b)| (a.frame - b.frame).abs().max())
+                    .fold(0.0f64, f64::max)
+            };
+            let small = difference(&run(Bending::Implicit, 0.05 * limit));
+            let large = difference(&run(Bending::Implicit, 20.0 * limit));
+            println!(
+                "case {case} ({constraint:?}, inertia {inertia}, twisting {twisting}/{implicit_twisting}, \
+                 {inertial_drag:?}, gravity {gravity}): frame difference {small:.2e} at 0.05 x, \
+                 {large:.2e} at 20 x the explicit limit"
+            );
+            assert!(small < 5e-5, "case {case}: schemes differ by {small:e}");
+            assert!(
+                large < 5e-3,
+                "case {case}: implicit at 20 x differs by {large:e}"
+            );
+        }
+    }
+}
