@@ -201,26 +201,42 @@ fn first_free_free_mode_decays_at_the_exact_rate_at_10_times_the_explicit_limit(
             / norm2
     };
     let explicit_limit = cloud.time_step_limits(0).unwrap().explicit_bending;
-    let h = 10.0 * explicit_limit;
     let flow = AnalyticFlow::Uniform {
         velocity: Vec3::zeros(),
     };
-    let a0 = projection(&cloud);
-    let steps = (1.0 / (rate * h)).ceil() as usize;
-    for _ in 0..steps {
-        let r = cloud.step(h, &flow).unwrap();
-        assert_eq!(r.max_substeps, 1);
+    let start = cloud.segments(0).unwrap().to_vec();
+    // At 10 x the explicit limit the step resolves the mode: its rate within 1 %. At longer
+    // steps the linearised scheme is backward Euler for the mode, amplitude 1/(1 + h rate) per
+    // step: the measured rate is ln(1 + h rate)/h (within 1 %), slower than the exact one.
+    for factor in [10.0, 1e3, 1e4] {
+        cloud.restore_fiber(0, &start).unwrap();
+        let h = factor * explicit_limit;
+        let a0 = projection(&cloud);
+        let steps = (1.0 / (rate * h)).ceil().max(3.0) as usize;
+        for _ in 0..steps {
+            let r = cloud.step(h, &flow).unwrap();
+            assert_eq!(r.max_substeps, 1);
+        }
+        let a1 = projection(&cloud);
+        let t = h * steps as f64;
+        let measured = (a0 / a1).ln() / t;
+        let backward_euler = (1.0 + h * rate).ln() / h;
+        let err = (measured - rate).abs() / rate;
+        let err_be = (measured - backward_euler).abs() / backward_euler;
+        println!(
+            "first mode at {factor} x the explicit limit (h = {h:.3e} s, h rate {:.2e}): exact \
+             rate {rate:.5e} 1/s, measured {measured:.5e} 1/s (error {err:.2e}), backward Euler \
+             {backward_euler:.5e} 1/s (difference {err_be:.2e})",
+            h * rate
+        );
+        assert!(
+            err_be < 0.01,
+            "{factor} x: rate {measured} against {backward_euler}"
+        );
+        if factor == 10.0 {
+            assert!(err < 0.01, "decay rate error {err}");
+        }
     }
-    let a1 = projection(&cloud);
-    let t = h * steps as f64;
-    let measured = (a0 / a1).ln() / t;
-    let err = (measured - rate).abs() / rate;
-    println!(
-        "first mode: exact rate {rate:.5e} 1/s, measured {measured:.5e} 1/s at h = 10 x the \
-         explicit limit ({h:.3e} s, h rate {:.2e}), error {err:.2e}",
-        h * rate
-    );
-    assert!(err < 0.01, "decay rate error {err}");
 }
 
 #[test]
