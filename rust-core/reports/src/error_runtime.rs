@@ -84,7 +84,7 @@ fn planar_params() -> CloudParams {
     p
 }
 
-fn rigid_spec(n: usize) -> FiberSpec {
+pub fn rigid_spec(n: usize) -> FiberSpec {
     FiberSpec::straight(n, RIGID_LENGTH, DIAMETER)
 }
 
@@ -165,7 +165,7 @@ pub fn n_segment_sweep(n: usize, levels: usize) -> Result<PeriodSweep, Error> {
     })
 }
 
-fn springy_spec(n: usize) -> FiberSpec {
+pub fn springy_spec(n: usize) -> FiberSpec {
     let mut spec = FiberSpec::straight(n, SPRINGY_LENGTH, DIAMETER);
     spec.shape = EquilibriumShape::Arc {
         radius: 100.0 * SPRINGY_LENGTH,
@@ -176,7 +176,7 @@ fn springy_spec(n: usize) -> FiberSpec {
 }
 
 /// Stations on the centre line at which shapes are compared.
-const STATIONS: usize = 101;
+pub const STATIONS: usize = 101;
 
 /// Runs the springy fibre with `n` segments and sub-step `h` (or less) to the fixed strain;
 /// returns the centre line, the run's point and the final largest bend angle.
@@ -210,7 +210,7 @@ fn springy_run(n: usize, h: f64) -> Result<(Vec<Vec3>, Point, f64), Error> {
     ))
 }
 
-fn rms_over_length(a: &[Vec3], b: &[Vec3]) -> f64 {
+pub fn rms_over_length(a: &[Vec3], b: &[Vec3]) -> f64 {
     let s: f64 = a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum();
     (s / a.len() as f64).sqrt() / SPRINGY_LENGTH
 }
