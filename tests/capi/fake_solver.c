@@ -144,6 +144,7 @@ static void test_parameters(void) {
   CHECK(cp.auto_reynolds == 0.1 && cp.twisting == 1 && cp.gravity == 0);
   CHECK(cp.automatic_substepping == 1 && cp.substep_safety == 0.5);
   CHECK(cp.max_substeps == 10000000u && cp.regularisation == 1e-12 && cp.threads == 1u);
+  CHECK(cp.bending == FIBERFOAM_BENDING_IMPLICIT);
   STATUS(fiberfoam_fiber_params_default(&fp), FIBERFOAM_OK);
   CHECK(fp.density == 1380.0 && fp.youngs_modulus == 2e9 && fp.has_shear_modulus == 0);
   CHECK(fp.curvature_radius == 0.0 && fp.constraint == FIBERFOAM_CONSTRAINT_FREE);
@@ -209,6 +210,8 @@ static void test_too_many_substeps(void) {
   STATUS(fiberfoam_cloud_params_default(&cp), FIBERFOAM_OK);
   cp.inertia = 0;
   cp.max_substeps = 3;
+  /* The explicit scheme, whose bending limit needs sub-steps. */
+  cp.bending = FIBERFOAM_BENDING_EXPLICIT;
   STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_OK);
   if (!cloud) return;
   fiberfoam_fiber_params fp = fibre(1, 1, 0, 0, 0, 0);
@@ -477,6 +480,8 @@ int main(int argc, char **argv) {
   fiberfoam_time_step_limits lim;
   STATUS(fiberfoam_cloud_time_step_limits(cloud, f0, &lim), FIBERFOAM_OK);
   CHECK(lim.binding == fmin(lim.bending, lim.twisting) && lim.binding > 0.0);
+  /* Implicit bending (the default): no bending limit, the explicit one reported beside it. */
+  CHECK(isinf(lim.bending) && lim.explicit_bending > 0.0 && isfinite(lim.explicit_bending));
   CHECK(lim.inertial_relaxation > 0.0);
   STATUS(fiberfoam_cloud_time_step_limits(cloud, f0, NULL), FIBERFOAM_NULL_POINTER);
   MESSAGE(cloud, "limits_out");
