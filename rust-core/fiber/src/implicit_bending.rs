@@ -61,8 +61,10 @@
 //! - the flow strain `|L| h <= 0.1`: the orientation update is first order in the strain and
 //!   the drag is evaluated at the start-of-step orientation;
 //! - the geometric stiffness of the connectivity forces: the torque `(l/2) z x G` uses the
-//!   start-of-step axis, so a large tension or compression still limits h (checked per sub-step
-//!   from the forces just solved, retried shorter);
+//!   start-of-step axis, so a large tension or compression still limits h where its stiffness
+//!   `k = (l/2)(|G_i| + |G_{i+1}|)` exceeds the implicit bending stiffness of the segment's
+//!   joints (checked per sub-step from the forces just solved, retried shorter; see step 3a of
+//!   `implicit_step.rs`): a soft fibre in a strong flow, never a stiff one;
 //! - the joint turn (at most 0.5 rad per sub-step): the linearisation is about the start of the
 //!   sub-step and holds for small turns only (a coiling fibre);
 //! - inertia adds no limit: inertia/h is on the diagonal of A; the gyroscopic term is taken at
