@@ -434,6 +434,9 @@ pub struct ScalingRow {
     pub substeps_per_second: f64,
     /// CPU seconds per simulated second.
     pub cpu_per_second: f64,
+    /// The same with implicit bending (the core's default).
+    pub implicit_substeps_per_second: f64,
+    pub implicit_cpu_per_second: f64,
     /// Largest stable step without sub-stepping (bisection), s.
     pub measured_step: f64,
 }
@@ -471,6 +474,14 @@ fn scaling_row(n: usize, steps: usize, tol: f64) -> Result<ScalingRow, Error> {
     let clock = Stopwatch::start();
     let r = cloud.step(dt, &flow)?;
     let (cpu, _) = clock.elapsed();
+    // The same step with implicit bending: no bending limit, the sub-steps set by the flow.
+    let (mut p_implicit, _) = scaling_case(n);
+    p_implicit.physics.bending = fiberfoam_core::Bending::Implicit;
+    let mut implicit = single(p_implicit, &spec)?;
+    perturb_fiber(&mut implicit, 0, PERTURBATION, SEED)?;
+    let clock = Stopwatch::start();
+    let r_implicit = implicit.step(dt, &flow)?;
+    let (cpu_implicit, _) = clock.elapsed();
     // Bisection without sub-stepping, in still fluid, as for the sweeps.
     let mut nan = 0;
     let mut run = |h: f64| -> bool {
@@ -503,6 +514,8 @@ fn scaling_row(n: usize, steps: usize, tol: f64) -> Result<ScalingRow, Error> {
             limit,
             substeps_per_second: r.max_substeps as f64 / dt,
             cpu_per_second: cpu / dt,
+            implicit_substeps_per_second: r_implicit.max_substeps as f64 / dt,
+            implicit_cpu_per_second: cpu_implicit / dt,
             measured_step: f64::NAN,
         });
     }
@@ -519,6 +532,8 @@ fn scaling_row(n: usize, steps: usize, tol: f64) -> Result<ScalingRow, Error> {
         limit,
         substeps_per_second: r.max_substeps as f64 / dt,
         cpu_per_second: cpu / dt,
+        implicit_substeps_per_second: r_implicit.max_substeps as f64 / dt,
+        implicit_cpu_per_second: cpu_implicit / dt,
         measured_step: (lo * hi).sqrt(),
     })
 }
@@ -884,7 +899,9 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          explicit bending needs N^4 sub-steps per simulated second, and N^5 segment-steps. \
          Sub-steps per second: counted by the automatic sub-stepping in one requested step \
          of 0.01 s in shear (4.45 1/s). Measured stable step: bisection without sub-stepping \
-         as above.\n\n",
+         as above. The last two columns take the same step with implicit bending (the core's \
+         default, `bending = \"implicit\"`), which has no bending limit: its sub-steps are set \
+         by the flow strain |L| h <= 0.1 and do not grow with N.\n\n",
     );
     let drift = slope(
         &d.scaling
@@ -907,6 +924,8 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
                 g3(r.measured_step / r.limit),
                 e3(r.substeps_per_second),
                 e3(r.cpu_per_second),
+                e3(r.implicit_substeps_per_second),
+                e3(r.implicit_cpu_per_second),
             ]
         })
         .collect();
@@ -919,6 +938,8 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
             "measured / limit",
             "sub-steps per simulated s",
             "CPU s per simulated s",
+            "implicit bending: sub-steps per simulated s",
+            "implicit bending: CPU s per simulated s",
         ],
         &srows,
     ));
@@ -946,6 +967,14 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         d.scaling
             .iter()
             .map(|r| (r.segments as f64, r.substeps_per_second))
+            .collect(),
+        Style::LineMarkers,
+    ));
+    plot.add(Series::new(
+        "implicit bending",
+        d.scaling
+            .iter()
+            .map(|r| (r.segments as f64, r.implicit_substeps_per_second))
             .collect(),
         Style::LineMarkers,
     ));

@@ -88,6 +88,17 @@ fn stability_quick_sweep() {
         "measured stable step falls as N^{}",
         d.slope_measured
     );
+    // Implicit bending: the flow strain sets the sub-steps, 0.1 per sub-step of |L| = 4.45 1/s
+    // in a step of 0.01 s (one sub-step), whatever N.
+    for r in &d.scaling {
+        assert_eq!(
+            r.implicit_substeps_per_second * 0.01,
+            1.0,
+            "N = {}: implicit bending took {} sub-steps per step",
+            r.segments,
+            r.implicit_substeps_per_second * 0.01
+        );
+    }
 }
 
 #[test]
