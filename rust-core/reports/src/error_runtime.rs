@@ -45,8 +45,14 @@ pub struct Data {
     pub one_segment_jeffery: f64,
     /// (a) N segments, against the model's Richardson-extrapolated period.
     pub n_segments: Vec<PeriodSweep>,
+    /// (a) N segments with implicit bending, from the flow-strain step down, against the
+    /// explicit scheme's Richardson period of the same N.
+    pub n_segments_implicit: Vec<(usize, Vec<Point>)>,
     /// (b) time-step sweeps at fixed N, against the finest step of the same N.
     pub shape_dt: Vec<(usize, Vec<Point>)>,
+    /// (b) the same with implicit bending, from the flow-strain step down, against the same
+    /// reference (the explicit scheme's finest step).
+    pub shape_dt_implicit: Vec<(usize, Vec<Point>)>,
     /// (b) segment sweep at the automatic step, against the largest N.
     pub shape_n: Vec<Point>,
     pub shape_reference_n: usize,
@@ -77,9 +83,12 @@ pub fn flow_step(rate: f64) -> f64 {
 }
 
 fn planar_params() -> CloudParams {
+    planar_params_with(fiberfoam_core::Bending::Explicit)
+}
+
+fn planar_params_with(bending: fiberfoam_core::Bending) -> CloudParams {
     let mut p = CloudParams::default();
-    // The paper's explicit bending: the reports measure its limits and costs.
-    p.physics.bending = fiberfoam_core::Bending::Explicit;
+    p.physics.bending = bending;
     p.physics.twisting = false; // planar motion never twists
     p
 }
@@ -181,10 +190,18 @@ pub const STATIONS: usize = 101;
 /// Runs the springy fibre with `n` segments and sub-step `h` (or less) to the fixed strain;
 /// returns the centre line, the run's point and the final largest bend angle.
 fn springy_run(n: usize, h: f64) -> Result<(Vec<Vec3>, Point, f64), Error> {
+    springy_run_with(fiberfoam_core::Bending::Explicit, n, h)
+}
+
+fn springy_run_with(
+    bending: fiberfoam_core::Bending,
+    n: usize,
+    h: f64,
+) -> Result<(Vec<Vec3>, Point, f64), Error> {
     let t_end = SHAPE_STRAIN / SPRINGY_SHEAR;
     let steps = (t_end / h).ceil().max(1.0) as usize;
     let dt = t_end / steps as f64;
-    let mut cloud = single(planar_params(), &springy_spec(n))?;
+    let mut cloud = single(planar_params_with(bending), &springy_spec(n))?;
     let flow = AnalyticFlow::Shear {
         shear_rate: SPRINGY_SHEAR,
     };
@@ -237,6 +254,59 @@ pub fn shape_dt_sweep(n: usize, levels: usize) -> Result<(Vec<Point>, f64), Erro
         })
         .collect();
     Ok((points, bend))
+}
+
+/// (b) Time-step sweep at fixed N with implicit bending, from the flow-strain step down by
+/// factors of 2, against the explicit scheme's finest run of `shape_dt_sweep` with
+/// `explicit_levels` levels (rerun here as the reference).
+pub fn shape_dt_sweep_implicit(
+    n: usize,
+    levels: usize,
+    explicit_levels: usize,
+) -> Result<Vec<Point>, Error> {
+    let h0 = auto_step(n)?;
+    let reference = springy_run(n, h0 / 2f64.powi(explicit_levels as i32 - 1))?.0;
+    (0..levels)
+        .map(|k| {
+            let h = flow_step(SPRINGY_SHEAR) / 2f64.powi(k as i32);
+            let (line, mut p, _) = springy_run_with(fiberfoam_core::Bending::Implicit, n, h)?;
+            p.error = rms_over_length(&line, &reference);
+            Ok(p)
+        })
+        .collect()
+}
+
+/// (a) The rigid fibre as `n` segments with implicit bending, from the flow-strain step down
+/// by factors of 2, against `reference` (the explicit scheme's Richardson period).
+pub fn n_segment_sweep_implicit(
+    n: usize,
+    levels: usize,
+    reference: f64,
+) -> Result<Vec<Point>, Error> {
+    let expected = jeffery_period(
+        cox_equivalent_aspect_ratio(RIGID_LENGTH / DIAMETER),
+        RIGID_SHEAR,
+    );
+    (0..levels)
+        .map(|k| {
+            let dt = flow_step(RIGID_SHEAR) / 2f64.powi(k as i32);
+            let mut cloud = single(
+                planar_params_with(fiberfoam_core::Bending::Implicit),
+                &rigid_spec(n),
+            )?;
+            let r = run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)?;
+            let t = r.period.unwrap_or(f64::NAN);
+            Ok(Point {
+                segments: n,
+                dt: r.effective_dt,
+                cpu: r.cpu,
+                wall: r.wall,
+                substeps: r.substeps,
+                value: t,
+                error: (t - reference).abs() / reference,
+            })
+        })
+        .collect()
 }
 
 /// (b) Segment sweep at the automatic step, against the largest N.
@@ -396,6 +466,15 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         say(&format!("{n} segments"));
         n_segments.push(n_segment_sweep(n, levels)?);
     }
+    let mut n_segments_implicit = Vec::new();
+    for s in &n_segments {
+        say(&format!("{} segments, implicit bending", s.segments));
+        let levels = if quick { 3 } else { 6 };
+        n_segments_implicit.push((
+            s.segments,
+            n_segment_sweep_implicit(s.segments, levels, s.richardson)?,
+        ));
+    }
     say("springy fibre shape");
     let dt_plan: &[(usize, usize)] = if quick {
         &[(10, 4)]
@@ -408,6 +487,12 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         let (pts, bend) = shape_dt_sweep(n, levels)?;
         shape_max_bend = bend;
         shape_dt.push((n, pts));
+    }
+    let mut shape_dt_implicit = Vec::new();
+    for &(n, levels) in dt_plan {
+        say(&format!("springy fibre shape, N = {n}, implicit bending"));
+        let implicit_levels = if quick { 4 } else { 8 };
+        shape_dt_implicit.push((n, shape_dt_sweep_implicit(n, implicit_levels, levels)?));
     }
     let ns: &[usize] = if quick {
         &[5, 10, 20]
@@ -422,7 +507,9 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         one_segment,
         one_segment_jeffery,
         n_segments,
+        n_segments_implicit,
         shape_dt,
+        shape_dt_implicit,
         shape_n,
         shape_reference_n: *ns.last().expect("non-empty"),
         shape_max_bend,
@@ -603,6 +690,21 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
             Style::LineMarkers,
         ));
     }
+    md.push_str(
+        "Implicit bending (`bending = \"implicit\"`, the core's default): no bending limit, so \
+         the largest step is the flow-strain step 0.1 / gamma_dot, halved down. Error against \
+         the explicit scheme's Richardson period of the same N (above).\n\n",
+    );
+    for (n, pts) in &d.n_segments_implicit {
+        md.push_str(&format!("N = {n}, implicit bending:\n\n"));
+        md.push_str(&table(&HEADER, &rows(pts)));
+        md.push('\n');
+        plot.add(Series::new(
+            &format!("{n} segments, implicit bending"),
+            xy(pts),
+            Style::LineMarkers,
+        ));
+    }
     md.push_str("![period error against CPU time](error-vs-runtime-period.svg)\n\n");
     // (b)
     md.push_str("## (b) Springy fibre: shape after a fixed strain\n\n");
@@ -642,6 +744,20 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
         md.push('\n');
         plot_b.add(Series::new(
             &format!("N = {n}, dt sweep"),
+            xy(pts),
+            Style::LineMarkers,
+        ));
+    }
+    for (n, pts) in &d.shape_dt_implicit {
+        md.push_str(&format!(
+            "Time-step sweep with implicit bending, N = {n}: from the flow-strain step \
+             0.1 / gamma_dot down, against the explicit scheme's finest step of the same N \
+             (above).\n\n"
+        ));
+        md.push_str(&table(&HEADER, &rows(pts)));
+        md.push('\n');
+        plot_b.add(Series::new(
+            &format!("N = {n}, dt sweep, implicit bending"),
             xy(pts),
             Style::LineMarkers,
         ));

@@ -147,6 +147,30 @@ fn springy_shape_error_falls_with_the_step() {
 }
 
 #[test]
+fn implicit_bending_shape_error_falls_at_first_order_and_costs_less() {
+    // Implicit bending from the flow-strain step down: first order (each halving about halves
+    // the error), and at the step that reaches the explicit scheme's cheapest run's accuracy
+    // region (1e-3 L) far cheaper than that run.
+    let implicit = error_runtime::shape_dt_sweep_implicit(10, 4, 4).expect("sweep");
+    for w in implicit.windows(2) {
+        let ratio = w[0].error / w[1].error;
+        assert!(
+            (1.6..2.4).contains(&ratio),
+            "halving the step: error ratio {ratio}"
+        );
+    }
+    let (explicit, _) = error_runtime::shape_dt_sweep(10, 4).expect("sweep");
+    let cheapest = &explicit[0];
+    let first = &implicit[0];
+    assert!(
+        first.substeps * 10 < cheapest.substeps,
+        "implicit {} sub-steps, explicit {}",
+        first.substeps,
+        cheapest.substeps
+    );
+}
+
+#[test]
 fn rigid_fibre_period_against_jeffery_cox() {
     // One segment is Jeffery + Cox; chains orbit slower (the model's discretisation).
     let (one, expected) = segments::period(1, 1.0).expect("one segment");
