@@ -35,14 +35,14 @@ fn run_one(name: &str, quick: bool, out: &Path) -> Result<(), String> {
     let fail = |e: fiberfoam_core::Error| format!("{name}: {e}");
     // Each report returns its data; rendering needs the run information, filled in after.
     enum Any {
-        E(error_runtime::Data),
+        E(Box<error_runtime::Data>),
         S(stability::Data),
         T(term_cost::Data),
         B(buckling::Data),
         G(segments::Data),
     }
     let data = match name {
-        "error-vs-runtime" => Any::E(error_runtime::run(quick).map_err(fail)?),
+        "error-vs-runtime" => Any::E(Box::new(error_runtime::run(quick).map_err(fail)?)),
         "stability" => Any::S(stability::run(quick).map_err(fail)?),
         "term-cost" => Any::T(term_cost::run(quick).map_err(fail)?),
         "buckling" => Any::B(buckling::run(quick).map_err(fail)?),

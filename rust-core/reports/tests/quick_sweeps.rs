@@ -89,6 +89,17 @@ fn stability_quick_sweep() {
         "measured stable step falls as N^{}",
         d.slope_measured
     );
+    // Implicit bending: the flow strain sets the sub-steps, 0.1 per sub-step of |L| = 4.45 1/s
+    // in a step of 0.01 s (one sub-step), whatever N.
+    for r in &d.scaling {
+        assert_eq!(
+            r.implicit_substeps_per_second * 0.01,
+            1.0,
+            "N = {}: implicit bending took {} sub-steps per step",
+            r.segments,
+            r.implicit_substeps_per_second * 0.01
+        );
+    }
 }
 
 #[test]
@@ -134,6 +145,30 @@ fn springy_shape_error_falls_with_the_step() {
     for w in points.windows(2) {
         assert!(w[1].error < w[0].error, "{points:?}");
     }
+}
+
+#[test]
+fn implicit_bending_shape_error_falls_at_first_order_and_costs_less() {
+    // Implicit bending from the flow-strain step down: first order (each halving about halves
+    // the error), and at the step that reaches the explicit scheme's cheapest run's accuracy
+    // region (1e-3 L) far cheaper than that run.
+    let implicit = error_runtime::shape_dt_sweep_implicit(10, 4, 4).expect("sweep");
+    for w in implicit.windows(2) {
+        let ratio = w[0].error / w[1].error;
+        assert!(
+            (1.6..2.4).contains(&ratio),
+            "halving the step: error ratio {ratio}"
+        );
+    }
+    let (explicit, _) = error_runtime::shape_dt_sweep(10, 4).expect("sweep");
+    let cheapest = &explicit[0];
+    let first = &implicit[0];
+    assert!(
+        first.substeps * 10 < cheapest.substeps,
+        "implicit {} sub-steps, explicit {}",
+        first.substeps,
+        cheapest.substeps
+    );
 }
 
 #[test]
