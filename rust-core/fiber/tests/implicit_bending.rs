@@ -323,7 +323,8 @@ fn without_substepping_implicit_bending_is_stable_far_above_the_explicit_limit()
 /// Every option under both schemes: at a sub-step well below the explicit limit the two agree
 /// (both are first order; their difference is O(h)) for free, clamped and pinned fibres, curved
 /// and straight, with inertia on and off, twisting implicit, explicit and off, inertial drag
-/// and gravity; and the implicit scheme alone stays close at 20 times the explicit limit.
+/// and gravity, with either hydrodynamics; and the implicit scheme alone stays close at 20 times
+/// the explicit limit.
 #[test]
 fn both_schemes_agree_below_the_explicit_limit_with_every_option() {
     let constraints = [
@@ -349,6 +350,12 @@ fn both_schemes_agree_below_the_explicit_limit_with_every_option() {
             p.physics.inertial_drag = inertial_drag;
             p.physics.auto_reynolds = 0.0;
             p.physics.gravity = gravity.then(|| Vec3::new(0.0, -9.81, 0.0));
+            // Both hydrodynamics options, alternating over the cases (and so over both shapes).
+            p.physics.hydrodynamics = if (case / 2) % 2 == 0 {
+                Hydrodynamics::SlenderBody
+            } else {
+                Hydrodynamics::Segments
+            };
             let mut spec = FiberSpec::straight(8, 1.6e-3, 2e-5);
             spec.youngs_modulus = 1e7;
             spec.density = 2500.0;
@@ -395,9 +402,10 @@ fn both_schemes_agree_below_the_explicit_limit_with_every_option() {
             let small = difference(&run(Bending::Implicit, 0.05 * limit));
             let large = difference(&run(Bending::Implicit, 20.0 * limit));
             println!(
-                "case {case} ({constraint:?}, inertia {inertia}, twisting {twisting}/{implicit_twisting}, \
-                 {inertial_drag:?}, gravity {gravity}): frame difference {small:.2e} at 0.05 x, \
-                 {large:.2e} at 20 x the explicit limit"
+                "case {case} ({constraint:?}, {:?}, inertia {inertia}, twisting \
+                 {twisting}/{implicit_twisting}, {inertial_drag:?}, gravity {gravity}): frame difference {small:.2e} at 0.05 x, \
+                 {large:.2e} at 20 x the explicit limit",
+                p.physics.hydrodynamics
             );
             assert!(small < 5e-5, "case {case}: schemes differ by {small:e}");
             assert!(
