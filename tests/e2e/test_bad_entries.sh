@@ -13,6 +13,8 @@ checks=(
     "negative diameter|rigid|diameter        7.8e-6;|diameter        -7.8e-6;|Entry 'diameter' = -7.8e-06"
     "unknown inertialDrag word|rigid|rhoInf          \$density;|rhoInf \$density; inertialDrag sometimes;|Entry 'inertialDrag' = sometimes"
     "unknown bending word|rigid|rhoInf          \$density;|rhoInf \$density; bending semi;|Entry 'bending' = semi"
+    "unknown hydrodynamics word|rigid|hydrodynamics   segments;|hydrodynamics   slender;|Entry 'hydrodynamics' = slender"
+    "negative initial curvature|rigid|direction   (1 0 0);|direction   (1 0 0); initialCurvatureRadius -1;|initialCurvatureRadius"
     "zero segments|rigid|segments        10;|segments        0;|Entry 'segments' = 0"
     "zero direction vector|rigid|direction   (1 0 0);|direction   (0 0 0);|Entry 'direction'"
     "simpleFoam without fiberDeltaT|rigidSimpleFoam|fiberDeltaT     0.05;||'fiberDeltaT"
@@ -24,7 +26,7 @@ checks=(
     "unknown entry in generate|rigid|rhoInf          \$density;|rhoInf \$density; generate { number 2; sead 3; }|Unknown entry 'sead' in 'generate' (did you mean 'seed'?)"
     "fiberDeltaT with pisoFoam|rigid|rhoInf          \$density;|rhoInf \$density; fiberDeltaT 0.05;|'fiberDeltaT' in"
     "fibre outside the mesh|rigid|centre      (0 0 0);|centre      (1 0 0);|Fibre 0 ('rigid') is placed outside the mesh"
-    "direction with a huge component|rigid|direction   (1 0 0);|direction   (1e200 0 0); length 1e300;|derived quantities are finite"
+    "direction with a huge component|rigid|direction   (1 0 0);|direction   (1e200 0 0); length 1e300; curvatureRadius 0;|derived quantities are finite"
     "segments beyond the limit|rigid|segments        10;|segments        1000000000;|Entry 'segments' = 1000000000"
 )
 

@@ -51,6 +51,10 @@ for check in "${checks[@]}"; do
         cleanShearBox
         printf 'endTime 1;\n' > system/testMode
         sed -i "s/direction   (1 0 0);/direction   $direction;/" system/fiberCloud
+        # The case's imperfection bends in the x-y plane; a fibre along z bends in x-z.
+        if [ "$direction" = "(0 0 1)" ]; then
+            sed -i "s/bendPlaneNormal (0 0 1);/bendPlaneNormal (0 1 0);/" system/fiberCloud
+        fi
         prepareShearBox
         pisoFoam > log.pisoFoam 2>&1
     ) > "$dir.log" 2>&1
