@@ -138,6 +138,13 @@ def case_setup(case):
         if word not in names:
             fail(f"{cd}: {fo}.hydrodynamics '{word}' is not slenderBody or segments")
         s["hydrodynamics"] = names[word]
+    # And its bending scheme (default implicit), so that the standalone run integrates alike.
+    s["bending"] = "implicit"
+    if "bending" in foam_keywords(case, cd, fo):
+        word = foam_value(case, cd, f"{fo}.bending")
+        if word not in ("implicit", "explicit"):
+            fail(f"{cd}: {fo}.bending '{word}' is not implicit or explicit")
+        s["bending"] = word
     keys = foam_keywords(case, cd, props)
     if "curvatureRadius" in keys:
         s["curvature_radius"] = foam_scalar(case, cd, f"{props}.curvatureRadius")
@@ -158,6 +165,7 @@ density = {s['rho']!r}
 
 [physics]
 hydrodynamics = "{s['hydrodynamics']}"
+bending = "{s['bending']}"
 
 [flow]
 type = "shear"
