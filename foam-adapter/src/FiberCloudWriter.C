@@ -213,7 +213,24 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
             << tab << d.max_bend_angle
             << tab << d.max_twist_angle
             << tab << d.substeps
-            << endl;
+            << nl;
+    }
+
+    // Rows are buffered (no flush per row); the files are flushed when the
+    // solver writes, so that they are complete with every time folder
+    if (mesh_.time().writeTime())
+    {
+        forAll(fiberFiles_, fi)
+        {
+            if (fiberFiles_.set(fi))
+            {
+                fiberFiles_[fi].flush();
+            }
+        }
+        if (allFile_.valid())
+        {
+            allFile_().flush();
+        }
     }
 }
 

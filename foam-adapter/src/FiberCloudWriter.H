@@ -124,7 +124,8 @@ public:
 
     // Member Functions
 
-        //- One row per active fibre in the time series (master writes)
+        //- One row per active fibre in the time series (master writes);
+        //  buffered, flushed at the solver's write times
         void writeSeries
         (
             const FiberCoupling& coupling,

@@ -9,6 +9,7 @@
 #include "Time.H"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -73,7 +74,10 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     cloud_(),
     fiberSegments_(),
     fiberSlotStart_(),
-    sampler_(new FlowSampler(mesh, config_.UName())),
+    sampler_
+    (
+        new FlowSampler(mesh, config_.UName(), config_.flowFrozen())
+    ),
     writer_
     (
         new FiberCloudWriter
@@ -82,6 +86,9 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
             config_.maxFiberFiles()
         )
     ),
+    work_(),
+    stepSeconds_(0),
+    stepSegments_(0),
     fieldsChecked_(false),
     lastReport_(),
     lastWriteIndex_(-1)
@@ -127,7 +134,10 @@ void Foam::fiberFoam::FiberCoupling::check
 
 bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
 {
+    const auto setupStart = std::chrono::steady_clock::now();
     const std::vector<FiberSpec>& specs = config_.fibers();
+    fiberSegments_.reserve(specs.size());
+    fiberSlotStart_.reserve(specs.size());
     label slot = 0;
     for (size_t i = 0; i < specs.size(); ++i)
     {
@@ -151,6 +161,7 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         fiberSlotStart_.push_back(slot);
         slot += label(specs[i].params.segments);
     }
+    sampler_->reserveSlots(slot);
     warnExtrapolatedDrag();
 
     RestartState restart;
@@ -224,22 +235,22 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         "fiberfoam_cloud_set_time"
     );
     Info<< "fiberCloud " << name_ << ": placed " << nFibers << " fibres ("
-        << label(segmentCount()) << " segments)" << nl;
+        << label(segmentCount()) << " segments) in "
+        << std::chrono::duration<double>
+           (
+               std::chrono::steady_clock::now() - setupStart
+           ).count()
+        << " s" << nl;
     logTimeStepLimits();
     return false;
 }
 
 
-void Foam::fiberFoam::FiberCoupling::activeSegments
-(
-    List<point>& centres,
-    labelList& slots,
-    labelList& fiberOfSegment,
-    labelList& segmentOfSegment
-) const
+void Foam::fiberFoam::FiberCoupling::activeSegments()
 {
     const label n = label(segmentCount());
-    std::vector<double> c(size_t(3*n));
+    std::vector<double>& c = work_.coordinates;
+    c.resize(size_t(3*n));
     if (n > 0)
     {
         check
@@ -249,10 +260,10 @@ void Foam::fiberFoam::FiberCoupling::activeSegments
         );
     }
 
-    centres.setSize(n);
-    slots.setSize(n);
-    fiberOfSegment.setSize(n);
-    segmentOfSegment.setSize(n);
+    work_.centres.setSize(n);
+    work_.slots.setSize(n);
+    work_.fiberOf.setSize(n);
+    work_.segmentOf.setSize(n);
 
     label k = 0;
     const label nFibers = label(fiberSegments_.size());
@@ -268,10 +279,10 @@ void Foam::fiberFoam::FiberCoupling::activeSegments
             {
                 break;
             }
-            centres[k] = point(c[3*k], c[3*k + 1], c[3*k + 2]);
-            slots[k] = fiberSlotStart_[fi] + s;
-            fiberOfSegment[k] = fi;
-            segmentOfSegment[k] = s;
+            work_.centres[k] = point(c[3*k], c[3*k + 1], c[3*k + 2]);
+            work_.slots[k] = fiberSlotStart_[fi] + s;
+            work_.fiberOf[k] = fi;
+            work_.segmentOf[k] = s;
             ++k;
         }
     }
@@ -281,6 +292,43 @@ void Foam::fiberFoam::FiberCoupling::activeSegments
             << "fiberfoam core reports " << n << " active segments, the"
             << " active fibres hold " << k << exit(FatalError);
     }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::logCosts() const
+{
+    const FlowSampler::Costs& c = sampler_->costs();
+    if (c.calls == 0)
+    {
+        return;
+    }
+    // Per segment-step, in microseconds; the processors' maxima
+    scalar locate = c.locate;
+    scalar interpolate = c.interpolate;
+    scalar build = c.build;
+    scalar combine = c.combine;
+    scalar step = stepSeconds_;
+    scalar first = c.firstCall;
+    reduce(first, maxOp<scalar>());
+    reduce(locate, maxOp<scalar>());
+    reduce(interpolate, maxOp<scalar>());
+    reduce(build, maxOp<scalar>());
+    reduce(combine, maxOp<scalar>());
+    reduce(step, maxOp<scalar>());
+    const scalar us = c.samples > 0 ? 1e6/scalar(c.samples) : 0;
+    Info<< "fiberCloud " << name_ << ": first sampling (mesh search"
+        << " structures) " << 1e3*first << " ms; cost per segment-step over "
+        << c.samples << " segment-steps (" << c.calls - 1
+        << " steps after the first): sampling "
+        << us*(locate + interpolate + build + combine) << " us (location "
+        << us*locate << ", interpolation " << us*interpolate
+        << ", flow structures " << us*build << " in " << c.builds
+        << " builds, combination over processors " << us*combine
+        << "; segments found in their previous tetrahedron " << c.sameTet
+        << ", by walking " << c.walked << ", by the octree " << c.searched
+        << "); core step "
+        << (stepSegments_ > 0 ? 1e6*step/scalar(stepSegments_) : 0)
+        << " us per segment-step" << endl;
 }
 
 
@@ -389,15 +437,13 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
     }
     lastWriteIndex_ = mesh_.time().timeIndex();
 
-    List<point> centres;
-    labelList slots, fiberOf, segmentOf;
-    activeSegments(centres, slots, fiberOf, segmentOf);
+    activeSegments();
 
     std::vector<fiberfoam_segment_state> states;
     segmentStates(states);
 
     labelList cells;
-    sampler_->locate(centres, slots, cells);
+    sampler_->locate(work_.centres, work_.slots, cells);
     writer_->writeCloud(*this, states, cells);
 }
 
@@ -423,14 +469,14 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
 
     const scalar dt = config_.fiberDeltaT(mesh_.time().deltaTValue());
 
-    List<point> centres;
-    labelList slots, fiberOf, segmentOf;
-    activeSegments(centres, slots, fiberOf, segmentOf);
-
-    List<vector> U;
-    List<tensor> gradU;
-    labelList found;
-    sampler_->sample(centres, slots, U, gradU, found);
+    activeSegments();
+    const List<point>& centres = work_.centres;
+    const labelList& fiberOf = work_.fiberOf;
+    const labelList& segmentOf = work_.segmentOf;
+    const List<vector>& U = work_.U;
+    const List<tensor>& gradU = work_.gradU;
+    const labelList& found = work_.found;
+    sampler_->sample(centres, work_.slots, work_.U, work_.gradU, work_.found);
 
     // Segments outside the mesh (not found on any processor)
     const std::vector<FiberSpec>& specs = config_.fibers();
@@ -473,8 +519,10 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     }
 
     // Flow at the segments of the fibres that remain
-    std::vector<double> velocity;
-    std::vector<double> grad;
+    std::vector<double>& velocity = work_.velocity;
+    std::vector<double>& grad = work_.grad;
+    velocity.clear();
+    grad.clear();
     velocity.reserve(size_t(3*U.size()));
     grad.reserve(size_t(9*U.size()));
     forAll(U, i)
@@ -506,6 +554,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     }
     else
     {
+        const auto t0 = std::chrono::steady_clock::now();
         check
         (
             fiberfoam_cloud_step
@@ -517,6 +566,11 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
             ),
             "fiberfoam_cloud_step"
         );
+        stepSeconds_ += std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - t0
+        ).count();
+        stepSegments_ += label(velocity.size()/3);
     }
     lastReport_ = report;
 
@@ -549,6 +603,7 @@ void Foam::fiberFoam::FiberCoupling::write()
 
 void Foam::fiberFoam::FiberCoupling::end()
 {
+    logCosts();
     if (mesh_.time().writeTime())
     {
         writeCloud();

@@ -88,6 +88,26 @@ class FiberCoupling
         std::unique_ptr<FlowSampler> sampler_;
         std::unique_ptr<FiberCloudWriter> writer_;
 
+        //- Work lists of a step, kept so that their storage is reused
+        struct StepLists
+        {
+            std::vector<double> coordinates;
+            List<point> centres;
+            labelList slots;
+            labelList fiberOf;
+            labelList segmentOf;
+            List<vector> U;
+            List<tensor> gradU;
+            labelList found;
+            std::vector<double> velocity;
+            std::vector<double> grad;
+        };
+        StepLists work_;
+
+        //- Seconds in the core's step and segment-steps stepped, summed
+        double stepSeconds_;
+        label stepSegments_;
+
         bool fieldsChecked_;
         fiberfoam_step_report lastReport_;
         label lastWriteIndex_;
@@ -101,14 +121,12 @@ class FiberCoupling
         //  cloud in the start time folder; true when restored
         bool build(const dictionary& dict);
 
-        //- Active segments: centres and slots, fibre by fibre
-        void activeSegments
-        (
-            List<point>& centres,
-            labelList& slots,
-            labelList& fiberOfSegment,
-            labelList& segmentOfSegment
-        ) const;
+        //- Active segments (fibre by fibre) into work_: centres, slots,
+        //  fibre and segment of each
+        void activeSegments();
+
+        //- Log the cost of sampling and stepping per segment-step
+        void logCosts() const;
 
         //- Active fibre count
         label activeFibers() const;

@@ -246,6 +246,7 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     cloudParams_(),
     fibers_(),
     outOfMeshPolicy_(OutOfMeshPolicy::remove),
+    flowFrozen_(false),
     steady_(false),
     fiberDeltaT_(-1),
     writeVTK_(true),
@@ -286,6 +287,19 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
         {
             badEntry(dict, "outOfMeshPolicy", policy, "remove or fatal");
         }
+    }
+
+    // frozen: a converged flow, sampled from one copy taken at the first
+    // fibre step; live (default): U as the solver updates it
+    const word flow = dict.getOrDefault<word>("flow", "live");
+    if (flow == "frozen")
+    {
+        flowFrozen_ = true;
+        logChoice(dict, "flow", flow);
+    }
+    else if (flow != "live")
+    {
+        badEntry(dict, "flow", flow, "live or frozen");
     }
 
     writeVTK_ = getSwitchOr(dict, "writeVTK", true) == 1;

@@ -57,6 +57,7 @@ class FiberDictionary
         fiberfoam_cloud_params cloudParams_;
         std::vector<FiberSpec> fibers_;
         OutOfMeshPolicy outOfMeshPolicy_;
+        bool flowFrozen_;
         bool steady_;
         scalar fiberDeltaT_;     // <= 0: use the solver's time step
         bool writeVTK_;
@@ -103,6 +104,9 @@ public:
         const fiberfoam_cloud_params& cloudParams() const { return cloudParams_; }
         const std::vector<FiberSpec>& fibers() const { return fibers_; }
         OutOfMeshPolicy outOfMeshPolicy() const { return outOfMeshPolicy_; }
+
+        //- flow frozen: U is copied once and never sampled anew
+        bool flowFrozen() const { return flowFrozen_; }
 
         //- The solver's ddt scheme is steadyState
         bool steady() const { return steady_; }

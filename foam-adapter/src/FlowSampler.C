@@ -4,22 +4,351 @@
 \*---------------------------------------------------------------------------*/
 
 #include "FlowSampler.H"
+#include "cellPointWeight.H"
 #include "fvcGrad.H"
-#include "interpolationCellPoint.H"
 #include "ops.H"
+
+#include <chrono>
+
+namespace
+{
+
+double secondsSince(const std::chrono::steady_clock::time_point& t0)
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
 
 Foam::fiberFoam::FlowSampler::FlowSampler
 (
     const fvMesh& mesh,
-    const word& UName
+    const word& UName,
+    const bool frozen
 )
 :
     mesh_(mesh),
     UName_(UName),
-    cellHint_()
+    frozen_(frozen),
+    slotCell_(),
+    slotTetFace_(),
+    slotTetPt_(),
+    cells_(),
+    tets_(),
+    weights_(),
+    bounds_(),
+    boundsSet_(false),
+    frozenU_(),
+    gradU_(),
+    ownGrad_(nullptr),
+    interpU_(),
+    interpGradU_(),
+    builtFrom_(nullptr),
+    builtFromEvent_(-1),
+    builtGrad_(nullptr),
+    builtGradEvent_(-1),
+    costs_()
 {}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::fiberFoam::FlowSampler::inTet
+(
+    const point& p,
+    const tetIndices& tet,
+    barycentric& w
+) const
+{
+    // The acceptance of cellPointWeight::findTetrahedron: coordinates not
+    // below -tol and a tetrahedron that is not degenerate
+    const scalar tol = cellPointWeight::tol;
+    const scalar det = tet.tet(mesh_).pointToBarycentric(p, w);
+    return
+        mag(det/mesh_.cellVolumes()[tet.cell()]) > tol
+     && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
+     && w[0] + w[1] + w[2] < 1 + tol;
+}
+
+
+bool Foam::fiberFoam::FlowSampler::inCell
+(
+    const point& p,
+    const label celli,
+    const label tetFaceHint,
+    const label tetPtHint,
+    tetIndices& tet,
+    barycentric& w
+) const
+{
+    if (tetFaceHint >= 0)
+    {
+        const tetIndices t(celli, tetFaceHint, tetPtHint);
+        if (inTet(p, t, w))
+        {
+            tet = t;
+            return true;
+        }
+    }
+
+    const faceList& faces = mesh_.faces();
+    for (const label facei : mesh_.cells()[celli])
+    {
+        const label nTets = faces[facei].size() - 2;
+        for (label tetPti = 1; tetPti <= nTets; ++tetPti)
+        {
+            if (facei == tetFaceHint && tetPti == tetPtHint)
+            {
+                continue;
+            }
+            const tetIndices t(celli, facei, tetPti);
+            if (inTet(p, t, w))
+            {
+                tet = t;
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+
+void Foam::fiberFoam::FlowSampler::nearestTet
+(
+    const point& p,
+    const label celli,
+    tetIndices& tet,
+    barycentric& w
+) const
+{
+    scalar nearest = VGREAT;
+    const faceList& faces = mesh_.faces();
+    for (const label facei : mesh_.cells()[celli])
+    {
+        const label nTets = faces[facei].size() - 2;
+        for (label tetPti = 1; tetPti <= nTets; ++tetPti)
+        {
+            const tetIndices t(celli, facei, tetPti);
+            const scalar d = t.tet(mesh_).nearestPoint(p).distance();
+            if (d < nearest)
+            {
+                nearest = d;
+                tet = t;
+            }
+        }
+    }
+    w = tet.tet(mesh_).pointToBarycentric(p);
+}
+
+
+Foam::label Foam::fiberFoam::FlowSampler::walk
+(
+    const point& p,
+    const label start,
+    tetIndices& tet,
+    barycentric& w
+) const
+{
+    // From cell to cell towards p: leave each cell through the face whose
+    // plane p lies furthest outside of. Convex cells lead to p's cell in
+    // about as many steps as cells lie between; a boundary face (wall,
+    // cyclic, processor) or too many steps end the walk (-1)
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    const label maxHops = 200;
+
+    label celli = start;
+    for (label hop = 0; hop < maxHops; ++hop)
+    {
+        scalar furthest = -VGREAT;
+        label exitFace = -1;
+        for (const label facei : mesh_.cells()[celli])
+        {
+            const scalar outward = (own[facei] == celli) ? 1 : -1;
+            const scalar d =
+                outward*((p - Cf[facei]) & Sf[facei])/mag(Sf[facei]);
+            if (d > furthest)
+            {
+                furthest = d;
+                exitFace = facei;
+            }
+        }
+
+        // Inside every face plane, to a small part of the cell size
+        const scalar margin = 1e-6*cbrt(mesh_.cellVolumes()[celli]);
+        if (furthest <= margin && inCell(p, celli, -1, -1, tet, w))
+        {
+            return celli;
+        }
+        // Outside this cell (by more than the margin, or within it but on
+        // no tetrahedron: p on the face to the next cell)
+        if (furthest <= 0 || !mesh_.isInternalFace(exitFace))
+        {
+            return -1;
+        }
+        celli = (own[exitFace] == celli) ? nei[exitFace] : own[exitFace];
+    }
+    return -1;
+}
+
+
+Foam::label Foam::fiberFoam::FlowSampler::locateOne
+(
+    const point& p,
+    const label slot,
+    tetIndices& tet,
+    barycentric& w
+)
+{
+    const label hint = slotCell_[slot];
+    if (hint >= 0 && hint < mesh_.nCells())
+    {
+        // Most often still in its previous tetrahedron
+        const label tetFace = slotTetFace_[slot];
+        if (tetFace >= 0 && inTet(p, tetIndices(hint, tetFace, slotTetPt_[slot]), w))
+        {
+            tet = tetIndices(hint, tetFace, slotTetPt_[slot]);
+            ++costs_.sameTet;
+            return hint;
+        }
+        const label celli = walk(p, hint, tet, w);
+        if (celli >= 0)
+        {
+            ++costs_.walked;
+            return celli;
+        }
+    }
+
+    // Not reached from its previous cell: not here at all when outside
+    // this processor's mesh, else the octree
+    if (!bounds_.contains(p))
+    {
+        return -1;
+    }
+    ++costs_.searched;
+    const label celli = mesh_.findCell(p);
+    if (celli >= 0 && !inCell(p, celli, -1, -1, tet, w))
+    {
+        nearestTet(p, celli, tet, w);
+    }
+    return celli;
+}
+
+
+Foam::tmp<Foam::volTensorField> Foam::fiberFoam::FlowSampler::ownGradient
+(
+    const volVectorField& U,
+    const word& gradName
+)
+{
+    // The scheme of grad(<U>); the result is kept beyond this step, so it
+    // leaves the registry (where it would pass for an up-to-date grad(<U>)
+    // of the solver or of another function object)
+    tmp<volTensorField> tgrad = fvc::grad(U, gradName);
+    if (tgrad.isTmp())
+    {
+        tgrad.ref().checkOut();
+    }
+    ownGrad_ = &tgrad();
+    return tgrad;
+}
+
+
+void Foam::fiberFoam::FlowSampler::update()
+{
+    const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
+    const word gradName("grad(" + UName_ + ')');
+
+    if (frozen_)
+    {
+        if (interpU_)
+        {
+            return;
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        frozenU_.reset
+        (
+            new volVectorField
+            (
+                IOobject
+                (
+                    UName_ + ":fiberCloudFrozen",
+                    mesh_.time().timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    false
+                ),
+                U
+            )
+        );
+        gradU_ = ownGradient(*frozenU_, gradName);
+        interpU_.reset(new interpolationCellPoint<vector>(*frozenU_));
+        interpGradU_.reset(new interpolationCellPoint<tensor>(gradU_()));
+        costs_.build += secondsSince(t0);
+        ++costs_.builds;
+        return;
+    }
+
+    // grad(U): an up-to-date registered field, else computed from U
+    const volTensorField* registered = mesh_.findObject<volTensorField>(gradName);
+    if
+    (
+        registered
+     && (
+            registered->timeIndex() != mesh_.time().timeIndex()
+         || registered == ownGrad_
+        )
+    )
+    {
+        registered = nullptr;
+    }
+
+    bool rebuild =
+        !interpU_
+     || builtFrom_ != &U
+     || builtFromEvent_ != U.eventNo()
+     || builtGrad_ != registered
+     || (registered && builtGradEvent_ != registered->eventNo())
+     || mesh_.changing();
+
+    // Every processor builds or none: the point interpolation communicates
+    reduce(rebuild, orOp<bool>());
+    if (!rebuild)
+    {
+        return;
+    }
+
+    const auto t0 = std::chrono::steady_clock::now();
+    interpGradU_.reset();
+    interpU_.reset();
+    gradU_.clear();
+    ownGrad_ = nullptr;
+    if (registered)
+    {
+        gradU_ = tmp<volTensorField>(*registered);
+    }
+    else
+    {
+        gradU_ = ownGradient(U, gradName);
+    }
+    interpU_.reset(new interpolationCellPoint<vector>(U));
+    interpGradU_.reset(new interpolationCellPoint<tensor>(gradU_()));
+    builtFrom_ = &U;
+    builtFromEvent_ = U.eventNo();
+    builtGrad_ = registered;
+    builtGradEvent_ = registered ? registered->eventNo() : -1;
+    costs_.build += secondsSince(t0);
+    ++costs_.builds;
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -39,27 +368,14 @@ void Foam::fiberFoam::FlowSampler::checkFields() const
 }
 
 
-Foam::label Foam::fiberFoam::FlowSampler::locateOne
-(
-    const point& p,
-    const label hint
-) const
+void Foam::fiberFoam::FlowSampler::reserveSlots(const label nSlots)
 {
-    if (hint >= 0 && hint < mesh_.nCells())
+    if (nSlots > slotCell_.size())
     {
-        if (mesh_.pointInCell(p, hint))
-        {
-            return hint;
-        }
-        for (const label nbr : mesh_.cellCells()[hint])
-        {
-            if (mesh_.pointInCell(p, nbr))
-            {
-                return nbr;
-            }
-        }
+        slotCell_.setSize(nSlots, -1);
+        slotTetFace_.setSize(nSlots, -1);
+        slotTetPt_.setSize(nSlots, -1);
     }
-    return mesh_.findCell(p);
 }
 
 
@@ -70,16 +386,44 @@ void Foam::fiberFoam::FlowSampler::locate
     labelList& cells
 )
 {
-    cells.setSize(points.size());
+    if (!boundsSet_)
+    {
+        // Collective (every processor calls locate for the same points):
+        // the tetrahedron base points are synchronised over processors
+        (void)mesh_.tetBasePtIs();
+        bounds_ = boundBox(mesh_.points(), false);
+        bounds_.inflate(1e-6);
+        boundsSet_ = true;
+    }
+
+    const label n = points.size();
+    cells.setSize(n);
+    tets_.setSize(n);
+    weights_.setSize(n);
+
+    label maxSlot = -1;
+    forAll(slots, i)
+    {
+        maxSlot = max(maxSlot, slots[i]);
+    }
+    reserveSlots(maxSlot + 1);
+
     forAll(points, i)
     {
         const label slot = slots[i];
-        if (slot >= cellHint_.size())
+        const label celli = locateOne(points[i], slot, tets_[i], weights_[i]);
+        cells[i] = celli;
+        slotCell_[slot] = celli;
+        if (celli >= 0)
         {
-            cellHint_.setSize(slot + 1, -1);
+            slotTetFace_[slot] = tets_[i].face();
+            slotTetPt_[slot] = tets_[i].tetPt();
         }
-        cells[i] = locateOne(points[i], cellHint_[slot]);
-        cellHint_[slot] = cells[i];
+        else
+        {
+            slotTetFace_[slot] = -1;
+            slotTetPt_[slot] = -1;
+        }
     }
 }
 
@@ -94,58 +438,49 @@ void Foam::fiberFoam::FlowSampler::sample
 )
 {
     const label n = points.size();
-    U.clear();
-    gradU.clear();
-    found.clear();
     if (n == 0)
     {
         // The same on every processor (all hold the same fibres): nothing
         // to interpolate, no mesh-wide work
+        U.clear();
+        gradU.clear();
+        found.clear();
         return;
     }
 
-    labelList cells;
-    locate(points, slots, cells);
+    const Costs before = costs_;
+    const auto tCall = std::chrono::steady_clock::now();
+    auto t0 = tCall;
+    locate(points, slots, cells_);
+    costs_.locate += secondsSince(t0);
 
+    update();
+
+    t0 = std::chrono::steady_clock::now();
     U.setSize(n);
-    U = Zero;
     gradU.setSize(n);
-    gradU = Zero;
     found.setSize(n);
-    found = 0;
-
-    const volVectorField& Uf = mesh_.lookupObject<volVectorField>(UName_);
-
-    // grad(U): an up-to-date registered field, else computed for this step
-    const word gradName("grad(" + UName_ + ')');
-    const volTensorField* gradPtr = mesh_.findObject<volTensorField>(gradName);
-    tmp<volTensorField> tgrad;
-    if (gradPtr && gradPtr->timeIndex() == mesh_.time().timeIndex())
-    {
-        tgrad = tmp<volTensorField>(*gradPtr);
-    }
-    else
-    {
-        tgrad = fvc::grad(Uf);
-    }
-
-    // Constructed on every processor: the point interpolation communicates
-    interpolationCellPoint<vector> interpU(Uf);
-    interpolationCellPoint<tensor> interpGradU(tgrad());
-
     forAll(points, i)
     {
-        const label celli = cells[i];
-        if (celli >= 0)
+        if (cells_[i] >= 0)
         {
-            U[i] = interpU.interpolate(points[i], celli);
-            gradU[i] = interpGradU.interpolate(points[i], celli);
+            U[i] = interpU_->interpolate(weights_[i], tets_[i]);
+            gradU[i] = interpGradU_->interpolate(weights_[i], tets_[i]);
             found[i] = 1;
         }
+        else
+        {
+            U[i] = Zero;
+            gradU[i] = Zero;
+            found[i] = 0;
+        }
     }
+    costs_.interpolate += secondsSince(t0);
+    costs_.samples += n;
 
     if (Pstream::parRun())
     {
+        t0 = std::chrono::steady_clock::now();
         Pstream::listCombineGather(U, plusEqOp<vector>());
         Pstream::listCombineScatter(U);
         Pstream::listCombineGather(gradU, plusEqOp<tensor>());
@@ -161,7 +496,17 @@ void Foam::fiberFoam::FlowSampler::sample
                 gradU[i] /= scalar(found[i]);
             }
         }
+        costs_.combine += secondsSince(t0);
     }
+
+    if (costs_.calls == 0)
+    {
+        const Costs first = costs_;
+        costs_ = before;
+        costs_.builds = first.builds;
+        costs_.firstCall = secondsSince(tCall);
+    }
+    ++costs_.calls;
 }
 
 

@@ -40,6 +40,13 @@ Description
     Parallel: every processor holds all fibres; each interpolates at the
     segment centres in its part of the mesh and the values are combined.
 
+    Sampling: each segment centre is located once per step (its cell and the
+    tetrahedron of the cell holding it, searched from its previous one) and
+    U and grad(U) are interpolated from that one location. grad(U) and the
+    point interpolations are built again only when U has changed; with
+    flow frozen they are built once. At the end of the run the log gives
+    the cost per segment-step (location, interpolation, building, core).
+
 Usage
     Example of function object specification (in system/controlDict):
     \verbatim
@@ -78,6 +85,7 @@ Usage
 
         inertialDrag    auto;
         outOfMeshPolicy remove;
+        flow            live;       // or frozen: a converged flow, copied once
     }
     \endverbatim
 
@@ -108,6 +116,7 @@ Usage
         regularisation | Regularisation of the joint solve   | no  | 1e-12
         threads       | Threads of the core (0: all cores)   | no  | 1
         outOfMeshPolicy | remove (warning, record) or fatal  | no  | remove
+        flow          | live: U as the solver updates it; frozen: U copied at the first fibre step and sampled from that copy for the whole run | no | live
         writeVTK      | Write the VTK polylines              | no  | yes
         maxFiberFiles | Most fibres with a file of their own | no  | 100
         log           | Write one line per step              | no  | yes

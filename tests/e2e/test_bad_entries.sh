@@ -12,6 +12,7 @@ e2e_copy_cases
 checks=(
     "negative diameter|rigid|diameter        7.8e-6;|diameter        -7.8e-6;|Entry 'diameter' = -7.8e-06"
     "unknown inertialDrag word|rigid|rhoInf          \$density;|rhoInf \$density; inertialDrag sometimes;|Entry 'inertialDrag' = sometimes"
+    "unknown flow word|rigid|rhoInf          \$density;|rhoInf \$density; flow thawed;|Entry 'flow' = thawed"
     "zero segments|rigid|segments        10;|segments        0;|Entry 'segments' = 0"
     "zero direction vector|rigid|direction   (1 0 0);|direction   (0 0 0);|Entry 'direction'"
     "simpleFoam without fiberDeltaT|rigidSimpleFoam|fiberDeltaT     0.05;||'fiberDeltaT"

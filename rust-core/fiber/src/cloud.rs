@@ -51,9 +51,17 @@ impl Cloud {
     /// Adds a fibre in its equilibrium shape at rest; returns its index.
     pub fn add_fiber(&mut self, spec: &FiberSpec) -> Result<usize, Error> {
         let fiber = Fiber::new(spec, &self.params)?;
+        // Its first segment follows every active segment: one offset appended, so that placing
+        // n fibres takes time in proportion to n.
+        let offset = match (self.offsets.last(), self.fibers.last(), self.active.last()) {
+            (Some(&last), Some(previous), Some(&active)) => {
+                last + if active { previous.len() } else { 0 }
+            }
+            _ => 0,
+        };
         self.fibers.push(fiber);
         self.active.push(true);
-        self.update_offsets();
+        self.offsets.push(offset);
         Ok(self.fibers.len() - 1)
     }
 
@@ -270,5 +278,32 @@ impl Cloud {
                 count: self.fibers.len(),
             })
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::CloudParams;
+
+    /// The offsets appended by add_fiber equal the ones recomputed from scratch, also after
+    /// fibres of different lengths were deactivated between additions.
+    #[test]
+    fn appended_offsets_equal_recomputed_ones() {
+        let mut cloud = Cloud::new(CloudParams::default()).unwrap();
+        for (i, segments) in [3usize, 5, 2, 7, 4, 6].iter().enumerate() {
+            let mut spec = FiberSpec::straight(*segments, 1.0e-3, 2.0e-5);
+            spec.centre = crate::Vec3::new(i as f64 * 2e-3, 0.0, 0.0);
+            cloud.add_fiber(&spec).unwrap();
+            if i == 1 || i == 3 {
+                cloud.deactivate(i).unwrap();
+            }
+            let appended = cloud.offsets.clone();
+            cloud.update_offsets();
+            assert_eq!(appended, cloud.offsets, "after fibre {i}");
+        }
+        // Active fibres 0, 2, 4, 5 hold 3 + 2 + 4 + 6 segments
+        assert_eq!(cloud.offsets, vec![0, 3, 3, 5, 5, 9]);
+        assert_eq!(cloud.active_segment_count(), 15);
     }
 }

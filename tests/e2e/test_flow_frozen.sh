@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# End-to-end test: `flow frozen;` in the exact steady shear of shearBox/rigid
+# (pisoFoam, 40 s, 800 steps, through the flip at 37 s). The flow does not change, so the fibre trajectory
+# with the flow frozen (U copied at the first step, grad(U) and the point
+# interpolations built once) equals the one with the flow live (rebuilt every
+# step, as pisoFoam changes U at round-off level) to 1e-10 of the fibre length;
+# the frozen run builds its flow structures once, the live run once per step.
+. "$(dirname "$0")/common.sh"
+e2e_init flow_frozen
+e2e_need pisoFoam blockMesh postProcess foamDictionary python3
+e2e_copy_cases
+. "$E2E_TMP/shearBox/shearBoxFunctions"
+loadFoamEnvironment
+useFiberfoamLibrary
+
+steps=800
+for flow in live frozen; do
+    dir="$E2E_TMP/shearBox/$flow"
+    cp -r "$E2E_TMP/shearBox/rigid" "$dir"
+    printf 'endTime 40;\n' > "$dir/system/testMode"
+    if [ "$flow" = frozen ]; then
+        python3 - "$dir/system/fiberCloud" <<'PY' || e2e_fail "cannot edit system/fiberCloud"
+import sys
+path = sys.argv[1]
+text = open(path).read()
+old = "    rhoInf          $density;\n"
+if text.count(old) != 1:
+    sys.exit(f"rhoInf line found {text.count(old)} times in {path}")
+open(path, "w").write(text.replace(old, old + "    flow            frozen;\n"))
+PY
+    fi
+    (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$flow: preparing the case failed"
+    (cd "$dir" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$dir/log.pisoFoam"; e2e_fail "$flow: pisoFoam failed"; }
+    grep -F "cost per segment-step" "$dir/log.pisoFoam" || e2e_fail "$flow: no cost line in the log"
+done
+grep -q "^    flow frozen" "$E2E_TMP/shearBox/frozen/log.pisoFoam" || e2e_fail "the frozen run does not log 'flow frozen'"
+
+builds() { sed -n 's/.* \([0-9][0-9]*\) builds.*/\1/p' "$1" | tail -n 1; }
+liveBuilds="$(builds "$E2E_TMP/shearBox/live/log.pisoFoam")"
+frozenBuilds="$(builds "$E2E_TMP/shearBox/frozen/log.pisoFoam")"
+[ "$frozenBuilds" = 1 ] || e2e_fail "frozen flow: $frozenBuilds builds of the flow structures, expected 1"
+[ "$liveBuilds" = "$steps" ] || e2e_fail "live flow: $liveBuilds builds, expected one per step ($steps)"
+
+result="$(python3 - "$E2E_TMP/shearBox" <<'PY'
+import sys, pathlib
+root = pathlib.Path(sys.argv[1])
+def series(flow):
+    files = sorted((root / flow / "postProcessing" / "fibers").glob("*/fiber0.dat"))
+    rows = [l.split() for l in files[0].read_text().splitlines() if l.strip() and not l.startswith("#")]
+    return [[float(x) for x in r] for r in rows]
+live, frozen = series("live"), series("frozen")
+if len(live) != len(frozen) or len(live) < 800:
+    sys.exit(f"FAIL rows: live {len(live)}, frozen {len(frozen)}")
+L = 1.4e-3
+worst = max(max(abs(a - b) for a, b in zip(r[2:5], s[2:5])) for r, s in zip(live, frozen))
+# The fibre turned: the comparison is not between two fibres at rest
+turn = max(abs(r[3]) for r in live) / L
+print(f"{worst / L:.3e} {turn:.3f} {len(live)}")
+PY
+)" || e2e_fail "comparing the series: $result"
+read -r err turn rows <<< "$result"
+python3 -c "import sys; sys.exit(0 if $err <= 1e-10 and $turn > 0.5 else 1)" \
+    || e2e_fail "frozen vs live: max |e_frozen - e_live| / L = $err (tolerance 1e-10), largest |e_y|/L $turn (must exceed 0.5: the fibre flipped)"
+e2e_pass "frozen vs live end-to-end vector: max difference / L = $err over $rows rows (tolerance 1e-10; |e_y|/L reached $turn); flow structures built $frozenBuilds time(s) frozen, $liveBuilds live"
