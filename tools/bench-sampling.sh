@@ -6,11 +6,13 @@
 # interpolation, building grad(U) and the point interpolations; core step).
 # A figure-printing benchmark, not a test.
 #
-#   tools/bench-sampling.sh [--cells N] [--fibres F] [--steps S] [--before LIB]
+#   tools/bench-sampling.sh [--cells N] [--fibres F] [--steps S] [--deltaT DT] [--before LIB]
 #
 #   --cells N     N^3 cells (default 50: 125 000 cells)
 #   --fibres F    fibres of 10 segments at random positions (default 2000)
 #   --steps S     pisoFoam time steps per run (default 4)
+#   --deltaT DT   time step, s (default the tutorial's 0.05 s: at 50^3 cells a
+#                 segment near a wall crosses up to 6 cells per step; 0.01 s: about 1)
 #   --before LIB  also run an other libfiberFoam.so (e.g. built from main) and
 #                 print its cost beside this build's
 #
@@ -23,13 +25,15 @@ cells=50
 fibres=2000
 steps=4
 before=""
+deltaT=""
 while [ $# -gt 0 ]; do
     case "$1" in
         --cells) cells="$2"; shift 2 ;;
         --fibres) fibres="$2"; shift 2 ;;
         --steps) steps="$2"; shift 2 ;;
+        --deltaT) deltaT="$2"; shift 2 ;;
         --before) before="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"; shift 2 ;;
-        *) echo "usage: $0 [--cells N] [--fibres F] [--steps S] [--before LIB]" >&2; exit 2 ;;
+        *) echo "usage: $0 [--cells N] [--fibres F] [--steps S] [--deltaT DT] [--before LIB]" >&2; exit 2 ;;
     esac
 done
 lib="${FIBERFOAM_BUILD_DIR:-$ROOT/build}/libfiberFoam.so"
@@ -44,9 +48,10 @@ base="$work/base"
 mkdir -p "$base"
 cp -r "$src/rigid/0.orig" "$src/rigid/constant" "$src/rigid/system" "$base/"
 sed -i "s/(10 10 10)/($cells $cells $cells)/" "$base/system/blockMeshDict"
-dt="$(foamDictionary -entry deltaT -value "$base/system/controlDict")"
+dt="${deltaT:-$(foamDictionary -entry deltaT -value "$base/system/controlDict")}"
 end="$(python3 -c "print($steps*$dt)")"
 cat >> "$base/system/controlDict" <<EOD
+deltaT          $dt;
 endTime         $end;
 writeControl    timeStep;
 writeInterval   $steps;
@@ -108,7 +113,7 @@ if split:
 EOP
 }
 
-echo "shear box ${cells}^3 cells, $fibres fibres, $steps pisoFoam steps"
+echo "shear box ${cells}^3 cells, $fibres fibres, $steps pisoFoam steps of $dt s"
 run live "$lib" live
 run frozen "$lib" frozen
 [ -z "$before" ] || run before "$before" live

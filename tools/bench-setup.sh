@@ -5,6 +5,8 @@
 #
 #   tools/bench-setup.sh [FIBRES...]     default: 15000 45000 100000 (10 segments each)
 #
+# FIBERFOAM_BUILD_DIR=<dir> measures the libfiberFoam.so in <dir> instead of build/.
+#
 # Each run is pisoFoam for one time step with writeVTK no; the cloud written to the
 # start time folder is included in the run's wall time, not in the placement time.
 set -euo pipefail
@@ -45,7 +47,8 @@ fibers
 EOD
     start=$SECONDS
     (cd "$c" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$c/log.pisoFoam"; exit 1; }
-    placed="$(grep -o 'placed [0-9]* fibres ([0-9]* segments) in [0-9.e+-]* s' "$c/log.pisoFoam")"
+    # (a build without the placement time prints no " in T s")
+    placed="$(grep -o 'placed [0-9]* fibres ([0-9]* segments)\( in [0-9.e+-]* s\)\?' "$c/log.pisoFoam")"
     echo "$placed; whole run (one step, cloud written at the start) $((SECONDS - start)) s"
     rm -rf "$c"
 done

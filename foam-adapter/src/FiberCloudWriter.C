@@ -364,7 +364,15 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     );
     props.add("fiberTime", coupling.cloudTime());
     props.add("removedFibers", removed_);
-    props.regIOobject::write();
+    // ASCII whatever the writeFormat: a small dictionary, and an empty list
+    // written in binary inside a dictionary does not read back in v1912
+    props.regIOobject::writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        IOstream::UNCOMPRESSED,
+        true
+    );
 
     if (writeVTK_ && Pstream::master())
     {

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# End-to-end test: with `writeFormat binary` in system/controlDict the lagrangian
+# cloud of shearBox/rigid is written in binary (its field files say so), and a run
+# restarted from the binary cloud at t = 10 s follows the uninterrupted run to 20 s
+# (pisoFoam) to 1e-10 of the fibre length.
+. "$(dirname "$0")/common.sh"
+e2e_init binary_restart
+e2e_need pisoFoam blockMesh postProcess foamDictionary python3
+e2e_copy_cases
+. "$E2E_TMP/shearBox/shearBoxFunctions"
+loadFoamEnvironment
+useFiberfoamLibrary
+
+full="$E2E_TMP/shearBox/full"
+cp -r "$E2E_TMP/shearBox/rigid" "$full"
+printf 'endTime 20;\n' > "$full/system/testMode"
+# The shear is written (ASCII, read by tools/shearField.py) before the switch to binary
+(cd "$full" && prepareShearBox > log.prepare 2>&1) || e2e_fail "preparing the case failed"
+foamDictionary -entry writeFormat -set binary "$full/system/controlDict" > /dev/null
+(cd "$full" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$full/log.pisoFoam"; e2e_fail "pisoFoam failed"; }
+
+for f in positions fiberId velocity orientation; do
+    grep -q "format *binary;" "$full/10/lagrangian/fibers/$f" \
+        || e2e_fail "10/lagrangian/fibers/$f is not written in binary: $(grep -m1 format "$full/10/lagrangian/fibers/$f")"
+done
+
+restart="$E2E_TMP/shearBox/restart"
+mkdir -p "$restart"
+cp -r "$full/constant" "$full/system" "$full/10" "$restart/"
+foamDictionary -entry startTime -set 10 "$restart/system/controlDict" > /dev/null
+(cd "$restart" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$restart/log.pisoFoam"; e2e_fail "the restart failed"; }
+grep -q "restored 1 of 1 fibres" "$restart/log.pisoFoam" || e2e_fail "the restart did not restore the fibre from the binary cloud"
+
+result="$(python3 - "$full" "$restart" <<'PY'
+import sys, pathlib
+def series(case):
+    rows = {}
+    for f in sorted(pathlib.Path(case, "postProcessing", "fibers").glob("*/fiber0.dat")):
+        for l in f.read_text().splitlines():
+            if l.strip() and not l.startswith("#"):
+                r = [float(x) for x in l.split()]
+                rows[round(r[0], 6)] = r
+    return rows
+a, b = series(sys.argv[1]), series(sys.argv[2])
+common = sorted(t for t in b if t in a and t > 10)
+if len(common) < 190:
+    sys.exit(f"only {len(common)} common times after t = 10")
+L = 1.4e-3
+worst = max(max(abs(x - y) for x, y in zip(a[t][2:5], b[t][2:5])) for t in common)
+print(f"{worst / L:.3e} {len(common)}")
+PY
+)" || e2e_fail "comparing the series: $result"
+read -r err rows <<< "$result"
+python3 -c "import sys; sys.exit(0 if $err <= 1e-10 else 1)" \
+    || e2e_fail "restart from the binary cloud vs uninterrupted: max difference / L = $err (tolerance 1e-10)"
+e2e_pass "cloud written in binary; restart from it at t = 10 follows the uninterrupted run: max difference / L = $err over $rows steps (tolerance 1e-10)"
