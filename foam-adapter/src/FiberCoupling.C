@@ -591,6 +591,16 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
 
 void Foam::fiberFoam::FiberCoupling::write()
 {
+    const label interval = config_.seriesInterval();
+    const bool due =
+        interval > 0
+      ? mesh_.time().timeIndex() % interval == 0
+      : mesh_.time().writeTime();
+    if (!due)
+    {
+        return;
+    }
+
     std::vector<word> names;
     names.reserve(config_.fibers().size());
     for (const FiberSpec& s : config_.fibers())

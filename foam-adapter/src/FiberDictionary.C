@@ -250,7 +250,8 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     steady_(false),
     fiberDeltaT_(-1),
     writeVTK_(true),
-    maxFiberFiles_(100)
+    maxFiberFiles_(100),
+    seriesInterval_(0)
 {
     checkStatus
     (
@@ -304,6 +305,8 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
 
     writeVTK_ = getSwitchOr(dict, "writeVTK", true) == 1;
     maxFiberFiles_ = getLabelOr(dict, "maxFiberFiles", 100, 0, 100000);
+    // Time steps between rows of the time series; 0: the solver's write times
+    seriesInterval_ = getLabelOr(dict, "seriesInterval", 0, 0, 1000000000);
 
     readFibers(mesh, dict);
 

@@ -62,6 +62,7 @@ class FiberDictionary
         scalar fiberDeltaT_;     // <= 0: use the solver's time step
         bool writeVTK_;
         label maxFiberFiles_;
+        label seriesInterval_;   // 0: at the solver's write times
 
 
     // Private Member Functions
@@ -120,6 +121,10 @@ public:
 
         bool writeVTK() const { return writeVTK_; }
         label maxFiberFiles() const { return maxFiberFiles_; }
+
+        //- Time steps between rows of the time series (0: a row at each of
+        //  the solver's write times)
+        label seriesInterval() const { return seriesInterval_; }
 };
 
 

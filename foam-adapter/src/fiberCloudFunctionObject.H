@@ -23,7 +23,9 @@ Description
     - postProcessing/<name>/<startTime>/fiber<i>.dat: per fibre: Time, fibre
       time, end-to-end vector, length error, largest bend and twist angle,
       sub-steps; with more than maxFiberFiles fibres one file fibers.dat
-      with a fibre column. removedFibers.dat: fibres that left the mesh.
+      with a fibre column; a row per fibre at each of the solver's write
+      times, or every seriesInterval time steps (buffered, flushed at the
+      write times). removedFibers.dat: fibres that left the mesh.
     - <time>/lagrangian/<cloudName>/ in every time folder the solver writes
       (the start time included): the segment centres as a lagrangian cloud
       (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK)
@@ -119,6 +121,7 @@ Usage
         flow          | live: U as the solver updates it; frozen: U copied at the first fibre step and sampled from that copy for the whole run | no | live
         writeVTK      | Write the VTK polylines              | no  | yes
         maxFiberFiles | Most fibres with a file of their own | no  | 100
+        seriesInterval | Time steps between rows of the time series; 0: at the solver's write times | no | 0
         log           | Write one line per step              | no  | yes
     \endtable
 
