@@ -221,7 +221,24 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
             << tab << d.max_bend_angle
             << tab << d.max_twist_angle
             << tab << d.substeps
-            << endl;
+            << nl;
+    }
+
+    // Rows are buffered (no flush per row); the files are flushed when the
+    // solver writes, so that they are complete with every time folder
+    if (mesh_.time().writeTime())
+    {
+        forAll(fiberFiles_, fi)
+        {
+            if (fiberFiles_.set(fi))
+            {
+                fiberFiles_[fi].flush();
+            }
+        }
+        if (allFile_.valid())
+        {
+            allFile_().flush();
+        }
     }
 }
 
@@ -355,7 +372,15 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     );
     props.add("fiberTime", coupling.cloudTime());
     props.add("removedFibers", removed_);
-    props.regIOobject::write();
+    // ASCII whatever the writeFormat: a small dictionary, and an empty list
+    // written in binary inside a dictionary does not read back in v1912
+    props.regIOobject::writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        IOstream::UNCOMPRESSED,
+        true
+    );
 
     if (writeVTK_ && Pstream::master())
     {

@@ -259,6 +259,7 @@ const wordList fiberCloudEntries
     "automaticSubstepping", "substepSafety", "maxSubsteps", "regularisation",
     "threads",
     "fiberDeltaT", "outOfMeshPolicy", "writeVTK", "maxFiberFiles",
+    "flow", "seriesInterval",
     "fiberProperties", "fibers", "generate"
 });
 
@@ -373,10 +374,12 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     cloudParams_(),
     fibers_(),
     outOfMeshPolicy_(OutOfMeshPolicy::remove),
+    flowFrozen_(false),
     steady_(false),
     fiberDeltaT_(-1),
     writeVTK_(true),
-    maxFiberFiles_(100)
+    maxFiberFiles_(100),
+    seriesInterval_(0)
 {
     checkStatus
     (
@@ -421,8 +424,23 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
         }
     }
 
+    // frozen: a converged flow, sampled from one copy taken at the first
+    // fibre step; live (default): U as the solver updates it
+    const word flow = dict.getOrDefault<word>("flow", "live");
+    if (flow == "frozen")
+    {
+        flowFrozen_ = true;
+        logChoice(dict, "flow", flow);
+    }
+    else if (flow != "live")
+    {
+        badEntry(dict, "flow", flow, "live or frozen");
+    }
+
     writeVTK_ = getSwitchOr(dict, "writeVTK", true) == 1;
     maxFiberFiles_ = getLabelOr(dict, "maxFiberFiles", 100, 0, 100000);
+    // Time steps between rows of the time series; 0: the solver's write times
+    seriesInterval_ = getLabelOr(dict, "seriesInterval", 0, 0, 1000000000);
 
     readFibers(mesh, dict);
 

@@ -57,10 +57,12 @@ class FiberDictionary
         fiberfoam_cloud_params cloudParams_;
         std::vector<FiberSpec> fibers_;
         OutOfMeshPolicy outOfMeshPolicy_;
+        bool flowFrozen_;
         bool steady_;
         scalar fiberDeltaT_;     // <= 0: use the solver's time step
         bool writeVTK_;
         label maxFiberFiles_;
+        label seriesInterval_;   // 0: at the solver's write times
 
 
     // Private Member Functions
@@ -104,6 +106,9 @@ public:
         const std::vector<FiberSpec>& fibers() const { return fibers_; }
         OutOfMeshPolicy outOfMeshPolicy() const { return outOfMeshPolicy_; }
 
+        //- flow frozen: U is copied once and never sampled anew
+        bool flowFrozen() const { return flowFrozen_; }
+
         //- The solver's ddt scheme is steadyState
         bool steady() const { return steady_; }
 
@@ -116,6 +121,10 @@ public:
 
         bool writeVTK() const { return writeVTK_; }
         label maxFiberFiles() const { return maxFiberFiles_; }
+
+        //- Time steps between rows of the time series (0: a row at each of
+        //  the solver's write times)
+        label seriesInterval() const { return seriesInterval_; }
 };
 
 

@@ -23,7 +23,9 @@ Description
     - postProcessing/<name>/<startTime>/fiber<i>.dat: per fibre: Time, fibre
       time, end-to-end vector, length error, largest bend and twist angle,
       sub-steps; with more than maxFiberFiles fibres one file fibers.dat
-      with a fibre column. removedFibers.dat: fibres that left the mesh.
+      with a fibre column; a row per fibre at each of the solver's write
+      times, or every seriesInterval time steps (buffered, flushed at the
+      write times). removedFibers.dat: fibres that left the mesh.
     - <time>/lagrangian/<cloudName>/ in every time folder the solver writes
       (the start time included): the segment centres as a lagrangian cloud
       (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK)
@@ -43,6 +45,13 @@ Description
 
     Parallel: every processor holds all fibres; each interpolates at the
     segment centres in its part of the mesh and the values are combined.
+
+    Sampling: each segment centre is located once per step (its cell and the
+    tetrahedron of the cell holding it, searched from its previous one) and
+    U and grad(U) are interpolated from that one location. grad(U) and the
+    point interpolations are built again only when U has changed; with
+    flow frozen they are built once. At the end of the run the log gives
+    the cost per segment-step (location, interpolation, building, core).
 
 Usage
     Example of function object specification (in system/controlDict):
@@ -83,6 +92,7 @@ Usage
         inertialDrag    auto;
         bending         implicit;   // or explicit: the paper's scheme
         outOfMeshPolicy remove;
+        flow            live;       // or frozen: a converged flow, copied once
     }
     \endverbatim
 
@@ -114,8 +124,10 @@ Usage
         regularisation | Regularisation of the joint solve   | no  | 1e-12
         threads       | Threads of the core (0: all cores)   | no  | 1
         outOfMeshPolicy | remove (warning, record) or fatal  | no  | remove
+        flow          | live: U as the solver updates it; frozen: U copied at the first fibre step and sampled from that copy for the whole run | no | live
         writeVTK      | Write the VTK polylines              | no  | yes
         maxFiberFiles | Most fibres with a file of their own | no  | 100
+        seriesInterval | Time steps between rows of the time series; 0: at the solver's write times | no | 0
         log           | Write one line per step              | no  | yes
     \endtable
 

@@ -15,6 +15,7 @@ checks=(
     "unknown bending word|rigid|rhoInf          \$density;|rhoInf \$density; bending semi;|Entry 'bending' = semi"
     "unknown hydrodynamics word|rigid|hydrodynamics   segments;|hydrodynamics   slender;|Entry 'hydrodynamics' = slender"
     "negative initial curvature|rigid|direction   (1 0 0);|direction   (1 0 0); initialCurvatureRadius -1;|initialCurvatureRadius"
+    "unknown flow word|rigid|rhoInf          \$density;|rhoInf \$density; flow thawed;|Entry 'flow' = thawed"
     "zero segments|rigid|segments        10;|segments        0;|Entry 'segments' = 0"
     "zero direction vector|rigid|direction   (1 0 0);|direction   (0 0 0);|Entry 'direction'"
     "simpleFoam without fiberDeltaT|rigidSimpleFoam|fiberDeltaT     0.05;||'fiberDeltaT"
