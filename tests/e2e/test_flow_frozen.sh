@@ -41,23 +41,7 @@ frozenBuilds="$(builds "$E2E_TMP/shearBox/frozen/log.pisoFoam")"
 [ "$frozenBuilds" = 1 ] || e2e_fail "frozen flow: $frozenBuilds builds of the flow structures, expected 1"
 [ "$liveBuilds" = "$steps" ] || e2e_fail "live flow: $liveBuilds builds, expected one per step ($steps)"
 
-result="$(python3 - "$E2E_TMP/shearBox" <<'PY'
-import sys, pathlib
-root = pathlib.Path(sys.argv[1])
-def series(flow):
-    files = sorted((root / flow / "postProcessing" / "fibers").glob("*/fiber0.dat"))
-    rows = [l.split() for l in files[0].read_text().splitlines() if l.strip() and not l.startswith("#")]
-    return [[float(x) for x in r] for r in rows]
-live, frozen = series("live"), series("frozen")
-if len(live) != len(frozen) or len(live) < 800:
-    sys.exit(f"FAIL rows: live {len(live)}, frozen {len(frozen)}")
-L = 1.4e-3
-worst = max(max(abs(a - b) for a, b in zip(r[2:5], s[2:5])) for r, s in zip(live, frozen))
-# The fibre turned: the comparison is not between two fibres at rest
-turn = max(abs(r[3]) for r in live) / L
-print(f"{worst / L:.3e} {turn:.3f} {len(live)}")
-PY
-)" || e2e_fail "comparing the series: $result"
+result="$(python3 "$E2E_ROOT/tests/e2e/compare_series.py" "$E2E_TMP/shearBox" live frozen 2>&1)" || e2e_fail "comparing the series: $result"
 read -r err turn rows <<< "$result"
 python3 -c "import sys; sys.exit(0 if $err <= 1e-10 and $turn > 0.5 else 1)" \
     || e2e_fail "frozen vs live: max |e_frozen - e_live| / L = $err (tolerance 1e-10), largest |e_y|/L $turn (must exceed 0.5: the fibre flipped)"

@@ -51,22 +51,7 @@ n1="$(sed -n 's/^\([0-9][0-9]*\)$/\1/p' "$par/processor1/0/lagrangian/fibers/pos
 nRec="$(sed -n 's/^\([0-9][0-9]*\)$/\1/p' "$par/40/lagrangian/fibers/positions" 2>/dev/null | head -n 1)"
 [ "${nRec:-0}" = 10 ] || e2e_fail "reconstructed cloud at t = 40 holds ${nRec:-no} segments, expected 10"
 
-result="$(python3 - "$E2E_TMP/shearBox" <<'PY'
-import sys, pathlib
-root = pathlib.Path(sys.argv[1])
-def series(mode):
-    files = sorted((root / mode / "postProcessing" / "fibers").glob("*/fiber0.dat"))
-    rows = [l.split() for l in files[0].read_text().splitlines() if l.strip() and not l.startswith("#")]
-    return [[float(x) for x in r] for r in rows]
-s, p = series("serial"), series("parallel")
-if len(s) != len(p) or len(s) < 800:
-    sys.exit(f"rows: serial {len(s)}, parallel {len(p)}")
-L = 1.4e-3
-worst = max(max(abs(a - b) for a, b in zip(r[2:5], q[2:5])) for r, q in zip(s, p))
-turn = max(abs(r[3]) for r in s) / L
-print(f"{worst / L:.3e} {turn:.3f} {len(s)}")
-PY
-)" || e2e_fail "comparing the series: $result"
+result="$(python3 "$E2E_ROOT/tests/e2e/compare_series.py" "$E2E_TMP/shearBox" serial parallel 2>&1)" || e2e_fail "comparing the series: $result"
 read -r err turn rows <<< "$result"
 python3 -c "import sys; sys.exit(0 if $err <= 1e-10 and $turn > 0.5 else 1)" \
     || e2e_fail "parallel vs serial: max |e_par - e_ser| / L = $err (tolerance 1e-10), largest |e_y|/L $turn (must exceed 0.5)"
