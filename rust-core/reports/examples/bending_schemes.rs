@@ -8,19 +8,16 @@
 //! stable one; the implicit scheme from the flow-strain step 0.1/|L| down by factors of 2 until
 //! the target is met. References: the explicit scheme at an eighth of its automatic step.
 
-use fiberfoam_core::{AnalyticFlow, Bending, CloudParams, Error};
+use fiberfoam_core::{Bending, CloudParams, Error, Hydrodynamics};
 use fiberfoam_reports::error_runtime::{
-    flow_step, rigid_spec, rms_over_length, springy_spec, RIGID_SHEAR, SHAPE_STRAIN,
-    SPRINGY_LENGTH, SPRINGY_SHEAR, STATIONS,
+    flow_step, planar_params, rigid_spec, rms_over_length, springy_run, springy_spec, RIGID_SHEAR,
+    SPRINGY_LENGTH, SPRINGY_SHEAR,
 };
-use fiberfoam_reports::util::{centre_line, run_period, single, Stopwatch};
+use fiberfoam_reports::util::{run_period, single};
 
-/// The paper's hydrodynamics (segments) with the given bending scheme.
+/// The paper's hydrodynamics (segments) with the given bending scheme, twisting off.
 fn params(bending: Bending) -> CloudParams {
-    let mut p = CloudParams::paper();
-    p.physics.bending = bending;
-    p.physics.twisting = false; // planar motion never twists
-    p
+    planar_params(Hydrodynamics::Segments, bending)
 }
 
 /// The springy fibre's centre line at the fixed strain, the CPU time and the sub-steps.
@@ -29,20 +26,8 @@ fn springy(
     n: usize,
     h: f64,
 ) -> Result<(Vec<fiberfoam_core::Vec3>, f64, u64), Error> {
-    let t_end = SHAPE_STRAIN / SPRINGY_SHEAR;
-    let steps = (t_end / h).ceil().max(1.0) as usize;
-    let dt = t_end / steps as f64;
-    let mut cloud = single(params(bending), &springy_spec(n))?;
-    let flow = AnalyticFlow::Shear {
-        shear_rate: SPRINGY_SHEAR,
-    };
-    let clock = Stopwatch::start();
-    let mut substeps = 0;
-    for _ in 0..steps {
-        substeps += cloud.step(dt, &flow)?.total_substeps;
-    }
-    let (cpu, _) = clock.elapsed();
-    Ok((centre_line(&cloud, STATIONS), cpu, substeps))
+    let (line, point, _) = springy_run(params(bending), n, h)?;
+    Ok((line, point.cpu, point.substeps))
 }
 
 fn period(bending: Bending, n: usize, h: f64) -> Result<(f64, f64, u64), Error> {

@@ -5,8 +5,8 @@
 use crate::svg::{Plot, Series, Style};
 use crate::util::*;
 use fiberfoam_core::{
-    cox_equivalent_aspect_ratio, AnalyticFlow, CloudParams, Constraint, EquilibriumShape, Error,
-    FiberSpec, Hydrodynamics, Vec3,
+    cox_equivalent_aspect_ratio, AnalyticFlow, Bending, CloudParams, Constraint, EquilibriumShape,
+    Error, FiberSpec, Hydrodynamics, Vec3,
 };
 use std::f64::consts::{PI, TAU};
 
@@ -84,25 +84,18 @@ pub fn flow_step(rate: f64) -> f64 {
     fiberfoam_core::Substepping::default().max_strain_per_substep / rate
 }
 
-fn planar_params() -> CloudParams {
-    planar_params_for(Hydrodynamics::Segments)
+/// The paper's model: segments hydrodynamics, explicit bending, twisting off.
+fn paper_planar() -> CloudParams {
+    planar_params(Hydrodynamics::Segments, Bending::Explicit)
 }
 
-/// The paper's model (explicit bending) with the given hydrodynamics, twisting off.
-pub(crate) fn planar_params_for(hydrodynamics: Hydrodynamics) -> CloudParams {
-    planar_params_of(hydrodynamics, fiberfoam_core::Bending::Explicit)
-}
-
-/// The paper's hydrodynamics (segments) with the given bending scheme, twisting off.
-fn planar_params_with(bending: fiberfoam_core::Bending) -> CloudParams {
-    planar_params_of(Hydrodynamics::Segments, bending)
-}
-
-fn planar_params_of(hydrodynamics: Hydrodynamics, bending: fiberfoam_core::Bending) -> CloudParams {
+/// The paper's model with the given hydrodynamics and bending scheme, twisting off (planar
+/// motion never twists).
+pub fn planar_params(hydrodynamics: Hydrodynamics, bending: Bending) -> CloudParams {
     let mut p = CloudParams::paper();
     p.physics.hydrodynamics = hydrodynamics;
     p.physics.bending = bending;
-    p.physics.twisting = false; // planar motion never twists
+    p.physics.twisting = false;
     p
 }
 
@@ -120,7 +113,7 @@ pub fn one_segment_sweep(levels: usize) -> Result<(Vec<Point>, f64), Error> {
     for k in 0..levels {
         // From the core's flow-strain limit |L| h = 0.1 (the largest step it takes unsplit).
         let dt = flow_step(RIGID_SHEAR) / 2f64.powi(k as i32);
-        let mut cloud = single(planar_params(), &rigid_spec(1))?;
+        let mut cloud = single(paper_planar(), &rigid_spec(1))?;
         let r = run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)?;
         let t = r.period.unwrap_or(f64::NAN);
         out.push(Point {
@@ -143,12 +136,12 @@ pub fn n_segment_sweep(n: usize, levels: usize) -> Result<PeriodSweep, Error> {
         cox_equivalent_aspect_ratio(RIGID_LENGTH / DIAMETER),
         RIGID_SHEAR,
     );
-    let probe = single(planar_params(), &rigid_spec(n))?;
+    let probe = single(paper_planar(), &rigid_spec(n))?;
     let h0 = 0.5 * probe.time_step_limits(0)?.binding();
     let mut points = Vec::new();
     for k in 0..levels {
         let dt = h0.min(flow_step(RIGID_SHEAR)) / 2f64.powi(k as i32);
-        let mut cloud = single(planar_params(), &rigid_spec(n))?;
+        let mut cloud = single(paper_planar(), &rigid_spec(n))?;
         let r = run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)?;
         points.push(Point {
             segments: n,
@@ -200,31 +193,9 @@ pub fn springy_spec(n: usize) -> FiberSpec {
 /// Stations on the centre line at which shapes are compared.
 pub const STATIONS: usize = 101;
 
-/// Runs the springy fibre with `n` segments and sub-step `h` (or less) to the fixed strain;
-/// returns the centre line, the run's point and the final largest bend angle.
-fn springy_run(n: usize, h: f64) -> Result<(Vec<Vec3>, Point, f64), Error> {
-    springy_run_params(planar_params(), n, h)
-}
-
-/// As [`springy_run`], with the given hydrodynamics (explicit bending).
-pub(crate) fn springy_run_for(
-    hydrodynamics: Hydrodynamics,
-    n: usize,
-    h: f64,
-) -> Result<(Vec<Vec3>, Point, f64), Error> {
-    springy_run_params(planar_params_for(hydrodynamics), n, h)
-}
-
-/// As [`springy_run`], with the given bending scheme (the paper's hydrodynamics).
-fn springy_run_with(
-    bending: fiberfoam_core::Bending,
-    n: usize,
-    h: f64,
-) -> Result<(Vec<Vec3>, Point, f64), Error> {
-    springy_run_params(planar_params_with(bending), n, h)
-}
-
-fn springy_run_params(
+/// Runs the springy fibre with `params`, `n` segments and sub-step `h` (or less) to the fixed
+/// strain; returns the centre line, the run's point and the final largest bend angle.
+pub fn springy_run(
     params: CloudParams,
     n: usize,
     h: f64,
@@ -263,21 +234,17 @@ pub fn rms_over_length(a: &[Vec3], b: &[Vec3]) -> f64 {
     (s / a.len() as f64).sqrt() / SPRINGY_LENGTH
 }
 
-fn auto_step(n: usize) -> Result<f64, Error> {
-    auto_step_for(Hydrodynamics::Segments, n)
-}
-
-/// Half the binding limit of the springy fibre of `n` segments.
-pub(crate) fn auto_step_for(hydrodynamics: Hydrodynamics, n: usize) -> Result<f64, Error> {
-    let c = single(planar_params_for(hydrodynamics), &springy_spec(n))?;
+/// Half the binding limit of the springy fibre of `n` segments with `params`.
+pub fn auto_step(params: CloudParams, n: usize) -> Result<f64, Error> {
+    let c = single(params, &springy_spec(n))?;
     Ok(0.5 * c.time_step_limits(0)?.binding())
 }
 
 /// (b) Time-step sweep at fixed N, against the finest step.
 pub fn shape_dt_sweep(n: usize, levels: usize) -> Result<(Vec<Point>, f64), Error> {
-    let h0 = auto_step(n)?;
+    let h0 = auto_step(paper_planar(), n)?;
     let runs: Vec<(Vec<Vec3>, Point, f64)> = (0..levels)
-        .map(|k| springy_run(n, h0 / 2f64.powi(k as i32)))
+        .map(|k| springy_run(paper_planar(), n, h0 / 2f64.powi(k as i32)))
         .collect::<Result<_, _>>()?;
     let reference = runs.last().expect("levels >= 1").0.clone();
     let bend = runs.last().expect("levels >= 1").2;
@@ -300,12 +267,21 @@ pub fn shape_dt_sweep_implicit(
     levels: usize,
     explicit_levels: usize,
 ) -> Result<Vec<Point>, Error> {
-    let h0 = auto_step(n)?;
-    let reference = springy_run(n, h0 / 2f64.powi(explicit_levels as i32 - 1))?.0;
+    let h0 = auto_step(paper_planar(), n)?;
+    let reference = springy_run(
+        paper_planar(),
+        n,
+        h0 / 2f64.powi(explicit_levels as i32 - 1),
+    )?
+    .0;
     (0..levels)
         .map(|k| {
             let h = flow_step(SPRINGY_SHEAR) / 2f64.powi(k as i32);
-            let (line, mut p, _) = springy_run_with(fiberfoam_core::Bending::Implicit, n, h)?;
+            let (line, mut p, _) = springy_run(
+                planar_params(Hydrodynamics::Segments, Bending::Implicit),
+                n,
+                h,
+            )?;
             p.error = rms_over_length(&line, &reference);
             Ok(p)
         })
@@ -327,7 +303,7 @@ pub fn n_segment_sweep_implicit(
         .map(|k| {
             let dt = flow_step(RIGID_SHEAR) / 2f64.powi(k as i32);
             let mut cloud = single(
-                planar_params_with(fiberfoam_core::Bending::Implicit),
+                planar_params(Hydrodynamics::Segments, Bending::Implicit),
                 &rigid_spec(n),
             )?;
             let r = run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)?;
@@ -349,7 +325,7 @@ pub fn n_segment_sweep_implicit(
 pub fn shape_n_sweep(ns: &[usize]) -> Result<Vec<Point>, Error> {
     let runs: Vec<(Vec<Vec3>, Point, f64)> = ns
         .iter()
-        .map(|&n| springy_run(n, auto_step(n)?))
+        .map(|&n| springy_run(paper_planar(), n, auto_step(paper_planar(), n)?))
         .collect::<Result<_, _>>()?;
     let reference = runs.last().expect("one N at least").0.clone();
     Ok(runs

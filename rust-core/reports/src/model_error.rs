@@ -6,12 +6,12 @@
 
 use crate::buckling::hydrodynamics_name;
 use crate::error_runtime::{
-    auto_step_for, flow_step, planar_params_for, rms_over_length, springy_run_for, DIAMETER,
-    RIGID_LENGTH, RIGID_SHEAR,
+    auto_step, flow_step, planar_params, rms_over_length, springy_run, DIAMETER, RIGID_LENGTH,
+    RIGID_SHEAR,
 };
 use crate::svg::{Plot, Series, Style};
 use crate::util::*;
-use fiberfoam_core::{cox_equivalent_aspect_ratio, Error, FiberSpec, Hydrodynamics};
+use fiberfoam_core::{cox_equivalent_aspect_ratio, Bending, Error, FiberSpec, Hydrodynamics};
 
 const OPTIONS: [Hydrodynamics; 2] = [Hydrodynamics::Segments, Hydrodynamics::SlenderBody];
 
@@ -53,7 +53,7 @@ fn rigid_period(h: Hydrodynamics, n: usize, factor: f64) -> Result<PeriodRun, Er
         RIGID_SHEAR,
     );
     let spec = FiberSpec::straight(n, RIGID_LENGTH, DIAMETER);
-    let mut cloud = single(planar_params_for(h), &spec)?;
+    let mut cloud = single(planar_params(h, Bending::Explicit), &spec)?;
     let dt = (0.5 * cloud.time_step_limits(0)?.binding()).min(flow_step(RIGID_SHEAR)) * factor;
     run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)
 }
@@ -91,7 +91,10 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         }
         let runs = shape_ns
             .iter()
-            .map(|&n| springy_run_for(h, n, auto_step_for(h, n)?))
+            .map(|&n| {
+                let p = planar_params(h, Bending::Explicit);
+                springy_run(p, n, auto_step(p, n)?)
+            })
             .collect::<Result<Vec<_>, _>>()?;
         let reference = runs.last().expect("one N at least").0.clone();
         for (line, point, _) in runs.iter().take(shape_ns.len() - 1) {

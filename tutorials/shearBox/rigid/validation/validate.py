@@ -130,21 +130,20 @@ def case_setup(case):
         "curvature_radius": None,
         "bend_plane_normal": None,
     }
-    # The function object's hydrodynamics (default slenderBody), as the scene's name.
-    s["hydrodynamics"] = "slender_body"
-    if "hydrodynamics" in foam_keywords(case, cd, fo):
-        word = foam_value(case, cd, f"{fo}.hydrodynamics")
-        names = {"slenderBody": "slender_body", "segments": "segments"}
-        if word not in names:
-            fail(f"{cd}: {fo}.hydrodynamics '{word}' is not slenderBody or segments")
-        s["hydrodynamics"] = names[word]
-    # And its bending scheme (default implicit), so that the standalone run integrates alike.
-    s["bending"] = "implicit"
-    if "bending" in foam_keywords(case, cd, fo):
-        word = foam_value(case, cd, f"{fo}.bending")
-        if word not in ("implicit", "explicit"):
-            fail(f"{cd}: {fo}.bending '{word}' is not implicit or explicit")
-        s["bending"] = word
+    # The function object's hydrodynamics and bending scheme, as the scene names them, so that
+    # the standalone run integrates alike.
+    entries = foam_keywords(case, cd, fo)
+
+    def choice(entry, default, scene_names):
+        word = foam_value(case, cd, f"{fo}.{entry}") if entry in entries else default
+        if word not in scene_names:
+            fail(f"{cd}: {fo}.{entry} '{word}' is not {' or '.join(scene_names)}")
+        return scene_names[word]
+
+    s["hydrodynamics"] = choice("hydrodynamics", "slenderBody",
+                                {"slenderBody": "slender_body", "segments": "segments"})
+    s["bending"] = choice("bending", "implicit",
+                          {"implicit": "implicit", "explicit": "explicit"})
     keys = foam_keywords(case, cd, props)
     if "curvatureRadius" in keys:
         s["curvature_radius"] = foam_scalar(case, cd, f"{props}.curvatureRadius")
