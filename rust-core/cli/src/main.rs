@@ -95,7 +95,7 @@ fn load(path: &Path) -> Result<(String, Scene), ExitCode> {
 /// error instead, when the cloud is built. Only with the paper's `segments` hydrodynamics: the
 /// slender-body drag does not use a segment's Cox fit.
 fn drag_fit_warnings(path: &Path, scene: &Scene) -> Vec<String> {
-    if scene.params.physics.hydrodynamics != fiberfoam_core::Hydrodynamics::Segments {
+    if !scene.params.physics.hydrodynamics.uses_segment_cox_fit() {
         return Vec::new();
     }
     scene
@@ -255,7 +255,7 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
             scene.fibers[f].line, spec.segments, length, min_ratio
         );
         let (below, _) = spec.extrapolated_drag_segments();
-        if below > 0 && p.physics.hydrodynamics == fiberfoam_core::Hydrodynamics::Segments {
+        if below > 0 && p.physics.hydrodynamics.uses_segment_cox_fit() {
             let _ = writeln!(
                 s,
                 "  warning: {below} segments have l/d below {}, where Cox's fit is extrapolated",

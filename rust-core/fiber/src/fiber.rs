@@ -516,7 +516,7 @@ impl Fiber {
         }
         let (mut extrapolated, min_ratio) =
             extrapolated_drag_segments(self.props.iter().map(|p| p.length / p.diameter));
-        if self.hydrodynamics == Hydrodynamics::SlenderBody {
+        if !self.hydrodynamics.uses_segment_cox_fit() {
             // Cox's fit for a segment is not used: the drag is the whole fibre's.
             extrapolated = 0;
         }

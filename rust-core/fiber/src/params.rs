@@ -207,6 +207,14 @@ pub(crate) fn check_finite_vec(key: &str, v: &Vec3) -> Result<(), Error> {
     }
 }
 
+impl Hydrodynamics {
+    /// Whether a segment's drag comes from Cox's fit for its own l/d (so that segments below
+    /// [`crate::COX_FIT_MIN_ASPECT_RATIO`] extrapolate it): only with `Segments`.
+    pub fn uses_segment_cox_fit(self) -> bool {
+        self == Hydrodynamics::Segments
+    }
+}
+
 impl Physics {
     /// The paper's model: [`Hydrodynamics::Segments`] and [`Bending::Explicit`], every other
     /// term at its default.
