@@ -40,66 +40,32 @@ lib="${FIBERFOAM_BUILD_DIR:-$ROOT/build}/libfiberFoam.so"
 [ -f "$lib" ] || { echo "no $lib: run tools/build-adapter.sh" >&2; exit 1; }
 [ -z "$before" ] || [ -f "$before" ] || { echo "no $before" >&2; exit 1; }
 . "$ROOT/tools/foam-env.sh"
+. "$ROOT/tools/bench-common.sh"
+bench_require python3 blockMesh postProcess foamDictionary pisoFoam
 
 work="$(mktemp -d "${TMPDIR:-/tmp}/fiberfoam-bench-sampling.XXXXXX")"
 [ -n "${BENCH_KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
-src="$ROOT/tutorials/shearBox"
 base="$work/base"
-mkdir -p "$base"
-cp -r "$src/rigid/0.orig" "$src/rigid/constant" "$src/rigid/system" "$base/"
-sed -i "s/(10 10 10)/($cells $cells $cells)/" "$base/system/blockMeshDict"
+bench_shear_case "$base" rigid "$cells"
 dt="${deltaT:-$(foamDictionary -entry deltaT -value "$base/system/controlDict")}"
-end="$(python3 -c "print($steps*$dt)")"
-cat >> "$base/system/controlDict" <<EOD
-deltaT          $dt;
-endTime         $end;
-writeControl    timeStep;
-writeInterval   $steps;
-profiling { active true; cpuInfo false; memInfo false; sysInfo false; }
-EOD
-(
-    cd "$base"
-    rm -rf 0 && cp -r 0.orig 0
-    foamDictionary -expand 0.orig/U > 0/U
-    blockMesh > log.blockMesh 2>&1
-    postProcess -func writeCellCentres -time 0 > log.cellCentres 2>&1
-    python3 "$src/tools/shearField.py" write . > log.shearField 2>&1
-    rm -f 0/Cx 0/Cy 0/Cz
-)
+bench_run_control "$base" "$dt" "$steps"
 
 # run NAME LIB FLOW: the case with F generated fibres, print the cost line
 run() {
     local name="$1" library="$2" flow="$3"
     local c="$work/$name"
     cp -r "$base" "$c"
-    local flowEntry=""
-    [ "$flow" = live ] || flowEntry="flow $flow;"
-    cat > "$c/system/fiberCloud" <<EOD
-fibers
-{
-    type            fiberCloud;
-    libs            ("$library");
-    rhoInf          \$density;
-    hydrodynamics   segments;
-    writeVTK        no;
-    maxFiberFiles   0;
-    $flowEntry
-    fiberProperties
-    {
-        segments 10; length 1.4e-3; diameter 7.8e-6; density 1380; youngsModulus 2e9;
-    }
-    generate { number $fibres; seed 1; }
-}
-EOD
+    if [ "$flow" = live ]; then
+        bench_fiber_cloud "$c" "$library" "$fibres"
+    else
+        bench_fiber_cloud "$c" "$library" "$fibres" "flow $flow;"
+    fi
     (cd "$c" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$c/log.pisoFoam"; exit 1; }
-    python3 - "$c" "$name" "$fibres" "$steps" <<'EOP'
+    PYTHONPATH="$ROOT/tools" python3 - "$c" "$name" "$fibres" "$steps" <<'EOP'
 import re, sys, pathlib
+from bench_coupled import profile_total
 case, name = sys.argv[1], sys.argv[2]
-prof = sorted(pathlib.Path(case).glob("*/uniform/profiling"))[-1].read_text()
-total, calls = 0.0, 0
-for m in re.finditer(r'description\s+"functionObject::fibers::execute";\s*calls\s+(\d+);\s*totalTime\s+([0-9.eE+-]+);', prof):
-    calls += int(m.group(1))
-    total += float(m.group(2))
+calls, total = profile_total(case, "functionObject::fibers::execute")
 log = pathlib.Path(case, "log.pisoFoam").read_text()
 placed = int(re.search(r"placed \d+ fibres \((\d+) segments\)", log).group(1))
 # Segments sampled in step k: placed, then those left after step k-1

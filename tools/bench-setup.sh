@@ -9,6 +9,8 @@
 #
 # Each run is pisoFoam for one time step with writeVTK no; the cloud written to the
 # start time folder is included in the run's wall time, not in the placement time.
+# The solver's peak resident set is printed too: its growth from one cloud size
+# to the next, divided by the added segments, is the memory per segment.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 lib="${FIBERFOAM_BUILD_DIR:-$ROOT/build}/libfiberFoam.so"
@@ -46,9 +48,16 @@ fibers
 }
 EOD
     start=$SECONDS
-    (cd "$c" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$c/log.pisoFoam"; exit 1; }
+    # The solver's peak resident set (getrusage of the child), kB
+    peak="$(cd "$c" && python3 -c '
+import resource, subprocess, sys
+with open("log.pisoFoam", "w") as log:
+    rc = subprocess.run(["pisoFoam"], stdout=log, stderr=subprocess.STDOUT).returncode
+print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
+sys.exit(rc)')" || { tail -n 20 "$c/log.pisoFoam"; exit 1; }
     # (a build without the placement time prints no " in T s")
     placed="$(grep -o 'placed [0-9]* fibres ([0-9]* segments)\( in [0-9.e+-]* s\)\?' "$c/log.pisoFoam")"
-    echo "$placed; whole run (one step, cloud written at the start) $((SECONDS - start)) s"
+    echo "$placed; whole run (one step, cloud written at the start) $((SECONDS - start)) s;" \
+         "peak resident set $((peak / 1024)) MB"
     rm -rf "$c"
 done

@@ -13,6 +13,20 @@
 #include <cmath>
 #include <limits>
 
+namespace
+{
+
+double secondsSince(const std::chrono::steady_clock::time_point& t0)
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
 void Foam::fiberFoam::checkStatus
@@ -89,6 +103,7 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     work_(),
     stepSeconds_(0),
     stepSegments_(0),
+    outputSeconds_(0),
     fieldsChecked_(false),
     lastReport_(),
     lastWriteIndex_(-1)
@@ -350,6 +365,7 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     scalar build = c.build;
     scalar combine = c.combine;
     scalar step = stepSeconds_;
+    scalar output = outputSeconds_;
     scalar first = c.firstCall;
     reduce(first, maxOp<scalar>());
     reduce(locate, maxOp<scalar>());
@@ -357,6 +373,7 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     reduce(build, maxOp<scalar>());
     reduce(combine, maxOp<scalar>());
     reduce(step, maxOp<scalar>());
+    reduce(output, maxOp<scalar>());
     const scalar us = c.samples > 0 ? 1e6/scalar(c.samples) : 0;
     Info<< "fiberCloud " << name_ << ": first sampling (mesh search"
         << " structures) " << 1e3*first << " ms; cost per segment-step over "
@@ -370,6 +387,8 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
         << ", by walking " << c.walked << ", by the octree " << c.searched
         << "); core step "
         << (stepSegments_ > 0 ? 1e6*step/scalar(stepSegments_) : 0)
+        << " us per segment-step; output (time series and cloud) "
+        << (stepSegments_ > 0 ? 1e6*output/scalar(stepSegments_) : 0)
         << " us per segment-step" << endl;
 }
 
@@ -648,7 +667,9 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     // The cloud goes into every time folder the solver writes
     if (mesh_.time().writeTime())
     {
+        const auto t0 = std::chrono::steady_clock::now();
         writeCloud();
+        outputSeconds_ += secondsSince(t0);
     }
 }
 
@@ -665,6 +686,7 @@ void Foam::fiberFoam::FiberCoupling::write()
         return;
     }
 
+    const auto t0 = std::chrono::steady_clock::now();
     std::vector<word> names;
     names.reserve(config_.fibers().size());
     for (const FiberSpec& s : config_.fibers())
@@ -672,16 +694,19 @@ void Foam::fiberFoam::FiberCoupling::write()
         names.push_back(s.name);
     }
     writer_->writeSeries(*this, names);
+    outputSeconds_ += secondsSince(t0);
 }
 
 
 void Foam::fiberFoam::FiberCoupling::end()
 {
-    logCosts();
     if (mesh_.time().writeTime())
     {
+        const auto t0 = std::chrono::steady_clock::now();
         writeCloud();
+        outputSeconds_ += secondsSince(t0);
     }
+    logCosts();
 }
 
 

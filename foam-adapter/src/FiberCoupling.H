@@ -108,6 +108,10 @@ class FiberCoupling
         double stepSeconds_;
         label stepSegments_;
 
+        //- Seconds in writing the time series and the cloud after the start
+        //  (the initial cloud is set-up), summed
+        double outputSeconds_;
+
         bool fieldsChecked_;
         fiberfoam_step_report lastReport_;
         label lastWriteIndex_;
@@ -128,7 +132,7 @@ class FiberCoupling
         //  fibre and segment of each
         void activeSegments();
 
-        //- Log the cost of sampling and stepping per segment-step
+        //- Log the cost of sampling, stepping and output per segment-step
         void logCosts() const;
 
         //- Active fibre count
