@@ -157,25 +157,28 @@ def parcel_run(case, log_path, ranks, parcels, rep, wall):
 
 
 def spread(values):
-    """'median (min..max)' of the values that are known, 'n/a' when none is."""
+    """('median (min..max)', median, min) of the values that are known; 'n/a' when none is."""
     known = [v for v in values if v is not None]
     if not known:
-        return "n/a", None
-    med = statistics.median(known)
+        return "n/a", None, None
+    med, low = statistics.median(known), min(known)
     if len(known) == 1:
-        return f"{med:.3g}", med
-    return f"{med:.3g} ({min(known):.3g}..{max(known):.3g})", med
+        return f"{med:.3g}", med, low
+    return f"{med:.3g} ({low:.3g}..{max(known):.3g})", med, low
 
 
 def ratio(a, b):
     return f"{a / b:.2f}" if a is not None and b else "n/a"
 
 
-def total(fields):
-    parts = [fields.get(k) for k in ("sampling", "exchange", "output")]
-    if parts[0] is None or parts[2] is None:
-        return None
-    return sum(p for p in parts if p is not None)
+def derived(r):
+    """A fibre run's coupled cost (sampling + exchange + output) and fibre part (+ core
+    step), None when a term is missing (the exchange is 0 when not printed: serial)."""
+    if r.get("sampling") is None or r.get("output") is None:
+        return None, None
+    coupled = r["sampling"] + (r.get("exchange") or 0.0) + r["output"]
+    part = coupled + r["core"] if r.get("core") is not None else None
+    return coupled, part
 
 
 def summary(results):
@@ -183,88 +186,80 @@ def summary(results):
     parcels = {}
     for r in runs:
         if r["kind"] == "parcels":
-            parcels.setdefault((r["ranks"], r["parcels"]), []).append(r["evolve"])
+            parcels.setdefault((r["ranks"], r["parcels"]), []).append(r)
     groups = {}
     for r in runs:
         if r["kind"] == "fibres":
             groups.setdefault((r["solver"], r["fibres"], r["ranks"]), []).append(r)
 
     print(
-        "us per segment-step (fibres) and per parcel-step (parcels); median over the"
-        " repetitions (min..max)\n"
+        "us per segment-step (fibres) and per parcel-step (parcels): median (min..max) over"
+        " the repetitions\n"
         "sampling = location + interpolation + flow structures; exchange = combination over"
         " processors;\n"
-        "output = time series and cloud, one write per run spread over its steps (per write:"
-        " output x steps, below);\n"
+        "output = time series and cloud, one write at the end of each run, spread over its"
+        " steps;\n"
         "fibre part = sampling + exchange + output + core step;\n"
-        "parcels = cloud::solve of icoUncoupledKinematicParcelFoam, as many parcels as"
+        "parcels = cloud::solve of icoUncoupledKinematicParcelFoam with as many parcels as"
         " segments, same ranks;\n"
-        "ratio = (sampling + exchange + output) / parcels (goal <= 1); 2/1 = fibre part on"
-        " 2 ranks / serial (goal <= 0.6)\n"
+        "ratio = (sampling + exchange + output) / parcels, goal <= 1 (s+e: without the"
+        " output);\n"
+        "2/1 = fibre part on 2 ranks / serial, goal <= 0.6;\n"
+        "each ratio: of the medians / of the minima (the least disturbed runs)\n"
     )
     header = (
-        "solver",
-        "fibres",
-        "ranks",
-        "sampling",
-        "exchange",
-        "output",
-        "core step",
-        "fibre part",
-        "parcels",
-        "ratio",
-        "s+e/parcels",
-        "2/1",
+        "solver", "fibres", "ranks", "sampling", "exchange", "output", "core step",
+        "fibre part", "parcels", "ratio", "s+e/parcels", "2/1",
     )
     rows = []
-    fibre_part = {}
-    for key in sorted(groups, key=lambda k: (k[0], k[1], k[2])):
+    part_of = {}
+    for key in sorted(groups):
         rs = groups[key]
         solver, fibres, ranks = key
-        cells = []
-        meds = {}
-        for name in ("sampling", "exchange", "output", "core"):
-            text, meds[name] = spread([r.get(name) for r in rs])
-            cells.append(text)
-        part_values = []
-        for r in rs:
-            t = total(r)
-            part_values.append(t + r["core"] if t is not None and r.get("core") is not None else None)
-        text, part = spread(part_values)
-        fibre_part[key] = part
+        cells = [spread([r.get(k) for r in rs])[0] for k in ("sampling", "exchange", "output", "core")]
+        coupled = [derived(r)[0] for r in rs]
+        no_output = [
+            r["sampling"] + (r.get("exchange") or 0.0) if r.get("sampling") is not None else None
+            for r in rs
+        ]
+        text, part_med, part_min = spread([derived(r)[1] for r in rs])
+        part_of[key] = (part_med, part_min)
         cells.append(text)
-        segments = rs[0].get("segments")
-        ptext, pmed = spread(parcels.get((ranks, segments), []))
+        ptext, p_med, p_min = spread([p["evolve"] for p in parcels.get((ranks, rs[0].get("segments")), [])])
         cells.append(ptext)
-        coupled = spread([total(r) for r in rs])[1]
-        no_output = None
-        if meds["sampling"] is not None:
-            no_output = meds["sampling"] + (meds["exchange"] or 0.0)
-        cells.append(ratio(coupled, pmed))
-        cells.append(ratio(no_output, pmed))
-        serial = fibre_part.get((solver, fibres, 1))
-        cells.append(ratio(part, serial) if ranks != 1 else "")
+        _, c_med, c_min = spread(coupled)
+        _, n_med, n_min = spread(no_output)
+        cells.append(f"{ratio(c_med, p_med)} / {ratio(c_min, p_min)}")
+        cells.append(f"{ratio(n_med, p_med)} / {ratio(n_min, p_min)}")
+        if ranks == 1:
+            cells.append("")
+        else:
+            s_med, s_min = part_of.get((solver, fibres, 1), (None, None))
+            cells.append(f"{ratio(part_med, s_med)} / {ratio(part_min, s_min)}")
         rows.append((solver, str(fibres), str(ranks), *cells))
     widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
     for row in (header, *rows):
         print("  ".join(str(c).ljust(w) for c, w in zip(row, widths)).rstrip())
-    sampled = [
-        (k, statistics.median([r["sampled"] for r in v if r.get("sampled")] or [0]))
-        for k, v in sorted(groups.items())
-    ]
-    print("\nsegment-steps sampled on the master after the first step (per run):")
-    for (solver, fibres, ranks), n in sampled:
-        print(f"  {solver} {fibres} fibres, {ranks} rank(s): {int(n)}")
-    print("\noutput per segment and write (us, median; one write at the end of each run):")
-    for key, rs in sorted(groups.items()):
-        text, _ = spread([r["output"] * r["steps"] if r.get("output") is not None else None for r in rs])
-        print(f"  {key[0]} {key[1]} fibres, {key[2]} rank(s): {text}")
-    print("\nwhole runs (wall s, median):")
-    for key, rs in sorted(groups.items()):
-        print(f"  {key[0]} {key[1]} fibres, {key[2]} rank(s): {statistics.median([r['wall'] for r in rs]):.1f}")
-    for (ranks, n), values in sorted(parcels.items()):
-        walls = [r["wall"] for r in runs if r["kind"] == "parcels" and (r["ranks"], r["parcels"]) == (ranks, n)]
-        print(f"  icoUncoupledKinematicParcelFoam {n} parcels, {ranks} rank(s): {statistics.median(walls):.1f}")
+
+    print("\nper run (medians): segments placed and left at the end, segment-steps sampled on the")
+    print("master after the first step, output per segment and write (us), whole run (wall s):")
+    for (solver, fibres, ranks), rs in sorted(groups.items()):
+        def med(f):
+            known = [f(r) for r in rs if f(r) is not None]
+            return statistics.median(known) if known else None
+        def show(value, form="g"):
+            return "n/a" if value is None else format(value, form)
+
+        out = med(lambda r: r["output"] * r["steps"] if r.get("output") is not None else None)
+        print(
+            f"  {solver} {fibres} fibres, {ranks} rank(s): {show(rs[0].get('segments'))} and"
+            f" {show(med(lambda r: r.get('segments_end')))} segments;"
+            f" {show(med(lambda r: r.get('sampled')))}; {show(out, '.3g')};"
+            f" {med(lambda r: r['wall']):.1f}"
+        )
+    for (ranks, n), ps in sorted(parcels.items()):
+        wall = statistics.median([p["wall"] for p in ps])
+        print(f"  icoUncoupledKinematicParcelFoam {n} parcels, {ranks} rank(s): {wall:.1f}")
 
 
 def positions(path, n, seed, half):

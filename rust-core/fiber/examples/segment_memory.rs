@@ -64,4 +64,9 @@ fn main() {
          the fibre keeps it twice (current and saved for a retried sub-step)",
         std::mem::size_of::<SegmentState>()
     );
+    println!(
+        "fibre specification (what a fibre handed to another owner needs besides its states): \
+         {} bytes",
+        std::mem::size_of::<FiberSpec>()
+    );
 }
