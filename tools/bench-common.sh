@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Shared parts of the coupled benchmarks (tools/bench-sampling.sh,
 # tools/bench-parcels.sh): the shear-box case at N^3 cells with the exact shear,
 # the run control of a timed run, the generated fibre cloud.

@@ -69,7 +69,8 @@ lib="${FIBERFOAM_BUILD_DIR:-$ROOT/build}/libfiberFoam.so"
 [ -f "$lib" ] || { echo "no $lib: run tools/build-adapter.sh" >&2; exit 1; }
 . "$ROOT/tools/foam-env.sh"
 . "$ROOT/tools/bench-common.sh"
-need=(python3 blockMesh postProcess foamDictionary icoUncoupledKinematicParcelFoam $solvers)
+read -ra solverList <<< "$solvers"
+need=(python3 blockMesh postProcess foamDictionary icoUncoupledKinematicParcelFoam "${solverList[@]}")
 case " $ranks " in *" 2 "*) need+=(decomposePar mpirun) ;; esac
 bench_require "${need[@]}"
 report="$ROOT/tools/bench_coupled.py"
