@@ -560,6 +560,24 @@ int main(int argc, char **argv) {
          FIBERFOAM_BUFFER_LENGTH);
   MESSAGE(cloud, "expected 3");
 
+  /* Replacing an inactive fibre: active again under its index; an active one is refused. */
+  STATUS(fiberfoam_cloud_replace_fiber(cloud, f1, &f0p), FIBERFOAM_INVALID_PARAMETER);
+  MESSAGE(cloud, "inactive fibre");
+  STATUS(fiberfoam_cloud_replace_fiber(cloud, f0, NULL), FIBERFOAM_NULL_POINTER);
+  STATUS(fiberfoam_cloud_replace_fiber(cloud, 2, &f0p), FIBERFOAM_FIBER_INDEX);
+  STATUS(fiberfoam_cloud_replace_fiber(NULL, f0, &f0p), FIBERFOAM_NULL_POINTER);
+  STATUS(fiberfoam_cloud_replace_fiber(cloud, f0, &f0p), FIBERFOAM_OK);
+  STATUS(fiberfoam_cloud_fiber_active(cloud, f0, &active), FIBERFOAM_OK);
+  CHECK(active == 1);
+  STATUS(fiberfoam_cloud_fiber_count(cloud, &fibres), FIBERFOAM_OK);
+  CHECK(fibres == 2);
+  STATUS(fiberfoam_cloud_segment_count(cloud, &segs), FIBERFOAM_OK);
+  CHECK(segs == f0p.segments + 1); /* f0 again, beside f1's one segment */
+  STATUS(fiberfoam_cloud_deactivate_fiber(cloud, f0), FIBERFOAM_OK);
+  STATUS(fiberfoam_cloud_step(cloud, dt, velocity, 15, grad_u, 45, &report),
+         FIBERFOAM_BUFFER_LENGTH);
+  MESSAGE(cloud, "expected 3");
+
   /* The last-error function itself: truncation, NULLs, zero length. */
   STATUS(fiberfoam_cloud_last_error(cloud, buf, 5, &n), FIBERFOAM_OK);
   CHECK(n == 4 && strcmp(buf, "buff") == 0);

@@ -288,6 +288,23 @@ enum fiberfoam_status fiberfoam_cloud_add_fiber(struct fiberfoam_cloud *cloud,
                                                 const struct fiberfoam_fiber_params *params,
                                                 size_t *fiber_out);
 
+// Builds a new fibre from `params` in the place of the inactive fibre `fiber` (one given to
+// `fiberfoam_cloud_deactivate_fiber`), in its equilibrium shape at rest; it is active again
+// under the same index. A host that moves fibres between clouds (a decomposed run handing a
+// fibre to the processor it moved into) reuses the places of the fibres it gave away, so a
+// cloud holds as many fibres as it steps at once. `params` is only read. Restore the fibre's
+// state with `fiberfoam_cloud_restore_fiber`.
+//
+// On error nothing changes. Returns FIBERFOAM_NULL_POINTER, FIBERFOAM_FIBER_INDEX or
+// FIBERFOAM_INVALID_PARAMETER (the fibre is active, or a field of `params` is invalid; the
+// message names it).
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `params` NULL or a readable `fiberfoam_fiber_params`.
+enum fiberfoam_status fiberfoam_cloud_replace_fiber(struct fiberfoam_cloud *cloud,
+                                                    size_t fiber,
+                                                    const struct fiberfoam_fiber_params *params);
+
 // `*count_out` receives the number of fibres ever added, active or not.
 //
 // # Safety

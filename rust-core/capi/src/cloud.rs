@@ -321,6 +321,37 @@ pub unsafe extern "C" fn fiberfoam_cloud_add_fiber(
     })
 }
 
+/// Builds a new fibre from `params` in the place of the inactive fibre `fiber` (one given to
+/// `fiberfoam_cloud_deactivate_fiber`), in its equilibrium shape at rest; it is active again
+/// under the same index. A host that moves fibres between clouds (a decomposed run handing a
+/// fibre to the processor it moved into) reuses the places of the fibres it gave away, so a
+/// cloud holds as many fibres as it steps at once. `params` is only read. Restore the fibre's
+/// state with `fiberfoam_cloud_restore_fiber`.
+///
+/// On error nothing changes. Returns FIBERFOAM_NULL_POINTER, FIBERFOAM_FIBER_INDEX or
+/// FIBERFOAM_INVALID_PARAMETER (the fibre is active, or a field of `params` is invalid; the
+/// message names it).
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle; `params` NULL or a readable `fiberfoam_fiber_params`.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_replace_fiber(
+    cloud: *mut fiberfoam_cloud,
+    fiber: usize,
+    params: *const fiberfoam_fiber_params,
+) -> fiberfoam_status {
+    with_cloud_mut(cloud, |cloud, _, _| {
+        if params.is_null() {
+            return Err(Failure::null("params"));
+        }
+        check_fiber(cloud, fiber)?;
+        // SAFETY: non-NULL and readable by the caller's contract.
+        let spec = unsafe { params.read() }.to_core()?;
+        cloud.replace_fiber(fiber, &spec)?;
+        Ok(())
+    })
+}
+
 /// `*count_out` receives the number of fibres ever added, active or not.
 ///
 /// # Safety

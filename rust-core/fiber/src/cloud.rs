@@ -105,6 +105,25 @@ impl Cloud {
         Ok(())
     }
 
+    /// Builds a new fibre from `spec` in the place of the inactive fibre `fiber`, which becomes
+    /// active again under the same index: a processor that hands fibres to its neighbours and
+    /// receives others keeps as many fibres as it holds at once, not as many as ever passed
+    /// through it. Fails with no change when the fibre is active or `spec` is invalid.
+    pub fn replace_fiber(&mut self, fiber: usize, spec: &FiberSpec) -> Result<(), Error> {
+        self.check_index(fiber)?;
+        if self.active[fiber] {
+            return Err(Error::invalid(
+                "fiber",
+                fiber,
+                "an inactive fibre (one that was deactivated) to build the new one in its place",
+            ));
+        }
+        self.fibers[fiber] = Fiber::new(spec, &self.params)?;
+        self.active[fiber] = true;
+        self.update_offsets();
+        Ok(())
+    }
+
     fn update_offsets(&mut self) {
         self.offsets.clear();
         let mut k = 0;
@@ -307,6 +326,31 @@ impl Cloud {
 mod tests {
     use super::*;
     use crate::CloudParams;
+
+    /// A replaced fibre is active again under its index, with the new specification and the
+    /// offsets of the active segments recomputed; an active fibre cannot be replaced.
+    #[test]
+    fn replaced_fibre_takes_the_inactive_place() {
+        let mut cloud = Cloud::new(CloudParams::default()).unwrap();
+        for i in 0..3 {
+            let mut spec = FiberSpec::straight(4, 1.0e-3, 2.0e-5);
+            spec.centre = crate::Vec3::new(i as f64 * 2e-3, 0.0, 0.0);
+            cloud.add_fiber(&spec).unwrap();
+        }
+        let mut other = FiberSpec::straight(6, 2.0e-3, 2.0e-5);
+        other.centre = crate::Vec3::new(0.0, 5e-3, 0.0);
+        assert!(cloud.replace_fiber(1, &other).is_err(), "fibre 1 is active");
+        cloud.deactivate(1).unwrap();
+        assert_eq!(cloud.active_segment_count(), 8);
+        cloud.replace_fiber(1, &other).unwrap();
+        assert!(cloud.is_active(1));
+        assert_eq!(cloud.fiber_count(), 3);
+        assert_eq!(cloud.segments(1).unwrap().len(), 6);
+        assert_eq!(cloud.active_segment_count(), 14);
+        assert_eq!(cloud.offsets, vec![0, 4, 10]);
+        assert!((cloud.segments(1).unwrap()[0].position.y - 5e-3).abs() < 1e-12);
+        assert!(cloud.replace_fiber(3, &other).is_err(), "no fibre 3");
+    }
 
     /// The offsets appended by add_fiber equal the ones recomputed from scratch, also after
     /// fibres of different lengths were deactivated between additions.
