@@ -200,26 +200,30 @@ Foam::label Foam::fiberFoam::FlowSampler::walk
 }
 
 
-Foam::label Foam::fiberFoam::FlowSampler::locateOne
+Foam::label Foam::fiberFoam::FlowSampler::locateFrom
 (
     const point& p,
-    const label slot,
+    const label hintCell,
+    const label hintTetFace,
+    const label hintTetPt,
     tetIndices& tet,
     barycentric& w
 )
 {
-    const label hint = slotCell_[slot];
-    if (hint >= 0 && hint < mesh_.nCells())
+    if (hintCell >= 0 && hintCell < mesh_.nCells())
     {
         // Most often still in its previous tetrahedron
-        const label tetFace = slotTetFace_[slot];
-        if (tetFace >= 0 && inTet(p, tetIndices(hint, tetFace, slotTetPt_[slot]), w))
+        if
+        (
+            hintTetFace >= 0
+         && inTet(p, tetIndices(hintCell, hintTetFace, hintTetPt), w)
+        )
         {
-            tet = tetIndices(hint, tetFace, slotTetPt_[slot]);
+            tet = tetIndices(hintCell, hintTetFace, hintTetPt);
             ++costs_.sameTet;
-            return hint;
+            return hintCell;
         }
-        const label celli = walk(p, hint, tet, w);
+        const label celli = walk(p, hintCell, tet, w);
         if (celli >= 0)
         {
             ++costs_.walked;
@@ -353,6 +357,21 @@ void Foam::fiberFoam::FlowSampler::update()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::fiberFoam::FlowSampler::prepareSearch()
+{
+    if (!boundsSet_)
+    {
+        // Collective (every processor calls it in the same step, before it
+        // locates anything): the tetrahedron base points are synchronised
+        // over processors
+        (void)mesh_.tetBasePtIs();
+        bounds_ = boundBox(mesh_.points(), false);
+        bounds_.inflate(1e-6);
+        boundsSet_ = true;
+    }
+}
+
+
 void Foam::fiberFoam::FlowSampler::checkFields() const
 {
     if (!mesh_.foundObject<volVectorField>(UName_))
@@ -386,15 +405,7 @@ void Foam::fiberFoam::FlowSampler::locate
     labelList& cells
 )
 {
-    if (!boundsSet_)
-    {
-        // Collective (every processor calls locate for the same points):
-        // the tetrahedron base points are synchronised over processors
-        (void)mesh_.tetBasePtIs();
-        bounds_ = boundBox(mesh_.points(), false);
-        bounds_.inflate(1e-6);
-        boundsSet_ = true;
-    }
+    prepareSearch();
 
     const label n = points.size();
     cells.setSize(n);
@@ -411,7 +422,11 @@ void Foam::fiberFoam::FlowSampler::locate
     forAll(points, i)
     {
         const label slot = slots[i];
-        const label celli = locateOne(points[i], slot, tets_[i], weights_[i]);
+        const label celli = locateFrom
+        (
+            points[i], slotCell_[slot], slotTetFace_[slot], slotTetPt_[slot],
+            tets_[i], weights_[i]
+        );
         cells[i] = celli;
         slotCell_[slot] = celli;
         if (celli >= 0)
@@ -438,10 +453,14 @@ void Foam::fiberFoam::FlowSampler::sample
 )
 {
     const label n = points.size();
-    if (n == 0)
+    // In parallel every processor takes part whenever any holds points:
+    // building the point interpolation communicates, and the others'
+    // points may be sent here to be answered (answer())
+    const bool anywhere =
+        Pstream::parRun() ? returnReduce(n > 0, orOp<bool>()) : n > 0;
+    if (!anywhere)
     {
-        // The same on every processor (all hold the same fibres): nothing
-        // to interpolate, no mesh-wide work
+        // No fibre anywhere: no mesh-wide work
         U.clear();
         gradU.clear();
         found.clear();
@@ -478,27 +497,6 @@ void Foam::fiberFoam::FlowSampler::sample
     costs_.interpolate += secondsSince(t0);
     costs_.samples += n;
 
-    if (Pstream::parRun())
-    {
-        t0 = std::chrono::steady_clock::now();
-        Pstream::listCombineGather(U, plusEqOp<vector>());
-        Pstream::listCombineScatter(U);
-        Pstream::listCombineGather(gradU, plusEqOp<tensor>());
-        Pstream::listCombineScatter(gradU);
-        Pstream::listCombineGather(found, plusEqOp<label>());
-        Pstream::listCombineScatter(found);
-
-        forAll(found, i)
-        {
-            if (found[i] > 1)
-            {
-                U[i] /= scalar(found[i]);
-                gradU[i] /= scalar(found[i]);
-            }
-        }
-        costs_.combine += secondsSince(t0);
-    }
-
     if (costs_.calls == 0)
     {
         const Costs first = costs_;
@@ -507,6 +505,69 @@ void Foam::fiberFoam::FlowSampler::sample
         costs_.firstCall = secondsSince(tCall);
     }
     ++costs_.calls;
+}
+
+
+void Foam::fiberFoam::FlowSampler::answer
+(
+    const UList<point>& points,
+    labelList& cells,
+    labelList& tetFaces,
+    labelList& tetPts,
+    List<vector>& U,
+    List<tensor>& gradU
+)
+{
+    // Points of another processor's fibres, each with the location this
+    // processor gave it last time (or -1) as the start of the search
+    prepareSearch();
+    const auto t0 = std::chrono::steady_clock::now();
+    U.setSize(points.size());
+    gradU.setSize(points.size());
+    tetIndices tet;
+    barycentric w;
+    forAll(points, i)
+    {
+        const label celli = locateFrom
+        (
+            points[i], cells[i], tetFaces[i], tetPts[i], tet, w
+        );
+        cells[i] = celli;
+        if (celli >= 0)
+        {
+            tetFaces[i] = tet.face();
+            tetPts[i] = tet.tetPt();
+            if (interpU_)
+            {
+                U[i] = interpU_->interpolate(w, tet);
+                gradU[i] = interpGradU_->interpolate(w, tet);
+            }
+        }
+        else
+        {
+            tetFaces[i] = -1;
+            tetPts[i] = -1;
+        }
+        if (celli < 0 || !interpU_)
+        {
+            U[i] = Zero;
+            gradU[i] = Zero;
+        }
+    }
+    costs_.answer += secondsSince(t0);
+    costs_.answered += points.size();
+}
+
+
+void Foam::fiberFoam::FlowSampler::resetSlots(const label start, const label n)
+{
+    reserveSlots(start + n);
+    for (label slot = start; slot < start + n; ++slot)
+    {
+        slotCell_[slot] = -1;
+        slotTetFace_[slot] = -1;
+        slotTetPt_[slot] = -1;
+    }
 }
 
 

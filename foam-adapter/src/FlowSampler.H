@@ -26,11 +26,9 @@ Description
     event number). With frozen, U is copied at the first sample and these
     structures are built once for the whole run.
 
-    In parallel every processor interpolates at the points it holds; the
-    values are summed over the processors with a count of the processors
-    that found each point (a point on a processor boundary may be found
-    twice), so every processor ends with the same lists. A count of zero
-    marks a point outside the mesh.
+    sample() works on this processor's cells only. In parallel, points that
+    lie on another processor are sent there (SegmentExchange) and answered
+    with answer(), from the location that processor gave them last time.
 
     The time spent (location, interpolation, building the flow structures,
     combination over processors) is summed for the cost report.
@@ -69,13 +67,15 @@ public:
         double locate = 0;
         double interpolate = 0;
         double build = 0;
-        double combine = 0;
+        double combine = 0;     //!< exchange with other processors
+        double answer = 0;      //!< other processors' points answered here
         label builds = 0;
         label calls = 0;
         label sameTet = 0;      //!< found in the previous tetrahedron
         label walked = 0;       //!< found by walking from the previous cell
         label searched = 0;     //!< searched with the octree
         label samples = 0;      //!< points sampled after the first call
+        label answered = 0;     //!< other processors' points answered
     };
 
 
@@ -160,14 +160,20 @@ private:
         ) const;
 
         //- Cell of p (-1: not on this processor), its tetrahedron and the
-        //  barycentric coordinates, from the slot's previous location
-        label locateOne
+        //  barycentric coordinates, searched from a previous location
+        //  (hintCell -1: none)
+        label locateFrom
         (
             const point& p,
-            const label slot,
+            const label hintCell,
+            const label hintTetFace,
+            const label hintTetPt,
             tetIndices& tet,
             barycentric& w
         );
+
+        //- This processor's bounds and the tetrahedron base points, once
+        void prepareSearch();
 
         //- fvc::grad(U) with the scheme of grad(<U>), out of the registry
         tmp<volTensorField> ownGradient
@@ -204,8 +210,14 @@ public:
             labelList& cells
         );
 
-        //- U and grad(U) (OpenFOAM's component order) at the points, the same
-        //  on every processor; found[i] = number of processors holding point i
+        //- Locations of the slots start..start+n-1 forgotten (a new fibre
+        //  took their place)
+        void resetSlots(const label start, const label n);
+
+        //- U and grad(U) (OpenFOAM's component order) at the points, from
+        //  this processor's cells: found[i] = 1 where point i is in one of
+        //  them, else 0 and U, grad(U) zero. Collective in parallel (every
+        //  processor calls it once per step, with or without points).
         void sample
         (
             const UList<point>& points,
@@ -214,6 +226,23 @@ public:
             List<tensor>& gradU,
             labelList& found
         );
+
+        //- Points of other processors' fibres: located from the given
+        //  cells and tetrahedra (updated; -1 where not on this processor)
+        //  and U, grad(U) interpolated there. Only after sample() in the
+        //  same step (which brings the flow structures up to date).
+        void answer
+        (
+            const UList<point>& points,
+            labelList& cells,
+            labelList& tetFaces,
+            labelList& tetPts,
+            List<vector>& U,
+            List<tensor>& gradU
+        );
+
+        //- Seconds of exchange with other processors, for the cost report
+        void addExchangeTime(const double seconds) { costs_.combine += seconds; }
 
         const Costs& costs() const { return costs_; }
 };
