@@ -8,6 +8,9 @@
 #include "IOField.H"
 #include "IOdictionary.H"
 #include "passiveParticleCloud.H"
+#include "PstreamBuffers.H"
+
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * * //
 
@@ -33,13 +36,6 @@ fileName uniformLocal(const word& cloudName)
 vector toVector(const double v[3])
 {
     return vector(v[0], v[1], v[2]);
-}
-
-void fromVector(const vector& v, double out[3])
-{
-    out[0] = v.x();
-    out[1] = v.y();
-    out[2] = v.z();
 }
 
 //- Read one per-segment field of the cloud on this processor (empty if none)
@@ -73,31 +69,6 @@ tmp<Field<Type>> readCloudField
             << exit(FatalIOError);
     }
     return tmp<Field<Type>>(new Field<Type>(std::move(fld)));
-}
-
-//- Every processor's list, concatenated in processor order, on all
-template<class Type>
-List<Type> allProcessors(const List<Type>& local)
-{
-    List<List<Type>> lists(Pstream::nProcs());
-    lists[Pstream::myProcNo()] = local;
-    Pstream::gatherList(lists);
-    Pstream::scatterList(lists);
-    label n = 0;
-    forAll(lists, proci)
-    {
-        n += lists[proci].size();
-    }
-    List<Type> all(n);
-    n = 0;
-    forAll(lists, proci)
-    {
-        for (const Type& v : lists[proci])
-        {
-            all[n++] = v;
-        }
-    }
-    return all;
 }
 
 } // End anonymous namespace
@@ -156,8 +127,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesHeader
 
 void Foam::fiberFoam::FiberCloudWriter::writeSeries
 (
-    const FiberCoupling& coupling,
-    const std::vector<word>& names
+    const List<SeriesRow>& rows,
+    const label nFibers,
+    const std::vector<FiberSpec>& specs,
+    const double fiberTime
 )
 {
     if (!Pstream::master() || !files_.writeToFile())
@@ -165,9 +138,7 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         return;
     }
 
-    const label nFibers = label(coupling.fiberCount());
     const bool perFiber = nFibers <= maxFiberFiles_;
-    const double fiberTime = coupling.cloudTime();
 
     if (!perFiber && !allFile_.valid())
     {
@@ -181,13 +152,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         fiberFiles_.setSize(nFibers);
     }
 
-    for (label fi = 0; fi < nFibers; ++fi)
+    for (const SeriesRow& row : rows)
     {
-        if (!coupling.fiberActive(size_t(fi)))
-        {
-            continue;
-        }
-        const fiberfoam_fiber_diagnostics d = coupling.diagnostics(size_t(fi));
+        const label fi = row.fiber;
+        const fiberfoam_fiber_diagnostics& d = row.diagnostics;
 
         OFstream* osPtr = nullptr;
         if (perFiber)
@@ -196,7 +164,7 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
             {
                 autoPtr<OFstream> f = files_.createFile("fiber" + Foam::name(fi));
                 files_.writeHeader(f(), "Fibre " + Foam::name(fi) + " time series");
-                files_.writeHeaderValue(f(), "name", names[fi]);
+                files_.writeHeaderValue(f(), "name", specs[fi].name);
                 writeSeriesHeader(f(), false);
                 fiberFiles_.set(fi, f.ptr());
             }
@@ -277,9 +245,9 @@ void Foam::fiberFoam::FiberCloudWriter::recordRemoval
 
 void Foam::fiberFoam::FiberCloudWriter::writeCloud
 (
-    const FiberCoupling& coupling,
     const std::vector<fiberfoam_segment_state>& states,
-    const labelUList& cells
+    const labelUList& cells,
+    const double fiberTime
 )
 {
     passiveParticleCloud cloud(mesh_, cloudName_, IDLList<passiveParticle>());
@@ -370,7 +338,7 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
             false
         )
     );
-    props.add("fiberTime", coupling.cloudTime());
+    props.add("fiberTime", fiberTime);
     props.add("removedFibers", removed_);
     // ASCII whatever the writeFormat: a small dictionary, and an empty list
     // written in binary inside a dictionary does not read back in v1912
@@ -381,16 +349,6 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
         IOstream::UNCOMPRESSED,
         true
     );
-
-    if (writeVTK_ && Pstream::master())
-    {
-        coupling.writeVTK
-        (
-            mesh_.time().globalPath()/"VTK"/cloudName_,
-            cloudName_,
-            mesh_.time().value()
-        );
-    }
 }
 
 
@@ -398,7 +356,7 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
 (
     const fvMesh& mesh,
     const word& cloudName,
-    const label nFibers,
+    const labelUList& fiberSegments,
     RestartState& state
 )
 {
@@ -445,26 +403,24 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
 
     passiveParticleCloud cloud(mesh, cloudName, false);
 
-    List<point> positions(cloud.size());
+    List<point> pos(cloud.size());
     {
         label i = 0;
         for (const passiveParticle& p : cloud)
         {
-            positions[i++] = p.position();
+            pos[i++] = p.position();
         }
     }
-    const List<point> pos = allProcessors(positions);
-    const labelList fiberId = allProcessors<label>(readCloudField<label>(cloud, "fiberId")());
-    const labelList segmentIndex =
-        allProcessors<label>(readCloudField<label>(cloud, "segmentIndex")());
-    const List<vector> velocity =
-        allProcessors<vector>(readCloudField<vector>(cloud, "velocity")());
-    const List<vector> angularVelocity =
-        allProcessors<vector>(readCloudField<vector>(cloud, "angularVelocity")());
-    const List<tensor> orientation =
-        allProcessors<tensor>(readCloudField<tensor>(cloud, "orientation")());
+    const labelList fiberId(readCloudField<label>(cloud, "fiberId"));
+    const labelList segmentIndex(readCloudField<label>(cloud, "segmentIndex"));
+    const List<vector> velocity(readCloudField<vector>(cloud, "velocity"));
+    const List<vector> angularVelocity
+    (
+        readCloudField<vector>(cloud, "angularVelocity")
+    );
+    const List<tensor> orientation(readCloudField<tensor>(cloud, "orientation"));
 
-    state.fibers.assign(size_t(nFibers), std::vector<fiberfoam_segment_state>());
+    const label nFibers = fiberSegments.size();
     forAll(fiberId, i)
     {
         const label fi = fiberId[i];
@@ -478,24 +434,118 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
                 << "    The dictionary must describe the same fibres as the"
                 << " run that wrote the cloud." << exit(FatalIOError);
         }
-        fiberfoam_segment_state s = fiberfoam_segment_state();
-        s.fiber = size_t(fi);
-        s.segment = size_t(segmentIndex[i]);
-        fromVector(pos[i], s.position);
-        fromVector(velocity[i], s.velocity);
-        fromVector(angularVelocity[i], s.angular_velocity);
-        const tensor& t = orientation[i];
-        const double f[9] =
-            {t.xx(), t.xy(), t.xz(), t.yx(), t.yy(), t.yz(), t.zx(), t.zy(), t.zz()};
-        for (int c = 0; c < 9; ++c)
+    }
+
+    // The owner of each fibre: the processor holding the segment nearest
+    // its middle (the lowest such processor). The two lists have one entry
+    // per fibre, combined over processors once, at the restart.
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    labelList distance(nFibers, labelMax);
+    forAll(fiberId, i)
+    {
+        const label fi = fiberId[i];
+        distance[fi] =
+            min(distance[fi], mag(segmentIndex[i] - fiberSegments[fi]/2));
+    }
+    Pstream::listCombineGather(distance, minEqOp<label>());
+    Pstream::listCombineScatter(distance);
+    labelList owner(nFibers, labelMax);
+    forAll(fiberId, i)
+    {
+        const label fi = fiberId[i];
+        if (mag(segmentIndex[i] - fiberSegments[fi]/2) == distance[fi])
         {
-            s.frame[c] = f[c];
+            owner[fi] = me;
         }
-        state.fibers[size_t(fi)].push_back(s);
+    }
+    Pstream::listCombineGather(owner, minEqOp<label>());
+    Pstream::listCombineScatter(owner);
+
+    state.written.setSize(nFibers);
+    forAll(owner, fi)
+    {
+        state.written[fi] = owner[fi] != labelMax;
+    }
+
+    // Each segment to its fibre's owner: fibre, segment, position, frame,
+    // velocity, angular velocity (20 values)
+    const label nValues = 20;
+    List<DynamicList<scalar>> outgoing(nProcs);
+    forAll(fiberId, i)
+    {
+        DynamicList<scalar>& out = outgoing[owner[fiberId[i]]];
+        out.append(fiberId[i]);
+        out.append(segmentIndex[i]);
+        for (direction c = 0; c < 3; ++c)
+        {
+            out.append(pos[i][c]);
+        }
+        for (direction c = 0; c < 9; ++c)
+        {
+            out.append(orientation[i][c]);
+        }
+        for (direction c = 0; c < 3; ++c)
+        {
+            out.append(velocity[i][c]);
+        }
+        for (direction c = 0; c < 3; ++c)
+        {
+            out.append(angularVelocity[i][c]);
+        }
+    }
+    List<scalarList> incoming(nProcs);
+    if (Pstream::parRun())
+    {
+        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+        for (label q = 0; q < nProcs; ++q)
+        {
+            if (q != me && outgoing[q].size())
+            {
+                UOPstream os(q, bufs);
+                os << scalarList(outgoing[q]);
+            }
+        }
+        labelList recvSizes;
+        bufs.finishedSends(recvSizes);
+        for (label q = 0; q < nProcs; ++q)
+        {
+            if (q != me && recvSizes[q] > 0)
+            {
+                UIPstream is(q, bufs);
+                is >> incoming[q];
+            }
+        }
+    }
+    incoming[me] = scalarList(outgoing[me]);
+
+    state.fibers.clear();
+    for (const scalarList& values : incoming)
+    {
+        for (label k = 0; k + nValues <= values.size(); k += nValues)
+        {
+            const scalar* v = &values[k];
+            fiberfoam_segment_state s = fiberfoam_segment_state();
+            s.fiber = size_t(label(v[0]));
+            s.segment = size_t(label(v[1]));
+            for (int c = 0; c < 3; ++c)
+            {
+                s.position[c] = v[2 + c];
+                s.velocity[c] = v[14 + c];
+                s.angular_velocity[c] = v[17 + c];
+            }
+            // The frame as the orientation tensor's components, row-major
+            for (int c = 0; c < 9; ++c)
+            {
+                s.frame[c] = v[5 + c];
+            }
+            state.fibers[label(s.fiber)].push_back(s);
+        }
     }
     // Segment order within each fibre (processors may have split a fibre)
-    for (auto& segs : state.fibers)
+    for (auto& entry : state.fibers)
     {
+        std::vector<fiberfoam_segment_state>& segs = entry.second;
         std::sort
         (
             segs.begin(), segs.end(),

@@ -39,7 +39,9 @@ SourceFiles
 #include "OFstream.H"
 #include "PtrList.H"
 #include "fiberfoam.h"
+#include "FiberDictionary.H"
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -54,9 +56,21 @@ class FiberCoupling;
 struct RestartState
 {
     scalar fiberTime;
-    //- Per fibre index: its segments' states (empty: no segment written)
-    std::vector<std::vector<fiberfoam_segment_state>> fibers;
+    //- The fibres this processor owns from now on (by fibre index): their
+    //  segments' states, in segment order. In a decomposed case a fibre's
+    //  segments may lie in several processors' folders; they are sent to
+    //  the processor holding the segment nearest the fibre's middle.
+    std::map<label, std::vector<fiberfoam_segment_state>> fibers;
+    //- Per fibre index: true when some processor holds segments of it
+    boolList written;
     labelList removed;
+};
+
+//- One row of the time series
+struct SeriesRow
+{
+    label fiber;
+    fiberfoam_fiber_diagnostics diagnostics;
 };
 
 
@@ -124,12 +138,15 @@ public:
 
     // Member Functions
 
-        //- One row per active fibre in the time series (master writes);
-        //  buffered, flushed at the solver's write times
+        //- One row per active fibre in the time series (master writes the
+        //  rows of every processor's fibres, in fibre order); buffered,
+        //  flushed at the solver's write times
         void writeSeries
         (
-            const FiberCoupling& coupling,
-            const std::vector<word>& names
+            const List<SeriesRow>& rows,
+            const label nFibers,
+            const std::vector<FiberSpec>& specs,
+            const double fiberTime
         );
 
         //- Record a fibre removed at the current time (master writes)
@@ -144,23 +161,26 @@ public:
         //- Note fibres already removed before a restart
         void setRemoved(const labelList& removed) { removed_ = removed; }
 
-        //- Write the cloud into the current time folder: the segments on this
-        //  processor (cells[i] >= 0) as a lagrangian cloud, and the VTK file
-        //  (master)
+        //- Write the cloud into the current time folder: the segments in
+        //  this processor's cells (cells[i] >= 0; states[i].fiber the fibre
+        //  index) as a lagrangian cloud, and the restart properties
         void writeCloud
         (
-            const FiberCoupling& coupling,
             const std::vector<fiberfoam_segment_state>& states,
-            const labelUList& cells
+            const labelUList& cells,
+            const double fiberTime
         );
 
-        //- Read a cloud of this name in the current time folder (all
-        //  processors combined); false when there is none
+        //- Whether the fibres go to VTK polylines too
+        bool writesVTK() const { return writeVTK_; }
+
+        //- Read a cloud of this name in the current time folder; each
+        //  processor ends with the fibres it owns; false when there is none
         static bool readCloud
         (
             const fvMesh& mesh,
             const word& cloudName,
-            const label nFibers,
+            const labelUList& fiberSegments,
             RestartState& state
         );
 };

@@ -6,6 +6,8 @@
 #include "FiberCoupling.H"
 #include "FiberCloudWriter.H"
 #include "FlowSampler.H"
+#include "SegmentExchange.H"
+#include "PstreamBuffers.H"
 #include "Time.H"
 
 #include <algorithm>
@@ -59,6 +61,108 @@ void Foam::fiberFoam::checkStatus
 }
 
 
+// * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+double secondsSince(const std::chrono::steady_clock::time_point& t0)
+{
+    return std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
+}
+
+//- A segment's state as numbers, for sending: fibre, segment, position,
+//  frame, velocity, angular velocity, diameter, length, bend and twist
+//  angles
+const label stateValues = 24;
+
+void packState(const fiberfoam_segment_state& s, DynamicList<scalar>& out)
+{
+    out.append(scalar(s.fiber));
+    out.append(scalar(s.segment));
+    for (int c = 0; c < 3; ++c)
+    {
+        out.append(s.position[c]);
+    }
+    for (int c = 0; c < 9; ++c)
+    {
+        out.append(s.frame[c]);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+        out.append(s.velocity[c]);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+        out.append(s.angular_velocity[c]);
+    }
+    out.append(s.diameter);
+    out.append(s.length);
+    out.append(s.bend_angle);
+    out.append(s.twist_angle);
+}
+
+fiberfoam_segment_state unpackState(const scalar* v)
+{
+    fiberfoam_segment_state s = fiberfoam_segment_state();
+    s.fiber = size_t(label(v[0]));
+    s.segment = size_t(label(v[1]));
+    for (int c = 0; c < 3; ++c)
+    {
+        s.position[c] = v[2 + c];
+    }
+    for (int c = 0; c < 9; ++c)
+    {
+        s.frame[c] = v[5 + c];
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+        s.velocity[c] = v[14 + c];
+        s.angular_velocity[c] = v[17 + c];
+    }
+    s.diameter = v[20];
+    s.length = v[21];
+    s.bend_angle = v[22];
+    s.twist_angle = v[23];
+    return s;
+}
+
+//- Every processor's list on the master (empty elsewhere), in processor
+//  order
+scalarList onMaster(const DynamicList<scalar>& local)
+{
+    List<scalarList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = scalarList(local);
+    Pstream::gatherList(all);
+    if (!Pstream::master())
+    {
+        return scalarList();
+    }
+    label n = 0;
+    for (const scalarList& l : all)
+    {
+        n += l.size();
+    }
+    scalarList joined(n);
+    n = 0;
+    for (const scalarList& l : all)
+    {
+        for (const scalar v : l)
+        {
+            joined[n++] = v;
+        }
+    }
+    return joined;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
 
 Foam::fiberFoam::FiberCoupling::FiberCoupling
@@ -72,12 +176,18 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     name_(name),
     config_(mesh, dict, name),
     cloud_(),
-    fiberSegments_(),
-    fiberSlotStart_(),
+    globalOf_(),
+    localSegments_(),
+    localSlotStart_(),
+    nextSlot_(0),
+    slotCapacity_(0),
+    freePlaces_(),
+    localOf_(config_.fibers().size(), -1),
     sampler_
     (
         new FlowSampler(mesh, config_.UName(), config_.flowFrozen())
     ),
+    exchange_(new SegmentExchange(mesh)),
     writer_
     (
         new FiberCloudWriter
@@ -89,6 +199,7 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     work_(),
     stepSeconds_(0),
     stepSegments_(0),
+    handedOn_(0),
     fieldsChecked_(false),
     lastReport_(),
     lastWriteIndex_(-1)
@@ -132,92 +243,294 @@ void Foam::fiberFoam::FiberCoupling::check
 }
 
 
+Foam::label Foam::fiberFoam::FiberCoupling::middleSegment
+(
+    const label fiber
+) const
+{
+    return label(config_.fibers()[fiber].params.segments)/2;
+}
+
+
+Foam::label Foam::fiberFoam::FiberCoupling::placeFiber
+(
+    const label fiber,
+    const dictionary* dict
+)
+{
+    const FiberSpec& spec = config_.fibers()[fiber];
+    const label nSegments = label(spec.params.segments);
+    const std::string what =
+        "adding fibre " + std::to_string(fiber) + " ('" + spec.name + "')";
+
+    label local = -1;
+    auto free = freePlaces_.find(nSegments);
+    if (free != freePlaces_.end() && !free->second.empty())
+    {
+        // The place of a fibre handed on or removed, of the same length:
+        // its slots are reused
+        local = free->second.back();
+        checkStatus
+        (
+            fiberfoam_cloud_replace_fiber
+            (
+                cloud_.get(), size_t(local), &spec.params
+            ),
+            what.c_str(), cloud_.get(), dict
+        );
+        free->second.pop_back();
+        sampler_->resetSlots(localSlotStart_[local], nSegments);
+        exchange_->resetSlots(localSlotStart_[local], nSegments);
+    }
+    else
+    {
+        size_t index = 0;
+        checkStatus
+        (
+            fiberfoam_cloud_add_fiber(cloud_.get(), &spec.params, &index),
+            what.c_str(), cloud_.get(), dict
+        );
+        if (label(index) != label(globalOf_.size()))
+        {
+            FatalErrorInFunction
+                << "fiberfoam core: fibre " << fiber << " got index "
+                << label(index) << ", expected " << label(globalOf_.size())
+                << exit(FatalError);
+        }
+        local = label(index);
+        globalOf_.push_back(-1);
+        localSegments_.push_back(nSegments);
+        localSlotStart_.push_back(nextSlot_);
+        nextSlot_ += nSegments;
+        if (nextSlot_ > slotCapacity_)
+        {
+            // Grown by doubling: placing n fibres costs O(n)
+            slotCapacity_ = max(nextSlot_, 2*slotCapacity_);
+            sampler_->reserveSlots(slotCapacity_);
+            exchange_->reserveSlots(slotCapacity_);
+        }
+    }
+    globalOf_[local] = fiber;
+    localOf_[fiber] = local;
+    return local;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::releaseFiber(const label local)
+{
+    check
+    (
+        fiberfoam_cloud_deactivate_fiber(cloud_.get(), size_t(local)),
+        "fiberfoam_cloud_deactivate_fiber"
+    );
+    localOf_[globalOf_[local]] = -1;
+    globalOf_[local] = -1;
+    freePlaces_[localSegments_[local]].push_back(local);
+}
+
+
+void Foam::fiberFoam::FiberCoupling::placeOwnFibers(const dictionary& dict)
+{
+    // Which processor owns a fibre depends on where its middle segment is,
+    // known once the core has built it: every processor builds the fibres
+    // batch by batch in a scratch cloud, locates the segments it holds, and
+    // keeps the fibres whose middle segment is in its cells. The same pass
+    // checks that every segment is in the mesh.
+    const std::vector<FiberSpec>& specs = config_.fibers();
+    const label nFibers = label(specs.size());
+    const label me = Pstream::myProcNo();
+    boundBox bounds(mesh_.points(), false);
+    bounds.inflate(1e-6);
+    const label batchSegments = 1 << 20;
+
+    label first = 0;
+    while (first < nFibers)
+    {
+        fiberfoam_cloud* raw = nullptr;
+        checkStatus
+        (
+            fiberfoam_cloud_new(&config_.cloudParams(), &raw),
+            "fiberfoam_cloud_new", nullptr, &dict
+        );
+        std::unique_ptr<fiberfoam_cloud, CloudDeleter> scratch(raw);
+
+        label last = first;
+        label nSegments = 0;
+        while
+        (
+            last < nFibers
+         && (last == first || nSegments + label(specs[last].params.segments) <= batchSegments)
+        )
+        {
+            size_t index = 0;
+            const fiberfoam_status status =
+                fiberfoam_cloud_add_fiber(scratch.get(), &specs[last].params, &index);
+            if (status != FIBERFOAM_OK)
+            {
+                const std::string what =
+                    "adding fibre " + std::to_string(last) + " ('"
+                  + specs[last].name + "')";
+                checkStatus(status, what.c_str(), scratch.get(), &dict);
+            }
+            nSegments += label(specs[last].params.segments);
+            ++last;
+        }
+
+        std::vector<double> c(size_t(3*nSegments));
+        checkStatus
+        (
+            fiberfoam_cloud_segment_centres(scratch.get(), c.data(), c.size()),
+            "fiberfoam_cloud_segment_centres", scratch.get(), &dict
+        );
+
+        boolList inside(nSegments, false);
+        labelList owner(last - first, -1);
+        label k = 0;
+        for (label fi = first; fi < last; ++fi)
+        {
+            const label mid = middleSegment(fi);
+            for (label s = 0; s < label(specs[fi].params.segments); ++s, ++k)
+            {
+                const point p(c[3*k], c[3*k + 1], c[3*k + 2]);
+                if (bounds.contains(p) && mesh_.findCell(p) >= 0)
+                {
+                    inside[k] = true;
+                    if (s == mid)
+                    {
+                        owner[fi - first] = me;
+                    }
+                }
+            }
+        }
+        if (Pstream::parRun())
+        {
+            Pstream::listCombineGather(inside, orEqOp<bool>());
+            Pstream::listCombineScatter(inside);
+            Pstream::listCombineGather(owner, maxEqOp<label>());
+            Pstream::listCombineScatter(owner);
+        }
+
+        k = 0;
+        for (label fi = first; fi < last; ++fi)
+        {
+            for (label s = 0; s < label(specs[fi].params.segments); ++s, ++k)
+            {
+                if (inside[k])
+                {
+                    continue;
+                }
+                const point p(c[3*k], c[3*k + 1], c[3*k + 2]);
+                FatalIOErrorInFunction(dict)
+                    << "Fibre " << fi << " ('" << specs[fi].name << "') is"
+                    << " placed outside the mesh: its segment " << s
+                    << " is at " << p << ", outside " << mesh_.bounds()
+                    << " (or in no cell)." << nl
+                    << "    Every segment must start inside the mesh; on a"
+                    << " two-dimensional mesh (an 'empty' direction) the"
+                    << " fibre must lie within the one cell layer." << nl
+                    << exit(FatalIOError);
+            }
+        }
+        for (label fi = first; fi < last; ++fi)
+        {
+            if (owner[fi - first] == me)
+            {
+                placeFiber(fi, &dict);
+            }
+        }
+        first = last;
+    }
+}
+
+
 bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
 {
     const auto setupStart = std::chrono::steady_clock::now();
     const std::vector<FiberSpec>& specs = config_.fibers();
-    fiberSegments_.reserve(specs.size());
-    fiberSlotStart_.reserve(specs.size());
-    label slot = 0;
-    for (size_t i = 0; i < specs.size(); ++i)
+    const label nFibers = label(specs.size());
+    labelList segments(nFibers);
+    forAll(segments, fi)
     {
-        size_t index = 0;
-        const fiberfoam_status status =
-            fiberfoam_cloud_add_fiber(cloud_.get(), &specs[i].params, &index);
-        if (status != FIBERFOAM_OK)
-        {
-            const std::string what =
-                "adding fibre " + std::to_string(i) + " ('" + specs[i].name
-              + "')";
-            checkStatus(status, what.c_str(), cloud_.get(), &dict);
-        }
-        if (index != i)
-        {
-            FatalIOErrorInFunction(dict)
-                << "fiberfoam core: fibre " << label(i) << " got index "
-                << label(index) << exit(FatalIOError);
-        }
-        fiberSegments_.push_back(label(specs[i].params.segments));
-        fiberSlotStart_.push_back(slot);
-        slot += label(specs[i].params.segments);
+        segments[fi] = label(specs[fi].params.segments);
     }
-    sampler_->reserveSlots(slot);
-    warnExtrapolatedDrag();
 
     RestartState restart;
-    const label nFibers = label(specs.size());
     if
     (
         FiberCloudWriter::readCloud
         (
-            mesh_, config_.cloudName(), nFibers, restart
+            mesh_, config_.cloudName(), segments, restart
         )
     )
     {
-        label nRestored = 0;
-        for (label fi = 0; fi < nFibers; ++fi)
+        boolList removed;
+        removed.setSize(nFibers);
+        removed = false;
+        for (const label fi : restart.removed)
         {
-            const std::vector<fiberfoam_segment_state>& segs =
-                restart.fibers[size_t(fi)];
-            if (label(segs.size()) == fiberSegments_[fi])
+            if (fi >= 0 && fi < nFibers)
             {
-                const std::string what =
-                    "restoring fibre " + std::to_string(fi) + " ('"
-                  + specs[fi].name + "')";
-                checkStatus
-                (
-                    fiberfoam_cloud_restore_fiber
-                    (
-                        cloud_.get(), size_t(fi), segs.data(), segs.size()
-                    ),
-                    what.c_str(), cloud_.get(), &dict
-                );
-                ++nRestored;
+                removed[fi] = true;
             }
-            else
+        }
+        // A fibre written nowhere must be one that had left the mesh
+        forAll(restart.written, fi)
+        {
+            if (!restart.written[fi] && !removed[fi])
             {
-                if (!restart.removed.found(fi))
+                FatalIOErrorInFunction(dict)
+                    << "Restart: field 'segmentIndex' of "
+                    << mesh_.time().timeName() << "/lagrangian/"
+                    << config_.cloudName() << " holds no segment of fibre "
+                    << fi << " (" << specs[fi].name << ") but the dictionary"
+                    << " gives it " << segments[fi] << "." << nl
+                    << "    The dictionary must describe the same fibres"
+                    << " as the run that wrote the cloud; remove the"
+                    << " folder to start from the dictionary."
+                    << exit(FatalIOError);
+            }
+        }
+        label nRestored = 0;
+        for (auto& entry : restart.fibers)
+        {
+            const label fi = entry.first;
+            std::vector<fiberfoam_segment_state>& segs = entry.second;
+            if (label(segs.size()) != segments[fi])
+            {
+                if (removed[fi])
                 {
-                    // Not a fibre that had left the mesh: the cloud and the
-                    // dictionary disagree
-                    FatalIOErrorInFunction(dict)
-                        << "Restart: field 'segmentIndex' of "
-                        << mesh_.time().timeName() << "/lagrangian/"
-                        << config_.cloudName() << " holds "
-                        << label(segs.size()) << " segments of fibre " << fi
-                        << " (" << specs[fi].name << ") but the dictionary"
-                        << " gives it " << fiberSegments_[fi] << "." << nl
-                        << "    The dictionary must describe the same fibres"
-                        << " as the run that wrote the cloud; remove the"
-                        << " folder to start from the dictionary."
-                        << exit(FatalIOError);
+                    // Partly written when it left the mesh
+                    continue;
                 }
-                check
-                (
-                    fiberfoam_cloud_deactivate_fiber(cloud_.get(), size_t(fi)),
-                    "fiberfoam_cloud_deactivate_fiber"
-                );
+                FatalIOErrorInFunction(dict)
+                    << "Restart: field 'segmentIndex' of "
+                    << mesh_.time().timeName() << "/lagrangian/"
+                    << config_.cloudName() << " holds "
+                    << label(segs.size()) << " segments of fibre " << fi
+                    << " (" << specs[fi].name << ") but the dictionary"
+                    << " gives it " << segments[fi] << "." << nl
+                    << "    The dictionary must describe the same fibres"
+                    << " as the run that wrote the cloud; remove the"
+                    << " folder to start from the dictionary."
+                    << exit(FatalIOError);
             }
+            const label local = placeFiber(fi, &dict);
+            for (fiberfoam_segment_state& s : segs)
+            {
+                s.fiber = size_t(local);
+            }
+            const std::string what =
+                "restoring fibre " + std::to_string(fi) + " ('"
+              + specs[fi].name + "')";
+            checkStatus
+            (
+                fiberfoam_cloud_restore_fiber
+                (
+                    cloud_.get(), size_t(local), segs.data(), segs.size()
+                ),
+                what.c_str(), cloud_.get(), &dict
+            );
+            ++nRestored;
         }
         check
         (
@@ -225,10 +538,12 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
             "fiberfoam_cloud_set_time"
         );
         writer_->setRemoved(restart.removed);
-        Info<< "fiberCloud " << name_ << ": restored " << nRestored << " of "
-            << nFibers << " fibres from " << mesh_.time().timeName()
-            << "/lagrangian/" << config_.cloudName() << ", fibre time "
-            << restart.fiberTime << nl;
+        warnExtrapolatedDrag();
+        Info<< "fiberCloud " << name_ << ": restored "
+            << returnReduce(nRestored, sumOp<label>()) << " of " << nFibers
+            << " fibres from " << mesh_.time().timeName() << "/lagrangian/"
+            << config_.cloudName() << ", fibre time " << restart.fiberTime
+            << nl;
         logTimeStepLimits();
         return true;
     }
@@ -241,50 +556,34 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         fiberfoam_cloud_set_time(cloud_.get(), t0),
         "fiberfoam_cloud_set_time"
     );
-    checkInsideMesh(dict);
+    placeOwnFibers(dict);
+    warnExtrapolatedDrag();
     Info<< "fiberCloud " << name_ << ": placed " << nFibers << " fibres ("
-        << label(segmentCount()) << " segments) in "
-        << std::chrono::duration<double>
-           (
-               std::chrono::steady_clock::now() - setupStart
-           ).count()
-        << " s" << nl;
+        << returnReduce(label(segmentCount()), sumOp<label>())
+        << " segments) in " << secondsSince(setupStart) << " s";
+    if (Pstream::parRun())
+    {
+        Info<< "; fibres per processor from "
+            << returnReduce(activeHere(), minOp<label>()) << " to "
+            << returnReduce(activeHere(), maxOp<label>());
+    }
+    Info<< nl;
     logTimeStepLimits();
     return false;
 }
 
 
-void Foam::fiberFoam::FiberCoupling::checkInsideMesh(const dictionary& dict)
+Foam::label Foam::fiberFoam::FiberCoupling::activeHere() const
 {
-    activeSegments();
-    const List<point>& centres = work_.centres;
-    // The same segments on every processor (all hold all fibres)
-    boolList inside;
-    inside.setSize(centres.size());
-    forAll(centres, i)
+    label n = 0;
+    for (const label g : globalOf_)
     {
-        inside[i] = mesh_.findCell(centres[i]) >= 0;
-    }
-    // Found on any processor
-    Pstream::listCombineGather(inside, orEqOp<bool>());
-    Pstream::listCombineScatter(inside);
-    const std::vector<FiberSpec>& specs = config_.fibers();
-    forAll(inside, i)
-    {
-        if (!inside[i])
+        if (g >= 0)
         {
-            const label fi = work_.fiberOf[i];
-            FatalIOErrorInFunction(dict)
-                << "Fibre " << fi << " ('" << specs[fi].name << "') is placed"
-                << " outside the mesh: its segment " << work_.segmentOf[i]
-                << " is at " << centres[i] << ", outside "
-                << mesh_.bounds() << " (or in no cell)." << nl
-                << "    Every segment must start inside the mesh; on a"
-                << " two-dimensional mesh (an 'empty' direction) the fibre"
-                << " must lie within the one cell layer." << nl
-                << exit(FatalIOError);
+            ++n;
         }
     }
+    return n;
 }
 
 
@@ -305,25 +604,28 @@ void Foam::fiberFoam::FiberCoupling::activeSegments()
     work_.centres.setSize(n);
     work_.slots.setSize(n);
     work_.fiberOf.setSize(n);
+    work_.localOf.setSize(n);
     work_.segmentOf.setSize(n);
 
+    // The core's active segments: its active fibres in index order
     label k = 0;
-    const label nFibers = label(fiberSegments_.size());
-    for (label fi = 0; fi < nFibers; ++fi)
+    const label nLocal = label(globalOf_.size());
+    for (label lf = 0; lf < nLocal; ++lf)
     {
-        if (!fiberActive(size_t(fi)))
+        if (globalOf_[lf] < 0)
         {
             continue;
         }
-        for (label s = 0; s < fiberSegments_[fi]; ++s)
+        for (label s = 0; s < localSegments_[lf]; ++s)
         {
             if (k >= n)
             {
                 break;
             }
             work_.centres[k] = point(c[3*k], c[3*k + 1], c[3*k + 2]);
-            work_.slots[k] = fiberSlotStart_[fi] + s;
-            work_.fiberOf[k] = fi;
+            work_.slots[k] = localSlotStart_[lf] + s;
+            work_.fiberOf[k] = globalOf_[lf];
+            work_.localOf[k] = lf;
             work_.segmentOf[k] = s;
             ++k;
         }
@@ -337,14 +639,245 @@ void Foam::fiberFoam::FiberCoupling::activeSegments()
 }
 
 
-void Foam::fiberFoam::FiberCoupling::logCosts() const
+void Foam::fiberFoam::FiberCoupling::removeOutOfMesh()
 {
-    const FlowSampler::Costs& c = sampler_->costs();
-    if (c.calls == 0)
+    // Segments outside the mesh (found on no processor)
+    const std::vector<FiberSpec>& specs = config_.fibers();
+    const labelList& found = work_.found;
+    DynamicList<scalar> removals;
+    forAll(found, i)
+    {
+        if (found[i] > 0)
+        {
+            continue;
+        }
+        const label fi = work_.fiberOf[i];
+        const label lf = work_.localOf[i];
+        const point& p = work_.centres[i];
+        if (config_.outOfMeshPolicy() == OutOfMeshPolicy::fatal)
+        {
+            FatalErrorInFunction
+                << "fiberCloud " << name_ << ": segment " << work_.segmentOf[i]
+                << " of fibre " << fi << " (" << specs[fi].name << ") is"
+                << " outside the mesh at position " << p
+                << ", time " << mesh_.time().timeName() << nl
+                << "    (outOfMeshPolicy fatal; with 'remove' the fibre is"
+                << " removed and the run goes on)" << exit(FatalError);
+        }
+        if (globalOf_[lf] == fi)
+        {
+            removals.append(fi);
+            removals.append(work_.segmentOf[i]);
+            removals.append(p.x());
+            removals.append(p.y());
+            removals.append(p.z());
+            releaseFiber(lf);
+        }
+    }
+
+    // Announced on every processor: the removed fibres go into every
+    // processor's restart properties, the master writes the file
+    scalarList all(removals);
+    if (Pstream::parRun())
+    {
+        if (!returnReduce(removals.size() > 0, orOp<bool>()))
+        {
+            return;
+        }
+        all = onMaster(removals);
+        Pstream::scatter(all);
+    }
+    for (label k = 0; k + 5 <= all.size(); k += 5)
+    {
+        const label fi = label(all[k]);
+        const label segment = label(all[k + 1]);
+        const point p(all[k + 2], all[k + 3], all[k + 4]);
+        if (Pstream::master())
+        {
+            WarningInFunction
+                << "fiberCloud " << name_ << ": fibre " << fi << " ("
+                << specs[fi].name << ") left the mesh (segment " << segment
+                << " at " << p << ", time " << mesh_.time().timeName()
+                << "): removed" << endl;
+        }
+        writer_->recordRemoval(fi, specs[fi].name, segment, p);
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::handOver(labelList& sampleStart)
+{
+    const label nLocal = label(globalOf_.size());
+    sampleStart.setSize(nLocal);
+    sampleStart = -1;
+    forAll(work_.localOf, k)
+    {
+        const label lf = work_.localOf[k];
+        if (work_.segmentOf[k] == 0 && globalOf_[lf] == work_.fiberOf[k])
+        {
+            sampleStart[lf] = k;
+        }
+    }
+    if (!Pstream::parRun())
     {
         return;
     }
-    // Per segment-step, in microseconds; the processors' maxima
+
+    // Fibres whose middle segment another processor holds
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    List<DynamicList<label>> leaving(nProcs);
+    label nLeaving = 0;
+    forAll(work_.localOf, k)
+    {
+        const label lf = work_.localOf[k];
+        const label q = work_.holder[k];
+        if
+        (
+            sampleStart[lf] >= 0
+         && work_.segmentOf[k] == middleSegment(work_.fiberOf[k])
+         && q >= 0 && q != me
+        )
+        {
+            leaving[q].append(lf);
+            ++nLeaving;
+        }
+    }
+    if (!returnReduce(nLeaving > 0, orOp<bool>()))
+    {
+        return;
+    }
+
+    PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+    if (nLeaving > 0)
+    {
+        // The core's states, in its active order: fibre by fibre by index
+        std::vector<fiberfoam_segment_state> states;
+        segmentStates(states);
+        std::vector<label> stateStart(size_t(nLocal), -1);
+        label offset = 0;
+        for (label lf = 0; lf < nLocal; ++lf)
+        {
+            if (globalOf_[lf] >= 0)
+            {
+                stateStart[lf] = offset;
+                offset += localSegments_[lf];
+            }
+        }
+
+        for (label q = 0; q < nProcs; ++q)
+        {
+            if (leaving[q].empty())
+            {
+                continue;
+            }
+            // Per fibre: its index, then per segment its state and its
+            // samples of this step (U, grad(U))
+            DynamicList<scalar> out;
+            for (const label lf : leaving[q])
+            {
+                out.append(globalOf_[lf]);
+                for (label s = 0; s < localSegments_[lf]; ++s)
+                {
+                    fiberfoam_segment_state st = states[stateStart[lf] + s];
+                    st.fiber = size_t(globalOf_[lf]);
+                    packState(st, out);
+                    const vector& u = work_.U[sampleStart[lf] + s];
+                    const tensor& g = work_.gradU[sampleStart[lf] + s];
+                    for (direction c = 0; c < vector::nComponents; ++c)
+                    {
+                        out.append(u[c]);
+                    }
+                    for (direction c = 0; c < tensor::nComponents; ++c)
+                    {
+                        out.append(g[c]);
+                    }
+                }
+            }
+            UOPstream os(q, bufs);
+            os << scalarList(out);
+        }
+        for (label q = 0; q < nProcs; ++q)
+        {
+            for (const label lf : leaving[q])
+            {
+                releaseFiber(lf);
+                sampleStart[lf] = -1;
+                ++handedOn_;
+            }
+        }
+    }
+    labelList recvSizes;
+    bufs.finishedSends(recvSizes);
+
+    const label perSegment = stateValues + 12;
+    for (label q = 0; q < nProcs; ++q)
+    {
+        if (q == me || recvSizes[q] == 0)
+        {
+            continue;
+        }
+        scalarList in;
+        {
+            UIPstream is(q, bufs);
+            is >> in;
+        }
+        label k = 0;
+        while (k < in.size())
+        {
+            const label fi = label(in[k++]);
+            const label nSegments = label(config_.fibers()[fi].params.segments);
+            const label local = placeFiber(fi, nullptr);
+            std::vector<fiberfoam_segment_state> segs
+            (
+                static_cast<size_t>(nSegments), fiberfoam_segment_state()
+            );
+            const label first = work_.U.size();
+            work_.U.setSize(first + nSegments);
+            work_.gradU.setSize(first + nSegments);
+            for (label s = 0; s < nSegments; ++s, k += perSegment)
+            {
+                segs[s] = unpackState(&in[k]);
+                segs[s].fiber = size_t(local);
+                const scalar* v = &in[k + stateValues];
+                work_.U[first + s] = vector(v[0], v[1], v[2]);
+                work_.gradU[first + s] = tensor
+                (
+                    v[3], v[4], v[5], v[6], v[7], v[8], v[9], v[10], v[11]
+                );
+            }
+            const std::string what =
+                "taking over fibre " + std::to_string(fi) + " from processor "
+              + std::to_string(q);
+            check
+            (
+                fiberfoam_cloud_restore_fiber
+                (
+                    cloud_.get(), size_t(local), segs.data(), segs.size()
+                ),
+                what.c_str()
+            );
+            if (local >= sampleStart.size())
+            {
+                sampleStart.setSize(local + 1, -1);
+            }
+            sampleStart[local] = first;
+        }
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::logCosts() const
+{
+    const FlowSampler::Costs& c = sampler_->costs();
+    label calls = c.calls;
+    reduce(calls, maxOp<label>());
+    if (calls == 0)
+    {
+        return;
+    }
+    // Per segment-step, in microseconds: the processors' maxima of the
+    // seconds over the segment-steps of all processors
     scalar locate = c.locate;
     scalar interpolate = c.interpolate;
     scalar build = c.build;
@@ -357,20 +890,33 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     reduce(build, maxOp<scalar>());
     reduce(combine, maxOp<scalar>());
     reduce(step, maxOp<scalar>());
-    const scalar us = c.samples > 0 ? 1e6/scalar(c.samples) : 0;
+    const label samples = returnReduce(c.samples, sumOp<label>());
+    const label answered = returnReduce(c.answered, sumOp<label>());
+    const label stepped = returnReduce(stepSegments_, sumOp<label>());
+    const label handedOn = returnReduce(handedOn_, sumOp<label>());
+    const label sameTet = returnReduce(c.sameTet, sumOp<label>());
+    const label walked = returnReduce(c.walked, sumOp<label>());
+    const label searched = returnReduce(c.searched, sumOp<label>());
+    const scalar us = samples > 0 ? 1e6/scalar(samples) : 0;
     Info<< "fiberCloud " << name_ << ": first sampling (mesh search"
         << " structures) " << 1e3*first << " ms; cost per segment-step over "
-        << c.samples << " segment-steps (" << c.calls - 1
+        << samples << " segment-steps (" << calls - 1
         << " steps after the first): sampling "
         << us*(locate + interpolate + build + combine) << " us (location "
         << us*locate << ", interpolation " << us*interpolate
         << ", flow structures " << us*build << " in " << c.builds
         << " builds, combination over processors " << us*combine
-        << "; segments found in their previous tetrahedron " << c.sameTet
-        << ", by walking " << c.walked << ", by the octree " << c.searched
+        << "; segments found in their previous tetrahedron " << sameTet
+        << ", by walking " << walked << ", by the octree " << searched
         << "); core step "
-        << (stepSegments_ > 0 ? 1e6*step/scalar(stepSegments_) : 0)
-        << " us per segment-step" << endl;
+        << (stepped > 0 ? 1e6*step*scalar(Pstream::nProcs())/scalar(stepped) : 0)
+        << " us per segment-step";
+    if (Pstream::parRun())
+    {
+        Info<< "; segments sampled for other processors " << answered
+            << ", fibres handed to another processor " << handedOn;
+    }
+    Info<< endl;
 }
 
 
@@ -379,28 +925,40 @@ void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
     // The stiffest fibre sets the sub-step: say which and how small
     double binding = std::numeric_limits<double>::infinity();
     double explicitBending = std::numeric_limits<double>::infinity();
-    label stiffest = -1;
+    label stiffest = labelMax;
     double relaxation = std::numeric_limits<double>::infinity();
-    for (size_t fi = 0; fi < fiberSegments_.size(); ++fi)
+    for (size_t lf = 0; lf < globalOf_.size(); ++lf)
     {
-        if (!fiberActive(fi))
+        if (globalOf_[lf] < 0)
         {
             continue;
         }
         fiberfoam_time_step_limits l = fiberfoam_time_step_limits();
         check
         (
-            fiberfoam_cloud_time_step_limits(cloud_.get(), fi, &l),
+            fiberfoam_cloud_time_step_limits(cloud_.get(), lf, &l),
             "fiberfoam_cloud_time_step_limits"
         );
         if (l.binding < binding)
         {
             binding = l.binding;
-            stiffest = label(fi);
+            stiffest = globalOf_[lf];
         }
         relaxation = std::min(relaxation, l.inertial_relaxation);
         explicitBending = std::min(explicitBending, l.explicit_bending);
     }
+    // Over all processors: the smallest limit, and the lowest fibre index
+    // among the fibres that have it
+    const double localBinding = binding;
+    reduce(binding, minOp<double>());
+    if (localBinding != binding)
+    {
+        stiffest = labelMax;
+    }
+    reduce(stiffest, minOp<label>());
+    reduce(relaxation, minOp<double>());
+    reduce(explicitBending, minOp<double>());
+
     const scalar dt = config_.fiberDeltaT(mesh_.time().deltaTValue());
     const bool implicitBending =
         config_.cloudParams().bending == FIBERFOAM_BENDING_IMPLICIT;
@@ -422,7 +980,7 @@ void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
         Info<< "    bending explicit (the paper's scheme): its limit binds"
             << " for stiff fibres" << nl;
     }
-    if (stiffest >= 0 && std::isfinite(binding))
+    if (stiffest != labelMax && std::isfinite(binding))
     {
         Info<< "    stability limit of the fibre time step " << binding
             << " s (fibre " << stiffest << ", "
@@ -444,52 +1002,65 @@ void Foam::fiberFoam::FiberCoupling::warnExtrapolatedDrag() const
     // One message for the whole cloud (a generated cloud has many fibres
     // alike): how many fibres, and the first of them
     label nFibres = 0;
-    label first = -1;
-    fiberfoam_fiber_diagnostics firstDiagnostics = fiberfoam_fiber_diagnostics();
+    label first = labelMax;
+    label firstSegments = 0;
+    scalar firstRatio = 0;
     double smallest = std::numeric_limits<double>::infinity();
-    for (size_t fi = 0; fi < fiberSegments_.size(); ++fi)
+    for (size_t lf = 0; lf < globalOf_.size(); ++lf)
     {
-        const fiberfoam_fiber_diagnostics d = diagnostics(fi);
+        if (globalOf_[lf] < 0)
+        {
+            continue;
+        }
+        const fiberfoam_fiber_diagnostics d = diagnostics(lf);
         if (d.extrapolated_drag_segments == 0)
         {
             continue;
         }
-        if (first < 0)
+        if (globalOf_[lf] < first)
         {
-            first = label(fi);
-            firstDiagnostics = d;
+            first = globalOf_[lf];
+            firstSegments = label(d.extrapolated_drag_segments);
+            firstRatio = d.min_segment_aspect_ratio;
         }
         ++nFibres;
         smallest = std::min(smallest, d.min_segment_aspect_ratio);
     }
-    if (nFibres > 0 && Pstream::master())
+    reduce(nFibres, sumOp<label>());
+    if (nFibres == 0)
+    {
+        return;
+    }
+    const label localFirst = first;
+    reduce(first, minOp<label>());
+    if (localFirst != first)
+    {
+        firstSegments = 0;
+        firstRatio = 0;
+    }
+    reduce(firstSegments, sumOp<label>());
+    reduce(firstRatio, sumOp<scalar>());
+    reduce(smallest, minOp<double>());
+    if (Pstream::master())
     {
         WarningInFunction
             << "fiberCloud " << name_ << ": " << nFibres << " of "
-            << label(fiberSegments_.size()) << " fibres have segments with an"
-            << " aspect ratio l/d below " << FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO
-            << " (fibre " << first << ", " << config_.fibers()[first].name
-            << ": " << label(firstDiagnostics.extrapolated_drag_segments)
-            << " of " << fiberSegments_[first] << " segments, l/d "
-            << firstDiagnostics.min_segment_aspect_ratio
-            << "; smallest of all " << smallest << "). Cox's equivalent"
-            << " aspect ratio is extrapolated there, so their drag is less"
-            << " certain; use fewer segments." << endl;
+            << label(config_.fibers().size()) << " fibres have segments with"
+            << " an aspect ratio l/d below "
+            << FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO << " (fibre " << first
+            << ", " << config_.fibers()[first].name << ": " << firstSegments
+            << " of " << label(config_.fibers()[first].params.segments)
+            << " segments, l/d " << firstRatio << "; smallest of all "
+            << smallest << "). Cox's equivalent aspect ratio is extrapolated"
+            << " there, so their drag is less certain; use fewer segments."
+            << endl;
     }
 }
 
 
 Foam::label Foam::fiberFoam::FiberCoupling::activeFibers() const
 {
-    label n = 0;
-    for (size_t fi = 0; fi < fiberSegments_.size(); ++fi)
-    {
-        if (fiberActive(fi))
-        {
-            ++n;
-        }
-    }
-    return n;
+    return returnReduce(activeHere(), sumOp<label>());
 }
 
 
@@ -505,10 +1076,187 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
 
     std::vector<fiberfoam_segment_state> states;
     segmentStates(states);
+    forAll(work_.localOf, k)
+    {
+        states[k].fiber = size_t(work_.fiberOf[k]);
+    }
 
+    // Each segment into the folder of the processor whose cell holds it
     labelList cells;
     sampler_->locate(work_.centres, work_.slots, cells);
-    writer_->writeCloud(*this, states, cells);
+    labelList holder;
+    labelList holderCell;
+    exchange_->holders
+    (
+        *sampler_, work_.centres, work_.slots, cells, holder, holderCell
+    );
+
+    const label me = Pstream::myProcNo();
+    std::vector<fiberfoam_segment_state> here;
+    DynamicList<label> hereCells;
+    here.reserve(states.size());
+    List<DynamicList<scalar>> elsewhere(Pstream::nProcs());
+    forAll(holder, k)
+    {
+        if (holder[k] == me)
+        {
+            here.push_back(states[k]);
+            hereCells.append(holderCell[k]);
+        }
+        else if (holder[k] >= 0)
+        {
+            DynamicList<scalar>& out = elsewhere[holder[k]];
+            packState(states[k], out);
+            out.append(holderCell[k]);
+        }
+    }
+    if (Pstream::parRun())
+    {
+        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+        forAll(elsewhere, q)
+        {
+            if (q != me && elsewhere[q].size())
+            {
+                UOPstream os(q, bufs);
+                os << scalarList(elsewhere[q]);
+            }
+        }
+        labelList recvSizes;
+        bufs.finishedSends(recvSizes);
+        forAll(recvSizes, q)
+        {
+            if (q == me || recvSizes[q] == 0)
+            {
+                continue;
+            }
+            scalarList in;
+            {
+                UIPstream is(q, bufs);
+                is >> in;
+            }
+            for (label k = 0; k + stateValues + 1 <= in.size(); k += stateValues + 1)
+            {
+                here.push_back(unpackState(&in[k]));
+                hereCells.append(label(in[k + stateValues]));
+            }
+        }
+    }
+
+    writer_->writeCloud(here, hereCells, cloudTime());
+    if (writer_->writesVTK())
+    {
+        writeVTK();
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::writeVTK()
+{
+    const fileName dir(mesh_.time().globalPath()/"VTK"/config_.cloudName());
+    if (!Pstream::parRun())
+    {
+        check
+        (
+            fiberfoam_cloud_write_vtk
+            (
+                cloud_.get(), dir.c_str(), config_.cloudName().c_str(),
+                mesh_.time().value()
+            ),
+            "fiberfoam_cloud_write_vtk"
+        );
+        return;
+    }
+
+    // Every processor's fibres to the master, which builds them all in a
+    // scratch cloud (in the dictionary's order, so that the file is the
+    // serial run's) and writes the polylines whole
+    std::vector<fiberfoam_segment_state> states;
+    segmentStates(states);
+    DynamicList<scalar> mine;
+    label k = 0;
+    for (size_t lf = 0; lf < globalOf_.size(); ++lf)
+    {
+        if (globalOf_[lf] < 0)
+        {
+            continue;
+        }
+        for (label s = 0; s < localSegments_[lf]; ++s, ++k)
+        {
+            fiberfoam_segment_state st = states[k];
+            st.fiber = size_t(globalOf_[lf]);
+            packState(st, mine);
+        }
+    }
+    const scalarList all = onMaster(mine);
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    fiberfoam_cloud* raw = nullptr;
+    check
+    (
+        fiberfoam_cloud_new(&config_.cloudParams(), &raw),
+        "fiberfoam_cloud_new"
+    );
+    std::unique_ptr<fiberfoam_cloud, CloudDeleter> whole(raw);
+    const std::vector<FiberSpec>& specs = config_.fibers();
+    for (size_t fi = 0; fi < specs.size(); ++fi)
+    {
+        size_t index = 0;
+        checkStatus
+        (
+            fiberfoam_cloud_add_fiber(whole.get(), &specs[fi].params, &index),
+            "fiberfoam_cloud_add_fiber", whole.get()
+        );
+    }
+    std::vector<bool> seen(specs.size(), false);
+    std::vector<fiberfoam_segment_state> segs;
+    for (label i = 0; i < all.size(); i += stateValues)
+    {
+        const label fi = label(all[i]);
+        const label n = label(specs[fi].params.segments);
+        segs.clear();
+        for (label s = 0; s < n; ++s, i += stateValues)
+        {
+            segs.push_back(unpackState(&all[i]));
+        }
+        i -= stateValues;
+        checkStatus
+        (
+            fiberfoam_cloud_restore_fiber
+            (
+                whole.get(), size_t(fi), segs.data(), segs.size()
+            ),
+            "fiberfoam_cloud_restore_fiber", whole.get()
+        );
+        seen[fi] = true;
+    }
+    for (size_t fi = 0; fi < specs.size(); ++fi)
+    {
+        if (!seen[fi])
+        {
+            checkStatus
+            (
+                fiberfoam_cloud_deactivate_fiber(whole.get(), fi),
+                "fiberfoam_cloud_deactivate_fiber", whole.get()
+            );
+        }
+    }
+    checkStatus
+    (
+        fiberfoam_cloud_set_time(whole.get(), cloudTime()),
+        "fiberfoam_cloud_set_time", whole.get()
+    );
+    checkStatus
+    (
+        fiberfoam_cloud_write_vtk
+        (
+            whole.get(), dir.c_str(), config_.cloudName().c_str(),
+            mesh_.time().value()
+        ),
+        "fiberfoam_cloud_write_vtk", whole.get()
+    );
 }
 
 
@@ -534,75 +1282,43 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     const scalar dt = config_.fiberDeltaT(mesh_.time().deltaTValue());
 
     activeSegments();
-    const List<point>& centres = work_.centres;
-    const labelList& fiberOf = work_.fiberOf;
-    const labelList& segmentOf = work_.segmentOf;
-    const List<vector>& U = work_.U;
-    const List<tensor>& gradU = work_.gradU;
-    const labelList& found = work_.found;
-    sampler_->sample(centres, work_.slots, work_.U, work_.gradU, work_.found);
+    sampler_->sample
+    (
+        work_.centres, work_.slots, work_.U, work_.gradU, work_.found
+    );
+    exchange_->complete
+    (
+        *sampler_, work_.centres, work_.slots, work_.U, work_.gradU,
+        work_.found, work_.holder
+    );
+    removeOutOfMesh();
+    labelList sampleStart;
+    handOver(sampleStart);
 
-    // Segments outside the mesh (not found on any processor)
-    const std::vector<FiberSpec>& specs = config_.fibers();
-    std::vector<bool> remove(fiberSegments_.size(), false);
-    forAll(found, i)
-    {
-        if (found[i] > 0)
-        {
-            continue;
-        }
-        const label fi = fiberOf[i];
-        if (config_.outOfMeshPolicy() == OutOfMeshPolicy::fatal)
-        {
-            FatalErrorInFunction
-                << "fiberCloud " << name_ << ": segment " << segmentOf[i]
-                << " of fibre " << fi << " (" << specs[fi].name << ") is"
-                << " outside the mesh at position " << centres[i]
-                << ", time " << mesh_.time().timeName() << nl
-                << "    (outOfMeshPolicy fatal; with 'remove' the fibre is"
-                << " removed and the run goes on)" << exit(FatalError);
-        }
-        if (!remove[fi])
-        {
-            remove[fi] = true;
-            if (Pstream::master())
-            {
-                WarningInFunction
-                    << "fiberCloud " << name_ << ": fibre " << fi << " ("
-                    << specs[fi].name << ") left the mesh (segment "
-                    << segmentOf[i] << " at " << centres[i] << ", time "
-                    << mesh_.time().timeName() << "): removed" << endl;
-            }
-            writer_->recordRemoval(fi, specs[fi].name, segmentOf[i], centres[i]);
-            check
-            (
-                fiberfoam_cloud_deactivate_fiber(cloud_.get(), size_t(fi)),
-                "fiberfoam_cloud_deactivate_fiber"
-            );
-        }
-    }
-
-    // Flow at the segments of the fibres that remain
+    // Flow at the segments of the fibres here now, in the core's order
     std::vector<double>& velocity = work_.velocity;
     std::vector<double>& grad = work_.grad;
     velocity.clear();
     grad.clear();
-    velocity.reserve(size_t(3*U.size()));
-    grad.reserve(size_t(9*U.size()));
-    forAll(U, i)
+    for (size_t lf = 0; lf < globalOf_.size(); ++lf)
     {
-        if (remove[fiberOf[i]])
+        if (globalOf_[lf] < 0)
         {
             continue;
         }
-        for (direction c = 0; c < vector::nComponents; ++c)
+        for (label s = 0; s < localSegments_[lf]; ++s)
         {
-            velocity.push_back(U[i][c]);
-        }
-        // OpenFOAM's order: grad(U)_ij = dU_j/dx_i, row-major
-        for (direction c = 0; c < tensor::nComponents; ++c)
-        {
-            grad.push_back(gradU[i][c]);
+            const vector& u = work_.U[sampleStart[lf] + s];
+            const tensor& g = work_.gradU[sampleStart[lf] + s];
+            for (direction c = 0; c < vector::nComponents; ++c)
+            {
+                velocity.push_back(u[c]);
+            }
+            // OpenFOAM's order: grad(U)_ij = dU_j/dx_i, row-major
+            for (direction c = 0; c < tensor::nComponents; ++c)
+            {
+                grad.push_back(g[c]);
+            }
         }
     }
 
@@ -630,19 +1346,18 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
             ),
             "fiberfoam_cloud_step"
         );
-        stepSeconds_ += std::chrono::duration<double>
-        (
-            std::chrono::steady_clock::now() - t0
-        ).count();
+        stepSeconds_ += secondsSince(t0);
         stepSegments_ += label(velocity.size()/3);
     }
     lastReport_ = report;
 
     if (log)
     {
+        const label substeps =
+            returnReduce(label(report.max_substeps), maxOp<label>());
         Info<< "fiberCloud " << name_ << ": " << activeFibers() << " fibres, "
-            << label(segmentCount()) << " segments, substeps "
-            << report.max_substeps << nl << endl;
+            << returnReduce(label(segmentCount()), sumOp<label>())
+            << " segments, substeps " << substeps << nl << endl;
     }
 
     // The cloud goes into every time folder the solver writes
@@ -665,13 +1380,55 @@ void Foam::fiberFoam::FiberCoupling::write()
         return;
     }
 
-    std::vector<word> names;
-    names.reserve(config_.fibers().size());
-    for (const FiberSpec& s : config_.fibers())
+    // The rows of every processor's fibres, written by the master in the
+    // dictionary's order
+    DynamicList<scalar> mine;
+    for (size_t lf = 0; lf < globalOf_.size(); ++lf)
     {
-        names.push_back(s.name);
+        if (globalOf_[lf] < 0)
+        {
+            continue;
+        }
+        const fiberfoam_fiber_diagnostics d = diagnostics(lf);
+        mine.append(globalOf_[lf]);
+        mine.append(d.end_to_end[0]);
+        mine.append(d.end_to_end[1]);
+        mine.append(d.end_to_end[2]);
+        mine.append(d.length_error);
+        mine.append(d.max_bend_angle);
+        mine.append(d.max_twist_angle);
+        mine.append(d.substeps);
     }
-    writer_->writeSeries(*this, names);
+    const scalarList all = Pstream::parRun() ? onMaster(mine) : scalarList(mine);
+    if (!Pstream::master())
+    {
+        return;
+    }
+    List<SeriesRow> rows(all.size()/8);
+    forAll(rows, r)
+    {
+        const scalar* v = &all[8*r];
+        SeriesRow& row = rows[r];
+        row.fiber = label(v[0]);
+        row.diagnostics = fiberfoam_fiber_diagnostics();
+        for (int c = 0; c < 3; ++c)
+        {
+            row.diagnostics.end_to_end[c] = v[1 + c];
+        }
+        row.diagnostics.length_error = v[4];
+        row.diagnostics.max_bend_angle = v[5];
+        row.diagnostics.max_twist_angle = v[6];
+        row.diagnostics.substeps = uint32_t(v[7]);
+    }
+    std::sort
+    (
+        rows.begin(), rows.end(),
+        [](const SeriesRow& a, const SeriesRow& b) { return a.fiber < b.fiber; }
+    );
+    writer_->writeSeries
+    (
+        rows, label(config_.fibers().size()), config_.fibers(), cloudTime()
+    );
 }
 
 
@@ -763,21 +1520,6 @@ void Foam::fiberFoam::FiberCoupling::segmentStates
         "fiberfoam_cloud_fiber_diagnostics"
     );
     return d;
-}
-
-
-void Foam::fiberFoam::FiberCoupling::writeVTK
-(
-    const fileName& dir,
-    const word& name,
-    double time
-) const
-{
-    check
-    (
-        fiberfoam_cloud_write_vtk(cloud_.get(), dir.c_str(), name.c_str(), time),
-        "fiberfoam_cloud_write_vtk"
-    );
 }
 
 

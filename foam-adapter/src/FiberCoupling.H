@@ -20,8 +20,19 @@ Description
     time step (fiberfoam_cloud_step). write(): the time series of each fibre
     and, at the solver's write times, the cloud (FiberCloudWriter).
 
-    Every processor holds the same fibre state; the sampled values are combined
-    over the processors, so every processor passes the same input to the core.
+    Decomposed runs: each processor owns and steps only its own fibres,
+    those whose middle segment (segment N/2) lies in its cells, in its own
+    core cloud. The segments of a fibre that lie on another processor are
+    sampled there (SegmentExchange); a fibre whose middle segment has moved
+    to another processor is handed to it with its state and its samples of
+    the step, and the core builds it there in the place of a fibre it gave
+    away (fiberfoam_cloud_replace_fiber), so a processor's memory and work
+    follow its own fibres. Per step only the samples of the segments that
+    lie on another processor and the fibres that change owner are sent.
+    Output: each processor writes the segments in its own cells
+    (processorN/<time>/lagrangian/<cloud>/, reconstructed by reconstructPar);
+    the master writes the time series and the VTK polylines, whole, from
+    the fibres every processor sends it at those times.
 
 SourceFiles
     FiberCoupling.C
@@ -37,6 +48,7 @@ SourceFiles
 
 #include "FiberDictionary.H"
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,6 +82,8 @@ struct CloudDeleter
 };
 
 
+class SegmentExchange;
+
 class FiberCoupling
 {
     // Private data
@@ -79,13 +93,24 @@ class FiberCoupling
         FiberDictionary config_;
         std::unique_ptr<fiberfoam_cloud, CloudDeleter> cloud_;
 
-        //- Number of segments of each fibre, and the index of its first
-        //  segment among all segments of all fibres ever added (a fixed
-        //  "slot" per segment, used for the cell search hints)
-        std::vector<label> fiberSegments_;
-        std::vector<label> fiberSlotStart_;
+        //- Per fibre of the core's cloud on this processor ("local" index):
+        //  the fibre's index in the dictionary (-1: a free place, the fibre
+        //  was handed on or removed), its segment count and the first of its
+        //  slots (one slot per segment: the cell search's memory)
+        std::vector<label> globalOf_;
+        std::vector<label> localSegments_;
+        std::vector<label> localSlotStart_;
+        label nextSlot_;
+        label slotCapacity_;
+
+        //- Free places of the core's cloud, by segment count
+        std::map<label, std::vector<label>> freePlaces_;
+
+        //- Per dictionary fibre: its local index here (-1: not here)
+        std::vector<label> localOf_;
 
         std::unique_ptr<FlowSampler> sampler_;
+        std::unique_ptr<SegmentExchange> exchange_;
         std::unique_ptr<FiberCloudWriter> writer_;
 
         //- Work lists of a step, kept so that their storage is reused
@@ -95,10 +120,12 @@ class FiberCoupling
             List<point> centres;
             labelList slots;
             labelList fiberOf;
+            labelList localOf;
             labelList segmentOf;
             List<vector> U;
             List<tensor> gradU;
             labelList found;
+            labelList holder;
             std::vector<double> velocity;
             std::vector<double> grad;
         };
@@ -107,6 +134,8 @@ class FiberCoupling
         //- Seconds in the core's step and segment-steps stepped, summed
         double stepSeconds_;
         label stepSegments_;
+        //- Fibres handed to other processors, summed
+        label handedOn_;
 
         bool fieldsChecked_;
         fiberfoam_step_report lastReport_;
@@ -117,22 +146,47 @@ class FiberCoupling
 
         void check(fiberfoam_status status, const char* what) const;
 
+        //- Middle segment of a dictionary fibre: its owner holds it
+        label middleSegment(const label fiber) const;
+
+        //- Put dictionary fibre fiber into the core's cloud here (a free
+        //  place of its segment count, else a new one); its local index
+        label placeFiber(const label fiber, const dictionary* dict);
+
+        //- Take a fibre out of the core's cloud here (handed on or removed)
+        void releaseFiber(const label local);
+
         //- Place the fibres of the dictionary, or restore them from the
         //  cloud in the start time folder; true when restored
         bool build(const dictionary& dict);
 
-        //- FatalIOError naming the first fibre with a segment outside the mesh
-        void checkInsideMesh(const dictionary& dict);
+        //- The dictionary's fibres that this processor owns at the start
+        //  (FatalIOError naming the first fibre with a segment outside the
+        //  mesh); in batches, so that no processor builds every fibre at once
+        void placeOwnFibers(const dictionary& dict);
 
         //- Active segments (fibre by fibre) into work_: centres, slots,
-        //  fibre and segment of each
+        //  fibre (dictionary and local index) and segment of each
         void activeSegments();
+
+        //- Remove fibres with a segment outside the mesh (or stop, by the
+        //  out-of-mesh policy); the removals are announced on every processor
+        void removeOutOfMesh();
+
+        //- Hand fibres whose middle segment lies on another processor to it,
+        //  with their samples of this step; receive the others'. Appends the
+        //  received samples to work_ and gives, per local fibre, the index of
+        //  its first sample (-1: none)
+        void handOver(labelList& sampleStart);
 
         //- Log the cost of sampling and stepping per segment-step
         void logCosts() const;
 
-        //- Active fibre count
+        //- Active fibre count, over all processors
         label activeFibers() const;
+
+        //- Fibres this processor holds
+        label activeHere() const;
 
         //- Log the smallest stability limit of the fibre time step
         void logTimeStepLimits() const;
@@ -144,6 +198,10 @@ class FiberCoupling
 
         //- Write the cloud (lagrangian, VTK) at the current time
         void writeCloud();
+
+        //- The VTK polylines of every processor's fibres, written whole by
+        //  the master
+        void writeVTK();
 
 
 public:
@@ -175,7 +233,7 @@ public:
         void end();
 
 
-    // Core access (each status checked)
+    // Core access (each status checked; local fibre indices)
 
         size_t fiberCount() const;
         size_t segmentCount() const;
@@ -183,12 +241,6 @@ public:
         double cloudTime() const;
         void segmentStates(std::vector<fiberfoam_segment_state>& states) const;
         fiberfoam_fiber_diagnostics diagnostics(size_t fiber) const;
-        void writeVTK
-        (
-            const fileName& dir,
-            const word& name,
-            double time
-        ) const;
 
         const FiberDictionary& config() const { return config_; }
         const std::vector<FiberSpec>& fibers() const { return config_.fibers(); }

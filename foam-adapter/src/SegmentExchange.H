@@ -25,7 +25,7 @@ Description
     is continuous across processors).
 
     The same exchange locates segments for output: each processor writes
-    the segments in its own cells into its processor*/<time>/lagrangian
+    the segments in its own cells into its processorN/<time>/lagrangian
     folder, so segments of its fibres that lie elsewhere are sent there.
 
     All calls are collective in parallel; in a serial run nothing is sent.
