@@ -998,7 +998,8 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
         }
     }
 
-    // The same seed on every processor: every processor holds the same fibres
+    // The same seed on every processor: every processor knows the same
+    // fibres (and places the ones it owns)
     Random rnd(seed);
     const label first = label(fibers_.size());
     for (label i = 0; i < n; ++i)

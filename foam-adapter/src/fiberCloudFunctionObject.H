@@ -43,8 +43,12 @@ Description
     does not have) stops the solver with a FatalIOError naming the field;
     remove the folder to start the fibres from the dictionary.
 
-    Parallel: every processor holds all fibres; each interpolates at the
-    segment centres in its part of the mesh and the values are combined.
+    Parallel: each processor owns and steps the fibres whose middle segment
+    lies in its cells; the segments of its fibres that lie on another
+    processor are sampled there, and a fibre is handed to the processor its
+    middle segment moves into. Each processor writes the segments in its own
+    cells (reconstructPar joins them); the master writes the time series and
+    the VTK polylines. A decomposed or a reconstructed case can be restarted.
 
     Sampling: each segment centre is located once per step (its cell and the
     tetrahedron of the cell holding it, searched from its previous one) and

@@ -13,6 +13,8 @@ Checks, at every time the reader offers:
   - the internal mesh is there (1000 cells for the shear box);
 and in VTK/<cloud>/<cloud>.vtp.series: one entry per written time folder, each file
 holding F polylines.
+With --decomposed the reader reads the processor* folders (a decomposed case, the
+cloud split over processors) and the written times are processor0's.
 Prints one line per time and a last line PASS/FAIL; exits non-zero on failure.
 """
 
@@ -53,6 +55,8 @@ def main():
                         help="fibre length, m (for the shape check)")
     parser.add_argument("--curvature-radius", type=float, default=None,
                         help="radius of the fibre's unstressed arc, m (default: straight)")
+    parser.add_argument("--decomposed", action="store_true",
+                        help="read the processor* folders (the reader's Decomposed Case)")
     args = parser.parse_args()
     case = os.path.abspath(args.case)
     problems = []
@@ -73,6 +77,8 @@ def main():
         print(f"note: no fibre time series ({e}): shape check skipped")
 
     reader = OpenFOAMReader(FileName=foam[0])
+    if args.decomposed:
+        reader.CaseType = "Decomposed Case"
     reader.MeshRegions = ["internalMesh", f"lagrangian/{args.cloud}"]
     reader.SkipZeroTime = 0     # the start time holds the cloud too
     reader.Refresh()            # re-read the time list with the setting
@@ -121,9 +127,10 @@ def main():
         checked += 1
 
     # The VTK series: one entry per written time folder, F polylines each.
+    folders = os.path.join(case, "processor0") if args.decomposed else case
     written = sorted(
-        float(n) for n in os.listdir(case)
-        if os.path.isdir(os.path.join(case, n, "lagrangian", args.cloud))
+        float(n) for n in os.listdir(folders)
+        if os.path.isdir(os.path.join(folders, n, "lagrangian", args.cloud))
     )
     series_file = os.path.join(case, "VTK", args.cloud, f"{args.cloud}.vtp.series")
     vtk_times = []
