@@ -131,6 +131,24 @@ fn cases() -> Vec<(&'static str, Call, fiberfoam_status, &'static str)> {
             "'fiber_out' is NULL",
         ),
         (
+            "replace: an active fibre",
+            Box::new(|c: &Owned| unsafe { fiberfoam_cloud_replace_fiber(c.0, 0, &fiber_params()) }),
+            FIBERFOAM_INVALID_PARAMETER,
+            "an inactive fibre",
+        ),
+        (
+            "replace: NULL params",
+            Box::new(|c: &Owned| unsafe { fiberfoam_cloud_replace_fiber(c.0, 0, null()) }),
+            FIBERFOAM_NULL_POINTER,
+            "'params' is NULL",
+        ),
+        (
+            "replace: fibre index 7",
+            Box::new(|c: &Owned| unsafe { fiberfoam_cloud_replace_fiber(c.0, 7, &fiber_params()) }),
+            FIBERFOAM_FIBER_INDEX,
+            "fibre index 7",
+        ),
+        (
             "add: segments 0",
             Box::new(|c: &Owned| add(c, |p| p.segments = 0)),
             FIBERFOAM_INVALID_PARAMETER,
