@@ -339,9 +339,8 @@ void Foam::fiberFoam::FiberCoupling::placeOwnFibers(const dictionary& dict)
     const std::vector<FiberSpec>& specs = config_.fibers();
     const label nFibers = label(specs.size());
     const label me = Pstream::myProcNo();
-    boundBox bounds(mesh_.points(), false);
-    bounds.inflate(1e-6);
     const label batchSegments = 1 << 20;
+    sampler_->prepareSearch();
 
     label first = 0;
     while (first < nFibers)
@@ -383,17 +382,23 @@ void Foam::fiberFoam::FiberCoupling::placeOwnFibers(const dictionary& dict)
             "fiberfoam_cloud_segment_centres", scratch.get(), &dict
         );
 
+        // Each segment searched from its neighbour's cell (the octree only
+        // for a fibre's first segment here)
         boolList inside(nSegments, false);
+        labelList cells(nSegments, -1);
         labelList owner(last - first, -1);
         label k = 0;
         for (label fi = first; fi < last; ++fi)
         {
             const label mid = middleSegment(fi);
+            label previous = -1;
             for (label s = 0; s < label(specs[fi].params.segments); ++s, ++k)
             {
                 const point p(c[3*k], c[3*k + 1], c[3*k + 2]);
-                if (bounds.contains(p) && mesh_.findCell(p) >= 0)
+                cells[k] = sampler_->findCell(p, previous);
+                if (cells[k] >= 0)
                 {
+                    previous = cells[k];
                     inside[k] = true;
                     if (s == mid)
                     {
@@ -431,12 +436,20 @@ void Foam::fiberFoam::FiberCoupling::placeOwnFibers(const dictionary& dict)
                     << exit(FatalIOError);
             }
         }
+        k = 0;
         for (label fi = first; fi < last; ++fi)
         {
+            const label n = label(specs[fi].params.segments);
             if (owner[fi - first] == me)
             {
-                placeFiber(fi, &dict);
+                // The search of its first sampling starts from these cells
+                const label local = placeFiber(fi, &dict);
+                for (label s = 0; s < n; ++s)
+                {
+                    sampler_->setSlotCell(localSlotStart_[local] + s, cells[k + s]);
+                }
             }
+            k += n;
         }
         first = last;
     }

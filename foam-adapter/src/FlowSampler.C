@@ -559,6 +559,30 @@ void Foam::fiberFoam::FlowSampler::answer
 }
 
 
+Foam::label Foam::fiberFoam::FlowSampler::findCell
+(
+    const point& p,
+    const label hintCell
+)
+{
+    const Costs counted = costs_;
+    tetIndices tet;
+    barycentric w;
+    const label celli = locateFrom(p, hintCell, -1, -1, tet, w);
+    costs_ = counted;
+    return celli;
+}
+
+
+void Foam::fiberFoam::FlowSampler::setSlotCell(const label slot, const label celli)
+{
+    reserveSlots(slot + 1);
+    slotCell_[slot] = celli;
+    slotTetFace_[slot] = -1;
+    slotTetPt_[slot] = -1;
+}
+
+
 void Foam::fiberFoam::FlowSampler::resetSlots(const label start, const label n)
 {
     reserveSlots(start + n);

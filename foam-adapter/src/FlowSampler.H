@@ -172,8 +172,7 @@ private:
             barycentric& w
         );
 
-        //- This processor's bounds and the tetrahedron base points, once
-        void prepareSearch();
+
 
         //- fvc::grad(U) with the scheme of grad(<U>), out of the registry
         tmp<volTensorField> ownGradient
@@ -213,6 +212,19 @@ public:
         //- Locations of the slots start..start+n-1 forgotten (a new fibre
         //  took their place)
         void resetSlots(const label start, const label n);
+
+        //- This processor's bounds and the tetrahedron base points, once;
+        //  collective (every processor calls it before it locates anything)
+        void prepareSearch();
+
+        //- Cell of p on this processor (-1: none), searched by walking from
+        //  hintCell (-1: none), else with the octree when p is within this
+        //  processor's bounds (after prepareSearch()); not counted in the
+        //  costs. For placing fibres: each segment from its neighbour's cell
+        label findCell(const point& p, const label hintCell);
+
+        //- The cell a slot's search starts from next time
+        void setSlotCell(const label slot, const label celli);
 
         //- U and grad(U) (OpenFOAM's component order) at the points, from
         //  this processor's cells: found[i] = 1 where point i is in one of
