@@ -4,7 +4,8 @@
     bench_coupled.py fibre-run CASE LOG SOLVER RANKS FIBRES REP WALL
         one JSON line: the function object's cost split (its "cost per
         segment-step" line; a field it does not print is null), the segment
-        counts at the start and at the end
+        counts at the start and at the end, the profiler's execute() + write()
+        per segment-step (the first step included, the last not profiled)
     bench_coupled.py parcel-run CASE LOG RANKS PARCELS REP WALL
         one JSON line: the profiler's cloud::solve time per parcel-step; exit 1
         when parcels were lost during the timed steps
@@ -112,6 +113,11 @@ def fibre_run(case, log_path, solver, ranks, fibres, rep, wall):
     m = re.search(r"placed \d+ fibres \((\d+) segments\)", log)
     placed = int(m.group(1)) if m else None
     after = [int(x) for x in re.findall(r"fiberCloud \S+: \d+ fibres, (\d+) segments", log)]
+    # The profiler's execute() and write(): the whole fibre part, whatever the cost line
+    # prints; its profile is written before the last step's execute()
+    calls, execute = profile_total(case, "functionObject::fibers::execute")
+    _, write = profile_total(case, "functionObject::fibers::write")
+    profiled_steps = sum(([placed] + after)[:calls]) if placed else 0
     record = {
         "kind": "fibres",
         "solver": solver,
@@ -122,6 +128,7 @@ def fibre_run(case, log_path, solver, ranks, fibres, rep, wall):
         "segments": placed,
         "segments_end": after[-1] if after else None,
         "steps": len(after),
+        "profiled": 1e6 * (execute + write) / profiled_steps if profiled_steps else None,
     }
     record.update(costs)
     print(json.dumps(record))
@@ -204,12 +211,15 @@ def summary(results):
         " segments, same ranks;\n"
         "ratio = (sampling + exchange + output) / parcels, goal <= 1 (s+e: without the"
         " output);\n"
-        "2/1 = fibre part on 2 ranks / serial, goal <= 0.6;\n"
+        "2/1 = fibre part on 2 ranks / serial, goal <= 0.6 (prof: the profiler's execute() +"
+        " write() per segment-step,\n"
+        "  2 ranks / serial, the first step included: independent of how the cost line"
+        " normalises);\n"
         "each ratio: of the medians / of the minima (the least disturbed runs)\n"
     )
     header = (
         "solver", "fibres", "ranks", "sampling", "exchange", "output", "core step",
-        "fibre part", "parcels", "ratio", "s+e/parcels", "2/1",
+        "fibre part", "parcels", "ratio", "s+e/parcels", "2/1", "2/1 prof",
     )
     rows = []
     part_of = {}
@@ -223,7 +233,8 @@ def summary(results):
             for r in rs
         ]
         text, part_med, part_min = spread([derived(r)[1] for r in rs])
-        part_of[key] = (part_med, part_min)
+        _, prof_med, prof_min = spread([r.get("profiled") for r in rs])
+        part_of[key] = (part_med, part_min, prof_med, prof_min)
         cells.append(text)
         ptext, p_med, p_min = spread([p["evolve"] for p in parcels.get((ranks, rs[0].get("segments")), [])])
         cells.append(ptext)
@@ -232,10 +243,11 @@ def summary(results):
         cells.append(f"{ratio(c_med, p_med)} / {ratio(c_min, p_min)}")
         cells.append(f"{ratio(n_med, p_med)} / {ratio(n_min, p_min)}")
         if ranks == 1:
-            cells.append("")
+            cells += ["", ""]
         else:
-            s_med, s_min = part_of.get((solver, fibres, 1), (None, None))
+            s_med, s_min, sp_med, sp_min = part_of.get((solver, fibres, 1), (None,) * 4)
             cells.append(f"{ratio(part_med, s_med)} / {ratio(part_min, s_min)}")
+            cells.append(f"{ratio(prof_med, sp_med)} / {ratio(prof_min, sp_min)}")
         rows.append((solver, str(fibres), str(ranks), *cells))
     widths = [max(len(str(x)) for x in col) for col in zip(header, *rows)]
     for row in (header, *rows):
