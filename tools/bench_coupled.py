@@ -253,8 +253,8 @@ def summary(results):
     for row in (header, *rows):
         print("  ".join(str(c).ljust(w) for c, w in zip(row, widths)).rstrip())
 
-    print("\nper run (medians): segments placed and left at the end, segment-steps sampled on the")
-    print("master after the first step, output per segment and write (us), whole run (wall s):")
+    print("\nper run (medians): segments placed and left at the end, the segment-steps of the cost")
+    print("line (after the first step), output per segment and write (us), whole run (wall s):")
     for (solver, fibres, ranks), rs in sorted(groups.items()):
         def med(f):
             known = [f(r) for r in rs if f(r) is not None]
