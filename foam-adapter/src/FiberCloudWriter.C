@@ -5,6 +5,7 @@
 
 #include "FiberCloudWriter.H"
 #include "FiberCoupling.H"
+#include "PeriodicImages.H"
 #include "IOField.H"
 #include "IOdictionary.H"
 #include "passiveParticleCloud.H"
@@ -317,7 +318,14 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     (
         cloud.fieldIOobject("orientation", IOobject::NO_READ), np
     );
+    IOField<vector> unwrappedCentre
+    (
+        cloud.fieldIOobject("unwrappedCentre", IOobject::NO_READ), np
+    );
 
+    // The particles sit at the segment centres' images in the mesh (cells[i]
+    // is the image's cell); unwrappedCentre keeps the fibres whole
+    const PeriodicImages& images = coupling.periodicImages();
     label k = 0;
     forAll(cells, i)
     {
@@ -326,10 +334,12 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
             continue;
         }
         const fiberfoam_segment_state& s = states[i];
+        const point centre = toVector(s.position);
         cloud.addParticle
         (
-            new passiveParticle(mesh_, toVector(s.position), cells[i])
+            new passiveParticle(mesh_, images.image(centre), cells[i])
         );
+        unwrappedCentre[k] = centre;
         fiberId[k] = label(s.fiber);
         segmentIndex[k] = label(s.segment);
         diameter[k] = s.diameter;
@@ -355,6 +365,7 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     velocity.write(valid);
     angularVelocity.write(valid);
     orientation.write(valid);
+    unwrappedCentre.write(valid);
 
     // For restarts: the fibre time and the removed fibres
     IOdictionary props
@@ -399,6 +410,7 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
     const fvMesh& mesh,
     const word& cloudName,
     const label nFibers,
+    const bool periodic,
     RestartState& state
 )
 {
@@ -451,6 +463,29 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
         for (const passiveParticle& p : cloud)
         {
             positions[i++] = p.position();
+        }
+    }
+    // The unwrapped centres; a cloud without them (written before they
+    // were) has its fibres whole at the particle positions unless the mesh
+    // is periodic
+    {
+        IOobject io(cloud.fieldIOobject("unwrappedCentre", IOobject::MUST_READ));
+        const bool missing =
+            cloud.size() && !io.typeHeaderOk<IOField<vector>>(true);
+        if (!returnReduce(missing, orOp<bool>()))
+        {
+            positions = readCloudField<vector>(cloud, "unwrappedCentre")();
+        }
+        else if (periodic)
+        {
+            FatalRestartErrorIn(io.objectPath())
+                << "Restart: the cloud in " << io.path() << " has "
+                << cloud.size() << " particles but no field 'unwrappedCentre'"
+                << " (on some processor): the mesh has cyclic patches, and"
+                << " without the unwrapped centres a fibre that crossed one"
+                << " cannot be restored whole." << nl
+                << "    Remove the folder to start from the dictionary."
+                << exit(FatalIOError);
         }
     }
     const List<point> pos = allProcessors(positions);

@@ -15,14 +15,18 @@ Description
     - postProcessing/<name>/<startTime>/removedFibers.dat: fibres removed
       because they left the mesh;
     - <time>/lagrangian/<cloudName>/: the segments as an OpenFOAM lagrangian
-      cloud (positions of a passiveParticleCloud) with the per-segment fields
-      fiberId, segmentIndex (label), diameter, length, bendAngle, twistAngle
-      (scalar), velocity, angularVelocity (vector) and orientation (tensor:
-      the segment's frame, its columns are the segment's x, y, z axes),
+      cloud (positions of a passiveParticleCloud: the segment centres, or
+      with cyclic patches their periodic images in the mesh, so that the
+      particles lie in their cells) with the per-segment fields fiberId,
+      segmentIndex (label), diameter, length, bendAngle, twistAngle
+      (scalar), velocity, angularVelocity, unwrappedCentre (vector: the
+      segment centre as the fibre carries it, whole across cyclic patches;
+      what a restart reads) and orientation (tensor: the segment's frame,
+      its columns are the segment's x, y, z axes),
       and <time>/uniform/lagrangian/<cloudName>/fiberCloudProperties (the
       fibre time and the removed fibres) for restarts;
     - <case>/VTK/<cloudName>/<cloudName>_<i>.vtp and <cloudName>.vtp.series:
-      the fibres as polylines (written by the core).
+      the fibres as polylines (written by the core), whole (unwrapped).
 
     Also reads a cloud written this way back, for restarts.
 
@@ -155,12 +159,16 @@ public:
         );
 
         //- Read a cloud of this name in the current time folder (all
-        //  processors combined); false when there is none
+        //  processors combined); false when there is none. Segment centres
+        //  from unwrappedCentre; a cloud without it is read from its
+        //  positions, unless periodic (the mesh has cyclic translations):
+        //  then it is a FatalIOError
         static bool readCloud
         (
             const fvMesh& mesh,
             const word& cloudName,
             const label nFibers,
+            const bool periodic,
             RestartState& state
         );
 };

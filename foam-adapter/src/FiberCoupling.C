@@ -170,7 +170,8 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
     (
         FiberCloudWriter::readCloud
         (
-            mesh_, config_.cloudName(), nFibers, restart
+            mesh_, config_.cloudName(), nFibers,
+            sampler_->images().periodic(), restart
         )
     )
     {
@@ -261,9 +262,11 @@ void Foam::fiberFoam::FiberCoupling::checkInsideMesh(const dictionary& dict)
     // The same segments on every processor (all hold all fibres)
     boolList inside;
     inside.setSize(centres.size());
+    // With cyclic patches a segment may start across one: its image counts
+    const PeriodicImages& images = sampler_->images();
     forAll(centres, i)
     {
-        inside[i] = mesh_.findCell(centres[i]) >= 0;
+        inside[i] = mesh_.findCell(images.image(centres[i])) >= 0;
     }
     // Found on any processor
     Pstream::listCombineGather(inside, orEqOp<bool>());
@@ -278,8 +281,19 @@ void Foam::fiberFoam::FiberCoupling::checkInsideMesh(const dictionary& dict)
                 << "Fibre " << fi << " ('" << specs[fi].name << "') is placed"
                 << " outside the mesh: its segment " << work_.segmentOf[i]
                 << " is at " << centres[i] << ", outside "
-                << mesh_.bounds() << " (or in no cell)." << nl
-                << "    Every segment must start inside the mesh; on a"
+                << mesh_.bounds() << " (or in no cell)";
+            if (images.periodic())
+            {
+                FatalIOError
+                    << "; so is its periodic image "
+                    << images.image(centres[i]) << " (translations "
+                    << images.translations() << " of the cyclic pairs "
+                    << images.pairs() << ")";
+            }
+            FatalIOError
+                << "." << nl
+                << "    Every segment must start inside the mesh (across a"
+                << " cyclic patch: its image inside); on a"
                 << " two-dimensional mesh (an 'empty' direction) the fibre"
                 << " must lie within the one cell layer." << nl
                 << exit(FatalIOError);
@@ -748,6 +762,13 @@ void Foam::fiberFoam::FiberCoupling::segmentStates
             "fiberfoam_cloud_segment_states"
         );
     }
+}
+
+
+const Foam::fiberFoam::PeriodicImages&
+Foam::fiberFoam::FiberCoupling::periodicImages() const
+{
+    return sampler_->images();
 }
 
 

@@ -48,6 +48,7 @@ namespace fiberFoam
 
 class FlowSampler;
 class FiberCloudWriter;
+class PeriodicImages;
 
 //- Check a status of the core. On failure: the core's message (from cloud, or
 //  the thread's last error when cloud is null), as a FatalIOError on dict when
@@ -189,6 +190,9 @@ public:
             const word& name,
             double time
         ) const;
+
+        //- The translations of the mesh's cyclic pairs (the sampler's)
+        const PeriodicImages& periodicImages() const;
 
         const FiberDictionary& config() const { return config_; }
         const std::vector<FiberSpec>& fibers() const { return config_.fibers(); }

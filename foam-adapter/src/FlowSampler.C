@@ -36,6 +36,7 @@ Foam::fiberFoam::FlowSampler::FlowSampler
     mesh_(mesh),
     UName_(UName),
     frozen_(frozen),
+    images_(mesh),
     slotCell_(),
     slotTetFace_(),
     slotTetPt_(),
@@ -202,12 +203,17 @@ Foam::label Foam::fiberFoam::FlowSampler::walk
 
 Foam::label Foam::fiberFoam::FlowSampler::locateOne
 (
-    const point& p,
+    const point& position,
     const label slot,
     tetIndices& tet,
     barycentric& w
 )
 {
+    // An unwrapped position is located at its image in the mesh (position
+    // itself without cyclic patches, or within one period of the mesh); the
+    // slot's hints refer to the image
+    const point p = images_.image(position);
+
     const label hint = slotCell_[slot];
     if (hint >= 0 && hint < mesh_.nCells())
     {

@@ -19,6 +19,15 @@ Description
     the bounding box of this processor's mesh is not searched. No list is
     allocated per point.
 
+    With translational cyclic patches (PeriodicImages) a point is located
+    at its periodic image in the mesh: the fibres keep unwrapped positions,
+    which may lie any number of periods outside the mesh, and the image is
+    the point less whole translations. The slot's previous location refers
+    to the image, so a segment that crossed a cyclic patch is searched once
+    (the octree, its image having jumped a period) and then found from its
+    previous tetrahedron again. The image is the same on every processor; a
+    processor that does not hold it does not find it.
+
     grad(U) (fvc::grad, or a registered field grad(<U>) that is up to date
     for the current time step) and the point interpolation of U and grad(U)
     (interpolationCellPoint, mesh-wide) are built again only when U (or the
@@ -49,6 +58,7 @@ SourceFiles
 #include "boundBox.H"
 #include "interpolationCellPoint.H"
 #include "tetIndices.H"
+#include "PeriodicImages.H"
 
 #include <memory>
 
@@ -86,6 +96,10 @@ private:
         const fvMesh& mesh_;
         const word UName_;
         const bool frozen_;
+
+        //- The translations of the cyclic pairs; points are located at
+        //  their image in the mesh
+        const PeriodicImages images_;
 
         //- Per slot: last cell on this processor (-1: not here) and the
         //  face and point of its tetrahedron
@@ -159,11 +173,12 @@ private:
             barycentric& w
         ) const;
 
-        //- Cell of p (-1: not on this processor), its tetrahedron and the
-        //  barycentric coordinates, from the slot's previous location
+        //- Cell of the image of position in the mesh (-1: not on this
+        //  processor), its tetrahedron and the barycentric coordinates, from
+        //  the slot's previous location
         label locateOne
         (
-            const point& p,
+            const point& position,
             const label slot,
             tetIndices& tet,
             barycentric& w
@@ -195,8 +210,8 @@ public:
         //- Room for the slots 0..nSlots-1 (grown once, not per slot)
         void reserveSlots(const label nSlots);
 
-        //- Cells (on this processor, -1 elsewhere) of the points;
-        //  updates the locations of the given slots
+        //- Cells (on this processor, -1 elsewhere) of the points (of their
+        //  periodic images); updates the locations of the given slots
         void locate
         (
             const UList<point>& points,
@@ -216,6 +231,9 @@ public:
         );
 
         const Costs& costs() const { return costs_; }
+
+        //- The periodic images of points (locate and sample use them)
+        const PeriodicImages& images() const { return images_; }
 };
 
 
