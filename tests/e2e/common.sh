@@ -2,7 +2,8 @@
 #
 #   e2e_init NAME          set E2E_NAME, E2E_ROOT (the repository), E2E_TMP (a scratch
 #                          folder, removed on success, kept and printed on failure)
-#   e2e_copy_cases         copy tutorials/shearBox (without run output) into $E2E_TMP
+#   e2e_copy_cases         copy tutorials/shearBox (rigid, rigidSimpleFoam, periodic; without
+#                          run output) into $E2E_TMP
 #   e2e_pass MESSAGE       print "PASS: NAME: MESSAGE", exit 0
 #   e2e_fail MESSAGE       print "FAIL: NAME: MESSAGE", exit 1
 #   e2e_need COMMAND...    fail unless every command exists
@@ -26,7 +27,7 @@ e2e_copy_cases() {
     cp "$src/shearBoxFunctions" "$E2E_TMP/shearBox/"
     cp -r "$src/tools" "$E2E_TMP/shearBox/"
     local c
-    for c in rigid rigidSimpleFoam; do
+    for c in rigid rigidSimpleFoam periodic; do
         mkdir -p "$E2E_TMP/shearBox/$c"
         (cd "$src/$c" && tar cf - --exclude=polyMesh --exclude=testMode --exclude=output \
             Allrun Allclean 0.orig constant system $( [ -d validation ] && echo validation )) \
