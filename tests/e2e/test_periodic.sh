@@ -16,8 +16,9 @@
 #     from processor1 to processor0; the cyclic pair xMin/xMax is split between them)
 #     equals serial to 1e-10 L; reconstructPar brings back the 20 segments.
 #   - ParaView (pvbatch) opens the cloud after the crossing: 20 points inside the mesh.
-#   - A fibre placed beyond the walls (its image is not in the mesh either) is a
-#     FatalIOError naming it and its image.
+#   - A fibre that crosses xMax and then reaches the top wall is removed there
+#     (outOfMeshPolicy remove); one placed beyond the wall (its image is not in the mesh
+#     either) is a FatalIOError naming it and its image.
 . "$(dirname "$0")/common.sh"
 e2e_init periodic
 e2e_need pisoFoam blockMesh postProcess foamDictionary decomposePar reconstructPar mpirun python3 cargo pvbatch xvfb-run
@@ -72,6 +73,36 @@ set -e
 grep -q "Fibre 1 ('acrossZ') is placed outside the mesh" "$bad/log.pisoFoam" \
     && grep -q "so is its periodic image" "$bad/log.pisoFoam" \
     || { tail -n 20 "$bad/log.pisoFoam"; e2e_fail "a fibre placed beyond the wall: no FatalIOError naming it and its image"; }
+
+# A fibre that crosses xMax and then leaves through the top wall (it turns towards
+# the y direction: a segment centre beyond y = 5 mm after about 0.05 s) is removed
+# (outOfMeshPolicy remove), at a position beyond the wall
+wall="$root/wall"
+cp -r "$base" "$wall"
+cat > "$wall/system/fiberCloud" <<EOF
+fibers
+{
+    type            fiberCloud;
+    libs            ("libfiberFoam.so");
+    rhoInf          \$density;
+    flow            frozen;
+    fiberProperties { segments 10; length $L; diameter 7.8e-6; density 1380; youngsModulus 2e9; }
+    fibers          { towardsWall { centre (0.0047 0.0045 0); direction (1 -1 0); } }
+}
+EOF
+(cd "$wall" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$wall/log.pisoFoam"; e2e_fail "wall: pisoFoam failed"; }
+removal="$(python3 - "$wall" <<'PY'
+import glob, re, sys
+f = glob.glob(sys.argv[1] + "/postProcessing/fibers/0/removedFibers.dat")
+rows = [l.split() for l in open(f[0]) if l.strip() and not l.startswith("#")] if f else []
+if len(rows) != 1 or rows[0][1] != "0":
+    sys.exit(f"removedFibers.dat: {rows or 'none'} (expected fibre 0 once)")
+x, y, z = (float(v) for v in re.findall(r"[-+0-9.eE]+", " ".join(rows[0][4:]))[:3])
+if not y > 0.005 or not x > 0.005:
+    sys.exit(f"removed at ({x}, {y}, {z}): expected beyond the top wall (y > 0.005) after crossing xMax (x > 0.005)")
+print(f"t = {rows[0][0]} at ({x:.4e} {y:.4e} {z:.4e})")
+PY
+)" || e2e_fail "wall: $removal"
 
 # Uninterrupted, serial
 serial="$root/serial"
@@ -236,4 +267,4 @@ if [ "$rc" -ne 0 ] || [ "${line#PASS}" = "$line" ]; then
     e2e_fail "pvbatch exit $rc: ${line:-no verdict}"
 fi
 
-e2e_pass "crossingX crossed xMax whole (unwrapped x >= $x1 m at t = 0.2, particles one period back), acrossZ placed across zMax (z up to $z0 m); coupled vs standalone: max |x_c - x_s| / L = $errStandalone over $nStandalone times; length error <= $lengthError; restart from t = 0.05 (crossingX $half of 10 segments across): polylines $errRestart L, end-to-end $errRestartSeries L over $rowsRestart rows; 2 ranks vs serial: $errParallel L (processor1 holds ${p1start:-0} segments at t = 0, processor0 ${p0end:-0} at t = 0.2), reconstructPar $nRec segments; ParaView: ${line#PASS: }; a fibre beyond the wall: FatalIOError (tolerances 1e-10 L, length error 1e-12)"
+e2e_pass "crossingX crossed xMax whole (unwrapped x >= $x1 m at t = 0.2, particles one period back), acrossZ placed across zMax (z up to $z0 m); coupled vs standalone: max |x_c - x_s| / L = $errStandalone over $nStandalone times; length error <= $lengthError; restart from t = 0.05 (crossingX $half of 10 segments across): polylines $errRestart L, end-to-end $errRestartSeries L over $rowsRestart rows; 2 ranks vs serial: $errParallel L (processor1 holds ${p1start:-0} segments at t = 0, processor0 ${p0end:-0} at t = 0.2), reconstructPar $nRec segments; ParaView: ${line#PASS: }; a fibre that crossed xMax and then a wall: removed ($removal); a fibre placed beyond the wall: FatalIOError (tolerances 1e-10 L, length error 1e-12)"
