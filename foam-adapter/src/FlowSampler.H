@@ -23,8 +23,9 @@ Description
     at its periodic image in the mesh: the fibres keep unwrapped positions,
     which may lie any number of periods outside the mesh, and the image is
     the point less whole translations. The slot's previous location refers
-    to the image, so a segment that crossed a cyclic patch is searched once
-    (the octree, its image having jumped a period) and then found from its
+    to the image: when a segment crosses a cyclic patch its image jumps a
+    period, and it is found by the walk from its previous cell across the
+    mesh (or, beyond the walk's reach, by the octree), then from its
     previous tetrahedron again. The image is the same on every processor; a
     processor that does not hold it does not find it.
 

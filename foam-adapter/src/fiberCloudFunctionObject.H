@@ -28,16 +28,25 @@ Description
       write times). removedFibers.dat: fibres that left the mesh.
     - <time>/lagrangian/<cloudName>/ in every time folder the solver writes
       (the start time included): the segment centres as a lagrangian cloud
-      (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK)
-      with fields fiberId, segmentIndex, diameter, length, bendAngle,
-      twistAngle, velocity, angularVelocity and orientation (the segment
-      frame: its columns are the segment's x, y, z axes).
+      (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK;
+      reconstructPar) with fields fiberId, segmentIndex, diameter, length,
+      bendAngle, twistAngle, velocity, angularVelocity, unwrappedCentre and
+      orientation (the segment frame: its columns are the segment's x, y, z
+      axes). With cyclic patches the particles sit at the segment centres'
+      periodic images, inside the mesh and in their cells; unwrappedCentre is
+      the centre as the fibre carries it (whole, any number of periods away;
+      without cyclic patches the same as the position).
     - VTK/<cloudName>/<cloudName>_<i>.vtp and <cloudName>.vtp.series: the
-      fibres as lines, one file per written time (open the .series file).
+      fibres as lines, one file per written time (open the .series file);
+      whole: unwrapped across cyclic patches.
+    The time series are those of the whole (unwrapped) fibres.
 
     Restart: when the start time folder holds lagrangian/<cloudName>/ with
     these fields, the fibres are restored from it instead of being placed from
-    the dictionary (which must still describe the same fibres). A cloud folder
+    the dictionary (which must still describe the same fibres); the segment
+    centres from unwrappedCentre (a cloud without it is read from its
+    positions, unless the mesh has cyclic patches), so that a fibre across a
+    cyclic patch comes back whole. A cloud folder
     whose fields are missing, truncated, or inconsistent with the dictionary
     (another number of particles per field, fibres or segments the dictionary
     does not have) stops the solver with a FatalIOError naming the field;
@@ -45,6 +54,16 @@ Description
 
     Parallel: every processor holds all fibres; each interpolates at the
     segment centres in its part of the mesh and the values are combined.
+
+    Periodic boundaries: fibres cross translational cyclic patches
+    (cyclicPolyPatch) and stay whole. The fibres keep unwrapped positions;
+    each segment centre is sampled at its periodic image in the mesh, the
+    centre less whole translations of the cyclic pairs (separation(); up to
+    three independent translations; the log names them). The flow there is
+    the flow at the centre, the mesh being periodic. Not supported:
+    rotational cyclic patches (a FatalError naming the patch); cyclicAMI and
+    cyclicACMI patches are not mapped through (a warning; a fibre reaching
+    one leaves the mesh).
 
     Sampling: each segment centre is located once per step (its cell and the
     tetrahedron of the cell holding it, searched from its previous one) and
@@ -173,8 +192,10 @@ Note
     timeEnd, executeControl, executeInterval, writeControl, writeInterval);
     any other entry is a FatalIOError that lists the known ones and suggests
     the nearest. A fibre placed with a segment outside the mesh is a
-    FatalIOError naming it (outOfMeshPolicy applies to fibres that leave the
-    mesh later). On a two-dimensional mesh (one cell layer with 'empty'
+    FatalIOError naming it; with cyclic patches a segment may be placed
+    across one, its periodic image must then be inside (outOfMeshPolicy
+    applies to fibres that leave the mesh later: through walls, inlets,
+    outlets, empty patches, never through a translational cyclic patch). On a two-dimensional mesh (one cell layer with 'empty'
     patches) the fibres are integrated in three dimensions: a fibre must be
     placed within the layer, and one that leaves it (turning out of the plane)
     has left the mesh and is treated by outOfMeshPolicy. The viscosity passed

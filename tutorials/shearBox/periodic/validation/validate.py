@@ -19,7 +19,7 @@ time series (postProcessing/fibers/0/fibers.dat), and checks:
 3. The fibres are whole: consecutive unwrapped segment centres of every fibre
    are one segment length l apart, | |c_i+1 - c_i| / l - 1 | <= 1e-6 (a rigid
    fibre, its joints bent by the flow by 1e-5 to 1e-4 rad: measured 7e-10 in
-   -test; a fibre cut at a cyclic patch would jump by a period, 70 l).
+   -test, 7e-9 in the full run; a fibre cut at a cyclic patch would jump by a period, 70 l).
 4. Fibres crossed the cyclic patches: the number of fibres whose segments lie
    one or more periods from their image (at least one, or the check says
    nothing) and the most periods any travelled, and the fibres straddling a
