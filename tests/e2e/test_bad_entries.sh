@@ -26,7 +26,7 @@ checks=(
     "misspelled curvatureRadius|rigid|direction   (1 0 0);|direction (1 0 0); curvatureRaduis 0.1;|Unknown entry 'curvatureRaduis' in fibre 'rigid' of 'fibers' (did you mean 'curvatureRadius'?)"
     "unknown entry in generate|rigid|rhoInf          \$density;|rhoInf \$density; generate { number 2; sead 3; }|Unknown entry 'sead' in 'generate' (did you mean 'seed'?)"
     "fiberDeltaT with pisoFoam|rigid|rhoInf          \$density;|rhoInf \$density; fiberDeltaT 0.05;|'fiberDeltaT' in"
-    "fibre outside the mesh|rigid|centre      (0 0 0);|centre      (1 0 0);|Fibre 0 ('rigid') is placed outside the mesh"
+    "fibre outside the mesh (beyond the walls in y; x and z are periodic)|rigid|centre      (0 0 0);|centre      (0 1 0);|Fibre 0 ('rigid') is placed outside the mesh"
     "direction with a huge component|rigid|direction   (1 0 0);|direction   (1e200 0 0); length 1e300; curvatureRadius 0;|derived quantities are finite"
     "segments beyond the limit|rigid|segments        10;|segments        1000000000;|Entry 'segments' = 1000000000"
 )
