@@ -286,9 +286,9 @@ void Foam::fiberFoam::FiberCoupling::checkInsideMesh(const dictionary& dict)
             {
                 FatalIOError
                     << "; so is its periodic image "
-                    << images.image(centres[i]) << " (translations "
-                    << images.translations() << " of the cyclic pairs "
-                    << images.pairs() << ")";
+                    << images.image(centres[i]) << " (cyclic pairs: ";
+                images.writeTranslations(FatalIOError);
+                FatalIOError << ")";
             }
             FatalIOError
                 << "." << nl

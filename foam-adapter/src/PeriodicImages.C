@@ -223,11 +223,8 @@ Foam::fiberFoam::PeriodicImages::PeriodicImages(const polyMesh& mesh)
     }
 
     Info<< "    periodic (translational cyclic pairs): fibres cross them"
-        << " whole, sampled at their image in the mesh:";
-    for (label k = 0; k < n; ++k)
-    {
-        Info<< ' ' << pairs_[k] << " translation " << translations_[k];
-    }
+        << " whole, sampled at their image in the mesh: ";
+    writeTranslations(Info);
     Info<< nl;
     for (label k = 0; k < n; ++k)
     {
@@ -262,6 +259,16 @@ Foam::point Foam::fiberFoam::PeriodicImages::image(const point& p) const
         }
     }
     return q;
+}
+
+
+void Foam::fiberFoam::PeriodicImages::writeTranslations(Ostream& os) const
+{
+    forAll(translations_, k)
+    {
+        os  << (k ? ", " : "") << pairs_[k] << " translation "
+            << translations_[k];
+    }
 }
 
 

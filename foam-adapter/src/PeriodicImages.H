@@ -86,6 +86,9 @@ public:
         //- The image of p in the mesh (p itself, bit for bit, when it lies
         //  within one period of the mesh along every translation)
         point image(const point& p) const;
+
+        //- "<pair> translation <t>, ..." for messages
+        void writeTranslations(Ostream& os) const;
 };
 
 
