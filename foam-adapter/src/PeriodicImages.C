@@ -14,6 +14,15 @@ namespace
 
 using namespace Foam;
 
+// A FatalIOError naming the mesh's boundary file: OpenFOAM v1912 turns a
+// FatalError thrown while it loads a function object into a warning and runs
+// on without it (functionObjectList::read); a FatalIOError stops the solver.
+#define FatalBoundaryErrorIn(patches)                                         \
+    ::Foam::FatalIOError                                                      \
+    (                                                                         \
+        FUNCTION_NAME, __FILE__, __LINE__, (patches).objectPath()             \
+    )
+
 //- t or -t, whichever has its largest component positive: the two halves of
 //  a pair, and processors, may see the separation with either sign
 vector positive(const vector& t)
@@ -76,23 +85,23 @@ Foam::fiberFoam::PeriodicImages::PeriodicImages(const polyMesh& mesh)
         );
         if (rotational)
         {
-            FatalErrorInFunction
+            FatalBoundaryErrorIn(patches)
                 << "fiberCloud: cyclic patch " << cpp.name() << " (pair "
                 << cpp.name() << '/' << cpp.neighbPatch().name() << ") is"
                 << " rotational. Fibres cross translational cyclic patches"
                 << " only; rotational periodicity is not supported." << nl
                 << "    Use a translational cyclic pair, or a wall or an"
                 << " outlet there (a fibre reaching it then leaves the mesh)."
-                << exit(FatalError);
+                << exit(FatalIOError);
         }
         if (cpp.separated() && cpp.separation().size() > 1)
         {
-            FatalErrorInFunction
+            FatalBoundaryErrorIn(patches)
                 << "fiberCloud: cyclic patch " << cpp.name() << " (pair "
                 << cpp.name() << '/' << cpp.neighbPatch().name() << ") has a"
                 << " separation that differs from face to face: not one"
                 << " translation, so fibres cannot be mapped through it."
-                << exit(FatalError);
+                << exit(FatalIOError);
         }
 
         // The processors that hold faces of the pair (own or processorCyclic)
@@ -137,11 +146,11 @@ Foam::fiberFoam::PeriodicImages::PeriodicImages(const polyMesh& mesh)
             }
             if (mag(t ^ s) <= tol*mag(t))
             {
-                FatalErrorInFunction
+                FatalBoundaryErrorIn(patches)
                     << "fiberCloud: the cyclic pairs of patches " << pairs_[k]
                     << " and " << cpp.name() << " translate along the same"
                     << " direction by different lengths, " << s << " and "
-                    << t << ": not one period." << exit(FatalError);
+                    << t << ": not one period." << exit(FatalIOError);
             }
         }
         if (!known)
@@ -196,10 +205,10 @@ Foam::fiberFoam::PeriodicImages::PeriodicImages(const polyMesh& mesh)
     }
     if (!independent)
     {
-        FatalErrorInFunction
+        FatalBoundaryErrorIn(patches)
             << "fiberCloud: the translations of the cyclic pairs " << pairs_
             << ", " << translations_ << ", are not linearly independent:"
-            << " periodicity of this kind is not supported." << exit(FatalError);
+            << " periodicity of this kind is not supported." << exit(FatalIOError);
     }
 
     // The mesh's extent along each translation, over all processors

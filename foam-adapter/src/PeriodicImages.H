@@ -31,7 +31,9 @@ Description
     is the same on every processor (a processor that does not hold the image
     simply does not find it).
 
-    Not supported (FatalError naming the patch): rotational cyclic patches,
+    Not supported (a FatalIOError on the boundary file, naming the patch:
+    it stops the solver, where a FatalError in a function object's
+    construction would only be a warning): rotational cyclic patches,
     and translational ones whose separation differs from face to face.
     cyclicAMI and cyclicACMI patches are not mapped through (a warning at
     construction): a fibre reaching them leaves the mesh (outOfMeshPolicy).

@@ -61,7 +61,7 @@ Description
     centre less whole translations of the cyclic pairs (separation(); up to
     three independent translations; the log names them). The flow there is
     the flow at the centre, the mesh being periodic. Not supported:
-    rotational cyclic patches (a FatalError naming the patch); cyclicAMI and
+    rotational cyclic patches (a FatalIOError naming the patch); cyclicAMI and
     cyclicACMI patches are not mapped through (a warning; a fibre reaching
     one leaves the mesh).
 

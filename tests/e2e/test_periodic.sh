@@ -19,6 +19,7 @@
 #   - A fibre that crosses xMax and then reaches the top wall is removed there
 #     (outOfMeshPolicy remove); one placed beyond the wall (its image is not in the mesh
 #     either) is a FatalIOError naming it and its image.
+#   - A rotational cyclic pair is a FatalIOError naming the patch.
 . "$(dirname "$0")/common.sh"
 e2e_init periodic
 e2e_need pisoFoam blockMesh postProcess foamDictionary decomposePar reconstructPar mpirun python3 cargo pvbatch xvfb-run
@@ -73,6 +74,32 @@ set -e
 grep -q "Fibre 1 ('acrossZ') is placed outside the mesh" "$bad/log.pisoFoam" \
     && grep -q "so is its periodic image" "$bad/log.pisoFoam" \
     || { tail -n 20 "$bad/log.pisoFoam"; e2e_fail "a fibre placed beyond the wall: no FatalIOError naming it and its image"; }
+
+# A rotational cyclic pair (xMin/xMax turned half a revolution about y) is not
+# supported: a FatalIOError naming the patch, which stops the solver (icoFoam: it
+# constructs the function object before anything of the flow needs the transform)
+rot="$root/rotational"
+cp -r "$base" "$rot"
+python3 - "$rot/system/blockMeshDict" <<'PY' || e2e_fail "cannot edit the blockMeshDict"
+import sys
+path = sys.argv[1]
+text = open(path).read()
+for a, b in (("xMin", "xMax"), ("xMax", "xMin")):
+    old = f"    {a}\n    {{\n        type            cyclic;\n        neighbourPatch  {b};\n"
+    if text.count(old) != 1:
+        sys.exit(f"patch {a} found {text.count(old)} times in {path}")
+    text = text.replace(old, old + "        transform       rotational;\n"
+                        "        rotationAxis    (0 1 0);\n        rotationCentre  (0 0 0);\n")
+open(path, "w").write(text)
+PY
+(cd "$rot" && blockMesh > log.blockMesh.rotational 2>&1) || e2e_fail "rotational: blockMesh failed"
+set +e
+(cd "$rot" && icoFoam > log.icoFoam 2>&1)
+rc=$?
+set -e
+[ "$rc" -ne 0 ] && grep -q "FOAM FATAL IO ERROR" "$rot/log.icoFoam" \
+    && grep -q "cyclic patch xMin (pair xMin/xMax) is rotational" "$rot/log.icoFoam" \
+    || { tail -n 20 "$rot/log.icoFoam"; e2e_fail "rotational cyclic: exit $rc, no FatalIOError naming xMin"; }
 
 # A fibre that crosses xMax and then leaves through the top wall (it turns towards
 # the y direction: a segment centre beyond y = 5 mm after about 0.05 s) is removed
@@ -267,4 +294,4 @@ if [ "$rc" -ne 0 ] || [ "${line#PASS}" = "$line" ]; then
     e2e_fail "pvbatch exit $rc: ${line:-no verdict}"
 fi
 
-e2e_pass "crossingX crossed xMax whole (unwrapped x >= $x1 m at t = 0.2, particles one period back), acrossZ placed across zMax (z up to $z0 m); coupled vs standalone: max |x_c - x_s| / L = $errStandalone over $nStandalone times; length error <= $lengthError; restart from t = 0.05 (crossingX $half of 10 segments across): polylines $errRestart L, end-to-end $errRestartSeries L over $rowsRestart rows; 2 ranks vs serial: $errParallel L (processor1 holds ${p1start:-0} segments at t = 0, processor0 ${p0end:-0} at t = 0.2), reconstructPar $nRec segments; ParaView: ${line#PASS: }; a fibre that crossed xMax and then a wall: removed ($removal); a fibre placed beyond the wall: FatalIOError (tolerances 1e-10 L, length error 1e-12)"
+e2e_pass "crossingX crossed xMax whole (unwrapped x >= $x1 m at t = 0.2, particles one period back), acrossZ placed across zMax (z up to $z0 m); coupled vs standalone: max |x_c - x_s| / L = $errStandalone over $nStandalone times; length error <= $lengthError; restart from t = 0.05 (crossingX $half of 10 segments across): polylines $errRestart L, end-to-end $errRestartSeries L over $rowsRestart rows; 2 ranks vs serial: $errParallel L (processor1 holds ${p1start:-0} segments at t = 0, processor0 ${p0end:-0} at t = 0.2), reconstructPar $nRec segments; ParaView: ${line#PASS: }; a fibre that crossed xMax and then a wall: removed ($removal); a fibre placed beyond the wall: FatalIOError; a rotational cyclic pair: FatalIOError naming xMin (tolerances 1e-10 L, length error 1e-12)"
