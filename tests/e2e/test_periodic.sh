@@ -15,14 +15,15 @@
 #   - Decomposed on 2 ranks (method simple, split at x = 0: the crossing hands the image
 #     from processor1 to processor0; the cyclic pair xMin/xMax is split between them)
 #     equals serial to 1e-10 L; reconstructPar brings back the 20 segments.
-#   - ParaView (pvbatch) opens the cloud after the crossing: 20 points inside the mesh.
+#   - ParaView (pvbatch) opens the cloud after the crossing: 20 points inside the mesh;
+#     foamToVTK converts it.
 #   - A fibre that crosses xMax and then reaches the top wall is removed there
 #     (outOfMeshPolicy remove); one placed beyond the wall (its image is not in the mesh
 #     either) is a FatalIOError naming it and its image.
 #   - A rotational cyclic pair is a FatalIOError naming the patch.
 . "$(dirname "$0")/common.sh"
 e2e_init periodic
-e2e_need pisoFoam blockMesh postProcess foamDictionary decomposePar reconstructPar mpirun python3 cargo pvbatch xvfb-run
+e2e_need pisoFoam icoFoam blockMesh postProcess foamDictionary foamToVTK decomposePar reconstructPar mpirun python3 cargo pvbatch xvfb-run
 e2e_copy_cases
 . "$E2E_TMP/shearBox/shearBoxFunctions"
 loadFoamEnvironment
@@ -284,6 +285,12 @@ read -r errParallel nParallel _ <<< "$parallel"
 python3 -c "import sys; sys.exit(0 if $errParallel <= 1e-10 else 1)" \
     || e2e_fail "parallel vs serial: max |x_par - x_ser| / L = $errParallel (tolerance 1e-10)"
 
+# foamToVTK converts the cloud after the crossing (20 points, unwrappedCentre among the fields)
+(cd "$serial" && foamToVTK -latestTime > log.foamToVTK 2>&1) || { tail -n 20 "$serial/log.foamToVTK"; e2e_fail "foamToVTK failed"; }
+vtkCloud="$(ls "$serial"/VTK/lagrangian/fibers/*.vtp 2>/dev/null | head -n 1)"
+[ -n "$vtkCloud" ] && grep -aq "NumberOfPoints='20'" "$vtkCloud" && grep -aq "Name='unwrappedCentre'" "$vtkCloud" \
+    || e2e_fail "foamToVTK: no lagrangian cloud of 20 points with unwrappedCentre in $serial/VTK/lagrangian/fibers"
+
 # ParaView opens the cloud after the crossing
 rc=0
 e2e_pvbatch "$root/pvbatch.log" "$E2E_ROOT/tests/paraview/checkPeriodicCloud.py" --case "$serial" \
@@ -294,4 +301,4 @@ if [ "$rc" -ne 0 ] || [ "${line#PASS}" = "$line" ]; then
     e2e_fail "pvbatch exit $rc: ${line:-no verdict}"
 fi
 
-e2e_pass "crossingX crossed xMax whole (unwrapped x >= $x1 m at t = 0.2, particles one period back), acrossZ placed across zMax (z up to $z0 m); coupled vs standalone: max |x_c - x_s| / L = $errStandalone over $nStandalone times; length error <= $lengthError; restart from t = 0.05 (crossingX $half of 10 segments across): polylines $errRestart L, end-to-end $errRestartSeries L over $rowsRestart rows; 2 ranks vs serial: $errParallel L (processor1 holds ${p1start:-0} segments at t = 0, processor0 ${p0end:-0} at t = 0.2), reconstructPar $nRec segments; ParaView: ${line#PASS: }; a fibre that crossed xMax and then a wall: removed ($removal); a fibre placed beyond the wall: FatalIOError; a rotational cyclic pair: FatalIOError naming xMin (tolerances 1e-10 L, length error 1e-12)"
+e2e_pass "crossingX crossed xMax whole (unwrapped x >= $x1 m at t = 0.2, particles one period back), acrossZ placed across zMax (z up to $z0 m); coupled vs standalone: max |x_c - x_s| / L = $errStandalone over $nStandalone times; length error <= $lengthError; restart from t = 0.05 (crossingX $half of 10 segments across): polylines $errRestart L, end-to-end $errRestartSeries L over $rowsRestart rows; 2 ranks vs serial: $errParallel L (processor1 holds ${p1start:-0} segments at t = 0, processor0 ${p0end:-0} at t = 0.2), reconstructPar $nRec segments; foamToVTK converts the cloud; ParaView: ${line#PASS: }; a fibre that crossed xMax and then a wall: removed ($removal); a fibre placed beyond the wall: FatalIOError; a rotational cyclic pair: FatalIOError naming xMin (tolerances 1e-10 L, length error 1e-12)"
