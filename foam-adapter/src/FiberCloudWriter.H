@@ -13,7 +13,8 @@ Description
       convention; with more fibres than maxFiberFiles one file fibers.dat
       with a column for the fibre);
     - postProcessing/<name>/<startTime>/removedFibers.dat: fibres removed
-      because they left the mesh;
+      because they left the mesh (the segment that left and its unwrapped
+      centre);
     - <time>/lagrangian/<cloudName>/: the segments as an OpenFOAM lagrangian
       cloud (positions of a passiveParticleCloud: the segment centres, or
       with cyclic patches their periodic images in the mesh, so that the
