@@ -37,10 +37,12 @@ add_library(fiberFoam SHARED
     src/FiberDictionary.C
     src/FlowSampler.C
     src/FiberCloudWriter.C
-    src/SegmentExchange.C)
+    src/SegmentExchange.C
+    src/PeriodicImages.C)
 set_source_files_properties(
     src/fiberCloudFunctionObject.C src/FiberCoupling.C src/FiberDictionary.C
     src/FlowSampler.C src/FiberCloudWriter.C src/SegmentExchange.C
+    src/PeriodicImages.C
     PROPERTIES LANGUAGE CXX)
 
 target_include_directories(fiberFoam PRIVATE src)

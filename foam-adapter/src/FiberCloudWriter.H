@@ -13,16 +13,21 @@ Description
       convention; with more fibres than maxFiberFiles one file fibers.dat
       with a column for the fibre);
     - postProcessing/<name>/<startTime>/removedFibers.dat: fibres removed
-      because they left the mesh;
+      because they left the mesh (the segment that left and its unwrapped
+      centre);
     - <time>/lagrangian/<cloudName>/: the segments as an OpenFOAM lagrangian
-      cloud (positions of a passiveParticleCloud) with the per-segment fields
-      fiberId, segmentIndex (label), diameter, length, bendAngle, twistAngle
-      (scalar), velocity, angularVelocity (vector) and orientation (tensor:
-      the segment's frame, its columns are the segment's x, y, z axes),
+      cloud (positions of a passiveParticleCloud: the segment centres, or
+      with cyclic patches their periodic images in the mesh, so that the
+      particles lie in their cells) with the per-segment fields fiberId,
+      segmentIndex (label), diameter, length, bendAngle, twistAngle
+      (scalar), velocity, angularVelocity, unwrappedCentre (vector: the
+      segment centre as the fibre carries it, whole across cyclic patches;
+      what a restart reads) and orientation (tensor: the segment's frame,
+      its columns are the segment's x, y, z axes),
       and <time>/uniform/lagrangian/<cloudName>/fiberCloudProperties (the
       fibre time and the removed fibres) for restarts;
     - <case>/VTK/<cloudName>/<cloudName>_<i>.vtp and <cloudName>.vtp.series:
-      the fibres as polylines (written by the core).
+      the fibres as polylines (written by the core), whole (unwrapped).
 
     Also reads a cloud written this way back, for restarts.
 
@@ -51,6 +56,7 @@ namespace fiberFoam
 {
 
 class FiberCoupling;
+class PeriodicImages;
 
 //- The fibre state read back from a written cloud
 struct RestartState
@@ -168,6 +174,7 @@ public:
         (
             const std::vector<fiberfoam_segment_state>& states,
             const labelUList& cells,
+            const PeriodicImages& images,
             const double fiberTime
         );
 
@@ -175,12 +182,16 @@ public:
         bool writesVTK() const { return writeVTK_; }
 
         //- Read a cloud of this name in the current time folder; each
-        //  processor ends with the fibres it owns; false when there is none
+        //  processor ends with the fibres it owns; false when there is none.
+        //  Segment centres from unwrappedCentre; a cloud without it is read
+        //  from its positions, unless periodic (the mesh has cyclic
+        //  translations): then it is a FatalIOError
         static bool readCloud
         (
             const fvMesh& mesh,
             const word& cloudName,
             const labelUList& fiberSegments,
+            const bool periodic,
             RestartState& state
         );
 };

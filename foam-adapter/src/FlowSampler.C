@@ -36,6 +36,7 @@ Foam::fiberFoam::FlowSampler::FlowSampler
     mesh_(mesh),
     UName_(UName),
     frozen_(frozen),
+    images_(mesh),
     slotCell_(),
     slotTetFace_(),
     slotTetPt_(),
@@ -202,7 +203,7 @@ Foam::label Foam::fiberFoam::FlowSampler::walk
 
 Foam::label Foam::fiberFoam::FlowSampler::locateFrom
 (
-    const point& p,
+    const point& position,
     const label hintCell,
     const label hintTetFace,
     const label hintTetPt,
@@ -210,6 +211,11 @@ Foam::label Foam::fiberFoam::FlowSampler::locateFrom
     barycentric& w
 )
 {
+    // An unwrapped position is located at its image in the mesh (position
+    // itself without cyclic patches, or within one period of the mesh); the
+    // hints refer to the image
+    const point p = images_.image(position);
+
     if (hintCell >= 0 && hintCell < mesh_.nCells())
     {
         // Most often still in its previous tetrahedron
