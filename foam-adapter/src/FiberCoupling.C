@@ -7,6 +7,7 @@
 #include "FiberCloudWriter.H"
 #include "FlowSampler.H"
 #include "SegmentExchange.H"
+#include "PeriodicImages.H"
 #include "PstreamBuffers.H"
 #include "Time.H"
 
@@ -446,12 +447,24 @@ void Foam::fiberFoam::FiberCoupling::placeOwnFibers(const dictionary& dict)
                     continue;
                 }
                 const point p(c[3*k], c[3*k + 1], c[3*k + 2]);
+                const PeriodicImages& images = sampler_->images();
                 FatalIOErrorInFunction(dict)
                     << "Fibre " << fi << " ('" << specs[fi].name << "') is"
                     << " placed outside the mesh: its segment " << s
                     << " is at " << p << ", outside " << mesh_.bounds()
-                    << " (or in no cell)." << nl
-                    << "    Every segment must start inside the mesh; on a"
+                    << " (or in no cell)";
+                if (images.periodic())
+                {
+                    FatalIOError
+                        << "; so is its periodic image " << images.image(p)
+                        << " (cyclic pairs: ";
+                    images.writeTranslations(FatalIOError);
+                    FatalIOError << ")";
+                }
+                FatalIOError
+                    << "." << nl
+                    << "    Every segment must start inside the mesh (across"
+                    << " a cyclic patch: its image inside); on a"
                     << " two-dimensional mesh (an 'empty' direction) the"
                     << " fibre must lie within the one cell layer." << nl
                     << exit(FatalIOError);
@@ -493,7 +506,8 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
     (
         FiberCloudWriter::readCloud
         (
-            mesh_, config_.cloudName(), segments, restart
+            mesh_, config_.cloudName(), segments,
+            sampler_->images().periodic(), restart
         )
     )
     {
@@ -641,7 +655,10 @@ void Foam::fiberFoam::FiberCoupling::activeSegments()
     work_.localOf.setSize(n);
     work_.segmentOf.setSize(n);
 
-    // The core's active segments: its active fibres in index order
+    // The core's active segments: its active fibres in index order. The
+    // centres searched for are their periodic images in the mesh (with
+    // cyclic patches); the core's unwrapped centres stay in coordinates
+    const PeriodicImages& images = sampler_->images();
     label k = 0;
     const label nLocal = label(globalOf_.size());
     for (label lf = 0; lf < nLocal; ++lf)
@@ -656,7 +673,8 @@ void Foam::fiberFoam::FiberCoupling::activeSegments()
             {
                 break;
             }
-            work_.centres[k] = point(c[3*k], c[3*k + 1], c[3*k + 2]);
+            work_.centres[k] =
+                images.image(point(c[3*k], c[3*k + 1], c[3*k + 2]));
             work_.slots[k] = localSlotStart_[lf] + s;
             work_.fiberOf[k] = globalOf_[lf];
             work_.localOf[k] = lf;
@@ -687,7 +705,9 @@ void Foam::fiberFoam::FiberCoupling::removeOutOfMesh()
         }
         const label fi = work_.fiberOf[i];
         const label lf = work_.localOf[i];
-        const point& p = work_.centres[i];
+        // The segment's centre as the fibre carries it (unwrapped)
+        const std::vector<double>& c = work_.coordinates;
+        const point p(c[3*i], c[3*i + 1], c[3*i + 2]);
         if (config_.outOfMeshPolicy() == OutOfMeshPolicy::fatal)
         {
             FatalErrorInFunction
@@ -1180,7 +1200,7 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
         }
     }
 
-    writer_->writeCloud(here, hereCells, cloudTime());
+    writer_->writeCloud(here, hereCells, sampler_->images(), cloudTime());
     if (writer_->writesVTK())
     {
         writeVTK();
