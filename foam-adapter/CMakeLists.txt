@@ -36,10 +36,11 @@ add_library(fiberFoam SHARED
     src/FiberCoupling.C
     src/FiberDictionary.C
     src/FlowSampler.C
+    src/LocalCellPointInterpolation.C
     src/FiberCloudWriter.C)
 set_source_files_properties(
     src/fiberCloudFunctionObject.C src/FiberCoupling.C src/FiberDictionary.C
-    src/FlowSampler.C src/FiberCloudWriter.C
+    src/FlowSampler.C src/LocalCellPointInterpolation.C src/FiberCloudWriter.C
     PROPERTIES LANGUAGE CXX)
 
 target_include_directories(fiberFoam PRIVATE src)

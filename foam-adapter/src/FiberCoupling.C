@@ -365,7 +365,8 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
         << us*(locate + interpolate + build + combine) << " us (location "
         << us*locate << ", interpolation " << us*interpolate
         << ", flow structures " << us*build << " in " << c.builds
-        << " builds, combination over processors " << us*combine
+        << " mesh-wide and " << c.localBuilds << " local builds,"
+        << " combination over processors " << us*combine
         << "; segments found in their previous tetrahedron " << c.sameTet
         << ", by walking " << c.walked << ", by the octree " << c.searched
         << "); core step "

@@ -9,9 +9,18 @@
 #include "ops.H"
 
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 
 namespace
 {
+
+// The debugging switch FIBERFOAM_MESH_WIDE_SAMPLING (set, not "0")
+bool meshWideSamplingForced()
+{
+    const char* value = std::getenv("FIBERFOAM_MESH_WIDE_SAMPLING");
+    return value && *value && std::strcmp(value, "0") != 0;
+}
 
 double secondsSince(const std::chrono::steady_clock::time_point& t0)
 {
@@ -53,8 +62,18 @@ Foam::fiberFoam::FlowSampler::FlowSampler
     builtFromEvent_(-1),
     builtGrad_(nullptr),
     builtGradEvent_(-1),
+    local_(mesh),
+    useLocal_(false),
+    forceMeshWide_(meshWideSamplingForced()),
     costs_()
-{}
+{
+    if (forceMeshWide_)
+    {
+        Info<< "fiberCloud: FIBERFOAM_MESH_WIDE_SAMPLING is set: U and grad(U)"
+            << " are interpolated from mesh-wide point fields at every change"
+            << " of U (debugging)" << endl;
+    }
+}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -312,7 +331,7 @@ void Foam::fiberFoam::FlowSampler::update()
         registered = nullptr;
     }
 
-    bool rebuild =
+    const bool rebuild =
         !interpU_
      || builtFrom_ != &U
      || builtFromEvent_ != U.eventNo()
@@ -320,14 +339,41 @@ void Foam::fiberFoam::FlowSampler::update()
      || (registered && builtGradEvent_ != registered->eventNo())
      || mesh_.changing();
 
-    // Every processor builds or none: the point interpolation communicates
-    reduce(rebuild, orOp<bool>());
-    if (!rebuild)
+    // 0: the mesh-wide structures are current; 1: build for the points'
+    // tetrahedra alone; 2: mesh-wide. Every processor builds mesh-wide or
+    // none: the point interpolation communicates
+    const auto t0 = std::chrono::steady_clock::now();
+    label need = 0;
+    if (rebuild)
     {
+        const bool local =
+            !forceMeshWide_
+         && !mesh_.changing()
+         && (
+                registered
+             || LocalCellPointInterpolation::isGaussLinear
+                (
+                    mesh_.gradScheme(gradName)
+                )
+            )
+         && local_.prepare(U, !registered, cells_, tets_);
+        need = local ? 1 : 2;
+    }
+    reduce(need, maxOp<label>());
+    useLocal_ = (need == 1 && rebuild);
+    if (need == 0 || (need == 1 && !rebuild))
+    {
+        // Current here (the local build is for another processor)
+        return;
+    }
+    if (useLocal_)
+    {
+        local_.build(U, registered);
+        costs_.build += secondsSince(t0);
+        ++costs_.localBuilds;
         return;
     }
 
-    const auto t0 = std::chrono::steady_clock::now();
     interpGradU_.reset();
     interpU_.reset();
     gradU_.clear();
@@ -464,8 +510,16 @@ void Foam::fiberFoam::FlowSampler::sample
     {
         if (cells_[i] >= 0)
         {
-            U[i] = interpU_->interpolate(weights_[i], tets_[i]);
-            gradU[i] = interpGradU_->interpolate(weights_[i], tets_[i]);
+            if (useLocal_)
+            {
+                U[i] = local_.interpolateU(weights_[i], tets_[i]);
+                gradU[i] = local_.interpolateGradU(weights_[i], tets_[i]);
+            }
+            else
+            {
+                U[i] = interpU_->interpolate(weights_[i], tets_[i]);
+                gradU[i] = interpGradU_->interpolate(weights_[i], tets_[i]);
+            }
             found[i] = 1;
         }
         else
@@ -504,6 +558,7 @@ void Foam::fiberFoam::FlowSampler::sample
         const Costs first = costs_;
         costs_ = before;
         costs_.builds = first.builds;
+        costs_.localBuilds = first.localBuilds;
         costs_.firstCall = secondsSince(tCall);
     }
     ++costs_.calls;

@@ -26,6 +26,17 @@ Description
     event number). With frozen, U is copied at the first sample and these
     structures are built once for the whole run.
 
+    When U has changed (pisoFoam, simpleFoam: every step) and the points'
+    tetrahedra touch no boundary face, only what those tetrahedra need is
+    computed (LocalCellPointInterpolation: the point values at their
+    vertices and, unless a registered grad(<U>) is used, the gradient in
+    the cells around them, for the scheme Gauss linear only), with the
+    same results as the mesh-wide build to the last bit; otherwise (a
+    point near a wall, a cyclic or a processor boundary on any processor,
+    another gradient scheme, a changing mesh) the mesh-wide build.
+    Debugging switch: the environment variable
+    FIBERFOAM_MESH_WIDE_SAMPLING=1 forces the mesh-wide build.
+
     In parallel every processor interpolates at the points it holds; the
     values are summed over the processors with a count of the processors
     that found each point (a point on a processor boundary may be found
@@ -49,6 +60,7 @@ SourceFiles
 #include "boundBox.H"
 #include "interpolationCellPoint.H"
 #include "tetIndices.H"
+#include "LocalCellPointInterpolation.H"
 
 #include <memory>
 
@@ -70,7 +82,8 @@ public:
         double interpolate = 0;
         double build = 0;
         double combine = 0;
-        label builds = 0;
+        label builds = 0;       //!< mesh-wide builds
+        label localBuilds = 0;  //!< builds for the points' tetrahedra alone
         label calls = 0;
         label sameTet = 0;      //!< found in the previous tetrahedron
         label walked = 0;       //!< found by walking from the previous cell
@@ -112,6 +125,14 @@ private:
         label builtFromEvent_;
         const volTensorField* builtGrad_;
         label builtGradEvent_;
+
+        //- U and grad(U) for the points' tetrahedra alone, in use for the
+        //  current call when useLocal_
+        LocalCellPointInterpolation local_;
+        bool useLocal_;
+
+        //- FIBERFOAM_MESH_WIDE_SAMPLING set: never local_ (debugging)
+        const bool forceMeshWide_;
 
         Costs costs_;
 
@@ -176,7 +197,9 @@ private:
             const word& gradName
         );
 
-        //- Build (again) grad(U) and the interpolations when U has changed
+        //- Build (again) grad(U) and the interpolations when U has changed:
+        //  for the located points' tetrahedra alone when they allow it
+        //  (useLocal_), else mesh-wide
         void update();
 
 

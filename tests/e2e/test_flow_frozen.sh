@@ -35,7 +35,11 @@ PY
 done
 grep -q "^    flow frozen" "$E2E_TMP/shearBox/frozen/log.pisoFoam" || e2e_fail "the frozen run does not log 'flow frozen'"
 
-builds() { sed -n 's/.* \([0-9][0-9]*\) builds.*/\1/p' "$1" | tail -n 1; }
+# Mesh-wide and local builds (for the segments' tetrahedra alone) together
+builds() {
+    sed -n 's/.* in \([0-9][0-9]*\) mesh-wide and \([0-9][0-9]*\) local builds.*/\1 \2/p' "$1" \
+        | tail -n 1 | awk '{ print $1 + $2 }'
+}
 liveBuilds="$(builds "$E2E_TMP/shearBox/live/log.pisoFoam")"
 frozenBuilds="$(builds "$E2E_TMP/shearBox/frozen/log.pisoFoam")"
 [ "$frozenBuilds" = 1 ] || e2e_fail "frozen flow: $frozenBuilds builds of the flow structures, expected 1"
