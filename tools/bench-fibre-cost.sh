@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The time the fibre adds to pisoFoam's run in tutorials/shearBox/rigid, with
 # implicit and with explicit bending: the tutorial run without the function
-# object, with it (bending implicit, the default) and with it and
-# `bending explicit;`, interleaved (none, implicit, explicit, none, ...) so that
-# the load of the shared machine falls on all three alike. A figure-printing
-# benchmark, not a test.
+# object (none), with it (implicit: bending implicit, the default), with it and
+# `bending explicit;` (explicit), and with implicit bending and the sampling
+# forced to the mesh-wide build (meshWide: FIBERFOAM_MESH_WIDE_SAMPLING=1, the
+# sampling as it was before the local build), interleaved (none, implicit,
+# explicit, meshWide, none, ...) so that the load of the shared machine falls
+# on all alike. A figure-printing benchmark, not a test.
 #
 #   tools/bench-fibre-cost.sh [--runs R] [--end T] [--lib LIB]
 #
@@ -18,8 +20,10 @@
 # run: the whole run's CPU time (pisoFoam's last ExecutionTime), the profiler's
 # time in the function object's execute(), and the function object's own split
 # (its "cost per segment-step" line). Then the medians of each kind, the added
-# CPU time (with the function object minus without) and the ratios
-# explicit / implicit of the added CPU time and of execute().
+# CPU time (with the function object minus without), execute() per step split
+# into sampling, core step and the rest, and the ratios explicit / implicit
+# (and meshWide / implicit, explicit / meshWide) of the added CPU time and of
+# execute().
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 runs=3
@@ -71,13 +75,16 @@ run() {
     local kind="$1" i="$2"
     local c="$work/$kind.$i"
     cp -r "$base" "$c"
+    local switch=""
     case "$kind" in
         none) : > "$c/system/fiberCloud" ;;
         implicit) ;;
         explicit) sed -i 's/^\( *\)rhoInf /\1bending         explicit;\n&/' "$c/system/fiberCloud"
                   grep -q "bending *explicit;" "$c/system/fiberCloud" ;;
+        meshWide) switch=1 ;;
     esac
-    (cd "$c" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$c/log.pisoFoam"; exit 1; }
+    (cd "$c" && FIBERFOAM_MESH_WIDE_SAMPLING="$switch" pisoFoam > log.pisoFoam 2>&1) \
+        || { tail -n 20 "$c/log.pisoFoam"; exit 1; }
     python3 - "$c" "$kind" "$i" "$results" <<'EOP'
 import re, sys, pathlib
 case, kind, i, results = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4]
@@ -85,21 +92,33 @@ log = (case / "log.pisoFoam").read_text()
 cpu = float(re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", log)[-1])
 steps = len(re.findall(r"^Time = ", log, re.M))
 profiles = sorted(case.glob("*/uniform/profiling"), key=lambda p: float(p.parent.parent.name))
-execute, calls = 0.0, 0
+execute, calls, write = 0.0, 0, 0.0
 if kind != "none":
     prof = profiles[-1].read_text()
-    for m in re.finditer(r'description\s+"functionObject::fibers::execute";\s*calls\s+(\d+);'
+    for m in re.finditer(r'description\s+"functionObject::fibers::(execute|write)";\s*calls\s+(\d+);'
                          r'\s*totalTime\s+([0-9.eE+-]+);', prof):
-        calls += int(m.group(1))
-        execute += float(m.group(2))
+        if m.group(1) == "execute":
+            calls += int(m.group(2))
+            execute += float(m.group(3))
+        else:
+            write += float(m.group(3))
     if calls == 0:
         sys.exit(f"{case}: no functionObject::fibers::execute in {profiles[-1]}")
 cost = re.search(r"cost per segment-step over.*", log)
+# The function object's own split, per step: sampling and core step (us per
+# segment-step times the segments of a step)
+sampling = core = 0.0
+if cost:
+    m = re.search(r"over (\d+) segment-steps \((\d+) steps after the first\): sampling ([0-9.eE+-]+) us"
+                  r".*core step ([0-9.eE+-]+) us per segment-step", cost.group(0))
+    per_step = int(m.group(1)) / int(m.group(2))
+    sampling, core = float(m.group(3)) * per_step * 1e-3, float(m.group(4)) * per_step * 1e-3
 with open(results, "a") as out:
-    out.write(f"{kind} {cpu} {execute} {steps} {calls}\n")
+    out.write(f"{kind} {cpu} {execute} {steps} {calls} {sampling} {core} {write}\n")
 line = f"{kind:8s} run {i}: {steps} steps, CPU {cpu:7.2f} s"
 if kind != "none":
-    line += f", execute() {execute:7.3f} s in {calls} calls ({1e3 * execute / calls:.3f} ms per step)"
+    line += (f", execute() {execute:7.3f} s in {calls} calls ({1e3 * execute / calls:.3f} ms per step),"
+             f" write() {write:.3f} s")
 print(line)
 if cost:
     print("    " + cost.group(0))
@@ -108,29 +127,44 @@ EOP
 
 echo "tutorials/shearBox/rigid, pisoFoam, endTime $end s, $runs interleaved runs of each kind; $lib"
 for i in $(seq 1 "$runs"); do
-    for kind in none implicit explicit; do
+    for kind in none implicit explicit meshWide; do
         run "$kind" "$i"
     done
 done
 
 python3 - "$results" <<'EOP'
 import statistics, sys
-rows = {}
+runs = {}
 for line in open(sys.argv[1]):
-    kind, cpu, execute, steps, calls = line.split()
-    rows.setdefault(kind, []).append((float(cpu), float(execute)))
-med = {k: (statistics.median(c for c, _ in v), statistics.median(e for _, e in v)) for k, v in rows.items()}
-none = med["none"][0]
+    kind, cpu, execute, steps, calls, sampling, core, write = line.split()
+    runs.setdefault(kind, []).append({
+        "cpu": float(cpu), "execute": float(execute), "write": float(write),
+        # ms per step
+        "step": 1e3 * float(execute) / int(calls) if int(calls) else 0.0,
+        "sampling": float(sampling), "core": float(core)})
+def med(kind, key):
+    return statistics.median(r[key] for r in runs[kind])
+none = med("none", "cpu")
 print("medians:")
-for k in ("none", "implicit", "explicit"):
-    cpu, execute = med[k]
-    spread = [c for c, _ in rows[k]]
-    line = f"  {k:8s} CPU {cpu:7.2f} s (runs {min(spread):.2f} to {max(spread):.2f})"
+for k in ("none", "implicit", "explicit", "meshWide"):
+    cpus = [r["cpu"] for r in runs[k]]
+    line = f"  {k:8s} CPU {med(k, 'cpu'):7.2f} s (runs {min(cpus):.2f} to {max(cpus):.2f})"
     if k != "none":
-        line += f", added {cpu - none:6.3f} s, execute() {execute:.3f} s"
+        line += (f", added {med(k, 'cpu') - none:6.3f} s; profiler: execute() {med(k, 'execute'):.3f} s,"
+                 f" write() {med(k, 'write'):.3f} s")
     print(line)
-ai, ae = med["implicit"][0] - none, med["explicit"][0] - none
-print(f"explicit / implicit: execute() {med['explicit'][1] / med['implicit'][1]:.1f} x,"
-      f" added CPU time {ae / ai if ai > 0 else float('inf'):.1f} x"
-      f" ({ae:.3f} s / {ai:.3f} s)")
+print("execute() per step (ms) = sampling + core step + the rest (log line, cloud at write times, bookkeeping):")
+for k in ("implicit", "explicit", "meshWide"):
+    e, smp, core = med(k, "step"), med(k, "sampling"), med(k, "core")
+    print(f"  {k:8s} {e:.4f} = {smp:.4f} + {core:.4f} + {e - smp - core:.4f}")
+def ratios(a, b, what):
+    added_a, added_b = med(a, "cpu") - none, med(b, "cpu") - none
+    both = lambda k: med(k, "execute") + med(k, "write")
+    cpu = f"{added_a / added_b:.1f} x" if added_b > 0 else "undefined (no added time measured)"
+    print(f"{a} / {b} ({what}): execute() {med(a, 'execute') / med(b, 'execute'):.1f} x,"
+          f" execute() + write() {both(a) / both(b):.1f} x,"
+          f" added CPU time {cpu} ({added_a:.3f} s / {added_b:.3f} s)")
+ratios("explicit", "implicit", "the goal: at least 50 x")
+ratios("meshWide", "implicit", "mesh-wide against local sampling, implicit bending")
+ratios("explicit", "meshWide", "the ratio with the mesh-wide sampling")
 EOP

@@ -33,7 +33,9 @@ Description
     the cells around them, for the scheme Gauss linear only), with the
     same results as the mesh-wide build to the last bit; otherwise (a
     point near a wall, a cyclic or a processor boundary on any processor,
-    another gradient scheme, a changing mesh) the mesh-wide build.
+    another gradient scheme, a changing mesh, or points so many that the
+    cells around them are more than a quarter of the mesh) the mesh-wide
+    build.
     Debugging switch: the environment variable
     FIBERFOAM_MESH_WIDE_SAMPLING=1 forces the mesh-wide build.
 

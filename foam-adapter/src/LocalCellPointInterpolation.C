@@ -196,6 +196,11 @@ bool Foam::fiberFoam::LocalCellPointInterpolation::prepare
                 cellIndex_[celli] = cells_.size();
                 cells_.append(celli);
             }
+            if (4*cells_.size() > mesh_.nCells())
+            {
+                // A good part of the mesh: the mesh-wide build costs less
+                return false;
+            }
         }
         // The tetrahedron's own cell is one of its points' cells
         if (cellIndex_[tets[samplei].cell()] < 0)

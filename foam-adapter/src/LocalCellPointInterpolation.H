@@ -33,7 +33,11 @@ Description
       (cyclic, processor) is not done here.
 
     prepare() says whether every tetrahedron can be done (without touching
-    a field value), build() computes the values, interpolateU() and
+    a field value) and whether it is worth it: when the cells needed are
+    more than a quarter of the mesh's, the mesh-wide build costs less (the
+    work here per cell and per point is a few times the mesh-wide pass's,
+    which shares each face between two cells and has its point weights
+    computed once). build() computes the values, interpolateU() and
     interpolateGradU() interpolate at a sample. The work lists are sized
     once and reused; the per-point and per-cell markers are mesh-sized and
     reset after each call by walking the lists.
@@ -109,9 +113,10 @@ public:
         static bool isGaussLinear(ITstream& scheme);
 
         //- Can the tetrahedra of the located samples (cells[i] >= 0) be
-        //  done here: no tetrahedron point on a boundary face and, with
-        //  ownGradient, no cell around them with a face on a coupled patch
-        //  of U. Collects the points and cells; reads no field value.
+        //  done here: no tetrahedron point on a boundary face, with
+        //  ownGradient no cell around them with a face on a coupled patch
+        //  of U, and at most a quarter of the mesh's cells around them.
+        //  Collects the points and cells; reads no field value.
         bool prepare
         (
             const volVectorField& U,
