@@ -20,10 +20,16 @@
 #    too leaves through a cyclic side; 100 steps of 0.01 s. Run three ways:
 #    Gauss linear (computed locally), grad(U) cached by the solver (the
 #    registered gradient, its values used locally), and leastSquares (not
-#    reproduced locally: every step mesh-wide, checked by the build counts).
+#    reproduced locally: every step mesh-wide, checked by the build counts);
+# 3. case 2 decomposed into 2 subdomains split in z (method simple, n (1 1 2):
+#    at z = -1.48 mm in the graded box), the middle fibre at z = 1.3 mm,
+#    mpirun -np 2, Gauss linear and the cached grad(U): the processors agree
+#    on local or mesh-wide every step, a processor holding no segment's
+#    tetrahedron joins the local build of the other, and tetrahedra near
+#    the processor boundary (the fibre at the top wall, z = -1 mm) fall back.
 . "$(dirname "$0")/common.sh"
 e2e_init coupled_sampling_local
-e2e_need pisoFoam blockMesh postProcess foamDictionary python3
+e2e_need pisoFoam blockMesh postProcess foamDictionary decomposePar mpirun python3
 e2e_copy_cases
 . "$E2E_TMP/shearBox/shearBoxFunctions"
 loadFoamEnvironment
@@ -184,6 +190,41 @@ for variant in gauss cached; do
     [ "$files" = 4 ] || e2e_fail "graded, $variant: $files time series, expected 4 (4 fibres)"
     eval "${variant}Err=$err; ${variant}Rows=$rows"
 done
+# 3. The graded case on 2 processors
+for variant in gauss cached; do
+    for mode in local meshWide; do
+        dir="$E2E_TMP/shearBox/parallel-$variant-$mode"
+        cp -r "$E2E_TMP/shearBox/graded-$variant-$mode" "$dir"
+        rm -rf "$dir/postProcessing" "$dir/0/lagrangian" "$dir/0/uniform" "$dir"/0.* "$dir"/1 "$dir/VTK" "$dir/log.pisoFoam"
+        # The middle fibre moved to z = 1.3 mm, two cell layers from the
+        # processor boundary (at z = -1.48 mm, cells 0.5 to 1.6 mm thick)
+        sed -i 's/^\( *centre  *\)(0 0 0);/\1(0 0 0.0013);/' "$dir/system/fiberCloud"
+        grep -q "(0 0 0.0013);" "$dir/system/fiberCloud" || e2e_fail "cannot move the middle fibre"
+        sed -i 's/^\( *n  *\)(2 1 1);/\1(1 1 2);/' "$dir/system/decomposeParDict"
+        grep -q "(1 1 2);" "$dir/system/decomposeParDict" || e2e_fail "cannot set the decomposition"
+        (cd "$dir" && decomposePar > log.decomposePar 2>&1) \
+            || { tail -n 20 "$dir/log.decomposePar"; e2e_fail "$dir: decomposePar failed"; }
+        switch=""
+        [ "$mode" = meshWide ] && switch=1
+        (cd "$dir" && FIBERFOAM_MESH_WIDE_SAMPLING="$switch" \
+            mpirun --allow-run-as-root --oversubscribe -np 2 -x FIBERFOAM_MESH_WIDE_SAMPLING \
+            pisoFoam -parallel > log.pisoFoam 2>&1) \
+            || { tail -n 20 "$dir/log.pisoFoam"; e2e_fail "$dir: mpirun -np 2 pisoFoam -parallel failed"; }
+        [ -n "$(builds "$dir/log.pisoFoam")" ] || e2e_fail "$dir: no build counts in the cost line"
+    done
+    read -r pmw plo <<< "$(builds "$E2E_TMP/shearBox/parallel-$variant-local/log.pisoFoam")"
+    [ "$plo" -gt 0 ] && [ $((pmw + plo)) = 100 ] \
+        || e2e_fail "parallel, $variant: $pmw mesh-wide and $plo local builds (expected local ones, 100 in all)"
+    read -r qmw qlo <<< "$(builds "$E2E_TMP/shearBox/parallel-$variant-meshWide/log.pisoFoam")"
+    [ "$qmw" = 100 ] && [ "$qlo" = 0 ] \
+        || e2e_fail "parallel, $variant, mesh-wide: $qmw mesh-wide and $qlo local builds (expected 100 and 0)"
+    result="$(same "$E2E_TMP/shearBox/parallel-$variant-local" "$E2E_TMP/shearBox/parallel-$variant-meshWide" 2>&1)" \
+        || e2e_fail "parallel, $variant: local against mesh-wide: $result"
+    read -r err rows files <<< "$result"
+    [ "$files" = 4 ] || e2e_fail "parallel, $variant: $files time series, expected 4"
+    eval "parallel_${variant}Err=$err; parallel_${variant}Local=$plo; parallel_${variant}MeshWide=$pmw"
+done
+
 # The swirl must reach the fibres: the graded runs' U differs from the shear
 if python3 "$E2E_TMP/shearBox/tools/shearField.py" check "$E2E_TMP/shearBox/graded-gauss-local" --tolerance 1e-3 > /dev/null 2>&1; then
     e2e_fail "graded: the flow is the plain shear (the swirl was not written)"
@@ -192,4 +233,6 @@ fi
 e2e_pass "local against mesh-wide sampling, largest difference in every column of the series (lengths / L):" \
     "tutorial $tutorialErr over $tutorialRows rows (800 local builds against 800 mesh-wide)," \
     "graded swirl Gauss linear $gaussErr over $gaussRows rows ($glo local and $gmw mesh-wide builds)," \
-    "cached grad(U) $cachedErr over $cachedRows rows ($clo local, $cmw mesh-wide); leastSquares all mesh-wide ($lmw); tolerance 1e-12"
+    "cached grad(U) $cachedErr over $cachedRows rows ($clo local, $cmw mesh-wide); leastSquares all mesh-wide ($lmw);" \
+    "on 2 processors Gauss linear $parallel_gaussErr ($parallel_gaussLocal local, $parallel_gaussMeshWide mesh-wide)," \
+    "cached $parallel_cachedErr ($parallel_cachedLocal local, $parallel_cachedMeshWide mesh-wide); tolerance 1e-12"
