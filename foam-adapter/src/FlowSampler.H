@@ -36,9 +36,24 @@ Description
     event number). With frozen, U is copied at the first sample and these
     structures are built once for the whole run.
 
+    When U has changed (pisoFoam, simpleFoam: every step) and the points'
+    tetrahedra touch no boundary face, only what those tetrahedra need is
+    computed (LocalCellPointInterpolation: the point values at their
+    vertices and, unless a registered grad(<U>) is used, the gradient in
+    the cells around them, for the scheme Gauss linear only), with the
+    same results as the mesh-wide build to the last bit; otherwise (a
+    point near a wall, a cyclic or a processor boundary, another gradient
+    scheme, a changing mesh, points so many that the cells around them
+    are more than a quarter of the mesh, or a decomposed run) the
+    mesh-wide build.
+    Debugging switch: the environment variable
+    FIBERFOAM_MESH_WIDE_SAMPLING=1 forces the mesh-wide build.
+
     sample() works on this processor's cells only. In parallel, points that
     lie on another processor are sent there (SegmentExchange) and answered
-    with answer(), from the location that processor gave them last time.
+    with answer(), from the location that processor gave them last time
+    and with the mesh-wide structures (so a decomposed run always builds
+    them: the points a processor will answer are not known when it builds).
 
     The time spent (location, interpolation, building the flow structures,
     combination over processors) is summed for the cost report.
@@ -58,6 +73,7 @@ SourceFiles
 #include "interpolationCellPoint.H"
 #include "tetIndices.H"
 #include "PeriodicImages.H"
+#include "LocalCellPointInterpolation.H"
 
 #include <memory>
 
@@ -80,7 +96,8 @@ public:
         double build = 0;
         double combine = 0;     //!< exchange with other processors
         double answer = 0;      //!< other processors' points answered here
-        label builds = 0;
+        label builds = 0;       //!< mesh-wide builds
+        label localBuilds = 0;  //!< builds for the points' tetrahedra alone
         label calls = 0;
         label sameTet = 0;      //!< found in the previous tetrahedron
         label walked = 0;       //!< found by walking from the previous cell
@@ -127,6 +144,14 @@ private:
         label builtFromEvent_;
         const volTensorField* builtGrad_;
         label builtGradEvent_;
+
+        //- U and grad(U) for the points' tetrahedra alone, in use for the
+        //  current call when useLocal_
+        LocalCellPointInterpolation local_;
+        bool useLocal_;
+
+        //- FIBERFOAM_MESH_WIDE_SAMPLING set: never local_ (debugging)
+        const bool forceMeshWide_;
 
         Costs costs_;
 
@@ -196,7 +221,9 @@ private:
             const word& gradName
         );
 
-        //- Build (again) grad(U) and the interpolations when U has changed
+        //- Build (again) grad(U) and the interpolations when U has changed:
+        //  for the located points' tetrahedra alone when they allow it
+        //  (useLocal_), else mesh-wide
         void update();
 
 
