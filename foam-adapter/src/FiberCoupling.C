@@ -966,7 +966,7 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
         << "; segments found in their previous tetrahedron " << sameTet
         << ", by walking " << walked << ", by the octree " << searched
         << "); core step "
-        << (stepped > 0 ? 1e6*step*scalar(Pstream::nProcs())/scalar(stepped) : 0)
+        << (stepped > 0 ? 1e6*step/scalar(stepped) : 0)
         << " us per segment-step; output (time series and cloud) "
         << (stepped > 0 ? 1e6*output/scalar(stepped) : 0)
         << " us per segment-step";
