@@ -31,25 +31,7 @@ foamDictionary -entry startTime -set 10 "$restart/system/controlDict" > /dev/nul
 (cd "$restart" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$restart/log.pisoFoam"; e2e_fail "the restart failed"; }
 grep -q "restored 1 of 1 fibres" "$restart/log.pisoFoam" || e2e_fail "the restart did not restore the fibre from the binary cloud"
 
-result="$(python3 - "$full" "$restart" <<'PY'
-import sys, pathlib
-def series(case):
-    rows = {}
-    for f in sorted(pathlib.Path(case, "postProcessing", "fibers").glob("*/fiber0.dat")):
-        for l in f.read_text().splitlines():
-            if l.strip() and not l.startswith("#"):
-                r = [float(x) for x in l.split()]
-                rows[round(r[0], 6)] = r
-    return rows
-a, b = series(sys.argv[1]), series(sys.argv[2])
-common = sorted(t for t in b if t in a and t > 10)
-if len(common) < 190:
-    sys.exit(f"only {len(common)} common times after t = 10")
-L = 1.4e-3
-worst = max(max(abs(x - y) for x, y in zip(a[t][2:5], b[t][2:5])) for t in common)
-print(f"{worst / L:.3e} {len(common)}")
-PY
-)" || e2e_fail "comparing the series: $result"
+result="$(python3 "$E2E_ROOT/tests/e2e/compare_restart.py" "$full" "$restart" 10 190 2>&1)" || e2e_fail "comparing the series: $result"
 read -r err rows <<< "$result"
 python3 -c "import sys; sys.exit(0 if $err <= 1e-10 else 1)" \
     || e2e_fail "restart from the binary cloud vs uninterrupted: max difference / L = $err (tolerance 1e-10)"

@@ -89,25 +89,7 @@ for kind in decomposed reconstructed; do
     fi
     grep -q "restored 1 of 1 fibres" "$dir/log.pisoFoam" \
         || e2e_fail "$kind restart: the fibre was not restored from the cloud at t = 20"
-    result="$(python3 - "$par" "$dir" <<'PY'
-import sys, pathlib
-def series(case):
-    rows = {}
-    for f in sorted(pathlib.Path(case, "postProcessing", "fibers").glob("*/fiber0.dat")):
-        for l in f.read_text().splitlines():
-            if l.strip() and not l.startswith("#"):
-                r = [float(x) for x in l.split()]
-                rows[round(r[0], 6)] = r
-    return rows
-a, b = series(sys.argv[1]), series(sys.argv[2])
-common = sorted(t for t in b if t in a and t > 20)
-if len(common) < 390:
-    sys.exit(f"only {len(common)} common times after t = 20")
-L = 1.4e-3
-worst = max(max(abs(x - y) for x, y in zip(a[t][2:5], b[t][2:5])) for t in common)
-print(f"{worst / L:.3e} {len(common)}")
-PY
-)" || e2e_fail "$kind restart: comparing the series: $result"
+    result="$(python3 "$E2E_ROOT/tests/e2e/compare_restart.py" "$par" "$dir" 20 390 2>&1)" || e2e_fail "$kind restart: comparing the series: $result"
     read -r rerr rrows <<< "$result"
     python3 -c "import sys; sys.exit(0 if $rerr <= 1e-10 else 1)" \
         || e2e_fail "$kind restart at t = 20 vs the uninterrupted decomposed run: max difference / L = $rerr (tolerance 1e-10)"
