@@ -618,8 +618,12 @@ void Foam::fiberFoam::FlowSampler::answer
             gradU[i] = Zero;
         }
     }
-    costs_.answer += secondsSince(t0);
-    costs_.answered += points.size();
+    // After the first step, like the other costs
+    if (costs_.calls > 1)
+    {
+        costs_.answer += secondsSince(t0);
+        costs_.answered += points.size();
+    }
 }
 
 

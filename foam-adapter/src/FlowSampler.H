@@ -296,7 +296,15 @@ public:
         );
 
         //- Seconds of exchange with other processors, for the cost report
-        void addExchangeTime(const double seconds) { costs_.combine += seconds; }
+        //  (after the first step, like the other costs: the first builds
+        //  the search structures and searches every point)
+        void addExchangeTime(const double seconds)
+        {
+            if (costs_.calls > 1)
+            {
+                costs_.combine += seconds;
+            }
+        }
 
         const Costs& costs() const { return costs_; }
 
