@@ -29,20 +29,8 @@ from paraview import servermanager
 from paraview.simple import OpenFOAMReader, UpdatePipeline, XMLPolyDataReader
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-
-
-def blocks(dataset, path=""):
-    """(name, leaf dataset) of a multiblock tree."""
-    if dataset is None:
-        return
-    if dataset.IsA("vtkMultiBlockDataSet"):
-        for i in range(dataset.GetNumberOfBlocks()):
-            name = ""
-            if dataset.HasMetaData(i):
-                name = dataset.GetMetaData(i).Get(dataset.NAME()) or ""
-            yield from blocks(dataset.GetBlock(i), f"{path}/{name}")
-    else:
-        yield path, dataset
+sys.path.insert(0, HERE)
+from foamBlocks import blocks  # noqa: E402
 
 
 def main():

@@ -18,18 +18,8 @@ import sys
 from paraview import servermanager
 from paraview.simple import OpenFOAMReader, UpdatePipeline
 
-
-def blocks(dataset, path=""):
-    if dataset is None:
-        return
-    if dataset.IsA("vtkMultiBlockDataSet"):
-        for i in range(dataset.GetNumberOfBlocks()):
-            name = ""
-            if dataset.HasMetaData(i):
-                name = dataset.GetMetaData(i).Get(dataset.NAME()) or ""
-            yield from blocks(dataset.GetBlock(i), f"{path}/{name}")
-    else:
-        yield path, dataset
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from foamBlocks import blocks  # noqa: E402
 
 
 def main():

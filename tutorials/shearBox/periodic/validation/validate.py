@@ -34,35 +34,19 @@ import argparse
 import math
 import os
 import re
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
 import fiberSeries  # noqa: E402
 import lagrangianCloud  # noqa: E402
+from foamCase import fail, foam_value  # noqa: E402
 
 INSIDE_TOLERANCE = 1e-9         # m, see above
 PERIOD_TOLERANCE = 1e-9         # of a period
 LEFT_OVER_TOLERANCE = 1e-10     # m
 SPACING_TOLERANCE = 1e-6        # of a segment length
 LENGTH_ERROR_TOLERANCE = 1e-10
-
-
-def fail(message):
-    print(f"validate.py: ERROR: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-def foam_value(case, path, entry):
-    try:
-        out = subprocess.run(["foamDictionary", "-entry", entry, "-value", path],
-                             cwd=case, capture_output=True, text=True, check=True)
-    except FileNotFoundError:
-        fail("foamDictionary not found (source tools/foam-env.sh)")
-    except subprocess.CalledProcessError as e:
-        fail(f"foamDictionary -entry {entry} {path}: {e.stderr.strip()[-400:]}")
-    return out.stdout.strip()
 
 
 def times_with_cloud(case):

@@ -60,25 +60,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
 import fiberSeries  # noqa: E402
 import rigidChain  # noqa: E402
+from foamCase import fail, foam_value  # noqa: E402
 
 TRAJECTORY_TOLERANCE = 1e-6     # of the fibre length, see above
 PERIOD_TOLERANCE = 1e-4         # |T / T_chain - 1|, see above
-
-
-def fail(message):
-    print(f"validate.py: ERROR: {message}", file=sys.stderr)
-    sys.exit(2)
-
-
-def foam_value(case, path, entry):
-    try:
-        out = subprocess.run(["foamDictionary", "-entry", entry, "-value", path],
-                             cwd=case, capture_output=True, text=True, check=True)
-    except FileNotFoundError:
-        fail("foamDictionary not found (source tools/foam-env.sh)")
-    except subprocess.CalledProcessError as e:
-        fail(f"foamDictionary -entry {entry} {path}: {e.stderr.strip()[-400:]}")
-    return out.stdout.strip()
 
 
 def foam_scalar(case, path, entry):
