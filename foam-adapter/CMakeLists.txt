@@ -39,11 +39,12 @@ add_library(fiberFoam SHARED
     src/LocalCellPointInterpolation.C
     src/FiberCloudWriter.C
     src/SegmentExchange.C
+    src/SegmentStateTransfer.C
     src/PeriodicImages.C)
 set_source_files_properties(
     src/fiberCloudFunctionObject.C src/FiberCoupling.C src/FiberDictionary.C
     src/FlowSampler.C src/LocalCellPointInterpolation.C src/FiberCloudWriter.C
-    src/SegmentExchange.C src/PeriodicImages.C
+    src/SegmentExchange.C src/SegmentStateTransfer.C src/PeriodicImages.C
     PROPERTIES LANGUAGE CXX)
 
 target_include_directories(fiberFoam PRIVATE src)

@@ -4,12 +4,11 @@
 \*---------------------------------------------------------------------------*/
 
 #include "FiberCloudWriter.H"
-#include "FiberCoupling.H"
+#include "SegmentStateTransfer.H"
 #include "PeriodicImages.H"
 #include "IOField.H"
 #include "IOdictionary.H"
 #include "passiveParticleCloud.H"
-#include "PstreamBuffers.H"
 
 #include <algorithm>
 
@@ -503,77 +502,38 @@ bool Foam::fiberFoam::FiberCloudWriter::readCloud
         state.written[fi] = owner[fi] != labelMax;
     }
 
-    // Each segment to its fibre's owner: fibre, segment, position, frame,
-    // velocity, angular velocity (20 values)
-    const label nValues = 20;
+    // Each segment to its fibre's owner
     List<DynamicList<scalar>> outgoing(nProcs);
     forAll(fiberId, i)
     {
-        DynamicList<scalar>& out = outgoing[owner[fiberId[i]]];
-        out.append(fiberId[i]);
-        out.append(segmentIndex[i]);
+        fiberfoam_segment_state s = fiberfoam_segment_state();
+        s.fiber = size_t(fiberId[i]);
+        s.segment = size_t(segmentIndex[i]);
         for (direction c = 0; c < 3; ++c)
         {
-            out.append(pos[i][c]);
+            s.position[c] = pos[i][c];
+            s.velocity[c] = velocity[i][c];
+            s.angular_velocity[c] = angularVelocity[i][c];
         }
+        // The frame as the orientation tensor's components, row-major
         for (direction c = 0; c < 9; ++c)
         {
-            out.append(orientation[i][c]);
+            s.frame[c] = orientation[i][c];
         }
-        for (direction c = 0; c < 3; ++c)
-        {
-            out.append(velocity[i][c]);
-        }
-        for (direction c = 0; c < 3; ++c)
-        {
-            out.append(angularVelocity[i][c]);
-        }
+        packState(s, outgoing[owner[fiberId[i]]]);
     }
-    List<scalarList> incoming(nProcs);
-    if (Pstream::parRun())
-    {
-        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
-        for (label q = 0; q < nProcs; ++q)
-        {
-            if (q != me && outgoing[q].size())
-            {
-                UOPstream os(q, bufs);
-                os << scalarList(outgoing[q]);
-            }
-        }
-        labelList recvSizes;
-        bufs.finishedSends(recvSizes);
-        for (label q = 0; q < nProcs; ++q)
-        {
-            if (q != me && recvSizes[q] > 0)
-            {
-                UIPstream is(q, bufs);
-                is >> incoming[q];
-            }
-        }
-    }
-    incoming[me] = scalarList(outgoing[me]);
 
     state.fibers.clear();
-    for (const scalarList& values : incoming)
+    for (const scalarList& values : sendToProcessors(outgoing))
     {
-        for (label k = 0; k + nValues <= values.size(); k += nValues)
+        for
+        (
+            label k = 0;
+            k + segmentStateValues <= values.size();
+            k += segmentStateValues
+        )
         {
-            const scalar* v = &values[k];
-            fiberfoam_segment_state s = fiberfoam_segment_state();
-            s.fiber = size_t(label(v[0]));
-            s.segment = size_t(label(v[1]));
-            for (int c = 0; c < 3; ++c)
-            {
-                s.position[c] = v[2 + c];
-                s.velocity[c] = v[14 + c];
-                s.angular_velocity[c] = v[17 + c];
-            }
-            // The frame as the orientation tensor's components, row-major
-            for (int c = 0; c < 9; ++c)
-            {
-                s.frame[c] = v[5 + c];
-            }
+            const fiberfoam_segment_state s = unpackState(&values[k]);
             state.fibers[label(s.fiber)].push_back(s);
         }
     }

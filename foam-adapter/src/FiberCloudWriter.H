@@ -55,7 +55,6 @@ namespace Foam
 namespace fiberFoam
 {
 
-class FiberCoupling;
 class PeriodicImages;
 
 //- The fibre state read back from a written cloud

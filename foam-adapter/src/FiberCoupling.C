@@ -8,7 +8,7 @@
 #include "FlowSampler.H"
 #include "SegmentExchange.H"
 #include "PeriodicImages.H"
-#include "PstreamBuffers.H"
+#include "SegmentStateTransfer.H"
 #include "Time.H"
 
 #include <algorithm>
@@ -96,62 +96,6 @@ public:
         sum_ += secondsSince(start_);
     }
 };
-
-//- A segment's state as numbers, for sending: fibre, segment, position,
-//  frame, velocity, angular velocity, diameter, length, bend and twist
-//  angles
-const label stateValues = 24;
-
-void packState(const fiberfoam_segment_state& s, DynamicList<scalar>& out)
-{
-    out.append(scalar(s.fiber));
-    out.append(scalar(s.segment));
-    for (int c = 0; c < 3; ++c)
-    {
-        out.append(s.position[c]);
-    }
-    for (int c = 0; c < 9; ++c)
-    {
-        out.append(s.frame[c]);
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-        out.append(s.velocity[c]);
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-        out.append(s.angular_velocity[c]);
-    }
-    out.append(s.diameter);
-    out.append(s.length);
-    out.append(s.bend_angle);
-    out.append(s.twist_angle);
-}
-
-fiberfoam_segment_state unpackState(const scalar* v)
-{
-    fiberfoam_segment_state s = fiberfoam_segment_state();
-    s.fiber = size_t(label(v[0]));
-    s.segment = size_t(label(v[1]));
-    for (int c = 0; c < 3; ++c)
-    {
-        s.position[c] = v[2 + c];
-    }
-    for (int c = 0; c < 9; ++c)
-    {
-        s.frame[c] = v[5 + c];
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-        s.velocity[c] = v[14 + c];
-        s.angular_velocity[c] = v[17 + c];
-    }
-    s.diameter = v[20];
-    s.length = v[21];
-    s.bend_angle = v[22];
-    s.twist_angle = v[23];
-    return s;
-}
 
 //- Every processor's list on the master (empty elsewhere), in processor
 //  order
@@ -802,7 +746,7 @@ void Foam::fiberFoam::FiberCoupling::handOver(labelList& sampleStart)
         return;
     }
 
-    PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
+    List<DynamicList<scalar>> outgoing(nProcs);
     if (nLeaving > 0)
     {
         // The core's states, in its active order: fibre by fibre by index
@@ -827,7 +771,7 @@ void Foam::fiberFoam::FiberCoupling::handOver(labelList& sampleStart)
             }
             // Per fibre: its index, then per segment its state and its
             // samples of this step (U, grad(U))
-            DynamicList<scalar> out;
+            DynamicList<scalar>& out = outgoing[q];
             for (const label lf : leaving[q])
             {
                 out.append(globalOf_[lf]);
@@ -848,8 +792,6 @@ void Foam::fiberFoam::FiberCoupling::handOver(labelList& sampleStart)
                     }
                 }
             }
-            UOPstream os(q, bufs);
-            os << scalarList(out);
         }
         for (label q = 0; q < nProcs; ++q)
         {
@@ -861,21 +803,16 @@ void Foam::fiberFoam::FiberCoupling::handOver(labelList& sampleStart)
             }
         }
     }
-    labelList recvSizes;
-    bufs.finishedSends(recvSizes);
+    const List<scalarList> incoming = sendToProcessors(outgoing);
 
-    const label perSegment = stateValues + 12;
-    for (label q = 0; q < nProcs; ++q)
+    const label perSegment = segmentStateValues + 12;
+    forAll(incoming, q)
     {
-        if (q == me || recvSizes[q] == 0)
+        if (q == me)
         {
             continue;
         }
-        scalarList in;
-        {
-            UIPstream is(q, bufs);
-            is >> in;
-        }
+        const scalarList& in = incoming[q];
         label k = 0;
         while (k < in.size())
         {
@@ -893,7 +830,7 @@ void Foam::fiberFoam::FiberCoupling::handOver(labelList& sampleStart)
             {
                 segs[s] = unpackState(&in[k]);
                 segs[s].fiber = size_t(local);
-                const scalar* v = &in[k + stateValues];
+                const scalar* v = &in[k + segmentStateValues];
                 work_.U[first + s] = vector(v[0], v[1], v[2]);
                 work_.gradU[first + s] = tensor
                 (
@@ -1171,32 +1108,15 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
     }
     if (Pstream::parRun())
     {
-        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
-        forAll(elsewhere, q)
+        const List<scalarList> incoming = sendToProcessors(elsewhere);
+        const label perSegment = segmentStateValues + 1;
+        forAll(incoming, q)
         {
-            if (q != me && elsewhere[q].size())
-            {
-                UOPstream os(q, bufs);
-                os << scalarList(elsewhere[q]);
-            }
-        }
-        labelList recvSizes;
-        bufs.finishedSends(recvSizes);
-        forAll(recvSizes, q)
-        {
-            if (q == me || recvSizes[q] == 0)
-            {
-                continue;
-            }
-            scalarList in;
-            {
-                UIPstream is(q, bufs);
-                is >> in;
-            }
-            for (label k = 0; k + stateValues + 1 <= in.size(); k += stateValues + 1)
+            const scalarList& in = incoming[q];
+            for (label k = 0; q != me && k + perSegment <= in.size(); k += perSegment)
             {
                 here.push_back(unpackState(&in[k]));
-                hereCells.append(label(in[k + stateValues]));
+                hereCells.append(label(in[k + segmentStateValues]));
             }
         }
     }
@@ -1271,16 +1191,16 @@ void Foam::fiberFoam::FiberCoupling::writeVTK()
     }
     std::vector<bool> seen(specs.size(), false);
     std::vector<fiberfoam_segment_state> segs;
-    for (label i = 0; i < all.size(); i += stateValues)
+    for (label i = 0; i < all.size(); i += segmentStateValues)
     {
         const label fi = label(all[i]);
         const label n = label(specs[fi].params.segments);
         segs.clear();
-        for (label s = 0; s < n; ++s, i += stateValues)
+        for (label s = 0; s < n; ++s, i += segmentStateValues)
         {
             segs.push_back(unpackState(&all[i]));
         }
-        i -= stateValues;
+        i -= segmentStateValues;
         checkStatus
         (
             fiberfoam_cloud_restore_fiber
