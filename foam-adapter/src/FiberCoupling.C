@@ -1426,18 +1426,6 @@ void Foam::fiberFoam::FiberCoupling::end()
 
 // * * * * * * * * * * * * * * * * Core access * * * * * * * * * * * * * * * //
 
-size_t Foam::fiberFoam::FiberCoupling::fiberCount() const
-{
-    size_t n = 0;
-    check
-    (
-        fiberfoam_cloud_fiber_count(cloud_.get(), &n),
-        "fiberfoam_cloud_fiber_count"
-    );
-    return n;
-}
-
-
 size_t Foam::fiberFoam::FiberCoupling::segmentCount() const
 {
     size_t n = 0;
@@ -1447,18 +1435,6 @@ size_t Foam::fiberFoam::FiberCoupling::segmentCount() const
         "fiberfoam_cloud_segment_count"
     );
     return n;
-}
-
-
-bool Foam::fiberFoam::FiberCoupling::fiberActive(size_t fiber) const
-{
-    int32_t active = 0;
-    check
-    (
-        fiberfoam_cloud_fiber_active(cloud_.get(), fiber, &active),
-        "fiberfoam_cloud_fiber_active"
-    );
-    return active != 0;
 }
 
 

@@ -239,9 +239,7 @@ public:
 
     // Core access (each status checked; local fibre indices)
 
-        size_t fiberCount() const;
         size_t segmentCount() const;
-        bool fiberActive(size_t fiber) const;
         double cloudTime() const;
         void segmentStates(std::vector<fiberfoam_segment_state>& states) const;
         fiberfoam_fiber_diagnostics diagnostics(size_t fiber) const;
