@@ -976,6 +976,19 @@ void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
         Info<< "    bending explicit (the paper's scheme): its limit binds"
             << " for stiff fibres" << nl;
     }
+    if
+    (
+        config_.cloudParams().time_integration
+     == FIBERFOAM_TIME_INTEGRATION_EXTRAPOLATED
+    )
+    {
+        Info<< "    time integration extrapolated (Richardson, second order):"
+            << " three solves per sub-step" << nl;
+    }
+    else
+    {
+        Info<< "    time integration Euler: one solve per sub-step" << nl;
+    }
     if (stiffest != labelMax && std::isfinite(binding))
     {
         Info<< "    stability limit of the fibre time step " << binding

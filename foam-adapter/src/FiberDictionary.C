@@ -256,8 +256,8 @@ const wordList fiberCloudEntries
     "hydrodynamics", "bending",
     "inertia", "inertialDrag", "dragCoefficient", "autoReynolds", "twisting",
     "gravity", "g",
-    "automaticSubstepping", "substepSafety", "maxSubsteps", "regularisation",
-    "threads",
+    "automaticSubstepping", "substepSafety", "maxSubsteps", "timeIntegration",
+    "regularisation", "threads",
     "fiberDeltaT", "outOfMeshPolicy", "writeVTK", "maxFiberFiles",
     "flow", "seriesInterval",
     "fiberProperties", "fibers", "generate"
@@ -626,6 +626,26 @@ void Foam::fiberFoam::FiberDictionary::readSubstepping(const dictionary& dict)
             std::numeric_limits<int32_t>::max()
         )
     );
+    // Each sub-step one Euler step (first order, the default) or its
+    // Richardson extrapolation (second order, three solves)
+    if (dict.found("timeIntegration", keyType::LITERAL))
+    {
+        const word w = dict.get<word>("timeIntegration");
+        if (w == "Euler")
+        {
+            cloudParams_.time_integration = FIBERFOAM_TIME_INTEGRATION_EULER;
+        }
+        else if (w == "extrapolated")
+        {
+            cloudParams_.time_integration =
+                FIBERFOAM_TIME_INTEGRATION_EXTRAPOLATED;
+            logChoice(dict, "timeIntegration", w);
+        }
+        else
+        {
+            badEntry(dict, "timeIntegration", w, "Euler or extrapolated");
+        }
+    }
     cloudParams_.regularisation = getScalarOr
     (
         dict, "regularisation", cloudParams_.regularisation, 0, true

@@ -144,6 +144,7 @@ Usage
         automaticSubstepping | Sub-steps from the stability limits | no | yes
         substepSafety | Fraction of the stability limit, (0, 1] | no | 0.5
         maxSubsteps   | Largest number of sub-steps per step | no  | 10000000
+        timeIntegration | Each sub-step: Euler (first order) or extrapolated (Richardson: second order, three solves) | no | Euler
         regularisation | Regularisation of the joint solve   | no  | 1e-12
         threads       | Threads of the core (0: all cores)   | no  | 1
         outOfMeshPolicy | remove (warning, record) or fatal  | no  | remove

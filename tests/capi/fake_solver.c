@@ -146,6 +146,7 @@ static void test_parameters(void) {
   CHECK(cp.max_substeps == 10000000u && cp.regularisation == 1e-12 && cp.threads == 1u);
   CHECK(cp.hydrodynamics == FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY);
   CHECK(cp.bending == FIBERFOAM_BENDING_IMPLICIT);
+  CHECK(cp.time_integration == FIBERFOAM_TIME_INTEGRATION_EULER);
   STATUS(fiberfoam_fiber_params_default(&fp), FIBERFOAM_OK);
   CHECK(fp.has_initial_shape == 0 && fp.initial_curvature_radius == 0.0);
   CHECK(fp.density == 1380.0 && fp.youngs_modulus == 2e9 && fp.has_shear_modulus == 0);
@@ -169,6 +170,10 @@ static void test_parameters(void) {
   STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_INVALID_PARAMETER);
   MESSAGE(NULL, "hydrodynamics");
   cp.hydrodynamics = FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY;
+  cp.time_integration = 2;
+  STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_INVALID_PARAMETER);
+  MESSAGE(NULL, "time_integration");
+  cp.time_integration = FIBERFOAM_TIME_INTEGRATION_EULER;
   cp.viscosity = -1.0;
   STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_INVALID_PARAMETER);
   MESSAGE(NULL, "viscosity");

@@ -13,6 +13,7 @@ checks=(
     "negative diameter|rigid|diameter        7.8e-6;|diameter        -7.8e-6;|Entry 'diameter' = -7.8e-06"
     "unknown inertialDrag word|rigid|rhoInf          \$density;|rhoInf \$density; inertialDrag sometimes;|Entry 'inertialDrag' = sometimes"
     "unknown bending word|rigid|rhoInf          \$density;|rhoInf \$density; bending semi;|Entry 'bending' = semi"
+    "unknown timeIntegration word|rigid|rhoInf          \$density;|rhoInf \$density; timeIntegration RK4;|Entry 'timeIntegration' = RK4"
     "unknown hydrodynamics word|rigid|hydrodynamics   segments;|hydrodynamics   slender;|Entry 'hydrodynamics' = slender"
     "negative initial curvature|rigid|direction   (1 0 0);|direction   (1 0 0); initialCurvatureRadius -1;|initialCurvatureRadius"
     "unknown flow word|rigid|rhoInf          \$density;|rhoInf \$density; flow thawed;|Entry 'flow' = thawed"

@@ -33,4 +33,27 @@ perturbed="$(grep -E '^(PASS|FAIL): coupled vs standalone' "$E2E_TMP/perturbed.l
 if [ "$rc" -eq 0 ] || [ "${perturbed#FAIL}" = "$perturbed" ]; then
     e2e_fail "the comparison did not detect a 0.1 % shear-rate difference: $perturbed"
 fi
-e2e_pass "pisoFoam run; ${line#PASS: }; a 0.1 % faster standalone shear is detected (${perturbed#FAIL: coupled vs standalone end-to-end vector: })"
+
+# The extrapolated time integration, selected in the dictionary, reaches the core: the
+# function object says so and its fibre equals the standalone runner's with the same scene
+# setting (validate.py carries timeIntegration over).
+ext="$E2E_TMP/shearBox/rigidExtrapolated"
+cp -r "$E2E_TMP/shearBox/rigid" "$ext"
+(cd "$ext" && ./Allclean > /dev/null)
+sed -i 's/^\( *rhoInf .*\)$/\1\n    timeIntegration extrapolated;/' "$ext/system/fiberCloud"
+grep -q "timeIntegration extrapolated;" "$ext/system/fiberCloud" \
+    || e2e_fail "cannot set timeIntegration in $ext/system/fiberCloud"
+if ! "$ext/Allrun" -test > "$E2E_TMP/AllrunExtrapolated.log" 2>&1; then
+    tail -n 30 "$E2E_TMP/AllrunExtrapolated.log"
+    e2e_fail "rigid/Allrun -test with timeIntegration extrapolated failed"
+fi
+grep -q "time integration extrapolated" "$ext/log.pisoFoam" \
+    || e2e_fail "log.pisoFoam does not report the extrapolated time integration"
+grep -q 'time_integration = "extrapolated"' "$ext/validation/output/scene.toml" \
+    || e2e_fail "the standalone scene of validate.py does not carry timeIntegration"
+ext_line="$(grep -E '^(PASS|FAIL): coupled vs standalone' "$ext/log.validate" || true)"
+case "$ext_line" in
+    PASS:*) ;;
+    *) e2e_fail "extrapolated: ${ext_line#FAIL: }" ;;
+esac
+e2e_pass "pisoFoam run; ${line#PASS: }; a 0.1 % faster standalone shear is detected (${perturbed#FAIL: coupled vs standalone end-to-end vector: }); timeIntegration extrapolated: ${ext_line#PASS: }"

@@ -48,6 +48,14 @@
 // `fiberfoam_cloud_params.bending`: the paper's explicit bending torque, with its limit.
 #define FIBERFOAM_BENDING_EXPLICIT 1
 
+// `fiberfoam_cloud_params.time_integration`: one linearly implicit Euler step per sub-step
+// (first order). The default.
+#define FIBERFOAM_TIME_INTEGRATION_EULER 0
+
+// `fiberfoam_cloud_params.time_integration`: Richardson extrapolation of the Euler step (second
+// order, three solves per sub-step).
+#define FIBERFOAM_TIME_INTEGRATION_EXTRAPOLATED 1
+
 // `fiberfoam_fiber_params.constraint`: a free fibre.
 #define FIBERFOAM_CONSTRAINT_FREE 0
 
@@ -132,6 +140,8 @@ typedef struct fiberfoam_cloud_params {
   int32_t hydrodynamics;
   // One of FIBERFOAM_BENDING_* (default FIBERFOAM_BENDING_IMPLICIT).
   int32_t bending;
+  // One of FIBERFOAM_TIME_INTEGRATION_* (default FIBERFOAM_TIME_INTEGRATION_EULER).
+  int32_t time_integration;
 } fiberfoam_cloud_params;
 
 // One fibre. Fill it with `fiberfoam_fiber_params_default`, then set at least `segments`,

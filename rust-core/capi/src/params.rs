@@ -2,7 +2,7 @@
 
 use fiberfoam_core::{
     Bending, CloudParams, Constraint, EquilibriumShape, FiberSpec, Hydrodynamics, InertialDrag,
-    Vec3,
+    TimeIntegration, Vec3,
 };
 
 use crate::status::{fiberfoam_status, guard, Failure, Sink};
@@ -26,6 +26,12 @@ pub const FIBERFOAM_HYDRODYNAMICS_SEGMENTS: i32 = 1;
 pub const FIBERFOAM_BENDING_IMPLICIT: i32 = 0;
 /// `fiberfoam_cloud_params.bending`: the paper's explicit bending torque, with its limit.
 pub const FIBERFOAM_BENDING_EXPLICIT: i32 = 1;
+/// `fiberfoam_cloud_params.time_integration`: one linearly implicit Euler step per sub-step
+/// (first order). The default.
+pub const FIBERFOAM_TIME_INTEGRATION_EULER: i32 = 0;
+/// `fiberfoam_cloud_params.time_integration`: Richardson extrapolation of the Euler step (second
+/// order, three solves per sub-step).
+pub const FIBERFOAM_TIME_INTEGRATION_EXTRAPOLATED: i32 = 1;
 
 /// `fiberfoam_fiber_params.constraint`: a free fibre.
 pub const FIBERFOAM_CONSTRAINT_FREE: i32 = 0;
@@ -75,6 +81,8 @@ pub struct fiberfoam_cloud_params {
     pub hydrodynamics: i32,
     /// One of FIBERFOAM_BENDING_* (default FIBERFOAM_BENDING_IMPLICIT).
     pub bending: i32,
+    /// One of FIBERFOAM_TIME_INTEGRATION_* (default FIBERFOAM_TIME_INTEGRATION_EULER).
+    pub time_integration: i32,
 }
 
 /// One fibre. Fill it with `fiberfoam_fiber_params_default`, then set at least `segments`,
@@ -150,6 +158,10 @@ impl Default for fiberfoam_cloud_params {
             bending: match p.physics.bending {
                 Bending::Implicit => FIBERFOAM_BENDING_IMPLICIT,
                 Bending::Explicit => FIBERFOAM_BENDING_EXPLICIT,
+            },
+            time_integration: match p.substepping.time_integration {
+                TimeIntegration::Euler => FIBERFOAM_TIME_INTEGRATION_EULER,
+                TimeIntegration::Extrapolated => FIBERFOAM_TIME_INTEGRATION_EXTRAPOLATED,
             },
         }
     }
@@ -257,6 +269,17 @@ impl fiberfoam_cloud_params {
             self.automatic_substepping,
         )?;
         p.substepping.safety = self.substep_safety;
+        p.substepping.time_integration = match self.time_integration {
+            FIBERFOAM_TIME_INTEGRATION_EULER => TimeIntegration::Euler,
+            FIBERFOAM_TIME_INTEGRATION_EXTRAPOLATED => TimeIntegration::Extrapolated,
+            v => {
+                return Err(Failure::invalid(
+                    "cloud_params.time_integration",
+                    v,
+                    "FIBERFOAM_TIME_INTEGRATION_EULER (0) or _EXTRAPOLATED (1)",
+                ))
+            }
+        };
         p.substepping.max_substeps = self.max_substeps;
         p.regularisation = self.regularisation;
         p.threads = self.threads as usize;

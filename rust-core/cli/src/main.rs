@@ -371,6 +371,19 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
             "  sub-steps per step of dt = {:?} s: {per_step} (safety {})",
             t.dt, sub.safety
         );
+        // An extrapolated sub-step is three Euler solves (one of h, two of h/2).
+        match sub.time_integration {
+            fiberfoam_core::TimeIntegration::Euler => {
+                let _ = writeln!(s, "  time integration Euler: one solve per sub-step");
+            }
+            fiberfoam_core::TimeIntegration::Extrapolated => {
+                let _ = writeln!(
+                    s,
+                    "  time integration extrapolated (Richardson, second order): three solves \
+                     per sub-step"
+                );
+            }
+        }
         total += per_step * steps as f64 * spec.segments as f64;
     }
     if too_many {

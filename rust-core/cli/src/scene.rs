@@ -3,7 +3,7 @@
 use crate::document::{self, Entry, Lines, Table, Value};
 use fiberfoam_core::{
     AnalyticFlow, Bending, Cloud, CloudParams, Constraint, EquilibriumShape, Error, FiberSpec,
-    Hydrodynamics, InertialDrag, Mat3, Vec3,
+    Hydrodynamics, InertialDrag, Mat3, TimeIntegration, Vec3,
 };
 use std::fmt;
 
@@ -125,6 +125,7 @@ const SUBSTEPPING_KEYS: &[&str] = &[
     "safety",
     "max_substeps",
     "max_strain_per_substep",
+    "time_integration",
 ];
 
 const SOLVER_KEYS: &[&str] = &["regularisation", "threads"];
@@ -538,6 +539,17 @@ impl Scene {
         if let Some(v) = sub.f64("max_strain_per_substep", "a finite number > 0")? {
             params.substepping.max_strain_per_substep = v;
         }
+        let integration_allowed = "one of \"euler\", \"extrapolated\"";
+        if let Some(s) = sub.string("time_integration", integration_allowed)? {
+            params.substepping.time_integration = match s {
+                "euler" => TimeIntegration::Euler,
+                "extrapolated" => TimeIntegration::Extrapolated,
+                _ => {
+                    let e = sub.entry("time_integration").expect("present");
+                    return Err(sub.wrong(e, integration_allowed));
+                }
+            };
+        }
         let max_allowed = "an integer in 1..=4294967295";
         if let Some(v) = sub.int("max_substeps", max_allowed)? {
             params.substepping.max_substeps = u32::try_from(v)
@@ -946,6 +958,7 @@ gravity = [0, -9.81, 0]
 automatic = false
 safety = 0.25
 max_substeps = 1000
+time_integration = \"extrapolated\"
 [solver]
 regularisation = 1e-10
 threads = 2
@@ -983,6 +996,10 @@ clamped = 1
         assert!(!p.substepping.automatic);
         assert_eq!(p.substepping.safety, 0.25);
         assert_eq!(p.substepping.max_substeps, 1000);
+        assert_eq!(
+            p.substepping.time_integration,
+            TimeIntegration::Extrapolated
+        );
         assert_eq!(p.regularisation, 1e-10);
         assert_eq!(p.threads, 2);
         let (u0, l) = s.flow.as_linear();
@@ -1137,6 +1154,15 @@ clamped = 1
                 format!("[substepping]\nsafety = 2\n{MINIMAL}"),
                 Some(2),
                 &["substepping.safety", "(0, 1]"],
+            ),
+            (
+                format!("[substepping]\ntime_integration = \"rk4\"\n{MINIMAL}"),
+                Some(2),
+                &[
+                    "substepping.time_integration",
+                    "rk4",
+                    "\"euler\", \"extrapolated\"",
+                ],
             ),
             (
                 format!("[solver]\nregularisation = 0.1\n{MINIMAL}"),

@@ -9,7 +9,7 @@ use crate::tridiagonal::BlockTridiagonal;
 use crate::tridiagonal6::BlockTridiagonal6;
 use crate::{
     Bending, CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec,
-    FlowField, Hydrodynamics, Mat3, SegmentState, TimeStepLimits, Vec3,
+    FlowField, Hydrodynamics, Mat3, SegmentState, TimeIntegration, TimeStepLimits, Vec3,
 };
 use std::f64::consts::PI;
 
@@ -65,6 +65,9 @@ pub(crate) struct Workspace {
     /// Velocities of the sub-step being computed, stored only once it is accepted.
     pub new_velocity: Vec<Vec3>,
     pub new_angular_velocity: Vec<Vec3>,
+    /// The extrapolated sub-step: the state at its start and after its single sub-step of h.
+    pub step_start: Vec<SegmentState>,
+    pub single_step: Vec<SegmentState>,
 }
 
 /// What a fibre's step needs from the cloud.
@@ -100,6 +103,8 @@ impl Workspace {
             bending_system: BlockTridiagonal6::with_rows(n + 1),
             new_velocity: vec![Vec3::zeros(); n],
             new_angular_velocity: vec![Vec3::zeros(); n],
+            step_start: Vec::with_capacity(n),
+            single_step: Vec::with_capacity(n),
         }
     }
 
@@ -740,7 +745,13 @@ impl Fiber {
         let mut remaining = ((dt / h).round() as u64).max(1);
         while remaining > 0 {
             let this = if remaining == 1 { dt - t } else { h };
-            match self.substep(ctx, this, time + t, work)? {
+            let outcome = match params.substepping.time_integration {
+                TimeIntegration::Euler => self.substep(ctx, this, time + t, work)?,
+                TimeIntegration::Extrapolated => {
+                    self.extrapolated_substep(ctx, this, time + t, work)?
+                }
+            };
+            match outcome {
                 None => {
                     t += this;
                     count += 1;

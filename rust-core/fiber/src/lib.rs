@@ -20,6 +20,7 @@ mod drag_slender_body;
 mod drag_viscous;
 mod elasticity;
 mod error;
+mod extrapolated_step;
 mod fiber;
 mod fiber_spec;
 mod flow;
@@ -48,7 +49,9 @@ pub use fiber::MAX_COORDINATE;
 pub use fiber_spec::{EquilibriumShape, FiberSpec, MAX_SEGMENTS};
 pub use flow::{AnalyticFlow, FlowField, FlowSample, SampledFlow, SegmentRef};
 pub use frame::unit_vector;
-pub use params::{Bending, CloudParams, Fluid, Hydrodynamics, InertialDrag, Physics, Substepping};
+pub use params::{
+    Bending, CloudParams, Fluid, Hydrodynamics, InertialDrag, Physics, Substepping, TimeIntegration,
+};
 pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;
 

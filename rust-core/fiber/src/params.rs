@@ -62,6 +62,23 @@ pub enum Bending {
     Explicit,
 }
 
+/// How a sub-step is integrated in time.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TimeIntegration {
+    /// One linearly implicit Euler step per sub-step (`implicit_step.rs`): first order in the
+    /// sub-step, one block-tridiagonal solve. The default: at the flow-strain step it already
+    /// resolves a rigid or gently bent fibre's orbit (period error 1.5e-5 for the paper's rigid
+    /// fibre), and it is the cheapest per sub-step.
+    Euler,
+    /// Richardson extrapolation of that step (`extrapolated_step.rs`): a sub-step of h and two
+    /// of h/2 from the same state, combined as `2 y(h/2, h/2) - y(h)`. Second order, A- and
+    /// L-stable (the amplification `2/(1 - z/2)^2 - 1/(1 - z)` is below 1 in the left half
+    /// plane and vanishes for stiff modes), three solves per sub-step. For shapes that are
+    /// sensitive to the step (a buckling fibre), where first order needs sub-steps far below
+    /// the flow-strain step.
+    Extrapolated,
+}
+
 /// Which physics terms are on. A term that is off is not computed at all.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Physics {
@@ -138,6 +155,8 @@ pub struct Substepping {
     /// happen on the time scale 1/|L| (the scheme's orientation update is first order in
     /// |L| h). At 0.1 a sub-step turns a segment by at most about 0.05 rad.
     pub max_strain_per_substep: f64,
+    /// The time integration of each sub-step. Default [`TimeIntegration::Euler`].
+    pub time_integration: TimeIntegration,
 }
 
 impl Default for Substepping {
@@ -147,6 +166,7 @@ impl Default for Substepping {
             safety: 0.5,
             max_substeps: 10_000_000,
             max_strain_per_substep: 0.1,
+            time_integration: TimeIntegration::Euler,
         }
     }
 }

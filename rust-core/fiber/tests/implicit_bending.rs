@@ -110,54 +110,6 @@ fn stability_sweep_at_up_to_1000_times_the_explicit_limit() {
     }
 }
 
-/// The first free-free bending mode of a straight chain of `n` segments (length l, diameter d)
-/// in a fluid at rest without inertia, from the chain's own equations: generalised coordinates
-/// q = (Y, phi_0 .. phi_{n-1}) (transverse position of the start, segment angles), centre
-/// positions `y_i = Y + l sum_{m<i} phi_m + (l/2) phi_i`, resistance
-/// `R = sum_i zeta_t grad(y_i) grad(y_i)^T + zeta_r e_i e_i^T`, stiffness from the energy
-/// `k_b/2 sum_j (phi_{j+1} - phi_j)^2`; `R q' = -K q`. Returns the decay rate and the joint
-/// angles `phi_{j+1} - phi_j` of the mode.
-fn first_bending_mode(n: usize, l: f64, d: f64, eta: f64, young: f64) -> (f64, Vec<f64>) {
-    let c = SpheroidCoefficients::for_cylinder(l / d);
-    let zeta_t = 3.0 * std::f64::consts::PI * eta * l * c.ya;
-    let zeta_r = std::f64::consts::PI * eta * l.powi(3) * c.yc;
-    let k_b = young * std::f64::consts::PI * d.powi(4) / 64.0 / l;
-    let dim = n + 1;
-    let mut r = nalgebra::DMatrix::<f64>::zeros(dim, dim);
-    let mut k = nalgebra::DMatrix::<f64>::zeros(dim, dim);
-    for i in 0..n {
-        let mut g = nalgebra::DVector::<f64>::zeros(dim);
-        g[0] = 1.0;
-        for m in 0..i {
-            g[1 + m] = l;
-        }
-        g[1 + i] = 0.5 * l;
-        r += &g * g.transpose() * zeta_t;
-        r[(1 + i, 1 + i)] += zeta_r;
-    }
-    for j in 0..n - 1 {
-        let (a, b) = (1 + j, 2 + j);
-        k[(a, a)] += k_b;
-        k[(b, b)] += k_b;
-        k[(a, b)] -= k_b;
-        k[(b, a)] -= k_b;
-    }
-    // R^-1/2 K R^-1/2 by Cholesky: symmetric, the same eigenvalues as R^-1 K.
-    let chol = r.cholesky().unwrap();
-    let l_inv = chol.l().try_inverse().unwrap();
-    let sym = &l_inv * &k * l_inv.transpose();
-    let eig = sym.symmetric_eigen();
-    let scale = eig.eigenvalues.amax();
-    // The two rigid-body modes have zero rate; the first bending mode is the next.
-    let mut order: Vec<usize> = (0..dim).collect();
-    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
-    assert!(eig.eigenvalues[order[1]].abs() < 1e-9 * scale);
-    let idx = order[2];
-    let q = l_inv.transpose() * eig.eigenvectors.column(idx);
-    let joints = (0..n - 1).map(|j| q[2 + j] - q[1 + j]).collect();
-    (eig.eigenvalues[idx], joints)
-}
-
 #[test]
 fn first_free_free_mode_decays_at_the_exact_rate_at_10_times_the_explicit_limit() {
     let (n, l, d, eta, young) = (40usize, 1e-4, 1e-5, 1.0, 1e9);
@@ -173,35 +125,8 @@ fn first_free_free_mode_decays_at_the_exact_rate_at_10_times_the_explicit_limit(
     spec.direction = Vec3::x();
     spec.bend_plane_normal = Some(Vec3::z());
     let mut cloud = single(p, &spec);
-    // Bend the chain in the x-y plane along the mode, the largest joint angle 1e-4 rad.
-    let peak = mode.iter().fold(0.0f64, |m, a| m.max(a.abs()));
-    let amplitude = 1e-4 / peak;
-    let mut states = cloud.segments(0).unwrap().to_vec();
-    let mut angle = 0.0;
-    for i in 0..n {
-        if i > 0 {
-            angle += amplitude * mode[i - 1];
-        }
-        let turn = nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), angle).into_inner();
-        states[i].frame = turn * states[i].frame;
-    }
-    for i in 1..n {
-        let prev = states[i - 1];
-        states[i].position = prev.position + prev.axis() * (0.5 * l) + states[i].axis() * (0.5 * l);
-    }
-    cloud.restore_fiber(0, &states).unwrap();
-    // The mode's amplitude: the joint angles projected on the mode.
-    let projection = |c: &Cloud| {
-        let s = c.segments(0).unwrap();
-        let norm2: f64 = mode.iter().map(|m| m * m).sum();
-        (0..n - 1)
-            .map(|j| {
-                let (a, b) = (s[j].axis(), s[j + 1].axis());
-                a.cross(&b).z.atan2(a.dot(&b)) * mode[j]
-            })
-            .sum::<f64>()
-            / norm2
-    };
+    bend_along_mode(&mut cloud, &mode, 1e-4);
+    let projection = |c: &Cloud| mode_amplitude(c, &mode);
     let explicit_limit = cloud.time_step_limits(0).unwrap().explicit_bending;
     let flow = AnalyticFlow::Uniform {
         velocity: Vec3::zeros(),

@@ -129,6 +129,8 @@ def case_setup(case):
                                 {"slenderBody": "slender_body", "segments": "segments"})
     s["bending"] = choice("bending", "implicit",
                           {"implicit": "implicit", "explicit": "explicit"})
+    s["time_integration"] = choice("timeIntegration", "Euler",
+                                   {"Euler": "euler", "extrapolated": "extrapolated"})
     keys = foam_keywords(case, cd, props)
     if "curvatureRadius" in keys:
         s["curvature_radius"] = foam_scalar(case, cd, f"{props}.curvatureRadius")
@@ -150,6 +152,9 @@ density = {s['rho']!r}
 [physics]
 hydrodynamics = "{s['hydrodynamics']}"
 bending = "{s['bending']}"
+
+[substepping]
+time_integration = "{s['time_integration']}"
 
 [flow]
 type = "shear"
