@@ -6,7 +6,7 @@ use crate::svg::{Plot, Series, Style};
 use crate::util::*;
 use fiberfoam_core::{
     cox_equivalent_aspect_ratio, AnalyticFlow, Bending, CloudParams, Constraint, EquilibriumShape,
-    Error, FiberSpec, Hydrodynamics, Vec3,
+    Error, FiberSpec, Hydrodynamics, TimeIntegration, Vec3,
 };
 use std::f64::consts::{PI, TAU};
 
@@ -48,11 +48,15 @@ pub struct Data {
     /// (a) N segments with implicit bending, from the flow-strain step down, against the
     /// explicit scheme's Richardson period of the same N.
     pub n_segments_implicit: Vec<(usize, Vec<Point>)>,
+    /// (a) the same with the extrapolated time integration.
+    pub n_segments_extrapolated: Vec<(usize, Vec<Point>)>,
     /// (b) time-step sweeps at fixed N, against the finest step of the same N.
     pub shape_dt: Vec<(usize, Vec<Point>)>,
     /// (b) the same with implicit bending, from the flow-strain step down, against the same
     /// reference (the explicit scheme's finest step).
     pub shape_dt_implicit: Vec<(usize, Vec<Point>)>,
+    /// (b) the same with the extrapolated time integration.
+    pub shape_dt_extrapolated: Vec<(usize, Vec<Point>)>,
     /// (b) segment sweep at the automatic step, against the largest N.
     pub shape_n: Vec<Point>,
     pub shape_reference_n: usize,
@@ -266,6 +270,7 @@ pub fn shape_dt_sweep_implicit(
     n: usize,
     levels: usize,
     explicit_levels: usize,
+    integration: TimeIntegration,
 ) -> Result<Vec<Point>, Error> {
     let h0 = auto_step(paper_planar(), n)?;
     let reference = springy_run(
@@ -277,11 +282,9 @@ pub fn shape_dt_sweep_implicit(
     (0..levels)
         .map(|k| {
             let h = flow_step(SPRINGY_SHEAR) / 2f64.powi(k as i32);
-            let (line, mut p, _) = springy_run(
-                planar_params(Hydrodynamics::Segments, Bending::Implicit),
-                n,
-                h,
-            )?;
+            let mut params = planar_params(Hydrodynamics::Segments, Bending::Implicit);
+            params.substepping.time_integration = integration;
+            let (line, mut p, _) = springy_run(params, n, h)?;
             p.error = rms_over_length(&line, &reference);
             Ok(p)
         })
@@ -294,6 +297,7 @@ pub fn n_segment_sweep_implicit(
     n: usize,
     levels: usize,
     reference: f64,
+    integration: TimeIntegration,
 ) -> Result<Vec<Point>, Error> {
     let expected = jeffery_period(
         cox_equivalent_aspect_ratio(RIGID_LENGTH / DIAMETER),
@@ -302,10 +306,9 @@ pub fn n_segment_sweep_implicit(
     (0..levels)
         .map(|k| {
             let dt = flow_step(RIGID_SHEAR) / 2f64.powi(k as i32);
-            let mut cloud = single(
-                planar_params(Hydrodynamics::Segments, Bending::Implicit),
-                &rigid_spec(n),
-            )?;
+            let mut params = planar_params(Hydrodynamics::Segments, Bending::Implicit);
+            params.substepping.time_integration = integration;
+            let mut cloud = single(params, &rigid_spec(n))?;
             let r = run_period(&mut cloud, RIGID_SHEAR, dt, 3.0 * expected)?;
             let t = r.period.unwrap_or(f64::NAN);
             Ok(Point {
@@ -477,12 +480,23 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         n_segments.push(n_segment_sweep(n, levels)?);
     }
     let mut n_segments_implicit = Vec::new();
+    let mut n_segments_extrapolated = Vec::new();
     for s in &n_segments {
         say(&format!("{} segments, implicit bending", s.segments));
         let levels = if quick { 3 } else { 6 };
         n_segments_implicit.push((
             s.segments,
-            n_segment_sweep_implicit(s.segments, levels, s.richardson)?,
+            n_segment_sweep_implicit(s.segments, levels, s.richardson, TimeIntegration::Euler)?,
+        ));
+        let levels = if quick { 2 } else { 4 };
+        n_segments_extrapolated.push((
+            s.segments,
+            n_segment_sweep_implicit(
+                s.segments,
+                levels,
+                s.richardson,
+                TimeIntegration::Extrapolated,
+            )?,
         ));
     }
     say("springy fibre shape");
@@ -499,10 +513,24 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         shape_dt.push((n, pts));
     }
     let mut shape_dt_implicit = Vec::new();
+    let mut shape_dt_extrapolated = Vec::new();
     for &(n, levels) in dt_plan {
         say(&format!("springy fibre shape, N = {n}, implicit bending"));
         let implicit_levels = if quick { 4 } else { 8 };
-        shape_dt_implicit.push((n, shape_dt_sweep_implicit(n, implicit_levels, levels)?));
+        shape_dt_implicit.push((
+            n,
+            shape_dt_sweep_implicit(n, implicit_levels, levels, TimeIntegration::Euler)?,
+        ));
+        let extrapolated_levels = if quick { 3 } else { 5 };
+        shape_dt_extrapolated.push((
+            n,
+            shape_dt_sweep_implicit(
+                n,
+                extrapolated_levels,
+                levels,
+                TimeIntegration::Extrapolated,
+            )?,
+        ));
     }
     let ns: &[usize] = if quick {
         &[5, 10, 20]
@@ -520,8 +548,10 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         one_segment_jeffery,
         n_segments,
         n_segments_implicit,
+        n_segments_extrapolated,
         shape_dt,
         shape_dt_implicit,
+        shape_dt_extrapolated,
         shape_n,
         shape_reference_n: *ns.last().expect("non-empty"),
         shape_max_bend,
@@ -621,6 +651,90 @@ fn xy(points: &[Point]) -> Vec<(f64, f64)> {
 }
 
 /// The markdown and the plots. `coupled` is the content of `docs/data/coupled-runtime.csv`.
+/// The CPU time of the cheapest run of a sweep whose error is at most `target`.
+pub fn cpu_to_reach(points: &[Point], target: f64) -> Option<f64> {
+    points
+        .iter()
+        .filter(|p| p.error <= target)
+        .map(|p| p.cpu)
+        .min_by(f64::total_cmp)
+}
+
+/// Shape error the springy comparison asks for, relative to L.
+pub const SHAPE_TARGET: f64 = 1e-3;
+/// Period errors the rigid comparison asks for, relative: 1e-4 (ten times below what the
+/// tutorial's check allows between the schemes) and 1e-6.
+pub const PERIOD_TARGETS: [f64; 2] = [1e-4, 1e-6];
+
+/// The CPU time each scheme needs for a given accuracy, and their ratios: the springy shape to
+/// `SHAPE_TARGET` L and the rigid period to each of `PERIOD_TARGETS`.
+fn cost_to_reach(d: &Data) -> String {
+    let mut md = format!(
+        "CPU time to reach a given accuracy (the cheapest run of each sweep within it; the \
+         explicit scheme cannot run above its automatic step, so its cheapest run may be far \
+         more accurate than asked). Shape error {} L for the springy fibre, period errors {} \
+         and {} for the rigid fibre (against the references above):\n\n",
+        e3(SHAPE_TARGET),
+        e3(PERIOD_TARGETS[0]),
+        e3(PERIOD_TARGETS[1])
+    );
+    let show = |c: Option<f64>| c.map_or(String::from("not reached"), |c| format!("{} s", g3(c)));
+    let ratio = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) if b > 0.0 => format!("{:.1} x", a / b),
+        _ => String::from("-"),
+    };
+    let mut body = Vec::new();
+    let find = |v: &[(usize, Vec<Point>)], n: usize| {
+        v.iter()
+            .find(|(m, _)| *m == n)
+            .map(|(_, p)| p.clone())
+            .unwrap_or_default()
+    };
+    for (n, explicit) in &d.shape_dt {
+        let e = cpu_to_reach(explicit, SHAPE_TARGET);
+        let i = cpu_to_reach(&find(&d.shape_dt_implicit, *n), SHAPE_TARGET);
+        let x = cpu_to_reach(&find(&d.shape_dt_extrapolated, *n), SHAPE_TARGET);
+        body.push(vec![
+            format!("springy shape, N = {n}"),
+            show(e),
+            show(i),
+            show(x),
+            ratio(e, i),
+            ratio(e, x),
+        ]);
+    }
+    for (target, s) in PERIOD_TARGETS
+        .iter()
+        .flat_map(|t| d.n_segments.iter().map(move |s| (*t, s)))
+    {
+        let n = s.segments;
+        let e = cpu_to_reach(&s.points, target);
+        let i = cpu_to_reach(&find(&d.n_segments_implicit, n), target);
+        let x = cpu_to_reach(&find(&d.n_segments_extrapolated, n), target);
+        body.push(vec![
+            format!("rigid period to {}, N = {n}", e3(target)),
+            show(e),
+            show(i),
+            show(x),
+            ratio(e, i),
+            ratio(e, x),
+        ]);
+    }
+    md.push_str(&table(
+        &[
+            "case",
+            "explicit",
+            "implicit, Euler",
+            "implicit, extrapolated",
+            "explicit / Euler",
+            "explicit / extrapolated",
+        ],
+        &body,
+    ));
+    md.push('\n');
+    md
+}
+
 pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, String)> {
     let mut md = info.header("Error against run time", "error-vs-runtime");
     md.push_str(
@@ -718,6 +832,26 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
             Style::LineMarkers,
         ));
     }
+    md.push_str(
+        "Implicit bending with the extrapolated time integration (`time_integration = \
+         \"extrapolated\"`: a sub-step of h and two of h/2 combined, second order, three \
+         solves per sub-step), from the same flow-strain step down, against the same reference. \
+         Planar motion, twisting off: second order here (with the twist implicit the order \
+         drops, `rust-core/fiber/src/extrapolated_step.rs`).\n\n",
+    );
+    for (n, pts) in &d.n_segments_extrapolated {
+        md.push_str(&format!(
+            "N = {n}, implicit bending, extrapolated (observed order {:.2}):\n\n",
+            order(pts)
+        ));
+        md.push_str(&table(&HEADER, &rows(pts)));
+        md.push('\n');
+        plot.add(Series::new(
+            &format!("{n} segments, implicit, extrapolated"),
+            xy(pts),
+            Style::LineMarkers,
+        ));
+    }
     md.push_str("![period error against CPU time](error-vs-runtime-period.svg)\n\n");
     // (b)
     md.push_str("## (b) Springy fibre: shape after a fixed strain\n\n");
@@ -771,6 +905,22 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
         md.push('\n');
         plot_b.add(Series::new(
             &format!("N = {n}, dt sweep, implicit bending"),
+            xy(pts),
+            Style::LineMarkers,
+        ));
+    }
+    for (n, pts) in &d.shape_dt_extrapolated {
+        md.push_str(&format!(
+            "Time-step sweep with implicit bending and the extrapolated time integration, \
+             N = {n}: from the flow-strain step down, against the same reference (observed \
+             order {:.2} on the three largest steps; the smallest errors reach the \
+             reference's own time-step error, about 1e-6).\n\n",
+            order(&pts[..pts.len().min(3)])
+        ));
+        md.push_str(&table(&HEADER, &rows(pts)));
+        md.push('\n');
+        plot_b.add(Series::new(
+            &format!("N = {n}, dt sweep, implicit, extrapolated"),
             xy(pts),
             Style::LineMarkers,
         ));
@@ -909,6 +1059,8 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
     let (model_md, model_plots) = crate::model_error::render(&d.model_error);
     md.push_str(&model_md);
     md.push_str("\n## Summary\n\n");
+    md.push_str(&cost_to_reach(d));
+
     if let (Some(first), Some(last)) = (d.one_segment.first(), d.one_segment.last()) {
         md.push_str(&format!(
             "- One segment vs Jeffery + Cox: error {} at dt = {} s ({} s CPU) down to {} at \

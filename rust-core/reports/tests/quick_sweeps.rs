@@ -1,7 +1,7 @@
 //! The reports' quick sweeps, with the assertions that keep the published reports honest.
 //! No timing is asserted (timing belongs in the reports).
 
-use fiberfoam_core::Hydrodynamics;
+use fiberfoam_core::{Hydrodynamics, TimeIntegration};
 use fiberfoam_reports::{buckling, error_runtime, segments, stability};
 
 #[test]
@@ -152,7 +152,8 @@ fn implicit_bending_shape_error_falls_at_first_order_and_costs_less() {
     // Implicit bending from the flow-strain step down: first order (each halving about halves
     // the error), and at the step that reaches the explicit scheme's cheapest run's accuracy
     // region (1e-3 L) far cheaper than that run.
-    let implicit = error_runtime::shape_dt_sweep_implicit(10, 4, 4).expect("sweep");
+    let implicit =
+        error_runtime::shape_dt_sweep_implicit(10, 4, 4, TimeIntegration::Euler).expect("sweep");
     for w in implicit.windows(2) {
         let ratio = w[0].error / w[1].error;
         assert!(
@@ -169,6 +170,21 @@ fn implicit_bending_shape_error_falls_at_first_order_and_costs_less() {
         first.substeps,
         cheapest.substeps
     );
+}
+
+#[test]
+fn extrapolated_shape_error_at_the_flow_step_is_below_the_euler_error_at_a_quarter_of_it() {
+    // The springy fibre (N = 10) at the flow-strain step: the extrapolated integration within
+    // 1e-3 L of the explicit reference, and closer than Euler at a quarter of the step (which
+    // costs 4/3 as much).
+    let euler =
+        error_runtime::shape_dt_sweep_implicit(10, 3, 4, TimeIntegration::Euler).expect("sweep");
+    let extrapolated =
+        error_runtime::shape_dt_sweep_implicit(10, 1, 4, TimeIntegration::Extrapolated)
+            .expect("sweep");
+    let (x, e) = (extrapolated[0].error, euler[2].error);
+    assert!(x < 1e-3, "extrapolated {x:e} at the flow-strain step");
+    assert!(x < e, "extrapolated {x:e} at h, Euler {e:e} at h/4");
 }
 
 #[test]
