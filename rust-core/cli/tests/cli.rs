@@ -268,9 +268,28 @@ fn check_prints_the_time_step_limits() {
         "{s}"
     );
     assert!(s.contains("estimated: 20 steps"), "{s}");
+    assert_eq!(
+        s.matches("time integration Euler: one solve per sub-step")
+            .count(),
+        2,
+        "{s}"
+    );
     assert!(
         fs::read_dir(&dir).unwrap().count() == 1,
         "check wrote files"
+    );
+    // The extrapolated integration, selected in the scene, is reported as such.
+    let extrapolated = dir.join("extrapolated.toml");
+    let text_extrapolated = format!("[substepping]\ntime_integration = \"extrapolated\"\n{GOOD}");
+    fs::write(&extrapolated, text_extrapolated).unwrap();
+    let o = run(&["check", extrapolated.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let s = text(&o.stdout);
+    assert_eq!(
+        s.matches("time integration extrapolated (Richardson, second order)")
+            .count(),
+        2,
+        "{s}"
     );
 }
 
