@@ -44,6 +44,7 @@ Foam::fiberFoam::FlowSampler::FlowSampler
 :
     mesh_(mesh),
     UName_(UName),
+    gradName_("grad(" + UName + ')'),
     frozen_(frozen),
     images_(mesh),
     slotCell_(),
@@ -294,7 +295,7 @@ Foam::tmp<Foam::volTensorField> Foam::fiberFoam::FlowSampler::ownGradient
 void Foam::fiberFoam::FlowSampler::update()
 {
     const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
-    const word gradName("grad(" + UName_ + ')');
+    const word& gradName = gradName_;
 
     if (frozen_)
     {
@@ -354,6 +355,11 @@ void Foam::fiberFoam::FlowSampler::update()
     // none: the point interpolation communicates
     const auto t0 = std::chrono::steady_clock::now();
     label need = 0;
+    if (mesh_.changing())
+    {
+        // What the local build kept of the mesh is out of date
+        local_.forget();
+    }
     if (rebuild)
     {
         // Not in a decomposed run: answer() interpolates other processors'

@@ -113,6 +113,8 @@ private:
 
         const fvMesh& mesh_;
         const word UName_;
+        //- grad(<U>): the registered gradient's name and its scheme's
+        const word gradName_;
         const bool frozen_;
 
         //- The translations of the cyclic pairs; points are located at

@@ -25,7 +25,17 @@ Foam::fiberFoam::LocalCellPointInterpolation::LocalCellPointInterpolation
     pointGradU_(),
     cellGradU_(),
     faceOrder_(),
-    pointWeights_(),
+    pointStart_(),
+    weightCell_(),
+    weightCellIndex_(),
+    weight_(),
+    cellStart_(),
+    gradFaces_(),
+    cellVolume_(),
+    plannedTets_(),
+    plannedU_(nullptr),
+    plannedOwnGradient_(false),
+    planned_(false),
     U_(nullptr)
 {}
 
@@ -67,35 +77,155 @@ void Foam::fiberFoam::LocalCellPointInterpolation::reset()
 }
 
 
-Foam::tensor Foam::fiberFoam::LocalCellPointInterpolation::gaussLinearGrad
+bool Foam::fiberFoam::LocalCellPointInterpolation::samePlan
 (
     const volVectorField& U,
-    const label celli
-)
+    const bool ownGradient,
+    const labelUList& cells,
+    const UList<tetIndices>& tets
+) const
 {
+    if
+    (
+        !planned_
+     || plannedU_ != &U
+     || plannedOwnGradient_ != ownGradient
+     || pointIndex_.size() != mesh_.nPoints()
+     || cellIndex_.size() != mesh_.nCells()
+    )
+    {
+        return false;
+    }
+    label k = 0;
+    forAll(cells, samplei)
+    {
+        if (cells[samplei] < 0)
+        {
+            continue;
+        }
+        const tetIndices& t = tets[samplei];
+        if
+        (
+            k + 3 > plannedTets_.size()
+         || plannedTets_[k] != t.cell()
+         || plannedTets_[k + 1] != t.face()
+         || plannedTets_[k + 2] != t.tetPt()
+        )
+        {
+            return false;
+        }
+        k += 3;
+    }
+    return k == plannedTets_.size();
+}
+
+
+void Foam::fiberFoam::LocalCellPointInterpolation::plan(const bool ownGradient)
+{
+    // volPointInterpolation's weights (makeInternalWeights, normalised in
+    // makeWeights), in the order of pointCells
+    const labelListList& pointCells = mesh_.pointCells();
+    const pointField& points = mesh_.points();
+    const vectorField& C = mesh_.cellCentres();
+    pointStart_.clear();
+    weightCell_.clear();
+    weightCellIndex_.clear();
+    weight_.clear();
+    for (const label pointi : points_)
+    {
+        const labelList& pc = pointCells[pointi];
+        const label first = weight_.size();
+        pointStart_.append(first);
+        scalar sumWeights = 0;
+        for (const label celli : pc)
+        {
+            const scalar w = 1.0/mag(points[pointi] - C[celli]);
+            weight_.append(w);
+            weightCell_.append(celli);
+            weightCellIndex_.append(cellIndex_[celli]);
+            sumWeights += w;
+        }
+        for (label j = first; j < weight_.size(); ++j)
+        {
+            weight_[j] /= sumWeights;
+        }
+    }
+    pointStart_.append(weight_.size());
+
     // gaussGrad::gradf: internal faces in face order, then the patches in
     // patch order, that is ascending face labels for one cell
+    cellStart_.clear();
+    gradFaces_.clear();
+    cellVolume_.clear();
+    if (!ownGradient)
+    {
+        return;
+    }
     const labelList& own = mesh_.faceOwner();
     const labelList& nei = mesh_.faceNeighbour();
     const vectorField& Sf = mesh_.Sf();
     const scalarField& lambda = mesh_.weights();
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-
-    const cell& c = mesh_.cells()[celli];
-    faceOrder_.clear();
-    faceOrder_.append(c);
-    std::sort(faceOrder_.begin(), faceOrder_.end());
-
-    tensor grad = Zero;
-    for (const label facei : faceOrder_)
+    for (const label celli : cells_)
     {
-        if (facei < mesh_.nInternalFaces())
+        cellStart_.append(gradFaces_.size());
+        cellVolume_.append(mesh_.V()[celli]);
+        faceOrder_.clear();
+        faceOrder_.append(mesh_.cells()[celli]);
+        std::sort(faceOrder_.begin(), faceOrder_.end());
+        for (const label facei : faceOrder_)
         {
-            // surfaceInterpolationScheme::dotInterpolate with lambda
-            const vector Uf =
-                lambda[facei]*(U[own[facei]] - U[nei[facei]]) + U[nei[facei]];
-            const tensor SfUf = Sf[facei]*Uf;
-            if (own[facei] == celli)
+            GradFace f;
+            if (facei < mesh_.nInternalFaces())
+            {
+                f.Sf = Sf[facei];
+                f.lambda = lambda[facei];
+                f.own = own[facei];
+                f.nei = nei[facei];
+                f.patch = -1;
+                f.patchFace = -1;
+                f.owner = (own[facei] == celli);
+            }
+            else
+            {
+                const label patchi = patches.whichPatch(facei);
+                const label i = facei - patches[patchi].start();
+                // An empty patch has no fvPatch faces (and no area vector
+                // here): its face adds nothing
+                const fvsPatchVectorField& Sfp = mesh_.Sf().boundaryField()[patchi];
+                f.Sf = i < Sfp.size() ? Sfp[i] : vector(Zero);
+                f.lambda = 0;
+                f.own = -1;
+                f.nei = -1;
+                f.patch = patchi;
+                f.patchFace = i;
+                f.owner = true;
+            }
+            gradFaces_.append(f);
+        }
+    }
+    cellStart_.append(gradFaces_.size());
+}
+
+
+Foam::tensor Foam::fiberFoam::LocalCellPointInterpolation::gaussLinearGrad
+(
+    const volVectorField& U,
+    const label k
+) const
+{
+    // The faces of plan(), in ascending order: internal faces with
+    // surfaceInterpolationScheme::dotInterpolate's lambda, patch faces with
+    // U's boundary values
+    tensor grad = Zero;
+    for (label j = cellStart_[k]; j < cellStart_[k + 1]; ++j)
+    {
+        const GradFace& f = gradFaces_[j];
+        if (f.patch < 0)
+        {
+            const vector Uf = f.lambda*(U[f.own] - U[f.nei]) + U[f.nei];
+            const tensor SfUf = f.Sf*Uf;
+            if (f.owner)
             {
                 grad += SfUf;
             }
@@ -106,19 +236,17 @@ Foam::tensor Foam::fiberFoam::LocalCellPointInterpolation::gaussLinearGrad
         }
         else
         {
-            const label patchi = patches.whichPatch(facei);
-            const fvPatchVectorField& Up = U.boundaryField()[patchi];
+            const fvPatchVectorField& Up = U.boundaryField()[f.patch];
             // An empty patch has no fvPatch faces: no contribution
             // (coupled patches were refused by prepare)
             if (Up.size() == 0)
             {
                 continue;
             }
-            const label i = facei - patches[patchi].start();
-            grad += mesh_.Sf().boundaryField()[patchi][i]*Up[i];
+            grad += f.Sf*Up[f.patchFace];
         }
     }
-    grad /= mesh_.V()[celli];
+    grad /= cellVolume_[k];
     return grad;
 }
 
@@ -145,6 +273,13 @@ bool Foam::fiberFoam::LocalCellPointInterpolation::prepare
     const UList<tetIndices>& tets
 )
 {
+    if (samePlan(U, ownGradient, cells, tets))
+    {
+        // The samples' tetrahedra of the last call: its points, cells and
+        // plan hold
+        return true;
+    }
+    planned_ = false;
     reset();
     const labelListList& pointCells = mesh_.pointCells();
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
@@ -208,6 +343,21 @@ bool Foam::fiberFoam::LocalCellPointInterpolation::prepare
             return false;
         }
     }
+
+    plan(ownGradient);
+    plannedTets_.clear();
+    forAll(cells, samplei)
+    {
+        if (cells[samplei] >= 0)
+        {
+            plannedTets_.append(tets[samplei].cell());
+            plannedTets_.append(tets[samplei].face());
+            plannedTets_.append(tets[samplei].tetPt());
+        }
+    }
+    plannedU_ = &U;
+    plannedOwnGradient_ = ownGradient;
+    planned_ = true;
     return true;
 }
 
@@ -222,37 +372,21 @@ void Foam::fiberFoam::LocalCellPointInterpolation::build
     cellGradU_.setSize(cells_.size());
     forAll(cells_, k)
     {
-        cellGradU_[k] = gradU ? (*gradU)[cells_[k]] : gaussLinearGrad(U, cells_[k]);
+        cellGradU_[k] = gradU ? (*gradU)[cells_[k]] : gaussLinearGrad(U, k);
     }
 
-    // volPointInterpolation's weights (makeInternalWeights, normalised in
-    // makeWeights) and interpolateInternalField
-    const labelListList& pointCells = mesh_.pointCells();
-    const pointField& points = mesh_.points();
-    const vectorField& C = mesh_.cellCentres();
+    // volPointInterpolation's interpolateInternalField with the weights of
+    // plan()
     pointU_.setSize(points_.size());
     pointGradU_.setSize(points_.size());
     forAll(points_, k)
     {
-        const label pointi = points_[k];
-        const labelList& pc = pointCells[pointi];
-        pointWeights_.setSize(pc.size());
-        scalar sumWeights = 0;
-        forAll(pc, j)
-        {
-            pointWeights_[j] = 1.0/mag(points[pointi] - C[pc[j]]);
-            sumWeights += pointWeights_[j];
-        }
-        forAll(pc, j)
-        {
-            pointWeights_[j] /= sumWeights;
-        }
         vector Up = Zero;
         tensor gradUp = Zero;
-        forAll(pc, j)
+        for (label j = pointStart_[k]; j < pointStart_[k + 1]; ++j)
         {
-            Up += pointWeights_[j]*U[pc[j]];
-            gradUp += pointWeights_[j]*cellGradU_[cellIndex_[pc[j]]];
+            Up += weight_[j]*U[weightCell_[j]];
+            gradUp += weight_[j]*cellGradU_[weightCellIndex_[j]];
         }
         pointU_[k] = Up;
         pointGradU_[k] = gradUp;

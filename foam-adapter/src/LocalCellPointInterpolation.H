@@ -42,6 +42,15 @@ Description
     once and reused; the per-point and per-cell markers are mesh-sized and
     reset after each call by walking the lists.
 
+    What depends on the mesh alone is kept from prepare() to build(): per
+    point its normalised weights and cells, per cell its faces in ascending
+    order with their interpolation weight, area vector and cells (or patch
+    face), and its volume, copied from the mesh. When the samples lie in the
+    same tetrahedra as at the last prepare() (most steps: a segment moves a
+    small part of a cell per step), prepare() keeps all of it and build()
+    reads only the field values, with the same arithmetic on the same
+    numbers. forget() drops it (the mesh has moved or changed).
+
 SourceFiles
     LocalCellPointInterpolation.C
 
@@ -83,9 +92,44 @@ class LocalCellPointInterpolation
         DynamicList<tensor> pointGradU_;
         DynamicList<tensor> cellGradU_;
 
-        //- Scratch: a cell's faces in ascending order, a point's weights
+        //- Scratch: a cell's faces in ascending order
         DynamicList<label> faceOrder_;
-        DynamicList<scalar> pointWeights_;
+
+        //- Per point of points_ (from pointStart_[k] to pointStart_[k+1]):
+        //  its cells (pointCells) with their normalised weights and their
+        //  index into cells_
+        DynamicList<label> pointStart_;
+        DynamicList<label> weightCell_;
+        DynamicList<label> weightCellIndex_;
+        DynamicList<scalar> weight_;
+
+        //- A face of a cell's Gauss linear gradient: an internal face
+        //  (patch -1) with its weight lambda, its owner and neighbour and
+        //  whether the cell owns it, or a patch face; its area vector
+        struct GradFace
+        {
+            vector Sf;
+            scalar lambda;
+            label own;
+            label nei;
+            label patch;
+            label patchFace;
+            bool owner;
+        };
+
+        //- Per cell of cells_ (from cellStart_[k] to cellStart_[k+1]): the
+        //  faces of its gradient in ascending order, and its volume
+        DynamicList<label> cellStart_;
+        DynamicList<GradFace> gradFaces_;
+        DynamicList<scalar> cellVolume_;
+
+        //- The located samples' tetrahedra (cell, face, point) of the last
+        //  prepare() that succeeded, with its field and gradient choice;
+        //  planned_: the lists above are those of these tetrahedra
+        DynamicList<label> plannedTets_;
+        const volVectorField* plannedU_;
+        bool plannedOwnGradient_;
+        bool planned_;
 
         //- The field of the last build()
         const volVectorField* U_;
@@ -96,8 +140,20 @@ class LocalCellPointInterpolation
         //- Clear the markers of the previous call
         void reset();
 
-        //- Gauss linear gradient of U in celli
-        tensor gaussLinearGrad(const volVectorField& U, const label celli);
+        //- Are the located samples' tetrahedra those of the plan?
+        bool samePlan
+        (
+            const volVectorField& U,
+            const bool ownGradient,
+            const labelUList& cells,
+            const UList<tetIndices>& tets
+        ) const;
+
+        //- The weights and gradient faces of points_ and cells_
+        void plan(const bool ownGradient);
+
+        //- Gauss linear gradient of U in the cell k of cells_
+        tensor gaussLinearGrad(const volVectorField& U, const label k) const;
 
 
 public:
@@ -128,6 +184,12 @@ public:
         //- The point values (and the Gauss linear gradient, or gradU's
         //  values when given) for the points and cells of prepare()
         void build(const volVectorField& U, const volTensorField* gradU);
+
+        //- Drop what was kept of the mesh (it has moved or changed)
+        void forget()
+        {
+            planned_ = false;
+        }
 
         //- interpolationCellPoint::interpolate(coordinates, tet) of U and
         //  of grad(U), for a tetrahedron of the last prepare()
