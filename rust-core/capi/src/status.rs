@@ -165,15 +165,17 @@ mod host_fpe {
     #[cfg(not(any(target_arch = "x86_64", target_arch = "x86")))]
     const FE_ALL_EXCEPT: c_int = 0x1f;
 
-    pub(crate) struct Masked(Option<Box<FenvBuffer>>);
+    /// The saved environment, held by value: a guard runs around every call of the ABI, so it
+    /// allocates nothing (fenv_t holds no pointer into itself and may be moved).
+    pub(crate) struct Masked(Option<FenvBuffer>);
 
     impl Masked {
         pub(crate) fn new() -> Masked {
-            let mut env = Box::new(FenvBuffer([0; 64]));
+            let mut env = FenvBuffer([0; 64]);
             // SAFETY: `env` has room for a fenv_t; the calls change this thread's floating-point
             // environment only.
             unsafe {
-                if fegetenv(&mut *env) != 0 {
+                if fegetenv(&mut env) != 0 {
                     return Masked(None);
                 }
                 fedisableexcept(FE_ALL_EXCEPT);
@@ -187,7 +189,7 @@ mod host_fpe {
             if let Some(env) = &self.0 {
                 // SAFETY: restores the environment saved by `new` on this thread.
                 unsafe {
-                    fesetenv(&**env);
+                    fesetenv(env);
                 }
             }
         }

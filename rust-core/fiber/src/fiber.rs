@@ -486,16 +486,19 @@ impl Fiber {
 
     pub(crate) fn joint_deviations(&self) -> Vec<(f64, f64)> {
         (0..self.joints.len())
-            .map(|j| {
-                let rest = self.rest_frame(j);
-                let next = &self.states[j + 1];
-                let c = line_of_centres(&self.states[j].position, &next.position);
-                (
-                    bend_vector(&rest, &next.frame).norm(),
-                    twist_angle(&rest, &next.frame, &c),
-                )
-            })
+            .map(|j| self.joint_deviation(j))
             .collect()
+    }
+
+    /// The deviation of joint `j` from equilibrium: (bend, twist), rad.
+    fn joint_deviation(&self, j: usize) -> (f64, f64) {
+        let rest = self.rest_frame(j);
+        let next = &self.states[j + 1];
+        let c = line_of_centres(&self.states[j].position, &next.position);
+        (
+            bend_vector(&rest, &next.frame).norm(),
+            twist_angle(&rest, &next.frame, &c),
+        )
     }
 
     pub(crate) fn diagnostics(&self) -> FiberDiagnostics {
@@ -510,7 +513,8 @@ impl Fiber {
             gaps += (a - b).norm();
         }
         let (mut max_bend, mut max_twist) = (0.0f64, 0.0f64);
-        for (b, t) in self.joint_deviations() {
+        // Joint by joint, not collected: the time series asks for this every step.
+        for (b, t) in (0..self.joints.len()).map(|j| self.joint_deviation(j)) {
             max_bend = max_bend.max(b);
             max_twist = max_twist.max(t.abs());
         }
