@@ -127,7 +127,7 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesHeader
 
 void Foam::fiberFoam::FiberCloudWriter::writeSeries
 (
-    const List<SeriesRow>& rows,
+    const UList<SeriesRow>& rows,
     const label nFibers,
     const std::vector<FiberSpec>& specs,
     const double fiberTime

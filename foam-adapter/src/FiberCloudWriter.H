@@ -148,7 +148,7 @@ public:
         //  flushed at the solver's write times
         void writeSeries
         (
-            const List<SeriesRow>& rows,
+            const UList<SeriesRow>& rows,
             const label nFibers,
             const std::vector<FiberSpec>& specs,
             const double fiberTime

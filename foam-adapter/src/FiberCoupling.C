@@ -579,9 +579,25 @@ Foam::label Foam::fiberFoam::FiberCoupling::activeHere() const
 }
 
 
+Foam::label Foam::fiberFoam::FiberCoupling::segmentsHere() const
+{
+    label n = 0;
+    forAll(globalOf_, lf)
+    {
+        if (globalOf_[lf] >= 0)
+        {
+            n += localSegments_[lf];
+        }
+    }
+    return n;
+}
+
+
 void Foam::fiberFoam::FiberCoupling::activeSegments()
 {
-    const label n = label(segmentCount());
+    // The segments of the fibres placed here; the core checks that it holds
+    // as many (the length of the centres' buffer)
+    const label n = segmentsHere();
     std::vector<double>& c = work_.coordinates;
     c.resize(size_t(3*n));
     if (n > 0)
@@ -1271,7 +1287,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         work_.found, work_.holder
     );
     removeOutOfMesh();
-    labelList sampleStart;
+    labelList& sampleStart = work_.sampleStart;
     handOver(sampleStart);
 
     // Flow at the segments of the fibres here now, in the core's order
@@ -1335,7 +1351,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         const label substeps =
             returnReduce(label(report.max_substeps), maxOp<label>());
         Info<< "fiberCloud " << name_ << ": " << activeFibers() << " fibres, "
-            << returnReduce(label(segmentCount()), sumOp<label>())
+            << returnReduce(segmentsHere(), sumOp<label>())
             << " segments, substeps " << substeps << nl << endl;
     }
 
@@ -1362,8 +1378,9 @@ void Foam::fiberFoam::FiberCoupling::write()
     const ScopedSeconds timing(outputSeconds_);
 
     // The rows of every processor's fibres, written by the master in the
-    // dictionary's order
-    DynamicList<scalar> mine;
+    // dictionary's order (the lists kept: a row may be due every step)
+    DynamicList<scalar>& mine = work_.seriesValues;
+    mine.clear();
     for (size_t lf = 0; lf < globalOf_.size(); ++lf)
     {
         if (globalOf_[lf] < 0)
@@ -1380,12 +1397,14 @@ void Foam::fiberFoam::FiberCoupling::write()
         mine.append(d.max_twist_angle);
         mine.append(d.substeps);
     }
-    const scalarList all = Pstream::parRun() ? onMaster(mine) : scalarList(mine);
+    const scalarList gathered = Pstream::parRun() ? onMaster(mine) : scalarList();
+    const UList<scalar>& all = Pstream::parRun() ? gathered : mine;
     if (!Pstream::master())
     {
         return;
     }
-    List<SeriesRow> rows(all.size()/8);
+    DynamicList<SeriesRow>& rows = work_.seriesRows;
+    rows.setSize(all.size()/8);
     forAll(rows, r)
     {
         const scalar* v = &all[8*r];

@@ -47,6 +47,8 @@ SourceFiles
 #include "fiberfoam.h"
 
 #include "FiberDictionary.H"
+#include "FiberCloudWriter.H"
+#include "DynamicList.H"
 
 #include <map>
 #include <memory>
@@ -126,8 +128,11 @@ class FiberCoupling
             List<tensor> gradU;
             labelList found;
             labelList holder;
+            labelList sampleStart;
             std::vector<double> velocity;
             std::vector<double> grad;
+            DynamicList<scalar> seriesValues;
+            DynamicList<SeriesRow> seriesRows;
         };
         StepLists work_;
 
@@ -191,6 +196,9 @@ class FiberCoupling
 
         //- Fibres this processor holds
         label activeHere() const;
+
+        //- Their segments (the core's active segments here)
+        label segmentsHere() const;
 
         //- Log the smallest stability limit of the fibre time step
         void logTimeStepLimits() const;
