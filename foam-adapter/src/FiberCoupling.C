@@ -1350,9 +1350,10 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     {
         const label substeps =
             returnReduce(label(report.max_substeps), maxOp<label>());
+        // Not flushed here: the solver flushes its next line (endl)
         Info<< "fiberCloud " << name_ << ": " << activeFibers() << " fibres, "
             << returnReduce(segmentsHere(), sumOp<label>())
-            << " segments, substeps " << substeps << nl << endl;
+            << " segments, substeps " << substeps << nl << nl;
     }
 
     // The cloud goes into every time folder the solver writes
