@@ -50,9 +50,11 @@ Foam::fiberFoam::FlowSampler::FlowSampler
     slotCell_(),
     slotTetFace_(),
     slotTetPt_(),
+    slotGeometry_(),
     cells_(),
     tets_(),
     weights_(),
+    tris_(),
     bounds_(),
     boundsSet_(false),
     frozenU_(),
@@ -95,6 +97,62 @@ bool Foam::fiberFoam::FlowSampler::inTet
         mag(det/mesh_.cellVolumes()[tet.cell()]) > tol
      && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
      && w[0] + w[1] + w[2] < 1 + tol;
+}
+
+
+bool Foam::fiberFoam::FlowSampler::inTet
+(
+    const point& p,
+    const TetGeometry& g,
+    barycentric& w
+) const
+{
+    const scalar tol = cellPointWeight::tol;
+    const scalar det =
+        tetPointRef(g.centre, g.a, g.b, g.c).pointToBarycentric(p, w);
+    return
+        mag(det/g.volume) > tol
+     && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
+     && w[0] + w[1] + w[2] < 1 + tol;
+}
+
+
+bool Foam::fiberFoam::FlowSampler::holdsGeometry(const label slot) const
+{
+    const TetGeometry& g = slotGeometry_[slot];
+    return
+        g.cell >= 0
+     && g.cell == slotCell_[slot]
+     && g.face == slotTetFace_[slot]
+     && g.tetPt == slotTetPt_[slot];
+}
+
+
+const Foam::triFace& Foam::fiberFoam::FlowSampler::slotTriangle
+(
+    const label slot,
+    const tetIndices& tet
+)
+{
+    TetGeometry& g = slotGeometry_[slot];
+    if (g.cell == tet.cell() && g.face == tet.face() && g.tetPt == tet.tetPt())
+    {
+        return g.tri;
+    }
+    // tetIndices::tet(), copied (a face without a base point warns in
+    // faceTriIs: it is not kept, so that it warns as often as before)
+    g.tri = tet.faceTriIs(mesh_);
+    const pointField& points = mesh_.points();
+    g.centre = mesh_.cellCentres()[tet.cell()];
+    g.a = points[g.tri[0]];
+    g.b = points[g.tri[1]];
+    g.c = points[g.tri[2]];
+    g.volume = mesh_.cellVolumes()[tet.cell()];
+    const bool based = mesh_.tetBasePtIs()[tet.face()] >= 0;
+    g.cell = based ? tet.cell() : -1;
+    g.face = based ? tet.face() : -1;
+    g.tetPt = based ? tet.tetPt() : -1;
+    return g.tri;
 }
 
 
@@ -455,6 +513,7 @@ void Foam::fiberFoam::FlowSampler::reserveSlots(const label nSlots)
         slotCell_.setSize(nSlots, -1);
         slotTetFace_.setSize(nSlots, -1);
         slotTetPt_.setSize(nSlots, -1);
+        slotGeometry_.setSize(nSlots, TetGeometry());
     }
 }
 
@@ -472,6 +531,7 @@ void Foam::fiberFoam::FlowSampler::locate
     cells.setSize(n);
     tets_.setSize(n);
     weights_.setSize(n);
+    tris_.setSize(n);
 
     label maxSlot = -1;
     forAll(slots, i)
@@ -479,21 +539,47 @@ void Foam::fiberFoam::FlowSampler::locate
         maxSlot = max(maxSlot, slots[i]);
     }
     reserveSlots(maxSlot + 1);
+    if (mesh_.changing())
+    {
+        // The copied geometry is out of date
+        for (TetGeometry& g : slotGeometry_)
+        {
+            g.cell = -1;
+        }
+    }
 
     forAll(points, i)
     {
         const label slot = slots[i];
-        const label celli = locateFrom
-        (
-            points[i], slotCell_[slot], slotTetFace_[slot], slotTetPt_[slot],
-            tets_[i], weights_[i]
-        );
+        label celli = -1;
+        if (holdsGeometry(slot))
+        {
+            // locateFrom's first test (the previous tetrahedron) on the
+            // copied geometry; when it fails locateFrom repeats it on the
+            // mesh (with the same result) and searches on
+            const TetGeometry& g = slotGeometry_[slot];
+            if (inTet(images_.image(points[i]), g, weights_[i]))
+            {
+                celli = g.cell;
+                tets_[i] = tetIndices(g.cell, g.face, g.tetPt);
+                ++costs_.sameTet;
+            }
+        }
+        if (celli < 0)
+        {
+            celli = locateFrom
+            (
+                points[i], slotCell_[slot], slotTetFace_[slot],
+                slotTetPt_[slot], tets_[i], weights_[i]
+            );
+        }
         cells[i] = celli;
         slotCell_[slot] = celli;
         if (celli >= 0)
         {
             slotTetFace_[slot] = tets_[i].face();
             slotTetPt_[slot] = tets_[i].tetPt();
+            tris_[i] = slotTriangle(slot, tets_[i]);
         }
         else
         {
@@ -546,8 +632,9 @@ void Foam::fiberFoam::FlowSampler::sample
         {
             if (useLocal_)
             {
-                U[i] = local_.interpolateU(weights_[i], tets_[i]);
-                gradU[i] = local_.interpolateGradU(weights_[i], tets_[i]);
+                const label celli = tets_[i].cell();
+                U[i] = local_.interpolateU(weights_[i], celli, tris_[i]);
+                gradU[i] = local_.interpolateGradU(weights_[i], celli, tris_[i]);
             }
             else
             {
@@ -654,6 +741,7 @@ void Foam::fiberFoam::FlowSampler::setSlotCell(const label slot, const label cel
     slotCell_[slot] = celli;
     slotTetFace_[slot] = -1;
     slotTetPt_[slot] = -1;
+    slotGeometry_[slot].cell = -1;
 }
 
 
@@ -665,6 +753,7 @@ void Foam::fiberFoam::FlowSampler::resetSlots(const label start, const label n)
         slotCell_[slot] = -1;
         slotTetFace_[slot] = -1;
         slotTetPt_[slot] = -1;
+        slotGeometry_[slot].cell = -1;
     }
 }
 

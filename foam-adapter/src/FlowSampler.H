@@ -127,10 +127,31 @@ private:
         labelList slotTetFace_;
         labelList slotTetPt_;
 
+        //- Per slot: the geometry of its tetrahedron (cell centre, the face
+        //  triangle's points and labels, cell volume), copied from the mesh
+        //  when the slot's tetrahedron changes, so that a segment still in
+        //  it is tested (and interpolated) without reading the mesh's lists
+        struct TetGeometry
+        {
+            point centre;
+            point a;
+            point b;
+            point c;
+            scalar volume = 0;
+            triFace tri;
+            //- The tetrahedron (cell -1: none held)
+            label cell = -1;
+            label face = -1;
+            label tetPt = -1;
+        };
+        List<TetGeometry> slotGeometry_;
+
         //- Per point of the current call (kept to reuse the storage)
         labelList cells_;
         List<tetIndices> tets_;
         List<barycentric> weights_;
+        //- Its tetrahedron's face triangle
+        List<triFace> tris_;
 
         //- This processor's mesh bounds, slightly inflated
         boundBox bounds_;
@@ -168,6 +189,22 @@ private:
             const tetIndices& tet,
             barycentric& w
         ) const;
+
+        //- inTet with the tetrahedron's copied geometry: the same
+        //  arithmetic on the same numbers
+        bool inTet
+        (
+            const point& p,
+            const TetGeometry& g,
+            barycentric& w
+        ) const;
+
+        //- Does the slot hold the geometry of its previous tetrahedron?
+        bool holdsGeometry(const label slot) const;
+
+        //- The triangle of tet, the tetrahedron just found for slot; the
+        //  slot's geometry copied from the mesh unless it holds tet's
+        const triFace& slotTriangle(const label slot, const tetIndices& tet);
 
         //- Cell of p reached by walking from start (-1: not reached), its
         //  tetrahedron and barycentric coordinates

@@ -400,12 +400,7 @@ Foam::vector Foam::fiberFoam::LocalCellPointInterpolation::interpolateU
     const tetIndices& tet
 ) const
 {
-    const triFace tri = tet.faceTriIs(mesh_);
-    return
-        (*U_)[tet.cell()]*coordinates[0]
-      + pointU_[pointIndex_[tri[0]]]*coordinates[1]
-      + pointU_[pointIndex_[tri[1]]]*coordinates[2]
-      + pointU_[pointIndex_[tri[2]]]*coordinates[3];
+    return interpolateU(coordinates, tet.cell(), tet.faceTriIs(mesh_));
 }
 
 
@@ -415,9 +410,34 @@ Foam::tensor Foam::fiberFoam::LocalCellPointInterpolation::interpolateGradU
     const tetIndices& tet
 ) const
 {
-    const triFace tri = tet.faceTriIs(mesh_);
+    return interpolateGradU(coordinates, tet.cell(), tet.faceTriIs(mesh_));
+}
+
+
+Foam::vector Foam::fiberFoam::LocalCellPointInterpolation::interpolateU
+(
+    const barycentric& coordinates,
+    const label celli,
+    const triFace& tri
+) const
+{
     return
-        cellGradU_[cellIndex_[tet.cell()]]*coordinates[0]
+        (*U_)[celli]*coordinates[0]
+      + pointU_[pointIndex_[tri[0]]]*coordinates[1]
+      + pointU_[pointIndex_[tri[1]]]*coordinates[2]
+      + pointU_[pointIndex_[tri[2]]]*coordinates[3];
+}
+
+
+Foam::tensor Foam::fiberFoam::LocalCellPointInterpolation::interpolateGradU
+(
+    const barycentric& coordinates,
+    const label celli,
+    const triFace& tri
+) const
+{
+    return
+        cellGradU_[cellIndex_[celli]]*coordinates[0]
       + pointGradU_[pointIndex_[tri[0]]]*coordinates[1]
       + pointGradU_[pointIndex_[tri[1]]]*coordinates[2]
       + pointGradU_[pointIndex_[tri[2]]]*coordinates[3];

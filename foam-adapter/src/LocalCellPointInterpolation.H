@@ -204,6 +204,22 @@ public:
             const barycentric& coordinates,
             const tetIndices& tet
         ) const;
+
+        //- The same, given the tetrahedron's cell and face triangle
+        //  (tetIndices::faceTriIs)
+        vector interpolateU
+        (
+            const barycentric& coordinates,
+            const label celli,
+            const triFace& tri
+        ) const;
+
+        tensor interpolateGradU
+        (
+            const barycentric& coordinates,
+            const label celli,
+            const triFace& tri
+        ) const;
 };
 
 
