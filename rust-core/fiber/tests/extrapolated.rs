@@ -22,19 +22,7 @@ fn amplification(z: f64) -> f64 {
 /// not left to ring.
 #[test]
 fn first_free_free_mode_decays_by_the_extrapolated_amplification() {
-    let (n, l, d, eta, young) = (40usize, 1e-4, 1e-5, 1.0, 1e9);
-    let (rate, mode) = first_bending_mode(n, l, d, eta, young);
-    let mut p = extrapolated(CloudParams::paper());
-    p.physics.bending = Bending::Implicit;
-    p.fluid.viscosity = eta;
-    p.physics.inertia = false;
-    p.physics.twisting = false;
-    let mut spec = FiberSpec::straight(n, n as f64 * l, d);
-    spec.youngs_modulus = young;
-    spec.direction = Vec3::x();
-    spec.bend_plane_normal = Some(Vec3::z());
-    let mut cloud = single(p, &spec);
-    bend_along_mode(&mut cloud, &mode, 1e-4);
+    let (mut cloud, rate, mode) = first_mode_case(TimeIntegration::Extrapolated);
     let start = cloud.segments(0).unwrap().to_vec();
     let explicit_limit = cloud.time_step_limits(0).unwrap().explicit_bending;
     let flow = AnalyticFlow::Uniform {
@@ -81,118 +69,81 @@ fn first_free_free_mode_decays_by_the_extrapolated_amplification() {
 /// solves; measured 3 to 800 times below).
 #[test]
 fn second_order_with_every_option() {
-    let constraints = [
-        Constraint::Free,
-        Constraint::Clamped { segment: 0 },
-        Constraint::Clamped { segment: 3 },
-        Constraint::PinnedStart,
-        Constraint::PinnedEnd,
-    ];
-    let mut case = 0;
-    for constraint in constraints {
-        for (inertia, twisting, implicit_twisting, inertial_drag, gravity) in [
-            (true, true, true, InertialDrag::Off, false),
-            (false, true, false, InertialDrag::On, true),
-            (true, false, true, InertialDrag::Auto, true),
-        ] {
-            case += 1;
-            let mut p = CloudParams::default();
-            p.fluid.viscosity = 1e-2;
-            p.physics.inertia = inertia;
-            p.physics.twisting = twisting;
-            p.physics.implicit_twisting = implicit_twisting;
-            p.physics.inertial_drag = inertial_drag;
-            p.physics.auto_reynolds = 0.0;
-            p.physics.gravity = gravity.then(|| Vec3::new(0.0, -9.81, 0.0));
-            p.physics.hydrodynamics = if (case / 2) % 2 == 0 {
-                Hydrodynamics::SlenderBody
-            } else {
-                Hydrodynamics::Segments
-            };
-            p.physics.bending = if case % 3 == 0 {
-                Bending::Explicit
-            } else {
-                Bending::Implicit
-            };
-            // A soft fibre, so that the explicit scheme's limit is not far below the steps.
-            let mut spec = FiberSpec::straight(8, 1.6e-3, 2e-5);
-            spec.youngs_modulus = 1e4;
-            spec.density = 2500.0;
-            spec.direction = Vec3::new(1.0, 0.3, 0.2);
-            spec.constraint = constraint;
-            spec.shape = if case % 2 == 0 {
-                EquilibriumShape::Arc { radius: 3e-3 }
-            } else {
-                EquilibriumShape::JointAngles((0..7).map(|j| (0.02 * j as f64, 0.05)).collect())
-            };
-            let flow = AnalyticFlow::Linear {
-                velocity: Vec3::new(1e-4, 0.0, 2e-5),
-                gradient: Mat3::new(0.0, 3.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, -0.5),
-            };
-            // Steps that resolve the motion (flow strain 0.03 per step, to a strain of 1.5), and
-            // below the elastic limits, so that no step is split into sub-steps: the steps
-            // compared are h, h/2 and h/8.
-            let binding = single(p, &spec).time_step_limits(0).unwrap().binding();
-            let t_end = 0.5;
-            let h = t_end / (t_end / 0.01f64.min(0.4 * binding)).ceil();
-            let run = |params: CloudParams, dt: f64| {
-                let mut c = single(params, &spec);
-                let steps = (t_end / dt).round() as usize;
-                for _ in 0..steps {
-                    let r = c
-                        .step(dt, &flow)
-                        .unwrap_or_else(|e| panic!("case {case}: {e}"));
-                    assert_eq!(r.max_substeps, 1, "case {case}: step {dt} split");
-                }
-                let d = c.diagnostics(0).unwrap();
-                assert!(
-                    d.length_error < 1e-10,
-                    "case {case}: length {:e}",
-                    d.length_error
-                );
-                c.segments(0).unwrap().to_vec()
-            };
-            let reference = run(extrapolated(p), h / 8.0);
-            let difference = |states: &[SegmentState]| {
-                reference
-                    .iter()
-                    .zip(states)
-                    .map(|(a, b)| {
-                        (a.frame - b.frame)
-                            .abs()
-                            .max()
-                            .max((a.position - b.position).abs().max() / spec.length)
-                    })
-                    .fold(0.0f64, f64::max)
-            };
-            let coarse = difference(&run(extrapolated(p), h));
-            let fine = difference(&run(extrapolated(p), h / 2.0));
-            let euler = difference(&run(p, h / 3.0));
-            println!(
-                "case {case} ({constraint:?}, {:?}, {:?}, inertia {inertia}, twisting \
-                 {twisting}/{implicit_twisting}, {inertial_drag:?}, gravity {gravity}): \
-                 h {h:.2e}: extrapolated {coarse:.2e} at h, {fine:.2e} at h/2 (ratio {:.2}); Euler at h/3 \
-                 {euler:.2e}",
-                p.physics.hydrodynamics,
-                p.physics.bending,
-                coarse / fine
-            );
-            // With the twist implicit the order drops (see `extrapolated_step.rs`): the twist
-            // relaxes within a step while its torque normal to the axes stays explicit.
-            let least = if twisting && implicit_twisting {
-                2.0
-            } else {
-                3.5
-            };
+    // A soft fibre, so that the explicit scheme's limit is not far below the steps.
+    for OptionCase {
+        case,
+        label,
+        params: mut p,
+        spec,
+        flow,
+    } in every_option_cases(1e4)
+    {
+        p.physics.bending = if case % 3 == 0 {
+            Bending::Explicit
+        } else {
+            Bending::Implicit
+        };
+        let (twisting, implicit_twisting) = (p.physics.twisting, p.physics.implicit_twisting);
+        // Steps that resolve the motion (flow strain 0.03 per step, to a strain of 1.5), and
+        // below the elastic limits, so that no step is split into sub-steps: the steps
+        // compared are h, h/2 and h/8.
+        let binding = single(p, &spec).time_step_limits(0).unwrap().binding();
+        let t_end = 0.5;
+        let h = t_end / (t_end / 0.01f64.min(0.4 * binding)).ceil();
+        let run = |params: CloudParams, dt: f64| {
+            let mut c = single(params, &spec);
+            let steps = (t_end / dt).round() as usize;
+            for _ in 0..steps {
+                let r = c
+                    .step(dt, &flow)
+                    .unwrap_or_else(|e| panic!("case {case}: {e}"));
+                assert_eq!(r.max_substeps, 1, "case {case}: step {dt} split");
+            }
+            let d = c.diagnostics(0).unwrap();
             assert!(
-                coarse / fine > least,
-                "case {case}: error {coarse:e} at h, {fine:e} at h/2: ratio below {least}"
+                d.length_error < 1e-10,
+                "case {case}: length {:e}",
+                d.length_error
             );
-            assert!(
-                coarse < euler,
-                "case {case}: extrapolated {coarse:e} not below Euler at h/3 {euler:e}"
-            );
-        }
+            c.segments(0).unwrap().to_vec()
+        };
+        let reference = run(extrapolated(p), h / 8.0);
+        let difference = |states: &[SegmentState]| {
+            reference
+                .iter()
+                .zip(states)
+                .map(|(a, b)| {
+                    (a.frame - b.frame)
+                        .abs()
+                        .max()
+                        .max((a.position - b.position).abs().max() / spec.length)
+                })
+                .fold(0.0f64, f64::max)
+        };
+        let coarse = difference(&run(extrapolated(p), h));
+        let fine = difference(&run(extrapolated(p), h / 2.0));
+        let euler = difference(&run(p, h / 3.0));
+        println!(
+            "case {case} ({label}, {:?}): h {h:.2e}: extrapolated {coarse:.2e} at h, \
+                 {fine:.2e} at h/2 (ratio {:.2}); Euler at h/3 {euler:.2e}",
+            p.physics.bending,
+            coarse / fine
+        );
+        // With the twist implicit the order drops (see `extrapolated_step.rs`): the twist
+        // relaxes within a step while its torque normal to the axes stays explicit.
+        let least = if twisting && implicit_twisting {
+            2.0
+        } else {
+            3.5
+        };
+        assert!(
+            coarse / fine > least,
+            "case {case}: error {coarse:e} at h, {fine:e} at h/2: ratio below {least}"
+        );
+        assert!(
+            coarse < euler,
+            "case {case}: extrapolated {coarse:e} not below Euler at h/3 {euler:e}"
+        );
     }
 }
 
@@ -201,59 +152,13 @@ fn second_order_with_every_option() {
 /// bending limit: no failure, a finite state, length error below 1e-10.
 #[test]
 fn stable_at_1000_times_the_explicit_limit_on_the_extreme_cases() {
-    let d = 1e-5;
-    let base = (20usize, 20.0, 1e9, None::<f64>);
-    let cases = [
-        base,
-        (base.0, base.1, 1e5, None),
-        (base.0, base.1, 1e12, None),
-        (base.0, 3.0, base.2, None),
-        (base.0, 1000.0, base.2, None),
-        (2, base.1, base.2, None),
-        (400, base.1, base.2, None),
-        (base.0, base.1, 1e11, Some(1.0)),
-        (base.0, base.1, 1e11, Some(1e4)),
-    ];
     let mut rng = Rng::new(2018);
-    for &(n, aspect, young, reynolds) in &cases {
-        let mut p = extrapolated(CloudParams::default());
-        p.fluid.viscosity = 1e-3;
-        let mut spec = FiberSpec::straight(n, aspect * d * n as f64, d);
-        spec.youngs_modulus = young;
-        let flow = match reynolds {
-            Some(re) => {
-                p.fluid.density = re * 1e-3 / (d * 1e-4);
-                p.physics.inertial_drag = InertialDrag::On;
-                spec.direction = Vec3::y();
-                spec.constraint = Constraint::Clamped { segment: n / 2 };
-                AnalyticFlow::Uniform {
-                    velocity: Vec3::new(1e-4, 0.0, 0.0),
-                }
-            }
-            None => {
-                spec.direction = Vec3::new(1.0, -1.0, 0.0);
-                AnalyticFlow::Shear { shear_rate: 10.0 }
-            }
-        };
-        let mut cloud = single(p, &spec);
-        let mut states = cloud.segments(0).unwrap().to_vec();
-        let l = spec.length / n as f64;
-        for s in states.iter_mut() {
-            let phi = Vec3::new(
-                rng.uniform(-1e-3, 1e-3),
-                rng.uniform(-1e-3, 1e-3),
-                rng.uniform(-1e-3, 1e-3),
-            );
-            s.frame = nalgebra::Rotation3::new(phi).into_inner() * s.frame;
-        }
-        for i in 1..n {
-            let prev = states[i - 1];
-            states[i].position =
-                prev.position + prev.axis() * (0.5 * l) + states[i].axis() * (0.5 * l);
-        }
-        cloud.restore_fiber(0, &states).unwrap();
+    for extreme in STABILITY_EXTREMES {
+        let (n, aspect, young, reynolds) = extreme;
+        let (mut cloud, flow) =
+            stability_case(extreme, extrapolated(CloudParams::default()), &mut rng);
         let limits = cloud.time_step_limits(0).unwrap();
-        // Capped at 2 strain units of the shear, as the Euler sweep.
+        // Capped at 20 strain units of the shear, as the Euler sweep.
         let dt = (1000.0 * limits.explicit_bending).min(2.0);
         let label = format!("N {n}, l/d {aspect}, E {young:e}, Re_s {reynolds:?}");
         for _ in 0..3 {
@@ -267,16 +172,7 @@ fn stable_at_1000_times_the_explicit_limit_on_the_extreme_cases() {
             "{label}: length error {:e}",
             diag.length_error
         );
-        assert!(
-            cloud.segments(0).unwrap().iter().all(|s| s
-                .position
-                .iter()
-                .chain(s.frame.iter())
-                .chain(s.velocity.iter())
-                .chain(s.angular_velocity.iter())
-                .all(|v| v.is_finite())),
-            "{label}: non-finite state"
-        );
+        assert!(state_is_finite(&cloud), "{label}: non-finite state");
         println!(
             "{label}: dt {dt:.3e} s ({:.0} x the explicit limit), bend {:.2e} rad",
             dt / limits.explicit_bending,

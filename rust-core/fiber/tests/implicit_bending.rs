@@ -14,63 +14,11 @@ use fiberfoam_core::*;
 /// the test short (the capped factor is printed).
 #[test]
 fn stability_sweep_at_up_to_1000_times_the_explicit_limit() {
-    let d = 1e-5;
-    let base = (20usize, 20.0, 1e9, None::<f64>);
-    let mut cases = vec![base];
-    for e in [1e5, 1e12] {
-        cases.push((base.0, base.1, e, None));
-    }
-    for a in [3.0, 1000.0] {
-        cases.push((base.0, a, base.2, None));
-    }
-    for n in [2, 400] {
-        cases.push((n, base.1, base.2, None));
-    }
-    for re in [1.0, 1e4] {
-        cases.push((base.0, base.1, 1e11, Some(re)));
-    }
     let mut rng = Rng::new(2013);
-    for &(n, aspect, young, reynolds) in &cases {
+    for extreme in STABILITY_EXTREMES {
+        let (n, aspect, young, reynolds) = extreme;
         for factor in [1.0, 10.0, 100.0, 1000.0] {
-            let mut p = CloudParams::default();
-            p.fluid.viscosity = 1e-3;
-            let mut spec = FiberSpec::straight(n, aspect * d * n as f64, d);
-            spec.youngs_modulus = young;
-            let cross_flow = 1e-4;
-            let flow = match reynolds {
-                Some(re) => {
-                    // Re_s = rho d U / eta through the fluid density, inertial drag on, the
-                    // fibre clamped at its middle in a uniform cross flow.
-                    p.fluid.density = re * 1e-3 / (d * cross_flow);
-                    p.physics.inertial_drag = InertialDrag::On;
-                    spec.direction = Vec3::y();
-                    spec.constraint = Constraint::Clamped { segment: n / 2 };
-                    AnalyticFlow::Uniform {
-                        velocity: Vec3::new(cross_flow, 0.0, 0.0),
-                    }
-                }
-                None => {
-                    spec.direction = Vec3::new(1.0, -1.0, 0.0);
-                    AnalyticFlow::Shear { shear_rate: 10.0 }
-                }
-            };
-            let mut cloud = single(p, &spec);
-            let mut states = cloud.segments(0).unwrap().to_vec();
-            let l = spec.length / n as f64;
-            for s in states.iter_mut() {
-                let phi = Vec3::new(
-                    rng.uniform(-1e-3, 1e-3),
-                    rng.uniform(-1e-3, 1e-3),
-                    rng.uniform(-1e-3, 1e-3),
-                );
-                s.frame = nalgebra::Rotation3::new(phi).into_inner() * s.frame;
-            }
-            for i in 1..n {
-                let prev = states[i - 1];
-                states[i].position =
-                    prev.position + prev.axis() * (0.5 * l) + states[i].axis() * (0.5 * l);
-            }
-            cloud.restore_fiber(0, &states).unwrap();
+            let (mut cloud, flow) = stability_case(extreme, CloudParams::default(), &mut rng);
             let limits = cloud.time_step_limits(0).unwrap();
             assert_eq!(limits.bending, f64::INFINITY);
             let dt = (factor * limits.explicit_bending).min(20.0 / 10.0);
@@ -88,17 +36,7 @@ fn stability_sweep_at_up_to_1000_times_the_explicit_limit() {
                 "{label}: length error {:e}",
                 diag.length_error
             );
-            for s in cloud.segments(0).unwrap() {
-                assert!(
-                    s.position
-                        .iter()
-                        .chain(s.frame.iter())
-                        .chain(s.velocity.iter())
-                        .chain(s.angular_velocity.iter())
-                        .all(|v| v.is_finite()),
-                    "{label}: non-finite state"
-                );
-            }
+            assert!(state_is_finite(&cloud), "{label}: non-finite state");
             if factor == 1000.0 {
                 println!(
                     "{label}: dt {dt:.3e} s ({:.0} x), {substeps} sub-steps, bend {:.2e} rad",
@@ -112,20 +50,8 @@ fn stability_sweep_at_up_to_1000_times_the_explicit_limit() {
 
 #[test]
 fn first_free_free_mode_decays_at_the_exact_rate_at_10_times_the_explicit_limit() {
-    let (n, l, d, eta, young) = (40usize, 1e-4, 1e-5, 1.0, 1e9);
-    let (rate, mode) = first_bending_mode(n, l, d, eta, young);
-    // The exact rate above is that of the paper's segment drag (each segment's Cox spheroid).
-    let mut p = CloudParams::paper();
-    p.physics.bending = Bending::Implicit;
-    p.fluid.viscosity = eta;
-    p.physics.inertia = false;
-    p.physics.twisting = false;
-    let mut spec = FiberSpec::straight(n, n as f64 * l, d);
-    spec.youngs_modulus = young;
-    spec.direction = Vec3::x();
-    spec.bend_plane_normal = Some(Vec3::z());
-    let mut cloud = single(p, &spec);
-    bend_along_mode(&mut cloud, &mode, 1e-4);
+    // The exact rate is that of the paper's segment drag (each segment's Cox spheroid).
+    let (mut cloud, rate, mode) = first_mode_case(TimeIntegration::Euler);
     let projection = |c: &Cloud| mode_amplitude(c, &mode);
     let explicit_limit = cloud.time_step_limits(0).unwrap().explicit_bending;
     let flow = AnalyticFlow::Uniform {
@@ -252,91 +178,53 @@ fn without_substepping_implicit_bending_is_stable_far_above_the_explicit_limit()
 /// the explicit limit.
 #[test]
 fn both_schemes_agree_below_the_explicit_limit_with_every_option() {
-    let constraints = [
-        Constraint::Free,
-        Constraint::Clamped { segment: 0 },
-        Constraint::Clamped { segment: 3 },
-        Constraint::PinnedStart,
-        Constraint::PinnedEnd,
-    ];
-    let mut case = 0;
-    for constraint in constraints {
-        for (inertia, twisting, implicit_twisting, inertial_drag, gravity) in [
-            (true, true, true, InertialDrag::Off, false),
-            (false, true, false, InertialDrag::On, true),
-            (true, false, true, InertialDrag::Auto, true),
-        ] {
-            case += 1;
-            let mut p = CloudParams::default();
-            p.fluid.viscosity = 1e-2;
-            p.physics.inertia = inertia;
-            p.physics.twisting = twisting;
-            p.physics.implicit_twisting = implicit_twisting;
-            p.physics.inertial_drag = inertial_drag;
-            p.physics.auto_reynolds = 0.0;
-            p.physics.gravity = gravity.then(|| Vec3::new(0.0, -9.81, 0.0));
-            // Both hydrodynamics options, alternating over the cases (and so over both shapes).
-            p.physics.hydrodynamics = if (case / 2) % 2 == 0 {
-                Hydrodynamics::SlenderBody
-            } else {
-                Hydrodynamics::Segments
-            };
-            let mut spec = FiberSpec::straight(8, 1.6e-3, 2e-5);
-            spec.youngs_modulus = 1e7;
-            spec.density = 2500.0;
-            spec.direction = Vec3::new(1.0, 0.3, 0.2);
-            spec.constraint = constraint;
-            spec.shape = if case % 2 == 0 {
-                EquilibriumShape::Arc { radius: 3e-3 }
-            } else {
-                EquilibriumShape::JointAngles((0..7).map(|j| (0.02 * j as f64, 0.05)).collect())
-            };
-            let flow = AnalyticFlow::Linear {
-                velocity: Vec3::new(1e-4, 0.0, 2e-5),
-                gradient: Mat3::new(0.0, 3.0, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, -0.5),
-            };
-            let limit = single(p, &spec)
-                .time_step_limits(0)
-                .unwrap()
-                .explicit_bending
-                .min(0.02);
-            let t_end = 100.0 * limit;
-            let run = |bending: Bending, dt: f64| {
-                let mut c = single(with_bending(p, bending), &spec);
-                let steps = (t_end / dt).round() as usize;
-                for _ in 0..steps {
-                    c.step(dt, &flow)
-                        .unwrap_or_else(|e| panic!("case {case}: {e}"));
-                }
-                let d = c.diagnostics(0).unwrap();
-                assert!(
-                    d.length_error < 1e-10,
-                    "case {case}: length {:e}",
-                    d.length_error
-                );
-                c.segments(0).unwrap().to_vec()
-            };
-            let reference = run(Bending::Explicit, 0.05 * limit);
-            let difference = |states: &[SegmentState]| {
-                reference
-                    .iter()
-                    .zip(states)
-                    .map(|(a, b)| (a.frame - b.frame).abs().max())
-                    .fold(0.0f64, f64::max)
-            };
-            let small = difference(&run(Bending::Implicit, 0.05 * limit));
-            let large = difference(&run(Bending::Implicit, 20.0 * limit));
-            println!(
-                "case {case} ({constraint:?}, {:?}, inertia {inertia}, twisting \
-                 {twisting}/{implicit_twisting}, {inertial_drag:?}, gravity {gravity}): frame difference {small:.2e} at 0.05 x, \
-                 {large:.2e} at 20 x the explicit limit",
-                p.physics.hydrodynamics
-            );
-            assert!(small < 5e-5, "case {case}: schemes differ by {small:e}");
+    for OptionCase {
+        case,
+        label,
+        params: p,
+        spec,
+        flow,
+    } in every_option_cases(1e7)
+    {
+        let limit = single(p, &spec)
+            .time_step_limits(0)
+            .unwrap()
+            .explicit_bending
+            .min(0.02);
+        let t_end = 100.0 * limit;
+        let run = |bending: Bending, dt: f64| {
+            let mut c = single(with_bending(p, bending), &spec);
+            let steps = (t_end / dt).round() as usize;
+            for _ in 0..steps {
+                c.step(dt, &flow)
+                    .unwrap_or_else(|e| panic!("case {case}: {e}"));
+            }
+            let d = c.diagnostics(0).unwrap();
             assert!(
-                large < 5e-3,
-                "case {case}: implicit at 20 x differs by {large:e}"
+                d.length_error < 1e-10,
+                "case {case}: length {:e}",
+                d.length_error
             );
-        }
+            c.segments(0).unwrap().to_vec()
+        };
+        let reference = run(Bending::Explicit, 0.05 * limit);
+        let difference = |states: &[SegmentState]| {
+            reference
+                .iter()
+                .zip(states)
+                .map(|(a, b)| (a.frame - b.frame).abs().max())
+                .fold(0.0f64, f64::max)
+        };
+        let small = difference(&run(Bending::Implicit, 0.05 * limit));
+        let large = difference(&run(Bending::Implicit, 20.0 * limit));
+        println!(
+            "case {case} ({label}): frame difference {small:.2e} at 0.05 x, {large:.2e} at \
+                 20 x the explicit limit"
+        );
+        assert!(small < 5e-5, "case {case}: schemes differ by {small:e}");
+        assert!(
+            large < 5e-3,
+            "case {case}: implicit at 20 x differs by {large:e}"
+        );
     }
 }
