@@ -193,20 +193,27 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
     }
 
     // Rows are buffered (no flush per row); the files are flushed when the
-    // solver writes, so that they are complete with every time folder
+    // solver writes, so that they are complete with every time folder (and
+    // before a fatal error of the fibres, see FiberCoupling)
     if (mesh_.time().writeTime())
     {
-        forAll(fiberFiles_, fi)
+        flushSeries();
+    }
+}
+
+
+void Foam::fiberFoam::FiberCloudWriter::flushSeries()
+{
+    forAll(fiberFiles_, fi)
+    {
+        if (fiberFiles_.set(fi))
         {
-            if (fiberFiles_.set(fi))
-            {
-                fiberFiles_[fi].flush();
-            }
+            fiberFiles_[fi].flush();
         }
-        if (allFile_.valid())
-        {
-            allFile_().flush();
-        }
+    }
+    if (allFile_.valid())
+    {
+        allFile_().flush();
     }
 }
 

@@ -154,6 +154,11 @@ public:
             const double fiberTime
         );
 
+        //- Flush the time series files: at the solver's write times, and
+        //  before a fatal error ends the run, so that no row already
+        //  written is lost
+        void flushSeries();
+
         //- Record a fibre removed at the current time (master writes)
         void recordRemoval
         (

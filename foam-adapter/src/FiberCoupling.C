@@ -205,6 +205,12 @@ void Foam::fiberFoam::FiberCoupling::check
     const char* what
 ) const
 {
+    if (status != FIBERFOAM_OK && writer_)
+    {
+        // The run ends here: the rows written since the last write time
+        // must reach the files first
+        writer_->flushSeries();
+    }
     checkStatus(status, what, cloud_.get(), nullptr);
 }
 
@@ -670,6 +676,10 @@ void Foam::fiberFoam::FiberCoupling::removeOutOfMesh()
         const point p(c[3*i], c[3*i + 1], c[3*i + 2]);
         if (config_.outOfMeshPolicy() == OutOfMeshPolicy::fatal)
         {
+            if (writer_)
+            {
+                writer_->flushSeries();
+            }
             FatalErrorInFunction
                 << "fiberCloud " << name_ << ": segment " << work_.segmentOf[i]
                 << " of fibre " << fi << " (" << specs[fi].name << ") is"
