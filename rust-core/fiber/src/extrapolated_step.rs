@@ -26,7 +26,7 @@
 
 use crate::fiber::{Fiber, StepContext, Workspace};
 use crate::frame::orthonormalize;
-use crate::Error;
+use crate::{Error, SegmentState};
 
 impl Fiber {
     /// One extrapolated sub-step of size `h` from `time`. `Ok(Some(allowed))` when a part was
@@ -38,7 +38,6 @@ impl Fiber {
         time: f64,
         work: &mut Workspace,
     ) -> Result<Option<f64>, Error> {
-        let n = self.states.len();
         let mut start = std::mem::take(&mut work.step_start);
         let mut single = std::mem::take(&mut work.single_step);
         start.clear();
@@ -49,7 +48,6 @@ impl Fiber {
         }
         work.step_start = start;
         work.single_step = single;
-        debug_assert_eq!(self.states.len(), n);
         result
     }
 
@@ -59,8 +57,8 @@ impl Fiber {
         h: f64,
         time: f64,
         work: &mut Workspace,
-        start: &[crate::SegmentState],
-        single: &mut Vec<crate::SegmentState>,
+        start: &[SegmentState],
+        single: &mut Vec<SegmentState>,
     ) -> Result<Option<f64>, Error> {
         // y_1: one sub-step of h (a rejection leaves the state as it was).
         if let Some(allowed) = self.substep(ctx, h, time, work)? {
@@ -84,20 +82,7 @@ impl Fiber {
             orthonormalize(&mut st.frame);
         }
         self.correct_positions();
-        for (i, st) in self.states.iter().enumerate() {
-            let finite = st.position.iter().all(|c| c.is_finite())
-                && st.frame.iter().all(|c| c.is_finite())
-                && st.velocity.iter().all(|c| c.is_finite())
-                && st.angular_velocity.iter().all(|c| c.is_finite());
-            if !finite {
-                return Err(Error::NonFinite {
-                    fiber: ctx.fiber,
-                    segment: i,
-                    time,
-                    quantity: "extrapolated state",
-                });
-            }
-        }
+        self.check_result(ctx.fiber, time + h)?;
         Ok(None)
     }
 }

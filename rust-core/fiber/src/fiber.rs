@@ -424,7 +424,7 @@ impl Fiber {
 
     /// After a step: every state finite and within [`MAX_COORDINATE`]; else the step failed
     /// (the cloud then restores the state before it).
-    fn check_result(&self, fiber: usize, time: f64) -> Result<(), Error> {
+    pub(crate) fn check_result(&self, fiber: usize, time: f64) -> Result<(), Error> {
         for (segment, s) in self.states.iter().enumerate() {
             let finite = |v: &Vec3| v.iter().all(|c| c.is_finite());
             let quantity = if !finite(&s.position) {
