@@ -244,48 +244,48 @@ pub fn auto_step(params: CloudParams, n: usize) -> Result<f64, Error> {
     Ok(0.5 * c.time_step_limits(0)?.binding())
 }
 
-/// (b) Time-step sweep at fixed N, against the finest step.
-pub fn shape_dt_sweep(n: usize, levels: usize) -> Result<(Vec<Point>, f64), Error> {
+/// The springy fibre's centre line with the explicit scheme at its automatic step halved
+/// `levels - 1` times: the finest run of `shape_dt_sweep(n, levels)`, the reference of the
+/// time-step sweeps.
+pub fn shape_reference(n: usize, levels: usize) -> Result<Vec<Vec3>, Error> {
     let h0 = auto_step(paper_planar(), n)?;
-    let runs: Vec<(Vec<Vec3>, Point, f64)> = (0..levels)
+    Ok(springy_run(paper_planar(), n, h0 / 2f64.powi(levels as i32 - 1))?.0)
+}
+
+/// (b) Time-step sweep at fixed N, against the finest step. Returns the points, the largest
+/// bend angle at the end of the finest run and that run's centre line (the reference).
+pub fn shape_dt_sweep(n: usize, levels: usize) -> Result<(Vec<Point>, f64, Vec<Vec3>), Error> {
+    let h0 = auto_step(paper_planar(), n)?;
+    let mut runs: Vec<(Vec<Vec3>, Point, f64)> = (0..levels)
         .map(|k| springy_run(paper_planar(), n, h0 / 2f64.powi(k as i32)))
         .collect::<Result<_, _>>()?;
-    let reference = runs.last().expect("levels >= 1").0.clone();
-    let bend = runs.last().expect("levels >= 1").2;
+    let (reference, _, bend) = runs.pop().expect("levels >= 1");
     let points = runs
         .into_iter()
-        .take(levels - 1)
         .map(|(line, mut p, _)| {
             p.error = rms_over_length(&line, &reference);
             p
         })
         .collect();
-    Ok((points, bend))
+    Ok((points, bend, reference))
 }
 
-/// (b) Time-step sweep at fixed N with implicit bending, from the flow-strain step down by
-/// factors of 2, against the explicit scheme's finest run of `shape_dt_sweep` with
-/// `explicit_levels` levels (rerun here as the reference).
+/// (b) Time-step sweep at fixed N with implicit bending and `integration`, from the flow-strain
+/// step down by factors of 2 (`levels` runs), against `reference` (the explicit scheme's finest
+/// run, `shape_dt_sweep` or `shape_reference`).
 pub fn shape_dt_sweep_implicit(
     n: usize,
     levels: usize,
-    explicit_levels: usize,
+    reference: &[Vec3],
     integration: TimeIntegration,
 ) -> Result<Vec<Point>, Error> {
-    let h0 = auto_step(paper_planar(), n)?;
-    let reference = springy_run(
-        paper_planar(),
-        n,
-        h0 / 2f64.powi(explicit_levels as i32 - 1),
-    )?
-    .0;
     (0..levels)
         .map(|k| {
             let h = flow_step(SPRINGY_SHEAR) / 2f64.powi(k as i32);
             let mut params = planar_params(Hydrodynamics::Segments, Bending::Implicit);
             params.substepping.time_integration = integration;
             let (line, mut p, _) = springy_run(params, n, h)?;
-            p.error = rms_over_length(&line, &reference);
+            p.error = rms_over_length(&line, reference);
             Ok(p)
         })
         .collect()
@@ -506,20 +506,22 @@ pub fn run(quick: bool) -> Result<Data, Error> {
         &[(20, 6), (40, 4)]
     };
     let mut shape_dt = Vec::new();
+    let mut shape_references = Vec::new();
     let mut shape_max_bend = 0.0;
     for &(n, levels) in dt_plan {
-        let (pts, bend) = shape_dt_sweep(n, levels)?;
+        let (pts, bend, reference) = shape_dt_sweep(n, levels)?;
         shape_max_bend = bend;
         shape_dt.push((n, pts));
+        shape_references.push(reference);
     }
     let mut shape_dt_implicit = Vec::new();
     let mut shape_dt_extrapolated = Vec::new();
-    for &(n, levels) in dt_plan {
+    for (&(n, _), reference) in dt_plan.iter().zip(&shape_references) {
         say(&format!("springy fibre shape, N = {n}, implicit bending"));
         let implicit_levels = if quick { 4 } else { 8 };
         shape_dt_implicit.push((
             n,
-            shape_dt_sweep_implicit(n, implicit_levels, levels, TimeIntegration::Euler)?,
+            shape_dt_sweep_implicit(n, implicit_levels, reference, TimeIntegration::Euler)?,
         ));
         let extrapolated_levels = if quick { 3 } else { 5 };
         shape_dt_extrapolated.push((
@@ -527,7 +529,7 @@ pub fn run(quick: bool) -> Result<Data, Error> {
             shape_dt_sweep_implicit(
                 n,
                 extrapolated_levels,
-                levels,
+                reference,
                 TimeIntegration::Extrapolated,
             )?,
         ));
@@ -684,16 +686,15 @@ fn cost_to_reach(d: &Data) -> String {
         _ => String::from("-"),
     };
     let mut body = Vec::new();
-    let find = |v: &[(usize, Vec<Point>)], n: usize| {
+    fn find(v: &[(usize, Vec<Point>)], n: usize) -> &[Point] {
         v.iter()
             .find(|(m, _)| *m == n)
-            .map(|(_, p)| p.clone())
-            .unwrap_or_default()
-    };
+            .map_or(&[], |(_, p)| p.as_slice())
+    }
     for (n, explicit) in &d.shape_dt {
         let e = cpu_to_reach(explicit, SHAPE_TARGET);
-        let i = cpu_to_reach(&find(&d.shape_dt_implicit, *n), SHAPE_TARGET);
-        let x = cpu_to_reach(&find(&d.shape_dt_extrapolated, *n), SHAPE_TARGET);
+        let i = cpu_to_reach(find(&d.shape_dt_implicit, *n), SHAPE_TARGET);
+        let x = cpu_to_reach(find(&d.shape_dt_extrapolated, *n), SHAPE_TARGET);
         body.push(vec![
             format!("springy shape, N = {n}"),
             show(e),
@@ -709,8 +710,8 @@ fn cost_to_reach(d: &Data) -> String {
     {
         let n = s.segments;
         let e = cpu_to_reach(&s.points, target);
-        let i = cpu_to_reach(&find(&d.n_segments_implicit, n), target);
-        let x = cpu_to_reach(&find(&d.n_segments_extrapolated, n), target);
+        let i = cpu_to_reach(find(&d.n_segments_implicit, n), target);
+        let x = cpu_to_reach(find(&d.n_segments_extrapolated, n), target);
         body.push(vec![
             format!("rigid period to {}, N = {n}", e3(target)),
             show(e),

@@ -140,7 +140,7 @@ fn one_segment_period_error_falls_with_the_step() {
 
 #[test]
 fn springy_shape_error_falls_with_the_step() {
-    let (points, bend) = error_runtime::shape_dt_sweep(10, 4).expect("sweep");
+    let (points, bend, _) = error_runtime::shape_dt_sweep(10, 4).expect("sweep");
     assert!(bend > 1e-3, "the springy fibre must bend ({bend} rad)");
     for w in points.windows(2) {
         assert!(w[1].error < w[0].error, "{points:?}");
@@ -152,8 +152,10 @@ fn implicit_bending_shape_error_falls_at_first_order_and_costs_less() {
     // Implicit bending from the flow-strain step down: first order (each halving about halves
     // the error), and at the step that reaches the explicit scheme's cheapest run's accuracy
     // region (1e-3 L) far cheaper than that run.
+    let (explicit, _, reference) = error_runtime::shape_dt_sweep(10, 4).expect("sweep");
     let implicit =
-        error_runtime::shape_dt_sweep_implicit(10, 4, 4, TimeIntegration::Euler).expect("sweep");
+        error_runtime::shape_dt_sweep_implicit(10, 4, &reference, TimeIntegration::Euler)
+            .expect("sweep");
     for w in implicit.windows(2) {
         let ratio = w[0].error / w[1].error;
         assert!(
@@ -161,7 +163,6 @@ fn implicit_bending_shape_error_falls_at_first_order_and_costs_less() {
             "halving the step: error ratio {ratio}"
         );
     }
-    let (explicit, _) = error_runtime::shape_dt_sweep(10, 4).expect("sweep");
     let cheapest = &explicit[0];
     let first = &implicit[0];
     assert!(
@@ -177,10 +178,11 @@ fn extrapolated_shape_error_at_the_flow_step_is_below_the_euler_error_at_a_quart
     // The springy fibre (N = 10) at the flow-strain step: the extrapolated integration within
     // 1e-3 L of the explicit reference, and closer than Euler at a quarter of the step (which
     // costs 4/3 as much).
-    let euler =
-        error_runtime::shape_dt_sweep_implicit(10, 3, 4, TimeIntegration::Euler).expect("sweep");
+    let reference = error_runtime::shape_reference(10, 4).expect("reference");
+    let euler = error_runtime::shape_dt_sweep_implicit(10, 3, &reference, TimeIntegration::Euler)
+        .expect("sweep");
     let extrapolated =
-        error_runtime::shape_dt_sweep_implicit(10, 1, 4, TimeIntegration::Extrapolated)
+        error_runtime::shape_dt_sweep_implicit(10, 1, &reference, TimeIntegration::Extrapolated)
             .expect("sweep");
     let (x, e) = (extrapolated[0].error, euler[2].error);
     assert!(x < 1e-3, "extrapolated {x:e} at the flow-strain step");
