@@ -30,6 +30,23 @@ double secondsSince(const std::chrono::steady_clock::time_point& t0)
     ).count();
 }
 
+// The acceptance of cellPointWeight::findTetrahedron: barycentric
+// coordinates w not below -tol, and a tetrahedron (of signed volume det
+// relative to its cell's) that is not degenerate
+bool acceptedInTet
+(
+    const Foam::scalar det,
+    const Foam::scalar cellVolume,
+    const Foam::barycentric& w
+)
+{
+    const Foam::scalar tol = Foam::cellPointWeight::tol;
+    return
+        Foam::mag(det/cellVolume) > tol
+     && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
+     && w[0] + w[1] + w[2] < 1 + tol;
+}
+
 } // End anonymous namespace
 
 
@@ -89,14 +106,8 @@ bool Foam::fiberFoam::FlowSampler::inTet
     barycentric& w
 ) const
 {
-    // The acceptance of cellPointWeight::findTetrahedron: coordinates not
-    // below -tol and a tetrahedron that is not degenerate
-    const scalar tol = cellPointWeight::tol;
     const scalar det = tet.tet(mesh_).pointToBarycentric(p, w);
-    return
-        mag(det/mesh_.cellVolumes()[tet.cell()]) > tol
-     && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
-     && w[0] + w[1] + w[2] < 1 + tol;
+    return acceptedInTet(det, mesh_.cellVolumes()[tet.cell()], w);
 }
 
 
@@ -107,13 +118,9 @@ bool Foam::fiberFoam::FlowSampler::inTet
     barycentric& w
 ) const
 {
-    const scalar tol = cellPointWeight::tol;
     const scalar det =
         tetPointRef(g.centre, g.a, g.b, g.c).pointToBarycentric(p, w);
-    return
-        mag(det/g.volume) > tol
-     && w[0] + tol > 0 && w[1] + tol > 0 && w[2] + tol > 0
-     && w[0] + w[1] + w[2] < 1 + tol;
+    return acceptedInTet(det, g.volume, w);
 }
 
 
