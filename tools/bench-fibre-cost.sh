@@ -23,7 +23,8 @@
 # CPU time (with the function object minus without), execute() per step split
 # into sampling, core step and the rest, and the ratios explicit / implicit
 # (and meshWide / implicit, explicit / meshWide) of the added CPU time and of
-# execute().
+# execute(), and the ceiling the costs both schemes share put on explicit /
+# implicit (the ratio with a core step of zero cost).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 runs=3
@@ -141,7 +142,7 @@ for line in open(sys.argv[1]):
         "cpu": float(cpu), "execute": float(execute), "write": float(write),
         # ms per step
         "step": 1e3 * float(execute) / int(calls) if int(calls) else 0.0,
-        "sampling": float(sampling), "core": float(core)})
+        "sampling": float(sampling), "core": float(core), "calls": int(calls)})
 def med(kind, key):
     return statistics.median(r[key] for r in runs[kind])
 none = med("none", "cpu")
@@ -165,6 +166,15 @@ def ratios(a, b, what):
           f" execute() + write() {both(a) / both(b):.1f} x,"
           f" added CPU time {cpu} ({added_a:.3f} s / {added_b:.3f} s)")
 ratios("explicit", "implicit", "the goal: at least 50 x")
+# The ceiling the costs both schemes share put on that ratio: the explicit run's
+# execute() + write() over the implicit run's without its core step (sampling,
+# segment centres, log line, series rows, cloud output, bookkeeping), the ratio
+# a core step of zero cost would give
+explicit_both = med("explicit", "execute") + med("explicit", "write")
+shared = (med("implicit", "execute") + med("implicit", "write")
+          - med("implicit", "core") * 1e-3 * statistics.median(r["calls"] for r in runs["implicit"]))
+print(f"explicit / implicit with a core step of zero cost (the shared costs' ceiling): execute() + write()"
+      f" {explicit_both / shared:.1f} x ({explicit_both:.3f} s / {shared:.3f} s shared)")
 ratios("meshWide", "implicit", "mesh-wide against local sampling, implicit bending")
 ratios("explicit", "meshWide", "the ratio with the mesh-wide sampling")
 EOP
