@@ -6,7 +6,8 @@
 use crate::svg::{Plot, Series, Style};
 use crate::util::*;
 use fiberfoam_core::{
-    AnalyticFlow, CloudParams, Constraint, Error, FiberSpec, InertialDrag, TimeStepLimits, Vec3,
+    AnalyticFlow, Bending, CloudParams, Constraint, Error, FiberSpec, InertialDrag, TimeStepLimits,
+    Vec3,
 };
 
 /// One point of the sweeps.
@@ -335,8 +336,9 @@ pub struct AutoRun {
 pub const BINDING_FACTORS: [f64; 5] = [1e-2, 0.5, 2.0, 10.0, 1e3];
 pub const RELAXATION_FACTORS: [f64; 3] = [1e-2, 1.0, 1e2];
 
-fn auto_run(case: &Case, label: String, dt: f64, budget: f64) -> AutoRun {
-    let (p, spec, _, flow) = case.scene(Twist::Implicit);
+fn auto_run(case: &Case, label: String, dt: f64, bending: Bending, budget: f64) -> AutoRun {
+    let (mut p, spec, _, flow) = case.scene(Twist::Implicit);
+    p.physics.bending = bending;
     let mut out = AutoRun {
         label,
         dt,
@@ -364,7 +366,14 @@ fn auto_run(case: &Case, label: String, dt: f64, budget: f64) -> AutoRun {
         .time_step_limits(0)
         .map(|l| l.binding())
         .unwrap_or(f64::NAN);
-    let per_step = (dt / (p.substepping.safety * limit)).ceil().max(1.0);
+    // Sub-steps per step, to keep the run within the budget: the stability limit's, or with
+    // none (implicit bending) the flow strain's.
+    let substep = if limit.is_finite() {
+        p.substepping.safety * limit
+    } else {
+        p.substepping.max_strain_per_substep / flow.as_linear().1.norm()
+    };
+    let per_step = (dt / substep).ceil().max(1.0);
     let growth = compression_growth_rate(case);
     let steps = (budget / (per_step * case.segments as f64)).clamp(3.0, 100.0) as usize;
     out.steps = steps;
@@ -401,6 +410,14 @@ impl Case {
 }
 
 impl CaseResult {
+    /// The automatic runs with one bending scheme.
+    pub fn runs(&self, bending: Bending) -> &[AutoRun] {
+        match bending {
+            Bending::Explicit => &self.auto,
+            Bending::Implicit => &self.auto_implicit,
+        }
+    }
+
     /// The three bisections.
     pub fn bisections(&self) -> [&Bisection; 3] {
         [&self.twist_on, &self.twist_explicit, &self.twist_off]
@@ -420,7 +437,11 @@ pub struct CaseResult {
     pub twist_on: Bisection,
     pub twist_explicit: Bisection,
     pub twist_off: Bisection,
+    /// Automatic sub-stepping with explicit bending (the paper's scheme, whose limits the
+    /// bisections measure).
     pub auto: Vec<AutoRun>,
+    /// The same requested steps with implicit bending (the core's default).
+    pub auto_implicit: Vec<AutoRun>,
 }
 
 /// One row of the N^4 measurement.
@@ -557,15 +578,11 @@ pub fn run(quick: bool) -> Result<Data, Error> {
             tol,
         );
         let twist_off = bisect(&case, Twist::Off, bending_only, steps, tol);
-        let mut auto = Vec::new();
-        for f in BINDING_FACTORS {
-            auto.push(auto_run(
-                &case,
-                format!("{f:e} x binding"),
-                f * limits.binding(),
-                budget,
-            ));
-        }
+        // The requested steps, as multiples of the explicit scheme's limits for both schemes
+        let mut requested: Vec<(String, f64)> = BINDING_FACTORS
+            .iter()
+            .map(|f| (format!("{f:e} x binding"), f * limits.binding()))
+            .collect();
         if limits.inertial_relaxation.is_finite() {
             for g in RELAXATION_FACTORS {
                 let dt = g * limits.inertial_relaxation;
@@ -574,9 +591,17 @@ pub fn run(quick: bool) -> Result<Data, Error> {
                 if dt / limits.binding() > 1e5 {
                     continue;
                 }
-                auto.push(auto_run(&case, format!("{g:e} x Eq. 32"), dt, budget));
+                requested.push((format!("{g:e} x Eq. 32"), dt));
             }
         }
+        let runs = |bending: Bending| -> Vec<AutoRun> {
+            requested
+                .iter()
+                .map(|(label, dt)| auto_run(&case, label.clone(), *dt, bending, budget))
+                .collect()
+        };
+        let auto = runs(Bending::Explicit);
+        let auto_implicit = runs(Bending::Implicit);
         results.push(CaseResult {
             case,
             limits,
@@ -586,6 +611,7 @@ pub fn run(quick: bool) -> Result<Data, Error> {
             twist_explicit,
             twist_off,
             auto,
+            auto_implicit,
         });
     }
     eprintln!("  stability: N^4 scaling");
@@ -626,6 +652,58 @@ pub fn run(quick: bool) -> Result<Data, Error> {
 /// than predicted, and only the lower bound is asserted).
 pub const RATIO_BAND: (f64, f64) = (0.5, 2.5);
 
+/// One cell of the main table: whether every automatic run of a case passed, with the most
+/// sub-steps per step and the largest length error.
+fn runs_summary(runs: &[AutoRun]) -> String {
+    let all_ok = runs.iter().all(|a| a.ok && a.finite);
+    let max_sub = runs.iter().map(|a| a.substeps).max().unwrap_or(0);
+    let len_err = runs.iter().map(|a| a.length_error).fold(0.0, f64::max);
+    format!(
+        "{} ({} runs, max {} sub-steps, length error {})",
+        if all_ok { "all pass" } else { "FAIL" },
+        runs.len(),
+        max_sub,
+        e3(len_err)
+    )
+}
+
+/// The table of automatic runs, one row per (case label, run).
+fn runs_table<'a>(runs: impl Iterator<Item = (String, &'a AutoRun)>) -> String {
+    let rows: Vec<Vec<String>> = runs
+        .map(|(case, a)| {
+            vec![
+                case,
+                a.label.clone(),
+                e3(a.dt),
+                a.steps.to_string(),
+                a.substeps.to_string(),
+                if a.ok && a.finite {
+                    "ok".to_string()
+                } else {
+                    a.error.clone()
+                },
+                e3(a.length_error),
+                e3(a.max_bend),
+                g3(a.growth_times_substep),
+            ]
+        })
+        .collect();
+    table(
+        &[
+            "case",
+            "requested step",
+            "dt (s)",
+            "steps",
+            "sub-steps per step",
+            "result",
+            "max length error",
+            "final max bend (rad)",
+            "compression growth x shortest sub-step",
+        ],
+        &rows,
+    )
+}
+
 pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
     let mut md = info.header(
         "Stability: derived limits against measured ones",
@@ -640,8 +718,10 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          - **Automatic sub-stepping on** (the default): requested steps of {:?} x the binding \
          limit and {:?} x the paper's Eq. 32 scale m/(eta l) (`inertial_relaxation`), in simple \
          shear (gamma_dot = {SHEAR} 1/s, fibre at -45 degrees, in the compressional \
-         quadrant). A run passes when every step succeeds and every state after every step is \
-         finite.\n\
+         quadrant), with explicit bending (the paper's scheme, whose limits the bisections \
+         measure) and with implicit bending (the core's default, no bending limit) at the same \
+         requested steps. A run passes when every step succeeds and every state after every \
+         step is finite.\n\
          - **Sub-stepping off**: the largest stable step, by geometric bisection to {:.0} %: a \
          step size is stable when {} steps from the perturbed state in still fluid all succeed \
          (an instability must come back as `Error::Unstable` or `Error::NonFinite`; every state \
@@ -666,9 +746,6 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
     // Main table.
     let mut rows = Vec::new();
     for r in &d.results {
-        let all_ok = r.auto.iter().all(|a| a.ok && a.finite);
-        let max_sub = r.auto.iter().map(|a| a.substeps).max().unwrap_or(0);
-        let len_err = r.auto.iter().map(|a| a.length_error).fold(0.0, f64::max);
         rows.push(vec![
             r.case.group.to_string(),
             r.case.label(),
@@ -687,13 +764,8 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
             e3(r.twist_off.measured()),
             g3(r.twist_off.ratio()),
             r.twist_on.error_kind.clone(),
-            format!(
-                "{} ({} runs, max {} sub-steps, length error {})",
-                if all_ok { "all pass" } else { "FAIL" },
-                r.auto.len(),
-                max_sub,
-                e3(len_err)
-            ),
+            runs_summary(&r.auto),
+            runs_summary(&r.auto_implicit),
             r.bisections()
                 .iter()
                 .map(|b| b.nan_after_ok)
@@ -717,18 +789,19 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
             "measured, twisting off (s)",
             "measured / bending",
             "reported as",
-            "automatic sub-stepping",
+            "automatic sub-stepping, explicit bending",
+            "automatic sub-stepping, implicit bending",
             "NaN after Ok",
         ],
         &rows,
     ));
-    let n_auto: usize = d.results.iter().map(|r| r.auto.len()).sum();
-    let n_fail: usize = d
-        .results
-        .iter()
-        .flat_map(|r| r.auto.iter())
-        .filter(|a| !(a.ok && a.finite))
-        .count();
+    let count = |bending: Bending| -> (usize, usize) {
+        let all = d.results.iter().flat_map(|r| r.runs(bending));
+        let failed = all.clone().filter(|a| !(a.ok && a.finite)).count();
+        (failed, all.count())
+    };
+    let (n_fail, n_auto) = count(Bending::Explicit);
+    let (n_fail_implicit, n_auto_implicit) = count(Bending::Implicit);
     let nan: usize = d
         .results
         .iter()
@@ -744,8 +817,9 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         .iter()
         .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
     md.push_str(&format!(
-        "\n**Summary.** Automatic sub-stepping: {} of {n_auto} runs failed or blew up. \
-         Without sub-stepping every instability was reported as an error; non-finite states \
+        "\n**Summary.** Automatic sub-stepping: {} of {n_auto} runs with explicit bending and \
+         {n_fail_implicit} of {n_auto_implicit} with implicit bending (the same requested steps) \
+         failed or blew up. Without sub-stepping every instability was reported as an error; non-finite states \
          after a successful step: {nan}. Measured/predicted largest stable step, over the \
          cases with Re_s < 1 (all three twisting treatments): {} to {} (band asserted by the tests: \
          {:?}).\n\n",
@@ -759,15 +833,21 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         .results
         .iter()
         .flat_map(|r| {
-            r.auto.iter().filter(|a| !(a.ok && a.finite)).map(move |a| {
-                vec![
-                    r.case.label(),
-                    a.label.clone(),
-                    a.error.clone(),
-                    e3(a.max_bend),
-                    g3(a.growth_times_substep),
-                ]
-            })
+            let explicit = r.auto.iter().map(|a| ("explicit", a));
+            let implicit = r.auto_implicit.iter().map(|a| ("implicit", a));
+            explicit
+                .chain(implicit)
+                .filter(|(_, a)| !(a.ok && a.finite))
+                .map(move |(bending, a)| {
+                    vec![
+                        r.case.label(),
+                        bending.to_string(),
+                        a.label.clone(),
+                        a.error.clone(),
+                        e3(a.max_bend),
+                        g3(a.growth_times_substep),
+                    ]
+                })
         })
         .collect();
     if !fails.is_empty() {
@@ -775,6 +855,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         md.push_str(&table(
             &[
                 "case",
+                "bending",
                 "requested step",
                 "error",
                 "largest bend of the last good state (rad)",
@@ -800,41 +881,18 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
         md.push('\n');
     }
     // Automatic runs in detail.
-    md.push_str("### Automatic sub-stepping, every run\n\n");
-    let mut arows = Vec::new();
-    for r in &d.results {
-        for a in &r.auto {
-            arows.push(vec![
-                r.case.label(),
-                a.label.clone(),
-                e3(a.dt),
-                a.steps.to_string(),
-                a.substeps.to_string(),
-                if a.ok && a.finite {
-                    "ok".to_string()
-                } else {
-                    a.error.clone()
-                },
-                e3(a.length_error),
-                e3(a.max_bend),
-                g3(a.growth_times_substep),
-            ]);
-        }
+    for (scheme, bending) in [
+        ("explicit", Bending::Explicit),
+        ("implicit", Bending::Implicit),
+    ] {
+        md.push_str(&format!(
+            "### Automatic sub-stepping, every run, {scheme} bending\n\n"
+        ));
+        md.push_str(&runs_table(d.results.iter().flat_map(|r| {
+            r.runs(bending).iter().map(move |a| (r.case.label(), a))
+        })));
+        md.push('\n');
     }
-    md.push_str(&table(
-        &[
-            "case",
-            "requested step",
-            "dt (s)",
-            "steps",
-            "sub-steps per step",
-            "result",
-            "max length error",
-            "final max bend (rad)",
-            "compression growth x shortest sub-step",
-        ],
-        &arows,
-    ));
     // Ratio plot per sweep.
     let mut svgs = Vec::new();
     for (group, x_label) in [

@@ -1,7 +1,7 @@
 //! The reports' quick sweeps, with the assertions that keep the published reports honest.
 //! No timing is asserted (timing belongs in the reports).
 
-use fiberfoam_core::{Hydrodynamics, TimeIntegration};
+use fiberfoam_core::{Bending, Hydrodynamics, TimeIntegration};
 use fiberfoam_reports::{buckling, error_runtime, segments, stability};
 
 #[test]
@@ -10,8 +10,12 @@ fn stability_quick_sweep() {
     let (lo, hi) = stability::RATIO_BAND;
     let mut beyond = 0;
     for r in &d.results {
-        let label = r.case.label();
-        for a in &r.auto {
+        let case = r.case.label();
+        for (bending, a) in [Bending::Explicit, Bending::Implicit]
+            .into_iter()
+            .flat_map(|b| r.runs(b).iter().map(move |a| (b, a)))
+        {
+            let label = format!("{case}, {bending:?} bending");
             // Never a NaN in a state after a successful step.
             assert!(a.finite, "{label}, {}: non-finite state", a.label);
             if a.ok || stability::elastoviscous_number(&r.case) <= stability::COIL_NUMBER {
@@ -46,16 +50,16 @@ fn stability_quick_sweep() {
             // as a NaN in the state.
             assert_eq!(
                 b.nan_after_ok, 0,
-                "{label}, {what}: NaN after a successful step"
+                "{case}, {what}: NaN after a successful step"
             );
             assert!(
                 b.unstable.is_finite(),
-                "{label}, {what}: no instability up to {:e} s",
+                "{case}, {what}: no instability up to {:e} s",
                 b.stable
             );
             assert!(
                 b.error_kind == "Unstable" || b.error_kind.starts_with("NonFinite"),
-                "{label}, {what}: reported as {}",
+                "{case}, {what}: reported as {}",
                 b.error_kind
             );
             let ratio = b.ratio();
@@ -64,12 +68,12 @@ fn stability_quick_sweep() {
             if r.case.is_viscous() {
                 assert!(
                     (lo..=hi).contains(&ratio),
-                    "{label}, {what}: measured/predicted {ratio} outside {lo}..{hi}"
+                    "{case}, {what}: measured/predicted {ratio} outside {lo}..{hi}"
                 );
             } else {
                 assert!(
                     ratio >= lo,
-                    "{label}, {what}: measured/predicted {ratio} < {lo}"
+                    "{case}, {what}: measured/predicted {ratio} < {lo}"
                 );
             }
         }
