@@ -94,7 +94,8 @@ Foam::fiberFoam::FiberCloudWriter::FiberCloudWriter
     fiberFiles_(),
     allFile_(),
     removedFile_(),
-    removed_()
+    removed_(),
+    lastFlush_(std::chrono::steady_clock::now())
 {}
 
 
@@ -194,8 +195,12 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
 
     // Rows are buffered (no flush per row); the files are flushed when the
     // solver writes, so that they are complete with every time folder (and
-    // before a fatal error of the fibres, see FiberCoupling)
-    if (mesh_.time().writeTime())
+    // before a fatal error of the fibres, see FiberCoupling), and when the
+    // oldest buffered row may be seriesFlushSeconds old, so that a long step
+    // of a large case does not keep its rows from the disk
+    const std::chrono::duration<double> sinceFlush =
+        std::chrono::steady_clock::now() - lastFlush_;
+    if (mesh_.time().writeTime() || sinceFlush.count() >= seriesFlushSeconds)
     {
         flushSeries();
     }
@@ -204,6 +209,7 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
 
 void Foam::fiberFoam::FiberCloudWriter::flushSeries()
 {
+    lastFlush_ = std::chrono::steady_clock::now();
     forAll(fiberFiles_, fi)
     {
         if (fiberFiles_.set(fi))

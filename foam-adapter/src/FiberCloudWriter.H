@@ -46,6 +46,7 @@ SourceFiles
 #include "fiberfoam.h"
 #include "FiberDictionary.H"
 
+#include <chrono>
 #include <map>
 #include <memory>
 #include <vector>
@@ -106,6 +107,13 @@ class FiberCloudWriter
 
     // Private data
 
+        //- Longest wall-clock time rows stay in the buffers, s: a run killed
+        //  or ended by the solver's own fatal error (no flush) loses at most
+        //  the rows of its last second; one flush a second costs nothing
+        //  next to a step, while a flush per row would cost a system call
+        //  per fibre file and step
+        static constexpr double seriesFlushSeconds = 1.0;
+
         const fvMesh& mesh_;
         const word cloudName_;
         const bool writeVTK_;
@@ -119,6 +127,9 @@ class FiberCloudWriter
 
         //- Fibres removed so far (written for restarts)
         labelList removed_;
+
+        //- When the time series were last flushed
+        std::chrono::steady_clock::time_point lastFlush_;
 
 
     // Private Member Functions
@@ -145,7 +156,8 @@ public:
 
         //- One row per active fibre in the time series (master writes the
         //  rows of every processor's fibres, in fibre order); buffered,
-        //  flushed at the solver's write times
+        //  flushed at the solver's write times and at least once every
+        //  seriesFlushSeconds of wall-clock time
         void writeSeries
         (
             const UList<SeriesRow>& rows,

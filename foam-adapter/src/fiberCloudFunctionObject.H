@@ -25,7 +25,8 @@ Description
       sub-steps; with more than maxFiberFiles fibres one file fibers.dat
       with a fibre column; a row per fibre at each of the solver's write
       times, or every seriesInterval time steps (buffered, flushed at the
-      write times). removedFibers.dat: fibres that left the mesh.
+      write times and at least once a second of wall-clock time).
+      removedFibers.dat: fibres that left the mesh.
     - <time>/lagrangian/<cloudName>/ in every time folder the solver writes
       (the start time included): the segment centres as a lagrangian cloud
       (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK;
