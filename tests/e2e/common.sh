@@ -7,6 +7,8 @@
 #   e2e_pass MESSAGE       print "PASS: NAME: MESSAGE", exit 0
 #   e2e_fail MESSAGE       print "FAIL: NAME: MESSAGE", exit 1
 #   e2e_need COMMAND...    fail unless every command exists
+#   e2e_replace FILE OLD NEW [OLD NEW]...
+#                          replace each OLD (found exactly once) by NEW in FILE, or fail
 set -euo pipefail
 
 E2E_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -51,6 +53,19 @@ e2e_need() {
     for c in "$@"; do
         command -v "$c" >/dev/null 2>&1 || e2e_fail "'$c' not found (tools/install-dependencies.sh)"
     done
+}
+
+e2e_replace() {
+    python3 - "$@" <<'PY' || e2e_fail "cannot edit $1"
+import sys
+path, pairs = sys.argv[1], sys.argv[2:]
+text = open(path).read()
+for old, new in zip(pairs[::2], pairs[1::2]):
+    if text.count(old) != 1:
+        sys.exit(f"'{old}' found {text.count(old)} times in {path}")
+    text = text.replace(old, new)
+open(path, "w").write(text)
+PY
 }
 
 # e2e_pvbatch LOG SCRIPT [ARGS...]: xvfb-run -a pvbatch, output to LOG, exit code as

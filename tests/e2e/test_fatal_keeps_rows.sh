@@ -16,19 +16,9 @@ useFiberfoamLibrary
 dir="$E2E_TMP/shearBox/nearWall"
 cp -r "$E2E_TMP/shearBox/rigid" "$dir"
 printf 'endTime 45;\n' > "$dir/system/testMode"
-python3 - "$dir/system/fiberCloud" <<'PY' || e2e_fail "cannot edit system/fiberCloud"
-import sys
-path = sys.argv[1]
-text = open(path).read()
-for old, new in [
-    ("centre      (0 0 0);", "centre      (0 0.0045 0);"),
-    ("    seriesInterval  1;\n", "    seriesInterval  1;\n    outOfMeshPolicy fatal;\n"),
-]:
-    if text.count(old) != 1:
-        sys.exit(f"'{old}' found {text.count(old)} times in {path}")
-    text = text.replace(old, new)
-open(path, "w").write(text)
-PY
+e2e_replace "$dir/system/fiberCloud" \
+    "centre      (0 0 0);" "centre      (0 0.0045 0);" \
+    "    seriesInterval  1;"$'\n' "    seriesInterval  1;"$'\n'"    outOfMeshPolicy fatal;"$'\n'
 (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "preparing the case failed"
 set +e
 (cd "$dir" && pisoFoam > log.pisoFoam 2>&1)

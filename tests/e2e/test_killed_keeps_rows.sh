@@ -17,19 +17,9 @@ useFiberfoamLibrary
 dir="$E2E_TMP/shearBox/slowSteps"
 cp -r "$E2E_TMP/shearBox/rigid" "$dir"
 printf 'endTime 10;\n' > "$dir/system/testMode"
-python3 - "$dir/system/fiberCloud" <<'PY' || e2e_fail "cannot edit system/fiberCloud"
-import sys
-path = sys.argv[1]
-text = open(path).read()
-for old, new in [
-    ("youngsModulus   2e9;", "youngsModulus   1e13;"),
-    ("    hydrodynamics   segments;\n", "    hydrodynamics   segments;\n    bending         explicit;\n"),
-]:
-    if text.count(old) != 1:
-        sys.exit(f"'{old}' found {text.count(old)} times in {path}")
-    text = text.replace(old, new)
-open(path, "w").write(text)
-PY
+e2e_replace "$dir/system/fiberCloud" \
+    "youngsModulus   2e9;" "youngsModulus   1e13;" \
+    "    hydrodynamics   segments;"$'\n' "    hydrodynamics   segments;"$'\n'"    bending         explicit;"$'\n'
 (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "preparing the case failed"
 
 # Start the solver; once the fourth step has begun (its "Time =" line, printed after the
