@@ -12,6 +12,7 @@
 //! a segment frame is a rotation matrix whose columns are the segment's x, y and z axes, z along
 //! the segment.
 
+mod bending_modes;
 mod cloud;
 mod constraints;
 mod diagnostics;
@@ -34,6 +35,7 @@ mod stability;
 mod tridiagonal;
 mod tridiagonal6;
 
+pub use bending_modes::{free_bending_modes, BendingMode};
 pub use cloud::{Cloud, StepReport, MAX_FIBERS};
 pub use constraints::Constraint;
 pub use diagnostics::FiberDiagnostics;

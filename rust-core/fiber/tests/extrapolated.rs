@@ -22,7 +22,8 @@ fn amplification(z: f64) -> f64 {
 /// not left to ring.
 #[test]
 fn first_free_free_mode_decays_by_the_extrapolated_amplification() {
-    let (mut cloud, rate, mode) = first_mode_case(TimeIntegration::Extrapolated);
+    let (mut cloud, mode) = first_mode_case(TimeIntegration::Extrapolated);
+    let rate = mode.rate;
     let start = cloud.segments(0).unwrap().to_vec();
     let explicit_limit = cloud.time_step_limits(0).unwrap().explicit_bending;
     let flow = AnalyticFlow::Uniform {
@@ -37,11 +38,11 @@ fn first_free_free_mode_decays_by_the_extrapolated_amplification() {
         let steps = ((1.0 / z).ceil() as usize)
             .clamp(1, 4000)
             .min(if r.abs() < 0.1 { 2 } else { usize::MAX });
-        let a0 = mode_amplitude(&cloud, &mode);
+        let a0 = mode.amplitude(&cloud, 0).unwrap();
         for _ in 0..steps {
             assert_eq!(cloud.step(h, &flow).unwrap().max_substeps, 1);
         }
-        let a1 = mode_amplitude(&cloud, &mode);
+        let a1 = mode.amplitude(&cloud, 0).unwrap();
         let t = h * steps as f64;
         let measured = (a0 / a1).abs().ln() / t;
         let expected = -r.abs().ln() / h;

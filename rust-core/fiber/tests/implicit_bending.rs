@@ -51,8 +51,9 @@ fn stability_sweep_at_up_to_1000_times_the_explicit_limit() {
 #[test]
 fn first_free_free_mode_decays_at_the_exact_rate_at_10_times_the_explicit_limit() {
     // The exact rate is that of the paper's segment drag (each segment's Cox spheroid).
-    let (mut cloud, rate, mode) = first_mode_case(TimeIntegration::Euler);
-    let projection = |c: &Cloud| mode_amplitude(c, &mode);
+    let (mut cloud, mode) = first_mode_case(TimeIntegration::Euler);
+    let rate = mode.rate;
+    let projection = |c: &Cloud| mode.amplitude(c, 0).unwrap();
     let explicit_limit = cloud.time_step_limits(0).unwrap().explicit_bending;
     let flow = AnalyticFlow::Uniform {
         velocity: Vec3::zeros(),

@@ -3,7 +3,8 @@
 #![allow(dead_code)]
 
 use fiberfoam_core::{
-    AnalyticFlow, Cloud, CloudParams, FiberSpec, Mat3, SeededRng, SpheroidCoefficients, Vec3,
+    free_bending_modes, AnalyticFlow, BendingMode, Cloud, CloudParams, FiberSpec, Mat3, SeededRng,
+    Vec3,
 };
 
 /// The core's seeded generator, with the vectors and rotations the property tests draw.
@@ -99,91 +100,6 @@ pub const SCHEMES: [fiberfoam_core::Bending; 2] = [
 pub fn with_bending(mut params: CloudParams, bending: fiberfoam_core::Bending) -> CloudParams {
     params.physics.bending = bending;
     params
-}
-
-/// The first free-free bending mode of a straight chain of `n` segments (length l, diameter d)
-/// in a fluid at rest without inertia, from the chain's own equations: generalised coordinates
-/// q = (Y, phi_0 .. phi_{n-1}) (transverse position of the start, segment angles), centre
-/// positions `y_i = Y + l sum_{m<i} phi_m + (l/2) phi_i`, resistance
-/// `R = sum_i zeta_t grad(y_i) grad(y_i)^T + zeta_r e_i e_i^T`, stiffness from the energy
-/// `k_b/2 sum_j (phi_{j+1} - phi_j)^2`; `R q' = -K q`. Returns the decay rate and the joint
-/// angles `phi_{j+1} - phi_j` of the mode.
-pub fn first_bending_mode(n: usize, l: f64, d: f64, eta: f64, young: f64) -> (f64, Vec<f64>) {
-    let c = SpheroidCoefficients::for_cylinder(l / d);
-    let zeta_t = 3.0 * std::f64::consts::PI * eta * l * c.ya;
-    let zeta_r = std::f64::consts::PI * eta * l.powi(3) * c.yc;
-    let k_b = young * std::f64::consts::PI * d.powi(4) / 64.0 / l;
-    let dim = n + 1;
-    let mut r = nalgebra::DMatrix::<f64>::zeros(dim, dim);
-    let mut k = nalgebra::DMatrix::<f64>::zeros(dim, dim);
-    for i in 0..n {
-        let mut g = nalgebra::DVector::<f64>::zeros(dim);
-        g[0] = 1.0;
-        for m in 0..i {
-            g[1 + m] = l;
-        }
-        g[1 + i] = 0.5 * l;
-        r += &g * g.transpose() * zeta_t;
-        r[(1 + i, 1 + i)] += zeta_r;
-    }
-    for j in 0..n - 1 {
-        let (a, b) = (1 + j, 2 + j);
-        k[(a, a)] += k_b;
-        k[(b, b)] += k_b;
-        k[(a, b)] -= k_b;
-        k[(b, a)] -= k_b;
-    }
-    // R^-1/2 K R^-1/2 by Cholesky: symmetric, the same eigenvalues as R^-1 K.
-    let chol = r.cholesky().unwrap();
-    let l_inv = chol.l().try_inverse().unwrap();
-    let sym = &l_inv * &k * l_inv.transpose();
-    let eig = sym.symmetric_eigen();
-    let scale = eig.eigenvalues.amax();
-    // The two rigid-body modes have zero rate; the first bending mode is the next.
-    let mut order: Vec<usize> = (0..dim).collect();
-    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
-    assert!(eig.eigenvalues[order[1]].abs() < 1e-9 * scale);
-    let idx = order[2];
-    let q = l_inv.transpose() * eig.eigenvectors.column(idx);
-    let joints = (0..n - 1).map(|j| q[2 + j] - q[1 + j]).collect();
-    (eig.eigenvalues[idx], joints)
-}
-
-/// Bends a straight chain in its x-y plane along the joint-angle `mode`, the largest joint angle
-/// `peak` rad, closing every joint.
-pub fn bend_along_mode(cloud: &mut Cloud, mode: &[f64], peak: f64) {
-    let n = mode.len() + 1;
-    let largest = mode.iter().fold(0.0f64, |m, a| m.max(a.abs()));
-    let amplitude = peak / largest;
-    let mut states = cloud.segments(0).unwrap().to_vec();
-    let l = cloud.segment_lengths(0).unwrap()[0];
-    let mut angle = 0.0;
-    for i in 0..n {
-        if i > 0 {
-            angle += amplitude * mode[i - 1];
-        }
-        let turn = nalgebra::Rotation3::from_axis_angle(&Vec3::z_axis(), angle).into_inner();
-        states[i].frame = turn * states[i].frame;
-    }
-    for i in 1..n {
-        let prev = states[i - 1];
-        states[i].position = prev.position + prev.axis() * (0.5 * l) + states[i].axis() * (0.5 * l);
-    }
-    cloud.restore_fiber(0, &states).unwrap();
-}
-
-/// The amplitude of the joint-angle `mode` in fibre 0: its joint angles (in the x-y plane)
-/// projected on the mode.
-pub fn mode_amplitude(cloud: &Cloud, mode: &[f64]) -> f64 {
-    let s = cloud.segments(0).unwrap();
-    let norm2: f64 = mode.iter().map(|m| m * m).sum();
-    (0..mode.len())
-        .map(|j| {
-            let (a, b) = (s[j].axis(), s[j + 1].axis());
-            a.cross(&b).z.atan2(a.dot(&b)) * mode[j]
-        })
-        .sum::<f64>()
-        / norm2
 }
 
 /// One configuration of the every-option tests.
@@ -339,13 +255,13 @@ pub fn state_is_finite(cloud: &Cloud) -> bool {
 }
 
 /// The free-free mode case: a straight chain of 40 segments (l = 0.1 mm, d = 10 um, E = 1 GPa)
-/// in a fluid of 1 Pa s at rest, the paper's segment drag (for which `first_bending_mode` is
-/// exact), implicit bending, no inertia, no twisting, `integration`; bent along its first
-/// bending mode, largest joint angle 1e-4 rad. Returns the cloud, the mode's exact decay rate
-/// (1/s) and its joint angles.
-pub fn first_mode_case(integration: fiberfoam_core::TimeIntegration) -> (Cloud, f64, Vec<f64>) {
+/// in a fluid of 1 Pa s at rest, the paper's segment drag (for which
+/// `fiberfoam_core::free_bending_modes` is exact), implicit bending, no inertia, no twisting,
+/// `integration`; bent along its first bending mode, largest joint angle 1e-4 rad. Returns the
+/// cloud and the mode (its exact decay rate and joint angles).
+pub fn first_mode_case(integration: fiberfoam_core::TimeIntegration) -> (Cloud, BendingMode) {
     let (n, l, d, eta, young) = (40usize, 1e-4, 1e-5, 1.0, 1e9);
-    let (rate, mode) = first_bending_mode(n, l, d, eta, young);
+    let mode = free_bending_modes(n, l, d, eta, young).unwrap().remove(0);
     let mut p = CloudParams::paper();
     p.physics.bending = fiberfoam_core::Bending::Implicit;
     p.substepping.time_integration = integration;
@@ -357,6 +273,6 @@ pub fn first_mode_case(integration: fiberfoam_core::TimeIntegration) -> (Cloud, 
     spec.direction = Vec3::x();
     spec.bend_plane_normal = Some(Vec3::z());
     let mut cloud = single(p, &spec);
-    bend_along_mode(&mut cloud, &mode, 1e-4);
-    (cloud, rate, mode)
+    mode.bend(&mut cloud, 0, 1e-4).unwrap();
+    (cloud, mode)
 }
