@@ -5,6 +5,7 @@
 
 pub mod buckling;
 pub mod error_runtime;
+pub mod mode_damping;
 pub mod model_error;
 pub mod segments;
 pub mod stability;

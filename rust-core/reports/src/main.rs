@@ -3,13 +3,14 @@
 //! says otherwise, so that they never overwrite the committed reports).
 
 use fiberfoam_reports::util::{self, RunInfo, Stopwatch};
-use fiberfoam_reports::{buckling, error_runtime, segments, stability, term_cost};
+use fiberfoam_reports::{buckling, error_runtime, mode_damping, segments, stability, term_cost};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-const REPORTS: [&str; 5] = [
+const REPORTS: [&str; 6] = [
     "error-vs-runtime",
     "stability",
+    "mode-damping",
     "term-cost",
     "buckling",
     "segments",
@@ -40,6 +41,7 @@ fn run_one(name: &str, quick: bool, out: &Path) -> Result<(), String> {
         T(term_cost::Data),
         B(buckling::Data),
         G(segments::Data),
+        M(mode_damping::Data),
     }
     let data = match name {
         "error-vs-runtime" => Any::E(Box::new(error_runtime::run(quick).map_err(fail)?)),
@@ -47,6 +49,7 @@ fn run_one(name: &str, quick: bool, out: &Path) -> Result<(), String> {
         "term-cost" => Any::T(term_cost::run(quick).map_err(fail)?),
         "buckling" => Any::B(buckling::run(quick).map_err(fail)?),
         "segments" => Any::G(segments::run(quick).map_err(fail)?),
+        "mode-damping" => Any::M(mode_damping::run(quick).map_err(fail)?),
         _ => return Err(format!("unknown report '{name}'\n{}", usage())),
     };
     let (cpu, wall) = clock.elapsed();
@@ -72,6 +75,7 @@ fn run_one(name: &str, quick: bool, out: &Path) -> Result<(), String> {
         Any::T(d) => term_cost::render(d, &info),
         Any::B(d) => buckling::render(d, &info),
         Any::G(d) => segments::render(d, &info),
+        Any::M(d) => mode_damping::render(d, &info),
     };
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     for (file, text) in files {

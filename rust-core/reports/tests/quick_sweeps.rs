@@ -2,7 +2,7 @@
 //! No timing is asserted (timing belongs in the reports).
 
 use fiberfoam_core::{Bending, Hydrodynamics, TimeIntegration};
-use fiberfoam_reports::{buckling, error_runtime, segments, stability};
+use fiberfoam_reports::{buckling, error_runtime, mode_damping, segments, stability};
 
 #[test]
 fn stability_quick_sweep() {
@@ -294,5 +294,60 @@ fn slender_body_removes_the_model_error_that_segments_has() {
     );
     for w in slender.windows(2) {
         assert!(w[1] < 0.5 * w[0], "{slender:?}");
+    }
+}
+
+#[test]
+fn every_bending_mode_decays_by_its_schemes_amplification() {
+    use mode_damping::{Scheme, FLOOR};
+    let d = mode_damping::run(true).expect("mode damping");
+    for r in &d.results {
+        let h = r.case.step;
+        assert_eq!(r.modes.len(), r.case.segments - 1, "{}", r.case.label);
+        // The explicit scheme sub-steps to half its bending limit.
+        let expected_substeps = (h / (0.5 * r.explicit_limit)).ceil() as u32;
+        for m in &r.modes {
+            let label = format!("{}, mode {}", r.case.label, m.index);
+            for (scheme, x) in Scheme::ALL.iter().zip(&m.measured) {
+                // The scheme is exactly its amplification on every mode, to the nonlinear
+                // terms of the small bend (PEAK^2 = 1e-8 relative).
+                assert!(
+                    (x.factor - x.predicted).abs() < 1e-6,
+                    "{label}, {}: factor {} against {}",
+                    scheme.name(),
+                    x.factor,
+                    x.predicted
+                );
+                // Never amplified.
+                assert!(
+                    x.factor.abs() < 1.0,
+                    "{label}, {}: {}",
+                    scheme.name(),
+                    x.factor
+                );
+            }
+            let [euler, extrapolated, explicit] = &m.measured;
+            // Backward Euler: monotone decay (no sign change), one sub-step in fluid at rest.
+            assert!(
+                euler.factor > 0.0 && euler.substeps == 1,
+                "{label}: {euler:?}"
+            );
+            assert_eq!(extrapolated.substeps, 1, "{label}");
+            assert!(
+                explicit.substeps.abs_diff(expected_substeps) <= 1,
+                "{label}: {} explicit sub-steps, expected {expected_substeps}",
+                explicit.substeps
+            );
+            // The exact factor is what the explicit scheme converges to where it resolves the
+            // mode (z per sub-step below 0.1: first order, error z/2 in the rate).
+            let z = m.rate * h / f64::from(explicit.substeps);
+            if z < 0.1 && explicit.factor > FLOOR {
+                let ratio = explicit.rate_ratio(m.rate, h);
+                assert!(
+                    (ratio - 1.0).abs() < z,
+                    "{label}: explicit rate ratio {ratio}, z {z}"
+                );
+            }
+        }
     }
 }
