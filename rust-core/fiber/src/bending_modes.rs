@@ -14,7 +14,7 @@
 //! modes. A scheme's sub-step of h multiplies a mode by its amplification factor: exactly
 //! `exp(-rate h)`; implicit (backward) Euler `1/(1 + rate h)`; explicit Euler `1 - rate h`.
 
-use crate::{Cloud, Error, SpheroidCoefficients, Vec3};
+use crate::{Cloud, Error, SpheroidCoefficients, Vec3, MIN_SEGMENT_ASPECT_RATIO};
 
 /// One bending mode of a straight free chain.
 #[derive(Clone, Debug, PartialEq)]
@@ -24,6 +24,11 @@ pub struct BendingMode {
     /// The joint angles `phi_{j+1} - phi_j` of the mode (N - 1 values, arbitrary scale), rad.
     pub joint_angles: Vec<f64>,
 }
+
+/// Most segments [`free_bending_modes`] takes: its eigenproblem is dense, O(N^2) memory and
+/// O(N^3) time (a second at this size); a larger count is an error, not an allocation that
+/// could fail.
+pub const MAX_MODE_SEGMENTS: usize = 1000;
 
 /// The N - 1 bending modes of a straight free chain of `segments` segments of `segment_length`
 /// (m) and `diameter` (m), Young's modulus `youngs_modulus` (Pa), in a fluid of `viscosity`
@@ -35,16 +40,11 @@ pub fn free_bending_modes(
     viscosity: f64,
     youngs_modulus: f64,
 ) -> Result<Vec<BendingMode>, Error> {
-    let invalid = |key: &str, value: String, allowed: &str| Error::InvalidParameter {
-        key: key.to_string(),
-        value,
-        allowed: allowed.to_string(),
-    };
-    if segments < 2 {
-        return Err(invalid(
+    if !(2..=MAX_MODE_SEGMENTS).contains(&segments) {
+        return Err(Error::invalid(
             "segments",
-            segments.to_string(),
-            "at least 2 (a single segment does not bend)",
+            segments,
+            &format!("2 to {MAX_MODE_SEGMENTS} (a single segment does not bend)"),
         ));
     }
     for (key, v) in [
@@ -54,8 +54,16 @@ pub fn free_bending_modes(
         ("youngs_modulus", youngs_modulus),
     ] {
         if !(v.is_finite() && v > 0.0) {
-            return Err(invalid(key, v.to_string(), "finite and > 0"));
+            return Err(Error::invalid(key, v, "finite and > 0"));
         }
+    }
+    let aspect = segment_length / diameter;
+    if aspect < MIN_SEGMENT_ASPECT_RATIO {
+        return Err(Error::invalid(
+            "segment_length",
+            segment_length,
+            &format!("at least {MIN_SEGMENT_ASPECT_RATIO} diameters (the segment drag's range)"),
+        ));
     }
     let (n, l) = (segments, segment_length);
     let c = SpheroidCoefficients::for_cylinder(l / diameter);
@@ -87,16 +95,16 @@ pub fn free_bending_modes(
     // L^-1 K L^-T with R = L L^T: symmetric, the same eigenvalues as R^-1 K; its eigenvectors
     // u give the modes q = L^-T u.
     let chol = r.cholesky().ok_or_else(|| {
-        invalid(
+        Error::invalid(
             "segment_length",
-            l.to_string(),
+            l,
             "a chain whose drag resistance is positive definite",
         )
     })?;
     let l_inv = chol.l().try_inverse().ok_or_else(|| {
-        invalid(
+        Error::invalid(
             "segment_length",
-            l.to_string(),
+            l,
             "a chain whose drag resistance is invertible",
         )
     })?;
@@ -131,6 +139,13 @@ impl BendingMode {
         }
         let largest = self.joint_angles.iter().fold(0.0f64, |m, a| m.max(a.abs()));
         let amplitude = peak / largest;
+        if !(peak.is_finite() && amplitude.is_finite()) {
+            return Err(Error::invalid(
+                "peak",
+                peak,
+                "a finite joint angle, rad, of a mode with a joint that bends",
+            ));
+        }
         let mut angle = 0.0;
         for (i, state) in states.iter_mut().enumerate() {
             if i > 0 {
@@ -215,6 +230,8 @@ mod tests {
     fn bad_input_is_an_error() {
         for (n, l, d, eta, e, key) in [
             (1, 1e-4, 1e-5, 1.0, 1e9, "segments"),
+            (MAX_MODE_SEGMENTS + 1, 1e-4, 1e-5, 1.0, 1e9, "segments"),
+            (5, 1e-5, 1e-5, 1.0, 1e9, "segment_length"),
             (5, 0.0, 1e-5, 1.0, 1e9, "segment_length"),
             (5, 1e-4, f64::NAN, 1.0, 1e9, "diameter"),
             (5, 1e-4, 1e-5, -1.0, 1e9, "viscosity"),

@@ -35,7 +35,7 @@ mod stability;
 mod tridiagonal;
 mod tridiagonal6;
 
-pub use bending_modes::{free_bending_modes, BendingMode};
+pub use bending_modes::{free_bending_modes, BendingMode, MAX_MODE_SEGMENTS};
 pub use cloud::{Cloud, StepReport, MAX_FIBERS};
 pub use constraints::Constraint;
 pub use diagnostics::FiberDiagnostics;
