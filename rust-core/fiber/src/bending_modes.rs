@@ -111,6 +111,13 @@ pub fn free_bending_modes(
     let eig = (&l_inv * &k * l_inv.transpose()).symmetric_eigen();
     let mut order: Vec<usize> = (0..dim).collect();
     order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    if eig.eigenvalues.iter().any(|v| !v.is_finite()) {
+        return Err(Error::invalid(
+            "segment_length / diameter",
+            aspect,
+            "a segment whose drag and stiffness are finite",
+        ));
+    }
     // The two rigid-body modes (rate zero to round-off) come first.
     Ok(order[2..]
         .iter()
@@ -232,6 +239,7 @@ mod tests {
             (1, 1e-4, 1e-5, 1.0, 1e9, "segments"),
             (MAX_MODE_SEGMENTS + 1, 1e-4, 1e-5, 1.0, 1e9, "segments"),
             (5, 1e-5, 1e-5, 1.0, 1e9, "segment_length"),
+            (5, 1e300, 1e-300, 1.0, 1e9, "segment_length"),
             (5, 0.0, 1e-5, 1.0, 1e9, "segment_length"),
             (5, 1e-4, f64::NAN, 1.0, 1e9, "diameter"),
             (5, 1e-4, 1e-5, -1.0, 1e9, "viscosity"),
