@@ -39,14 +39,7 @@ for check in "${checks[@]}"; do
     n=$((n + 1))
     dir="$E2E_TMP/shearBox/bad$n"
     cp -r "$E2E_TMP/shearBox/$base" "$dir"
-    python3 - "$dir/system/fiberCloud" "$old" "$new" <<'PY' || e2e_fail "$name: cannot edit system/fiberCloud"
-import sys
-path, old, new = sys.argv[1:]
-text = open(path).read()
-if text.count(old) != 1:
-    sys.exit(f"'{old}' found {text.count(old)} times in {path}")
-open(path, "w").write(text.replace(old, new))
-PY
+    e2e_replace "$dir/system/fiberCloud" "$old" "$new"
     app="$(foamDictionary -entry application -value "$dir/system/controlDict")"
     set +e
     "$dir/Allrun" -test > "$dir/Allrun.log" 2>&1

@@ -111,17 +111,8 @@ sed -i 's/^viscosity .*/viscosity   2e-3;/' "$graded/system/shearBoxParameters"
 grep -q "^viscosity   2e-3;" "$graded/system/shearBoxParameters" || e2e_fail "cannot set the viscosity"
 sed -i 's/simpleGrading (1 1 1)/simpleGrading (2 0.5 3)/' "$graded/system/blockMeshDict"
 grep -q "simpleGrading (2 0.5 3)" "$graded/system/blockMeshDict" || e2e_fail "cannot grade the mesh"
-python3 - "$graded/system/fiberCloud" <<'PY' || e2e_fail "cannot edit system/fiberCloud"
-import sys
-path = sys.argv[1]
-text = open(path).read()
-old = "    fibers\n    {\n"
-if text.count(old) != 1:
-    sys.exit(f"'fibers {{' found {text.count(old)} times in {path}")
-extra = ("        side { centre (-0.0011 0.0002 0.0015); direction (1 0.2 0.5); }\n"
-         "        nearWall { centre (-0.0025 0.0042 -0.001); direction (1 0.1 0.2); }\n")
-open(path, "w").write(text.replace(old, old + extra))
-PY
+e2e_replace "$graded/system/fiberCloud" "    fibers"$'\n'"    {"$'\n' \
+    "    fibers"$'\n'"    {"$'\n'"        side { centre (-0.0011 0.0002 0.0015); direction (1 0.2 0.5); }"$'\n'"        nearWall { centre (-0.0025 0.0042 -0.001); direction (1 0.1 0.2); }"$'\n'
 (cd "$graded" && prepareShearBox > log.prepare 2>&1) || e2e_fail "graded: preparing the case failed"
 # The shear plus a swirl in x-y and a z component, divergence-free at the
 # cell centres' scale only: pisoFoam projects and diffuses it

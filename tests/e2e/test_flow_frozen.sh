@@ -19,15 +19,8 @@ for flow in live frozen; do
     cp -r "$E2E_TMP/shearBox/rigid" "$dir"
     printf 'endTime 40;\n' > "$dir/system/testMode"
     if [ "$flow" = frozen ]; then
-        python3 - "$dir/system/fiberCloud" <<'PY' || e2e_fail "cannot edit system/fiberCloud"
-import sys
-path = sys.argv[1]
-text = open(path).read()
-old = "    rhoInf          $density;\n"
-if text.count(old) != 1:
-    sys.exit(f"rhoInf line found {text.count(old)} times in {path}")
-open(path, "w").write(text.replace(old, old + "    flow            frozen;\n"))
-PY
+        e2e_replace "$dir/system/fiberCloud" "    rhoInf          \$density;"$'\n' \
+            "    rhoInf          \$density;"$'\n'"    flow            frozen;"$'\n'
     fi
     (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$flow: preparing the case failed"
     (cd "$dir" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$dir/log.pisoFoam"; e2e_fail "$flow: pisoFoam failed"; }

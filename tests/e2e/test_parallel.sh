@@ -27,15 +27,8 @@ for mode in serial parallel; do
     dir="$E2E_TMP/shearBox/$mode"
     cp -r "$E2E_TMP/shearBox/rigid" "$dir"
     printf 'endTime 40;\n' > "$dir/system/testMode"
-    python3 - "$dir/system/fiberCloud" <<'PY' || e2e_fail "cannot edit system/fiberCloud"
-import sys
-path = sys.argv[1]
-text = open(path).read()
-old = "    rhoInf          $density;\n"
-if text.count(old) != 1:
-    sys.exit(f"rhoInf line found {text.count(old)} times in {path}")
-open(path, "w").write(text.replace(old, old + "    flow            frozen;\n"))
-PY
+    e2e_replace "$dir/system/fiberCloud" "    rhoInf          \$density;"$'\n' \
+        "    rhoInf          \$density;"$'\n'"    flow            frozen;"$'\n'
     (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$mode: preparing the case failed"
     foamDictionary -entry writeFormat -set binary "$dir/system/controlDict" > /dev/null
 done

@@ -22,28 +22,16 @@ e2e_need pisoFoam blockMesh postProcess foamDictionary python3 cargo
 e2e_copy_cases
 boxes="$E2E_TMP/shearBox"
 
-# edit_dict FILE OLD NEW: replace the one occurrence of OLD by NEW.
-edit_dict() {
-    python3 - "$@" <<'PY' || e2e_fail "cannot edit $1"
-import sys
-path, old, new = sys.argv[1:]
-text = open(path).read()
-if text.count(old) != 1:
-    sys.exit(f"'{old}' found {text.count(old)} times in {path}")
-open(path, "w").write(text.replace(old, new))
-PY
-}
-
 for c in soft softStraight thick; do
     cp -r "$boxes/rigid" "$boxes/$c"
 done
 for c in soft softStraight; do
-    edit_dict "$boxes/$c/system/fiberCloud" "youngsModulus   2e9;" "youngsModulus   2e8;"
+    e2e_replace "$boxes/$c/system/fiberCloud" "youngsModulus   2e9;" "youngsModulus   2e8;"
 done
-edit_dict "$boxes/softStraight/system/fiberCloud" \
+e2e_replace "$boxes/softStraight/system/fiberCloud" \
     "        curvatureRadius 0.14;       // m, R_u = 100 L: the unstressed (and initial) arc
 " ""
-edit_dict "$boxes/softStraight/system/fiberCloud" \
+e2e_replace "$boxes/softStraight/system/fiberCloud" \
     "        bendPlaneNormal (0 0 1);    // the arc lies in the flow-gradient (x-y) plane
 " ""
 
@@ -81,8 +69,8 @@ fi
 # Segments of l/d = 2.5 (d = 56 um, soft so that the sub-steps stay few): the
 # function object warns in the solver log; the soft fibre (l/d = 18) has no warning.
 thick="$boxes/thick"
-edit_dict "$thick/system/fiberCloud" "diameter        7.8e-6;" "diameter        5.6e-5;"
-edit_dict "$thick/system/fiberCloud" "youngsModulus   2e9;" "youngsModulus   2e5;"
+e2e_replace "$thick/system/fiberCloud" "diameter        7.8e-6;" "diameter        5.6e-5;"
+e2e_replace "$thick/system/fiberCloud" "youngsModulus   2e9;" "youngsModulus   2e5;"
 set +e
 (
     cd "$thick"

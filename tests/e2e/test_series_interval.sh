@@ -18,17 +18,9 @@ for interval in default 40; do
     if [ "$interval" = default ]; then
         new=""
     else
-        new="    seriesInterval  $interval;\n"
+        new="    seriesInterval  $interval;"$'\n'
     fi
-    python3 - "$dir/system/fiberCloud" "$new" <<'PY' || e2e_fail "cannot edit system/fiberCloud"
-import sys
-path, new = sys.argv[1], sys.argv[2].replace("\\n", "\n")
-text = open(path).read()
-old = "    seriesInterval  1;\n"
-if text.count(old) != 1:
-    sys.exit(f"'seriesInterval  1;' found {text.count(old)} times in {path}")
-open(path, "w").write(text.replace(old, new))
-PY
+    e2e_replace "$dir/system/fiberCloud" "    seriesInterval  1;"$'\n' "$new"
     (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$interval: preparing the case failed"
     (cd "$dir" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$dir/log.pisoFoam"; e2e_fail "$interval: pisoFoam failed"; }
 done
