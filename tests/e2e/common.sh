@@ -4,6 +4,9 @@
 #                          folder, removed on success, kept and printed on failure)
 #   e2e_copy_cases         copy tutorials/shearBox (rigid, rigidSimpleFoam, periodic; without
 #                          run output) into $E2E_TMP
+#   e2e_rigid_case DIR END_TIME
+#                          a copy of the copied shearBox/rigid at DIR that runs to END_TIME
+#                          (system/testMode)
 #   e2e_pass MESSAGE       print "PASS: NAME: MESSAGE", exit 0
 #   e2e_fail MESSAGE       print "FAIL: NAME: MESSAGE", exit 1
 #   e2e_need COMMAND...    fail unless every command exists
@@ -35,6 +38,11 @@ e2e_copy_cases() {
             Allrun Allclean 0.orig constant system $( [ -d validation ] && echo validation )) \
             | (cd "$E2E_TMP/shearBox/$c" && tar xf -)
     done
+}
+
+e2e_rigid_case() {
+    cp -r "$E2E_TMP/shearBox/rigid" "$1"
+    printf 'endTime %s;\n' "$2" > "$1/system/testMode"
 }
 
 e2e_pass() {

@@ -12,8 +12,7 @@ loadFoamEnvironment
 useFiberfoamLibrary
 
 full="$E2E_TMP/shearBox/full"
-cp -r "$E2E_TMP/shearBox/rigid" "$full"
-printf 'endTime 20;\n' > "$full/system/testMode"
+e2e_rigid_case "$full" 20
 # The shear is written (ASCII, read by tools/shearField.py) before the switch to binary
 (cd "$full" && prepareShearBox > log.prepare 2>&1) || e2e_fail "preparing the case failed"
 foamDictionary -entry writeFormat -set binary "$full/system/controlDict" > /dev/null

@@ -86,8 +86,7 @@ PY
 # 1. The tutorial
 for mode in local meshWide; do
     dir="$E2E_TMP/shearBox/rigid-$mode"
-    cp -r "$E2E_TMP/shearBox/rigid" "$dir"
-    printf 'endTime 40;\n' > "$dir/system/testMode"
+    e2e_rigid_case "$dir" 40
     (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$mode: preparing the case failed"
     run "$dir" "$mode"
 done
@@ -103,8 +102,7 @@ python3 -c "import sys; sys.exit(0 if $turn > 0.5 else 1)" || e2e_fail "tutorial
 
 # 2. Graded box, swirling flow, fibres at a wall and at a cyclic side
 graded="$E2E_TMP/shearBox/graded"
-cp -r "$E2E_TMP/shearBox/rigid" "$graded"
-printf 'endTime 1;\n' > "$graded/system/testMode"
+e2e_rigid_case "$graded" 1
 sed -i -e 's/^deltaT .*/deltaT          0.01;/' -e 's/^writeInterval .*/writeInterval   0.5;/' "$graded/system/controlDict"
 grep -q "^deltaT          0.01;" "$graded/system/controlDict" || e2e_fail "cannot set deltaT"
 sed -i 's/^viscosity .*/viscosity   2e-3;/' "$graded/system/shearBoxParameters"

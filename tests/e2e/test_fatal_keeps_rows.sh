@@ -14,8 +14,7 @@ loadFoamEnvironment
 useFiberfoamLibrary
 
 dir="$E2E_TMP/shearBox/nearWall"
-cp -r "$E2E_TMP/shearBox/rigid" "$dir"
-printf 'endTime 45;\n' > "$dir/system/testMode"
+e2e_rigid_case "$dir" 45
 e2e_replace "$dir/system/fiberCloud" \
     "centre      (0 0 0);" "centre      (0 0.0045 0);" \
     "    seriesInterval  1;"$'\n' "    seriesInterval  1;"$'\n'"    outOfMeshPolicy fatal;"$'\n'

@@ -16,8 +16,7 @@ useFiberfoamLibrary
 steps=800
 for flow in live frozen; do
     dir="$E2E_TMP/shearBox/$flow"
-    cp -r "$E2E_TMP/shearBox/rigid" "$dir"
-    printf 'endTime 40;\n' > "$dir/system/testMode"
+    e2e_rigid_case "$dir" 40
     if [ "$flow" = frozen ]; then
         e2e_replace "$dir/system/fiberCloud" "    rhoInf          \$density;"$'\n' \
             "    rhoInf          \$density;"$'\n'"    flow            frozen;"$'\n'

@@ -15,8 +15,7 @@ loadFoamEnvironment
 useFiberfoamLibrary
 
 dir="$E2E_TMP/shearBox/slowSteps"
-cp -r "$E2E_TMP/shearBox/rigid" "$dir"
-printf 'endTime 10;\n' > "$dir/system/testMode"
+e2e_rigid_case "$dir" 10
 e2e_replace "$dir/system/fiberCloud" \
     "youngsModulus   2e9;" "youngsModulus   1e13;" \
     "    hydrodynamics   segments;"$'\n' "    hydrodynamics   segments;"$'\n'"    bending         explicit;"$'\n'

@@ -25,8 +25,7 @@ useFiberfoamLibrary
 
 for mode in serial parallel; do
     dir="$E2E_TMP/shearBox/$mode"
-    cp -r "$E2E_TMP/shearBox/rigid" "$dir"
-    printf 'endTime 40;\n' > "$dir/system/testMode"
+    e2e_rigid_case "$dir" 40
     e2e_replace "$dir/system/fiberCloud" "    rhoInf          \$density;"$'\n' \
         "    rhoInf          \$density;"$'\n'"    flow            frozen;"$'\n'
     (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$mode: preparing the case failed"

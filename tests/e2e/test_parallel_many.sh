@@ -19,8 +19,7 @@ useFiberfoamLibrary
 
 for mode in serial parallel; do
     dir="$E2E_TMP/shearBox/$mode"
-    cp -r "$E2E_TMP/shearBox/rigid" "$dir"
-    printf 'endTime 2;\n' > "$dir/system/testMode"
+    e2e_rigid_case "$dir" 2
     sed -i "s/^writeInterval .*/writeInterval   1;/" "$dir/system/controlDict"
     cat > "$dir/system/fiberCloud" <<'EOD'
 fibers

@@ -13,8 +13,7 @@ useFiberfoamLibrary
 
 for interval in default 40; do
     dir="$E2E_TMP/shearBox/interval-$interval"
-    cp -r "$E2E_TMP/shearBox/rigid" "$dir"
-    printf 'endTime 20;\n' > "$dir/system/testMode"
+    e2e_rigid_case "$dir" 20
     if [ "$interval" = default ]; then
         new=""
     else
