@@ -5,14 +5,17 @@
 //! 2. the cost per segment-step for N = 5 ... 200 segments (it must stay flat: the step is O(N)),
 //!    with implicit bending (the default) and explicit bending (the paper's scheme);
 //! 3. the cost of each optional term (inertia, inertial drag, twisting, gravity) on and off;
-//! 4. the cost per segment-step with each hydrodynamics option (slender_body, segments).
+//! 4. the cost per segment-step with each hydrodynamics option (slender_body, segments);
+//! 5. the tutorial's fibre (tutorials/shearBox/rigid) at pisoFoam's step of 0.05 s with each
+//!    bending scheme: the core's time per solver step, warm (the same fibre stepped again and
+//!    again), to set beside the in-run figure of `tools/bench-fibre-cost.sh`.
 //!
-//! Each case takes one sub-step per step (dt at the fibres' explicit elastic limit times the
+//! Cases 1 to 4 take one sub-step per step (dt at the fibres' explicit elastic limit times the
 //! safety, the same for both bending schemes), so the figures are per segment and sub-step.
 
 use fiberfoam_core::{
-    AnalyticFlow, Bending, Cloud, CloudParams, FiberSpec, Hydrodynamics, InertialDrag, SeededRng,
-    Vec3,
+    AnalyticFlow, Bending, Cloud, CloudParams, EquilibriumShape, FiberSpec, Hydrodynamics,
+    InertialDrag, SeededRng, Vec3,
 };
 use std::time::Instant;
 
@@ -154,4 +157,45 @@ fn main() {
         "slender_body / segments",
         costs[1] / costs[0]
     );
+    println!();
+    println!("the tutorial's fibre (shearBox/rigid: N = 10, E = 2 GPa, shear 4.69 1/s) at");
+    println!("pisoFoam's step of 0.05 s, warm:");
+    for (label, bending) in [
+        ("implicit", Bending::Implicit),
+        ("explicit", Bending::Explicit),
+    ] {
+        let (us, substeps) = tutorial_step(bending);
+        println!("  {label:<10} {us:9.1} us per step, {substeps:.0} sub-steps per step");
+    }
+}
+
+/// Microseconds per 0.05 s step of the tutorial's fibre, and its sub-steps per step.
+fn tutorial_step(bending: Bending) -> (f64, f64) {
+    let mut p = CloudParams::default();
+    p.physics.hydrodynamics = Hydrodynamics::Segments;
+    p.physics.bending = bending;
+    let mut c = Cloud::new(p).unwrap();
+    let mut spec = FiberSpec::straight(10, 1.4e-3, 7.8e-6);
+    spec.density = 1380.0;
+    spec.youngs_modulus = 2e9;
+    spec.shape = EquilibriumShape::Arc { radius: 0.14 };
+    spec.bend_plane_normal = Some(Vec3::new(0.0, 0.0, 1.0));
+    c.add_fiber(&spec).unwrap();
+    let flow = AnalyticFlow::Shear { shear_rate: 4.69 };
+    let dt = 0.05;
+    for _ in 0..20 {
+        c.step(dt, &flow).unwrap(); // warm up
+    }
+    let steps = if bending == Bending::Implicit {
+        4000
+    } else {
+        200
+    };
+    let start = Instant::now();
+    let mut sub = 0u64;
+    for _ in 0..steps {
+        sub += c.step(dt, &flow).unwrap().total_substeps;
+    }
+    let secs = start.elapsed().as_secs_f64();
+    (secs * 1e6 / steps as f64, sub as f64 / steps as f64)
 }
