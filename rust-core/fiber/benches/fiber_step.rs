@@ -55,14 +55,8 @@ fn measure(mut c: Cloud, min_segment_steps: f64) -> (f64, f64) {
         .min(1e-3)
         * p.substepping.safety;
     let segments = c.active_segment_count() as f64;
-    c.step(dt, &flow).unwrap(); // warm up
     let steps = (min_segment_steps / segments).ceil().max(3.0) as usize;
-    let start = Instant::now();
-    let mut sub = 0u64;
-    for _ in 0..steps {
-        sub += c.step(dt, &flow).unwrap().total_substeps;
-    }
-    let secs = start.elapsed().as_secs_f64();
+    let (secs, sub) = timed_steps(&mut c, dt, &flow, 1, steps);
     let seg_steps = sub as f64 / c.fiber_count() as f64 * segments;
     (secs * 1e9 / seg_steps, seg_steps / secs)
 }
@@ -182,20 +176,31 @@ fn tutorial_step(bending: Bending) -> (f64, f64) {
     spec.bend_plane_normal = Some(Vec3::new(0.0, 0.0, 1.0));
     c.add_fiber(&spec).unwrap();
     let flow = AnalyticFlow::Shear { shear_rate: 4.69 };
-    let dt = 0.05;
-    for _ in 0..20 {
-        c.step(dt, &flow).unwrap(); // warm up
-    }
     let steps = if bending == Bending::Implicit {
         4000
     } else {
         200
     };
+    let (secs, sub) = timed_steps(&mut c, 0.05, &flow, 20, steps);
+    (secs * 1e6 / steps as f64, sub as f64 / steps as f64)
+}
+
+/// Seconds taken by `steps` steps of `dt` after `warm_up` untimed ones, and the sub-steps
+/// the timed steps took (summed over the fibres).
+fn timed_steps(
+    c: &mut Cloud,
+    dt: f64,
+    flow: &AnalyticFlow,
+    warm_up: usize,
+    steps: usize,
+) -> (f64, u64) {
+    for _ in 0..warm_up {
+        c.step(dt, flow).unwrap();
+    }
     let start = Instant::now();
     let mut sub = 0u64;
     for _ in 0..steps {
-        sub += c.step(dt, &flow).unwrap().total_substeps;
+        sub += c.step(dt, flow).unwrap().total_substeps;
     }
-    let secs = start.elapsed().as_secs_f64();
-    (secs * 1e6 / steps as f64, sub as f64 / steps as f64)
+    (start.elapsed().as_secs_f64(), sub)
 }
