@@ -12,6 +12,8 @@
 #   e2e_need COMMAND...    fail unless every command exists
 #   e2e_replace FILE OLD NEW [OLD NEW]...
 #                          replace each OLD (found exactly once) by NEW in FILE, or fail
+#   e2e_prepare DIR [WHAT] prepareShearBox (shearBoxFunctions, sourced by the test) in DIR,
+#                          its output in DIR/log.prepare, or fail ("WHAT: preparing ...")
 set -euo pipefail
 
 E2E_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -74,6 +76,12 @@ for old, new in zip(pairs[::2], pairs[1::2]):
     text = text.replace(old, new)
 open(path, "w").write(text)
 PY
+}
+
+e2e_prepare() {
+    local what="${2:+$2: }"
+    (cd "$1" && prepareShearBox > log.prepare 2>&1) \
+        || e2e_fail "${what}preparing the case failed (log in $1/log.prepare)"
 }
 
 # e2e_pvbatch LOG SCRIPT [ARGS...]: xvfb-run -a pvbatch, output to LOG, exit code as

@@ -14,7 +14,7 @@ useFiberfoamLibrary
 full="$E2E_TMP/shearBox/full"
 e2e_rigid_case "$full" 20
 # The shear is written (ASCII, read by tools/shearField.py) before the switch to binary
-(cd "$full" && prepareShearBox > log.prepare 2>&1) || e2e_fail "preparing the case failed"
+e2e_prepare "$full"
 foamDictionary -entry writeFormat -set binary "$full/system/controlDict" > /dev/null
 (cd "$full" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$full/log.pisoFoam"; e2e_fail "pisoFoam failed"; }
 

@@ -87,7 +87,7 @@ PY
 for mode in local meshWide; do
     dir="$E2E_TMP/shearBox/rigid-$mode"
     e2e_rigid_case "$dir" 40
-    (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$mode: preparing the case failed"
+    e2e_prepare "$dir" "$mode"
     run "$dir" "$mode"
 done
 read -r mw lo <<< "$(builds "$E2E_TMP/shearBox/rigid-local/log.pisoFoam")"
@@ -111,7 +111,7 @@ sed -i 's/simpleGrading (1 1 1)/simpleGrading (2 0.5 3)/' "$graded/system/blockM
 grep -q "simpleGrading (2 0.5 3)" "$graded/system/blockMeshDict" || e2e_fail "cannot grade the mesh"
 e2e_replace "$graded/system/fiberCloud" "    fibers"$'\n'"    {"$'\n' \
     "    fibers"$'\n'"    {"$'\n'"        side { centre (-0.0011 0.0002 0.0015); direction (1 0.2 0.5); }"$'\n'"        nearWall { centre (-0.0025 0.0042 -0.001); direction (1 0.1 0.2); }"$'\n'
-(cd "$graded" && prepareShearBox > log.prepare 2>&1) || e2e_fail "graded: preparing the case failed"
+e2e_prepare "$graded" graded
 # The shear plus a swirl in x-y and a z component, divergence-free at the
 # cell centres' scale only: pisoFoam projects and diffuses it
 python3 - "$graded/0/U" "$graded/0/C" <<'PY' || e2e_fail "cannot write the swirling 0/U"

@@ -18,7 +18,7 @@ e2e_rigid_case "$dir" 45
 e2e_replace "$dir/system/fiberCloud" \
     "centre      (0 0 0);" "centre      (0 0.0045 0);" \
     "    seriesInterval  1;"$'\n' "    seriesInterval  1;"$'\n'"    outOfMeshPolicy fatal;"$'\n'
-(cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "preparing the case failed"
+e2e_prepare "$dir"
 set +e
 (cd "$dir" && pisoFoam > log.pisoFoam 2>&1)
 rc=$?

@@ -21,7 +21,7 @@ for flow in live frozen; do
         e2e_replace "$dir/system/fiberCloud" "    rhoInf          \$density;"$'\n' \
             "    rhoInf          \$density;"$'\n'"    flow            frozen;"$'\n'
     fi
-    (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$flow: preparing the case failed"
+    e2e_prepare "$dir" "$flow"
     (cd "$dir" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$dir/log.pisoFoam"; e2e_fail "$flow: pisoFoam failed"; }
     grep -F "cost per segment-step" "$dir/log.pisoFoam" || e2e_fail "$flow: no cost line in the log"
 done

@@ -19,7 +19,7 @@ e2e_rigid_case "$dir" 10
 e2e_replace "$dir/system/fiberCloud" \
     "youngsModulus   2e9;" "youngsModulus   1e13;" \
     "    hydrodynamics   segments;"$'\n' "    hydrodynamics   segments;"$'\n'"    bending         explicit;"$'\n'
-(cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "preparing the case failed"
+e2e_prepare "$dir"
 
 # Start the solver; once the fourth step has begun (its "Time =" line, printed after the
 # third step's function objects ran: the fibres' step and its row), kill it.

@@ -28,7 +28,7 @@ for mode in serial parallel; do
     e2e_rigid_case "$dir" 40
     e2e_replace "$dir/system/fiberCloud" "    rhoInf          \$density;"$'\n' \
         "    rhoInf          \$density;"$'\n'"    flow            frozen;"$'\n'
-    (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$mode: preparing the case failed"
+    e2e_prepare "$dir" "$mode"
     foamDictionary -entry writeFormat -set binary "$dir/system/controlDict" > /dev/null
 done
 

@@ -47,7 +47,7 @@ fibers
     }
 }
 EOD
-    (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$mode: preparing the case failed"
+    e2e_prepare "$dir" "$mode"
 done
 
 ser="$E2E_TMP/shearBox/serial"

@@ -60,7 +60,7 @@ fibers
 EOF
 }
 fibres "(0 -0.002 0.0049)" > "$base/system/fiberCloud"
-(cd "$base" && prepareShearBox > log.prepare 2>&1) || e2e_fail "preparing the case failed"
+e2e_prepare "$base"
 touch "$base/base.foam"
 
 # The bad placement: acrossZ beyond the top wall (y = 5.6 mm); no periodic image helps

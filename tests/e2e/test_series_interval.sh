@@ -20,7 +20,7 @@ for interval in default 40; do
         new="    seriesInterval  $interval;"$'\n'
     fi
     e2e_replace "$dir/system/fiberCloud" "    seriesInterval  1;"$'\n' "$new"
-    (cd "$dir" && prepareShearBox > log.prepare 2>&1) || e2e_fail "$interval: preparing the case failed"
+    e2e_prepare "$dir" "$interval"
     (cd "$dir" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$dir/log.pisoFoam"; e2e_fail "$interval: pisoFoam failed"; }
 done
 
