@@ -21,26 +21,20 @@ const SEGMENTS: usize = 10;
 
 /// The tutorial's fibre in a fresh cloud with the given bending scheme.
 fn tutorial_cloud(bending: i32) -> *mut fiberfoam_cloud {
-    let mut cp = std::mem::MaybeUninit::<fiberfoam_cloud_params>::uninit();
-    // SAFETY: writable for one struct; written on success, which is asserted.
-    let mut cp = unsafe {
-        assert_eq!(
-            fiberfoam_cloud_params_default(cp.as_mut_ptr()),
-            FIBERFOAM_OK
-        );
-        cp.assume_init()
-    };
+    let mut cp = fiberfoam_cloud_params::default();
+    // SAFETY: writable for one struct.
+    assert_eq!(
+        unsafe { fiberfoam_cloud_params_default(&mut cp) },
+        FIBERFOAM_OK
+    );
     cp.hydrodynamics = FIBERFOAM_HYDRODYNAMICS_SEGMENTS;
     cp.bending = bending;
-    let mut fp = std::mem::MaybeUninit::<fiberfoam_fiber_params>::uninit();
-    // SAFETY: as above.
-    let mut fp = unsafe {
-        assert_eq!(
-            fiberfoam_fiber_params_default(fp.as_mut_ptr()),
-            FIBERFOAM_OK
-        );
-        fp.assume_init()
-    };
+    let mut fp = fiberfoam_fiber_params::default();
+    // SAFETY: writable for one struct.
+    assert_eq!(
+        unsafe { fiberfoam_fiber_params_default(&mut fp) },
+        FIBERFOAM_OK
+    );
     fp.segments = SEGMENTS as u32;
     fp.length = 1.4e-3;
     fp.diameter = 7.8e-6;
@@ -85,11 +79,10 @@ fn per_step(bending: i32, steps: usize, stream: &mut [u64]) -> (f64, f64) {
         }
         black_box(&mut *stream);
         let start = Instant::now();
-        let mut report = std::mem::MaybeUninit::<fiberfoam_step_report>::uninit();
-        let mut row = std::mem::MaybeUninit::<fiberfoam_fiber_diagnostics>::uninit();
-        // SAFETY: live handle, buffers of the lengths passed, writable outputs; the statuses
-        // are asserted, so the outputs are written before they are read.
-        let report = unsafe {
+        let mut report = fiberfoam_step_report::default();
+        let mut row = fiberfoam_fiber_diagnostics::default();
+        // SAFETY: a live handle, buffers of the lengths passed, writable outputs.
+        unsafe {
             assert_eq!(
                 fiberfoam_cloud_segment_centres(cloud, centres.as_mut_ptr(), centres.len()),
                 FIBERFOAM_OK
@@ -105,17 +98,16 @@ fn per_step(bending: i32, steps: usize, stream: &mut [u64]) -> (f64, f64) {
                     velocity.len(),
                     grad.as_ptr(),
                     grad.len(),
-                    report.as_mut_ptr(),
+                    &mut report,
                 ),
                 FIBERFOAM_OK
             );
             assert_eq!(
-                fiberfoam_cloud_fiber_diagnostics(cloud, 0, row.as_mut_ptr()),
+                fiberfoam_cloud_fiber_diagnostics(cloud, 0, &mut row),
                 FIBERFOAM_OK
             );
-            black_box(row.assume_init());
-            report.assume_init()
-        };
+        }
+        black_box(row);
         if k >= 20 {
             seconds.push(start.elapsed().as_secs_f64());
             substeps += report.total_substeps;
