@@ -21,7 +21,8 @@
 # time in the function object's execute(), and the function object's own split
 # (its "cost per segment-step" line). Then the medians of each kind, the added
 # CPU time (with the function object minus without), execute() per step split
-# into sampling, core step and the rest, and the ratios explicit / implicit
+# into sampling, core step, bookkeeping and the rest (beside it the cloud output
+# per step), and the ratios explicit / implicit
 # (and meshWide / implicit, explicit / meshWide) of the added CPU time and of
 # execute(), and the ceiling the costs both schemes share put on explicit /
 # implicit (the ratio with a core step of zero cost).
@@ -106,16 +107,21 @@ if kind != "none":
     if calls == 0:
         sys.exit(f"{case}: no functionObject::fibers::execute in {profiles[-1]}")
 cost = re.search(r"cost per segment-step over.*", log)
-# The function object's own split, per step: sampling and core step (us per
-# segment-step times the segments of a step)
-sampling = core = 0.0
+# The function object's own split, per step (ms): sampling, core step, the cloud
+# written at the write times, bookkeeping (us per segment-step times the segments
+# of a step)
+sampling = core = cloud = bookkeeping = 0.0
 if cost:
-    m = re.search(r"over (\d+) segment-steps \((\d+) steps after the first\): sampling ([0-9.eE+-]+) us"
-                  r".*core step ([0-9.eE+-]+) us per segment-step", cost.group(0))
-    per_step = int(m.group(1)) / int(m.group(2))
-    sampling, core = float(m.group(3)) * per_step * 1e-3, float(m.group(4)) * per_step * 1e-3
+    number = r"([0-9.eE+-]+)"
+    m = re.search(r"over (\d+) segment-steps \((\d+) steps after the first\): sampling " + number +
+                  r" us.*core step " + number + r" us per segment-step.*, cloud " + number +
+                  r"\); bookkeeping [^)]*\) " + number + r" us per segment-step", cost.group(0))
+    if not m:
+        sys.exit(f"{case}: cannot read the cost line: {cost.group(0)}")
+    per_step = int(m.group(1)) / int(m.group(2)) * 1e-3
+    sampling, core, cloud, bookkeeping = (float(m.group(k)) * per_step for k in (3, 4, 5, 6))
 with open(results, "a") as out:
-    out.write(f"{kind} {cpu} {execute} {steps} {calls} {sampling} {core} {write}\n")
+    out.write(f"{kind} {cpu} {execute} {steps} {calls} {sampling} {core} {write} {cloud} {bookkeeping}\n")
 line = f"{kind:8s} run {i}: {steps} steps, CPU {cpu:7.2f} s"
 if kind != "none":
     line += (f", execute() {execute:7.3f} s in {calls} calls ({1e3 * execute / calls:.3f} ms per step),"
@@ -137,12 +143,13 @@ python3 - "$results" <<'EOP'
 import statistics, sys
 runs = {}
 for line in open(sys.argv[1]):
-    kind, cpu, execute, steps, calls, sampling, core, write = line.split()
+    kind, cpu, execute, steps, calls, sampling, core, write, cloud, bookkeeping = line.split()
     runs.setdefault(kind, []).append({
         "cpu": float(cpu), "execute": float(execute), "write": float(write),
         # ms per step
         "step": 1e3 * float(execute) / int(calls) if int(calls) else 0.0,
-        "sampling": float(sampling), "core": float(core), "calls": int(calls)})
+        "sampling": float(sampling), "core": float(core), "cloud": float(cloud),
+        "bookkeeping": float(bookkeeping), "calls": int(calls)})
 def med(kind, key):
     return statistics.median(r[key] for r in runs[kind])
 none = med("none", "cpu")
@@ -154,10 +161,18 @@ for k in ("none", "implicit", "explicit", "meshWide"):
         line += (f", added {med(k, 'cpu') - none:6.3f} s; profiler: execute() {med(k, 'execute'):.3f} s,"
                  f" write() {med(k, 'write'):.3f} s")
     print(line)
-print("execute() per step (ms) = sampling + core step + the rest (log line, cloud at write times, bookkeeping):")
+# The profiler does not see the last step's execute() (its figures are written
+# with the last time folder), and so not the cloud written then, which the
+# function object's own cloud timer counts: the cloud is printed beside the
+# split, not taken out of it.
+print("execute() per step (ms) = sampling + core step + bookkeeping (segment centres, hand-over, flow"
+      " arrays) + the rest (the log line, the cloud at the write times the profiler saw); and the"
+      " cloud per step over all write times:")
 for k in ("implicit", "explicit", "meshWide"):
-    e, smp, core = med(k, "step"), med(k, "sampling"), med(k, "core")
-    print(f"  {k:8s} {e:.4f} = {smp:.4f} + {core:.4f} + {e - smp - core:.4f}")
+    parts = [med(k, key) for key in ("sampling", "core", "bookkeeping")]
+    e = med(k, "step")
+    print(f"  {k:8s} {e:.4f} = " + " + ".join(f"{p:.4f}" for p in parts)
+          + f" + {e - sum(parts):.4f}; cloud {med(k, 'cloud'):.4f}")
 def ratios(a, b, what):
     added_a, added_b = med(a, "cpu") - none, med(b, "cpu") - none
     both = lambda k: med(k, "execute") + med(k, "write")

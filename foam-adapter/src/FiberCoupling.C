@@ -166,6 +166,8 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     stepSegments_(0),
     handedOn_(0),
     outputSeconds_(0),
+    seriesSeconds_(0),
+    bookkeepingSeconds_(0),
     fieldsChecked_(false),
     lastReport_(),
     lastWriteIndex_(-1)
@@ -901,6 +903,8 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     scalar combine = c.combine;
     scalar step = stepSeconds_;
     scalar output = outputSeconds_;
+    scalar series = seriesSeconds_;
+    scalar bookkeeping = bookkeepingSeconds_;
     scalar first = c.firstCall;
     reduce(first, maxOp<scalar>());
     reduce(locate, maxOp<scalar>());
@@ -909,6 +913,8 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     reduce(combine, maxOp<scalar>());
     reduce(step, maxOp<scalar>());
     reduce(output, maxOp<scalar>());
+    reduce(series, maxOp<scalar>());
+    reduce(bookkeeping, maxOp<scalar>());
     const label samples = returnReduce(c.samples, sumOp<label>());
     const label answered = returnReduce(c.answered, sumOp<label>());
     const label stepped = returnReduce(stepSegments_, sumOp<label>());
@@ -917,6 +923,7 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     const label walked = returnReduce(c.walked, sumOp<label>());
     const label searched = returnReduce(c.searched, sumOp<label>());
     const scalar us = samples > 0 ? 1e6/scalar(samples) : 0;
+    const scalar perStepped = stepped > 0 ? 1e6/scalar(stepped) : 0;
     Info<< "fiberCloud " << name_ << ": first sampling (mesh search"
         << " structures) " << 1e3*first << " ms; cost per segment-step over "
         << samples << " segment-steps (" << calls - 1
@@ -928,11 +935,12 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
         << " combination over processors " << us*combine
         << "; segments found in their previous tetrahedron " << sameTet
         << ", by walking " << walked << ", by the octree " << searched
-        << "); core step "
-        << (stepped > 0 ? 1e6*step/scalar(stepped) : 0)
+        << "); core step " << perStepped*step
         << " us per segment-step; output (time series and cloud) "
-        << (stepped > 0 ? 1e6*output/scalar(stepped) : 0)
-        << " us per segment-step";
+        << perStepped*output << " us per segment-step (time series "
+        << perStepped*series << ", cloud " << perStepped*(output - series)
+        << "); bookkeeping (segment centres, hand-over, flow arrays) "
+        << perStepped*bookkeeping << " us per segment-step";
     if (Pstream::parRun())
     {
         Info<< "; segments sampled for other processors " << answered
@@ -1299,7 +1307,10 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
 
     const scalar dt = config_.fiberDeltaT(mesh_.time().deltaTValue());
 
-    activeSegments();
+    {
+        const ScopedSeconds timing(bookkeepingSeconds_);
+        activeSegments();
+    }
     sampler_->sample
     (
         work_.centres, work_.slots, work_.U, work_.gradU, work_.found
@@ -1309,6 +1320,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         *sampler_, work_.centres, work_.slots, work_.U, work_.gradU,
         work_.found, work_.holder
     );
+    const auto tBookkeeping = std::chrono::steady_clock::now();
     removeOutOfMesh();
     labelList& sampleStart = work_.sampleStart;
     handOver(sampleStart);
@@ -1339,6 +1351,8 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
             }
         }
     }
+
+    bookkeepingSeconds_ += secondsSince(tBookkeeping);
 
     fiberfoam_step_report report = fiberfoam_step_report();
     if (velocity.empty())
@@ -1400,6 +1414,7 @@ void Foam::fiberFoam::FiberCoupling::write()
         return;
     }
     const ScopedSeconds timing(outputSeconds_);
+    const ScopedSeconds seriesTiming(seriesSeconds_);
 
     // The rows of every processor's fibres, written by the master in the
     // dictionary's order (the lists kept: a row may be due every step)

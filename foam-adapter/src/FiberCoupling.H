@@ -143,8 +143,15 @@ class FiberCoupling
         label handedOn_;
 
         //- Seconds in writing the time series and the cloud after the start
-        //  (the initial cloud is set-up), summed
+        //  (the initial cloud is set-up), summed; of them, the time series
         double outputSeconds_;
+        double seriesSeconds_;
+
+        //- Seconds in execute()'s own bookkeeping, summed: the segment
+        //  centres from the core and their periodic images, the out-of-mesh
+        //  check, the hand-over between processors, the flow packed into the
+        //  core's arrays
+        double bookkeepingSeconds_;
 
         bool fieldsChecked_;
         fiberfoam_step_report lastReport_;

@@ -75,7 +75,8 @@ Description
     U and grad(U) are interpolated from that one location. grad(U) and the
     point interpolations are built again only when U has changed; with
     flow frozen they are built once. At the end of the run the log gives
-    the cost per segment-step (location, interpolation, building, core).
+    the cost per segment-step (location, interpolation, building, core,
+    output of the time series and of the cloud, bookkeeping).
 
 Usage
     Example of function object specification (in system/controlDict):
