@@ -8,12 +8,16 @@
 # explicit, meshWide, none, ...) so that the load of the shared machine falls
 # on all alike. A figure-printing benchmark, not a test.
 #
-#   tools/bench-fibre-cost.sh [--runs R] [--end T] [--lib LIB]
+#   tools/bench-fibre-cost.sh [--runs R] [--end T] [--fibres N] [--lib LIB]
 #
 #   --runs R    runs of each kind (default 3)
 #   --end T     endTime, s (default 40: 800 steps of the tutorial's 0.05 s); a
 #               multiple of the tutorial's writeInterval (10 s), so that the last
 #               step writes the profile
+#   --fibres N  the tutorial's one fibre (default 1), or N of them: its fibre list
+#               replaced by `generate { number N; direction (1 0 0); }` (random
+#               centres over the box less half a length, seed 1), for the cost of a
+#               suspension of such fibres
 #   --lib LIB   the libfiberFoam.so to measure (default build/libfiberFoam.so)
 #
 # Every run has OpenFOAM's profiler on (`profiling { active true; }`). Printed per
@@ -30,15 +34,18 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 runs=3
 end=40
+fibres=1
 lib="${FIBERFOAM_BUILD_DIR:-$ROOT/build}/libfiberFoam.so"
 while [ $# -gt 0 ]; do
     case "$1" in
         --runs) runs="$2"; shift 2 ;;
         --end) end="$2"; shift 2 ;;
+        --fibres) fibres="$2"; shift 2 ;;
         --lib) lib="$2"; shift 2 ;;
-        *) echo "usage: $0 [--runs R] [--end T] [--lib LIB]" >&2; exit 2 ;;
+        *) echo "usage: $0 [--runs R] [--end T] [--fibres N] [--lib LIB]" >&2; exit 2 ;;
     esac
 done
+[[ "$fibres" =~ ^[1-9][0-9]*$ ]] || { echo "--fibres $fibres: must be a whole number >= 1" >&2; exit 2; }
 [ -f "$lib" ] || { echo "no $lib: run tools/build-adapter.sh" >&2; exit 1; }
 lib="$(cd "$(dirname "$lib")" && pwd)/$(basename "$lib")"
 . "$ROOT/tools/foam-env.sh"
@@ -60,6 +67,19 @@ EOD
 # The tutorial's function object, loaded from LIB
 sed -i "s|libs *(\"libfiberFoam.so\");|libs (\"$lib\");|" "$base/system/fiberCloud"
 grep -q "\"$lib\"" "$base/system/fiberCloud" || { echo "cannot set libs in system/fiberCloud" >&2; exit 1; }
+if [ "$fibres" -gt 1 ]; then
+    python3 - "$base/system/fiberCloud" "$fibres" <<'EOP' || { echo "cannot set $fibres fibres in system/fiberCloud" >&2; exit 1; }
+import re, sys
+path, n = sys.argv[1], sys.argv[2]
+text = open(path).read()
+# The tutorial's list of one fibre, `fibers { rigid { ... } }` inside the function object
+listed = re.compile(r"\n    fibers\n    \{\n        rigid\n        \{\n[^}]*\}\n    \}\n")
+if len(listed.findall(text)) != 1:
+    sys.exit(f"{path}: the tutorial's fibre list not found once")
+text = listed.sub(f"\n    generate\n    {{\n        number      {n};\n        direction   (1 0 0);\n    }}\n", text)
+open(path, "w").write(text)
+EOP
+fi
 (
     cd "$base"
     rm -rf 0 && cp -r 0.orig 0
@@ -132,7 +152,7 @@ if cost:
 EOP
 }
 
-echo "tutorials/shearBox/rigid, pisoFoam, endTime $end s, $runs interleaved runs of each kind; $lib"
+echo "tutorials/shearBox/rigid with $fibres fibre(s), pisoFoam, endTime $end s, $runs interleaved runs of each kind; $lib"
 for i in $(seq 1 "$runs"); do
     for kind in none implicit explicit meshWide; do
         run "$kind" "$i"
