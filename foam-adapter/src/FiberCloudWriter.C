@@ -9,8 +9,11 @@
 #include "IOField.H"
 #include "IOdictionary.H"
 #include "passiveParticleCloud.H"
+#include "OStringStream.H"
 
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 // * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * * //
 
@@ -36,6 +39,53 @@ fileName uniformLocal(const word& cloudName)
 vector toVector(const double v[3])
 {
     return vector(v[0], v[1], v[2]);
+}
+
+// The printf conversion of a tab and a double that gives what `os << tab << v`
+// writes on a stream with these flags (its precision taken as the `*`): a
+// double in scientific, fixed or neither floatfield is %e, %f or %g in the C
+// locale, which OpenFOAM does not change. nullptr for any other flag that
+// changes how numbers look (showpos, uppercase, hexfloat, ...): the stream
+// then writes the row itself.
+const char* tabbedDoubleFormat(const std::ios_base::fmtflags flags)
+{
+    const std::ios_base::fmtflags neutral =
+        std::ios_base::left | std::ios_base::right | std::ios_base::dec
+      | std::ios_base::skipws | std::ios_base::floatfield;
+    if ((flags & ~neutral) != std::ios_base::fmtflags(0))
+    {
+        return nullptr;
+    }
+    const std::ios_base::fmtflags field = flags & std::ios_base::floatfield;
+    if (field == std::ios_base::scientific)
+    {
+        return "\t%.*e";
+    }
+    if (field == std::ios_base::fixed)
+    {
+        return "\t%.*f";
+    }
+    return field == std::ios_base::fmtflags(0) ? "\t%.*g" : nullptr;
+}
+
+void appendFormatted
+(
+    std::string& row,
+    const char* format,
+    const int precision,
+    const double v
+)
+{
+    char buf[400];
+    const int n = std::snprintf(buf, sizeof(buf), format, precision, v);
+    row.append(buf, size_t(std::max(0, std::min(n, int(sizeof(buf)) - 1))));
+}
+
+void appendTabbed(std::string& row, const unsigned long v)
+{
+    char buf[32];
+    const int n = std::snprintf(buf, sizeof(buf), "\t%lu", v);
+    row.append(buf, size_t(std::max(0, std::min(n, int(sizeof(buf)) - 1))));
 }
 
 //- Read one per-segment field of the cloud on this processor (empty if none)
@@ -153,6 +203,15 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         fiberFiles_.setSize(nFibers);
     }
 
+    // A row may be due for every fibre every step: it is formatted into a
+    // buffer (rowText_) with snprintf, as the file's stream would format it,
+    // and the time column once per call (for the files' format: they are
+    // all made by files_ alike)
+    std::string& text = rowText_;
+    bool timeFormatted = false;
+    std::ios_base::fmtflags timeFlags = std::ios_base::fmtflags(0);
+    int timePrecision = 0;
+    std::string timeText;
     for (const SeriesRow& row : rows)
     {
         const label fi = row.fiber;
@@ -177,20 +236,58 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         }
 
         OFstream& os = *osPtr;
-        files_.writeCurrentTime(os);
+        std::ostream& stream = os.stdStream();
+        const char* format = tabbedDoubleFormat(stream.flags());
+        if (!format)
+        {
+            files_.writeCurrentTime(os);
+            if (!perFiber)
+            {
+                os  << tab << fi;
+            }
+            os  << tab << fiberTime
+                << tab << d.end_to_end[0]
+                << tab << d.end_to_end[1]
+                << tab << d.end_to_end[2]
+                << tab << d.length_error
+                << tab << d.max_bend_angle
+                << tab << d.max_twist_angle
+                << tab << d.substeps
+                << nl;
+            continue;
+        }
+        const int precision = int(stream.precision());
+        if
+        (
+            !timeFormatted || timeFlags != stream.flags()
+         || timePrecision != precision
+        )
+        {
+            OStringStream column;
+            column.stdStream().flags(stream.flags());
+            column.precision(precision);
+            files_.writeCurrentTime(column);
+            timeText = column.str();
+            timeFlags = stream.flags();
+            timePrecision = precision;
+            timeFormatted = true;
+        }
+        text = timeText;
         if (!perFiber)
         {
-            os  << tab << fi;
+            appendTabbed(text, static_cast<unsigned long>(fi));
         }
-        os  << tab << fiberTime
-            << tab << d.end_to_end[0]
-            << tab << d.end_to_end[1]
-            << tab << d.end_to_end[2]
-            << tab << d.length_error
-            << tab << d.max_bend_angle
-            << tab << d.max_twist_angle
-            << tab << d.substeps
-            << nl;
+        appendFormatted(text, format, precision, fiberTime);
+        for (int c = 0; c < 3; ++c)
+        {
+            appendFormatted(text, format, precision, d.end_to_end[c]);
+        }
+        appendFormatted(text, format, precision, d.length_error);
+        appendFormatted(text, format, precision, d.max_bend_angle);
+        appendFormatted(text, format, precision, d.max_twist_angle);
+        appendTabbed(text, static_cast<unsigned long>(d.substeps));
+        text += '\n';
+        stream.write(text.data(), std::streamsize(text.size()));
     }
 
     // Rows are buffered (no flush per row); the files are flushed when the

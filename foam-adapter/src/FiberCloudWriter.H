@@ -49,6 +49,7 @@ SourceFiles
 #include <chrono>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace Foam
@@ -130,6 +131,10 @@ class FiberCloudWriter
 
         //- When the time series were last flushed
         std::chrono::steady_clock::time_point lastFlush_;
+
+        //- One row of the time series as it is formatted (kept: a row of
+        //  every fibre may be due every step)
+        std::string rowText_;
 
 
     // Private Member Functions
