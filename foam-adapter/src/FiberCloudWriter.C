@@ -76,9 +76,22 @@ void appendFormatted
     const double v
 )
 {
-    char buf[400];
+    char buf[64];
     const int n = std::snprintf(buf, sizeof(buf), format, precision, v);
-    row.append(buf, size_t(std::max(0, std::min(n, int(sizeof(buf)) - 1))));
+    if (n < 0)
+    {
+        return;
+    }
+    if (size_t(n) < sizeof(buf))
+    {
+        row.append(buf, size_t(n));
+        return;
+    }
+    // Longer than the buffer (a large precision, or %f of a large value)
+    const size_t start = row.size();
+    row.resize(start + size_t(n) + 1);
+    std::snprintf(&row[start], size_t(n) + 1, format, precision, v);
+    row.resize(start + size_t(n));
 }
 
 void appendTabbed(std::string& row, const unsigned long v)
