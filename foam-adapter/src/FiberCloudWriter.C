@@ -221,7 +221,6 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
     // and the time column once per call (for the files' format: they are
     // all made by files_ alike)
     std::string& text = rowText_;
-    bool timeFormatted = false;
     std::ios_base::fmtflags timeFlags = std::ios_base::fmtflags(0);
     int timePrecision = 0;
     std::string timeText;
@@ -248,6 +247,13 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
             osPtr = &allFile_();
         }
 
+        // The columns after the time (and the fibre)
+        const double values[] =
+        {
+            fiberTime, d.end_to_end[0], d.end_to_end[1], d.end_to_end[2],
+            d.length_error, d.max_bend_angle, d.max_twist_angle
+        };
+
         OFstream& os = *osPtr;
         std::ostream& stream = os.stdStream();
         const char* format = tabbedDoubleFormat(stream.flags());
@@ -258,21 +264,17 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
             {
                 os  << tab << fi;
             }
-            os  << tab << fiberTime
-                << tab << d.end_to_end[0]
-                << tab << d.end_to_end[1]
-                << tab << d.end_to_end[2]
-                << tab << d.length_error
-                << tab << d.max_bend_angle
-                << tab << d.max_twist_angle
-                << tab << d.substeps
-                << nl;
+            for (const double v : values)
+            {
+                os  << tab << v;
+            }
+            os  << tab << d.substeps << nl;
             continue;
         }
         const int precision = int(stream.precision());
         if
         (
-            !timeFormatted || timeFlags != stream.flags()
+            timeText.empty() || timeFlags != stream.flags()
          || timePrecision != precision
         )
         {
@@ -283,21 +285,16 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
             timeText = column.str();
             timeFlags = stream.flags();
             timePrecision = precision;
-            timeFormatted = true;
         }
         text = timeText;
         if (!perFiber)
         {
             appendTabbed(text, static_cast<unsigned long>(fi));
         }
-        appendFormatted(text, format, precision, fiberTime);
-        for (int c = 0; c < 3; ++c)
+        for (const double v : values)
         {
-            appendFormatted(text, format, precision, d.end_to_end[c]);
+            appendFormatted(text, format, precision, v);
         }
-        appendFormatted(text, format, precision, d.length_error);
-        appendFormatted(text, format, precision, d.max_bend_angle);
-        appendFormatted(text, format, precision, d.max_twist_angle);
         appendTabbed(text, static_cast<unsigned long>(d.substeps));
         text += '\n';
         stream.write(text.data(), std::streamsize(text.size()));
