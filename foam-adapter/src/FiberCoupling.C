@@ -165,8 +165,8 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     stepSeconds_(0),
     stepSegments_(0),
     handedOn_(0),
-    outputSeconds_(0),
     seriesSeconds_(0),
+    cloudSeconds_(0),
     bookkeepingSeconds_(0),
     fieldsChecked_(false),
     lastReport_(),
@@ -902,8 +902,9 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     scalar build = c.build;
     scalar combine = c.combine;
     scalar step = stepSeconds_;
-    scalar output = outputSeconds_;
     scalar series = seriesSeconds_;
+    scalar cloud = cloudSeconds_;
+    scalar output = series + cloud;
     scalar bookkeeping = bookkeepingSeconds_;
     scalar first = c.firstCall;
     reduce(first, maxOp<scalar>());
@@ -914,6 +915,7 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     reduce(step, maxOp<scalar>());
     reduce(output, maxOp<scalar>());
     reduce(series, maxOp<scalar>());
+    reduce(cloud, maxOp<scalar>());
     reduce(bookkeeping, maxOp<scalar>());
     const label samples = returnReduce(c.samples, sumOp<label>());
     const label answered = returnReduce(c.answered, sumOp<label>());
@@ -938,7 +940,7 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
         << "); core step " << perStepped*step
         << " us per segment-step; output (time series and cloud) "
         << perStepped*output << " us per segment-step (time series "
-        << perStepped*series << ", cloud " << perStepped*(output - series)
+        << perStepped*series << ", cloud " << perStepped*cloud
         << "); bookkeeping (segment centres, hand-over, flow arrays) "
         << perStepped*bookkeeping << " us per segment-step";
     if (Pstream::parRun())
@@ -1396,7 +1398,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     // The cloud goes into every time folder the solver writes
     if (mesh_.time().writeTime())
     {
-        const ScopedSeconds timing(outputSeconds_);
+        const ScopedSeconds timing(cloudSeconds_);
         writeCloud();
     }
 }
@@ -1413,8 +1415,7 @@ void Foam::fiberFoam::FiberCoupling::write()
     {
         return;
     }
-    const ScopedSeconds timing(outputSeconds_);
-    const ScopedSeconds seriesTiming(seriesSeconds_);
+    const ScopedSeconds timing(seriesSeconds_);
 
     // The rows of every processor's fibres, written by the master in the
     // dictionary's order (the lists kept: a row may be due every step)
@@ -1475,7 +1476,7 @@ void Foam::fiberFoam::FiberCoupling::end()
 {
     if (mesh_.time().writeTime())
     {
-        const ScopedSeconds timing(outputSeconds_);
+        const ScopedSeconds timing(cloudSeconds_);
         writeCloud();
     }
     logCosts();

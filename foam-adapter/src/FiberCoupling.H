@@ -142,10 +142,10 @@ class FiberCoupling
         //- Fibres handed to other processors, summed
         label handedOn_;
 
-        //- Seconds in writing the time series and the cloud after the start
-        //  (the initial cloud is set-up), summed; of them, the time series
-        double outputSeconds_;
+        //- Seconds in writing the time series, and the cloud after the start
+        //  (the initial cloud is set-up), summed
         double seriesSeconds_;
+        double cloudSeconds_;
 
         //- Seconds in execute()'s own bookkeeping, summed: the segment
         //  centres from the core and their periodic images, the out-of-mesh
