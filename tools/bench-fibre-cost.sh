@@ -107,39 +107,31 @@ run() {
     esac
     (cd "$c" && FIBERFOAM_MESH_WIDE_SAMPLING="$switch" pisoFoam > log.pisoFoam 2>&1) \
         || { tail -n 20 "$c/log.pisoFoam"; exit 1; }
-    python3 - "$c" "$kind" "$i" "$results" <<'EOP'
+    PYTHONPATH="$ROOT/tools" python3 - "$c" "$kind" "$i" "$results" <<'EOP'
 import re, sys, pathlib
+from bench_coupled import cost_fields, profile_total
 case, kind, i, results = pathlib.Path(sys.argv[1]), sys.argv[2], sys.argv[3], sys.argv[4]
 log = (case / "log.pisoFoam").read_text()
 cpu = float(re.findall(r"ExecutionTime = ([0-9.eE+-]+) s", log)[-1])
 steps = len(re.findall(r"^Time = ", log, re.M))
-profiles = sorted(case.glob("*/uniform/profiling"), key=lambda p: float(p.parent.parent.name))
 execute, calls, write = 0.0, 0, 0.0
 if kind != "none":
-    prof = profiles[-1].read_text()
-    for m in re.finditer(r'description\s+"functionObject::fibers::(execute|write)";\s*calls\s+(\d+);'
-                         r'\s*totalTime\s+([0-9.eE+-]+);', prof):
-        if m.group(1) == "execute":
-            calls += int(m.group(2))
-            execute += float(m.group(3))
-        else:
-            write += float(m.group(3))
+    calls, execute = profile_total(case, "functionObject::fibers::execute")
+    write = profile_total(case, "functionObject::fibers::write")[1]
     if calls == 0:
-        sys.exit(f"{case}: no functionObject::fibers::execute in {profiles[-1]}")
+        sys.exit(f"{case}: no functionObject::fibers::execute in its last profile")
 cost = re.search(r"cost per segment-step over.*", log)
 # The function object's own split, per step (ms): sampling, core step, the cloud
 # written at the write times, bookkeeping (us per segment-step times the segments
 # of a step)
 sampling = core = cloud = bookkeeping = 0.0
 if cost:
-    number = r"([0-9.eE+-]+)"
-    m = re.search(r"over (\d+) segment-steps \((\d+) steps after the first\): sampling " + number +
-                  r" us.*core step " + number + r" us per segment-step.*, cloud " + number +
-                  r"\); bookkeeping [^)]*\) " + number + r" us per segment-step", cost.group(0))
-    if not m:
+    f = cost_fields(log)
+    keys = ("sampling_total", "core", "cloud", "bookkeeping")
+    if any(f[k] is None for k in keys + ("sampled", "steps")):
         sys.exit(f"{case}: cannot read the cost line: {cost.group(0)}")
-    per_step = int(m.group(1)) / int(m.group(2)) * 1e-3
-    sampling, core, cloud, bookkeeping = (float(m.group(k)) * per_step for k in (3, 4, 5, 6))
+    per_step = f["sampled"] / f["steps"] * 1e-3
+    sampling, core, cloud, bookkeeping = (f[k] * per_step for k in keys)
 with open(results, "a") as out:
     out.write(f"{kind} {cpu} {execute} {steps} {calls} {sampling} {core} {write} {cloud} {bookkeeping}\n")
 line = f"{kind:8s} run {i}: {steps} steps, CPU {cpu:7.2f} s"

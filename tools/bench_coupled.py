@@ -93,9 +93,14 @@ def cost_fields(log):
         "exchange": field(r"combination over processors "),
         "core": field(r"core step "),
         "output": field(r"output[^0-9]*"),
+        "series": field(r"\(time series "),
+        "cloud": field(r", cloud "),
+        "bookkeeping": field(r"bookkeeping [^)]*\) "),
     }
     m = re.search(r"over (\d+) segment-steps", line)
     f["sampled"] = int(m.group(1)) if m else None
+    m = re.search(r"\((\d+) steps after the first\)", line)
+    f["steps"] = int(m.group(1)) if m else None
     # Sampling without the exchange
     if f["sampling_total"] is not None:
         f["sampling"] = f["sampling_total"] - (f["exchange"] or 0.0)
