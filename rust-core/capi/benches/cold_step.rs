@@ -1,4 +1,4 @@
-//! Seeded benchmark of the calls the OpenFOAM function object makes into the core once per
+//! Benchmark of the calls the OpenFOAM function object makes into the core once per
 //! solver step (segment centres, step, fibre diagnostics for the time-series row), for the
 //! tutorial's fibre (tutorials/shearBox/rigid) at pisoFoam's step of 0.05 s, with each bending
 //! scheme: warm (the calls repeated back to back) and with the caches cleared before every
