@@ -55,12 +55,15 @@ pub(crate) struct Workspace {
     pub spin: crate::tridiagonal::ScalarTridiagonal,
     /// Implicit bending: per joint k_b D (the linearised bend stiffness) and the rotational
     /// coupling A_{j,j+1}; per segment the rotational resistance A_ii and the explicit torques;
-    /// the connectivity forces G_0..=G_N and the 6x6 block system.
+    /// the connectivity forces G_0..=G_N and the 6x6 block system; per segment the tension
+    /// stiffness included in the solve (zero unless the tension correction ran, see step 3a of
+    /// `implicit_step.rs`).
     pub bend_stiffness: Vec<Mat3>,
     pub rot_next: Vec<Mat3>,
     pub rot_diag: Vec<Mat3>,
     pub rot_rhs: Vec<Vec3>,
     pub joint_force: Vec<Vec3>,
+    pub tension_stiffness: Vec<f64>,
     pub bending_system: BlockTridiagonal6,
     /// Velocities of the sub-step being computed, stored only once it is accepted.
     pub new_velocity: Vec<Vec3>,
@@ -100,6 +103,7 @@ impl Workspace {
             rot_diag: vec![Mat3::zeros(); n],
             rot_rhs: vec![Vec3::zeros(); n],
             joint_force: vec![Vec3::zeros(); n + 1],
+            tension_stiffness: vec![0.0; n],
             bending_system: BlockTridiagonal6::with_rows(n + 1),
             new_velocity: vec![Vec3::zeros(); n],
             new_angular_velocity: vec![Vec3::zeros(); n],

@@ -60,11 +60,16 @@
 //! What stays explicit or is not linearised keeps its check:
 //! - the flow strain `|L| h <= 0.1`: the orientation update is first order in the strain and
 //!   the drag is evaluated at the start-of-step orientation;
-//! - the geometric stiffness of the connectivity forces: the torque `(l/2) z x G` uses the
-//!   start-of-step axis, so a large tension or compression still limits h where its stiffness
-//!   `k = (l/2)(|G_i| + |G_{i+1}|)` exceeds the implicit bending stiffness of the segment's
-//!   joints (checked per sub-step from the forces just solved, retried shorter; see step 3a of
-//!   `implicit_step.rs`): a soft fibre in a strong flow, never a stiff one;
+//! - the geometric stiffness of the connectivity forces in compression: the torque
+//!   `(l/2) z x G` uses the start-of-step axis, so a large compression still limits h where
+//!   its stiffness `k = (l/2)(|G_i| + |G_{i+1}|)` exceeds the implicit bending stiffness of the
+//!   segment's joints (checked per sub-step from the forces just solved, retried shorter; see
+//!   step 3a of `implicit_step.rs`): a soft fibre in a strong flow, never a stiff one. A
+//!   tension that large is made implicit instead (the tension correction of step 3a: the
+//!   system solved again with the tension stiffness `(l/2) z.(G_i + G_{i+1})` of the forces
+//!   just found on the diagonal), so a towed or stretched soft fibre takes the flow's step;
+//!   compression stays explicit, so that a fibre buckling at the scale of its segments grows
+//!   at its own rate, resolved;
 //! - the joint turn (at most 0.5 rad per sub-step): the linearisation is about the start of the
 //!   sub-step and holds for small turns only (a coiling fibre);
 //! - inertia adds no limit: inertia/h is on the diagonal of A; the gyroscopic term is taken at
@@ -107,23 +112,14 @@ fn put(m: &mut Mat6, row: usize, col: usize, block: &Mat3) {
 }
 
 impl Fiber {
-    /// Solves the implicit-bending system of one sub-step of length `h`. Expects from the step:
-    /// per joint `work.bend_stiffness` (k_b D) and the twist data; per segment
-    /// `work.rot_diag` (drag and inertia resistance), `work.rot_rhs` (explicit torques),
-    /// `work.mobility_trans` and `work.free_trans`. Joint k (0..=N) exists when
-    /// `k_lo <= k <= k_hi`. Fills `work.joint_force` (N+1), `work.new_velocity` and
-    /// `work.new_angular_velocity`. Returns false on a singular or non-finite solve.
-    pub(crate) fn solve_implicit_bending(
-        &self,
-        h: f64,
-        implicit_twist: bool,
-        regularisation: f64,
-        (k_lo, k_hi): (usize, usize),
-        work: &mut Workspace,
-    ) -> bool {
+    /// Adds the joints' linearised bending stiffness (and the implicit twist) of a sub-step of
+    /// length `h` to the rotational resistance: expects per joint `work.bend_stiffness` (k_b D)
+    /// and the twist data, per segment `work.rot_diag` (drag and inertia resistance) and
+    /// `work.rot_rhs` (explicit torques); adds to both and fills `work.rot_next`. Once per
+    /// sub-step, before the first [`Fiber::solve_implicit_bending`].
+    pub(crate) fn add_joint_stiffness(&self, h: f64, implicit_twist: bool, work: &mut Workspace) {
         let n = self.states.len();
         let free = |i: usize| i < n && !self.props[i].clamped;
-        let joint = |k: usize| k >= k_lo && k <= k_hi;
 
         // The rotational resistance with the linearised stiffness: A_ii in rot_diag, A_{j,j+1}
         // in rot_next (A_{j+1,j} is its transpose).
@@ -154,6 +150,24 @@ impl Fiber {
                 Mat3::zeros()
             };
         }
+    }
+
+    /// Solves the implicit-bending system of one sub-step, assembled by
+    /// [`Fiber::add_joint_stiffness`] (`work.rot_diag`, `work.rot_next`, `work.rot_rhs`), with
+    /// `work.mobility_trans` and `work.free_trans`. Joint k (0..=N) exists when
+    /// `k_lo <= k <= k_hi`. Fills `work.joint_force` (N+1), `work.new_velocity` and
+    /// `work.new_angular_velocity` and changes nothing else, so that it may be repeated with a
+    /// changed `rot_diag` (the tension correction of `implicit_step.rs`). Returns false on a
+    /// singular or non-finite solve.
+    pub(crate) fn solve_implicit_bending(
+        &self,
+        regularisation: f64,
+        (k_lo, k_hi): (usize, usize),
+        work: &mut Workspace,
+    ) -> bool {
+        let n = self.states.len();
+        let free = |i: usize| i < n && !self.props[i].clamped;
+        let joint = |k: usize| k >= k_lo && k <= k_hi;
 
         // Scales: w = sw w', G = sg G', with sw^2 and sg^2 the inverse mean diagonals.
         let (mut a_sum, mut a_count) = (0.0, 0usize);

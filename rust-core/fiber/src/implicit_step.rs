@@ -21,10 +21,45 @@ use crate::elasticity::{bend_vector, line_of_centres, twist_angle};
 use crate::fiber::{Anchor, Fiber, StepContext, Workspace};
 use crate::frame::rotate_frame;
 use crate::implicit_bending::bend_linearisation;
+use crate::tridiagonal::BlockTridiagonal;
 use crate::{Bending, Error, InertialDrag, Mat3, SegmentRef, Vec3};
 
 /// A joint that turns by more than this in one sub-step signals an unstable step.
 const MAX_JOINT_TURN_PER_STEP: f64 = 0.5;
+
+/// How many times a sub-step's implicit-bending system is solved again with the tension
+/// stiffness of its latest forces (step 3a) before the sub-step is rejected as too long: one
+/// correction meets the steady tension of a towed or stretched fibre; a second covers a tension
+/// that the first changes.
+const MAX_TENSION_CORRECTIONS: usize = 2;
+
+fn singular_bending(fiber: usize, time: f64) -> Error {
+    Error::NonFinite {
+        fiber,
+        segment: 0,
+        time,
+        quantity: "velocities (singular implicit bending system)",
+    }
+}
+
+/// The force G_k of joint k after the solve of step 3 (zero at a free end): from the implicit
+/// bending system, or else from the joint system of rows `k_lo..=k_hi`.
+#[inline]
+fn solved_joint_force(
+    sys: &BlockTridiagonal,
+    joint_force: &[Vec3],
+    implicit_bending: bool,
+    k: usize,
+    (k_lo, k_hi, rows): (usize, usize, usize),
+) -> Vec3 {
+    if implicit_bending {
+        joint_force[k]
+    } else if k < k_lo || k > k_hi || rows == 0 {
+        Vec3::zeros()
+    } else {
+        sys.solution[k - k_lo]
+    }
+}
 
 /// The inverse of `perp (I - zz) + axial zz`.
 #[inline]
@@ -241,21 +276,12 @@ impl Fiber {
             n - 1
         };
         let rows = (k_hi + 1).saturating_sub(k_lo);
-        if implicit_bending
-            && !self.solve_implicit_bending(
-                h,
-                implicit_twist,
-                params.regularisation,
-                (k_lo, k_hi),
-                work,
-            )
-        {
-            return Err(Error::NonFinite {
-                fiber,
-                segment: 0,
-                time,
-                quantity: "velocities (singular implicit bending system)",
-            });
+        if implicit_bending {
+            self.add_joint_stiffness(h, implicit_twist, work);
+            work.tension_stiffness[..n].fill(0.0);
+            if !self.solve_implicit_bending(params.regularisation, (k_lo, k_hi), work) {
+                return Err(singular_bending(fiber, time));
+            }
         }
         let sys = &mut work.system;
         for k in k_lo..=k_hi.max(k_lo) {
@@ -300,61 +326,72 @@ impl Fiber {
                 quantity: "connectivity force (singular joint system)",
             });
         }
-        let joint_force = &work.joint_force;
-        let force_at = |k: usize| -> Vec3 {
-            if implicit_bending {
-                joint_force[k]
-            } else if k < k_lo || k > k_hi || rows == 0 {
-                Vec3::zeros()
-            } else {
-                sys.solution[k - k_lo]
-            }
-        };
+        let joints = (k_lo, k_hi, rows);
 
         // 3a. The connectivity forces' own time-step limit (geometric stiffness): a force G at
         // the ends of a segment turned by theta exerts the torque (l/2)|G| theta per end, a
         // stiffness k = (l/2)(|G_i| + |G_{i+1}|) in the zig-zag mode, restoring in tension and
         // driving buckling in compression. Both need h below the limit of the bending analysis
-        // with this k. Computed from the forces just solved; a sub-step that is too long is
-        // rejected before anything changes, and the caller retries with the returned length.
-        // With implicit bending the segment's mode also feels the implicit bending stiffness
-        // k_b of its joints: `(a/h^2)(r - 1)^2 + (zeta/h)(r^2 - r) + k_b r^2 + k r = 0` has its
-        // root r = -1 at the same limit with k replaced by k - k_b, and none when k <= k_b (a
-        // stiff fibre: no limit from its connectivity forces).
-        if params.substepping.automatic {
-            let mut limit = f64::INFINITY;
-            for i in 0..n {
-                let pr = &self.props[i];
-                if pr.clamped {
-                    continue;
+        // with this k (see `connectivity_limit`). Computed from the forces just solved; a
+        // sub-step that is too long is rejected before anything changes, and the caller retries
+        // with the returned length.
+        //
+        // With implicit bending a tension too stiff for the sub-step is made implicit instead
+        // (the tension correction): the torque (l/2) z x G at the end of the sub-step, with the
+        // axis turned by h w x z, differs from the one at its start axis by
+        // `(l/2) h (w x z) x (G_i + G_{i+1})`, whose part normal to the axis is
+        // `-h k_t (I - z z^T) w` with `k_t = (l/2) z.(G_i + G_{i+1})`, the tension stiffness
+        // (its axial part, `(l/2) h w.G_perp` with G_perp the load normal to the axis, is left
+        // out: zero for a load along the axis, and the spin has no geometric stiffness).
+        // Where k_t > 0 (tension; compression stays explicit, as a buckling fibre's growth
+        // should) `h k_t (I - z z^T)` is added to the segment's rotational resistance, with k_t
+        // from the forces of the previous solve of this same sub-step, and the system is solved
+        // again: at most MAX_TENSION_CORRECTIONS times, and only when the limit binds, so that
+        // every sub-step the limit allows is computed as before. Deterministic (no force is
+        // carried from one sub-step to the next), so a restarted run repeats an uninterrupted
+        // one. Without automatic sub-stepping the correction runs all the same (nothing is
+        // rejected then: an instability is reported by the checks below).
+        if params.substepping.automatic || implicit_bending {
+            let mut limit =
+                self.connectivity_limit(physics.inertia, implicit_bending, work, joints);
+            let mut corrections = 0;
+            while implicit_bending
+                && h > 1.5 * params.substepping.safety * limit
+                && corrections < MAX_TENSION_CORRECTIONS
+            {
+                let mut changed = false;
+                for i in (0..n).filter(|&i| !self.props[i].clamped) {
+                    let z = self.states[i].axis();
+                    let load = work.joint_force[i] + work.joint_force[i + 1];
+                    let k_t = (self.props[i].half * z.dot(&load)).max(0.0);
+                    let added = k_t - work.tension_stiffness[i];
+                    if added != 0.0 {
+                        work.rot_diag[i] += axisymmetric(h * added, 0.0, &z);
+                        work.tension_stiffness[i] = k_t;
+                        changed = true;
+                    }
                 }
-                let mut k = pr.half * (force_at(i).norm() + force_at(i + 1).norm());
-                if implicit_bending {
-                    let left = if i > 0 {
-                        self.joints[i - 1].k_bend
-                    } else {
-                        0.0
-                    };
-                    let right = self.joints.get(i).map_or(0.0, |j| j.k_bend);
-                    k -= left + right;
+                if !changed {
+                    break;
                 }
-                if k > 0.0 {
-                    let zeta = pr.viscous.rot_perp;
-                    let a = if physics.inertia {
-                        pr.inertia.perp
-                    } else {
-                        0.0
-                    };
-                    limit = limit.min((zeta + (zeta * zeta + 4.0 * a * k).sqrt()) / k);
+                if !self.solve_implicit_bending(params.regularisation, (k_lo, k_hi), work) {
+                    return Err(singular_bending(fiber, time));
                 }
+                limit = self.connectivity_limit(physics.inertia, implicit_bending, work, joints);
+                corrections += 1;
             }
             let allowed = params.substepping.safety * limit;
-            self.geometric_limit = limit;
             // Some slack, so that slowly growing forces do not make every step a retry.
-            if h > 1.5 * allowed {
-                return Ok(Some(allowed));
+            if params.substepping.automatic {
+                self.geometric_limit = limit;
+                if h > 1.5 * allowed {
+                    return Ok(Some(allowed));
+                }
             }
         }
+        let sys = &work.system;
+        let joint_force = &work.joint_force;
+        let force_at = |k: usize| solved_joint_force(sys, joint_force, implicit_bending, k, joints);
 
         // 3b. The spins about the axes with the twisting torque implicit: the twist of joint j
         // after the step is alpha_j + h (a_j s_j - b_j s_{j+1}), a = z_j.c, b = z_{j+1}.c.
@@ -475,5 +512,51 @@ impl Fiber {
             }
         }
         Ok(None)
+    }
+
+    /// The connectivity forces' time-step limit of step 3a, s, from the forces just solved
+    /// (`joints`: `(k_lo, k_hi, rows)` of the joint system).
+    ///
+    /// Zig-zag mode of segment i, a = its perpendicular rotational inertia (0 without inertia),
+    /// zeta its perpendicular rotational drag, k = (l/2)(|G_i| + |G_{i+1}|) the geometric
+    /// stiffness taken at the start-of-step axis. With implicit bending the segment's mode also
+    /// feels the implicit bending stiffness k_b of its joints and the tension stiffness k_t that
+    /// the tension correction put into the solve, both at the end of the sub-step:
+    /// `(a/h^2)(r - 1)^2 + (zeta/h)(r^2 - r) + (k_b + k_t) r^2 + (k - k_t) r = 0` has its root
+    /// r = -1 at the limit `h = (zeta + sqrt(zeta^2 + 4 a k')) / k'` with `k' = k - k_b - 2 k_t`,
+    /// and none when k' <= 0 (a stiff fibre, or a tension met by the correction).
+    fn connectivity_limit(
+        &self,
+        inertia: bool,
+        implicit_bending: bool,
+        work: &Workspace,
+        joints: (usize, usize, usize),
+    ) -> f64 {
+        let force_at = |k: usize| {
+            solved_joint_force(&work.system, &work.joint_force, implicit_bending, k, joints)
+        };
+        let mut limit = f64::INFINITY;
+        for i in 0..self.states.len() {
+            let pr = &self.props[i];
+            if pr.clamped {
+                continue;
+            }
+            let mut k = pr.half * (force_at(i).norm() + force_at(i + 1).norm());
+            if implicit_bending {
+                let left = if i > 0 {
+                    self.joints[i - 1].k_bend
+                } else {
+                    0.0
+                };
+                let right = self.joints.get(i).map_or(0.0, |j| j.k_bend);
+                k -= left + right + 2.0 * work.tension_stiffness[i];
+            }
+            if k > 0.0 {
+                let zeta = pr.viscous.rot_perp;
+                let a = if inertia { pr.inertia.perp } else { 0.0 };
+                limit = limit.min((zeta + (zeta * zeta + 4.0 * a * k).sqrt()) / k);
+            }
+        }
+        limit
     }
 }

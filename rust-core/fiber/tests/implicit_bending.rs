@@ -229,3 +229,84 @@ fn both_schemes_agree_below_the_explicit_limit_with_every_option() {
         );
     }
 }
+
+/// A soft fibre towed by a pinned end through still fluid (uniform flow past the pin): its
+/// tension, not its bending, is the stiff term, (l/2)|G| far above the joints' bending stiffness.
+/// With explicit bending (the paper's scheme, the geometric stiffness explicit) it takes
+/// sub-steps of the connectivity forces' limit; with implicit bending the tension correction
+/// makes it implicit, one sub-step per step, with or without automatic sub-stepping (without
+/// it the explicit scheme fails). Both swing the fibre from 45 degrees into the flow along the
+/// same path: the implicit free end converges to the explicit one at first order in the step,
+/// and the fibre ends straight along the flow.
+#[test]
+fn a_towed_soft_fibre_takes_the_flows_step_with_implicit_bending() {
+    let mut spec = FiberSpec::straight(10, 1e-3, 1e-6);
+    spec.youngs_modulus = 1e6;
+    spec.direction = Vec3::new(1.0, 1.0, 0.0).normalize();
+    spec.constraint = Constraint::PinnedStart;
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::new(0.1, 0.0, 0.0),
+    };
+    // The swing takes about L/U = 0.01 s: compared half-way.
+    let t_end = 0.005;
+    let run = |bending: Bending, dt: f64| {
+        let mut c = single(with_bending(CloudParams::default(), bending), &spec);
+        let mut substeps = 0;
+        for _ in 0..(t_end / dt).round() as usize {
+            let r = c.step(dt, &flow).unwrap();
+            substeps = substeps.max(r.max_substeps);
+        }
+        let d = c.diagnostics(0).unwrap();
+        assert!(d.length_error < 1e-10, "length error {:e}", d.length_error);
+        (d.end_to_end, substeps, d.max_bend_angle)
+    };
+    let (reference, explicit_substeps, _) = run(Bending::Explicit, 1e-3);
+    let (coarse, coarse_substeps, _) = run(Bending::Implicit, 1e-3);
+    let (half, half_substeps, _) = run(Bending::Implicit, 5e-4);
+    let (quarter, quarter_substeps, _) = run(Bending::Implicit, 2.5e-4);
+    let error = |e: Vec3| (e - reference).norm() / spec.length;
+    let errors = [error(coarse), error(half), error(quarter)];
+    println!(
+        "end-to-end {reference:?} (explicit, {explicit_substeps} sub-steps per 1e-3 s step); \
+         implicit, sub-steps per step {coarse_substeps}, {half_substeps}, {quarter_substeps}: \
+         error {:.3e} L at 1e-3 s, {:.3e} L at 5e-4 s, {:.3e} L at 2.5e-4 s",
+        errors[0], errors[1], errors[2]
+    );
+    assert!(explicit_substeps > 20, "the tension limit does not bind");
+    assert_eq!(
+        [coarse_substeps, half_substeps, quarter_substeps],
+        [1, 1, 1]
+    );
+    assert!(errors[0] < 1e-2, "error {:e} L", errors[0]);
+    for k in 0..2 {
+        let order = (errors[k] / errors[k + 1]).log2();
+        assert!(order > 0.8, "convergence order {order}");
+    }
+
+    // Without automatic sub-stepping: the same steps (the correction does not depend on it),
+    // where the explicit scheme's steps are unstable.
+    let mut manual = CloudParams::default();
+    manual.substepping.automatic = false;
+    let mut c = single(manual, &spec);
+    for _ in 0..(t_end / 1e-3).round() as usize {
+        c.step(1e-3, &flow).unwrap();
+    }
+    assert_eq!(c.diagnostics(0).unwrap().end_to_end, coarse);
+    let mut c = single(with_bending(manual, Bending::Explicit), &spec);
+    let failed = (0..(t_end / 1e-3).round() as usize).any(|_| c.step(1e-3, &flow).is_err());
+    assert!(failed, "explicit scheme stable without sub-stepping");
+
+    // Long after the swing: straight along the flow.
+    let mut c = single(CloudParams::default(), &spec);
+    for _ in 0..200 {
+        assert_eq!(c.step(1e-3, &flow).unwrap().max_substeps, 1);
+    }
+    let d = c.diagnostics(0).unwrap();
+    let along = d.end_to_end.normalize();
+    println!(
+        "after 0.2 s: direction {along:?}, largest bend {:.2e} rad",
+        d.max_bend_angle
+    );
+    assert!((along.x - 1.0).abs() < 1e-6, "direction {along:?}");
+    assert!(d.max_bend_angle < 1e-6, "bend {:e}", d.max_bend_angle);
+}
