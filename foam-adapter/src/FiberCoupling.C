@@ -1005,7 +1005,8 @@ void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
                 << " sub-steps per step)";
         }
         Info<< "; sub-steps are set by the flow strain (|L| h <= "
-            << "0.1), the connectivity forces and the joint turn" << nl;
+            << "0.1), the connectivity forces in compression (a tension is"
+            << " implicit) and the joint turn" << nl;
     }
     else
     {

@@ -23,6 +23,14 @@ case "$line" in
     *) e2e_fail "${line#FAIL: }" ;;
 esac
 
+# The log names the limits that bind under the selected (implicit) scheme, and what the
+# explicit scheme's bending limit would be.
+limits="$(grep -F "bending implicit: no bending time-step limit" "$case/log.pisoFoam" || true)"
+case "$limits" in
+    *"the explicit scheme's would be"*"sub-steps are set by the flow strain"*) ;;
+    *) e2e_fail "log.pisoFoam does not name the implicit scheme's limits: '$limits'" ;;
+esac
+
 # The same comparison against a standalone fibre in a 0.1 % faster shear must fail.
 set +e
 (cd "$case" && validation/validate.py --test --shear-rate-factor 1.001) > "$E2E_TMP/perturbed.log" 2>&1
