@@ -560,3 +560,47 @@ impl Fiber {
         limit
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tension correction's term (step 3a): the part normal to the axis of the change of
+    /// `(l/2) z x G` when the segment turns by `h w` is `-h k_t (I - z z^T) w`, with
+    /// `k_t = (l/2) z.G`, to first order in h, for any load G and angular velocity w.
+    #[test]
+    fn tension_stiffness_is_the_linearised_torque_of_the_turned_axis() {
+        let half = 0.7;
+        let cases = [
+            (
+                Vec3::new(0.0, 0.0, 1.0),
+                Vec3::new(0.3, -0.2, 2.0),
+                Vec3::new(1.0, 0.5, -0.3),
+            ),
+            (
+                Vec3::new(0.6, 0.0, 0.8),
+                Vec3::new(-1.0, 0.4, 0.1),
+                Vec3::new(-0.2, 1.5, 0.9),
+            ),
+            (
+                Vec3::new(0.0, 0.6, -0.8),
+                Vec3::new(0.0, 3.0, -4.0),
+                Vec3::new(0.7, 0.0, 0.2),
+            ),
+        ];
+        for (z, load, w) in cases {
+            let mut frame = nalgebra::Rotation3::rotation_between(&Vec3::z(), &z)
+                .unwrap()
+                .into_inner();
+            let h = 1e-6;
+            rotate_frame(&mut frame, &(w * h));
+            let turned = frame.column(2).into_owned();
+            let change = (turned - z).cross(&load) * half;
+            let normal = change - z * z.dot(&change);
+            let k_t = half * z.dot(&load);
+            let predicted = -axisymmetric(h * k_t, 0.0, &z) * w;
+            let error = (normal - predicted).norm() / predicted.norm();
+            assert!(error < 1e-5, "z {z:?}: relative error {error:e}");
+        }
+    }
+}
