@@ -352,13 +352,12 @@ impl Fiber {
         // one. Without automatic sub-stepping the correction runs all the same (nothing is
         // rejected then: an instability is reported by the checks below).
         if params.substepping.automatic || implicit_bending {
+            // Some slack, so that slowly growing forces do not make every step a retry.
+            let too_long = |limit: f64| h > 1.5 * (params.substepping.safety * limit);
             let mut limit =
                 self.connectivity_limit(physics.inertia, implicit_bending, work, joints);
             let mut corrections = 0;
-            while implicit_bending
-                && h > 1.5 * params.substepping.safety * limit
-                && corrections < MAX_TENSION_CORRECTIONS
-            {
+            while implicit_bending && too_long(limit) && corrections < MAX_TENSION_CORRECTIONS {
                 let mut changed = false;
                 for i in (0..n).filter(|&i| !self.props[i].clamped) {
                     let z = self.states[i].axis();
@@ -380,12 +379,10 @@ impl Fiber {
                 limit = self.connectivity_limit(physics.inertia, implicit_bending, work, joints);
                 corrections += 1;
             }
-            let allowed = params.substepping.safety * limit;
-            // Some slack, so that slowly growing forces do not make every step a retry.
             if params.substepping.automatic {
                 self.geometric_limit = limit;
-                if h > 1.5 * allowed {
-                    return Ok(Some(allowed));
+                if too_long(limit) {
+                    return Ok(Some(params.substepping.safety * limit));
                 }
             }
         }
