@@ -249,8 +249,8 @@ fn a_towed_soft_fibre_takes_the_flows_step_with_implicit_bending() {
     };
     // The swing takes about L/U = 0.01 s: compared half-way.
     let t_end = 0.005;
-    let run = |bending: Bending, dt: f64| {
-        let mut c = single(with_bending(CloudParams::default(), bending), &spec);
+    let run = |params: CloudParams, dt: f64| {
+        let mut c = single(params, &spec);
         let mut substeps = 0;
         for _ in 0..(t_end / dt).round() as usize {
             let r = c.step(dt, &flow).unwrap();
@@ -258,12 +258,13 @@ fn a_towed_soft_fibre_takes_the_flows_step_with_implicit_bending() {
         }
         let d = c.diagnostics(0).unwrap();
         assert!(d.length_error < 1e-10, "length error {:e}", d.length_error);
-        (d.end_to_end, substeps, d.max_bend_angle)
+        (d.end_to_end, substeps)
     };
-    let (reference, explicit_substeps, _) = run(Bending::Explicit, 1e-3);
-    let (coarse, coarse_substeps, _) = run(Bending::Implicit, 1e-3);
-    let (half, half_substeps, _) = run(Bending::Implicit, 5e-4);
-    let (quarter, quarter_substeps, _) = run(Bending::Implicit, 2.5e-4);
+    let scheme = |bending: Bending| with_bending(CloudParams::default(), bending);
+    let (reference, explicit_substeps) = run(scheme(Bending::Explicit), 1e-3);
+    let (coarse, coarse_substeps) = run(scheme(Bending::Implicit), 1e-3);
+    let (half, half_substeps) = run(scheme(Bending::Implicit), 5e-4);
+    let (quarter, quarter_substeps) = run(scheme(Bending::Implicit), 2.5e-4);
     let error = |e: Vec3| (e - reference).norm() / spec.length;
     let errors = [error(coarse), error(half), error(quarter)];
     println!(
@@ -287,11 +288,7 @@ fn a_towed_soft_fibre_takes_the_flows_step_with_implicit_bending() {
     // where the explicit scheme's steps are unstable.
     let mut manual = CloudParams::default();
     manual.substepping.automatic = false;
-    let mut c = single(manual, &spec);
-    for _ in 0..(t_end / 1e-3).round() as usize {
-        c.step(1e-3, &flow).unwrap();
-    }
-    assert_eq!(c.diagnostics(0).unwrap().end_to_end, coarse);
+    assert_eq!(run(manual, 1e-3).0, coarse);
     let mut c = single(with_bending(manual, Bending::Explicit), &spec);
     let failed = (0..(t_end / 1e-3).round() as usize).any(|_| c.step(1e-3, &flow).is_err());
     assert!(failed, "explicit scheme stable without sub-stepping");

@@ -142,7 +142,17 @@ fn random_extreme_scenes_step_or_fail_cleanly() {
                     );
                 }
                 Err(e) => {
-                    assert!(!e.to_string().is_empty());
+                    // A fibre that was accepted fails a step only as the step's own failures.
+                    assert!(
+                        matches!(
+                            e,
+                            Error::TooManySubsteps { .. }
+                                | Error::Unstable { .. }
+                                | Error::NonFinite { .. }
+                                | Error::Runaway { .. }
+                        ),
+                        "{label}: {e}"
+                    );
                     assert_eq!(cloud.segments(0).unwrap(), &before[..], "{label}: {e}");
                     assert_eq!(cloud.time(), time, "{label}: {e}");
                     failed += 1;
