@@ -78,6 +78,13 @@ open(path, "w").write(text)
 PY
 }
 
+# e2e_add_entry FILE ENTRY: ENTRY (e.g. "flow frozen;") added to the tutorial's
+# fibre function object in FILE (its system/fiberCloud), after its rhoInf line.
+e2e_add_entry() {
+    e2e_replace "$1" "    rhoInf          \$density;"$'\n' \
+        "    rhoInf          \$density;"$'\n'"    $2"$'\n'
+}
+
 e2e_prepare() {
     local what="${2:+$2: }"
     (cd "$1" && prepareShearBox > log.prepare 2>&1) \

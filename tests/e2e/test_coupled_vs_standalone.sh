@@ -48,9 +48,7 @@ fi
 ext="$E2E_TMP/shearBox/rigidExtrapolated"
 cp -r "$E2E_TMP/shearBox/rigid" "$ext"
 (cd "$ext" && ./Allclean > /dev/null)
-sed -i 's/^\( *rhoInf .*\)$/\1\n    timeIntegration extrapolated;/' "$ext/system/fiberCloud"
-grep -q "timeIntegration extrapolated;" "$ext/system/fiberCloud" \
-    || e2e_fail "cannot set timeIntegration in $ext/system/fiberCloud"
+e2e_add_entry "$ext/system/fiberCloud" "timeIntegration extrapolated;"
 if ! "$ext/Allrun" -test > "$E2E_TMP/AllrunExtrapolated.log" 2>&1; then
     tail -n 30 "$E2E_TMP/AllrunExtrapolated.log"
     e2e_fail "rigid/Allrun -test with timeIntegration extrapolated failed"

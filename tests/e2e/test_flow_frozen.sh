@@ -18,8 +18,7 @@ for flow in live frozen; do
     dir="$E2E_TMP/shearBox/$flow"
     e2e_rigid_case "$dir" 40
     if [ "$flow" = frozen ]; then
-        e2e_replace "$dir/system/fiberCloud" "    rhoInf          \$density;"$'\n' \
-            "    rhoInf          \$density;"$'\n'"    flow            frozen;"$'\n'
+        e2e_add_entry "$dir/system/fiberCloud" "flow            frozen;"
     fi
     e2e_prepare "$dir" "$flow"
     (cd "$dir" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$dir/log.pisoFoam"; e2e_fail "$flow: pisoFoam failed"; }

@@ -26,8 +26,7 @@ useFiberfoamLibrary
 for mode in serial parallel; do
     dir="$E2E_TMP/shearBox/$mode"
     e2e_rigid_case "$dir" 40
-    e2e_replace "$dir/system/fiberCloud" "    rhoInf          \$density;"$'\n' \
-        "    rhoInf          \$density;"$'\n'"    flow            frozen;"$'\n'
+    e2e_add_entry "$dir/system/fiberCloud" "flow            frozen;"
     e2e_prepare "$dir" "$mode"
     foamDictionary -entry writeFormat -set binary "$dir/system/controlDict" > /dev/null
 done
