@@ -28,8 +28,9 @@
 # into sampling, core step, bookkeeping and the rest (beside it the cloud output
 # per step), and the ratios explicit / implicit
 # (and meshWide / implicit, explicit / meshWide) of the added CPU time and of
-# execute(), and the ceiling the costs both schemes share put on explicit /
-# implicit (the ratio with a core step of zero cost).
+# execute(), the ceiling the costs both schemes share put on explicit /
+# implicit (the ratio with a core step of zero cost), and what 50 x leaves
+# implicit per step beside what its output alone takes.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 runs=3
@@ -202,6 +203,15 @@ shared = (med("implicit", "execute") + med("implicit", "write")
           - med("implicit", "core") * 1e-3 * statistics.median(r["calls"] for r in runs["implicit"]))
 print(f"explicit / implicit with a core step of zero cost (the shared costs' ceiling): execute() + write()"
       f" {explicit_both / shared:.1f} x ({explicit_both:.3f} s / {shared:.3f} s shared)")
+# What 50 x leaves implicit bending per step in all, beside what the output alone
+# takes (the time series rows in write() and the cloud at the write times, which
+# both schemes write alike)
+calls = statistics.median(r["calls"] for r in runs["implicit"])
+budget = 1e6 * explicit_both / 50 / calls
+output = 1e6 * med("implicit", "write") / calls + 1e3 * med("implicit", "cloud")
+print(f"the 50 x goal leaves implicit {budget:.1f} us per step in all; its output alone (time series"
+      f" rows {1e6 * med('implicit', 'write') / calls:.1f} + cloud {1e3 * med('implicit', 'cloud'):.1f})"
+      f" takes {output:.1f} us per step")
 ratios("meshWide", "implicit", "mesh-wide against local sampling, implicit bending")
 ratios("explicit", "meshWide", "the ratio with the mesh-wide sampling")
 EOP
