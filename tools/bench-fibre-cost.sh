@@ -199,19 +199,19 @@ ratios("explicit", "implicit", "the goal: at least 50 x")
 # segment centres, log line, series rows, cloud output, bookkeeping), the ratio
 # a core step of zero cost would give
 explicit_both = med("explicit", "execute") + med("explicit", "write")
+calls = statistics.median(r["calls"] for r in runs["implicit"])
 shared = (med("implicit", "execute") + med("implicit", "write")
-          - med("implicit", "core") * 1e-3 * statistics.median(r["calls"] for r in runs["implicit"]))
+          - med("implicit", "core") * 1e-3 * calls)
 print(f"explicit / implicit with a core step of zero cost (the shared costs' ceiling): execute() + write()"
       f" {explicit_both / shared:.1f} x ({explicit_both:.3f} s / {shared:.3f} s shared)")
 # What 50 x leaves implicit bending per step in all, beside what the output alone
 # takes (the time series rows in write() and the cloud at the write times, which
-# both schemes write alike)
-calls = statistics.median(r["calls"] for r in runs["implicit"])
+# both schemes write alike), us per step
 budget = 1e6 * explicit_both / 50 / calls
-output = 1e6 * med("implicit", "write") / calls + 1e3 * med("implicit", "cloud")
+rows = 1e6 * med("implicit", "write") / calls
+cloud = 1e3 * med("implicit", "cloud")
 print(f"the 50 x goal leaves implicit {budget:.1f} us per step in all; its output alone (time series"
-      f" rows {1e6 * med('implicit', 'write') / calls:.1f} + cloud {1e3 * med('implicit', 'cloud'):.1f})"
-      f" takes {output:.1f} us per step")
+      f" rows {rows:.1f} + cloud {cloud:.1f}) takes {rows + cloud:.1f} us per step")
 ratios("meshWide", "implicit", "mesh-wide against local sampling, implicit bending")
 ratios("explicit", "meshWide", "the ratio with the mesh-wide sampling")
 EOP
