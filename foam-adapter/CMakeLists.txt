@@ -36,6 +36,7 @@ add_library(fiberFoam SHARED
     src/FiberCoupling.C
     src/FiberDictionary.C
     src/FlowSampler.C
+    src/CellPointInterpolation.C
     src/LocalCellPointInterpolation.C
     src/FiberCloudWriter.C
     src/SegmentExchange.C
@@ -43,7 +44,7 @@ add_library(fiberFoam SHARED
     src/PeriodicImages.C)
 set_source_files_properties(
     src/fiberCloudFunctionObject.C src/FiberCoupling.C src/FiberDictionary.C
-    src/FlowSampler.C src/LocalCellPointInterpolation.C src/FiberCloudWriter.C
+    src/FlowSampler.C src/CellPointInterpolation.C src/LocalCellPointInterpolation.C src/FiberCloudWriter.C
     src/SegmentExchange.C src/SegmentStateTransfer.C src/PeriodicImages.C
     PROPERTIES LANGUAGE CXX)
 

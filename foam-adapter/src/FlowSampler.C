@@ -77,6 +77,7 @@ Foam::fiberFoam::FlowSampler::FlowSampler
     frozenU_(),
     gradU_(),
     ownGrad_(nullptr),
+    coupledPoints_(),
     interpU_(),
     interpGradU_(),
     builtFrom_(nullptr),
@@ -338,6 +339,20 @@ Foam::label Foam::fiberFoam::FlowSampler::locateFrom
 }
 
 
+void Foam::fiberFoam::FlowSampler::buildInterpolations(const volVectorField& U)
+{
+    if (!coupledPoints_ || mesh_.changing())
+    {
+        coupledPoints_.reset(new CoupledPointValues(mesh_));
+    }
+    interpU_.reset(new CellPointInterpolation<vector>(U, *coupledPoints_));
+    interpGradU_.reset
+    (
+        new CellPointInterpolation<tensor>(gradU_(), *coupledPoints_)
+    );
+}
+
+
 Foam::tmp<Foam::volTensorField> Foam::fiberFoam::FlowSampler::ownGradient
 (
     const volVectorField& U,
@@ -386,8 +401,7 @@ void Foam::fiberFoam::FlowSampler::update()
             )
         );
         gradU_ = ownGradient(*frozenU_, gradName);
-        interpU_.reset(new interpolationCellPoint<vector>(*frozenU_));
-        interpGradU_.reset(new interpolationCellPoint<tensor>(gradU_()));
+        buildInterpolations(*frozenU_);
         costs_.build += secondsSince(t0);
         ++costs_.builds;
         return;
@@ -470,8 +484,7 @@ void Foam::fiberFoam::FlowSampler::update()
     {
         gradU_ = ownGradient(U, gradName);
     }
-    interpU_.reset(new interpolationCellPoint<vector>(U));
-    interpGradU_.reset(new interpolationCellPoint<tensor>(gradU_()));
+    buildInterpolations(U);
     builtFrom_ = &U;
     builtFromEvent_ = U.eventNo();
     builtGrad_ = registered;

@@ -7,7 +7,9 @@ Class
 
 Description
     Locates points (the segment centres) in the mesh and interpolates U and
-    grad(U) there with interpolationCellPoint.
+    grad(U) there with the cellPoint scheme (CellPointInterpolation:
+    interpolationCellPoint's interpolation, with point values that are right
+    at coupled points in decomposed runs).
 
     Each point is located once per step: its cell and the tetrahedron of the
     cell's decomposition (cell centre and a face triangle) holding it, with
@@ -31,7 +33,7 @@ Description
 
     grad(U) (fvc::grad, or a registered field grad(<U>) that is up to date
     for the current time step) and the point interpolation of U and grad(U)
-    (interpolationCellPoint, mesh-wide) are built again only when U (or the
+    (CellPointInterpolation, mesh-wide) are built again only when U (or the
     registered gradient) has changed since they were built (regIOobject
     event number). With frozen, U is copied at the first sample and these
     structures are built once for the whole run.
@@ -70,7 +72,7 @@ SourceFiles
 #include "volFields.H"
 #include "barycentric.H"
 #include "boundBox.H"
-#include "interpolationCellPoint.H"
+#include "CellPointInterpolation.H"
 #include "tetIndices.H"
 #include "PeriodicImages.H"
 #include "LocalCellPointInterpolation.H"
@@ -161,8 +163,10 @@ private:
         std::unique_ptr<volVectorField> frozenU_;
         tmp<volTensorField> gradU_;
         const volTensorField* ownGrad_;
-        std::unique_ptr<interpolationCellPoint<vector>> interpU_;
-        std::unique_ptr<interpolationCellPoint<tensor>> interpGradU_;
+        //- The point values' weights at coupled points (mesh-wide builds)
+        std::unique_ptr<CoupledPointValues> coupledPoints_;
+        std::unique_ptr<CellPointInterpolation<vector>> interpU_;
+        std::unique_ptr<CellPointInterpolation<tensor>> interpGradU_;
         const volVectorField* builtFrom_;
         label builtFromEvent_;
         const volTensorField* builtGrad_;
@@ -259,6 +263,10 @@ private:
             const volVectorField& U,
             const word& gradName
         );
+
+        //- The mesh-wide point interpolations of U and of gradU_
+        //  (collective)
+        void buildInterpolations(const volVectorField& U);
 
         //- Build (again) grad(U) and the interpolations when U has changed:
         //  for the located points' tetrahedra alone when they allow it
