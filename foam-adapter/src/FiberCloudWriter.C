@@ -482,6 +482,15 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
 }
 
 
+Foam::fileName Foam::fiberFoam::FiberCloudWriter::restartProperties
+(
+    const word& cloudName
+)
+{
+    return uniformLocal(cloudName)/propertiesName;
+}
+
+
 bool Foam::fiberFoam::FiberCloudWriter::readCloud
 (
     const fvMesh& mesh,

@@ -202,6 +202,10 @@ public:
         //- Whether the fibres go to VTK polylines too
         bool writesVTK() const { return writeVTK_; }
 
+        //- The restart properties of a cloud, relative to a time folder
+        //  (uniform/lagrangian/<cloudName>/fiberCloudProperties)
+        static fileName restartProperties(const word& cloudName);
+
         //- Read a cloud of this name in the current time folder; each
         //  processor ends with the fibres it owns; false when there is none.
         //  Segment centres from unwrappedCentre; a cloud without it is read

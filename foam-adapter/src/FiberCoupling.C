@@ -10,6 +10,7 @@
 #include "PeriodicImages.H"
 #include "SegmentStateTransfer.H"
 #include "Time.H"
+#include "cloud.H"
 
 #include <algorithm>
 #include <chrono>
@@ -474,8 +475,38 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
             }
         }
         // A fibre written nowhere must be one that had left the mesh
+        const fileName cloudFolder
+        (
+            fileName(mesh_.time().timeName())/cloud::prefix/config_.cloudName()
+        );
+        const bool cloudFolderFound = returnReduce
+        (
+            isDir(mesh_.time().timePath()/cloud::prefix/config_.cloudName()),
+            orOp<bool>()
+        );
         forAll(restart.written, fi)
         {
+            if (!restart.written[fi] && !removed[fi] && !cloudFolderFound)
+            {
+                // Only the restart properties are there: the cloud folder
+                // itself was removed
+                const fileName properties
+                (
+                    fileName(mesh_.time().timeName())
+                   /FiberCloudWriter::restartProperties(config_.cloudName())
+                );
+                FatalIOErrorInFunction(dict)
+                    << "Restart: " << properties << " makes this a restart"
+                    << " of cloud '" << config_.cloudName() << "', but its"
+                    << " folder " << cloudFolder << " does not exist"
+                    << (Pstream::parRun() ? " on any processor" : "")
+                    << ": none of its fibres can be restored (the first"
+                    << " missing is fibre " << fi << ", " << specs[fi].name
+                    << ")." << nl
+                    << "    To start the fibres from the dictionary, remove "
+                    << properties.path() << " as well; to restart, put "
+                    << cloudFolder << " back." << exit(FatalIOError);
+            }
             if (!restart.written[fi] && !removed[fi])
             {
                 FatalIOErrorInFunction(dict)
