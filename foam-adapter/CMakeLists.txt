@@ -31,24 +31,24 @@ fiberfoam_cargo_staticlib(fiberfoam_capi
     WORKSPACE "${FIBERFOAM_ROOT}"
     INCLUDE_DIR "${FIBERFOAM_ROOT}/rust-core/capi/include")
 
-add_library(fiberFoam SHARED
+# The sources by concern, one folder each (README.md); headers are included by
+# their bare names, OpenFOAM's way, from these folders
+set(FIBERFOAM_SOURCE_DIRS src src/core src/dictionary src/sampling src/parallel src/output)
+set(FIBERFOAM_SOURCES
     src/fiberCloudFunctionObject.C
     src/FiberCoupling.C
-    src/FiberDictionary.C
-    src/FlowSampler.C
-    src/CellPointInterpolation.C
-    src/LocalCellPointInterpolation.C
-    src/FiberCloudWriter.C
-    src/SegmentExchange.C
-    src/SegmentStateTransfer.C
-    src/PeriodicImages.C)
-set_source_files_properties(
-    src/fiberCloudFunctionObject.C src/FiberCoupling.C src/FiberDictionary.C
-    src/FlowSampler.C src/CellPointInterpolation.C src/LocalCellPointInterpolation.C src/FiberCloudWriter.C
-    src/SegmentExchange.C src/SegmentStateTransfer.C src/PeriodicImages.C
-    PROPERTIES LANGUAGE CXX)
+    src/dictionary/FiberDictionary.C
+    src/sampling/FlowSampler.C
+    src/sampling/CellPointInterpolation.C
+    src/sampling/LocalCellPointInterpolation.C
+    src/sampling/PeriodicImages.C
+    src/parallel/SegmentExchange.C
+    src/parallel/SegmentStateTransfer.C
+    src/output/FiberCloudWriter.C)
+add_library(fiberFoam SHARED ${FIBERFOAM_SOURCES})
+set_source_files_properties(${FIBERFOAM_SOURCES} PROPERTIES LANGUAGE CXX)
 
-target_include_directories(fiberFoam PRIVATE src)
+target_include_directories(fiberFoam PRIVATE ${FIBERFOAM_SOURCE_DIRS})
 target_compile_options(fiberFoam PRIVATE -Wall -Wextra)
 target_link_libraries(fiberFoam PRIVATE
     OpenFOAM::lagrangian OpenFOAM::finiteVolume OpenFOAM::meshTools OpenFOAM::OpenFOAM
