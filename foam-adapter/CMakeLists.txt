@@ -37,6 +37,9 @@ set(FIBERFOAM_SOURCE_DIRS src src/core src/dictionary src/sampling src/parallel 
 set(FIBERFOAM_SOURCES
     src/fiberCloudFunctionObject.C
     src/FiberCoupling.C
+    src/FiberCouplingLog.C
+    src/core/CoreCloud.C
+    src/parallel/FiberOwnership.C
     src/dictionary/FiberDictionary.C
     src/sampling/FlowSampler.C
     src/sampling/CellPointInterpolation.C

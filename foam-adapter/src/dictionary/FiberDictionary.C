@@ -4,7 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "FiberDictionary.H"
-#include "FiberCoupling.H"
+#include "CoreCloud.H"
 #include "IOdictionary.H"
 #include "OStringStream.H"
 #include "Random.H"

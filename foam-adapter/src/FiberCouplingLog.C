@@ -1,0 +1,236 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+    FiberCoupling's reports in the log: the cost per segment-step at the end
+    of the run, the fibre time-step limits and the drag warning at the start.
+\*---------------------------------------------------------------------------*/
+
+#include "FiberCoupling.H"
+#include "FlowSampler.H"
+
+#include <cmath>
+#include <limits>
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fiberFoam::FiberCoupling::logCosts() const
+{
+    const FlowSampler::Costs& c = sampler_->costs();
+    label calls = c.calls;
+    reduce(calls, maxOp<label>());
+    if (calls == 0)
+    {
+        return;
+    }
+    // Per segment-step, in microseconds: the processors' maxima of the
+    // seconds over the segment-steps of all processors
+    scalar locate = c.locate;
+    scalar interpolate = c.interpolate;
+    scalar build = c.build;
+    scalar combine = c.combine;
+    scalar step = stepSeconds_;
+    scalar series = seriesSeconds_;
+    scalar cloud = cloudSeconds_;
+    scalar output = series + cloud;
+    scalar bookkeeping = bookkeepingSeconds_;
+    scalar first = c.firstCall;
+    reduce(first, maxOp<scalar>());
+    reduce(locate, maxOp<scalar>());
+    reduce(interpolate, maxOp<scalar>());
+    reduce(build, maxOp<scalar>());
+    reduce(combine, maxOp<scalar>());
+    reduce(step, maxOp<scalar>());
+    reduce(output, maxOp<scalar>());
+    reduce(series, maxOp<scalar>());
+    reduce(cloud, maxOp<scalar>());
+    reduce(bookkeeping, maxOp<scalar>());
+    const label samples = returnReduce(c.samples, sumOp<label>());
+    const label answered = returnReduce(c.answered, sumOp<label>());
+    const label stepped = returnReduce(stepSegments_, sumOp<label>());
+    const label handedOn = returnReduce(ownership_->handedOn(), sumOp<label>());
+    const label sameTet = returnReduce(c.sameTet, sumOp<label>());
+    const label walked = returnReduce(c.walked, sumOp<label>());
+    const label searched = returnReduce(c.searched, sumOp<label>());
+    const scalar us = samples > 0 ? 1e6/scalar(samples) : 0;
+    const scalar perStepped = stepped > 0 ? 1e6/scalar(stepped) : 0;
+    Info<< "fiberCloud " << name_ << ": first sampling (mesh search"
+        << " structures) " << 1e3*first << " ms; cost per segment-step over "
+        << samples << " segment-steps (" << calls - 1
+        << " steps after the first): sampling "
+        << us*(locate + interpolate + build + combine) << " us (location "
+        << us*locate << ", interpolation " << us*interpolate
+        << ", flow structures " << us*build << " in " << c.builds
+        << " mesh-wide and " << c.localBuilds << " local builds,"
+        << " combination over processors " << us*combine
+        << "; segments found in their previous tetrahedron " << sameTet
+        << ", by walking " << walked << ", by the octree " << searched
+        << "); core step " << perStepped*step
+        << " us per segment-step; output (time series and cloud) "
+        << perStepped*output << " us per segment-step (time series "
+        << perStepped*series << ", cloud " << perStepped*cloud
+        << "); bookkeeping (segment centres, hand-over, flow arrays) "
+        << perStepped*bookkeeping << " us per segment-step";
+    if (Pstream::parRun())
+    {
+        Info<< "; segments sampled for other processors " << answered
+            << ", fibres handed to another processor " << handedOn;
+    }
+    Info<< endl;
+}
+
+
+
+
+void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
+{
+    // The stiffest fibre sets the sub-step: say which and how small
+    double binding = std::numeric_limits<double>::infinity();
+    double explicitBending = std::numeric_limits<double>::infinity();
+    label stiffest = labelMax;
+    double relaxation = std::numeric_limits<double>::infinity();
+    for (label lf = 0; lf < ownership_->size(); ++lf)
+    {
+        if (ownership_->globalOf(lf) < 0)
+        {
+            continue;
+        }
+        const fiberfoam_time_step_limits l = cloud_.timeStepLimits(lf);
+        if (l.binding < binding)
+        {
+            binding = l.binding;
+            stiffest = ownership_->globalOf(lf);
+        }
+        relaxation = std::min(relaxation, l.inertial_relaxation);
+        explicitBending = std::min(explicitBending, l.explicit_bending);
+    }
+    // Over all processors: the smallest limit, and the lowest fibre index
+    // among the fibres that have it
+    const double localBinding = binding;
+    reduce(binding, minOp<double>());
+    if (localBinding != binding)
+    {
+        stiffest = labelMax;
+    }
+    reduce(stiffest, minOp<label>());
+    reduce(relaxation, minOp<double>());
+    reduce(explicitBending, minOp<double>());
+
+    const scalar dt = config_.fiberDeltaT(mesh_.time().deltaTValue());
+    const bool implicitBending =
+        config_.cloudParams().bending == FIBERFOAM_BENDING_IMPLICIT;
+    // Which limits bind under the selected bending scheme
+    if (implicitBending)
+    {
+        Info<< "    bending implicit: no bending time-step limit";
+        if (std::isfinite(explicitBending))
+        {
+            Info<< " (the explicit scheme's would be " << explicitBending
+                << " s, about " << label(std::ceil(dt/explicitBending))
+                << " sub-steps per step)";
+        }
+        Info<< "; sub-steps are set by the flow strain (|L| h <= "
+            << "0.1), the connectivity forces in compression (a tension is"
+            << " implicit) and the joint turn" << nl;
+    }
+    else
+    {
+        Info<< "    bending explicit (the paper's scheme): its limit binds"
+            << " for stiff fibres" << nl;
+    }
+    if
+    (
+        config_.cloudParams().time_integration
+     == FIBERFOAM_TIME_INTEGRATION_EXTRAPOLATED
+    )
+    {
+        Info<< "    time integration extrapolated (Richardson, second order):"
+            << " three solves per sub-step" << nl;
+    }
+    else
+    {
+        Info<< "    time integration Euler: one solve per sub-step" << nl;
+    }
+    if (stiffest != labelMax && std::isfinite(binding))
+    {
+        Info<< "    stability limit of the fibre time step " << binding
+            << " s (fibre " << stiffest << ", "
+            << config_.fibers()[stiffest].name << "); fibre time step " << dt
+            << " s, so about " << label(std::ceil(dt/binding))
+            << " sub-steps per step at the limit";
+        if (std::isfinite(relaxation))
+        {
+            Info<< "; inertial relaxation time " << relaxation << " s";
+        }
+        Info<< nl;
+    }
+    Info<< endl;
+}
+
+
+
+
+void Foam::fiberFoam::FiberCoupling::warnExtrapolatedDrag() const
+{
+    // One message for the whole cloud (a generated cloud has many fibres
+    // alike): how many fibres, and the first of them
+    label nFibres = 0;
+    label first = labelMax;
+    label firstSegments = 0;
+    scalar firstRatio = 0;
+    double smallest = std::numeric_limits<double>::infinity();
+    for (label lf = 0; lf < ownership_->size(); ++lf)
+    {
+        if (ownership_->globalOf(lf) < 0)
+        {
+            continue;
+        }
+        const fiberfoam_fiber_diagnostics d = cloud_.diagnostics(lf);
+        if (d.extrapolated_drag_segments == 0)
+        {
+            continue;
+        }
+        if (ownership_->globalOf(lf) < first)
+        {
+            first = ownership_->globalOf(lf);
+            firstSegments = label(d.extrapolated_drag_segments);
+            firstRatio = d.min_segment_aspect_ratio;
+        }
+        ++nFibres;
+        smallest = std::min(smallest, d.min_segment_aspect_ratio);
+    }
+    reduce(nFibres, sumOp<label>());
+    if (nFibres == 0)
+    {
+        return;
+    }
+    const label localFirst = first;
+    reduce(first, minOp<label>());
+    if (localFirst != first)
+    {
+        firstSegments = 0;
+        firstRatio = 0;
+    }
+    reduce(firstSegments, sumOp<label>());
+    reduce(firstRatio, sumOp<scalar>());
+    reduce(smallest, minOp<double>());
+    if (Pstream::master())
+    {
+        WarningInFunction
+            << "fiberCloud " << name_ << ": " << nFibres << " of "
+            << label(config_.fibers().size()) << " fibres have segments with"
+            << " an aspect ratio l/d below "
+            << FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO << " (fibre " << first
+            << ", " << config_.fibers()[first].name << ": " << firstSegments
+            << " of " << label(config_.fibers()[first].params.segments)
+            << " segments, l/d " << firstRatio << "; smallest of all "
+            << smallest << "). Cox's equivalent aspect ratio is extrapolated"
+            << " there, so their drag is less certain; use fewer segments."
+            << endl;
+    }
+}
+
+
+
+
+// ************************************************************************* //

@@ -1,0 +1,183 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::fiberFoam::CoreCloud
+
+Description
+    The fiberfoam core's cloud (Rust, C ABI in fiberfoam.h) as the adapter
+    uses it: the one owner of the handle (freed with fiberfoam_cloud_free),
+    and every call's status checked.
+
+    A status other than FIBERFOAM_OK becomes an OpenFOAM error carrying the
+    core's message (fiberfoam_cloud_last_error, or fiberfoam_last_error
+    before a cloud exists): a FatalIOError on the dictionary while the cloud
+    is being configured (the calls given a dictionary: OpenFOAM v1912 only
+    warns about a plain FatalError in a function object's constructor), a
+    FatalError afterwards. Before a FatalError the failure hook runs (the
+    coupling flushes the time series there, so that no row already written
+    is lost).
+
+    Fibres are referred to by their index in this cloud ("local" index).
+
+SourceFiles
+    CoreCloud.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberFoam_CoreCloud_H
+#define fiberFoam_CoreCloud_H
+
+#include "dictionary.H"
+#include "fiberfoam.h"
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace Foam
+{
+namespace fiberFoam
+{
+
+//- Check a status of the core. On failure: the core's message (from cloud, or
+//  the thread's last error when cloud is null), as a FatalIOError on dict when
+//  dict is given, else as a FatalError. what names the call.
+void checkStatus
+(
+    fiberfoam_status status,
+    const char* what,
+    const fiberfoam_cloud* cloud,
+    const dictionary* dict = nullptr
+);
+
+
+class CoreCloud
+{
+    //- Deleter of the core's cloud handle
+    struct Deleter
+    {
+        void operator()(fiberfoam_cloud* cloud) const
+        {
+            fiberfoam_cloud_free(cloud);
+        }
+    };
+
+    // Private data
+
+        std::unique_ptr<fiberfoam_cloud, Deleter> cloud_;
+
+        //- Run before a failure ends the run (FatalError)
+        std::function<void()> beforeFailure_;
+
+
+public:
+
+    // Constructors
+
+        //- A new, empty cloud (a FatalIOError on dict when the core refuses
+        //  the parameters)
+        CoreCloud(const fiberfoam_cloud_params& params, const dictionary& dict);
+
+        //- A new, empty cloud (a FatalError when the core refuses them)
+        explicit CoreCloud(const fiberfoam_cloud_params& params);
+
+
+    // Member Functions
+
+        //- Called before a failing status ends the run
+        void onFailure(std::function<void()> hook)
+        {
+            beforeFailure_ = std::move(hook);
+        }
+
+        //- A status of a call on this cloud: FatalIOError on dict when
+        //  given, else (after the failure hook) FatalError
+        void check
+        (
+            fiberfoam_status status,
+            const char* what,
+            const dictionary* dict = nullptr
+        ) const;
+
+        //- The handle, for calls not wrapped here
+        const fiberfoam_cloud* get() const { return cloud_.get(); }
+        fiberfoam_cloud* get() { return cloud_.get(); }
+
+
+    // Fibres (local indices)
+
+        //- A new fibre at the end; its index
+        size_t addFiber
+        (
+            const fiberfoam_fiber_params& params,
+            const char* what,
+            const dictionary* dict
+        );
+
+        //- A new fibre in the place of an inactive one
+        void replaceFiber
+        (
+            const size_t fiber,
+            const fiberfoam_fiber_params& params,
+            const char* what,
+            const dictionary* dict
+        );
+
+        void deactivateFiber(const size_t fiber);
+
+        //- The fibre's state from its segments' states, in segment order
+        void restoreFiber
+        (
+            const size_t fiber,
+            const std::vector<fiberfoam_segment_state>& segments,
+            const char* what,
+            const dictionary* dict = nullptr
+        );
+
+        fiberfoam_fiber_diagnostics diagnostics(const size_t fiber) const;
+
+        fiberfoam_time_step_limits timeStepLimits(const size_t fiber) const;
+
+
+    // The whole cloud
+
+        //- Segments of the active fibres
+        size_t segmentCount() const;
+
+        //- Centres of the active fibres' segments, 3 per segment
+        void segmentCentres(std::vector<double>& centres) const;
+
+        //- States of the active fibres' segments
+        void segmentStates(std::vector<fiberfoam_segment_state>& states) const;
+
+        double time() const;
+
+        void setTime(const double t);
+
+        //- One step of dt with the flow at the segments (3 and 9 values per
+        //  segment, OpenFOAM's grad(U) order)
+        fiberfoam_step_report step
+        (
+            const double dt,
+            const std::vector<double>& velocity,
+            const std::vector<double>& grad
+        );
+
+        //- The polylines of the active fibres, VTK/<...>/<name>_<i>.vtp
+        void writeVTK
+        (
+            const fileName& dir,
+            const word& name,
+            const double solverTime
+        );
+};
+
+
+} // End namespace fiberFoam
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
