@@ -47,7 +47,9 @@ set(FIBERFOAM_SOURCES
     src/sampling/PeriodicImages.C
     src/parallel/SegmentExchange.C
     src/parallel/SegmentStateTransfer.C
-    src/output/FiberCloudWriter.C)
+    src/parallel/ProcessorLists.C
+    src/output/FiberCloudWriter.C
+    src/output/CloudRestart.C)
 add_library(fiberFoam SHARED ${FIBERFOAM_SOURCES})
 set_source_files_properties(${FIBERFOAM_SOURCES} PROPERTIES LANGUAGE CXX)
 

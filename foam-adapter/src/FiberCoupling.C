@@ -5,10 +5,12 @@
 
 #include "FiberCoupling.H"
 #include "FiberCloudWriter.H"
+#include "CloudRestart.H"
 #include "FlowSampler.H"
 #include "SegmentExchange.H"
 #include "PeriodicImages.H"
 #include "SegmentStateTransfer.H"
+#include "ProcessorLists.H"
 #include "Time.H"
 #include "cloud.H"
 
@@ -51,34 +53,6 @@ public:
         sum_ += secondsSince(start_);
     }
 };
-
-//- Every processor's list on the master (empty elsewhere), in processor
-//  order
-scalarList onMaster(const DynamicList<scalar>& local)
-{
-    List<scalarList> all(Pstream::nProcs());
-    all[Pstream::myProcNo()] = scalarList(local);
-    Pstream::gatherList(all);
-    if (!Pstream::master())
-    {
-        return scalarList();
-    }
-    label n = 0;
-    for (const scalarList& l : all)
-    {
-        n += l.size();
-    }
-    scalarList joined(n);
-    n = 0;
-    for (const scalarList& l : all)
-    {
-        for (const scalar v : l)
-        {
-            joined[n++] = v;
-        }
-    }
-    return joined;
-}
 
 } // End anonymous namespace
 
@@ -168,7 +142,7 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
     RestartState restart;
     if
     (
-        FiberCloudWriter::readCloud
+        readRestart
         (
             mesh_, config_.cloudName(), segments,
             sampler_->images().periodic(), restart
@@ -204,7 +178,7 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
                 const fileName properties
                 (
                     fileName(mesh_.time().timeName())
-                   /FiberCloudWriter::restartProperties(config_.cloudName())
+                   /restartProperties(config_.cloudName())
                 );
                 FatalIOErrorInFunction(dict)
                     << "Restart: " << properties << " makes this a restart"
@@ -442,76 +416,8 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
     writer_->writeCloud(here, hereCells, sampler_->images(), cloud_.time());
     if (writer_->writesVTK())
     {
-        writeVTK();
+        writer_->writeVTK(cloud_, states, config_);
     }
-}
-
-
-void Foam::fiberFoam::FiberCoupling::writeVTK()
-{
-    const fileName dir(mesh_.time().globalPath()/"VTK"/config_.cloudName());
-    if (!Pstream::parRun())
-    {
-        cloud_.writeVTK(dir, config_.cloudName(), mesh_.time().value());
-        return;
-    }
-
-    // Every processor's fibres to the master, which builds them all in a
-    // scratch cloud (in the dictionary's order, so that the file is the
-    // serial run's) and writes the polylines whole
-    std::vector<fiberfoam_segment_state> states;
-    cloud_.segmentStates(states);
-    DynamicList<scalar> mine;
-    label k = 0;
-    for (label lf = 0; lf < ownership_->size(); ++lf)
-    {
-        if (ownership_->globalOf(lf) < 0)
-        {
-            continue;
-        }
-        for (label s = 0; s < ownership_->segmentsOf(lf); ++s, ++k)
-        {
-            fiberfoam_segment_state st = states[k];
-            st.fiber = size_t(ownership_->globalOf(lf));
-            packState(st, mine);
-        }
-    }
-    const scalarList all = onMaster(mine);
-    if (!Pstream::master())
-    {
-        return;
-    }
-
-    CoreCloud whole(config_.cloudParams());
-    const std::vector<FiberSpec>& specs = config_.fibers();
-    for (size_t fi = 0; fi < specs.size(); ++fi)
-    {
-        whole.addFiber(specs[fi].params, "fiberfoam_cloud_add_fiber", nullptr);
-    }
-    std::vector<bool> seen(specs.size(), false);
-    std::vector<fiberfoam_segment_state> segs;
-    for (label i = 0; i < all.size(); i += segmentStateValues)
-    {
-        const label fi = label(all[i]);
-        const label n = label(specs[fi].params.segments);
-        segs.clear();
-        for (label s = 0; s < n; ++s, i += segmentStateValues)
-        {
-            segs.push_back(unpackState(&all[i]));
-        }
-        i -= segmentStateValues;
-        whole.restoreFiber(size_t(fi), segs, "fiberfoam_cloud_restore_fiber");
-        seen[fi] = true;
-    }
-    for (size_t fi = 0; fi < specs.size(); ++fi)
-    {
-        if (!seen[fi])
-        {
-            whole.deactivateFiber(fi);
-        }
-    }
-    whole.setTime(cloud_.time());
-    whole.writeVTK(dir, config_.cloudName(), mesh_.time().value());
 }
 
 
@@ -633,54 +539,18 @@ void Foam::fiberFoam::FiberCoupling::write()
     }
     const ScopedSeconds timing(seriesSeconds_);
 
-    // The rows of every processor's fibres, written by the master in the
-    // dictionary's order (the lists kept: a row may be due every step)
-    DynamicList<scalar>& mine = work_.seriesValues;
-    mine.clear();
+    // This processor's rows; the master writes every processor's (the list
+    // kept: a row may be due every step)
+    DynamicList<SeriesRow>& rows = work_.seriesRows;
+    rows.clear();
     for (label lf = 0; lf < ownership_->size(); ++lf)
     {
         if (ownership_->globalOf(lf) < 0)
         {
             continue;
         }
-        const fiberfoam_fiber_diagnostics d = cloud_.diagnostics(lf);
-        mine.append(ownership_->globalOf(lf));
-        mine.append(d.end_to_end[0]);
-        mine.append(d.end_to_end[1]);
-        mine.append(d.end_to_end[2]);
-        mine.append(d.length_error);
-        mine.append(d.max_bend_angle);
-        mine.append(d.max_twist_angle);
-        mine.append(d.substeps);
+        rows.append(SeriesRow{ownership_->globalOf(lf), cloud_.diagnostics(lf)});
     }
-    const scalarList gathered = Pstream::parRun() ? onMaster(mine) : scalarList();
-    const UList<scalar>& all = Pstream::parRun() ? gathered : mine;
-    if (!Pstream::master())
-    {
-        return;
-    }
-    DynamicList<SeriesRow>& rows = work_.seriesRows;
-    rows.setSize(all.size()/8);
-    forAll(rows, r)
-    {
-        const scalar* v = &all[8*r];
-        SeriesRow& row = rows[r];
-        row.fiber = label(v[0]);
-        row.diagnostics = fiberfoam_fiber_diagnostics();
-        for (int c = 0; c < 3; ++c)
-        {
-            row.diagnostics.end_to_end[c] = v[1 + c];
-        }
-        row.diagnostics.length_error = v[4];
-        row.diagnostics.max_bend_angle = v[5];
-        row.diagnostics.max_twist_angle = v[6];
-        row.diagnostics.substeps = uint32_t(v[7]);
-    }
-    std::sort
-    (
-        rows.begin(), rows.end(),
-        [](const SeriesRow& a, const SeriesRow& b) { return a.fiber < b.fiber; }
-    );
     writer_->writeSeries
     (
         rows, label(config_.fibers().size()), config_.fibers(), cloud_.time()

@@ -90,7 +90,6 @@ class FiberCoupling
             labelList sampleStart;
             std::vector<double> velocity;
             std::vector<double> grad;
-            DynamicList<scalar> seriesValues;
             DynamicList<SeriesRow> seriesRows;
         };
         StepLists work_;
@@ -130,10 +129,6 @@ class FiberCoupling
 
         //- Write the cloud (lagrangian, VTK) at the current time
         void writeCloud();
-
-        //- The VTK polylines of every processor's fibres, written whole by
-        //  the master
-        void writeVTK();
 
         // The log (FiberCouplingLog.C)
 

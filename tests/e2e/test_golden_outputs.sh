@@ -9,7 +9,8 @@
 #   time series of all fibres (one file: more than maxFiberFiles), the cloud at
 #   t = 2;
 # - shearBox/periodic decomposed onto 3 random-block subdomains (manual), flow
-#   frozen, to t = 1 s: every series (the master writes them whole).
+#   frozen, to t = 1 s: the series and the VTK polylines (the master writes
+#   them whole) and each processor's cloud at t = 1.
 # On a difference the files that differ are listed. A deliberate change of
 # results regenerates the record:
 #   tests/e2e/test_golden_outputs.sh --update
@@ -76,7 +77,7 @@ actual="$E2E_TMP/actual.sha256"
             find "$c/postProcessing" "$c/10/lagrangian" "$c/VTK" -type f
         done
         find periodic/postProcessing periodic/2/lagrangian -type f
-        find periodic3/postProcessing -type f
+        find periodic3/postProcessing periodic3/VTK periodic3/processor*/1/lagrangian -type f
     } | LC_ALL=C sort | xargs sha256sum
 ) > "$actual"
 nFiles="$(wc -l < "$actual")"

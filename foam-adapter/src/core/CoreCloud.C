@@ -301,7 +301,7 @@ void Foam::fiberFoam::CoreCloud::writeVTK
     const fileName& dir,
     const word& name,
     const double solverTime
-)
+) const
 {
     check
     (

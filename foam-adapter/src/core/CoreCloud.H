@@ -171,7 +171,7 @@ public:
             const fileName& dir,
             const word& name,
             const double solverTime
-        );
+        ) const;
 };
 
 

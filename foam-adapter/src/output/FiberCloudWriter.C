@@ -4,6 +4,9 @@
 \*---------------------------------------------------------------------------*/
 
 #include "FiberCloudWriter.H"
+#include "CloudRestart.H"
+#include "CoreCloud.H"
+#include "ProcessorLists.H"
 #include "SegmentStateTransfer.H"
 #include "PeriodicImages.H"
 #include "IOField.H"
@@ -21,20 +24,6 @@ namespace
 {
 
 using namespace Foam;
-
-const word propertiesName("fiberCloudProperties");
-
-// A restart that cannot be read is a FatalIOError naming the file: OpenFOAM
-// v1912 turns a FatalError thrown while it loads a function object into a
-// warning and runs on without it (functionObjectList::read), while a
-// FatalIOError stops the solver with exit status 1.
-#define FatalRestartErrorIn(file)                                             \
-    ::Foam::FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, (file))
-
-fileName uniformLocal(const word& cloudName)
-{
-    return fileName("uniform")/cloud::prefix/cloudName;
-}
 
 vector toVector(const double v[3])
 {
@@ -101,39 +90,6 @@ void appendTabbed(std::string& row, const unsigned long v)
     row.append(buf, size_t(std::max(0, std::min(n, int(sizeof(buf)) - 1))));
 }
 
-//- Read one per-segment field of the cloud on this processor (empty if none)
-template<class Type>
-tmp<Field<Type>> readCloudField
-(
-    const passiveParticleCloud& cloud,
-    const word& fieldName
-)
-{
-    IOobject io(cloud.fieldIOobject(fieldName, IOobject::MUST_READ));
-    if (!io.typeHeaderOk<IOField<Type>>(true))
-    {
-        if (cloud.size())
-        {
-            FatalRestartErrorIn(io.objectPath())
-                << "Restart: the cloud in " << io.path() << " has "
-                << cloud.size() << " particles but no field '" << fieldName
-                << "'. Remove the folder to start from the dictionary."
-                << exit(FatalIOError);
-        }
-        return tmp<Field<Type>>(new Field<Type>());
-    }
-    IOField<Type> fld(io);
-    if (fld.size() != cloud.size())
-    {
-        FatalRestartErrorIn(io.objectPath())
-            << "Restart: field '" << fieldName << "' (" << io.objectPath()
-            << ") has " << fld.size() << " values for " << cloud.size()
-            << " particles (truncated or from another run)."
-            << exit(FatalIOError);
-    }
-    return tmp<Field<Type>>(new Field<Type>(std::move(fld)));
-}
-
 } // End anonymous namespace
 
 
@@ -190,6 +146,62 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesHeader
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::fiberFoam::FiberCloudWriter::writeSeries
+(
+    const UList<SeriesRow>& localRows,
+    const label nFibers,
+    const std::vector<FiberSpec>& specs,
+    const double fiberTime
+)
+{
+    // Every processor's rows to the master, 8 numbers a row; the lists kept
+    // (a row may be due every step)
+    DynamicList<scalar>& mine = seriesValues_;
+    mine.clear();
+    for (const SeriesRow& row : localRows)
+    {
+        const fiberfoam_fiber_diagnostics& d = row.diagnostics;
+        mine.append(row.fiber);
+        mine.append(d.end_to_end[0]);
+        mine.append(d.end_to_end[1]);
+        mine.append(d.end_to_end[2]);
+        mine.append(d.length_error);
+        mine.append(d.max_bend_angle);
+        mine.append(d.max_twist_angle);
+        mine.append(d.substeps);
+    }
+    const scalarList gathered = Pstream::parRun() ? onMaster(mine) : scalarList();
+    const UList<scalar>& all = Pstream::parRun() ? gathered : mine;
+    if (!Pstream::master())
+    {
+        return;
+    }
+    DynamicList<SeriesRow>& rows = seriesRows_;
+    rows.setSize(all.size()/8);
+    forAll(rows, r)
+    {
+        const scalar* v = &all[8*r];
+        SeriesRow& row = rows[r];
+        row.fiber = label(v[0]);
+        row.diagnostics = fiberfoam_fiber_diagnostics();
+        for (int c = 0; c < 3; ++c)
+        {
+            row.diagnostics.end_to_end[c] = v[1 + c];
+        }
+        row.diagnostics.length_error = v[4];
+        row.diagnostics.max_bend_angle = v[5];
+        row.diagnostics.max_twist_angle = v[6];
+        row.diagnostics.substeps = uint32_t(v[7]);
+    }
+    std::sort
+    (
+        rows.begin(), rows.end(),
+        [](const SeriesRow& a, const SeriesRow& b) { return a.fiber < b.fiber; }
+    );
+    writeSeriesRows(rows, nFibers, specs, fiberTime);
+}
+
+
+void Foam::fiberFoam::FiberCloudWriter::writeSeriesRows
 (
     const UList<SeriesRow>& rows,
     const label nFibers,
@@ -459,9 +471,9 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     (
         IOobject
         (
-            propertiesName,
+            restartPropertiesName,
             mesh_.time().timeName(),
-            uniformLocal(cloudName_),
+            restartPropertiesLocal(cloudName_),
             mesh_,
             IOobject::NO_READ,
             IOobject::NO_WRITE,
@@ -482,214 +494,64 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
 }
 
 
-Foam::fileName Foam::fiberFoam::FiberCloudWriter::restartProperties
+void Foam::fiberFoam::FiberCloudWriter::writeVTK
 (
-    const word& cloudName
+    const CoreCloud& cloud,
+    const std::vector<fiberfoam_segment_state>& states,
+    const FiberDictionary& config
 )
 {
-    return uniformLocal(cloudName)/propertiesName;
-}
-
-
-bool Foam::fiberFoam::FiberCloudWriter::readCloud
-(
-    const fvMesh& mesh,
-    const word& cloudName,
-    const labelUList& fiberSegments,
-    const bool periodic,
-    RestartState& state
-)
-{
-    IOobject probe
-    (
-        "fiberId",
-        mesh.time().timeName(),
-        cloud::prefix/cloudName,
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    IOobject propsIO
-    (
-        propertiesName,
-        mesh.time().timeName(),
-        uniformLocal(cloudName),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    // A cloud written by this function object: its fields, or (when every
-    // fibre had been removed) only its properties
-    const bool hasProps = propsIO.typeHeaderOk<IOdictionary>(true);
-    const bool here = probe.typeHeaderOk<IOField<label>>(true) || hasProps;
-    if (!returnReduce(here, orOp<bool>()))
+    const fileName dir(mesh_.time().globalPath()/"VTK"/cloudName_);
+    if (!Pstream::parRun())
     {
-        // A cloud folder without this function object's fields (deleted or
-        // never written): not a restart the fibres could be read from
-        const fileName dir(mesh.time().timePath()/cloud::prefix/cloudName);
-        if (returnReduce(isDir(dir), orOp<bool>()))
-        {
-            FatalRestartErrorIn(probe.objectPath())
-                << "Restart: " << dir << " exists but has no field 'fiberId'"
-                << " (nor " << uniformLocal(cloudName)/propertiesName
-                << "): the cloud's fields are missing." << nl
-                << "    Remove the folder to start the fibres from the"
-                << " dictionary." << exit(FatalIOError);
-        }
-        return false;
+        cloud.writeVTK(dir, cloudName_, mesh_.time().value());
+        return;
     }
 
-    passiveParticleCloud cloud(mesh, cloudName, false);
-
-    List<point> pos(cloud.size());
+    // Every processor's fibres to the master, which builds them all in a
+    // scratch cloud (in the dictionary's order, so that the file is the
+    // serial run's) and writes the polylines whole
+    DynamicList<scalar> mine;
+    for (const fiberfoam_segment_state& st : states)
     {
-        label i = 0;
-        for (const passiveParticle& p : cloud)
+        packState(st, mine);
+    }
+    const scalarList all = onMaster(mine);
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    CoreCloud whole(config.cloudParams());
+    const std::vector<FiberSpec>& specs = config.fibers();
+    for (size_t fi = 0; fi < specs.size(); ++fi)
+    {
+        whole.addFiber(specs[fi].params, "fiberfoam_cloud_add_fiber", nullptr);
+    }
+    std::vector<bool> seen(specs.size(), false);
+    std::vector<fiberfoam_segment_state> segs;
+    for (label i = 0; i < all.size(); i += segmentStateValues)
+    {
+        const label fi = label(all[i]);
+        const label n = label(specs[fi].params.segments);
+        segs.clear();
+        for (label s = 0; s < n; ++s, i += segmentStateValues)
         {
-            pos[i++] = p.position();
+            segs.push_back(unpackState(&all[i]));
+        }
+        i -= segmentStateValues;
+        whole.restoreFiber(size_t(fi), segs, "fiberfoam_cloud_restore_fiber");
+        seen[fi] = true;
+    }
+    for (size_t fi = 0; fi < specs.size(); ++fi)
+    {
+        if (!seen[fi])
+        {
+            whole.deactivateFiber(fi);
         }
     }
-    // The unwrapped centres; a cloud without them (written before they
-    // were) has its fibres whole at the particle positions unless the mesh
-    // is periodic
-    {
-        IOobject io(cloud.fieldIOobject("unwrappedCentre", IOobject::MUST_READ));
-        const bool missing =
-            cloud.size() && !io.typeHeaderOk<IOField<vector>>(true);
-        if (!returnReduce(missing, orOp<bool>()))
-        {
-            pos = readCloudField<vector>(cloud, "unwrappedCentre")();
-        }
-        else if (periodic)
-        {
-            FatalRestartErrorIn(io.objectPath())
-                << "Restart: the cloud in " << io.path() << " has "
-                << cloud.size() << " particles but no field 'unwrappedCentre'"
-                << " (on some processor): the mesh has cyclic patches, and"
-                << " without the unwrapped centres a fibre that crossed one"
-                << " cannot be restored whole." << nl
-                << "    Remove the folder to start from the dictionary."
-                << exit(FatalIOError);
-        }
-    }
-    const labelList fiberId(readCloudField<label>(cloud, "fiberId"));
-    const labelList segmentIndex(readCloudField<label>(cloud, "segmentIndex"));
-    const List<vector> velocity(readCloudField<vector>(cloud, "velocity"));
-    const List<vector> angularVelocity
-    (
-        readCloudField<vector>(cloud, "angularVelocity")
-    );
-    const List<tensor> orientation(readCloudField<tensor>(cloud, "orientation"));
-
-    const label nFibers = fiberSegments.size();
-    forAll(fiberId, i)
-    {
-        const label fi = fiberId[i];
-        if (fi < 0 || fi >= nFibers)
-        {
-            FatalRestartErrorIn(probe.objectPath())
-                << "Restart: field 'fiberId' of cloud '" << cloudName
-                << "' at time " << mesh.time().timeName() << " holds fibre "
-                << fi << " but the dictionary defines " << nFibers
-                << " fibres (0 to " << nFibers - 1 << ")." << nl
-                << "    The dictionary must describe the same fibres as the"
-                << " run that wrote the cloud." << exit(FatalIOError);
-        }
-    }
-
-    // The owner of each fibre: the processor holding the segment nearest
-    // its middle (the lowest such processor). The two lists have one entry
-    // per fibre, combined over processors once, at the restart.
-    const label me = Pstream::myProcNo();
-    const label nProcs = Pstream::nProcs();
-    labelList distance(nFibers, labelMax);
-    forAll(fiberId, i)
-    {
-        const label fi = fiberId[i];
-        distance[fi] =
-            min(distance[fi], mag(segmentIndex[i] - fiberSegments[fi]/2));
-    }
-    Pstream::listCombineGather(distance, minEqOp<label>());
-    Pstream::listCombineScatter(distance);
-    labelList owner(nFibers, labelMax);
-    forAll(fiberId, i)
-    {
-        const label fi = fiberId[i];
-        if (mag(segmentIndex[i] - fiberSegments[fi]/2) == distance[fi])
-        {
-            owner[fi] = me;
-        }
-    }
-    Pstream::listCombineGather(owner, minEqOp<label>());
-    Pstream::listCombineScatter(owner);
-
-    state.written.setSize(nFibers);
-    forAll(owner, fi)
-    {
-        state.written[fi] = owner[fi] != labelMax;
-    }
-
-    // Each segment to its fibre's owner
-    List<DynamicList<scalar>> outgoing(nProcs);
-    forAll(fiberId, i)
-    {
-        fiberfoam_segment_state s = fiberfoam_segment_state();
-        s.fiber = size_t(fiberId[i]);
-        s.segment = size_t(segmentIndex[i]);
-        for (direction c = 0; c < 3; ++c)
-        {
-            s.position[c] = pos[i][c];
-            s.velocity[c] = velocity[i][c];
-            s.angular_velocity[c] = angularVelocity[i][c];
-        }
-        // The frame as the orientation tensor's components, row-major
-        for (direction c = 0; c < 9; ++c)
-        {
-            s.frame[c] = orientation[i][c];
-        }
-        packState(s, outgoing[owner[fiberId[i]]]);
-    }
-
-    state.fibers.clear();
-    for (const scalarList& values : sendToProcessors(outgoing))
-    {
-        for
-        (
-            label k = 0;
-            k + segmentStateValues <= values.size();
-            k += segmentStateValues
-        )
-        {
-            const fiberfoam_segment_state s = unpackState(&values[k]);
-            state.fibers[label(s.fiber)].push_back(s);
-        }
-    }
-    // Segment order within each fibre (processors may have split a fibre)
-    for (auto& entry : state.fibers)
-    {
-        std::vector<fiberfoam_segment_state>& segs = entry.second;
-        std::sort
-        (
-            segs.begin(), segs.end(),
-            [](const fiberfoam_segment_state& a, const fiberfoam_segment_state& b)
-            {
-                return a.segment < b.segment;
-            }
-        );
-    }
-
-    // Fibre time and removed fibres
-    state.fiberTime = mesh.time().value();
-    state.removed.clear();
-    if (hasProps)
-    {
-        IOdictionary props(propsIO);
-        state.fiberTime = props.getOrDefault<scalar>("fiberTime", state.fiberTime);
-        state.removed = props.getOrDefault<labelList>("removedFibers", labelList());
-    }
-    return true;
+    whole.setTime(cloud.time());
+    whole.writeVTK(dir, cloudName_, mesh_.time().value());
 }
 
 

@@ -43,6 +43,7 @@ SourceFiles
 #include "writeFile.H"
 #include "OFstream.H"
 #include "PtrList.H"
+#include "DynamicList.H"
 #include "fiberfoam.h"
 #include "FiberDictionary.H"
 
@@ -58,20 +59,8 @@ namespace fiberFoam
 {
 
 class PeriodicImages;
-
-//- The fibre state read back from a written cloud
-struct RestartState
-{
-    scalar fiberTime;
-    //- The fibres this processor owns from now on (by fibre index): their
-    //  segments' states, in segment order. In a decomposed case a fibre's
-    //  segments may lie in several processors' folders; they are sent to
-    //  the processor holding the segment nearest the fibre's middle.
-    std::map<label, std::vector<fiberfoam_segment_state>> fibers;
-    //- Per fibre index: true when some processor holds segments of it
-    boolList written;
-    labelList removed;
-};
+class CoreCloud;
+class CoreCloud;
 
 //- One row of the time series
 struct SeriesRow
@@ -132,14 +121,26 @@ class FiberCloudWriter
         //- When the time series were last flushed
         std::chrono::steady_clock::time_point lastFlush_;
 
-        //- One row of the time series as it is formatted (kept: a row of
-        //  every fibre may be due every step)
+        //- One row of the time series as it is formatted, and the rows of
+        //  every processor (kept: a row of every fibre may be due every
+        //  step)
         std::string rowText_;
+        DynamicList<scalar> seriesValues_;
+        DynamicList<SeriesRow> seriesRows_;
 
 
     // Private Member Functions
 
         void writeSeriesHeader(Ostream& os, const bool withFiberColumn) const;
+
+        //- The rows of every fibre (master), in fibre order
+        void writeSeriesRows
+        (
+            const UList<SeriesRow>& rows,
+            const label nFibers,
+            const std::vector<FiberSpec>& specs,
+            const double fiberTime
+        );
 
 
 public:
@@ -159,13 +160,14 @@ public:
 
     // Member Functions
 
-        //- One row per active fibre in the time series (master writes the
-        //  rows of every processor's fibres, in fibre order); buffered,
+        //- One row per active fibre in the time series: this processor's
+        //  rows (localRows) go to the master, which writes every
+        //  processor's, in fibre order (collective); buffered,
         //  flushed at the solver's write times and at least once every
         //  seriesFlushSeconds of wall-clock time
         void writeSeries
         (
-            const UList<SeriesRow>& rows,
+            const UList<SeriesRow>& localRows,
             const label nFibers,
             const std::vector<FiberSpec>& specs,
             const double fiberTime
@@ -199,26 +201,20 @@ public:
             const double fiberTime
         );
 
+        //- The VTK polylines of every processor's fibres (states: the
+        //  segment states of this processor's fibres, with the fibres'
+        //  dictionary indices), written whole by the master in the
+        //  dictionary's order (a serial run writes the core's own cloud).
+        //  Collective
+        void writeVTK
+        (
+            const CoreCloud& cloud,
+            const std::vector<fiberfoam_segment_state>& states,
+            const FiberDictionary& config
+        );
+
         //- Whether the fibres go to VTK polylines too
         bool writesVTK() const { return writeVTK_; }
-
-        //- The restart properties of a cloud, relative to a time folder
-        //  (uniform/lagrangian/<cloudName>/fiberCloudProperties)
-        static fileName restartProperties(const word& cloudName);
-
-        //- Read a cloud of this name in the current time folder; each
-        //  processor ends with the fibres it owns; false when there is none.
-        //  Segment centres from unwrappedCentre; a cloud without it is read
-        //  from its positions, unless periodic (the mesh has cyclic
-        //  translations): then it is a FatalIOError
-        static bool readCloud
-        (
-            const fvMesh& mesh,
-            const word& cloudName,
-            const labelUList& fiberSegments,
-            const bool periodic,
-            RestartState& state
-        );
 };
 
 

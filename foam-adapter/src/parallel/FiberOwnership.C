@@ -8,6 +8,7 @@
 #include "SegmentExchange.H"
 #include "PeriodicImages.H"
 #include "SegmentStateTransfer.H"
+#include "ProcessorLists.H"
 
 #include <string>
 

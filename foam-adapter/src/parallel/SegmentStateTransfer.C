@@ -65,38 +65,4 @@ void Foam::fiberFoam::packState
 }
 
 
-Foam::List<Foam::scalarList> Foam::fiberFoam::sendToProcessors
-(
-    const List<DynamicList<scalar>>& outgoing
-)
-{
-    const label me = Pstream::myProcNo();
-    List<scalarList> incoming(Pstream::nProcs());
-    if (Pstream::parRun())
-    {
-        PstreamBuffers bufs(Pstream::commsTypes::nonBlocking);
-        forAll(outgoing, q)
-        {
-            if (q != me && outgoing[q].size())
-            {
-                UOPstream os(q, bufs);
-                os << scalarList(outgoing[q]);
-            }
-        }
-        labelList recvSizes;
-        bufs.finishedSends(recvSizes);
-        forAll(recvSizes, q)
-        {
-            if (q != me && recvSizes[q] > 0)
-            {
-                UIPstream is(q, bufs);
-                is >> incoming[q];
-            }
-        }
-    }
-    incoming[me] = scalarList(outgoing[me]);
-    return incoming;
-}
-
-
 // ************************************************************************* //

@@ -35,11 +35,6 @@ void packState(const fiberfoam_segment_state& s, DynamicList<scalar>& out);
 //- The segment state packed at v
 fiberfoam_segment_state unpackState(const scalar* v);
 
-//- Each processor's list of outgoing[q] to processor q (collective; every
-//  processor calls it). Returns per processor what it sent here, this
-//  processor's own list at its own index.
-List<scalarList> sendToProcessors(const List<DynamicList<scalar>>& outgoing);
-
 } // End namespace fiberFoam
 } // End namespace Foam
 

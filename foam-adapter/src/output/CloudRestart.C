@@ -1,0 +1,283 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "CloudRestart.H"
+#include "SegmentStateTransfer.H"
+#include "ProcessorLists.H"
+#include "IOField.H"
+#include "IOdictionary.H"
+#include "passiveParticleCloud.H"
+
+#include <algorithm>
+
+// * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * * //
+
+const Foam::word Foam::fiberFoam::restartPropertiesName("fiberCloudProperties");
+
+namespace
+{
+
+using namespace Foam;
+
+// A restart that cannot be read is a FatalIOError naming the file: OpenFOAM
+// v1912 turns a FatalError thrown while it loads a function object into a
+// warning and runs on without it (functionObjectList::read), while a
+// FatalIOError stops the solver with exit status 1.
+#define FatalRestartErrorIn(file)                                             \
+    ::Foam::FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, (file))
+
+//- Read one per-segment field of the cloud on this processor (empty if none)
+template<class Type>
+tmp<Field<Type>> readCloudField
+(
+    const passiveParticleCloud& cloud,
+    const word& fieldName
+)
+{
+    IOobject io(cloud.fieldIOobject(fieldName, IOobject::MUST_READ));
+    if (!io.typeHeaderOk<IOField<Type>>(true))
+    {
+        if (cloud.size())
+        {
+            FatalRestartErrorIn(io.objectPath())
+                << "Restart: the cloud in " << io.path() << " has "
+                << cloud.size() << " particles but no field '" << fieldName
+                << "'. Remove the folder to start from the dictionary."
+                << exit(FatalIOError);
+        }
+        return tmp<Field<Type>>(new Field<Type>());
+    }
+    IOField<Type> fld(io);
+    if (fld.size() != cloud.size())
+    {
+        FatalRestartErrorIn(io.objectPath())
+            << "Restart: field '" << fieldName << "' (" << io.objectPath()
+            << ") has " << fld.size() << " values for " << cloud.size()
+            << " particles (truncated or from another run)."
+            << exit(FatalIOError);
+    }
+    return tmp<Field<Type>>(new Field<Type>(std::move(fld)));
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+
+Foam::fileName Foam::fiberFoam::restartPropertiesLocal(const word& cloudName)
+{
+    return fileName("uniform")/cloud::prefix/cloudName;
+}
+
+
+Foam::fileName Foam::fiberFoam::restartProperties(const word& cloudName)
+{
+    return restartPropertiesLocal(cloudName)/restartPropertiesName;
+}
+
+
+bool Foam::fiberFoam::readRestart
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const labelUList& fiberSegments,
+    const bool periodic,
+    RestartState& state
+)
+{
+    IOobject probe
+    (
+        "fiberId",
+        mesh.time().timeName(),
+        cloud::prefix/cloudName,
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    IOobject propsIO
+    (
+        restartPropertiesName,
+        mesh.time().timeName(),
+        restartPropertiesLocal(cloudName),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    // A cloud written by this function object: its fields, or (when every
+    // fibre had been removed) only its properties
+    const bool hasProps = propsIO.typeHeaderOk<IOdictionary>(true);
+    const bool here = probe.typeHeaderOk<IOField<label>>(true) || hasProps;
+    if (!returnReduce(here, orOp<bool>()))
+    {
+        // A cloud folder without this function object's fields (deleted or
+        // never written): not a restart the fibres could be read from
+        const fileName dir(mesh.time().timePath()/cloud::prefix/cloudName);
+        if (returnReduce(isDir(dir), orOp<bool>()))
+        {
+            FatalRestartErrorIn(probe.objectPath())
+                << "Restart: " << dir << " exists but has no field 'fiberId'"
+                << " (nor " << restartPropertiesLocal(cloudName)/restartPropertiesName
+                << "): the cloud's fields are missing." << nl
+                << "    Remove the folder to start the fibres from the"
+                << " dictionary." << exit(FatalIOError);
+        }
+        return false;
+    }
+
+    passiveParticleCloud cloud(mesh, cloudName, false);
+
+    List<point> pos(cloud.size());
+    {
+        label i = 0;
+        for (const passiveParticle& p : cloud)
+        {
+            pos[i++] = p.position();
+        }
+    }
+    // The unwrapped centres; a cloud without them (written before they
+    // were) has its fibres whole at the particle positions unless the mesh
+    // is periodic
+    {
+        IOobject io(cloud.fieldIOobject("unwrappedCentre", IOobject::MUST_READ));
+        const bool missing =
+            cloud.size() && !io.typeHeaderOk<IOField<vector>>(true);
+        if (!returnReduce(missing, orOp<bool>()))
+        {
+            pos = readCloudField<vector>(cloud, "unwrappedCentre")();
+        }
+        else if (periodic)
+        {
+            FatalRestartErrorIn(io.objectPath())
+                << "Restart: the cloud in " << io.path() << " has "
+                << cloud.size() << " particles but no field 'unwrappedCentre'"
+                << " (on some processor): the mesh has cyclic patches, and"
+                << " without the unwrapped centres a fibre that crossed one"
+                << " cannot be restored whole." << nl
+                << "    Remove the folder to start from the dictionary."
+                << exit(FatalIOError);
+        }
+    }
+    const labelList fiberId(readCloudField<label>(cloud, "fiberId"));
+    const labelList segmentIndex(readCloudField<label>(cloud, "segmentIndex"));
+    const List<vector> velocity(readCloudField<vector>(cloud, "velocity"));
+    const List<vector> angularVelocity
+    (
+        readCloudField<vector>(cloud, "angularVelocity")
+    );
+    const List<tensor> orientation(readCloudField<tensor>(cloud, "orientation"));
+
+    const label nFibers = fiberSegments.size();
+    forAll(fiberId, i)
+    {
+        const label fi = fiberId[i];
+        if (fi < 0 || fi >= nFibers)
+        {
+            FatalRestartErrorIn(probe.objectPath())
+                << "Restart: field 'fiberId' of cloud '" << cloudName
+                << "' at time " << mesh.time().timeName() << " holds fibre "
+                << fi << " but the dictionary defines " << nFibers
+                << " fibres (0 to " << nFibers - 1 << ")." << nl
+                << "    The dictionary must describe the same fibres as the"
+                << " run that wrote the cloud." << exit(FatalIOError);
+        }
+    }
+
+    // The owner of each fibre: the processor holding the segment nearest
+    // its middle (the lowest such processor). The two lists have one entry
+    // per fibre, combined over processors once, at the restart.
+    const label me = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    labelList distance(nFibers, labelMax);
+    forAll(fiberId, i)
+    {
+        const label fi = fiberId[i];
+        distance[fi] =
+            min(distance[fi], mag(segmentIndex[i] - fiberSegments[fi]/2));
+    }
+    Pstream::listCombineGather(distance, minEqOp<label>());
+    Pstream::listCombineScatter(distance);
+    labelList owner(nFibers, labelMax);
+    forAll(fiberId, i)
+    {
+        const label fi = fiberId[i];
+        if (mag(segmentIndex[i] - fiberSegments[fi]/2) == distance[fi])
+        {
+            owner[fi] = me;
+        }
+    }
+    Pstream::listCombineGather(owner, minEqOp<label>());
+    Pstream::listCombineScatter(owner);
+
+    state.written.setSize(nFibers);
+    forAll(owner, fi)
+    {
+        state.written[fi] = owner[fi] != labelMax;
+    }
+
+    // Each segment to its fibre's owner
+    List<DynamicList<scalar>> outgoing(nProcs);
+    forAll(fiberId, i)
+    {
+        fiberfoam_segment_state s = fiberfoam_segment_state();
+        s.fiber = size_t(fiberId[i]);
+        s.segment = size_t(segmentIndex[i]);
+        for (direction c = 0; c < 3; ++c)
+        {
+            s.position[c] = pos[i][c];
+            s.velocity[c] = velocity[i][c];
+            s.angular_velocity[c] = angularVelocity[i][c];
+        }
+        // The frame as the orientation tensor's components, row-major
+        for (direction c = 0; c < 9; ++c)
+        {
+            s.frame[c] = orientation[i][c];
+        }
+        packState(s, outgoing[owner[fiberId[i]]]);
+    }
+
+    state.fibers.clear();
+    for (const scalarList& values : sendToProcessors(outgoing))
+    {
+        for
+        (
+            label k = 0;
+            k + segmentStateValues <= values.size();
+            k += segmentStateValues
+        )
+        {
+            const fiberfoam_segment_state s = unpackState(&values[k]);
+            state.fibers[label(s.fiber)].push_back(s);
+        }
+    }
+    // Segment order within each fibre (processors may have split a fibre)
+    for (auto& entry : state.fibers)
+    {
+        std::vector<fiberfoam_segment_state>& segs = entry.second;
+        std::sort
+        (
+            segs.begin(), segs.end(),
+            [](const fiberfoam_segment_state& a, const fiberfoam_segment_state& b)
+            {
+                return a.segment < b.segment;
+            }
+        );
+    }
+
+    // Fibre time and removed fibres
+    state.fiberTime = mesh.time().value();
+    state.removed.clear();
+    if (hasProps)
+    {
+        IOdictionary props(propsIO);
+        state.fiberTime = props.getOrDefault<scalar>("fiberTime", state.fiberTime);
+        state.removed = props.getOrDefault<labelList>("removedFibers", labelList());
+    }
+    return true;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,78 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    A cloud written by FiberCloudWriter, read back for a restart: the
+    segments' states in <time>/lagrangian/<cloud>/ (every processor's
+    folder in a decomposed case) and the fibre time and removed fibres in
+    <time>/uniform/lagrangian/<cloud>/fiberCloudProperties.
+
+    A cloud that cannot be read (a field missing, truncated, or holding
+    fibres the dictionary does not define) is a FatalIOError naming the
+    file.
+
+SourceFiles
+    CloudRestart.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fiberFoam_CloudRestart_H
+#define fiberFoam_CloudRestart_H
+
+#include "fvMesh.H"
+#include "fiberfoam.h"
+
+#include <map>
+#include <vector>
+
+namespace Foam
+{
+namespace fiberFoam
+{
+
+//- The fibre state read back from a written cloud
+struct RestartState
+{
+    scalar fiberTime;
+    //- The fibres this processor owns from now on (by fibre index): their
+    //  segments' states, in segment order. In a decomposed case a fibre's
+    //  segments may lie in several processors' folders; they are sent to
+    //  the processor holding the segment nearest the fibre's middle.
+    std::map<label, std::vector<fiberfoam_segment_state>> fibers;
+    //- Per fibre index: true when some processor holds segments of it
+    boolList written;
+    labelList removed;
+};
+
+//- The name of the restart properties (fiberCloudProperties)
+extern const word restartPropertiesName;
+
+//- Their folder, relative to a time folder: uniform/lagrangian/<cloudName>
+fileName restartPropertiesLocal(const word& cloudName);
+
+//- The restart properties of a cloud, relative to a time folder
+//  (uniform/lagrangian/<cloudName>/fiberCloudProperties)
+fileName restartProperties(const word& cloudName);
+
+//- Read a cloud of this name in the current time folder; each processor
+//  ends with the fibres it owns; false when there is none. Segment centres
+//  from unwrappedCentre; a cloud without it is read from its positions,
+//  unless periodic (the mesh has cyclic translations): then it is a
+//  FatalIOError. Collective
+bool readRestart
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const labelUList& fiberSegments,
+    const bool periodic,
+    RestartState& state
+);
+
+
+} // End namespace fiberFoam
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
