@@ -48,6 +48,7 @@ set(FIBERFOAM_SOURCES
     src/parallel/SegmentExchange.C
     src/parallel/SegmentStateTransfer.C
     src/parallel/ProcessorLists.C
+    src/parallel/SegmentRoutes.C
     src/output/FiberCloudWriter.C
     src/output/CloudRestart.C)
 add_library(fiberFoam SHARED ${FIBERFOAM_SOURCES})

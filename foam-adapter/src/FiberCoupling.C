@@ -379,37 +379,43 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
         *sampler_, work_.segments.centres, work_.segments.slots, cells, holder, holderCell
     );
 
+    List<DynamicList<label>>& to = work_.routes.clear();
+    forAll(holder, k)
+    {
+        if (holder[k] >= 0)
+        {
+            to[holder[k]].append(k);
+        }
+    }
+    const label width = segmentStateValues + 1;
+    const List<scalarList> arrived = work_.routes.send
+    (
+        width,
+        [&](const label, const label k, DynamicList<scalar>& out)
+        {
+            packState(states[k], out);
+            out.append(holderCell[k]);
+        }
+    );
+
+    // This processor's own segments first, then the others' in processor
+    // order
     const label me = Pstream::myProcNo();
     std::vector<fiberfoam_segment_state> here;
     DynamicList<label> hereCells;
     here.reserve(states.size());
-    List<DynamicList<scalar>> elsewhere(Pstream::nProcs());
-    forAll(holder, k)
+    for (label n = -1; n < Pstream::nProcs(); ++n)
     {
-        if (holder[k] == me)
+        const label q = n < 0 ? me : n;
+        if (n == me)
         {
-            here.push_back(states[k]);
-            hereCells.append(holderCell[k]);
+            continue;
         }
-        else if (holder[k] >= 0)
+        const scalarList& in = arrived[q];
+        for (label k = 0; k + width <= in.size(); k += width)
         {
-            DynamicList<scalar>& out = elsewhere[holder[k]];
-            packState(states[k], out);
-            out.append(holderCell[k]);
-        }
-    }
-    if (Pstream::parRun())
-    {
-        const List<scalarList> incoming = sendToProcessors(elsewhere);
-        const label perSegment = segmentStateValues + 1;
-        forAll(incoming, q)
-        {
-            const scalarList& in = incoming[q];
-            for (label k = 0; q != me && k + perSegment <= in.size(); k += perSegment)
-            {
-                here.push_back(unpackState(&in[k]));
-                hereCells.append(label(in[k + segmentStateValues]));
-            }
+            here.push_back(unpackState(&in[k]));
+            hereCells.append(label(in[k + segmentStateValues]));
         }
     }
 

@@ -53,6 +53,7 @@ SourceFiles
 #include "FiberDictionary.H"
 #include "FiberCloudWriter.H"
 #include "FiberOwnership.H"
+#include "SegmentRoutes.H"
 #include "DynamicList.H"
 
 #include <memory>
@@ -91,6 +92,8 @@ class FiberCoupling
             std::vector<double> velocity;
             std::vector<double> grad;
             DynamicList<SeriesRow> seriesRows;
+            //- Each segment to the processor holding it (the cloud's output)
+            SegmentRoutes routes;
         };
         StepLists work_;
 

@@ -6,6 +6,7 @@
 #include "SegmentExchange.H"
 #include "FlowSampler.H"
 #include "PstreamBuffers.H"
+#include "SegmentRoutes.H"
 
 #include <chrono>
 
@@ -19,7 +20,8 @@ Foam::fiberFoam::SegmentExchange::SegmentExchange(const fvMesh& mesh)
     slotCell_(),
     slotTetFace_(),
     slotTetPt_(),
-    sendIndex_()
+    sendIndex_(),
+    routes_()
 {}
 
 
@@ -128,94 +130,84 @@ void Foam::fiberFoam::SegmentExchange::ask
             break;
         }
 
-        // The questions: points and where to start searching
-        PstreamBuffers questions(Pstream::commsTypes::nonBlocking);
+        // The questions: points and where to start searching (the location
+        // the processor asked gave the segment last time)
+        List<DynamicList<label>>& to = routes_.clear();
         for (label q = 0; q < nProcs; ++q)
         {
-            const DynamicList<label>& idx = sendIndex_[q];
-            if (q == me || idx.empty())
+            if (q != me)
             {
-                continue;
+                to[q] = sendIndex_[q];
             }
-            List<point> pts(idx.size());
-            labelList cells(idx.size(), -1);
-            labelList faces(idx.size(), -1);
-            labelList tetPts(idx.size(), -1);
-            forAll(idx, k)
-            {
-                const label i = idx[k];
-                const label slot = slots[i];
-                pts[k] = points[i];
-                if (slotProc_[slot] == q)
-                {
-                    cells[k] = slotCell_[slot];
-                    faces[k] = slotTetFace_[slot];
-                    tetPts[k] = slotTetPt_[slot];
-                }
-            }
-            UOPstream os(q, questions);
-            os << pts << cells << faces << tetPts;
         }
-        labelList recvSizes;
-        questions.finishedSends(recvSizes);
+        const label questionWidth = 6;
+        const List<scalarList> questions = routes_.send
+        (
+            questionWidth,
+            [&](const label q, const label i, DynamicList<scalar>& out)
+            {
+                const label slot = slots[i];
+                const point& p = points[i];
+                out.append(p.x());
+                out.append(p.y());
+                out.append(p.z());
+                // The hint only for the processor that gave it
+                const bool hinted = slotProc_[slot] == q;
+                out.append(hinted ? slotCell_[slot] : -1);
+                out.append(hinted ? slotTetFace_[slot] : -1);
+                out.append(hinted ? slotTetPt_[slot] : -1);
+            }
+        );
 
-        // The answers: which of the points are here, where, and the flow
-        PstreamBuffers answers(Pstream::commsTypes::nonBlocking);
+        // The answers: whether each point is here, where, and the flow
+        const label answerWidth = sampled ? 16 : 4;
+        List<DynamicList<scalar>> replies(nProcs);
         for (label q = 0; q < nProcs; ++q)
         {
-            if (q == me || recvSizes[q] == 0)
+            const scalarList& in = questions[q];
+            const label n = in.size()/questionWidth;
+            if (q == me || n == 0)
             {
                 continue;
             }
-            List<point> pts;
-            labelList cells;
-            labelList faces;
-            labelList tetPts;
+            List<point> pts(n);
+            labelList cells(n);
+            labelList faces(n);
+            labelList tetPts(n);
+            for (label k = 0; k < n; ++k)
             {
-                UIPstream is(q, questions);
-                is >> pts >> cells >> faces >> tetPts;
+                const scalar* v = &in[questionWidth*k];
+                pts[k] = point(v[0], v[1], v[2]);
+                cells[k] = label(v[3]);
+                faces[k] = label(v[4]);
+                tetPts[k] = label(v[5]);
             }
             List<vector> Uq;
             List<tensor> gradUq;
             sampler.answer(pts, cells, faces, tetPts, Uq, gradUq);
 
-            label nHere = 0;
-            forAll(cells, k)
+            DynamicList<scalar>& out = replies[q];
+            out.reserve(answerWidth*n);
+            for (label k = 0; k < n; ++k)
             {
-                if (cells[k] >= 0)
-                {
-                    ++nHere;
-                }
-            }
-            labelList which(nHere);
-            labelList hereCells(nHere);
-            labelList hereFaces(nHere);
-            labelList herePts(nHere);
-            List<vector> hereU(sampled ? nHere : 0);
-            List<tensor> hereGradU(sampled ? nHere : 0);
-            nHere = 0;
-            forAll(cells, k)
-            {
-                if (cells[k] < 0)
-                {
-                    continue;
-                }
-                which[nHere] = k;
-                hereCells[nHere] = cells[k];
-                hereFaces[nHere] = faces[k];
-                herePts[nHere] = tetPts[k];
+                out.append(cells[k]);
+                out.append(faces[k]);
+                out.append(tetPts[k]);
+                out.append(cells[k] >= 0 ? 1 : 0);
                 if (sampled)
                 {
-                    hereU[nHere] = Uq[k];
-                    hereGradU[nHere] = gradUq[k];
+                    for (direction c = 0; c < vector::nComponents; ++c)
+                    {
+                        out.append(Uq[k][c]);
+                    }
+                    for (direction c = 0; c < tensor::nComponents; ++c)
+                    {
+                        out.append(gradUq[k][c]);
+                    }
                 }
-                ++nHere;
             }
-            UOPstream os(q, answers);
-            os << which << hereCells << hereFaces << herePts << hereU
-               << hereGradU;
         }
-        answers.finishedSends(recvSizes);
+        const List<scalarList> answers = routes_.reply(replies, answerWidth);
 
         // Forget the hint of every point asked; set again from the answers
         for (label q = 0; q < nProcs; ++q)
@@ -230,24 +222,20 @@ void Foam::fiberFoam::SegmentExchange::ask
         }
         for (label q = 0; q < nProcs; ++q)
         {
-            if (q == me || recvSizes[q] == 0)
+            if (q == me)
             {
                 continue;
             }
-            labelList which;
-            labelList cells;
-            labelList faces;
-            labelList tetPts;
-            List<vector> Uq;
-            List<tensor> gradUq;
+            const scalarList& in = answers[q];
+            const DynamicList<label>& idx = routes_.to(q);
+            for (label k = 0; answerWidth*k < in.size(); ++k)
             {
-                UIPstream is(q, answers);
-                is >> which >> cells >> faces >> tetPts >> Uq >> gradUq;
-            }
-            const DynamicList<label>& idx = sendIndex_[q];
-            forAll(which, k)
-            {
-                const label i = idx[which[k]];
+                const scalar* v = &in[answerWidth*k];
+                if (v[3] == 0)
+                {
+                    continue;
+                }
+                const label i = idx[k];
                 const label slot = slots[i];
                 if (sampled)
                 {
@@ -257,18 +245,22 @@ void Foam::fiberFoam::SegmentExchange::ask
                         U[i] = Zero;
                         gradU[i] = Zero;
                     }
-                    U[i] += Uq[k];
-                    gradU[i] += gradUq[k];
+                    U[i] += vector(v[4], v[5], v[6]);
+                    gradU[i] += tensor
+                    (
+                        v[7], v[8], v[9], v[10], v[11], v[12], v[13], v[14],
+                        v[15]
+                    );
                 }
                 ++found[i];
                 if (holder[i] < 0 || q < holder[i])
                 {
                     holder[i] = q;
-                    remoteCell[i] = cells[k];
+                    remoteCell[i] = label(v[0]);
                     slotProc_[slot] = q;
-                    slotCell_[slot] = cells[k];
-                    slotTetFace_[slot] = faces[k];
-                    slotTetPt_[slot] = tetPts[k];
+                    slotCell_[slot] = label(v[0]);
+                    slotTetFace_[slot] = label(v[1]);
+                    slotTetPt_[slot] = label(v[2]);
                 }
             }
         }

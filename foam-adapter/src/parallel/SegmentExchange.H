@@ -40,6 +40,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "boundBox.H"
+#include "SegmentRoutes.H"
 
 namespace Foam
 {
@@ -66,6 +67,9 @@ class SegmentExchange
 
         //- Work lists, kept to reuse their storage
         List<DynamicList<label>> sendIndex_;
+
+        //- The questions' route, answered along it
+        SegmentRoutes routes_;
 
 
     // Private Member Functions
