@@ -41,7 +41,11 @@ set(FIBERFOAM_SOURCES
     src/core/CoreCloud.C
     src/parallel/FiberOwnership.C
     src/dictionary/FiberDictionary.C
+    src/dictionary/FiberDictionaryFibers.C
+    src/dictionary/FiberSchema.C
+    src/dictionary/DictionaryReading.C
     src/sampling/FlowSampler.C
+    src/sampling/FlowSamplerLocate.C
     src/sampling/CellPointInterpolation.C
     src/sampling/LocalCellPointInterpolation.C
     src/sampling/PeriodicImages.C

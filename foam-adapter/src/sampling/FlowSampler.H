@@ -62,6 +62,7 @@ Description
 
 SourceFiles
     FlowSampler.C
+    FlowSamplerLocate.C (locating points, the slots)
 
 \*---------------------------------------------------------------------------*/
 

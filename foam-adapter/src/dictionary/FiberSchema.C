@@ -1,0 +1,63 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "FiberSchema.H"
+
+// * * * * * * * * * * * * * * * Global Data * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace fiberFoam
+{
+
+// The known entries, one list per dictionary: an entry is added here and read
+// by FiberDictionary. Entries a dictionary does not know are a FatalIOError (a misspelled
+// optional entry would otherwise be ignored and its default used).
+
+//- Entries of every function object (functionObject, timeControl)
+const wordList functionObjectEntries
+({
+    "type", "libs", "enabled", "log", "region", "timeStart", "timeEnd",
+    "executeControl", "executeInterval", "writeControl", "writeInterval",
+    "outputControl", "outputInterval", "controlMode", "deltaTCoeff",
+    "nStepsToStartTimeChange"
+});
+
+//- Entries of the fiberCloud dictionary itself
+const wordList fiberCloudEntries
+({
+    "U", "cloudName", "rhoInf", "nu",
+    "hydrodynamics", "bending",
+    "inertia", "inertialDrag", "dragCoefficient", "autoReynolds", "twisting",
+    "gravity", "g",
+    "automaticSubstepping", "substepSafety", "maxSubsteps", "timeIntegration",
+    "regularisation", "threads",
+    "fiberDeltaT", "outOfMeshPolicy", "writeVTK", "maxFiberFiles",
+    "flow", "seriesInterval",
+    "fiberProperties", "fibers", "generate"
+});
+
+//- Entries of fiberProperties (each fibre and 'generate' may override them)
+const wordList fiberPropertyEntries
+({
+    "segments", "length", "diameter", "density", "youngsModulus",
+    "shearModulus", "curvatureRadius", "initialCurvatureRadius",
+    "bendPlaneNormal", "constraint", "clampedSegment"
+});
+
+//- Entries of one fibre of 'fibers', besides fiberPropertyEntries
+const wordList fiberPlacementEntries({"centre", "direction"});
+
+//- Entries of 'generate', besides fiberPropertyEntries
+const wordList generateEntries
+({
+    "number", "seed", "positions", "box", "direction", "directions"
+});
+
+} // End namespace fiberFoam
+} // End namespace Foam
+
+
+// ************************************************************************* //
