@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end test: the sampling of U and grad(U) for the segments' tetrahedra
-# alone (foam-adapter/src/LocalCellPointInterpolation) gives the fibres the
+# alone (foam-adapter/src/sampling/LocalCellPointInterpolation) gives the fibres the
 # same trajectories as the mesh-wide interpolationCellPoint (forced with the
 # debugging switch FIBERFOAM_MESH_WIDE_SAMPLING=1), to 1e-12 of the fibre
 # length in every column of every fibre's time series:
