@@ -5,9 +5,16 @@
 #   tools/build-adapter.sh [extra cmake configure arguments]
 #
 # Build folder: <repository>/build (FIBERFOAM_BUILD_DIR to change it).
-# Prints the path of the library; use it in system/controlDict as
-#   libs ("<path>/libfiberFoam.so");
-# or put its folder on LD_LIBRARY_PATH and write libs ("libfiberFoam.so");
+# Then installs it where OpenFOAM finds a library by its name, so that a case
+# loads it as any OpenFOAM library, with libs (fiberFoam); or
+# libs ("libfiberFoam.so"); in system/controlDict:
+# - $FOAM_USER_LIBBIN, with a sourced OpenFOAM environment (its etc/bashrc puts
+#   that folder on LD_LIBRARY_PATH);
+# - else (Debian's package, no environment) /usr/local/lib, on the dynamic
+#   loader's default path (ldconfig refreshes its cache), when writable;
+# - else nowhere: the last line says how to load it.
+# FIBERFOAM_INSTALL_DIR overrides the folder; FIBERFOAM_INSTALL_DIR=none skips it.
+# Prints the path of the built library last.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -48,4 +55,27 @@ cmake --build "$BUILD" --parallel "$(nproc 2>/dev/null || echo 2)" \
 LIB="$BUILD/libfiberFoam.so"
 [ -f "$LIB" ] || fail "build finished but $LIB is missing"
 say "built $LIB"
+
+# --- install where OpenFOAM's libs (fiberFoam); finds it ------------------------------
+dest="${FIBERFOAM_INSTALL_DIR:-${FOAM_USER_LIBBIN:-}}"
+if [ -z "$dest" ] && [ -w /usr/local/lib ]; then
+    dest=/usr/local/lib
+fi
+if [ "$dest" = none ]; then
+    say "not installed (FIBERFOAM_INSTALL_DIR=none)"
+elif [ -n "$dest" ]; then
+    mkdir -p "$dest" || fail "cannot create the install folder $dest"
+    # A new file, then renamed over the old one: a solver that has the old
+    # library loaded keeps its copy
+    install -m 755 "$LIB" "$dest/.libfiberFoam.so.new" \
+        && mv -f "$dest/.libfiberFoam.so.new" "$dest/libfiberFoam.so" \
+        || fail "cannot install $LIB into $dest"
+    if [ "$dest" = /usr/local/lib ] && command -v ldconfig >/dev/null 2>&1; then
+        ldconfig || say "ldconfig failed: the loader may not see $dest/libfiberFoam.so until it runs"
+    fi
+    say "installed $dest/libfiberFoam.so: cases load it with libs (fiberFoam);"
+else
+    say "not installed (no FOAM_USER_LIBBIN and /usr/local/lib is not writable):"
+    say "load it with libs (\"$LIB\"); or put $BUILD on LD_LIBRARY_PATH"
+fi
 echo "$LIB"

@@ -84,7 +84,7 @@ Usage
     fibers
     {
         type            fiberCloud;
-        libs            ("libfiberFoam.so");
+        libs            (fiberFoam);
 
         rhoInf          1000;       // fluid density; nu from transportProperties
 
@@ -125,7 +125,7 @@ Usage
     \table
         Property      | Description                          | Required | Default
         type          | Type name: fiberCloud                | yes |
-        libs          | Library: "libfiberFoam.so" or an absolute path | yes |
+        libs          | Library: fiberFoam (or "libfiberFoam.so", or an absolute path) | yes |
         U             | Name of the velocity field           | no  | U
         cloudName     | Name of the cloud (output folders)   | no  | the function object name
         rhoInf        | Fluid density [kg/m3]                | yes |

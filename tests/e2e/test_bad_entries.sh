@@ -20,7 +20,7 @@ checks=(
     "zero segments|rigid|segments        10;|segments        0;|Entry 'segments' = 0"
     "zero direction vector|rigid|direction   (1 0 0);|direction   (0 0 0);|Entry 'direction'"
     "simpleFoam without fiberDeltaT|rigidSimpleFoam|fiberDeltaT     0.05;||'fiberDeltaT"
-    "library that does not exist|rigid|(\"libfiberFoam.so\")|(\"libnoSuchFiberLibrary.so\")|Unknown function type fiberCloud"
+    "library that does not exist|rigid|(fiberFoam)|(\"libnoSuchFiberLibrary.so\")|Unknown function type fiberCloud"
     "misspelled segments|rigid|segments        10;|segmnets        10;|Unknown entry 'segmnets' in fiberProperties (did you mean 'segments'?)"
     "misspelled youngsModulus|rigid|youngsModulus   2e9;|youngsModulsu   2e9;|Unknown entry 'youngsModulsu' in fiberProperties (did you mean 'youngsModulus'?)"
     "misspelled inertialDrag|rigid|rhoInf          \$density;|rhoInf \$density; inertialDarg on;|Unknown entry 'inertialDarg' in the fiberCloud dictionary fibers (did you mean 'inertialDrag'?)"
