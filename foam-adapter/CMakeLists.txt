@@ -54,7 +54,8 @@ set(FIBERFOAM_SOURCES
     src/parallel/ProcessorLists.C
     src/parallel/SegmentRoutes.C
     src/output/FiberCloudWriter.C
-    src/output/CloudRestart.C)
+    src/output/CloudRestart.C
+    src/output/FiberFields.C)
 add_library(fiberFoam SHARED ${FIBERFOAM_SOURCES})
 set_source_files_properties(${FIBERFOAM_SOURCES} PROPERTIES LANGUAGE CXX)
 

@@ -90,6 +90,7 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
             config_.maxFiberFiles()
         )
     ),
+    fields_(new FiberFields(mesh, config_.fields())),
     work_(),
     stepSeconds_(0),
     stepSegments_(0),
@@ -420,6 +421,7 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
     }
 
     writer_->writeCloud(here, hereCells, sampler_->images(), cloud_.time());
+    fields_->write(here, hereCells, config_.fibers());
     if (writer_->writesVTK())
     {
         writer_->writeVTK(cloud_, states, config_);

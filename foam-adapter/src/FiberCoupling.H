@@ -52,6 +52,7 @@ SourceFiles
 #include "CoreCloud.H"
 #include "FiberDictionary.H"
 #include "FiberCloudWriter.H"
+#include "FiberFields.H"
 #include "FiberOwnership.H"
 #include "SegmentRoutes.H"
 #include "DynamicList.H"
@@ -79,6 +80,7 @@ class FiberCoupling
         std::unique_ptr<SegmentExchange> exchange_;
         std::unique_ptr<FiberOwnership> ownership_;
         std::unique_ptr<FiberCloudWriter> writer_;
+        std::unique_ptr<FiberFields> fields_;
 
         //- Work lists of a step, kept so that their storage is reused
         struct StepLists

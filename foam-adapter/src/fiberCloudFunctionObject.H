@@ -40,6 +40,12 @@ Description
     - VTK/<cloudName>/<cloudName>_<i>.vtp and <cloudName>.vtp.series: the
       fibres as lines, one file per written time (open the .series file);
       whole: unwrapped across cyclic patches.
+    - with fields (...): Eulerian fields in every time folder the cloud
+      goes to, for colouring the mesh in ParaView: fiberNumberDensity
+      (fibres per m3, integrating to the fibre count), fiberVolumeFraction,
+      fiberOrientation (the segment-length weighted orientation tensor a2,
+      a volSymmTensorField) and fiberVelocity (the segment-length weighted
+      mean velocity); each segment counts in the cell of its centre.
     The time series are those of the whole (unwrapped) fibres.
 
     Restart: when the start time folder holds lagrangian/<cloudName>/ with
@@ -154,6 +160,7 @@ Usage
         writeVTK      | Write the VTK polylines              | no  | yes
         maxFiberFiles | Most fibres with a file of their own | no  | 100
         seriesInterval | Time steps between rows of the time series; 0: at the solver's write times | no | 0
+        fields        | Eulerian fields to write: any of numberDensity volumeFraction orientation velocity | no | ()
         log           | Write one line per step              | no  | yes
     \endtable
 

@@ -6,6 +6,7 @@
 #include "FiberDictionary.H"
 #include "DictionaryReading.H"
 #include "FiberSchema.H"
+#include "FiberFields.H"
 #include "CoreCloud.H"
 #include "IOdictionary.H"
 #include "OStringStream.H"
@@ -37,7 +38,8 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     fiberDeltaT_(-1),
     writeVTK_(true),
     maxFiberFiles_(100),
-    seriesInterval_(0)
+    seriesInterval_(0),
+    fields_()
 {
     checkStatus
     (
@@ -96,6 +98,29 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     maxFiberFiles_ = getLabelOr(dict, "maxFiberFiles", 100, 0, 100000);
     // Time steps between rows of the time series; 0: the solver's write times
     seriesInterval_ = getLabelOr(dict, "seriesInterval", 0, 0, 1000000000);
+
+    // Eulerian fields at the write times, each asked for by name
+    if (dict.found("fields", keyType::LITERAL))
+    {
+        fields_ = dict.get<wordList>("fields", keyType::LITERAL);
+        for (const word& f : fields_)
+        {
+            if (!FiberFields::names().found(f))
+            {
+                OStringStream allowed;
+                forAll(FiberFields::names(), i)
+                {
+                    allowed<< (i ? ", " : "") << FiberFields::names()[i];
+                }
+                badEntry
+                (
+                    dict, "fields", f,
+                    "a list of field names from " + allowed.str()
+                );
+            }
+        }
+        logChoice(dict, "fields", fields_);
+    }
 
     readFibers(mesh, dict);
 

@@ -63,6 +63,7 @@ class FiberDictionary
         bool writeVTK_;
         label maxFiberFiles_;
         label seriesInterval_;   // 0: at the solver's write times
+        wordList fields_;        // Eulerian fields written at write times
 
 
     // Private Member Functions
@@ -125,6 +126,9 @@ public:
         //- Time steps between rows of the time series (0: a row at each of
         //  the solver's write times)
         label seriesInterval() const { return seriesInterval_; }
+
+        //- The Eulerian fields asked for (FiberFields::names)
+        const wordList& fields() const { return fields_; }
 };
 
 

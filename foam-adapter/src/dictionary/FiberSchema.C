@@ -35,7 +35,7 @@ const wordList fiberCloudEntries
     "automaticSubstepping", "substepSafety", "maxSubsteps", "timeIntegration",
     "regularisation", "threads",
     "fiberDeltaT", "outOfMeshPolicy", "writeVTK", "maxFiberFiles",
-    "flow", "seriesInterval",
+    "flow", "seriesInterval", "fields",
     "fiberProperties", "fibers", "generate"
 });
 
