@@ -78,5 +78,46 @@ for check in "${checks[@]}"; do
         echo "$name: stopped, exit $rc:"; grep -F -- "$expected" "$log" | head -n 1 | sed 's/^/    /'
     fi
 done
+# 'generate' with random directions: drawn in the plane of the layer, so that
+# every fibre starts inside it (in 3-D directions they would leave the layer)
+dir="$E2E_TMP/shearBox/2d-generate"
+cp -r "$base" "$dir"
+(
+    set -euo pipefail
+    cd "$dir"
+    . ../shearBoxFunctions
+    loadFoamEnvironment
+    useFiberfoamLibrary
+    cleanShearBox
+    printf 'endTime 1;\n' > system/testMode
+    python3 - system/fiberCloud <<'PY'
+import re, sys
+p = sys.argv[1]
+t = open(p).read()
+i = t.index("    fibers")
+t = t[:i] + """    generate
+    {
+        number      50;
+        seed        5;
+        box         ((-0.003 -0.003 0) (0.003 0.003 0));
+        directions  random;
+    }
+}
+"""
+open(p, "w").write(t)
+PY
+    prepareShearBox
+    pisoFoam > log.pisoFoam 2>&1
+) > "$dir.log" 2>&1 || { tail -n 20 "$dir.log" "$dir/log.pisoFoam" 2>/dev/null; failures+=("generate, random directions: the run failed"); }
+if [ -f "$dir/log.pisoFoam" ]; then
+    if ! grep -q "placed 50 fibres" "$dir/log.pisoFoam"; then
+        grep -A6 "FATAL" "$dir/log.pisoFoam" | head -n 8
+        failures+=("generate, random directions: the 50 fibres were not placed")
+    elif ! grep -q "random directions in the plane of the two-dimensional mesh" "$dir/log.pisoFoam"; then
+        failures+=("generate, random directions: the log does not say they are drawn in the plane")
+    else
+        echo "generate, random directions: 50 fibres placed in the layer"
+    fi
+fi
 [ "${#failures[@]}" -eq 0 ] || e2e_fail "${failures[*]}"
-e2e_pass "a fibre in the plane of a one-layer mesh runs; one across the layer is rejected naming it"
+e2e_pass "a fibre in the plane of a one-layer mesh runs; one across the layer is rejected naming it; generate with random directions draws them in the plane (50 fibres placed)"

@@ -330,6 +330,17 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
         }
     }
 
+    // On a two-dimensional mesh (an 'empty' direction, one cell layer)
+    // random directions lie in the mesh's plane: a fibre across the layer
+    // would leave it
+    const Vector<label>& solved = mesh.solutionD();
+    if (randomDirections && mesh.nSolutionD() < vector::nComponents)
+    {
+        Info<< "    generate: random directions in the plane of the"
+            << " two-dimensional mesh (solved directions " << solved << ")"
+            << nl;
+    }
+
     // The same seed on every processor: every processor knows the same
     // fibres (and places the ones it owns)
     Random rnd(seed);
@@ -355,6 +366,15 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
                     rnd.GaussNormal<scalar>(),
                     rnd.GaussNormal<scalar>()
                 );
+                // Gaussian components: uniform on the sphere, or on the
+                // circle of the solved directions
+                for (direction d = 0; d < vector::nComponents; ++d)
+                {
+                    if (solved[d] < 0)
+                    {
+                        dir[d] = 0;
+                    }
+                }
             }
         }
         else
