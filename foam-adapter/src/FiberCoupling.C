@@ -334,14 +334,20 @@ void Foam::fiberFoam::FiberCoupling::removeOutOfMesh()
         const label fi = label(all[k]);
         const label segment = label(all[k + 1]);
         const point p(all[k + 2], all[k + 3], all[k + 4]);
-        if (Pstream::master())
+        // The first warned about; the others counted in the log at the
+        // write times (a line each floods the log)
+        if (!watch_.removalWarned)
         {
+            watch_.removalWarned = true;
             WarningInFunction
                 << "fiberCloud " << name_ << ": fibre " << fi << " ("
                 << specs[fi].name << ") left the mesh (segment " << segment
                 << " at " << p << ", time " << mesh_.time().timeName()
-                << "): removed" << endl;
+                << "): removed. Further removals are counted in the log at"
+                << " the write times; each is in removedFibers.dat" << endl;
         }
+        ++watch_.removedSinceWrite;
+        ++watch_.removedInAll;
         writer_->recordRemoval(fi, specs[fi].name, segment, p);
     }
 }
@@ -369,6 +375,8 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
     {
         states[k].fiber = size_t(work_.segments.fiberOf[k]);
     }
+
+    watchBending(states);
 
     // Each segment into the folder of the processor whose cell holds it
     labelList cells;
@@ -464,6 +472,8 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         work_.found, work_.holder
     );
     const auto tBookkeeping = std::chrono::steady_clock::now();
+    watchCourant(dt);
+    checkFrozenFlow();
     removeOutOfMesh();
     labelList& sampleStart = work_.sampleStart;
     ownership_->handOver
@@ -530,6 +540,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     {
         const ScopedSeconds timing(cloudSeconds_);
         writeCloud();
+        logWriteTime();
     }
 }
 
@@ -572,6 +583,12 @@ void Foam::fiberFoam::FiberCoupling::end()
     {
         const ScopedSeconds timing(cloudSeconds_);
         writeCloud();
+        logWriteTime();
+    }
+    if (watch_.removedInAll > 0)
+    {
+        Info<< "fiberCloud " << name_ << ": " << watch_.removedInAll
+            << " fibres left the mesh in this run (removedFibers.dat)" << nl;
     }
     logCosts();
 }

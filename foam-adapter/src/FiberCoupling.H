@@ -114,6 +114,25 @@ class FiberCoupling
         //  core's arrays
         double bookkeepingSeconds_;
 
+        //- What the log reports at the write times, and the warnings given
+        //  (each once a run)
+        struct Watch
+        {
+            //- Fibres removed since the last write time, and in all
+            label removedSinceWrite = 0;
+            label removedInAll = 0;
+            bool removalWarned = false;
+            //- The largest fibre Courant number since the last write time
+            //  (cubed: no root per segment), where
+            scalar courantCubed = 0;
+            point courantAt = Zero;
+            label courantFibre = -1;
+            bool courantWarned = false;
+            bool bendWarned = false;
+            bool frozenChecked = false;
+        };
+        Watch watch_;
+
         bool fieldsChecked_;
         fiberfoam_step_report lastReport_;
         label lastWriteIndex_;
@@ -136,6 +155,27 @@ class FiberCoupling
         void writeCloud();
 
         // The log (FiberCouplingLog.C)
+
+            //- The largest fibre Courant number of this step: the flow's
+            //  speed |U| at a fibre's centre (its middle segment, in this
+            //  processor's cells) times dt over the cell size cbrt(V)
+            void watchCourant(const scalar dt);
+
+            //- The angles between neighbouring segments (states: the
+            //  segments here, fibre by fibre, with the fibres' dictionary
+            //  indices): one past maxResolvedBendAngle is warned about, once
+            void watchBending
+            (
+                const std::vector<fiberfoam_segment_state>& states
+            );
+
+            //- With flow frozen: warn when the solver's first residuals show
+            //  a flow that is not converged
+            void checkFrozenFlow();
+
+            //- At a write time: removals and the fibre Courant number since
+            //  the last one
+            void logWriteTime();
 
             //- The cost of sampling, stepping and output per segment-step
             void logCosts() const;

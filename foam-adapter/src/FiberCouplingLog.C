@@ -8,11 +8,198 @@
 
 #include "FiberCoupling.H"
 #include "FlowSampler.H"
+#include "SolverPerformance.H"
 
 #include <cmath>
 #include <limits>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The largest angle between neighbouring segments that still resolves the
+//  fibre's shape, rad: at 1 rad the radius of curvature (l/angle) is one
+//  segment length, below which the chain no longer follows a smooth fibre
+const Foam::scalar maxResolvedBendAngle = 1.0;
+
+//- Initial residuals of the solver's first step above this: not converged
+const Foam::scalar convergedResidual = 1e-3;
+
+} // End anonymous namespace
+
+
+void Foam::fiberFoam::FiberCoupling::watchCourant(const scalar dt)
+{
+    const labelList& cells = sampler_->cells();
+    const scalarField& V = mesh_.V();
+    const scalar dt3 = dt*dt*dt;
+    forAll(cells, i)
+    {
+        const label celli = cells[i];
+        // The fibre's centre: its middle segment, in its owner's cells
+        if
+        (
+            celli < 0 || i >= work_.U.size()
+         || work_.segments.segmentOf[i]
+         != ownership_->middleSegment(work_.segments.fiberOf[i])
+        )
+        {
+            continue;
+        }
+        const scalar u = mag(work_.U[i]);
+        const scalar co3 = u*u*u*dt3/V[celli];
+        if (co3 > watch_.courantCubed)
+        {
+            watch_.courantCubed = co3;
+            watch_.courantAt = work_.segments.centres[i];
+            watch_.courantFibre = work_.segments.fiberOf[i];
+        }
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::watchBending
+(
+    const std::vector<fiberfoam_segment_state>& states
+)
+{
+    if (watch_.bendWarned)
+    {
+        return;
+    }
+    // The angle between the axes (the frames' third columns) of each pair
+    // of neighbouring segments
+    scalar worst = 0;
+    label fibre = labelMax;
+    for (size_t k = 0; k + 1 < states.size(); ++k)
+    {
+        const fiberfoam_segment_state& a = states[k];
+        const fiberfoam_segment_state& b = states[k + 1];
+        if (a.fiber != b.fiber || b.segment != a.segment + 1)
+        {
+            continue;
+        }
+        const vector za(a.frame[2], a.frame[5], a.frame[8]);
+        const vector zb(b.frame[2], b.frame[5], b.frame[8]);
+        const scalar angle = std::acos(max(-1.0, min(1.0, za & zb)));
+        if (angle > worst)
+        {
+            worst = angle;
+            fibre = label(a.fiber);
+        }
+    }
+    const scalar largest = returnReduce(worst, maxOp<scalar>());
+    if (largest <= maxResolvedBendAngle)
+    {
+        return;
+    }
+    if (worst != largest)
+    {
+        fibre = labelMax;
+    }
+    reduce(fibre, minOp<label>());
+    watch_.bendWarned = true;
+    const FiberSpec& spec = config_.fibers()[fibre];
+    WarningInFunction
+        << "fiberCloud " << name_ << ": fibre " << fibre << " (" << spec.name
+        << ") has two neighbouring segments at " << largest << " rad to each"
+        << " other (time "
+        << mesh_.time().timeName() << "), past " << maxResolvedBendAngle
+        << " rad: it is bent more sharply than its " << spec.params.segments
+        << " segments of " << spec.params.length/spec.params.segments
+        << " m resolve (radius of curvature below a segment length)." << nl
+        << "    Use more segments, or a shorter fiberDeltaT / deltaT if the"
+        << " flow crumples it in a step. (Said once.)" << endl;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::checkFrozenFlow()
+{
+    if (watch_.frozenChecked || !config_.flowFrozen())
+    {
+        return;
+    }
+    watch_.frozenChecked = true;
+    // The solver's residuals of this time step: its first, when the fibres
+    // first sample the frozen copy
+    const dictionary& performance = mesh_.solverPerformanceDict();
+    scalar worst = 0;
+    word field;
+    for (const entry& e : performance)
+    {
+        scalar r = 0;
+        if (e.keyword() == config_.UName())
+        {
+            const List<SolverPerformance<vector>> sp(e.stream());
+            r = sp.size() ? cmptMax(sp.first().initialResidual()) : 0;
+        }
+        else if (e.keyword() == "p" || e.keyword() == "p_rgh")
+        {
+            const List<SolverPerformance<scalar>> sp(e.stream());
+            r = sp.size() ? sp.first().initialResidual() : 0;
+        }
+        if (r > worst)
+        {
+            worst = r;
+            field = e.keyword();
+        }
+    }
+    if (worst > convergedResidual)
+    {
+        WarningInFunction
+            << "fiberCloud " << name_ << ": flow frozen, but the solver's first"
+            << " step starts from a flow that is not converged (initial"
+            << " residual of " << field << " " << worst << ", above "
+            << convergedResidual << "): the fibres follow the flow of time "
+            << mesh_.time().timeName() << " for the whole run." << nl
+            << "    Converge the flow first (or use flow live;)." << endl;
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::logWriteTime()
+{
+    // The largest fibre Courant number since the last write time, where
+    const scalar co = std::cbrt(returnReduce(watch_.courantCubed, maxOp<scalar>()));
+    if (co > 0)
+    {
+        label fibre =
+            (std::cbrt(watch_.courantCubed) == co) ? watch_.courantFibre : labelMax;
+        reduce(fibre, minOp<label>());
+        vector at = (fibre == watch_.courantFibre) ? watch_.courantAt : vector::zero;
+        reduce(at, sumOp<vector>());
+        Info<< "fiberCloud " << name_ << ": fibre Courant number (flow speed"
+            << " at a fibre centre x fibre time step / cell size) up to " << co
+            << " since the last write time, fibre " << fibre << " at " << at
+            << nl;
+        if (co > 1 && !watch_.courantWarned)
+        {
+            watch_.courantWarned = true;
+            WarningInFunction
+                << "fiberCloud " << name_ << ": fibre centres move up to " << co
+                << " cells per fibre time step (fibre " << fibre << " near "
+                << at << "): the flow is sampled only where they are at the"
+                << " start of each step, so they skip over what lies between."
+                << nl << "    Use a shorter deltaT (or fiberDeltaT with"
+                << " simpleFoam) so that they move less than a cell a step."
+                << " (Said once; the log gives the largest at each write"
+                << " time.)" << endl;
+        }
+    }
+    watch_.courantCubed = 0;
+    watch_.courantFibre = -1;
+
+    if (watch_.removedSinceWrite > 0)
+    {
+        Info<< "fiberCloud " << name_ << ": " << watch_.removedSinceWrite
+            << " fibres left the mesh since the last write time ("
+            << watch_.removedInAll << " in all; each in removedFibers.dat)"
+            << nl;
+    }
+    watch_.removedSinceWrite = 0;
+}
+
 
 void Foam::fiberFoam::FiberCoupling::logCosts() const
 {

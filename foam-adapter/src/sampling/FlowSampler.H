@@ -356,6 +356,9 @@ public:
 
         const Costs& costs() const { return costs_; }
 
+        //- The cell of each point of the last sample() here (-1: not here)
+        const labelList& cells() const { return cells_; }
+
         //- The periodic images of points (locate and sample use them)
         const PeriodicImages& images() const { return images_; }
 };
