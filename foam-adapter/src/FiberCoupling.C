@@ -13,6 +13,7 @@
 #include "ProcessorLists.H"
 #include "Time.H"
 #include "cloud.H"
+#include "OStringStream.H"
 
 #include <algorithm>
 #include <chrono>
@@ -117,8 +118,9 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     const bool restored = build(dict);
     if (!restored)
     {
-        // The initial state, in the start time folder
-        writeCloud();
+        // The initial state: the polylines, and the cloud in the start time
+        // folder when asked (it holds the solver's input)
+        writeCloud(true, config_.writeAtStart());
     }
 }
 
@@ -128,6 +130,108 @@ Foam::fiberFoam::FiberCoupling::~FiberCoupling()
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::string Foam::fiberFoam::FiberCoupling::checkRestore
+(
+    const RestartRecord& record,
+    const dictionary& dict
+) const
+{
+    const std::vector<FiberSpec>& specs = config_.fibers();
+    const label nFibers = label(specs.size());
+    const fileName time(mesh_.time().timeName());
+    const fileName cloudDir(time/cloud::prefix/config_.cloudName());
+    const fileName propsDir(time/restartProperties(config_.cloudName()).path());
+    const std::string fix =
+        "    To place the fibres from the dictionary instead: restart no; (or"
+        " remove " + cloudDir + " and " + propsDir + "). To continue the run"
+        " that wrote the cloud: give the dictionary its fibres back.";
+    if (record.fibers >= 0 && record.fibers != nFibers)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Restart from " << cloudDir << ": the run that wrote it had "
+            << record.fibers << " fibres; the dictionary defines " << nFibers
+            << "." << nl << fix.c_str() << exit(FatalIOError);
+    }
+    if (record.definitions.size() != fiberRecordValues*nFibers)
+    {
+        // Written before the record was kept: nothing to compare
+        return string();
+    }
+    label moved = 0;
+    label firstMoved = -1;
+    scalar firstDistance = 0;
+    for (label fi = 0; fi < nFibers; ++fi)
+    {
+        const scalar* r = &record.definitions[fiberRecordValues*fi];
+        const fiberfoam_fiber_params& p = specs[fi].params;
+        const char* entry = nullptr;
+        scalar was = 0;
+        scalar is = 0;
+        if (label(r[0]) != label(p.segments))
+        {
+            entry = "segments";
+            was = r[0];
+            is = p.segments;
+        }
+        else if (mag(r[1] - p.length) > 1e-9*p.length)
+        {
+            entry = "length";
+            was = r[1];
+            is = p.length;
+        }
+        if (entry)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Restart from " << cloudDir << ": fibre " << fi << " ("
+                << specs[fi].name << ") had " << entry << " " << was
+                << " in the run that wrote it; the dictionary gives " << is
+                << ": it cannot be restored." << nl << fix.c_str()
+                << exit(FatalIOError);
+        }
+        // The placement: a centre moved by more than a segment, or another
+        // direction
+        const vector c0(r[2], r[3], r[4]);
+        const vector c1(p.centre[0], p.centre[1], p.centre[2]);
+        vector d0(r[5], r[6], r[7]);
+        vector d1(p.direction[0], p.direction[1], p.direction[2]);
+        d0 /= max(mag(d0), VSMALL);
+        d1 /= max(mag(d1), VSMALL);
+        const scalar segment = p.length/max(label(p.segments), label(1));
+        if (mag(c1 - c0) > segment || mag(d1 - d0) > 1e-6)
+        {
+            if (firstMoved < 0)
+            {
+                firstMoved = fi;
+                firstDistance = mag(c1 - c0);
+            }
+            ++moved;
+        }
+    }
+    if (moved == 0)
+    {
+        return string();
+    }
+    OStringStream what;
+    what<< "the dictionary places " << moved << " of the " << nFibers
+        << " fibres elsewhere than the run that wrote " << cloudDir
+        << " (the first: fibre " << firstMoved << ", "
+        << specs[firstMoved].name << ", its centre moved by " << firstDistance
+        << " m or its direction changed)";
+    if (config_.restart() != RestartPolicy::always)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Restart from " << cloudDir << ": " << what.str().c_str()
+            << "; restoring would ignore the new placement." << nl
+            << "    To place the fibres from the dictionary: restart no; (or"
+            << " remove " << cloudDir << " and " << propsDir << "). To"
+            << " continue from the cloud, its fibres where they are:"
+            << " restart yes;" << exit(FatalIOError);
+    }
+    return "restart yes: the cloud's fibres override the placement of the"
+        " dictionary: " + what.str();
+}
+
 
 bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
 {
@@ -140,10 +244,51 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         segments[fi] = label(specs[fi].params.segments);
     }
 
+    // Restore, or place from the dictionary: by restart auto | yes | no and
+    // what the start time folder holds
+    const RestartPolicy policy = config_.restart();
+    const fileName where
+    (
+        fileName(mesh_.time().timeName())/cloud::prefix/config_.cloudName()
+    );
+    RestartRecord record;
+    const bool cloudThere =
+        policy != RestartPolicy::never
+     && readRestartRecord(mesh_, config_.cloudName(), record);
+    if (policy == RestartPolicy::always && !cloudThere)
+    {
+        FatalIOErrorInFunction(dict)
+            << "restart yes;, but the start time folder holds no cloud '"
+            << config_.cloudName() << "' (neither " << where << " nor "
+            << fileName(mesh_.time().timeName())
+              /restartProperties(config_.cloudName())
+            << "): nothing to restore." << nl
+            << "    Start from the time a run wrote the cloud into, or use"
+            << " restart auto; (or no;) to place the fibres from the"
+            << " dictionary." << exit(FatalIOError);
+    }
+    const bool restore =
+        cloudThere && (policy == RestartPolicy::always || !record.initial);
+    if (cloudThere && !restore)
+    {
+        Info<< "fiberCloud " << name_ << ": " << where << " holds the initial"
+            << " state an earlier run wrote (before its first step): the"
+            << " fibres are placed from the dictionary (restart yes; would"
+            << " restore it)" << nl;
+    }
+    if (policy == RestartPolicy::never)
+    {
+        Info<< "fiberCloud " << name_ << ": restart no: the fibres are placed"
+            << " from the dictionary, whatever the start time folder holds"
+            << nl;
+    }
+    const string overridden = restore ? checkRestore(record, dict) : string();
+
     RestartState restart;
     if
     (
-        readRestart
+        restore
+     && readRestart
         (
             mesh_, config_.cloudName(), segments,
             sampler_->images().periodic(), restart
@@ -250,6 +395,10 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
             << " fibres from " << mesh_.time().timeName() << "/lagrangian/"
             << config_.cloudName() << ", fibre time " << restart.fiberTime
             << nl;
+        if (!overridden.empty())
+        {
+            Info<< "    " << overridden.c_str() << nl;
+        }
         logTimeStepLimits();
         return true;
     }
@@ -359,7 +508,11 @@ Foam::label Foam::fiberFoam::FiberCoupling::activeFibers() const
 }
 
 
-void Foam::fiberFoam::FiberCoupling::writeCloud()
+void Foam::fiberFoam::FiberCoupling::writeCloud
+(
+    const bool initial,
+    const bool intoTimeFolder
+)
 {
     if (lastWriteIndex_ == mesh_.time().timeIndex())
     {
@@ -377,6 +530,14 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
     }
 
     watchBending(states);
+    if (!intoTimeFolder)
+    {
+        if (writer_->writesVTK())
+        {
+            writer_->writeVTK(cloud_, states, config_);
+        }
+        return;
+    }
 
     // Each segment into the folder of the processor whose cell holds it
     labelList cells;
@@ -428,7 +589,11 @@ void Foam::fiberFoam::FiberCoupling::writeCloud()
         }
     }
 
-    writer_->writeCloud(here, hereCells, sampler_->images(), cloud_.time());
+    writer_->writeCloud
+    (
+        here, hereCells, sampler_->images(), cloud_.time(), config_.fibers(),
+        initial
+    );
     fields_->write(here, hereCells, config_.fibers());
     if (writer_->writesVTK())
     {

@@ -53,6 +53,7 @@ SourceFiles
 #include "FiberDictionary.H"
 #include "FiberCloudWriter.H"
 #include "FiberFields.H"
+#include "CloudRestart.H"
 #include "FiberOwnership.H"
 #include "SegmentRoutes.H"
 #include "DynamicList.H"
@@ -151,8 +152,17 @@ class FiberCoupling
         //- Active fibre count, over all processors
         label activeFibers() const;
 
-        //- Write the cloud (lagrangian, VTK) at the current time
-        void writeCloud();
+        //- Write the cloud (lagrangian, fields, VTK) at the current time
+        //  (initial: the state before the first step; intoTimeFolder false:
+        //  the VTK polylines alone)
+        void writeCloud(const bool initial = false, const bool intoTimeFolder = true);
+
+        //- A restore from the cloud of the start time: what the dictionary
+        //  says against what the run that wrote it had (record); a
+        //  FatalIOError for what cannot be restored, and for a changed
+        //  placement under restart auto. The entries the restore overrides,
+        //  for the log
+        string checkRestore(const RestartRecord& record, const dictionary& dict) const;
 
         // The log (FiberCouplingLog.C)
 

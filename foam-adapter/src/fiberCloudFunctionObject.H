@@ -28,7 +28,7 @@ Description
       write times and at least once a second of wall-clock time).
       removedFibers.dat: fibres that left the mesh.
     - <time>/lagrangian/<cloudName>/ in every time folder the solver writes
-      (the start time included): the segment centres as a lagrangian cloud
+      (the start time only with writeAtStart yes): the segment centres as a lagrangian cloud
       (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK;
       reconstructPar) with fields fiberId, segmentIndex, diameter, length,
       bendAngle, twistAngle, velocity, angularVelocity, unwrappedCentre and
@@ -48,16 +48,26 @@ Description
       mean velocity); each segment counts in the cell of its centre.
     The time series are those of the whole (unwrapped) fibres.
 
-    Restart: when the start time folder holds lagrangian/<cloudName>/ with
-    these fields, the fibres are restored from it instead of being placed from
-    the dictionary (which must still describe the same fibres); the segment
-    centres from unwrappedCentre (a cloud without it is read from its
-    positions, unless the mesh has cyclic patches), so that a fibre across a
-    cyclic patch comes back whole. A cloud folder
-    whose fields are missing, truncated, or inconsistent with the dictionary
-    (another number of particles per field, fibres or segments the dictionary
-    does not have) stops the solver with a FatalIOError naming the field;
-    remove the folder to start the fibres from the dictionary.
+    Restart (restart auto | yes | no): with auto (the default) the fibres
+    are restored from the start time folder's cloud, lagrangian/<cloudName>/
+    and uniform/lagrangian/<cloudName>/, when a run that had advanced wrote
+    it; an initial state (written before a first step, writeAtStart yes, as
+    the tutorials do into 0/) is ignored and the fibres are placed from the
+    dictionary, so that a copied case starts from its own dictionary. The
+    restore is refused, naming the difference and the fix, when the
+    dictionary disagrees with the run that wrote the cloud (its fibre count,
+    a fibre's segments or length; under auto also a centre moved by more
+    than a segment or another direction). restart yes restores whatever the
+    folder holds (a moved fibre continues from the cloud, and the log says
+    what the restore overrode); restart no places the fibres from the
+    dictionary whatever the folder holds (the documented way to start
+    afresh; removing both folders does the same). The segment centres come
+    from unwrappedCentre (a cloud without it is read from its positions,
+    unless the mesh has cyclic patches), so that a fibre across a cyclic
+    patch comes back whole. A cloud folder whose fields are missing,
+    truncated, or inconsistent (another number of particles per field) stops
+    the solver with a FatalIOError naming the field. The start time folder
+    itself is not written into unless writeAtStart yes asks for it.
 
     Parallel: each processor owns and steps the fibres whose middle segment
     lies in its cells; the segments of its fibres that lie on another
@@ -161,6 +171,8 @@ Usage
         maxFiberFiles | Most fibres with a file of their own | no  | 100
         seriesInterval | Time steps between rows of the time series; 0: at the solver's write times | no | 0
         fields        | Eulerian fields to write: any of numberDensity volumeFraction orientation velocity | no | ()
+        restart       | auto: restore an advanced run's cloud of the start time; yes: restore it; no: place from the dictionary | no | auto
+        writeAtStart  | Write the cloud and fields into the start time folder too | no | no
         log           | Write one line per step              | no  | yes
     \endtable
 

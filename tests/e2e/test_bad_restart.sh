@@ -35,7 +35,7 @@ checks=(
     "orientation truncated|python3 -c \"import sys; p='1/lagrangian/fibers/orientation'; t=open(p).read(); open(p,'w').write(t[:len(t)//2])\"|orientation"
     "cloud folder without fields|rm -rf 1/lagrangian/fibers/* 1/uniform/lagrangian|has no field 'fiberId'"
     "lagrangian folder removed, its restart properties left|rm -rf 1/lagrangian|its folder \"1/lagrangian/fibers\" does not exist: none of its fibres can be restored"
-    "segments unlike the dictionary|foamDictionary -entry functions/fibers/fiberProperties/segments -set 8 system/controlDict > /dev/null|holds 10 segments of fibre 0"
+    "segments unlike the dictionary|foamDictionary -entry functions/fibers/fiberProperties/segments -set 8 system/controlDict > /dev/null|fibre 0 (rigid) had segments 10 in the run that wrote it; the dictionary gives 8"
 )
 
 failures=()

@@ -90,7 +90,7 @@ if [ "$update" = yes ]; then
 fi
 [ -f "$golden" ] || e2e_fail "no record ${golden#$E2E_ROOT/} (make it with --update)"
 if ! diff -q "$golden" "$actual" > /dev/null; then
-    changed="$(diff <(awk '{print $2, $1}' "$golden") <(awk '{print $2, $1}' "$actual") | sed -n 's/^> \([^ ]*\) .*/\1/p' | head -n 10 | tr '\n' ' ')"
-    e2e_fail "outputs differ from ${golden#$E2E_ROOT/}: $(diff "$golden" "$actual" | grep -c '^>') of $nFiles files, e.g. $changed"
+    changed="$( (diff "$golden" "$actual" || true) | sed -n 's/^> [0-9a-f]*  //p')"
+    e2e_fail "outputs differ from ${golden#$E2E_ROOT/}: $(printf '%s\n' "$changed" | grep -c .) of $nFiles files: $(printf '%s\n' "$changed" | head -n 10 | tr '\n' ' ')"
 fi
 e2e_pass "$nFiles output files (rigid, springy and periodic series, clouds and VTK; periodic on 3 manual subdomains) byte-for-byte as recorded"

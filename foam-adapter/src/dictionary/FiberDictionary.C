@@ -39,7 +39,9 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     writeVTK_(true),
     maxFiberFiles_(100),
     seriesInterval_(0),
-    fields_()
+    fields_(),
+    restart_(RestartPolicy::automatic),
+    writeAtStart_(false)
 {
     checkStatus
     (
@@ -98,6 +100,29 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     maxFiberFiles_ = getLabelOr(dict, "maxFiberFiles", 100, 0, 100000);
     // Time steps between rows of the time series; 0: the solver's write times
     seriesInterval_ = getLabelOr(dict, "seriesInterval", 0, 0, 1000000000);
+
+    // Restore from the start time folder's cloud: auto (when an advanced
+    // run wrote it), yes, no
+    {
+        static const Enum<RestartPolicy> names
+        ({
+            {RestartPolicy::automatic, "auto"},
+            {RestartPolicy::always, "yes"},
+            {RestartPolicy::never, "no"}
+        });
+        restart_ = getKeywordOr
+        (
+            dict, "restart", names, RestartPolicy::automatic,
+            "auto (restore the cloud of the start time folder when a run"
+            " advanced to it wrote it), yes (restore it) or no (place the"
+            " fibres from the dictionary)"
+        );
+        if (restart_ != RestartPolicy::automatic)
+        {
+            logChoice(dict, "restart", names.get(restart_));
+        }
+    }
+    writeAtStart_ = getSwitchOr(dict, "writeAtStart", false) == 1;
 
     // Eulerian fields at the write times, each asked for by name
     if (dict.found("fields", keyType::LITERAL))

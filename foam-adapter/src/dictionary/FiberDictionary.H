@@ -40,6 +40,14 @@ enum class OutOfMeshPolicy
     fatal       //!< the run stops, naming fibre, segment and position
 };
 
+//- Whether to restore the fibres from the cloud in the start time folder
+enum class RestartPolicy
+{
+    automatic,  //!< auto: when it holds a cloud an advanced run wrote
+    always,     //!< yes: from the cloud there (an error when none)
+    never       //!< no: from the dictionary, whatever is there
+};
+
 //- One fibre to place: its name (for messages) and its parameters
 struct FiberSpec
 {
@@ -64,6 +72,8 @@ class FiberDictionary
         label maxFiberFiles_;
         label seriesInterval_;   // 0: at the solver's write times
         wordList fields_;        // Eulerian fields written at write times
+        RestartPolicy restart_;
+        bool writeAtStart_;      // the cloud into the start time folder too
 
 
     // Private Member Functions
@@ -129,6 +139,12 @@ public:
 
         //- The Eulerian fields asked for (FiberFields::names)
         const wordList& fields() const { return fields_; }
+
+        RestartPolicy restart() const { return restart_; }
+
+        //- The cloud (and fields) into the start time folder too: the
+        //  solver's input, left alone by default
+        bool writeAtStart() const { return writeAtStart_; }
 };
 
 

@@ -35,7 +35,7 @@ const wordList fiberCloudEntries
     "automaticSubstepping", "substepSafety", "maxSubsteps", "timeIntegration",
     "regularisation", "threads",
     "fiberDeltaT", "outOfMeshPolicy", "writeVTK", "maxFiberFiles",
-    "flow", "seriesInterval", "fields",
+    "flow", "seriesInterval", "fields", "restart", "writeAtStart",
     "fiberProperties", "fibers", "generate"
 });
 

@@ -78,6 +78,135 @@ Foam::fileName Foam::fiberFoam::restartProperties(const word& cloudName)
 }
 
 
+void Foam::fiberFoam::writeFiberRecord
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const std::vector<FiberSpec>& specs
+)
+{
+    IOField<scalar> record
+    (
+        IOobject
+        (
+            "fiberRecord",
+            mesh.time().timeName(),
+            restartPropertiesLocal(cloudName),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        label(fiberRecordValues*specs.size())
+    );
+    label k = 0;
+    for (const FiberSpec& spec : specs)
+    {
+        const fiberfoam_fiber_params& p = spec.params;
+        record[k++] = p.segments;
+        record[k++] = p.length;
+        for (int c = 0; c < 3; ++c)
+        {
+            record[k++] = p.centre[c];
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+            record[k++] = p.direction[c];
+        }
+    }
+    record.write();
+}
+
+
+bool Foam::fiberFoam::readRestartRecord
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    RestartRecord& record
+)
+{
+    record = RestartRecord();
+    IOobject probe
+    (
+        "fiberId",
+        mesh.time().timeName(),
+        cloud::prefix/cloudName,
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    IOobject propsIO
+    (
+        restartPropertiesName,
+        mesh.time().timeName(),
+        restartPropertiesLocal(cloudName),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    const bool hasProps = propsIO.typeHeaderOk<IOdictionary>(true);
+    const bool here = probe.typeHeaderOk<IOField<label>>(true) || hasProps;
+    record.found = returnReduce(here, orOp<bool>());
+    if (!record.found)
+    {
+        // A cloud folder without this function object's fields (deleted or
+        // never written): not a restart the fibres could be read from
+        const fileName dir(mesh.time().timePath()/cloud::prefix/cloudName);
+        if (returnReduce(isDir(dir), orOp<bool>()))
+        {
+            FatalRestartErrorIn(probe.objectPath())
+                << "Restart: " << dir << " exists but has no field 'fiberId'"
+                << " (nor " << restartPropertiesLocal(cloudName)/restartPropertiesName
+                << "): the cloud's fields are missing." << nl
+                << "    Remove the folder to start the fibres from the"
+                << " dictionary (or use restart no;)." << exit(FatalIOError);
+        }
+        return false;
+    }
+    label fibers = -1;
+    bool initial = false;
+    if (hasProps)
+    {
+        IOdictionary props(propsIO);
+        fibers = props.getOrDefault<label>("fibers", -1);
+        initial = props.getOrDefault<bool>("initial", false);
+        IOobject recordIO
+        (
+            "fiberRecord",
+            mesh.time().timeName(),
+            restartPropertiesLocal(cloudName),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if (recordIO.typeHeaderOk<IOField<scalar>>(true))
+        {
+            IOField<scalar> fld(recordIO);
+            record.definitions.transfer(fld);
+        }
+    }
+    // Every processor writes the same properties; one that holds none
+    // (its folder lost) takes the others'
+    record.fibers = returnReduce(fibers, maxOp<label>());
+    record.initial = returnReduce(initial, orOp<bool>());
+    label size = returnReduce(record.definitions.size(), maxOp<label>());
+    if (record.definitions.size() != size)
+    {
+        record.definitions.clear();
+    }
+    const bool complete = returnReduce(record.definitions.size() == size, andOp<bool>());
+    if (!complete)
+    {
+        // Taken from the master when some processor lacks it
+        Pstream::scatter(record.definitions);
+    }
+    return true;
+}
+
+
 bool Foam::fiberFoam::readRestart
 (
     const fvMesh& mesh,

@@ -22,6 +22,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "fiberfoam.h"
+#include "FiberDictionary.H"
 
 #include <map>
 #include <vector>
@@ -44,6 +45,40 @@ struct RestartState
     boolList written;
     labelList removed;
 };
+
+//- What the restart properties say of the run that wrote a cloud
+struct RestartRecord
+{
+    //- Some processor holds the cloud or its properties
+    bool found = false;
+    //- Written before the run took a step (its initial state)
+    bool initial = false;
+    //- Fibres of that run's dictionary (-1: not recorded)
+    label fibers = -1;
+    //- Per fibre of that run: segments, length, centre (3), direction (3)
+    scalarList definitions;
+};
+
+//- Numbers per fibre in RestartRecord::definitions
+const label fiberRecordValues = 8;
+
+//- Write the record of the dictionary's fibres (fiberRecord, in the
+//  properties' folder of the current time)
+void writeFiberRecord
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const std::vector<FiberSpec>& specs
+);
+
+//- The record of the run that wrote the cloud of the current time folder;
+//  false when there is no cloud. Collective
+bool readRestartRecord
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    RestartRecord& record
+);
 
 //- The name of the restart properties (fiberCloudProperties)
 extern const word restartPropertiesName;

@@ -380,7 +380,9 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     const std::vector<fiberfoam_segment_state>& states,
     const labelUList& cells,
     const PeriodicImages& images,
-    const double fiberTime
+    const double fiberTime,
+    const std::vector<FiberSpec>& specs,
+    const bool initial
 )
 {
     passiveParticleCloud cloud(mesh_, cloudName_, IDLList<passiveParticle>());
@@ -482,6 +484,11 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     );
     props.add("fiberTime", fiberTime);
     props.add("removedFibers", removed_);
+    // What a restart compares the dictionary with: the fibres of the run
+    // that wrote this, and whether it had taken a step
+    props.add("fibers", label(specs.size()));
+    props.add("initial", initial);
+    writeFiberRecord(mesh_, cloudName_, specs);
     // ASCII whatever the writeFormat: a small dictionary, and an empty list
     // written in binary inside a dictionary does not read back in v1912
     props.regIOobject::writeObject

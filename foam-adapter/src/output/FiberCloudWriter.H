@@ -192,13 +192,17 @@ public:
 
         //- Write the cloud into the current time folder: the segments in
         //  this processor's cells (cells[i] >= 0; states[i].fiber the fibre
-        //  index) as a lagrangian cloud, and the restart properties
+        //  index) as a lagrangian cloud, and the restart properties with
+        //  the record of the dictionary's fibres (specs) and whether this
+        //  is the initial state (no step taken)
         void writeCloud
         (
             const std::vector<fiberfoam_segment_state>& states,
             const labelUList& cells,
             const PeriodicImages& images,
-            const double fiberTime
+            const double fiberTime,
+            const std::vector<FiberSpec>& specs,
+            const bool initial
         );
 
         //- The VTK polylines of every processor's fibres (states: the
