@@ -38,12 +38,24 @@ for r in simple:
     d = math.dist(p["end_to_end"], r["end_to_end"]) / length
     worst = max(worst, d)
 turned = math.degrees(abs(fs.turned_angle(simple)[-1]))
+# The VTK series of both: physical times (simpleFoam's iterations counted in
+# fibre time), the same in both runs
+import json
+def series_times(case):
+    with open(os.path.join(base, case, "VTK", "fibers", "fibers.vtp.series")) as f:
+        return [e["time"] for e in json.load(f)["files"]]
+vtk_piso, vtk_simple = series_times("rigid"), series_times("rigidSimpleFoam")
+vtk_off = max((abs(a - b) for a, b in zip(vtk_piso, vtk_simple)), default=1.0)
+if len(vtk_piso) != len(vtk_simple) or len(vtk_piso) < 2 or vtk_off > 1e-9:
+    print(f"FAIL the VTK series' times differ: pisoFoam {vtk_piso}, simpleFoam {vtk_simple}")
+    sys.exit(0)
 ok = matched >= len(piso) - 1 and len(simple) >= len(piso) - 1 and worst <= 1e-6 and turned > 90
 print(("PASS" if ok else "FAIL")
       + f" pisoFoam {len(piso)} rows to t = {piso[-1]['time']:g} s, simpleFoam {len(simple)} rows"
       f" to fibre time {simple[-1]['time']:g} s, {matched} matched;"
       f" max |e_piso - e_simple| / L = {worst:.3e} (tolerance 1e-6);"
-      f" simpleFoam fibre turned by {turned:.1f} degrees")
+      f" simpleFoam fibre turned by {turned:.1f} degrees;"
+      f" VTK series at the same physical times ({len(vtk_piso)} files, to {vtk_simple[-1]:g} s)")
 PY
 )" || e2e_fail "comparing the two runs failed: $verdict"
 case "$verdict" in

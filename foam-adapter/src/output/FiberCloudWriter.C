@@ -509,9 +509,13 @@ void Foam::fiberFoam::FiberCloudWriter::writeVTK
 )
 {
     const fileName dir(mesh_.time().globalPath()/"VTK"/cloudName_);
+    // The series' time: the solver's, or under a steady solver (whose time
+    // counts iterations) the fibres' physical time
+    const double seriesTime =
+        config.steady() ? cloud.time() : mesh_.time().value();
     if (!Pstream::parRun())
     {
-        cloud.writeVTK(dir, cloudName_, mesh_.time().value());
+        cloud.writeVTK(dir, cloudName_, seriesTime);
         return;
     }
 
@@ -558,7 +562,7 @@ void Foam::fiberFoam::FiberCloudWriter::writeVTK
         }
     }
     whole.setTime(cloud.time());
-    whole.writeVTK(dir, cloudName_, mesh_.time().value());
+    whole.writeVTK(dir, cloudName_, seriesTime);
 }
 
 
