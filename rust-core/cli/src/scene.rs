@@ -130,6 +130,9 @@ const SUBSTEPPING_KEYS: &[&str] = &[
 
 const SOLVER_KEYS: &[&str] = &["regularisation", "threads"];
 
+/// `threads` when a scene gives none: 0, all cores.
+pub const STANDALONE_THREADS: usize = 0;
+
 const FIBER_KEYS: &[&str] = &[
     "segments",
     "length",
@@ -460,7 +463,13 @@ impl Scene {
                 .find(|t| t.name == name)
                 .unwrap_or(TableRef::absent(name))
         };
-        let mut params = CloudParams::default();
+        let mut params = CloudParams {
+            // A standalone run has the machine to itself: every core by
+            // default (the core's default of one thread is for a CFD solver,
+            // whose ranks take the cores)
+            threads: STANDALONE_THREADS,
+            ..CloudParams::default()
+        };
         let mut key_lines = Vec::new();
 
         let fluid = Reader::new(table("fluid"), lines, "[fluid]".into(), FLUID_KEYS)?;
@@ -916,7 +925,15 @@ diameter = 7.8e-6
     #[test]
     fn a_minimal_scene_takes_the_core_defaults() {
         let s = Scene::parse(MINIMAL).unwrap();
-        assert_eq!(s.params, CloudParams::default());
+        // Every core's default but the threads: all cores standalone
+        assert_eq!(
+            s.params,
+            CloudParams {
+                threads: STANDALONE_THREADS,
+                ..CloudParams::default()
+            }
+        );
+        assert_eq!(s.params.threads, 0);
         assert_eq!(s.flow, AnalyticFlow::Shear { shear_rate: 4.69 });
         assert_eq!(
             s.time,
