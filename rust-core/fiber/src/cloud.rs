@@ -1,8 +1,10 @@
 //! A cloud of independent fibres stepped together.
 
 use crate::fiber::{Fiber, StepContext, Workspace};
+use crate::terms::external::check_loads;
 use crate::{
-    CloudParams, Error, FiberDiagnostics, FiberSpec, FlowField, SegmentState, TimeStepLimits,
+    CloudParams, Error, FiberDiagnostics, FiberSpec, FlowField, SegmentLoad, SegmentReaction,
+    SegmentState, TimeStepLimits,
 };
 
 /// What one step did.
@@ -31,6 +33,8 @@ pub struct Cloud {
     /// the fibres a thread steps, so the cloud's working set is its state alone.
     workspaces: Vec<Workspace>,
     time: f64,
+    /// Whether the fibres book their reactions (a fibre added later books them too).
+    reactions: bool,
 }
 
 impl Cloud {
@@ -44,6 +48,7 @@ impl Cloud {
             offsets: Vec::new(),
             workspaces: Vec::new(),
             time: 0.0,
+            reactions: false,
         })
     }
 
@@ -72,7 +77,8 @@ impl Cloud {
             what: "the cloud's fibre list",
             bytes: (self.fibers.len() + 1) * std::mem::size_of::<Fiber>(),
         })?;
-        let fiber = Fiber::new(spec, &self.params)?;
+        let mut fiber = Fiber::new(spec, &self.params)?;
+        fiber.book_reactions(self.reactions);
         // Its first segment follows every active segment: one offset appended, so that placing
         // n fibres takes time in proportion to n.
         let offset = match (self.offsets.last(), self.fibers.last(), self.active.last()) {
@@ -118,7 +124,9 @@ impl Cloud {
                 "an inactive fibre (one that was deactivated) to build the new one in its place",
             ));
         }
-        self.fibers[fiber] = Fiber::new(spec, &self.params)?;
+        let mut built = Fiber::new(spec, &self.params)?;
+        built.book_reactions(self.reactions);
+        self.fibers[fiber] = built;
         self.active[fiber] = true;
         self.update_offsets();
         Ok(())
@@ -225,6 +233,45 @@ impl Cloud {
         Ok(self.fibers[fiber].time_step_limits())
     }
 
+    /// Starts (`true`) or stops booking, for every fibre, what the fluid got from each
+    /// segment in a step: [`Cloud::reactions`]. Off by default, so that a one-way coupled
+    /// cloud keeps its memory (384 bytes per segment) and its cost. The reactions are zero
+    /// until the next step.
+    pub fn book_reactions(&mut self, on: bool) {
+        self.reactions = on;
+        for fiber in &mut self.fibers {
+            fiber.book_reactions(on);
+        }
+    }
+
+    /// What each segment of fibre `fiber` gave the fluid over the sub-steps of the last step
+    /// (see [`SegmentReaction`]); empty unless [`Cloud::book_reactions`] is on. After a failed
+    /// step, those of the step before, with the state.
+    pub fn reactions(&self, fiber: usize) -> Result<&[SegmentReaction], Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].reactions())
+    }
+
+    /// Sets the loads from outside on the segments of fibre `fiber` (one per segment: a force
+    /// at the centre, N, and a torque about it, N m), applied in every sub-step from the next
+    /// step on until changed or cleared. Fails with no change on a wrong length or a
+    /// non-finite value.
+    pub fn set_external_loads(&mut self, fiber: usize, loads: &[SegmentLoad]) -> Result<(), Error> {
+        self.check_index(fiber)?;
+        let f = &mut self.fibers[fiber];
+        check_loads(loads, f.len())?;
+        f.loads.clear();
+        f.loads.extend_from_slice(loads);
+        Ok(())
+    }
+
+    /// Removes the external loads of fibre `fiber`.
+    pub fn clear_external_loads(&mut self, fiber: usize) -> Result<(), Error> {
+        self.check_index(fiber)?;
+        self.fibers[fiber].loads = Vec::new();
+        Ok(())
+    }
+
     /// Advances every active fibre by `dt`, sub-stepping as the parameters say. The flow is
     /// sampled at each segment's current centre at every sub-step. On error no fibre changes.
     pub fn step(&mut self, dt: f64, flow: &dyn FlowField) -> Result<StepReport, Error> {
@@ -249,7 +296,7 @@ impl Cloud {
                 .resize_with(threads, || Workspace::for_segments(longest));
         }
         for w in &mut self.workspaces {
-            w.fit(longest);
+            w.fit(longest, self.reactions);
         }
         let active = &self.active;
         let offsets = &self.offsets;

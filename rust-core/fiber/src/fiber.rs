@@ -2,14 +2,16 @@
 
 use crate::drag_slender_body::{slender_body_resistances, MIN_SLENDER_ASPECT_RATIO};
 use crate::drag_viscous::{extrapolated_drag_segments, SpheroidCoefficients, ViscousResistance};
-use crate::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
 use crate::frame::{frame_from_axis, joint_rotation, orthonormalize, unit_vector};
-use crate::inertia::SegmentInertia;
+use crate::step::reaction::DragParts;
+use crate::terms::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
+use crate::terms::inertia::SegmentInertia;
 use crate::tridiagonal::BlockTridiagonal;
 use crate::tridiagonal6::BlockTridiagonal6;
 use crate::{
     Bending, CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec,
-    FlowField, Hydrodynamics, Mat3, SegmentState, TimeIntegration, TimeStepLimits, Vec3,
+    FlowField, Hydrodynamics, Mat3, SegmentLoad, SegmentReaction, SegmentState, TimeIntegration,
+    TimeStepLimits, Vec3,
 };
 use std::f64::consts::PI;
 
@@ -57,7 +59,7 @@ pub(crate) struct Workspace {
     /// coupling A_{j,j+1}; per segment the rotational resistance A_ii and the explicit torques;
     /// the connectivity forces G_0..=G_N and the 6x6 block system; per segment the tension
     /// stiffness included in the solve (zero unless the tension correction ran, see step 3a of
-    /// `implicit_step.rs`).
+    /// `step/connectivity.rs`).
     pub bend_stiffness: Vec<Mat3>,
     pub rot_next: Vec<Mat3>,
     pub rot_diag: Vec<Mat3>,
@@ -71,6 +73,12 @@ pub(crate) struct Workspace {
     /// The extrapolated sub-step: the state at its start and after its single sub-step of h.
     pub step_start: Vec<SegmentState>,
     pub single_step: Vec<SegmentState>,
+    /// Per segment the drag of the sub-step, for the booking of the reactions (filled only
+    /// when the fibre books them); the extrapolated sub-step's reactions at its start and after
+    /// its single sub-step.
+    pub drag: Vec<DragParts>,
+    pub reaction_start: Vec<SegmentReaction>,
+    pub reaction_single: Vec<SegmentReaction>,
 }
 
 /// What a fibre's step needs from the cloud.
@@ -109,13 +117,22 @@ impl Workspace {
             new_angular_velocity: vec![Vec3::zeros(); n],
             step_start: Vec::with_capacity(n),
             single_step: Vec::with_capacity(n),
+            drag: Vec::new(),
+            reaction_start: Vec::new(),
+            reaction_single: Vec::new(),
         }
     }
 
-    /// Grows (never shrinks) to fibres of `n` segments.
-    pub(crate) fn fit(&mut self, n: usize) {
+    /// Grows (never shrinks) to fibres of `n` segments; `reactions`: with room for the drag
+    /// of the booking.
+    pub(crate) fn fit(&mut self, n: usize, reactions: bool) {
         if self.torque.len() < n {
             *self = Workspace::for_segments(n);
+        }
+        if reactions && self.drag.len() < n {
+            self.drag.resize(n, DragParts::default());
+            self.reaction_start.reserve(n);
+            self.reaction_single.reserve(n);
         }
     }
 }
@@ -158,6 +175,12 @@ pub(crate) struct Fiber {
     pub(crate) geometric_limit: f64,
     /// The largest velocity-gradient norm |L| at the segments in the last sub-step, 1/s.
     pub(crate) flow_rate: f64,
+    /// External loads per segment (`terms/external.rs`); empty: none.
+    pub(crate) loads: Vec<SegmentLoad>,
+    /// What the fluid got from each segment in the step taken (`step/reaction.rs`), and its
+    /// copy for a rollback; empty while the fibre does not book them.
+    pub(crate) reactions: Vec<SegmentReaction>,
+    saved_reactions: Vec<SegmentReaction>,
 }
 
 /// The `(twist, bend)` angles of each joint of a shape.
@@ -344,6 +367,9 @@ impl Fiber {
             saved_substeps: 0,
             geometric_limit: f64::INFINITY,
             flow_rate: 0.0,
+            loads: Vec::new(),
+            reactions: Vec::new(),
+            saved_reactions: Vec::new(),
         };
         fiber.limits = fiber.compute_limits(params);
         fiber.check_derived()?;
@@ -735,6 +761,7 @@ impl Fiber {
         work: &mut Workspace,
     ) -> Result<(), Error> {
         let (fiber, params) = (ctx.fiber, ctx.params);
+        self.clear_reactions();
         // The flow rate seen in the last sub-step; a sub-step that finds a faster flow is
         // rejected and retried shorter (see substep).
         let n = self.substeps_for(fiber, dt, self.flow_rate, params)?;
@@ -789,11 +816,36 @@ impl Fiber {
     pub(crate) fn save(&mut self) {
         self.saved.copy_from_slice(&self.states);
         self.saved_substeps = self.last_substeps;
+        self.saved_reactions.copy_from_slice(&self.reactions);
     }
 
     pub(crate) fn rollback(&mut self) {
         self.states.copy_from_slice(&self.saved);
         self.last_substeps = self.saved_substeps;
+        self.reactions.copy_from_slice(&self.saved_reactions);
+    }
+
+    /// Whether the fibre books its reactions.
+    #[inline]
+    pub(crate) fn books_reactions(&self) -> bool {
+        !self.reactions.is_empty()
+    }
+
+    /// Starts or stops booking the reactions (zero until the next step).
+    pub(crate) fn book_reactions(&mut self, on: bool) {
+        let n = if on { self.len() } else { 0 };
+        self.reactions = vec![SegmentReaction::default(); n];
+        self.saved_reactions = self.reactions.clone();
+    }
+
+    /// The reactions booked in the last step taken (empty when not booked).
+    pub(crate) fn reactions(&self) -> &[SegmentReaction] {
+        &self.reactions
+    }
+
+    /// Zeroes the booked reactions at the start of a step.
+    pub(crate) fn clear_reactions(&mut self) {
+        self.reactions.fill(SegmentReaction::default());
     }
 
     /// Closes every joint exactly from the anchor outwards, keeping the frames.

@@ -16,22 +16,18 @@ mod bending_modes;
 mod cloud;
 mod constraints;
 mod diagnostics;
-mod drag_inertial;
 mod drag_slender_body;
 mod drag_viscous;
-mod elasticity;
 mod error;
-mod extrapolated_step;
 mod fiber;
 mod fiber_spec;
 mod flow;
 mod frame;
-mod implicit_bending;
-mod implicit_step;
-mod inertia;
 mod params;
 mod seeded_rng;
 mod stability;
+mod step;
+mod terms;
 mod tridiagonal;
 mod tridiagonal6;
 
@@ -56,6 +52,8 @@ pub use params::{
 };
 pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;
+pub use step::reaction::SegmentReaction;
+pub use terms::external::SegmentLoad;
 
 /// A 3-vector of f64.
 pub type Vec3 = nalgebra::Vector3<f64>;

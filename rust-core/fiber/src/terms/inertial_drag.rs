@@ -18,8 +18,14 @@
 //!   (0.72 for the default Dacron in water) of the fibre's own inertial force: the inertia terms
 //!   are incomplete wherever they matter, that is where the segment's relaxation time `m/(eta l)`
 //!   is not small against the flow's time scale.
+//!
+//! In the sub-step it is part of the drag: its resistance, for the cross-flow speed at the start
+//! of the sub-step, adds to the viscous one ([`Drag::add_inertial`]), with the same reference
+//! motion, the fluid's (`viscous_drag.rs`).
 
-use crate::Vec3;
+use super::viscous_drag::Drag;
+use crate::fiber::SegmentProps;
+use crate::{InertialDrag, Physics, Vec3};
 
 /// Linearised inertial resistance of one segment for the current cross-flow speed: the
 /// translational coefficient multiplies (I - zz), the rotational one (I - zz) and the strain
@@ -52,5 +58,45 @@ impl InertialResistance {
             trans_perp: c * l,
             rot_perp: c * l * l * l / 12.0,
         }
+    }
+}
+
+/// The inertial resistance of a segment along `z` moving at `relative_velocity` through the
+/// fluid (fluid minus segment), when `Physics::inertial_drag` has it on: always (`On`), or
+/// (`Auto`) when the segment Reynolds number `rho d v_perp / eta` exceeds
+/// `Physics::auto_reynolds`.
+#[inline]
+pub(crate) fn inertial_resistance(
+    physics: &Physics,
+    (rho, eta): (f64, f64),
+    p: &SegmentProps,
+    z: &Vec3,
+    relative_velocity: &Vec3,
+) -> Option<InertialResistance> {
+    let v_perp = match physics.inertial_drag {
+        InertialDrag::Off => None,
+        InertialDrag::On => Some(cross_flow_speed(z, relative_velocity)),
+        InertialDrag::Auto => {
+            let v_perp = cross_flow_speed(z, relative_velocity);
+            (rho * p.diameter * v_perp > physics.auto_reynolds * eta).then_some(v_perp)
+        }
+    }?;
+    Some(InertialResistance::new(
+        physics.drag_coefficient,
+        rho,
+        p.length,
+        p.diameter,
+        v_perp,
+    ))
+}
+
+impl Drag {
+    /// Adds the inertial drag: to the perpendicular resistances, and (Eq. 19) to the strain
+    /// coupling as much as to the perpendicular rotational resistance.
+    #[inline]
+    pub(crate) fn add_inertial(&mut self, r: &InertialResistance) {
+        self.resistance.trans_perp += r.trans_perp;
+        self.resistance.rot_perp += r.rot_perp;
+        self.strain_coupling += r.rot_perp;
     }
 }

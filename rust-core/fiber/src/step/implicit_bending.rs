@@ -64,7 +64,7 @@
 //!   `(l/2) z x G` uses the start-of-step axis, so a large compression still limits h where
 //!   its stiffness `k = (l/2)(|G_i| + |G_{i+1}|)` exceeds the implicit bending stiffness of the
 //!   segment's joints (checked per sub-step from the forces just solved, retried shorter; see
-//!   step 3a of `implicit_step.rs`): a soft fibre in a strong flow, never a stiff one. A
+//!   `connectivity.rs`): a soft fibre in a strong flow, never a stiff one. A
 //!   tension that large is made implicit instead (the tension correction of step 3a: the
 //!   system solved again with the tension stiffness `(l/2) z.(G_i + G_{i+1})` of the forces
 //!   just found on the diagonal), so a towed or stretched soft fibre takes the flow's step;
@@ -77,6 +77,7 @@
 //!
 //! The explicit parts of the twisting torque (normal to the axes) are unchanged.
 
+use super::joint_system::JointRows;
 use crate::fiber::{Fiber, Workspace};
 use crate::frame::angle_over_sine;
 use crate::tridiagonal6::{cross_matrix, Coupling, Mat6, Vec6};
@@ -155,16 +156,17 @@ impl Fiber {
     /// Solves the implicit-bending system of one sub-step, assembled by
     /// [`Fiber::add_joint_stiffness`] (`work.rot_diag`, `work.rot_next`, `work.rot_rhs`), with
     /// `work.mobility_trans` and `work.free_trans`. Joint k (0..=N) exists when
-    /// `k_lo <= k <= k_hi`. Fills `work.joint_force` (N+1), `work.new_velocity` and
+    /// `joints.lo <= k <= joints.hi`. Fills `work.joint_force` (N+1), `work.new_velocity` and
     /// `work.new_angular_velocity` and changes nothing else, so that it may be repeated with a
-    /// changed `rot_diag` (the tension correction of `implicit_step.rs`). Returns false on a
+    /// changed `rot_diag` (the tension correction of `connectivity.rs`). Returns false on a
     /// singular or non-finite solve.
     pub(crate) fn solve_implicit_bending(
         &self,
         regularisation: f64,
-        (k_lo, k_hi): (usize, usize),
+        joints: JointRows,
         work: &mut Workspace,
     ) -> bool {
+        let (k_lo, k_hi) = (joints.lo, joints.hi);
         let n = self.states.len();
         let free = |i: usize| i < n && !self.props[i].clamped;
         let joint = |k: usize| k >= k_lo && k <= k_hi;

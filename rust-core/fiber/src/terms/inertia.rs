@@ -1,7 +1,11 @@
-//! Mass and rotational inertia of a solid cylindrical segment (paper Eqs. 22-24).
+//! Mass and rotational inertia of a solid cylindrical segment (paper Eqs. 22-24), and the
+//! inertia term of a sub-step of length h: implicit `m/h` and `I/h`, explicit `m/h v_old` and
+//! `I/h w_old` minus the gyroscopic torque.
 
+use super::{axisymmetric_times, Load, Resistance};
 #[cfg(test)]
-use crate::{Mat3, Vec3};
+use crate::Mat3;
+use crate::{SegmentState, Vec3};
 
 /// Mass properties of one segment.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -31,6 +35,37 @@ impl SegmentInertia {
     pub(crate) fn tensor(&self, z: &Vec3) -> Mat3 {
         crate::drag_viscous::axisymmetric(self.perp, self.axial, z)
     }
+}
+
+/// The inertia term of a segment along `z` in state `st` for a sub-step of length `h`:
+/// `(m/h)(v - v_old)` and `(I/h)(w - w_old) + (dI/dt) w_old`, as implicit and explicit parts.
+///
+/// The gyroscopic term (dI/dt) w = (I_a - I_p) (z.w) (w x z) (Eq. 23) is taken at the old
+/// angular velocity. Applied to the new one, as (dI/dt)_{n-1} w_n, it couples w_n with a matrix
+/// that is singular at |w| h = sqrt(I_a / I_p) when drag is small (a pendulum, a fibre in air),
+/// although (dI/dt) w vanishes for every w normal to the axis.
+#[inline]
+pub(crate) fn inertia_term(
+    inertia: &SegmentInertia,
+    h: f64,
+    z: &Vec3,
+    st: &SegmentState,
+) -> (Resistance, Load) {
+    let m_h = inertia.mass / h;
+    let (ip, ia) = (inertia.perp / h, inertia.axial / h);
+    let w = &st.angular_velocity;
+    let implicit = Resistance {
+        trans_perp: m_h,
+        trans_axial: m_h,
+        rot_perp: ip,
+        rot_axial: ia,
+    };
+    let explicit = Load {
+        force: st.velocity * m_h,
+        torque: axisymmetric_times(ip, ia, z, w)
+            - w.cross(z) * ((inertia.axial - inertia.perp) * z.dot(w)),
+    };
+    (implicit, explicit)
 }
 
 /// Time derivative of the inertia tensor of a segment along `z` rotating at `omega`
