@@ -1,10 +1,11 @@
-//! A cloud of independent fibres stepped together.
+//! A cloud of independent fibres stepped together (the stepper: `step/stepper.rs`).
 
-use crate::fiber::{Fiber, StepContext, Workspace};
+use crate::fiber::{Fiber, Workspace};
+use crate::step::clock::FiberClock;
 use crate::terms::external::check_loads;
 use crate::{
-    CloudParams, Error, FiberDiagnostics, FiberSpec, FlowField, SegmentLoad, SegmentReaction,
-    SegmentState, TimeStepLimits,
+    CloudParams, Error, FiberDiagnostics, FiberSpec, SegmentLoad, SegmentReaction, SegmentState,
+    TimeStepLimits,
 };
 
 /// What one step did.
@@ -24,17 +25,19 @@ pub const MAX_FIBERS: usize = 10_000_000;
 
 /// A cloud of fibres in one fluid.
 pub struct Cloud {
-    params: CloudParams,
-    fibers: Vec<Fiber>,
-    active: Vec<bool>,
+    pub(crate) params: CloudParams,
+    pub(crate) fibers: Vec<Fiber>,
+    pub(crate) active: Vec<bool>,
     /// Global index of each fibre's first segment in the active-segment order.
-    offsets: Vec<usize>,
+    pub(crate) offsets: Vec<usize>,
     /// Scratch space of a step, one per worker thread, sized for the longest fibre: shared by
     /// the fibres a thread steps, so the cloud's working set is its state alone.
-    workspaces: Vec<Workspace>,
-    time: f64,
+    pub(crate) workspaces: Vec<Workspace>,
+    pub(crate) time: f64,
     /// Whether the fibres book their reactions (a fibre added later books them too).
-    reactions: bool,
+    pub(crate) reactions: bool,
+    /// Each fibre's clock within the step being taken (`step/clock.rs`).
+    pub(crate) clocks: Vec<FiberClock>,
 }
 
 impl Cloud {
@@ -49,6 +52,7 @@ impl Cloud {
             workspaces: Vec::new(),
             time: 0.0,
             reactions: false,
+            clocks: Vec::new(),
         })
     }
 
@@ -270,91 +274,6 @@ impl Cloud {
         self.check_index(fiber)?;
         self.fibers[fiber].loads = Vec::new();
         Ok(())
-    }
-
-    /// Advances every active fibre by `dt`, sub-stepping as the parameters say. The flow is
-    /// sampled at each segment's current centre at every sub-step. On error no fibre changes.
-    pub fn step(&mut self, dt: f64, flow: &dyn FlowField) -> Result<StepReport, Error> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(Error::invalid("dt", dt, "a finite time step > 0 s"));
-        }
-        let time = self.time;
-        let params = self.params;
-        // Every fibre saves its state first, so that a failure anywhere rolls all of them back
-        // to the state before this call, whichever fibres the failing thread reached.
-        for fiber in &mut self.fibers {
-            fiber.save();
-        }
-        let threads = match params.threads {
-            0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
-            t => t,
-        }
-        .min(self.fibers.len().max(1));
-        let longest = self.fibers.iter().map(Fiber::len).max().unwrap_or(0);
-        if self.workspaces.len() < threads {
-            self.workspaces
-                .resize_with(threads, || Workspace::for_segments(longest));
-        }
-        for w in &mut self.workspaces {
-            w.fit(longest, self.reactions);
-        }
-        let active = &self.active;
-        let offsets = &self.offsets;
-        // Contiguous chunks of fibres, one per thread; nothing is allocated on one thread.
-        let run = |first: usize, chunk: &mut [Fiber], work: &mut Workspace| -> Result<(), Error> {
-            for (k, fiber) in chunk.iter_mut().enumerate() {
-                let f = first + k;
-                if active[f] {
-                    let ctx = StepContext {
-                        params: &params,
-                        flow,
-                        fiber: f,
-                        offset: offsets[f],
-                    };
-                    fiber.advance(&ctx, dt, time, work)?;
-                }
-            }
-            Ok(())
-        };
-        let result = if threads <= 1 {
-            run(0, &mut self.fibers, &mut self.workspaces[0])
-        } else {
-            let per = self.fibers.len().div_ceil(threads);
-            std::thread::scope(|scope| {
-                let handles: Vec<_> = self
-                    .fibers
-                    .chunks_mut(per)
-                    .zip(self.workspaces.iter_mut())
-                    .enumerate()
-                    .map(|(c, (chunk, work))| scope.spawn(move || run(c * per, chunk, work)))
-                    .collect();
-                let mut first = Ok(());
-                for h in handles {
-                    let r = h.join().unwrap_or_else(|p| std::panic::resume_unwind(p));
-                    if first.is_ok() {
-                        first = r;
-                    }
-                }
-                first
-            })
-        };
-        if let Err(e) = result {
-            for fiber in &mut self.fibers {
-                fiber.rollback();
-            }
-            return Err(e);
-        }
-        self.time += dt;
-        let mut report = StepReport {
-            time: self.time,
-            ..Default::default()
-        };
-        for f in self.active_fibers() {
-            let s = self.fibers[f].last_substeps();
-            report.max_substeps = report.max_substeps.max(s);
-            report.total_substeps += s as u64;
-        }
-        Ok(report)
     }
 
     fn check_index(&self, fiber: usize) -> Result<(), Error> {

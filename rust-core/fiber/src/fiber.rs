@@ -1,4 +1,5 @@
-//! One fibre: its constant properties and its state; the scratch space of a step.
+//! One fibre: its constant properties and its state; the scratch space of a step. Its
+//! sub-step is in `step/`, its terms in `terms/`, the clock of its steps in `step/clock.rs`.
 
 use crate::drag_slender_body::{slender_body_resistances, MIN_SLENDER_ASPECT_RATIO};
 use crate::drag_viscous::{extrapolated_drag_segments, SpheroidCoefficients, ViscousResistance};
@@ -10,8 +11,8 @@ use crate::tridiagonal::BlockTridiagonal;
 use crate::tridiagonal6::BlockTridiagonal6;
 use crate::{
     Bending, CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec,
-    FlowField, Hydrodynamics, Mat3, SegmentLoad, SegmentReaction, SegmentState, TimeIntegration,
-    TimeStepLimits, Vec3,
+    FlowField, Hydrodynamics, Mat3, SegmentLoad, SegmentReaction, SegmentState, TimeStepLimits,
+    Vec3,
 };
 use std::f64::consts::PI;
 
@@ -509,6 +510,11 @@ impl Fiber {
         self.last_substeps
     }
 
+    /// The sub-steps the last step took (`step/clock.rs`).
+    pub(crate) fn set_last_substeps(&mut self, substeps: u32) {
+        self.last_substeps = substeps;
+    }
+
     pub(crate) fn time_step_limits(&self) -> TimeStepLimits {
         self.limits
     }
@@ -712,103 +718,6 @@ impl Fiber {
         };
         self.correct_positions();
         self.saved.copy_from_slice(&self.states);
-        Ok(())
-    }
-
-    /// Sub-steps for a requested step: below `safety` times the binding elastic limit, and
-    /// below `max_strain_per_substep / |L|` for the largest velocity gradient `rate` the fibre
-    /// sees at the start of the step.
-    fn substeps_for(
-        &self,
-        fiber: usize,
-        dt: f64,
-        rate: f64,
-        params: &CloudParams,
-    ) -> Result<u32, Error> {
-        let sub = &params.substepping;
-        if !sub.automatic {
-            return Ok(1);
-        }
-        let elastic = self.limits.binding() * sub.safety;
-        let flow = if rate > 0.0 {
-            sub.max_strain_per_substep / rate
-        } else {
-            f64::INFINITY
-        };
-        let limit = elastic.min(flow);
-        if !limit.is_finite() {
-            return Ok(1);
-        }
-        let needed = (dt / limit).ceil().max(1.0);
-        if needed > sub.max_substeps as f64 {
-            return Err(Error::TooManySubsteps {
-                fiber,
-                needed: needed.min(u64::MAX as f64) as u64,
-                max: sub.max_substeps,
-                dt,
-                limit: limit / sub.safety.min(1.0),
-            });
-        }
-        Ok(needed as u32)
-    }
-
-    /// Advances by `dt` in stable sub-steps. `offset` is the global index of segment 0.
-    pub(crate) fn advance(
-        &mut self,
-        ctx: &StepContext,
-        dt: f64,
-        time: f64,
-        work: &mut Workspace,
-    ) -> Result<(), Error> {
-        let (fiber, params) = (ctx.fiber, ctx.params);
-        self.clear_reactions();
-        // The flow rate seen in the last sub-step; a sub-step that finds a faster flow is
-        // rejected and retried shorter (see substep).
-        let n = self.substeps_for(fiber, dt, self.flow_rate, params)?;
-        let mut h = dt / n as f64;
-        if params.substepping.automatic {
-            // Start from the connectivity forces' limit of the previous step (see substep).
-            let geometric = params.substepping.safety * self.geometric_limit;
-            if geometric < h {
-                h = dt / (dt / geometric).ceil();
-            }
-        }
-        // Equal sub-steps; a rejected one (too long for its connectivity forces) splits the
-        // rest of the step into equal shorter ones.
-        let mut t = 0.0;
-        let mut count: u64 = 0;
-        let mut remaining = ((dt / h).round() as u64).max(1);
-        while remaining > 0 {
-            let this = if remaining == 1 { dt - t } else { h };
-            let outcome = match params.substepping.time_integration {
-                TimeIntegration::Euler => self.substep(ctx, this, time + t, work)?,
-                TimeIntegration::Extrapolated => {
-                    self.extrapolated_substep(ctx, this, time + t, work)?
-                }
-            };
-            match outcome {
-                None => {
-                    t += this;
-                    count += 1;
-                    remaining -= 1;
-                }
-                Some(allowed) => {
-                    remaining = ((dt - t) / allowed).ceil().max(1.0) as u64;
-                    h = (dt - t) / remaining as f64;
-                }
-            }
-            if count + remaining > params.substepping.max_substeps as u64 {
-                return Err(Error::TooManySubsteps {
-                    fiber,
-                    needed: count + remaining,
-                    max: params.substepping.max_substeps,
-                    dt,
-                    limit: h / params.substepping.safety,
-                });
-            }
-        }
-        self.check_result(fiber, time + dt)?;
-        self.last_substeps = count as u32;
         Ok(())
     }
 

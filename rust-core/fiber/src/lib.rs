@@ -53,6 +53,7 @@ pub use params::{
 pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;
 pub use step::reaction::SegmentReaction;
+pub use step::stepper::CloudStep;
 pub use terms::external::SegmentLoad;
 
 /// A 3-vector of f64.

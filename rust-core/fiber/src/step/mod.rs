@@ -5,11 +5,13 @@
 //! the booking of what the fluid gave each segment (`reaction.rs`). How many sub-steps a step
 //! takes, and their retries, is the cloud's clock (`clock.rs`).
 
+pub(crate) mod clock;
 mod connectivity;
 mod extrapolated;
 pub(crate) mod implicit_bending;
 mod joint_system;
 pub(crate) mod reaction;
+pub(crate) mod stepper;
 mod substep;
 
 use crate::Physics;
