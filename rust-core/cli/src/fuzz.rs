@@ -5,7 +5,7 @@
 //! either rejected with a one-line message or checked.
 
 use crate::scene::Scene;
-use fiberfoam_core::SeededRng;
+use fiberfoam_reference::SeededRng;
 use std::path::Path;
 use std::time::{Duration, Instant};
 

@@ -15,8 +15,9 @@
 
 use fiberfoam_core::{
     AnalyticFlow, Bending, Cloud, CloudParams, EquilibriumShape, FiberSpec, Hydrodynamics,
-    InertialDrag, SeededRng, Vec3,
+    InertialDrag, Vec3,
 };
+use fiberfoam_reference::SeededRng;
 use std::time::Instant;
 
 fn cloud(params: CloudParams, fibers: usize, segments: usize, seed: u64) -> Cloud {

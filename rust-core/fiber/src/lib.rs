@@ -12,7 +12,6 @@
 //! a segment frame is a rotation matrix whose columns are the segment's x, y and z axes, z along
 //! the segment.
 
-mod bending_modes;
 mod cloud;
 mod constraints;
 mod diagnostics;
@@ -24,14 +23,12 @@ mod fiber_spec;
 mod flow;
 mod frame;
 mod params;
-mod seeded_rng;
 mod stability;
 mod step;
 mod terms;
 mod tridiagonal;
 mod tridiagonal6;
 
-pub use bending_modes::{free_bending_modes, BendingMode, MAX_MODE_SEGMENTS};
 pub use cloud::{Cloud, StepReport, MAX_FIBERS};
 pub use constraints::Constraint;
 pub use diagnostics::FiberDiagnostics;
@@ -50,7 +47,6 @@ pub use frame::unit_vector;
 pub use params::{
     Bending, CloudParams, Fluid, Hydrodynamics, InertialDrag, Physics, Substepping, TimeIntegration,
 };
-pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;
 pub use step::reaction::SegmentReaction;
 pub use step::stepper::CloudStep;

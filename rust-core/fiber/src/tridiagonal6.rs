@@ -175,7 +175,7 @@ mod tests {
     /// dense LU solve to round-off.
     #[test]
     fn agrees_with_a_dense_solve() {
-        let mut rng = crate::SeededRng::new(8);
+        let mut rng = fiberfoam_reference::SeededRng::new(8);
         let n = 7;
         let mut sys = BlockTridiagonal6::with_rows(n);
         let dim = 6 * n;

@@ -10,6 +10,7 @@
 //! difference).
 
 use fiberfoam_core::*;
+use fiberfoam_reference::SeededRng;
 use std::fmt::Write;
 use std::path::PathBuf;
 

@@ -10,7 +10,7 @@
 //! the target is met. References: the explicit scheme at an eighth of its automatic step.
 
 use fiberfoam_core::{Bending, CloudParams, Error, Hydrodynamics, TimeIntegration};
-use fiberfoam_reports::error_runtime::{
+use fiberfoam_reports::cases::{
     flow_step, planar_params, rigid_spec, rms_over_length, springy_run, springy_spec, RIGID_SHEAR,
     SPRINGY_LENGTH, SPRINGY_SHEAR,
 };

@@ -2,28 +2,13 @@
 //! fibre's Jeffery period, (b) a springy fibre's shape after a fixed strain, (c) the two-segment
 //! pendulum. Sweeps of the time step and of the number of segments.
 
+use crate::cases::*;
 use crate::svg::{Plot, Series, Style};
 use crate::util::*;
 use fiberfoam_core::{
     cox_equivalent_aspect_ratio, AnalyticFlow, Bending, CloudParams, Constraint, EquilibriumShape,
     Error, FiberSpec, Hydrodynamics, TimeIntegration, Vec3,
 };
-use std::f64::consts::{PI, TAU};
-
-/// One run of a sweep.
-#[derive(Clone, Debug)]
-pub struct Point {
-    pub segments: usize,
-    /// The time step actually integrated with (requested step / sub-steps), s.
-    pub dt: f64,
-    pub cpu: f64,
-    pub wall: f64,
-    pub substeps: u64,
-    /// What was measured: a period (s) or a shape (unused, 0).
-    pub value: f64,
-    /// Relative error against the stated reference.
-    pub error: f64,
-}
 
 /// The rigid fibre's period as N segments, one time-step sweep.
 #[derive(Clone, Debug)]
@@ -66,45 +51,6 @@ pub struct Data {
     pub pendulum: PendulumSweep,
     /// (d) the model error of each hydrodynamics option next to the time-step error.
     pub model_error: crate::model_error::Data,
-}
-
-// The paper's fibres (Table 1) and shear rates (the printed eta * gamma_dot scaled by 0.01,
-// see docs/README.md), eta = 1 Pa s.
-pub const RIGID_LENGTH: f64 = 1.4e-3;
-pub const SPRINGY_LENGTH: f64 = 2.42e-3;
-pub const DIAMETER: f64 = 7.8e-6;
-pub const RIGID_SHEAR: f64 = 4.69;
-pub const SPRINGY_SHEAR: f64 = 4.45;
-/// Strain after which the springy fibre's shape is compared: early in its first flip, when it
-/// is bent (largest joint bend about 0.05 rad).
-pub const SHAPE_STRAIN: f64 = 18.0;
-/// Start angle of the springy fibre, from the flow direction (just into the compressional
-/// quadrant, as a fibre that was aligned with the flow).
-pub const SHAPE_START_ANGLE: f64 = -0.05;
-
-/// The largest sub-step the core takes in a flow of velocity-gradient norm `rate`
-/// (`Substepping::max_strain_per_substep / |L|`).
-pub fn flow_step(rate: f64) -> f64 {
-    fiberfoam_core::Substepping::default().max_strain_per_substep / rate
-}
-
-/// The paper's model: segments hydrodynamics, explicit bending, twisting off.
-fn paper_planar() -> CloudParams {
-    planar_params(Hydrodynamics::Segments, Bending::Explicit)
-}
-
-/// The paper's model with the given hydrodynamics and bending scheme, twisting off (planar
-/// motion never twists).
-pub fn planar_params(hydrodynamics: Hydrodynamics, bending: Bending) -> CloudParams {
-    let mut p = CloudParams::paper();
-    p.physics.hydrodynamics = hydrodynamics;
-    p.physics.bending = bending;
-    p.physics.twisting = false;
-    p
-}
-
-pub fn rigid_spec(n: usize) -> FiberSpec {
-    FiberSpec::straight(n, RIGID_LENGTH, DIAMETER)
 }
 
 /// (a) The one-segment fibre against Jeffery + Cox.
@@ -182,66 +128,6 @@ pub fn n_segment_sweep(n: usize, levels: usize) -> Result<PeriodSweep, Error> {
         observed_order,
         jeffery_cox: expected,
     })
-}
-
-pub fn springy_spec(n: usize) -> FiberSpec {
-    let mut spec = FiberSpec::straight(n, SPRINGY_LENGTH, DIAMETER);
-    spec.shape = EquilibriumShape::Arc {
-        radius: 100.0 * SPRINGY_LENGTH,
-    };
-    spec.bend_plane_normal = Some(Vec3::z());
-    spec.direction = Vec3::new(SHAPE_START_ANGLE.cos(), SHAPE_START_ANGLE.sin(), 0.0);
-    spec
-}
-
-/// Stations on the centre line at which shapes are compared.
-pub const STATIONS: usize = 101;
-
-/// Runs the springy fibre with `params`, `n` segments and sub-step `h` (or less) to the fixed
-/// strain; returns the centre line, the run's point and the final largest bend angle.
-pub fn springy_run(
-    params: CloudParams,
-    n: usize,
-    h: f64,
-) -> Result<(Vec<Vec3>, Point, f64), Error> {
-    let t_end = SHAPE_STRAIN / SPRINGY_SHEAR;
-    let steps = (t_end / h).ceil().max(1.0) as usize;
-    let dt = t_end / steps as f64;
-    let mut cloud = single(params, &springy_spec(n))?;
-    let flow = AnalyticFlow::Shear {
-        shear_rate: SPRINGY_SHEAR,
-    };
-    let clock = Stopwatch::start();
-    let mut substeps = 0;
-    for _ in 0..steps {
-        substeps += cloud.step(dt, &flow)?.total_substeps;
-    }
-    let (cpu, wall) = clock.elapsed();
-    let bend = cloud.diagnostics(0)?.max_bend_angle;
-    Ok((
-        centre_line(&cloud, STATIONS),
-        Point {
-            segments: n,
-            dt: t_end / substeps as f64,
-            cpu,
-            wall,
-            substeps,
-            value: 0.0,
-            error: f64::NAN,
-        },
-        bend,
-    ))
-}
-
-pub fn rms_over_length(a: &[Vec3], b: &[Vec3]) -> f64 {
-    let s: f64 = a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum();
-    (s / a.len() as f64).sqrt() / SPRINGY_LENGTH
-}
-
-/// Half the binding limit of the springy fibre of `n` segments with `params`.
-pub fn auto_step(params: CloudParams, n: usize) -> Result<f64, Error> {
-    let c = single(params, &springy_spec(n))?;
-    Ok(0.5 * c.time_step_limits(0)?.binding())
 }
 
 /// The springy fibre's centre line with the explicit scheme at its automatic step halved
@@ -346,29 +232,10 @@ pub const PENDULUM_LENGTH: f64 = 0.1;
 pub const PENDULUM_DIAMETER: f64 = 1e-3;
 pub const GRAVITY: f64 = 9.81;
 
-/// Arithmetic-geometric mean.
-fn agm(mut a: f64, mut b: f64) -> f64 {
-    for _ in 0..60 {
-        let (a1, b1) = (0.5 * (a + b), (a * b).sqrt());
-        a = a1;
-        b = b1;
-        if (a - b).abs() < 1e-16 * a {
-            break;
-        }
-    }
-    a
-}
-
-/// Exact period of a uniform solid cylinder (length l, diameter d) swinging about one end with
-/// amplitude `amplitude`: `T0 2 K(sin(amplitude/2)) / pi`, `T0 = 2 pi sqrt(I / (m g l/2))`,
-/// `I = m (d^2/16 + l^2/3)`. Returns (exact, small-amplitude thin-rod 2 pi sqrt(2l/(3g))).
+/// Exact period of the pendulum with amplitude `amplitude` (see
+/// [`fiberfoam_reference::pendulum_periods`]). Returns (exact, small-amplitude thin rod).
 pub fn pendulum_periods(amplitude: f64) -> (f64, f64) {
-    let (l, d, g) = (PENDULUM_LENGTH, PENDULUM_DIAMETER, GRAVITY);
-    let i_over_m = d * d / 16.0 + l * l / 3.0;
-    let t0 = TAU * (i_over_m / (g * l / 2.0)).sqrt();
-    let k = (0.5 * amplitude).sin();
-    let big_k = PI / (2.0 * agm(1.0, (1.0 - k * k).sqrt()));
-    (t0 * 2.0 * big_k / PI, TAU * (2.0 * l / (3.0 * g)).sqrt())
+    fiberfoam_reference::pendulum_periods(PENDULUM_LENGTH, PENDULUM_DIAMETER, GRAVITY, amplitude)
 }
 
 /// One pendulum run: the period from the first to the fifth zero crossing of the free

@@ -4,6 +4,7 @@
 //! and SVG plots). The `--quick` sweeps back the tests in `tests/`.
 
 pub mod buckling;
+pub mod cases;
 pub mod error_runtime;
 pub mod mode_damping;
 pub mod model_error;

@@ -2,7 +2,7 @@
 //! sub-step of the flow's size. Where implicit bending loses accuracy, measured mode by mode.
 //!
 //! Each case is a straight free fibre in fluid at rest (the paper's segment drag, inertia and
-//! twisting off: the linear model of `fiberfoam_core::free_bending_modes`, exact for this
+//! twisting off: the linear model of `fiberfoam_reference::free_bending_modes`, exact for this
 //! chain). It is bent along one bending mode at a time and advanced by one requested step h,
 //! the sub-step the flow strain allows the case's shear (what implicit bending takes in the
 //! tutorials). The amplitude factor over the step is measured for each scheme and compared with
@@ -10,15 +10,11 @@
 //! `1/(1 + z)` (implicit, Euler), `R(z) = 2/(1 + z/2)^2 - 1/(1 + z)` (implicit, extrapolated),
 //! `(1 - z/n)^n` over the explicit scheme's n automatic sub-steps, with `z = rate h`.
 
-use crate::error_runtime::{
-    flow_step, DIAMETER, RIGID_LENGTH, RIGID_SHEAR, SPRINGY_LENGTH, SPRINGY_SHEAR,
-};
+use crate::cases::{flow_step, DIAMETER, RIGID_LENGTH, RIGID_SHEAR, SPRINGY_LENGTH, SPRINGY_SHEAR};
 use crate::svg::{Plot, Series, Style};
 use crate::util::*;
-use fiberfoam_core::{
-    free_bending_modes, AnalyticFlow, Bending, BendingMode, CloudParams, Error, FiberSpec,
-    TimeIntegration, Vec3,
-};
+use fiberfoam_core::{AnalyticFlow, Bending, CloudParams, Error, FiberSpec, TimeIntegration, Vec3};
+use fiberfoam_reference::{free_bending_modes, BendingMode};
 
 /// The largest joint angle of the bent fibre, rad: small enough for the linear model (its
 /// nonlinear terms are of order PEAK^2 relative), large enough to stay far above round-off.
@@ -259,8 +255,8 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          one of its bending modes (largest joint angle {PEAK:e} rad) and advanced by one \
          requested step h: the sub-step the flow strain allows in the case's shear (|L| h <= \
          0.1), which is what implicit bending takes in the tutorials. The modes and their \
-         exact decay rates are those of the linear chain (`fiberfoam_core::free_bending_modes`, \
-         `rust-core/fiber/src/bending_modes.rs`); the amplitude after the step is the bent \
+         exact decay rates are those of the linear chain (`fiberfoam_reference::free_bending_modes`, \
+         `rust-core/reference/src/bending_modes.rs`); the amplitude after the step is the bent \
          shape projected on the mode.\n\n\
          Columns: the factor by which the mode's amplitude falls in the step, exact \
          exp(-rate h) and measured per scheme, and the measured decay rate over the exact one \

@@ -5,7 +5,7 @@
 //! paper's explicit bending, so that they differ in the hydrodynamics alone.
 
 use crate::buckling::hydrodynamics_name;
-use crate::error_runtime::{
+use crate::cases::{
     auto_step, flow_step, planar_params, rms_over_length, springy_run, DIAMETER, RIGID_LENGTH,
     RIGID_SHEAR,
 };

@@ -1,7 +1,7 @@
 //! Report `segments`: the rigid fibre's orbit period against Jeffery + Cox for N segments.
 
 use crate::buckling::hydrodynamics_name;
-use crate::error_runtime::{DIAMETER, RIGID_LENGTH, RIGID_SHEAR};
+use crate::cases::{flow_step, DIAMETER, RIGID_LENGTH, RIGID_SHEAR};
 use crate::svg::{Plot, Series, Style};
 use crate::util::*;
 use fiberfoam_core::{cox_equivalent_aspect_ratio, CloudParams, Error, FiberSpec, Hydrodynamics};
@@ -64,9 +64,7 @@ pub fn period(
     );
     let spec = FiberSpec::straight(n, RIGID_LENGTH, DIAMETER);
     let mut cloud = single(params(hydrodynamics), &spec)?;
-    let h = (0.5 * cloud.time_step_limits(0)?.binding())
-        .min(crate::error_runtime::flow_step(RIGID_SHEAR))
-        * step_factor;
+    let h = (0.5 * cloud.time_step_limits(0)?.binding()).min(flow_step(RIGID_SHEAR)) * step_factor;
     let r = run_period(&mut cloud, RIGID_SHEAR, h, 3.0 * expected)?;
     Ok((r, expected))
 }

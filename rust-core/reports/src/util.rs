@@ -42,8 +42,8 @@ impl Stopwatch {
     }
 }
 
-/// The core's seeded generator.
-pub use fiberfoam_core::SeededRng as Rng;
+/// The reference crate's seeded generator.
+pub use fiberfoam_reference::SeededRng as Rng;
 
 /// A markdown table.
 pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
@@ -207,10 +207,7 @@ pub fn in_plane_angle(cloud: &Cloud) -> f64 {
     e.y.atan2(e.x)
 }
 
-/// Jeffery's period of a spheroid of aspect ratio r in shear rate g.
-pub fn jeffery_period(r: f64, shear_rate: f64) -> f64 {
-    std::f64::consts::TAU * (r + 1.0 / r) / shear_rate
-}
+pub use fiberfoam_reference::jeffery_period;
 
 /// What an orbit-period run measured.
 #[derive(Clone, Debug)]

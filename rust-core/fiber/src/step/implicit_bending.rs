@@ -298,7 +298,7 @@ mod tests {
     /// the relative rotation of a straight joint.
     #[test]
     fn linearisation_matches_finite_differences() {
-        let mut rng = crate::SeededRng::new(3);
+        let mut rng = fiberfoam_reference::SeededRng::new(3);
         let rot = |phi: &Vec3, v: &Vec3| nalgebra::Rotation3::new(*phi) * v;
         for &angle in &[0.0, 1e-6, 0.1, 0.7, 1.5] {
             let a = Vec3::new(0.0, 0.0, 1.0);

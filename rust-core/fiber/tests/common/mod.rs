@@ -1,13 +1,14 @@
 //! Shared helpers of the physics tests: a seeded generator for bounded random inputs, and orbit
-//! measurements.
+//! measurements. The reference solutions are `fiberfoam-reference`'s.
 #![allow(dead_code)]
 
-use fiberfoam_core::{
-    free_bending_modes, AnalyticFlow, BendingMode, Cloud, CloudParams, FiberSpec, Mat3, SeededRng,
-    Vec3,
-};
+use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, Mat3, Vec3};
+// Not every test that includes this module measures a period.
+#[allow(unused_imports)]
+pub use fiberfoam_reference::jeffery_period;
+use fiberfoam_reference::{free_bending_modes, BendingMode, SeededRng};
 
-/// The core's seeded generator, with the vectors and rotations the property tests draw.
+/// The reference crate's seeded generator, with the vectors and rotations the property tests draw.
 pub struct Rng(SeededRng);
 
 impl Rng {
@@ -41,11 +42,6 @@ impl Rng {
         nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle)
             .into_inner()
     }
-}
-
-/// Jeffery's period of a spheroid of aspect ratio r in shear rate g.
-pub fn jeffery_period(r: f64, shear_rate: f64) -> f64 {
-    std::f64::consts::TAU * (r + 1.0 / r) / shear_rate
 }
 
 /// Runs a one-fibre cloud in shear and returns the time at which the end-to-end vector's
@@ -256,7 +252,7 @@ pub fn state_is_finite(cloud: &Cloud) -> bool {
 
 /// The free-free mode case: a straight chain of 40 segments (l = 0.1 mm, d = 10 um, E = 1 GPa)
 /// in a fluid of 1 Pa s at rest, the paper's segment drag (for which
-/// `fiberfoam_core::free_bending_modes` is exact), implicit bending, no inertia, no twisting,
+/// `fiberfoam_reference::free_bending_modes` is exact), implicit bending, no inertia, no twisting,
 /// `integration`; bent along its first bending mode, largest joint angle 1e-4 rad. Returns the
 /// cloud and the mode (its exact decay rate and joint angles).
 pub fn first_mode_case(integration: fiberfoam_core::TimeIntegration) -> (Cloud, BendingMode) {

@@ -14,7 +14,16 @@
 //! modes. A scheme's sub-step of h multiplies a mode by its amplification factor: exactly
 //! `exp(-rate h)`; implicit (backward) Euler `1/(1 + rate h)`; explicit Euler `1 - rate h`.
 
-use crate::{Cloud, Error, SpheroidCoefficients, Vec3, MIN_SEGMENT_ASPECT_RATIO};
+use fiberfoam_core::{Cloud, Error, SpheroidCoefficients, Vec3, MIN_SEGMENT_ASPECT_RATIO};
+
+/// An invalid input, in the core's error type.
+fn invalid(key: &str, value: impl std::fmt::Display, allowed: &str) -> Error {
+    Error::InvalidParameter {
+        key: key.to_string(),
+        value: value.to_string(),
+        allowed: allowed.to_string(),
+    }
+}
 
 /// One bending mode of a straight free chain.
 #[derive(Clone, Debug, PartialEq)]
@@ -41,7 +50,7 @@ pub fn free_bending_modes(
     youngs_modulus: f64,
 ) -> Result<Vec<BendingMode>, Error> {
     if !(2..=MAX_MODE_SEGMENTS).contains(&segments) {
-        return Err(Error::invalid(
+        return Err(invalid(
             "segments",
             segments,
             &format!("2 to {MAX_MODE_SEGMENTS} (a single segment does not bend)"),
@@ -54,12 +63,12 @@ pub fn free_bending_modes(
         ("youngs_modulus", youngs_modulus),
     ] {
         if !(v.is_finite() && v > 0.0) {
-            return Err(Error::invalid(key, v, "finite and > 0"));
+            return Err(invalid(key, v, "finite and > 0"));
         }
     }
     let aspect = segment_length / diameter;
     if aspect < MIN_SEGMENT_ASPECT_RATIO {
-        return Err(Error::invalid(
+        return Err(invalid(
             "segment_length",
             segment_length,
             &format!("at least {MIN_SEGMENT_ASPECT_RATIO} diameters (the segment drag's range)"),
@@ -95,14 +104,14 @@ pub fn free_bending_modes(
     // L^-1 K L^-T with R = L L^T: symmetric, the same eigenvalues as R^-1 K; its eigenvectors
     // u give the modes q = L^-T u.
     let chol = r.cholesky().ok_or_else(|| {
-        Error::invalid(
+        invalid(
             "segment_length",
             l,
             "a chain whose drag resistance is positive definite",
         )
     })?;
     let l_inv = chol.l().try_inverse().ok_or_else(|| {
-        Error::invalid(
+        invalid(
             "segment_length",
             l,
             "a chain whose drag resistance is invertible",
@@ -112,7 +121,7 @@ pub fn free_bending_modes(
     let mut order: Vec<usize> = (0..dim).collect();
     order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
     if eig.eigenvalues.iter().any(|v| !v.is_finite()) {
-        return Err(Error::invalid(
+        return Err(invalid(
             "segment_length / diameter",
             aspect,
             "a segment whose drag and stiffness are finite",
@@ -147,7 +156,7 @@ impl BendingMode {
         let largest = self.joint_angles.iter().fold(0.0f64, |m, a| m.max(a.abs()));
         let amplitude = peak / largest;
         if !(peak.is_finite() && amplitude.is_finite()) {
-            return Err(Error::invalid(
+            return Err(invalid(
                 "peak",
                 peak,
                 "a finite joint angle, rad, of a mode with a joint that bends",
