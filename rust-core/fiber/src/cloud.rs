@@ -1,7 +1,8 @@
 //! A cloud of independent fibres stepped together (the stepper: `step/stepper.rs`).
 
-use crate::fiber::{Fiber, Workspace};
+use crate::fiber::Fiber;
 use crate::step::clock::FiberClock;
+use crate::step::workspace::Workspace;
 use crate::terms::external::check_loads;
 use crate::{
     CloudParams, Error, FiberDiagnostics, FiberSpec, SegmentLoad, SegmentReaction, SegmentState,

@@ -4,15 +4,11 @@
 use crate::drag_slender_body::{slender_body_resistances, MIN_SLENDER_ASPECT_RATIO};
 use crate::drag_viscous::{extrapolated_drag_segments, SpheroidCoefficients, ViscousResistance};
 use crate::frame::{frame_from_axis, joint_rotation, orthonormalize, unit_vector};
-use crate::step::reaction::DragParts;
 use crate::terms::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
 use crate::terms::inertia::SegmentInertia;
-use crate::tridiagonal::BlockTridiagonal;
-use crate::tridiagonal6::BlockTridiagonal6;
 use crate::{
-    Bending, CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec,
-    FlowField, Hydrodynamics, Mat3, SegmentLoad, SegmentReaction, SegmentState, TimeStepLimits,
-    Vec3,
+    CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec, Hydrodynamics,
+    Mat3, SegmentLoad, SegmentReaction, SegmentState, TimeStepLimits, Vec3,
 };
 use std::f64::consts::PI;
 
@@ -38,104 +34,6 @@ pub(crate) enum Anchor {
     Start(Vec3),
     /// The end point of the last segment stays at this point.
     End(Vec3),
-}
-
-/// Scratch space of a step, sized once.
-#[derive(Clone, Debug)]
-pub(crate) struct Workspace {
-    pub torque: Vec<Vec3>,
-    pub mobility_trans: Vec<Mat3>,
-    pub mobility_rot: Vec<Mat3>,
-    pub end_compliance: Vec<Mat3>,
-    pub free_trans: Vec<Vec3>,
-    pub free_rot: Vec<Vec3>,
-    pub system: BlockTridiagonal,
-    /// The implicit twist: per joint the twist angle, the line of centres' projections on the
-    /// two segment axes; per segment the scalar spin system and its solution.
-    pub twist: Vec<f64>,
-    pub twist_axis_prev: Vec<f64>,
-    pub twist_axis_next: Vec<f64>,
-    pub spin: crate::tridiagonal::ScalarTridiagonal,
-    /// Implicit bending: per joint k_b D (the linearised bend stiffness) and the rotational
-    /// coupling A_{j,j+1}; per segment the rotational resistance A_ii and the explicit torques;
-    /// the connectivity forces G_0..=G_N and the 6x6 block system; per segment the tension
-    /// stiffness included in the solve (zero unless the tension correction ran, see step 3a of
-    /// `step/connectivity.rs`).
-    pub bend_stiffness: Vec<Mat3>,
-    pub rot_next: Vec<Mat3>,
-    pub rot_diag: Vec<Mat3>,
-    pub rot_rhs: Vec<Vec3>,
-    pub joint_force: Vec<Vec3>,
-    pub tension_stiffness: Vec<f64>,
-    pub bending_system: BlockTridiagonal6,
-    /// Velocities of the sub-step being computed, stored only once it is accepted.
-    pub new_velocity: Vec<Vec3>,
-    pub new_angular_velocity: Vec<Vec3>,
-    /// The extrapolated sub-step: the state at its start and after its single sub-step of h.
-    pub step_start: Vec<SegmentState>,
-    pub single_step: Vec<SegmentState>,
-    /// Per segment the drag of the sub-step, for the booking of the reactions (filled only
-    /// when the fibre books them); the extrapolated sub-step's reactions at its start and after
-    /// its single sub-step.
-    pub drag: Vec<DragParts>,
-    pub reaction_start: Vec<SegmentReaction>,
-    pub reaction_single: Vec<SegmentReaction>,
-}
-
-/// What a fibre's step needs from the cloud.
-pub(crate) struct StepContext<'a> {
-    pub params: &'a CloudParams,
-    pub flow: &'a dyn FlowField,
-    /// The fibre's index.
-    pub fiber: usize,
-    /// Global index of its segment 0 among the active segments.
-    pub offset: usize,
-}
-
-impl Workspace {
-    /// Scratch space for fibres of up to `n` segments.
-    pub(crate) fn for_segments(n: usize) -> Workspace {
-        Workspace {
-            torque: vec![Vec3::zeros(); n],
-            mobility_trans: vec![Mat3::zeros(); n],
-            mobility_rot: vec![Mat3::zeros(); n],
-            end_compliance: vec![Mat3::zeros(); n],
-            free_trans: vec![Vec3::zeros(); n],
-            free_rot: vec![Vec3::zeros(); n],
-            system: BlockTridiagonal::with_rows(n + 1),
-            twist: vec![0.0; n],
-            twist_axis_prev: vec![0.0; n],
-            twist_axis_next: vec![0.0; n],
-            spin: crate::tridiagonal::ScalarTridiagonal::with_rows(n),
-            bend_stiffness: vec![Mat3::zeros(); n],
-            rot_next: vec![Mat3::zeros(); n],
-            rot_diag: vec![Mat3::zeros(); n],
-            rot_rhs: vec![Vec3::zeros(); n],
-            joint_force: vec![Vec3::zeros(); n + 1],
-            tension_stiffness: vec![0.0; n],
-            bending_system: BlockTridiagonal6::with_rows(n + 1),
-            new_velocity: vec![Vec3::zeros(); n],
-            new_angular_velocity: vec![Vec3::zeros(); n],
-            step_start: Vec::with_capacity(n),
-            single_step: Vec::with_capacity(n),
-            drag: Vec::new(),
-            reaction_start: Vec::new(),
-            reaction_single: Vec::new(),
-        }
-    }
-
-    /// Grows (never shrinks) to fibres of `n` segments; `reactions`: with room for the drag
-    /// of the booking.
-    pub(crate) fn fit(&mut self, n: usize, reactions: bool) {
-        if self.torque.len() < n {
-            *self = Workspace::for_segments(n);
-        }
-        if reactions && self.drag.len() < n {
-            self.drag.resize(n, DragParts::default());
-            self.reaction_start.reserve(n);
-            self.reaction_single.reserve(n);
-        }
-    }
 }
 
 /// Largest coordinate of a segment centre, m: no flow domain is larger, and beyond it squared
@@ -573,86 +471,6 @@ impl Fiber {
             substeps: self.last_substeps,
             extrapolated_drag_segments: u32::try_from(extrapolated).unwrap_or(u32::MAX),
             min_segment_aspect_ratio: min_ratio,
-        }
-    }
-
-    /// Stability limits of the explicit elastic torques (see the module docs of
-    /// [`crate::TimeStepLimits`] and `docs/stability.md`).
-    ///
-    /// With the torque explicit and drag and inertia implicit, a joint mode of stiffness k_eff
-    /// against rotational drag zeta and inertia a obeys
-    /// `(a/h + zeta) w_n = a/h w_{n-1} - k_eff theta_{n-1}`, `theta_n = theta_{n-1} + h w_n`,
-    /// which is stable for `k_eff h^2 < 2 (2 a + zeta h)`, i.e.
-    /// `h < (zeta + sqrt(zeta^2 + 4 a k_eff)) / k_eff`. The stiffest mode of a chain is the
-    /// zig-zag one, where segments turn about their centres (no translation) and each segment
-    /// feels its two joints: k_eff <= k_{j-1} + 2 k_j + k_{j+1} (Gershgorin), 4 k for a uniform
-    /// chain, and zeta is the transverse (bending) or axial (twisting) rotational drag.
-    fn compute_limits(&self, params: &CloudParams) -> TimeStepLimits {
-        let inertia = params.physics.inertia;
-        let nj = self.joints.len();
-        let limit = |stiff: &dyn Fn(usize) -> f64,
-                     drag: &dyn Fn(usize) -> f64,
-                     inert: &dyn Fn(usize) -> f64| {
-            let mut best = f64::INFINITY;
-            for j in 0..nj {
-                let k_eff = 2.0 * stiff(j)
-                    + if j > 0 { stiff(j - 1) } else { 0.0 }
-                    + if j + 1 < nj { stiff(j + 1) } else { 0.0 };
-                if k_eff <= 0.0 {
-                    continue;
-                }
-                let (a, b) = (j, j + 1);
-                let free: Vec<usize> = [a, b]
-                    .into_iter()
-                    .filter(|&i| !self.props[i].clamped)
-                    .collect();
-                let zeta = free.iter().map(|&i| drag(i)).fold(f64::INFINITY, f64::min);
-                let mass = if inertia {
-                    free.iter().map(|&i| inert(i)).fold(f64::INFINITY, f64::min)
-                } else {
-                    0.0
-                };
-                if !zeta.is_finite() {
-                    continue;
-                }
-                let h = (zeta + (zeta * zeta + 4.0 * mass * k_eff).sqrt()) / k_eff;
-                best = best.min(h);
-            }
-            best
-        };
-        let explicit_bending = limit(
-            &|j| self.joints[j].k_bend,
-            &|i| self.props[i].viscous.rot_perp,
-            &|i| self.props[i].inertia.perp,
-        );
-        // Implicit bending has no bending limit (see implicit_bending.rs); a single segment has
-        // no joint, whatever the scheme.
-        let bending = match params.physics.bending {
-            Bending::Explicit => explicit_bending,
-            Bending::Implicit => f64::INFINITY,
-        };
-        let twisting = if params.physics.twisting && !params.physics.implicit_twisting {
-            limit(
-                &|j| self.joints[j].k_twist,
-                &|i| self.props[i].viscous.rot_axial,
-                &|i| self.props[i].inertia.axial,
-            )
-        } else {
-            f64::INFINITY
-        };
-        let inertial_relaxation = if inertia {
-            self.props
-                .iter()
-                .map(|p| p.inertia.mass / p.viscous.trans_perp)
-                .fold(f64::INFINITY, f64::min)
-        } else {
-            f64::INFINITY
-        };
-        TimeStepLimits {
-            bending,
-            explicit_bending,
-            twisting,
-            inertial_relaxation,
         }
     }
 

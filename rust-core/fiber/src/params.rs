@@ -53,7 +53,7 @@ pub enum Hydrodynamics {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Bending {
     /// The bending torques at the end of the sub-step, linearised about its start, solved with
-    /// drag, inertia and the connectivity forces (`implicit_bending.rs`). No bending time-step
+    /// drag, inertia and the connectivity forces (`step/implicit_bending.rs`). No bending time-step
     /// limit: a stiff fibre is sub-stepped only for the flow strain, the connectivity forces and
     /// the joint turn. The default.
     Implicit,
@@ -65,12 +65,12 @@ pub enum Bending {
 /// How a sub-step is integrated in time.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TimeIntegration {
-    /// One linearly implicit Euler step per sub-step (`implicit_step.rs`): first order in the
+    /// One linearly implicit Euler step per sub-step (`step/substep.rs`): first order in the
     /// sub-step, one block-tridiagonal solve. The default: at the flow-strain step it already
     /// resolves a rigid or gently bent fibre's orbit (period error 1.5e-5 for the paper's rigid
     /// fibre), and it is the cheapest per sub-step.
     Euler,
-    /// Richardson extrapolation of that step (`extrapolated_step.rs`): a sub-step of h and two
+    /// Richardson extrapolation of that step (`step/extrapolated.rs`): a sub-step of h and two
     /// of h/2 from the same state, combined as `2 y(h/2, h/2) - y(h)`. Second order, A- and
     /// L-stable (the amplification `2/(1 - z/2)^2 - 1/(1 - z)` is below 1 in the left half
     /// plane and vanishes for stiff modes), three solves per sub-step. For shapes that are

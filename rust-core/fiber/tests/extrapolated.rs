@@ -130,7 +130,7 @@ fn second_order_with_every_option() {
             p.physics.bending,
             coarse / fine
         );
-        // With the twist implicit the order drops (see `extrapolated_step.rs`): the twist
+        // With the twist implicit the order drops (see `step/extrapolated.rs`): the twist
         // relaxes within a step while its torque normal to the axes stays explicit.
         let least = if twisting && implicit_twisting {
             2.0

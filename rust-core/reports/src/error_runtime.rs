@@ -705,7 +705,7 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
          \"extrapolated\"`: a sub-step of h and two of h/2 combined, second order, three \
          solves per sub-step), from the same flow-strain step down, against the same reference. \
          Planar motion, twisting off: second order here (with the twist implicit the order \
-         drops, `rust-core/fiber/src/extrapolated_step.rs`).\n\n",
+         drops, `rust-core/fiber/src/step/extrapolated.rs`).\n\n",
     );
     for (n, pts) in &d.n_segments_extrapolated {
         md.push_str(&format!(
@@ -841,7 +841,7 @@ pub fn render(d: &Data, info: &RunInfo, coupled: Option<&str>) -> Vec<(String, S
         md.push_str(&table(&["time step (s)", "error"], &f));
         md.push_str(
             "\nThis is a limitation of the core's implicit rotational inertia, not of the \
-             pendulum: the matrix `dI/dt + I/h + C` of a segment (implicit_step.rs) contains \
+             pendulum: the matrix `dI/dt + I/h + C` of a segment (terms/inertia.rs) contains \
              `dI/dt = [w]x I - I [w]x`, which is symmetric but indefinite. With negligible \
              drag (C ~ 0), its 2x2 block in the plane of the segment axis and the rotation is \
              `[[a/h, a w], [a w, b/h]]` (a, b the transverse and axial moments of inertia), \

@@ -730,7 +730,7 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
          bending limit binds), the paper's explicit torque (`implicit_twisting = false`: the \
          binding limit is min(bending, twisting)), and twisting off. Each is compared with the \
          derived binding limit `Cloud::time_step_limits(..).binding()` of its own \
-         configuration. The derivation (fiber.rs, `compute_limits`) bounds the zig-zag mode \
+         configuration. The derivation (stability.rs, `compute_limits`) bounds the zig-zag mode \
          of a uniform chain by Gershgorin, so measured/predicted should be about 1, or a little \
          above where the chain's ends make the true stiffest mode softer than the bound.\n\
          - **Re_s sweep**: the fibre is held by its middle segment (clamped) across a uniform \

@@ -340,7 +340,8 @@ pub fn render(d: &Data, info: &RunInfo) -> Vec<(String, String)> {
     let auto_idle = find(d, "+ inertial drag Auto (never fires)").median() - base;
     md.push_str(&format!(
         "\n### A term that is off costs nothing\n\n\
-         In the core a term that is off is a skipped branch (`implicit_step.rs`: `if \
+         In the core a term that is off is a skipped branch (`step/substep.rs`, stage 2, and \
+         `terms/inertial_drag.rs`: `if \
          physics.inertia`, `match physics.inertial_drag {{ Off => None, .. }}`, `if \
          physics.twisting && ..`, `if let Some(g) = &physics.gravity`): nothing of it is \
          computed. Measured: the all-off baseline is the cheapest configuration, every term \

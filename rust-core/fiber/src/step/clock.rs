@@ -11,7 +11,8 @@
 //! of the step again into as many equal sub-steps as remained; without stops the sub-steps are
 //! those of the plan.
 
-use crate::fiber::{Fiber, StepContext, Workspace};
+use crate::fiber::Fiber;
+use crate::step::workspace::{StepContext, Workspace};
 use crate::{CloudParams, Error, TimeIntegration};
 
 /// Where one fibre is within a step.

@@ -26,7 +26,8 @@
 use super::joint_system::{solved_joint_force, JointRows};
 use super::Scheme;
 use crate::drag_viscous::axisymmetric;
-use crate::fiber::{Fiber, Workspace};
+use crate::fiber::Fiber;
+use crate::step::workspace::Workspace;
 use crate::{CloudParams, Error};
 
 /// How many times a sub-step's implicit-bending system is solved again with the tension

@@ -25,8 +25,9 @@
 //! rejects the whole sub-step with the state as it was. The booked reactions
 //! (`reaction.rs`) are combined as the velocities are, `2 r_2 - r_1`.
 
-use crate::fiber::{Fiber, StepContext, Workspace};
+use crate::fiber::Fiber;
 use crate::frame::orthonormalize;
+use crate::step::workspace::{StepContext, Workspace};
 use crate::{Error, SegmentReaction, SegmentState};
 
 impl Fiber {

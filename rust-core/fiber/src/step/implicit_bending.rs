@@ -78,8 +78,9 @@
 //! The explicit parts of the twisting torque (normal to the axes) are unchanged.
 
 use super::joint_system::JointRows;
-use crate::fiber::{Fiber, Workspace};
+use crate::fiber::Fiber;
 use crate::frame::angle_over_sine;
+use crate::step::workspace::Workspace;
 use crate::tridiagonal6::{cross_matrix, Coupling, Mat6, Vec6};
 use crate::{Mat3, Vec3};
 

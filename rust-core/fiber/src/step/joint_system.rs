@@ -13,7 +13,8 @@
 //! reversed) becomes a block-tridiagonal system in the G_k. A pinned end adds the joint k = 0
 //! or k = N, whose far side is the fixed point.
 
-use crate::fiber::{Anchor, Fiber, Workspace};
+use crate::fiber::{Anchor, Fiber};
+use crate::step::workspace::Workspace;
 use crate::tridiagonal::BlockTridiagonal;
 use crate::{Error, Mat3, Vec3};
 

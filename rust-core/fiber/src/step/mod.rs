@@ -13,6 +13,7 @@ mod joint_system;
 pub(crate) mod reaction;
 pub(crate) mod stepper;
 mod substep;
+pub(crate) mod workspace;
 
 use crate::Physics;
 

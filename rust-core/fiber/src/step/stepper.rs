@@ -6,7 +6,8 @@
 //! dropped unfinished, leaves every fibre as before it.
 
 use super::clock::{advance_fiber, FiberClock};
-use crate::fiber::{Fiber, StepContext, Workspace};
+use crate::fiber::Fiber;
+use crate::step::workspace::{StepContext, Workspace};
 use crate::{Cloud, Error, FlowField, SegmentLoad, StepReport};
 
 /// A step of a cloud in progress, from [`Cloud::begin_step`]: advance it to common times

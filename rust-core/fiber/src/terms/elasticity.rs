@@ -7,9 +7,10 @@
 //! twisting torque along the segment axes is left to the spin solve: those implicit parts
 //! couple neighbouring segments and are assembled with the connectivity forces.
 
-use crate::fiber::{Fiber, Workspace};
+use crate::fiber::Fiber;
 use crate::frame::{angle_over_sine, rotation_vector_between};
 use crate::step::implicit_bending::bend_linearisation;
+use crate::step::workspace::Workspace;
 use crate::step::Scheme;
 use crate::{Mat3, Vec3};
 
