@@ -12,7 +12,8 @@
 //! `db = n n^T (eps_b - eps_a) + (theta/s) (m_a m_b^T eps_b - m_b m_a^T eps_a)`
 //!
 //! (`d theta = n.(eps_b - eps_a)`; the plane normal n turns as either axis leaves the plane).
-//! Here the two in-plane dyads are replaced by their symmetric mean, so that
+//! Here the two in-plane dyads are replaced by their symmetric mean (`bend_linearisation` in
+//! `terms/elasticity.rs`), so that
 //!
 //! `db ~= D (eps_b - eps_a)`, `D = n n^T + (theta/s) (m_a m_a^T + m_b m_b^T) / 2`
 //! `  = f c c^T + (theta/s) (P_a + P_b) / 2`, `c = a x b`, `f = (1 - theta/s)/s^2`, `P_x = I - x x^T`.
@@ -79,34 +80,9 @@
 
 use super::joint_system::JointRows;
 use crate::fiber::Fiber;
-use crate::frame::angle_over_sine;
 use crate::step::workspace::Workspace;
 use crate::tridiagonal6::{cross_matrix, Coupling, Mat6, Vec6};
 use crate::{Mat3, Vec3};
-
-/// The symmetric linearisation D of the bend vector of a joint (see the module docs):
-/// `d bend ~= D (eps_rest - eps_next)` for small rotations `eps` of the equilibrium axis
-/// `z_rest` and of the next segment's axis `z_next`.
-#[inline]
-pub(crate) fn bend_linearisation(z_next: &Vec3, z_rest: &Vec3) -> Mat3 {
-    let c = z_next.cross(z_rest);
-    let s = c.norm();
-    let d = z_next.dot(z_rest);
-    let mean_projection =
-        Mat3::identity() - 0.5 * (z_next * z_next.transpose() + z_rest * z_rest.transpose());
-    if s < 1e-12 {
-        // Straight (or folded back, where the bend direction is undefined): the projection.
-        return mean_projection;
-    }
-    let theta_over_s = angle_over_sine(s, d);
-    // f = (1 - theta/s)/s^2, -1/6 - 3 s^2/40 ... for small s (d > 0).
-    let f = if d > 0.0 && s < 1e-4 {
-        -1.0 / 6.0
-    } else {
-        (1.0 - theta_over_s) / (s * s)
-    };
-    c * c.transpose() * f + mean_projection * theta_over_s
-}
 
 #[inline]
 fn put(m: &mut Mat6, row: usize, col: usize, block: &Mat3) {
@@ -287,55 +263,5 @@ impl Fiber {
                 + work.mobility_trans[i] * (work.joint_force[i + 1] - work.joint_force[i]);
         }
         true
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::frame::rotation_vector_between;
-
-    /// D agrees with finite differences of the bend vector in d theta at every angle, and in
-    /// the relative rotation of a straight joint.
-    #[test]
-    fn linearisation_matches_finite_differences() {
-        let mut rng = fiberfoam_reference::SeededRng::new(3);
-        let rot = |phi: &Vec3, v: &Vec3| nalgebra::Rotation3::new(*phi) * v;
-        for &angle in &[0.0, 1e-6, 0.1, 0.7, 1.5] {
-            let a = Vec3::new(0.0, 0.0, 1.0);
-            let b = rot(&Vec3::new(0.0, angle, 0.0), &a);
-            let dm = bend_linearisation(&a, &b);
-            for _ in 0..5 {
-                let eps = Vec3::new(
-                    rng.uniform(-1.0, 1.0),
-                    rng.uniform(-1.0, 1.0),
-                    rng.uniform(-1.0, 1.0),
-                ) * 1e-7;
-                // Rotate the rest axis only (a relative rotation).
-                let moved = rotation_vector_between(&a, &rot(&eps, &b));
-                let base = rotation_vector_between(&a, &b);
-                let fd = moved - base;
-                let lin = dm * eps;
-                if angle == 0.0 || angle == 1e-6 {
-                    assert!(
-                        (fd - lin).norm() < 1e-3 * eps.norm(),
-                        "{angle}: {fd} vs {lin}"
-                    );
-                } else {
-                    // The bend angle's change is exact.
-                    let n = base.normalize();
-                    assert!(
-                        (fd.dot(&n) - lin.dot(&n)).abs() < 1e-4 * eps.norm(),
-                        "{angle}: {} vs {}",
-                        fd.dot(&n),
-                        lin.dot(&n)
-                    );
-                }
-            }
-            // Symmetric positive semi-definite.
-            assert!((dm - dm.transpose()).amax() < 1e-15);
-            let eig = dm.symmetric_eigenvalues();
-            assert!(eig.iter().all(|&e| e > -1e-12), "{eig}");
-        }
     }
 }

@@ -26,6 +26,7 @@ use crate::fiber::Fiber;
 use crate::frame::rotate_frame;
 use crate::step::reaction::DragParts;
 use crate::step::workspace::{StepContext, Workspace};
+use crate::terms::elasticity::joint_torques;
 use crate::terms::gravity::gravity_force;
 use crate::terms::inertia::inertia_term;
 use crate::terms::inertial_drag::inertial_resistance;
@@ -56,7 +57,13 @@ impl Fiber {
         let at = (ctx.fiber, time);
 
         // 1. Elastic torques.
-        self.joint_torques(params.physics.twisting, scheme, work);
+        joint_torques(
+            &self.joints,
+            &self.states,
+            params.physics.twisting,
+            scheme,
+            work,
+        );
 
         // 2. Segment terms.
         let rate = self.assemble_segments(ctx, h, scheme, work);
