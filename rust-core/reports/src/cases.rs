@@ -120,3 +120,9 @@ pub fn auto_step(params: CloudParams, n: usize) -> Result<f64, Error> {
     let c = single(params, &springy_spec(n))?;
     Ok(0.5 * c.time_step_limits(0)?.binding())
 }
+
+/// The pendulum (report `error-vs-runtime`, section c): rod length l of each segment,
+/// diameter, gravity.
+pub const PENDULUM_LENGTH: f64 = 0.1;
+pub const PENDULUM_DIAMETER: f64 = 1e-3;
+pub const GRAVITY: f64 = 9.81;
