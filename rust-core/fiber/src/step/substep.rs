@@ -163,10 +163,7 @@ impl Fiber {
             explicit.torque += work.torque[i];
             if physics.inertia {
                 let (r, l) = inertia_term(&p.inertia, h, &z, st);
-                implicit.trans_perp += r.trans_perp;
-                implicit.trans_axial += r.trans_axial;
-                implicit.rot_perp += r.rot_perp;
-                implicit.rot_axial += r.rot_axial;
+                implicit.add(&r);
                 explicit.force += l.force;
                 explicit.torque += l.torque;
             }

@@ -33,6 +33,17 @@ pub(crate) struct Resistance {
     pub rot_axial: f64,
 }
 
+impl Resistance {
+    /// Adds another term's implicit part.
+    #[inline]
+    pub(crate) fn add(&mut self, other: &Resistance) {
+        self.trans_perp += other.trans_perp;
+        self.trans_axial += other.trans_axial;
+        self.rot_perp += other.rot_perp;
+        self.rot_axial += other.rot_axial;
+    }
+}
+
 /// The explicit part of a term on one segment: a force, N, and a torque about the centre, N m.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct Load {
