@@ -36,7 +36,9 @@ fn momentum(cloud: &Cloud, fiber: usize) -> Vec3 {
 /// A fibre pinned at its upstream end in a uniform stream along it comes to rest; then each
 /// segment's booked impulse over a step is minus its drag times the step, `-c_a l u dt`, with
 /// Cox's axial drag per length `c_a` of the whole fibre's L/d (slender body), and its booked
-/// coefficient `c_a l dt` along the axis.
+/// coefficient `c_a l dt` along the axis, both to 1e-9 relative (the fibre's velocities relax
+/// in m/(c l), about 1e-7 s, far within the 0.2 s run; what is left is the solver's
+/// regularisation, 1e-12).
 #[test]
 fn booked_impulse_at_steady_state_is_minus_the_drag_times_the_step() {
     let mut cloud = Cloud::new(CloudParams::default()).unwrap();
@@ -69,7 +71,8 @@ fn booked_impulse_at_steady_state_is_minus_the_drag_times_the_step() {
 
 /// A free fibre at rest in fluid at rest under a constant external force on every segment,
 /// across its axis and along it, reaches the speed at which the drag law balances the load,
-/// `F / (c l)`, and then books the load as its impulse: what it pushes into the fluid.
+/// `F / (c l)`, and then books the load as its impulse: what it pushes into the fluid. Both to
+/// 1e-9 relative, as above.
 #[test]
 fn an_external_load_equals_the_drag_it_balances() {
     let (length, diameter, n) = (1e-3, 1e-5, 5);
@@ -116,7 +119,8 @@ fn an_external_load_equals_the_drag_it_balances() {
 /// at |L| dt = 2, twenty times the strain a sub-step may take) books the sub-steps taken and
 /// not the rejected one: the fibre's momentum balance over the step, change of momentum =
 /// external loads minus the impulse given to the fluid (the connectivity forces cancel), holds
-/// to the solver's precision, under both time integrations. A step that fails leaves the
+/// to 1e-9 of the impulse (measured: 1e-14), under both time integrations; a rejected sub-step
+/// booked would break it by its whole share of the impulse. A step that fails leaves the
 /// reactions of the step before, with the state.
 #[test]
 fn a_retried_sub_step_books_nothing_and_a_failed_step_rolls_back() {
