@@ -265,15 +265,14 @@ impl Cloud {
         self.check_index(fiber)?;
         let f = &mut self.fibers[fiber];
         check_loads(loads, f.len())?;
-        f.loads.clear();
-        f.loads.extend_from_slice(loads);
+        f.set_loads(loads);
         Ok(())
     }
 
     /// Removes the external loads of fibre `fiber`.
     pub fn clear_external_loads(&mut self, fiber: usize) -> Result<(), Error> {
         self.check_index(fiber)?;
-        self.fibers[fiber].loads = Vec::new();
+        self.fibers[fiber].set_loads(&[]);
         Ok(())
     }
 

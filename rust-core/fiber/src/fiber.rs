@@ -552,6 +552,16 @@ impl Fiber {
         self.reactions.copy_from_slice(&self.saved_reactions);
     }
 
+    /// Sets the external loads, one per segment (checked by the caller), or none (`&[]`).
+    pub(crate) fn set_loads(&mut self, loads: &[SegmentLoad]) {
+        if loads.is_empty() {
+            self.loads = Vec::new();
+        } else {
+            self.loads.clear();
+            self.loads.extend_from_slice(loads);
+        }
+    }
+
     /// Whether the fibre books its reactions.
     #[inline]
     pub(crate) fn books_reactions(&self) -> bool {

@@ -6,7 +6,14 @@
 //! together. The connectivity forces and the velocities are solved implicitly, in O(N) per fibre.
 //!
 //! The coupling is one-way: the caller provides the fluid velocity and velocity gradient at the
-//! segment centres through a [`FlowField`], the fibres move.
+//! segment centres through a [`FlowField`], the fibres move. The seams for more: loads from
+//! outside on single segments ([`Cloud::set_external_loads`]), the impulse each segment gave
+//! the fluid in a step ([`Cloud::book_reactions`], [`SegmentReaction`]), and steps that bring
+//! every fibre to common times inside them ([`Cloud::begin_step`], [`CloudStep`]).
+//!
+//! Layout: `terms/` holds each physics term of a sub-step (its explicit and implicit part),
+//! `step/` the sub-step in stages, its solves and the clock of a step; `fiber.rs` one fibre,
+//! `cloud.rs` the fibres of one fluid.
 //!
 //! Conventions: SI units; a velocity gradient is `L_ij = dv_i/dx_j` (so `v(x+dx) = v(x) + L dx`);
 //! a segment frame is a rotation matrix whose columns are the segment's x, y and z axes, z along
