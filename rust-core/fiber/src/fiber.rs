@@ -1,15 +1,14 @@
-//! One fibre: its constant properties and its state; the scratch space of a step.
+//! One fibre: its constant properties and its state; the scratch space of a step. Its
+//! sub-step is in `step/`, its terms in `terms/`, the clock of its steps in `step/clock.rs`.
 
 use crate::drag_slender_body::{slender_body_resistances, MIN_SLENDER_ASPECT_RATIO};
 use crate::drag_viscous::{extrapolated_drag_segments, SpheroidCoefficients, ViscousResistance};
-use crate::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
 use crate::frame::{frame_from_axis, joint_rotation, orthonormalize, unit_vector};
-use crate::inertia::SegmentInertia;
-use crate::tridiagonal::BlockTridiagonal;
-use crate::tridiagonal6::BlockTridiagonal6;
+use crate::terms::elasticity::{bend_vector, line_of_centres, twist_angle, Joint};
+use crate::terms::inertia::SegmentInertia;
 use crate::{
-    Bending, CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec,
-    FlowField, Hydrodynamics, Mat3, SegmentState, TimeIntegration, TimeStepLimits, Vec3,
+    CloudParams, Constraint, EquilibriumShape, Error, FiberDiagnostics, FiberSpec, Hydrodynamics,
+    Mat3, SegmentLoad, SegmentReaction, SegmentState, TimeStepLimits, Vec3,
 };
 use std::f64::consts::PI;
 
@@ -35,89 +34,6 @@ pub(crate) enum Anchor {
     Start(Vec3),
     /// The end point of the last segment stays at this point.
     End(Vec3),
-}
-
-/// Scratch space of a step, sized once.
-#[derive(Clone, Debug)]
-pub(crate) struct Workspace {
-    pub torque: Vec<Vec3>,
-    pub mobility_trans: Vec<Mat3>,
-    pub mobility_rot: Vec<Mat3>,
-    pub end_compliance: Vec<Mat3>,
-    pub free_trans: Vec<Vec3>,
-    pub free_rot: Vec<Vec3>,
-    pub system: BlockTridiagonal,
-    /// The implicit twist: per joint the twist angle, the line of centres' projections on the
-    /// two segment axes; per segment the scalar spin system and its solution.
-    pub twist: Vec<f64>,
-    pub twist_axis_prev: Vec<f64>,
-    pub twist_axis_next: Vec<f64>,
-    pub spin: crate::tridiagonal::ScalarTridiagonal,
-    /// Implicit bending: per joint k_b D (the linearised bend stiffness) and the rotational
-    /// coupling A_{j,j+1}; per segment the rotational resistance A_ii and the explicit torques;
-    /// the connectivity forces G_0..=G_N and the 6x6 block system; per segment the tension
-    /// stiffness included in the solve (zero unless the tension correction ran, see step 3a of
-    /// `implicit_step.rs`).
-    pub bend_stiffness: Vec<Mat3>,
-    pub rot_next: Vec<Mat3>,
-    pub rot_diag: Vec<Mat3>,
-    pub rot_rhs: Vec<Vec3>,
-    pub joint_force: Vec<Vec3>,
-    pub tension_stiffness: Vec<f64>,
-    pub bending_system: BlockTridiagonal6,
-    /// Velocities of the sub-step being computed, stored only once it is accepted.
-    pub new_velocity: Vec<Vec3>,
-    pub new_angular_velocity: Vec<Vec3>,
-    /// The extrapolated sub-step: the state at its start and after its single sub-step of h.
-    pub step_start: Vec<SegmentState>,
-    pub single_step: Vec<SegmentState>,
-}
-
-/// What a fibre's step needs from the cloud.
-pub(crate) struct StepContext<'a> {
-    pub params: &'a CloudParams,
-    pub flow: &'a dyn FlowField,
-    /// The fibre's index.
-    pub fiber: usize,
-    /// Global index of its segment 0 among the active segments.
-    pub offset: usize,
-}
-
-impl Workspace {
-    /// Scratch space for fibres of up to `n` segments.
-    pub(crate) fn for_segments(n: usize) -> Workspace {
-        Workspace {
-            torque: vec![Vec3::zeros(); n],
-            mobility_trans: vec![Mat3::zeros(); n],
-            mobility_rot: vec![Mat3::zeros(); n],
-            end_compliance: vec![Mat3::zeros(); n],
-            free_trans: vec![Vec3::zeros(); n],
-            free_rot: vec![Vec3::zeros(); n],
-            system: BlockTridiagonal::with_rows(n + 1),
-            twist: vec![0.0; n],
-            twist_axis_prev: vec![0.0; n],
-            twist_axis_next: vec![0.0; n],
-            spin: crate::tridiagonal::ScalarTridiagonal::with_rows(n),
-            bend_stiffness: vec![Mat3::zeros(); n],
-            rot_next: vec![Mat3::zeros(); n],
-            rot_diag: vec![Mat3::zeros(); n],
-            rot_rhs: vec![Vec3::zeros(); n],
-            joint_force: vec![Vec3::zeros(); n + 1],
-            tension_stiffness: vec![0.0; n],
-            bending_system: BlockTridiagonal6::with_rows(n + 1),
-            new_velocity: vec![Vec3::zeros(); n],
-            new_angular_velocity: vec![Vec3::zeros(); n],
-            step_start: Vec::with_capacity(n),
-            single_step: Vec::with_capacity(n),
-        }
-    }
-
-    /// Grows (never shrinks) to fibres of `n` segments.
-    pub(crate) fn fit(&mut self, n: usize) {
-        if self.torque.len() < n {
-            *self = Workspace::for_segments(n);
-        }
-    }
 }
 
 /// Largest coordinate of a segment centre, m: no flow domain is larger, and beyond it squared
@@ -158,6 +74,12 @@ pub(crate) struct Fiber {
     pub(crate) geometric_limit: f64,
     /// The largest velocity-gradient norm |L| at the segments in the last sub-step, 1/s.
     pub(crate) flow_rate: f64,
+    /// External loads per segment (`terms/external.rs`); empty: none.
+    pub(crate) loads: Vec<SegmentLoad>,
+    /// What the fluid got from each segment in the step taken (`step/reaction.rs`), and its
+    /// copy for a rollback; empty while the fibre does not book them.
+    pub(crate) reactions: Vec<SegmentReaction>,
+    saved_reactions: Vec<SegmentReaction>,
 }
 
 /// The `(twist, bend)` angles of each joint of a shape.
@@ -344,6 +266,9 @@ impl Fiber {
             saved_substeps: 0,
             geometric_limit: f64::INFINITY,
             flow_rate: 0.0,
+            loads: Vec::new(),
+            reactions: Vec::new(),
+            saved_reactions: Vec::new(),
         };
         fiber.limits = fiber.compute_limits(params);
         fiber.check_derived()?;
@@ -483,6 +408,11 @@ impl Fiber {
         self.last_substeps
     }
 
+    /// The sub-steps the last step took (`step/clock.rs`).
+    pub(crate) fn set_last_substeps(&mut self, substeps: u32) {
+        self.last_substeps = substeps;
+    }
+
     pub(crate) fn time_step_limits(&self) -> TimeStepLimits {
         self.limits
     }
@@ -541,86 +471,6 @@ impl Fiber {
             substeps: self.last_substeps,
             extrapolated_drag_segments: u32::try_from(extrapolated).unwrap_or(u32::MAX),
             min_segment_aspect_ratio: min_ratio,
-        }
-    }
-
-    /// Stability limits of the explicit elastic torques (see the module docs of
-    /// [`crate::TimeStepLimits`] and `docs/stability.md`).
-    ///
-    /// With the torque explicit and drag and inertia implicit, a joint mode of stiffness k_eff
-    /// against rotational drag zeta and inertia a obeys
-    /// `(a/h + zeta) w_n = a/h w_{n-1} - k_eff theta_{n-1}`, `theta_n = theta_{n-1} + h w_n`,
-    /// which is stable for `k_eff h^2 < 2 (2 a + zeta h)`, i.e.
-    /// `h < (zeta + sqrt(zeta^2 + 4 a k_eff)) / k_eff`. The stiffest mode of a chain is the
-    /// zig-zag one, where segments turn about their centres (no translation) and each segment
-    /// feels its two joints: k_eff <= k_{j-1} + 2 k_j + k_{j+1} (Gershgorin), 4 k for a uniform
-    /// chain, and zeta is the transverse (bending) or axial (twisting) rotational drag.
-    fn compute_limits(&self, params: &CloudParams) -> TimeStepLimits {
-        let inertia = params.physics.inertia;
-        let nj = self.joints.len();
-        let limit = |stiff: &dyn Fn(usize) -> f64,
-                     drag: &dyn Fn(usize) -> f64,
-                     inert: &dyn Fn(usize) -> f64| {
-            let mut best = f64::INFINITY;
-            for j in 0..nj {
-                let k_eff = 2.0 * stiff(j)
-                    + if j > 0 { stiff(j - 1) } else { 0.0 }
-                    + if j + 1 < nj { stiff(j + 1) } else { 0.0 };
-                if k_eff <= 0.0 {
-                    continue;
-                }
-                let (a, b) = (j, j + 1);
-                let free: Vec<usize> = [a, b]
-                    .into_iter()
-                    .filter(|&i| !self.props[i].clamped)
-                    .collect();
-                let zeta = free.iter().map(|&i| drag(i)).fold(f64::INFINITY, f64::min);
-                let mass = if inertia {
-                    free.iter().map(|&i| inert(i)).fold(f64::INFINITY, f64::min)
-                } else {
-                    0.0
-                };
-                if !zeta.is_finite() {
-                    continue;
-                }
-                let h = (zeta + (zeta * zeta + 4.0 * mass * k_eff).sqrt()) / k_eff;
-                best = best.min(h);
-            }
-            best
-        };
-        let explicit_bending = limit(
-            &|j| self.joints[j].k_bend,
-            &|i| self.props[i].viscous.rot_perp,
-            &|i| self.props[i].inertia.perp,
-        );
-        // Implicit bending has no bending limit (see implicit_bending.rs); a single segment has
-        // no joint, whatever the scheme.
-        let bending = match params.physics.bending {
-            Bending::Explicit => explicit_bending,
-            Bending::Implicit => f64::INFINITY,
-        };
-        let twisting = if params.physics.twisting && !params.physics.implicit_twisting {
-            limit(
-                &|j| self.joints[j].k_twist,
-                &|i| self.props[i].viscous.rot_axial,
-                &|i| self.props[i].inertia.axial,
-            )
-        } else {
-            f64::INFINITY
-        };
-        let inertial_relaxation = if inertia {
-            self.props
-                .iter()
-                .map(|p| p.inertia.mass / p.viscous.trans_perp)
-                .fold(f64::INFINITY, f64::min)
-        } else {
-            f64::INFINITY
-        };
-        TimeStepLimits {
-            bending,
-            explicit_bending,
-            twisting,
-            inertial_relaxation,
         }
     }
 
@@ -689,111 +539,50 @@ impl Fiber {
         Ok(())
     }
 
-    /// Sub-steps for a requested step: below `safety` times the binding elastic limit, and
-    /// below `max_strain_per_substep / |L|` for the largest velocity gradient `rate` the fibre
-    /// sees at the start of the step.
-    fn substeps_for(
-        &self,
-        fiber: usize,
-        dt: f64,
-        rate: f64,
-        params: &CloudParams,
-    ) -> Result<u32, Error> {
-        let sub = &params.substepping;
-        if !sub.automatic {
-            return Ok(1);
-        }
-        let elastic = self.limits.binding() * sub.safety;
-        let flow = if rate > 0.0 {
-            sub.max_strain_per_substep / rate
-        } else {
-            f64::INFINITY
-        };
-        let limit = elastic.min(flow);
-        if !limit.is_finite() {
-            return Ok(1);
-        }
-        let needed = (dt / limit).ceil().max(1.0);
-        if needed > sub.max_substeps as f64 {
-            return Err(Error::TooManySubsteps {
-                fiber,
-                needed: needed.min(u64::MAX as f64) as u64,
-                max: sub.max_substeps,
-                dt,
-                limit: limit / sub.safety.min(1.0),
-            });
-        }
-        Ok(needed as u32)
-    }
-
-    /// Advances by `dt` in stable sub-steps. `offset` is the global index of segment 0.
-    pub(crate) fn advance(
-        &mut self,
-        ctx: &StepContext,
-        dt: f64,
-        time: f64,
-        work: &mut Workspace,
-    ) -> Result<(), Error> {
-        let (fiber, params) = (ctx.fiber, ctx.params);
-        // The flow rate seen in the last sub-step; a sub-step that finds a faster flow is
-        // rejected and retried shorter (see substep).
-        let n = self.substeps_for(fiber, dt, self.flow_rate, params)?;
-        let mut h = dt / n as f64;
-        if params.substepping.automatic {
-            // Start from the connectivity forces' limit of the previous step (see substep).
-            let geometric = params.substepping.safety * self.geometric_limit;
-            if geometric < h {
-                h = dt / (dt / geometric).ceil();
-            }
-        }
-        // Equal sub-steps; a rejected one (too long for its connectivity forces) splits the
-        // rest of the step into equal shorter ones.
-        let mut t = 0.0;
-        let mut count: u64 = 0;
-        let mut remaining = ((dt / h).round() as u64).max(1);
-        while remaining > 0 {
-            let this = if remaining == 1 { dt - t } else { h };
-            let outcome = match params.substepping.time_integration {
-                TimeIntegration::Euler => self.substep(ctx, this, time + t, work)?,
-                TimeIntegration::Extrapolated => {
-                    self.extrapolated_substep(ctx, this, time + t, work)?
-                }
-            };
-            match outcome {
-                None => {
-                    t += this;
-                    count += 1;
-                    remaining -= 1;
-                }
-                Some(allowed) => {
-                    remaining = ((dt - t) / allowed).ceil().max(1.0) as u64;
-                    h = (dt - t) / remaining as f64;
-                }
-            }
-            if count + remaining > params.substepping.max_substeps as u64 {
-                return Err(Error::TooManySubsteps {
-                    fiber,
-                    needed: count + remaining,
-                    max: params.substepping.max_substeps,
-                    dt,
-                    limit: h / params.substepping.safety,
-                });
-            }
-        }
-        self.check_result(fiber, time + dt)?;
-        self.last_substeps = count as u32;
-        Ok(())
-    }
-
     /// Keeps the current state for [`Fiber::rollback`].
     pub(crate) fn save(&mut self) {
         self.saved.copy_from_slice(&self.states);
         self.saved_substeps = self.last_substeps;
+        self.saved_reactions.copy_from_slice(&self.reactions);
     }
 
     pub(crate) fn rollback(&mut self) {
         self.states.copy_from_slice(&self.saved);
         self.last_substeps = self.saved_substeps;
+        self.reactions.copy_from_slice(&self.saved_reactions);
+    }
+
+    /// Sets the external loads, one per segment (checked by the caller), or none (`&[]`).
+    pub(crate) fn set_loads(&mut self, loads: &[SegmentLoad]) {
+        if loads.is_empty() {
+            self.loads = Vec::new();
+        } else {
+            self.loads.clear();
+            self.loads.extend_from_slice(loads);
+        }
+    }
+
+    /// Whether the fibre books its reactions.
+    #[inline]
+    pub(crate) fn books_reactions(&self) -> bool {
+        !self.reactions.is_empty()
+    }
+
+    /// Starts or stops booking the reactions (zero until the next step).
+    pub(crate) fn book_reactions(&mut self, on: bool) {
+        let n = if on { self.len() } else { 0 };
+        self.reactions = vec![SegmentReaction::default(); n];
+        self.saved_reactions = self.reactions.clone();
+    }
+
+    /// The reactions booked in the last step taken (empty when not booked).
+    pub(crate) fn reactions(&self) -> &[SegmentReaction] {
+        &self.reactions
+    }
+
+    /// Zeroes the booked reactions at the start of a step.
+    pub(crate) fn clear_reactions(&mut self) {
+        self.reactions.fill(SegmentReaction::default());
     }
 
     /// Closes every joint exactly from the anchor outwards, keeping the frames.

@@ -6,36 +6,36 @@
 //! together. The connectivity forces and the velocities are solved implicitly, in O(N) per fibre.
 //!
 //! The coupling is one-way: the caller provides the fluid velocity and velocity gradient at the
-//! segment centres through a [`FlowField`], the fibres move.
+//! segment centres through a [`FlowField`], the fibres move. The seams for more: loads from
+//! outside on single segments ([`Cloud::set_external_loads`]), the impulse each segment gave
+//! the fluid in a step ([`Cloud::book_reactions`], [`SegmentReaction`]), and steps that bring
+//! every fibre to common times inside them ([`Cloud::begin_step`], [`CloudStep`]).
+//!
+//! Layout: `terms/` holds each physics term of a sub-step (its explicit and implicit part),
+//! `step/` the sub-step in stages, its solves and the clock of a step; `fiber.rs` one fibre,
+//! `cloud.rs` the fibres of one fluid.
 //!
 //! Conventions: SI units; a velocity gradient is `L_ij = dv_i/dx_j` (so `v(x+dx) = v(x) + L dx`);
 //! a segment frame is a rotation matrix whose columns are the segment's x, y and z axes, z along
 //! the segment.
 
-mod bending_modes;
 mod cloud;
 mod constraints;
 mod diagnostics;
-mod drag_inertial;
 mod drag_slender_body;
 mod drag_viscous;
-mod elasticity;
 mod error;
-mod extrapolated_step;
 mod fiber;
 mod fiber_spec;
 mod flow;
 mod frame;
-mod implicit_bending;
-mod implicit_step;
-mod inertia;
 mod params;
-mod seeded_rng;
 mod stability;
+mod step;
+mod terms;
 mod tridiagonal;
 mod tridiagonal6;
 
-pub use bending_modes::{free_bending_modes, BendingMode, MAX_MODE_SEGMENTS};
 pub use cloud::{Cloud, StepReport, MAX_FIBERS};
 pub use constraints::Constraint;
 pub use diagnostics::FiberDiagnostics;
@@ -54,8 +54,10 @@ pub use frame::unit_vector;
 pub use params::{
     Bending, CloudParams, Fluid, Hydrodynamics, InertialDrag, Physics, Substepping, TimeIntegration,
 };
-pub use seeded_rng::SeededRng;
 pub use stability::TimeStepLimits;
+pub use step::reaction::SegmentReaction;
+pub use step::stepper::CloudStep;
+pub use terms::external::SegmentLoad;
 
 /// A 3-vector of f64.
 pub type Vec3 = nalgebra::Vector3<f64>;
