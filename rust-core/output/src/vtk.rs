@@ -91,7 +91,7 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
         ],
     };
     Ok(Vtk {
-        version: Version::new((1, 0)),
+        version: Version::new_xml(1, 0),
         byte_order: ByteOrder::LittleEndian,
         title: String::from("fiberfoam fibres"),
         file_path: None,
