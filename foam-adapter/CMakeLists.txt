@@ -38,6 +38,7 @@ set(FIBERFOAM_SOURCES
     src/fiberCloudFunctionObject.C
     src/FiberCoupling.C
     src/FiberCouplingLog.C
+    src/FiberCouplingRestart.C
     src/core/CoreCloud.C
     src/parallel/FiberOwnership.C
     src/dictionary/FiberDictionary.C

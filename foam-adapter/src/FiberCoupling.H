@@ -38,7 +38,8 @@ Description
 
 SourceFiles
     FiberCoupling.C
-    FiberCouplingLog.C (the log's reports: costs, time-step limits)
+    FiberCouplingLog.C (the log's reports: costs, time-step limits, warnings)
+    FiberCouplingRestart.C (a restore checked against the dictionary)
 
 \*---------------------------------------------------------------------------*/
 

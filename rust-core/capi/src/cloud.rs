@@ -1,4 +1,8 @@
 //! The fibre cloud handle and its functions.
+//!
+//! Longer than the project's 700 lines on purpose: it is the whole exported surface of the
+//! handle, each function its pointer and length checks, its panic boundary and one call into
+//! the core, read together so that the ABI's conventions are seen to hold everywhere.
 
 use std::ffi::{c_char, CStr};
 use std::path::Path;

@@ -1,4 +1,8 @@
 //! A scene: the TOML document mapped onto the core's parameters. See SCENES.md for every key.
+//!
+//! Longer than the project's 700 lines (its tests are a third of it): every key is read
+//! beside its check and its message, in the order of SCENES.md, so that the schema is one
+//! table to read against the document.
 
 use crate::document::{self, Entry, Lines, Table, Value};
 use fiberfoam_core::{

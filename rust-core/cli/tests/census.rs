@@ -1,4 +1,5 @@
-//! The bad-input census of the scene reader and the command line: each case is an input, the
+//! The bad-input census of the scene reader and the command line (longer than the project's
+//! 700 lines: it is one table of cases): each case is an input, the
 //! exit status it must give and a substring of the message. Every case also runs with
 //! `--out` pointing at the output of an earlier good run (with `--force`), which must come
 //! through unchanged unless the case is a good run. The census is classified as a careless
