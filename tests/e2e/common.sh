@@ -14,6 +14,11 @@
 #                          replace each OLD (found exactly once) by NEW in FILE, or fail
 #   e2e_prepare DIR [WHAT] prepareShearBox (shearBoxFunctions, sourced by the test) in DIR,
 #                          its output in DIR/log.prepare, or fail ("WHAT: preparing ...")
+#   e2e_manual_decomposition DIR NPROCS SEED BX BY BZ
+#                          a 'manual' decomposition of the 10 x 10 x 10 shear box in DIR:
+#                          blocks of BX x BY x BZ cells, each on a processor drawn at random
+#                          (seed SEED), so that the subdomains are neither convex nor
+#                          connected and meet at edges and corners
 set -euo pipefail
 
 E2E_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -108,4 +113,32 @@ e2e_pvbatch() {
         sleep 2
     done
     return "$rc"
+}
+
+e2e_manual_decomposition() {
+    local dir="$1" n="$2"
+    python3 - "$dir/constant/cellDecomposition" "$n" "$3" "$4" "$5" "$6" <<'PY' \
+        || e2e_fail "cannot write the manual decomposition of $dir"
+import random, sys
+path, n, seed, bx, by, bz = sys.argv[1], *map(int, sys.argv[2:])
+rng = random.Random(seed)
+owner, ranks = {}, []
+# blockMesh numbers the cells x fastest, then y, then z; one draw per cell, the
+# block taking its first cell's
+for k in range(10):
+    for j in range(10):
+        for i in range(10):
+            ranks.append(owner.setdefault((i // bx, j // by, k // bz), rng.randrange(n)))
+if sorted(set(ranks)) != list(range(n)):
+    sys.exit(f"a processor without cells: {sorted(set(ranks))}")
+with open(path, "w") as f:
+    f.write("FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n")
+    f.write(f"{len(ranks)}\n(\n" + "\n".join(map(str, ranks)) + "\n)\n")
+PY
+    cat > "$dir/system/decomposeParDict" <<EOD
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains $n;
+method          manual;
+coeffs          { dataFile "cellDecomposition"; }
+EOD
 }

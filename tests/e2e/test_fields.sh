@@ -33,25 +33,7 @@ done
 (cd "$box/serial" && pisoFoam > log.pisoFoam 2>&1) \
     || { tail -n 20 "$box/serial/log.pisoFoam"; e2e_fail "serial pisoFoam failed"; }
 par="$box/parallel"
-python3 - "$par/constant/cellDecomposition" <<'PY'
-import random, sys
-rng = random.Random(11)
-owner, ranks = {}, []
-for k in range(10):
-    for j in range(10):
-        for i in range(10):
-            ranks.append(owner.setdefault((i // 2, j // 3, k // 2), rng.randrange(3)))
-assert sorted(set(ranks)) == [0, 1, 2]
-with open(sys.argv[1], "w") as f:
-    f.write("FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n")
-    f.write(f"{len(ranks)}\n(\n" + "\n".join(map(str, ranks)) + "\n)\n")
-PY
-cat > "$par/system/decomposeParDict" <<'EOD'
-FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains 3;
-method          manual;
-coeffs          { dataFile "cellDecomposition"; }
-EOD
+e2e_manual_decomposition "$par" 3 11 2 3 2
 (cd "$par" && decomposePar > log.decomposePar 2>&1 \
     && mpirun --allow-run-as-root --oversubscribe -np 3 pisoFoam -parallel > log.pisoFoam 2>&1 \
     && reconstructPar -time 0.0002 > log.reconstructPar 2>&1) \

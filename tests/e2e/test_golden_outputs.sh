@@ -45,25 +45,7 @@ for c in rigid springy periodic; do
         || { tail -n 20 "$box/$c/log.pisoFoam"; e2e_fail "$c: pisoFoam failed"; }
 done
 p3="$box/periodic3"
-python3 - "$p3/constant/cellDecomposition" <<'PY'
-import random, sys
-rng = random.Random(5)
-owner, ranks = {}, []
-for k in range(10):
-    for j in range(10):
-        for i in range(10):
-            ranks.append(owner.setdefault((i // 3, j // 2, k // 3), rng.randrange(3)))
-assert sorted(set(ranks)) == [0, 1, 2]
-with open(sys.argv[1], "w") as f:
-    f.write("FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n")
-    f.write(f"{len(ranks)}\n(\n" + "\n".join(map(str, ranks)) + "\n)\n")
-PY
-cat > "$p3/system/decomposeParDict" <<'EOD'
-FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains 3;
-method          manual;
-coeffs          { dataFile "cellDecomposition"; }
-EOD
+e2e_manual_decomposition "$p3" 3 5 3 2 3
 (cd "$p3" && decomposePar > log.decomposePar 2>&1 \
     && mpirun --allow-run-as-root --oversubscribe -np 3 pisoFoam -parallel > log.pisoFoam 2>&1) \
     || { tail -n 20 "$p3/log.pisoFoam" "$p3/log.decomposePar" 2>/dev/null; e2e_fail "periodic3: the decomposed run failed"; }

@@ -55,38 +55,17 @@ make_case() { # DIR FLOW(frozen|live) SOLVER(pisoFoam|simpleFoam)
     foamDictionary -entry writeFormat -set binary "$dir/system/controlDict" > /dev/null
 }
 
-# Random blocks of 2 x 3 x 2 cells, each on one of 3 processors (seed 11):
-# blockMesh numbers the cells x fastest, then y, then z
-write_manual() { # DIR
-    python3 - "$1/constant/cellDecomposition" <<'PY'
-import random, sys
-rng = random.Random(11)
-n = 10
-owner = {}
-ranks = []
-for k in range(n):
-    for j in range(n):
-        for i in range(n):
-            block = (i // 2, j // 3, k // 2)
-            if block not in owner:
-                owner[block] = rng.randrange(3)
-            ranks.append(owner[block])
-assert sorted(set(ranks)) == [0, 1, 2], "a processor without cells"
-with open(sys.argv[1], "w") as f:
-    f.write("FoamFile { version 2.0; format ascii; class labelList; object cellDecomposition; }\n")
-    f.write(f"{len(ranks)}\n(\n" + "\n".join(map(str, ranks)) + "\n)\n")
-PY
-}
-
 decompose() { # DIR NPROCS METHOD COEFFS
-    cat > "$1/system/decomposeParDict" <<EOD
+    if [ "$3" = manual ]; then
+        # Random blocks of 2 x 3 x 2 cells on 3 processors (seed 11)
+        e2e_manual_decomposition "$1" "$2" 11 2 3 2
+    else
+        cat > "$1/system/decomposeParDict" <<EOD
 FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
 numberOfSubdomains $2;
 method          $3;
 coeffs          { $4 }
 EOD
-    if [ "$3" = manual ]; then
-        write_manual "$1"
     fi
     (cd "$1" && rm -rf processor* && decomposePar > log.decomposePar 2>&1) \
         || { tail -n 20 "$1/log.decomposePar"; e2e_fail "$(basename "$1"): decomposePar ($3) failed"; }

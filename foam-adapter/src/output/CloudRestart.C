@@ -61,6 +61,70 @@ tmp<Field<Type>> readCloudField
     return tmp<Field<Type>>(new Field<Type>(std::move(fld)));
 }
 
+//- An IOobject of a per-segment field of the cloud in the current time
+IOobject cloudFieldIO
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const word& field
+)
+{
+    return IOobject
+    (
+        field,
+        mesh.time().timeName(),
+        cloud::prefix/cloudName,
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+//- An IOobject of a file in the cloud's restart properties' folder
+IOobject propertiesIO
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const word& name
+)
+{
+    return IOobject
+    (
+        name,
+        mesh.time().timeName(),
+        fiberFoam::restartPropertiesLocal(cloudName),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+//- A cloud folder without this function object's fields (deleted, or
+//  never written) is not a restart the fibres could be read from: a
+//  FatalIOError when some processor has one. Collective
+void refuseCloudWithoutFields
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const IOobject& probe
+)
+{
+    const fileName dir(mesh.time().timePath()/cloud::prefix/cloudName);
+    if (returnReduce(isDir(dir), orOp<bool>()))
+    {
+        FatalRestartErrorIn(probe.objectPath())
+            << "Restart: " << dir << " exists but has no field 'fiberId'"
+            << " (nor "
+            << fiberFoam::restartPropertiesLocal(cloudName)
+              /fiberFoam::restartPropertiesName
+            << "): the cloud's fields are missing." << nl
+            << "    Remove the folder to start the fibres from the"
+            << " dictionary (or use restart no;)." << exit(FatalIOError);
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -126,43 +190,14 @@ bool Foam::fiberFoam::readRestartRecord
 )
 {
     record = RestartRecord();
-    IOobject probe
-    (
-        "fiberId",
-        mesh.time().timeName(),
-        cloud::prefix/cloudName,
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    IOobject propsIO
-    (
-        restartPropertiesName,
-        mesh.time().timeName(),
-        restartPropertiesLocal(cloudName),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject probe(cloudFieldIO(mesh, cloudName, "fiberId"));
+    IOobject propsIO(propertiesIO(mesh, cloudName, restartPropertiesName));
     const bool hasProps = propsIO.typeHeaderOk<IOdictionary>(true);
     const bool here = probe.typeHeaderOk<IOField<label>>(true) || hasProps;
     record.found = returnReduce(here, orOp<bool>());
     if (!record.found)
     {
-        // A cloud folder without this function object's fields (deleted or
-        // never written): not a restart the fibres could be read from
-        const fileName dir(mesh.time().timePath()/cloud::prefix/cloudName);
-        if (returnReduce(isDir(dir), orOp<bool>()))
-        {
-            FatalRestartErrorIn(probe.objectPath())
-                << "Restart: " << dir << " exists but has no field 'fiberId'"
-                << " (nor " << restartPropertiesLocal(cloudName)/restartPropertiesName
-                << "): the cloud's fields are missing." << nl
-                << "    Remove the folder to start the fibres from the"
-                << " dictionary (or use restart no;)." << exit(FatalIOError);
-        }
+        refuseCloudWithoutFields(mesh, cloudName, probe);
         return false;
     }
     label fibers = -1;
@@ -172,16 +207,7 @@ bool Foam::fiberFoam::readRestartRecord
         IOdictionary props(propsIO);
         fibers = props.getOrDefault<label>("fibers", -1);
         initial = props.getOrDefault<bool>("initial", false);
-        IOobject recordIO
-        (
-            "fiberRecord",
-            mesh.time().timeName(),
-            restartPropertiesLocal(cloudName),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        );
+        IOobject recordIO(propertiesIO(mesh, cloudName, "fiberRecord"));
         if (recordIO.typeHeaderOk<IOField<scalar>>(true))
         {
             IOField<scalar> fld(recordIO);
@@ -216,44 +242,15 @@ bool Foam::fiberFoam::readRestart
     RestartState& state
 )
 {
-    IOobject probe
-    (
-        "fiberId",
-        mesh.time().timeName(),
-        cloud::prefix/cloudName,
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    IOobject propsIO
-    (
-        restartPropertiesName,
-        mesh.time().timeName(),
-        restartPropertiesLocal(cloudName),
-        mesh,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
+    IOobject probe(cloudFieldIO(mesh, cloudName, "fiberId"));
+    IOobject propsIO(propertiesIO(mesh, cloudName, restartPropertiesName));
     // A cloud written by this function object: its fields, or (when every
     // fibre had been removed) only its properties
     const bool hasProps = propsIO.typeHeaderOk<IOdictionary>(true);
     const bool here = probe.typeHeaderOk<IOField<label>>(true) || hasProps;
     if (!returnReduce(here, orOp<bool>()))
     {
-        // A cloud folder without this function object's fields (deleted or
-        // never written): not a restart the fibres could be read from
-        const fileName dir(mesh.time().timePath()/cloud::prefix/cloudName);
-        if (returnReduce(isDir(dir), orOp<bool>()))
-        {
-            FatalRestartErrorIn(probe.objectPath())
-                << "Restart: " << dir << " exists but has no field 'fiberId'"
-                << " (nor " << restartPropertiesLocal(cloudName)/restartPropertiesName
-                << "): the cloud's fields are missing." << nl
-                << "    Remove the folder to start the fibres from the"
-                << " dictionary." << exit(FatalIOError);
-        }
+        refuseCloudWithoutFields(mesh, cloudName, probe);
         return false;
     }
 

@@ -27,6 +27,26 @@ IOobject fieldIO(const fvMesh& mesh, const word& name)
     );
 }
 
+//- A cell field of these values (calculated patches, the constraint types
+//  on constraint patches), written into the current time folder
+template<class Type>
+void writeField
+(
+    const fvMesh& mesh,
+    const word& name,
+    const dimensionSet& dims,
+    const Field<Type>& values
+)
+{
+    GeometricField<Type, fvPatchField, volMesh> f
+    (
+        fieldIO(mesh, name), mesh, dimensioned<Type>(dims, Zero)
+    );
+    f.primitiveFieldRef() = values;
+    f.correctBoundaryConditions();
+    f.write();
+}
+
 } // End anonymous namespace
 
 
@@ -117,55 +137,35 @@ void Foam::fiberFoam::FiberFields::write
 
     if (numberDensity_)
     {
-        volScalarField f
-        (
-            fieldIO(mesh_, "fiberNumberDensity"), mesh_,
-            dimensionedScalar(dimless/dimVolume, Zero)
-        );
-        f.primitiveFieldRef() = number/V;
-        f.correctBoundaryConditions();
-        f.write();
+        writeField(mesh_, "fiberNumberDensity", dimless/dimVolume, scalarField(number/V));
     }
     if (volumeFraction_)
     {
-        volScalarField f
-        (
-            fieldIO(mesh_, "fiberVolumeFraction"), mesh_,
-            dimensionedScalar(dimless, Zero)
-        );
-        f.primitiveFieldRef() = volume/V;
-        f.correctBoundaryConditions();
-        f.write();
+        writeField(mesh_, "fiberVolumeFraction", dimless, scalarField(volume/V));
     }
     if (orientation_)
     {
-        volSymmTensorField f
-        (
-            fieldIO(mesh_, "fiberOrientation"), mesh_,
-            dimensionedSymmTensor(dimless, Zero)
-        );
-        symmTensorField& a2 = f.primitiveFieldRef();
+        symmTensorField a2(nCells, Zero);
         forAll(a2, celli)
         {
-            a2[celli] = length[celli] > 0 ? pp[celli]/length[celli] : symmTensor::zero;
+            if (length[celli] > 0)
+            {
+                a2[celli] = pp[celli]/length[celli];
+            }
         }
-        f.correctBoundaryConditions();
-        f.write();
+        writeField(mesh_, "fiberOrientation", dimless, a2);
     }
     if (velocity_)
     {
-        volVectorField f
-        (
-            fieldIO(mesh_, "fiberVelocity"), mesh_,
-            dimensionedVector(dimVelocity, Zero)
-        );
-        vectorField& u = f.primitiveFieldRef();
+        vectorField u(nCells, Zero);
         forAll(u, celli)
         {
-            u[celli] = length[celli] > 0 ? lu[celli]/length[celli] : vector::zero;
+            if (length[celli] > 0)
+            {
+                u[celli] = lu[celli]/length[celli];
+            }
         }
-        f.correctBoundaryConditions();
-        f.write();
+        writeField(mesh_, "fiberVelocity", dimVelocity, u);
     }
 }
 
