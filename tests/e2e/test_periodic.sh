@@ -43,6 +43,7 @@ fibers
     rhoInf          \$density;
     flow            frozen;
     seriesInterval  1;
+    writeAtStart    yes;        // the test reads the initial cloud in 0/
     fiberProperties
     {
         segments        10;
