@@ -14,6 +14,10 @@
 #                          replace each OLD (found exactly once) by NEW in FILE, or fail
 #   e2e_prepare DIR [WHAT] prepareShearBox (shearBoxFunctions, sourced by the test) in DIR,
 #                          its output in DIR/log.prepare, or fail ("WHAT: preparing ...")
+#   e2e_replace_fibers FILE TEXT
+#                          the tutorial's fibre list (its 'fibers' dictionary, the last
+#                          entry of the function object in FILE, system/fiberCloud)
+#                          replaced by TEXT (another 'fibers' or a 'generate')
 #   e2e_manual_decomposition DIR NPROCS SEED BX BY BZ
 #                          a 'manual' decomposition of the 10 x 10 x 10 shear box in DIR:
 #                          blocks of BX x BY x BZ cells, each on a processor drawn at random
@@ -88,6 +92,16 @@ PY
 e2e_add_entry() {
     e2e_replace "$1" "    rhoInf          \$density;"$'\n' \
         "    rhoInf          \$density;"$'\n'"    $2"$'\n'
+}
+
+e2e_replace_fibers() {
+    python3 - "$1" "$2" <<'PY' || e2e_fail "cannot replace the fibres of $1"
+import sys
+path, text = sys.argv[1], sys.argv[2]
+t = open(path).read()
+i = t.index("    fibers\n")
+open(path, "w").write(t[:i] + "    " + text.strip() + "\n}\n")
+PY
 }
 
 e2e_prepare() {

@@ -50,14 +50,7 @@ derived() { # NAME START [ENTRY] [FIBERS]
     printf 'endTime %s;\n' "$(python3 -c "print($2 + 0.25)")" > "$dir/system/testMode"
     [ -n "${3:-}" ] && e2e_add_entry "$dir/system/fiberCloud" "$3"
     if [ -n "${4:-}" ]; then
-        python3 - "$dir/system/fiberCloud" "$4" <<'PY'
-import sys
-p, fibres = sys.argv[1], sys.argv[2]
-t = open(p).read()
-i = t.index("    fibers\n")
-t = t[:i] + "    " + fibres + "\n}\n"
-open(p, "w").write(t)
-PY
+        e2e_replace_fibers "$dir/system/fiberCloud" "$4"
     fi
     echo "$dir"
 }
@@ -96,13 +89,7 @@ e2e_prepare "$copied" copied
 (cd "$copied" && pisoFoam > log.first 2>&1) || e2e_fail "copied: the earlier run failed"
 [ -d "$copied/0/lagrangian/fibers" ] || e2e_fail "copied: writeAtStart yes wrote no cloud into 0/"
 rm -rf "$copied"/0.* "$copied"/[1-9]* "$copied/postProcessing"
-python3 - "$copied/system/fiberCloud" "$two_fibres" <<'PY'
-import sys
-p, fibres = sys.argv[1], sys.argv[2]
-t = open(p).read()
-i = t.index("    fibers\n")
-open(p, "w").write(t[:i] + "    " + fibres + "\n}\n")
-PY
+e2e_replace_fibers "$copied/system/fiberCloud" "$two_fibres"
 runs "$copied" "holds the initial state an earlier run wrote" "placed 2 fibres"
 
 # Restarts at t = 1 that disagree with the dictionary

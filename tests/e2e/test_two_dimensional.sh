@@ -90,22 +90,13 @@ cp -r "$base" "$dir"
     useFiberfoamLibrary
     cleanShearBox
     printf 'endTime 1;\n' > system/testMode
-    python3 - system/fiberCloud <<'PY'
-import re, sys
-p = sys.argv[1]
-t = open(p).read()
-i = t.index("    fibers")
-t = t[:i] + """    generate
+    e2e_replace_fibers system/fiberCloud "generate
     {
         number      50;
         seed        5;
         box         ((-0.003 -0.003 0) (0.003 0.003 0));
         directions  random;
-    }
-}
-"""
-open(p, "w").write(t)
-PY
+    }"
     prepareShearBox
     pisoFoam > log.pisoFoam 2>&1
 ) > "$dir.log" 2>&1 || { tail -n 20 "$dir.log" "$dir/log.pisoFoam" 2>/dev/null; failures+=("generate, random directions: the run failed"); }

@@ -88,22 +88,13 @@ fired_once frozen "$frozen" "$log"
 r="$box/removal"
 e2e_rigid_case "$r" 2
 sed -i "s/^writeInterval .*/writeInterval   0.5;/" "$r/system/controlDict"
-python3 - "$r/system/fiberCloud" <<'PY'
-import sys
-p = sys.argv[1]
-t = open(p).read()
-i = t.index("    fibers")
-t = t[:i] + """    generate
-    {
-        number      20;
-        seed        4;
-        box         ((-0.004 0.00445 -0.004) (0.004 0.00445 0.004));
-        direction   (-1 1 0);
-    }
-}
-"""
-open(p, "w").write(t)
-PY
+e2e_replace_fibers "$r/system/fiberCloud" "generate
+{
+    number      20;
+    seed        4;
+    box         ((-0.004 0.00445 -0.004) (0.004 0.00445 0.004));
+    direction   (-1 1 0);
+}"
 e2e_prepare "$r" removal
 log="$(run "$r")"
 fired_once removal "$left" "$log"

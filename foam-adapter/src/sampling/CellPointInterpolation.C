@@ -4,26 +4,12 @@
 \*---------------------------------------------------------------------------*/
 
 #include "CellPointInterpolation.H"
+#include "DebugSwitch.H"
 #include "emptyPolyPatch.H"
 #include "globalMeshData.H"
 #include "pointConstraints.H"
 #include "syncTools.H"
 #include "volPointInterpolation.H"
-
-#include <cstdlib>
-#include <cstring>
-
-namespace
-{
-
-// The debugging switch FIBERFOAM_OPENFOAM_POINT_VALUES (set, not "0")
-bool openfoamPointValues()
-{
-    const char* value = std::getenv("FIBERFOAM_OPENFOAM_POINT_VALUES");
-    return value && *value && std::strcmp(value, "0") != 0;
-}
-
-} // End anonymous namespace
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
 
@@ -37,7 +23,7 @@ Foam::fiberFoam::CoupledPointValues::CoupledPointValues(const fvMesh& mesh)
     patchFaces_(meshPoints_.size()),
     weights_(meshPoints_.size()),
     sumWeights_(meshPoints_.size(), Zero),
-    uncorrected_(openfoamPointValues())
+    uncorrected_(debugSwitch("FIBERFOAM_OPENFOAM_POINT_VALUES"))
 {
     if (uncorrected_)
     {

@@ -4,22 +4,14 @@
 \*---------------------------------------------------------------------------*/
 
 #include "FlowSampler.H"
+#include "DebugSwitch.H"
 #include "fvcGrad.H"
 #include "ops.H"
 
 #include <chrono>
-#include <cstdlib>
-#include <cstring>
 
 namespace
 {
-
-// The debugging switch FIBERFOAM_MESH_WIDE_SAMPLING (set, not "0")
-bool meshWideSamplingForced()
-{
-    const char* value = std::getenv("FIBERFOAM_MESH_WIDE_SAMPLING");
-    return value && *value && std::strcmp(value, "0") != 0;
-}
 
 double secondsSince(const std::chrono::steady_clock::time_point& t0)
 {
@@ -67,7 +59,7 @@ Foam::fiberFoam::FlowSampler::FlowSampler
     builtGradEvent_(-1),
     local_(mesh),
     useLocal_(false),
-    forceMeshWide_(meshWideSamplingForced()),
+    forceMeshWide_(debugSwitch("FIBERFOAM_MESH_WIDE_SAMPLING")),
     costs_()
 {
     if (forceMeshWide_)
