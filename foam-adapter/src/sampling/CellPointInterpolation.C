@@ -23,7 +23,8 @@ Foam::fiberFoam::CoupledPointValues::CoupledPointValues(const fvMesh& mesh)
     patchFaces_(meshPoints_.size()),
     weights_(meshPoints_.size()),
     sumWeights_(meshPoints_.size(), Zero),
-    uncorrected_(debugSwitch("FIBERFOAM_OPENFOAM_POINT_VALUES"))
+    uncorrected_(debugSwitch("FIBERFOAM_OPENFOAM_POINT_VALUES")),
+    correct_(false)
 {
     if (uncorrected_)
     {
@@ -107,6 +108,7 @@ Foam::fiberFoam::CoupledPointValues::CoupledPointValues(const fvMesh& mesh)
     (
         mesh, meshPoints_, sumWeights_, plusEqOp<scalar>(), scalar(0)
     );
+    correct_ = returnReduce(meshPoints_.size() > 0, orOp<bool>());
 }
 
 
@@ -121,7 +123,7 @@ Foam::fiberFoam::CoupledPointValues::interpolate
 {
     tmp<GeometricField<Type, pointPatchField, pointMesh>> tpf =
         volPointInterpolation::New(mesh_).interpolate(vf);
-    if (uncorrected_ || !returnReduce(meshPoints_.size() > 0, orOp<bool>()))
+    if (!correct_)
     {
         return tpf;
     }

@@ -92,6 +92,11 @@ class CoupledPointValues
         //  values unchanged (debugging; the tests show what they get wrong)
         const bool uncorrected_;
 
+        //- Some processor holds coupled points and they are corrected:
+        //  decided once, so that every processor skips or syncs alike
+        //  without a reduction per field
+        bool correct_;
+
 
 public:
 
