@@ -220,6 +220,13 @@ typedef struct fiberfoam_segment_state {
   // Deviation of the twist from equilibrium at the joint with the previous segment, rad; 0
   // for segment 0 (output only).
   double twist_angle;
+  // Tension at the segment's centre in the fibre's last sub-step, N: the mean of the axial
+  // connectivity forces at its two ends (zero at a free end); negative is compression; 0
+  // before the first step (output only).
+  double tension;
+  // Bending moment at the segment's centre, N m: the mean of the elastic moments k_b times
+  // the bend at its two ends (zero at the ends of the fibre; output only).
+  double bending_moment;
 } fiberfoam_segment_state;
 
 // Diagnostics of one fibre.
@@ -240,6 +247,17 @@ typedef struct fiberfoam_fiber_diagnostics {
   uint32_t extrapolated_drag_segments;
   // The smallest segment aspect ratio l/d of the fibre.
   double min_segment_aspect_ratio;
+  // Centre of mass, m.
+  double centre[3];
+  // The tension of the largest magnitude at the fibre's joints and ends in its last
+  // sub-step, N (negative: the largest compression); at least the largest of its segments'.
+  double max_tension;
+  // The largest bending moment at a joint, N m.
+  double max_bending_moment;
+  // The elastoviscous number 8 pi eta gamma L^4 / (E I c), c = -ln(eps^2 e), eps = d / 2L,
+  // with gamma the largest strain rate sqrt(2 E:E) at the fibre in its last sub-step (0
+  // before the first step; +inf for E = 0).
+  double elastoviscous_number;
 } fiberfoam_fiber_diagnostics;
 
 // Time-step limits of one fibre, s; +inf where a limit does not apply.

@@ -7,7 +7,7 @@
 use std::ffi::{c_char, CStr};
 use std::path::Path;
 
-use fiberfoam_core::{Cloud, Mat3, SampledFlow, SegmentState, Vec3};
+use fiberfoam_core::{Cloud, Mat3, SampledFlow, SegmentInternalLoad, SegmentState, Vec3};
 
 use crate::params::{fiberfoam_cloud_params, fiberfoam_fiber_params};
 use crate::status::{
@@ -66,6 +66,13 @@ pub struct fiberfoam_segment_state {
     /// Deviation of the twist from equilibrium at the joint with the previous segment, rad; 0
     /// for segment 0 (output only).
     pub twist_angle: f64,
+    /// Tension at the segment's centre in the fibre's last sub-step, N: the mean of the axial
+    /// connectivity forces at its two ends (zero at a free end); negative is compression; 0
+    /// before the first step (output only).
+    pub tension: f64,
+    /// Bending moment at the segment's centre, N m: the mean of the elastic moments k_b times
+    /// the bend at its two ends (zero at the ends of the fibre; output only).
+    pub bending_moment: f64,
 }
 
 /// Diagnostics of one fibre.
@@ -88,6 +95,17 @@ pub struct fiberfoam_fiber_diagnostics {
     pub extrapolated_drag_segments: u32,
     /// The smallest segment aspect ratio l/d of the fibre.
     pub min_segment_aspect_ratio: f64,
+    /// Centre of mass, m.
+    pub centre: [f64; 3],
+    /// The tension of the largest magnitude at the fibre's joints and ends in its last
+    /// sub-step, N (negative: the largest compression); at least the largest of its segments'.
+    pub max_tension: f64,
+    /// The largest bending moment at a joint, N m.
+    pub max_bending_moment: f64,
+    /// The elastoviscous number 8 pi eta gamma L^4 / (E I c), c = -ln(eps^2 e), eps = d / 2L,
+    /// with gamma the largest strain rate sqrt(2 E:E) at the fibre in its last sub-step (0
+    /// before the first step; +inf for E = 0).
+    pub elastoviscous_number: f64,
 }
 
 /// Smallest segment aspect ratio l/d inside the range of Cox's fit (the core's
@@ -554,6 +572,7 @@ fn to_c_state(
     length: f64,
     diameter: f64,
     joint: (f64, f64),
+    internal: SegmentInternalLoad,
 ) -> fiberfoam_segment_state {
     let mut frame = [0.0; 9];
     for i in 0..3 {
@@ -576,6 +595,8 @@ fn to_c_state(
         diameter,
         bend_angle: joint.0,
         twist_angle: joint.1,
+        tension: internal.tension,
+        bending_moment: internal.bending_moment,
     }
 }
 
@@ -603,9 +624,11 @@ pub unsafe extern "C" fn fiberfoam_cloud_segment_states(
             let lengths = c.segment_lengths(f)?;
             let diameters = c.segment_diameters(f)?;
             let joints = c.joint_deviations(f)?;
+            let internal = c.internal_loads(f)?;
             for (k, s) in segments.iter().enumerate() {
                 let joint = if k == 0 { (0.0, 0.0) } else { joints[k - 1] };
-                all.push(to_c_state(f, k, s, lengths[k], diameters[k], joint));
+                let (l, d) = (lengths[k], diameters[k]);
+                all.push(to_c_state(f, k, s, l, d, joint, internal[k]));
             }
         }
         out.copy_from_slice(&all);
@@ -702,6 +725,10 @@ pub unsafe extern "C" fn fiberfoam_cloud_fiber_diagnostics(
             substeps: d.substeps,
             extrapolated_drag_segments: d.extrapolated_drag_segments,
             min_segment_aspect_ratio: d.min_segment_aspect_ratio,
+            centre: [d.centre.x, d.centre.y, d.centre.z],
+            max_tension: d.max_tension,
+            max_bending_moment: d.max_bending_moment,
+            elastoviscous_number: d.elastoviscous_number,
         };
         // SAFETY: non-NULL and writable by the caller's contract.
         unsafe { diagnostics_out.write(out) };

@@ -237,6 +237,8 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
         steps += ((tw - t0) / t.dt - 1e-9).floor().max(0.0) as u64 + 1;
         t0 = tw;
     }
+    // The strain rate sqrt(2 E:E) of the flow, E the symmetric part of L.
+    let strain_rate = (2.0 * (0.5 * (l + l.transpose())).norm_squared()).sqrt();
     let mut total = 0.0;
     let mut too_many = false;
     for f in cloud.active_fibers() {
@@ -253,6 +255,20 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
             "fibre {f} (line {}): {} segments, length {:.6e} m, segment aspect ratio l/d {:.4} \
              (minimum)",
             scene.fibers[f].line, spec.segments, length, min_ratio
+        );
+        let diameters = spec.diameters();
+        let mean_d = lengths.iter().zip(&diameters).map(|(l, d)| l * d).sum::<f64>() / length;
+        let mu_bar = fiberfoam_core::elastoviscous_number(
+            p.fluid.viscosity,
+            strain_rate,
+            length,
+            mean_d,
+            spec.youngs_modulus,
+        );
+        let _ = writeln!(
+            s,
+            "  elastoviscous number {mu_bar:.4} (8 pi eta gamma L^4 / (E I c) at the flow's strain \
+             rate gamma = {strain_rate:.4e} 1/s; in shear a fibre buckles above about 306)"
         );
         let (below, _) = spec.extrapolated_drag_segments();
         if below > 0 && p.physics.hydrodynamics.uses_segment_cox_fit() {

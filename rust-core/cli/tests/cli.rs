@@ -196,11 +196,11 @@ fn a_good_scene_writes_every_write_time_exactly() {
     let rows = csv_rows(&out.join("fibers.csv"));
     assert_eq!(rows.len(), 2 * times.len());
     for (i, r) in rows.iter().enumerate() {
-        assert_eq!(r.len(), 10);
+        assert_eq!(r.len(), 16);
         // Bit-exact write times: 0.3, not 0.30000000000000004.
         assert_eq!(r[0].parse::<f64>().unwrap(), times[i / 2], "row {i}");
         assert_eq!(r[1], (i % 2).to_string());
-        for v in &r[2..9] {
+        for v in r[2..9].iter().chain(&r[10..16]) {
             assert!(v.parse::<f64>().unwrap().is_finite(), "row {i}: {v}");
         }
         // The chains stay closed.

@@ -5,7 +5,8 @@ use crate::step::clock::FiberClock;
 use crate::step::workspace::Workspace;
 use crate::terms::external::check_loads;
 use crate::{
-    CloudParams, Error, FiberDiagnostics, FiberSpec, SegmentLoad, SegmentReaction, SegmentState,
+    CloudParams, Error, FiberDiagnostics, FiberSpec, SegmentInternalLoad, SegmentLoad,
+    SegmentReaction, SegmentState,
     TimeStepLimits,
 };
 
@@ -229,7 +230,27 @@ impl Cloud {
     /// Diagnostics of one fibre.
     pub fn diagnostics(&self, fiber: usize) -> Result<FiberDiagnostics, Error> {
         self.check_index(fiber)?;
-        Ok(self.fibers[fiber].diagnostics())
+        Ok(self.fibers[fiber].diagnostics(self.params.fluid.viscosity))
+    }
+
+    /// Per segment of fibre `fiber` the tension and bending moment at its centre
+    /// (`internal_forces.rs`: the mean of its two ends').
+    pub fn internal_loads(&self, fiber: usize) -> Result<Vec<SegmentInternalLoad>, Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].internal_loads())
+    }
+
+    /// The tension at the points 0..=N of fibre `fiber` (its ends and joints) in its last
+    /// sub-step, N.
+    pub fn joint_tensions(&self, fiber: usize) -> Result<&[f64], Error> {
+        self.check_index(fiber)?;
+        Ok(&self.fibers[fiber].tension)
+    }
+
+    /// The bending moment at the points 0..=N of fibre `fiber` (zero at the ends), N m.
+    pub fn joint_bending_moments(&self, fiber: usize) -> Result<Vec<f64>, Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].bending_moments())
     }
 
     /// Time-step limits of one fibre.

@@ -21,4 +21,14 @@ pub struct FiberDiagnostics {
     pub extrapolated_drag_segments: u32,
     /// The smallest segment aspect ratio l/d of the fibre.
     pub min_segment_aspect_ratio: f64,
+    /// Centre of mass (of the segments' volumes: the fibre's density is uniform), m.
+    pub centre: Vec3,
+    /// The tension of the largest magnitude along the fibre in its last sub-step, N: positive
+    /// tension, negative compression (`internal_forces.rs`; 0 before the first step).
+    pub max_tension: f64,
+    /// The largest bending moment at a joint, N m.
+    pub max_bending_moment: f64,
+    /// The elastoviscous number 8 pi eta gamma L^4 / (E I c) in the strain rate of the last
+    /// sub-step (see [`crate::elastoviscous_number`]).
+    pub elastoviscous_number: f64,
 }

@@ -74,6 +74,13 @@ pub(crate) struct Fiber {
     pub(crate) geometric_limit: f64,
     /// The largest velocity-gradient norm |L| at the segments in the last sub-step, 1/s.
     pub(crate) flow_rate: f64,
+    /// The largest strain rate sqrt(2 E:E) at the segments in the last sub-step, 1/s (for the
+    /// elastoviscous number).
+    pub(crate) strain_rate: f64,
+    /// The tension at the chain's points 0..=N in the last sub-step, N (`internal_forces.rs`),
+    /// and its copy for a rollback.
+    pub(crate) tension: Vec<f64>,
+    saved_tension: Vec<f64>,
     /// External loads per segment (`terms/external.rs`); empty: none.
     pub(crate) loads: Vec<SegmentLoad>,
     /// What the fluid got from each segment in the step taken (`step/reaction.rs`), and its
@@ -266,6 +273,9 @@ impl Fiber {
             saved_substeps: 0,
             geometric_limit: f64::INFINITY,
             flow_rate: 0.0,
+            strain_rate: 0.0,
+            tension: vec![0.0; n + 1],
+            saved_tension: vec![0.0; n + 1],
             loads: Vec::new(),
             reactions: Vec::new(),
             saved_reactions: Vec::new(),
@@ -430,7 +440,7 @@ impl Fiber {
     }
 
     /// The deviation of joint `j` from equilibrium: (bend, twist), rad.
-    fn joint_deviation(&self, j: usize) -> (f64, f64) {
+    pub(crate) fn joint_deviation(&self, j: usize) -> (f64, f64) {
         let rest = self.rest_frame(j);
         let next = &self.states[j + 1];
         let c = line_of_centres(&self.states[j].position, &next.position);
@@ -440,7 +450,8 @@ impl Fiber {
         )
     }
 
-    pub(crate) fn diagnostics(&self) -> FiberDiagnostics {
+    /// `viscosity`: the fluid's dynamic viscosity, Pa s (for the elastoviscous number).
+    pub(crate) fn diagnostics(&self, viscosity: f64) -> FiberDiagnostics {
         let n = self.len();
         let s = &self.states;
         let start = s[0].position - s[0].axis() * self.props[0].half;
@@ -451,11 +462,18 @@ impl Fiber {
             let b = s[j + 1].position - s[j + 1].axis() * self.props[j + 1].half;
             gaps += (a - b).norm();
         }
-        let (mut max_bend, mut max_twist) = (0.0f64, 0.0f64);
+        let (mut max_bend, mut max_twist, mut max_moment) = (0.0f64, 0.0f64, 0.0f64);
         // Joint by joint, not collected: the time series asks for this every step.
-        for (b, t) in (0..self.joints.len()).map(|j| self.joint_deviation(j)) {
+        for (j, (b, t)) in (0..self.joints.len()).map(|j| (j, self.joint_deviation(j))) {
             max_bend = max_bend.max(b);
             max_twist = max_twist.max(t.abs());
+            max_moment = max_moment.max(self.joints[j].k_bend * b);
+        }
+        let (mut weighted, mut volume) = (Vec3::zeros(), 0.0);
+        for (p, st) in self.props.iter().zip(s) {
+            let v = p.length * p.diameter * p.diameter;
+            weighted += st.position * v;
+            volume += v;
         }
         let (mut extrapolated, min_ratio) =
             extrapolated_drag_segments(self.props.iter().map(|p| p.length / p.diameter));
@@ -471,6 +489,10 @@ impl Fiber {
             substeps: self.last_substeps,
             extrapolated_drag_segments: u32::try_from(extrapolated).unwrap_or(u32::MAX),
             min_segment_aspect_ratio: min_ratio,
+            centre: weighted / volume,
+            max_tension: self.max_tension(),
+            max_bending_moment: max_moment,
+            elastoviscous_number: self.elastoviscous_number(viscosity),
         }
     }
 
@@ -512,7 +534,7 @@ impl Fiber {
         for s in &mut self.states {
             orthonormalize(&mut s.frame);
         }
-        let gaps = self.diagnostics().length_error;
+        let gaps = self.diagnostics(0.0).length_error;
         if gaps > 1e-6 {
             self.states = old;
             return Err(Error::invalid(
@@ -544,12 +566,14 @@ impl Fiber {
         self.saved.copy_from_slice(&self.states);
         self.saved_substeps = self.last_substeps;
         self.saved_reactions.copy_from_slice(&self.reactions);
+        self.saved_tension.copy_from_slice(&self.tension);
     }
 
     pub(crate) fn rollback(&mut self) {
         self.states.copy_from_slice(&self.saved);
         self.last_substeps = self.saved_substeps;
         self.reactions.copy_from_slice(&self.saved_reactions);
+        self.tension.copy_from_slice(&self.saved_tension);
     }
 
     /// Sets the external loads, one per segment (checked by the caller), or none (`&[]`).

@@ -8,9 +8,17 @@ use std::path::{Path, PathBuf};
 
 /// The header line of `fibers.csv`. Units: time s, end-to-end vector and distance m, angles
 /// rad, length error dimensionless (joint gaps / fibre length), sub-steps of the fibre's last
-/// step.
+/// step, centre of mass m, largest tension N (signed: negative is the largest compression),
+/// largest bending moment N m, elastoviscous number dimensionless (see
+/// `fiberfoam_core::FiberDiagnostics`).
 pub const CSV_HEADER: &str = "time,fiber,end_to_end_x,end_to_end_y,end_to_end_z,\
-end_to_end_distance,length_error,max_bend_angle,max_twist_angle,substeps";
+end_to_end_distance,length_error,max_bend_angle,max_twist_angle,substeps,centre_x,centre_y,\
+centre_z,max_tension,max_bending_moment,elastoviscous_number";
+
+/// Columns of a row.
+fn csv_columns() -> usize {
+    CSV_HEADER.split(',').count()
+}
 
 /// Writes `fibers.csv`. Every [`CsvWriter::write`] ends with a flush, so the file holds whole
 /// rows for every write time so far, also when the run fails later.
@@ -68,7 +76,7 @@ impl CsvWriter {
             let t = line.split(',').next().and_then(|t| t.parse::<f64>().ok());
             // A truncated last line (a run killed mid-write) parses as a time too; keep whole
             // rows only.
-            if matches!(t, Some(t) if t < cut) && line.split(',').count() == 10 {
+            if matches!(t, Some(t) if t < cut) && line.split(',').count() == csv_columns() {
                 kept.push_str(line);
                 kept.push('\n');
                 rows += 1;
@@ -98,7 +106,7 @@ impl CsvWriter {
             let e = d.end_to_end;
             writeln!(
                 self.out,
-                "{time:?},{f},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{}",
+                "{time:?},{f},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e},{:e},{:e},{:e}",
                 e.x,
                 e.y,
                 e.z,
@@ -106,7 +114,13 @@ impl CsvWriter {
                 d.length_error,
                 d.max_bend_angle,
                 d.max_twist_angle,
-                d.substeps
+                d.substeps,
+                d.centre.x,
+                d.centre.y,
+                d.centre.z,
+                d.max_tension,
+                d.max_bending_moment,
+                d.elastoviscous_number
             )
             .map_err(|e| named(&self.path, e))?;
             n += 1;

@@ -18,6 +18,8 @@ pub struct FiberPoints {
     pub twist_angle: Vec<f64>,
     /// Diameter at the point, m (mean of the two segments at a joint).
     pub diameter: Vec<f64>,
+    /// Bending moment at the point, N m (k_b times the bend; 0 at the two ends).
+    pub bending_moment: Vec<f64>,
 }
 
 /// The polyline of fibre `fiber` of `cloud`.
@@ -29,6 +31,7 @@ pub fn fiber_points(cloud: &Cloud, fiber: usize) -> Result<FiberPoints, Error> {
     let lengths = cloud.segment_lengths(fiber)?;
     let diameters = cloud.segment_diameters(fiber)?;
     let joints = cloud.joint_deviations(fiber)?;
+    let bending_moment = cloud.joint_bending_moments(fiber)?;
     let n = states.len();
     // Start and end point of each segment with their rigid-body velocities.
     let ends: Vec<[(Vec3, Vec3); 2]> = states
@@ -49,8 +52,10 @@ pub fn fiber_points(cloud: &Cloud, fiber: usize) -> Result<FiberPoints, Error> {
         bend_angle: Vec::with_capacity(n + 1),
         twist_angle: Vec::with_capacity(n + 1),
         diameter: Vec::with_capacity(n + 1),
+        bending_moment,
     };
     if n == 0 {
+        out.bending_moment.clear();
         return Ok(out);
     }
     let mut arc = 0.0;

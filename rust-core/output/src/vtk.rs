@@ -20,11 +20,17 @@ fn core_error(e: Error) -> io::Error {
 /// Point data: `fiber` (index in the cloud), `point` (0..=N along the fibre), `arc_length` (m),
 /// `bend_angle` and `twist_angle` (rad, deviation from equilibrium at a joint, 0 at the ends),
 /// `radius` (m, for ParaView's Tube filter, "By Absolute Scalar"), `diameter` (m), `velocity`
-/// (m/s, rigid-body velocity of the segments at the point).
+/// (m/s, rigid-body velocity of the segments at the point), `bending_moment` (N m, 0 at the
+/// ends).
 ///
 /// Cell data: `fiber`, `segments`, `length_error` (joint gaps / fibre length),
 /// `max_bend_angle`, `max_twist_angle` (rad), `end_to_end_distance` (m), `substeps` (of the last
-/// step).
+/// step), `centre` (m, centre of mass), `max_bending_moment` (N m).
+///
+/// The polylines hold what the fibres' shape gives; the tension and the elastoviscous number,
+/// which come from the last step's solve and flow, are in the time series (and, in OpenFOAM,
+/// the lagrangian cloud): a polyline file is the same whether written from the stepping cloud
+/// or from a cloud rebuilt from the segment states (as a decomposed run's master does).
 pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
     let mut points = Vec::new();
     let mut connectivity = Vec::new();
@@ -36,6 +42,9 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
     let mut p_twist = Vec::new();
     let mut p_diameter = Vec::new();
     let mut p_velocity = Vec::new();
+    let mut p_moment = Vec::new();
+    let mut c_centre = Vec::new();
+    let mut c_moment = Vec::new();
     let mut c_fiber = Vec::new();
     let mut c_segments = Vec::new();
     let mut c_length_error = Vec::new();
@@ -57,6 +66,7 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
         p_bend.extend_from_slice(&fp.bend_angle);
         p_twist.extend_from_slice(&fp.twist_angle);
         p_diameter.extend_from_slice(&fp.diameter);
+        p_moment.extend_from_slice(&fp.bending_moment);
         for v in &fp.velocities {
             p_velocity.extend_from_slice(v.as_slice());
         }
@@ -67,6 +77,8 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
         c_twist.push(d.max_twist_angle);
         c_distance.push(d.end_to_end.norm());
         c_substeps.push(i64::from(d.substeps));
+        c_centre.extend_from_slice(d.centre.as_slice());
+        c_moment.push(d.max_bending_moment);
     }
     let data = Attributes {
         point: vec![
@@ -79,6 +91,7 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
                 .with_data(p_diameter.iter().map(|d| 0.5 * d).collect::<Vec<f64>>()),
             Attribute::scalars("diameter", 1).with_data(p_diameter),
             Attribute::vectors("velocity").with_data(p_velocity),
+            Attribute::scalars("bending_moment", 1).with_data(p_moment),
         ],
         cell: vec![
             Attribute::scalars("fiber", 1).with_data(c_fiber),
@@ -88,6 +101,8 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
             Attribute::scalars("max_twist_angle", 1).with_data(c_twist),
             Attribute::scalars("end_to_end_distance", 1).with_data(c_distance),
             Attribute::scalars("substeps", 1).with_data(c_substeps),
+            Attribute::vectors("centre").with_data(c_centre),
+            Attribute::scalars("max_bending_moment", 1).with_data(c_moment),
         ],
     };
     Ok(Vtk {

@@ -15,6 +15,7 @@
 
 use crate::fiber::{Anchor, Fiber};
 use crate::step::workspace::Workspace;
+use crate::terms::elasticity::line_of_centres;
 use crate::tridiagonal::BlockTridiagonal;
 use crate::{Error, Mat3, Vec3};
 
@@ -63,6 +64,28 @@ pub(crate) fn solved_joint_force(
 }
 
 impl Fiber {
+    /// Records the tension at every point of the chain from the forces just solved (before
+    /// the positions move: the axes the forces were solved with).
+    pub(crate) fn record_tension(
+        &mut self,
+        implicit_bending: bool,
+        joints: JointRows,
+        work: &Workspace,
+    ) {
+        let n = self.len();
+        for k in 0..=n {
+            let g = solved_joint_force(&work.system, &work.joint_force, implicit_bending, k, joints);
+            let axis = if k == 0 {
+                self.states[0].axis()
+            } else if k == n {
+                self.states[n - 1].axis()
+            } else {
+                line_of_centres(&self.states[k - 1].position, &self.states[k].position)
+            };
+            self.tension[k] = g.dot(&axis);
+        }
+    }
+
     /// Assembles the joint closure rows (row r = k - lo) from the segments' mobilities and free
     /// velocities of stage 2 and solves for the connectivity forces.
     pub(crate) fn solve_joint_system(

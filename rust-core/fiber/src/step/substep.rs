@@ -66,10 +66,11 @@ impl Fiber {
         );
 
         // 2. Segment terms.
-        let rate = self.assemble_segments(ctx, h, scheme, work);
+        let (rate, strain_rate) = self.assemble_segments(ctx, h, scheme, work);
 
         // 3. Flow check.
         self.flow_rate = rate;
+        self.strain_rate = strain_rate;
         let max_strain = params.substepping.max_strain_per_substep;
         if params.substepping.automatic && h * rate > 1.5 * max_strain {
             return Ok(Some(max_strain / rate));
@@ -101,7 +102,8 @@ impl Fiber {
             return Ok(Some(allowed));
         }
 
-        // 6. Update.
+        // 6. Update (the tension recorded first: with the axes it was solved with).
+        self.record_tension(scheme.implicit_bending, joints, work);
         self.update(h, at, work)?;
         Ok(None)
     }
@@ -111,19 +113,20 @@ impl Fiber {
     /// them `work.mobility_trans` and `work.free_trans`; for the rotation, with explicit
     /// bending the mobility, the end compliance, the free angular velocity and the spin rows,
     /// with implicit bending the resistance and the torque (`work.rot_diag`, `work.rot_rhs`).
-    /// Returns the largest velocity-gradient norm |L| found, 1/s.
+    /// Returns the largest velocity-gradient norm |L| and the largest strain rate
+    /// sqrt(2 E:E) found, 1/s.
     fn assemble_segments(
         &self,
         ctx: &StepContext,
         h: f64,
         scheme: Scheme,
         work: &mut Workspace,
-    ) -> f64 {
+    ) -> (f64, f64) {
         let physics = &ctx.params.physics;
         let fluid_properties = (ctx.params.fluid.density, ctx.params.fluid.viscosity);
         let spin_solve = scheme.spin_solve();
         let book = self.books_reactions();
-        let mut rate = 0.0f64;
+        let (mut rate, mut strain_rate) = (0.0f64, 0.0f64);
         for i in 0..self.len() {
             let p = &self.props[i];
             let st = &self.states[i];
@@ -140,6 +143,8 @@ impl Fiber {
                 &st.position,
             );
             rate = rate.max(sample.gradient.norm());
+            let strain = 0.5 * (sample.gradient + sample.gradient.transpose());
+            strain_rate = strain_rate.max((2.0 * strain.norm_squared()).sqrt());
             let fluid = FluidMotion::of(&sample);
             let z = st.axis();
 
@@ -215,7 +220,7 @@ impl Fiber {
             work.end_compliance[i] = axisymmetric(p.half * p.half / alpha, 0.0, &z);
             work.free_rot[i] = mob_r * explicit.torque;
         }
-        rate
+        (rate, strain_rate)
     }
 
     /// Stage 5: a joint that would turn by more than half a radian. With automatic sub-stepping
