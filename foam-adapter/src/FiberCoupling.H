@@ -132,6 +132,9 @@ class FiberCoupling
             bool courantWarned = false;
             bool bendWarned = false;
             bool frozenChecked = false;
+            //- The time index whose write time logged the elastoviscous
+            //  numbers (end() may come to the same write time again)
+            label elastoviscousTimeIndex = -1;
         };
         Watch watch_;
 
@@ -193,6 +196,12 @@ class FiberCoupling
 
             //- The smallest stability limit of the fibre time step
             void logTimeStepLimits() const;
+
+            //- The elastoviscous number of each fibre property set (the
+            //  fibres of one length, diameter and Young's modulus): at the
+            //  start per unit strain rate (atStart), at the write times the
+            //  range over the set's fibres in their strain rate
+            void logElastoviscous(const bool atStart) const;
 
             //- Warn (once, for all fibres) about segments with an aspect
             //  ratio l/d below FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO: accepted

@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -25,6 +27,9 @@ const Foam::scalar maxResolvedBendAngle = 1.0;
 
 //- Initial residuals of the solver's first step above this: not converged
 const Foam::scalar convergedResidual = 1e-3;
+
+//- Property sets listed in the log at most; the others are counted
+const Foam::label maxListedPropertySets = 8;
 
 } // End anonymous namespace
 
@@ -198,6 +203,114 @@ void Foam::fiberFoam::FiberCoupling::logWriteTime()
             << nl;
     }
     watch_.removedSinceWrite = 0;
+    if (watch_.elastoviscousTimeIndex != mesh_.time().timeIndex())
+    {
+        watch_.elastoviscousTimeIndex = mesh_.time().timeIndex();
+        logElastoviscous(false);
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::logElastoviscous(const bool atStart) const
+{
+    // The property sets, in the order of their first fibre (the same on
+    // every processor: from the dictionary)
+    const std::vector<FiberSpec>& specs = config_.fibers();
+    std::map<std::tuple<double, double, double>, label> setOf;
+    labelList setOfFiber(label(specs.size()), -1);
+    DynamicList<label> firstFiber;
+    for (size_t fi = 0; fi < specs.size(); ++fi)
+    {
+        const fiberfoam_fiber_params& p = specs[fi].params;
+        const auto key = std::make_tuple(p.length, p.diameter, p.youngs_modulus);
+        auto it = setOf.find(key);
+        if (it == setOf.end())
+        {
+            it = setOf.emplace(key, firstFiber.size()).first;
+            firstFiber.append(label(fi));
+        }
+        setOfFiber[label(fi)] = it->second;
+    }
+    const label nSets = firstFiber.size();
+
+    // Over the active fibres of every processor: the range and the count
+    scalarList lo(nSets, std::numeric_limits<scalar>::infinity());
+    scalarList hi(nSets, -std::numeric_limits<scalar>::infinity());
+    labelList count(nSets, 0);
+    for (label lf = 0; lf < ownership_->size(); ++lf)
+    {
+        const label fi = ownership_->globalOf(lf);
+        if (fi < 0)
+        {
+            continue;
+        }
+        const label s = setOfFiber[fi];
+        ++count[s];
+        if (!atStart)
+        {
+            const scalar mu = cloud_.diagnostics(lf).elastoviscous_number;
+            lo[s] = min(lo[s], mu);
+            hi[s] = max(hi[s], mu);
+        }
+    }
+    Pstream::listCombineGather(lo, minEqOp<scalar>());
+    Pstream::listCombineGather(hi, maxEqOp<scalar>());
+    Pstream::listCombineGather(count, plusEqOp<label>());
+
+    const scalar viscosity = config_.cloudParams().viscosity;
+    label listed = 0;
+    label unlisted = 0;
+    forAll(count, s)
+    {
+        if (count[s] == 0)
+        {
+            continue;
+        }
+        if (listed == maxListedPropertySets)
+        {
+            ++unlisted;
+            continue;
+        }
+        ++listed;
+        const fiberfoam_fiber_params& p = specs[firstFiber[s]].params;
+        Info<< "fiberCloud " << name_ << ": elastoviscous number of the "
+            << count[s] << " fibres of length " << p.length << " m, diameter "
+            << p.diameter << " m, Young's modulus " << p.youngs_modulus
+            << " Pa: ";
+        if (atStart)
+        {
+            double perRate = 0;
+            checkStatus
+            (
+                fiberfoam_fiber_params_elastoviscous_number
+                (
+                    &p, viscosity, 1.0, &perRate
+                ),
+                "fiberfoam_fiber_params_elastoviscous_number",
+                nullptr
+            );
+            Info<< perRate << " s times the strain rate";
+        }
+        else if (lo[s] == hi[s])
+        {
+            Info<< lo[s];
+        }
+        else
+        {
+            Info<< lo[s] << " to " << hi[s];
+        }
+        Info<< nl;
+    }
+    if (unlisted > 0)
+    {
+        Info<< "    (and " << unlisted << " more property sets)" << nl;
+    }
+    if (listed > 0 && atStart)
+    {
+        Info<< "    (8 pi mu gamma L^4 / (E I c), c = -ln(eps^2 e),"
+            << " eps = d / 2L, gamma the largest strain rate sqrt(2 E:E) at"
+            << " the fibre; in shear a fibre buckles above about 306)" << nl;
+    }
 }
 
 
@@ -351,6 +464,7 @@ void Foam::fiberFoam::FiberCoupling::logTimeStepLimits() const
         }
         Info<< nl;
     }
+    logElastoviscous(true);
     Info<< endl;
 }
 

@@ -22,7 +22,10 @@ Description
     Output
     - postProcessing/<name>/<startTime>/fiber<i>.dat: per fibre: Time, fibre
       time, end-to-end vector, length error, largest bend and twist angle,
-      sub-steps; with more than maxFiberFiles fibres one file fibers.dat
+      sub-steps, centre_x/y/z (centre of mass), maxTension (the axial force
+      of largest magnitude at a joint, N, signed), maxBendingMoment (N m),
+      elastoviscousNumber (8 pi mu gamma L^4/(E I c) at the largest strain
+      rate along the fibre); with more than maxFiberFiles fibres one file fibers.dat
       with a fibre column; a row per fibre at each of the solver's write
       times, or every seriesInterval time steps (buffered, flushed at the
       write times and at least once a second of wall-clock time).
@@ -31,7 +34,9 @@ Description
       (the start time only with writeAtStart yes): the segment centres as a lagrangian cloud
       (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK;
       reconstructPar) with fields fiberId, segmentIndex, diameter, length,
-      bendAngle, twistAngle, velocity, angularVelocity, unwrappedCentre and
+      bendAngle, twistAngle, tension (N, at the segment centre: the mean of
+      its two ends' axial forces; negative is compression), bendingMoment
+      (N m, likewise), velocity, angularVelocity, unwrappedCentre and
       orientation (the segment frame: its columns are the segment's x, y, z
       axes). With cyclic patches the particles sit at the segment centres'
       periodic images, inside the mesh and in their cells; unwrappedCentre is

@@ -25,6 +25,11 @@ namespace
 
 using namespace Foam;
 
+// Numbers of a time-series row sent to the master: the fibre, the end-to-end
+// vector, length error, largest bend and twist, sub-steps, centre, largest
+// tension and bending moment, elastoviscous number
+const label rowValues = 14;
+
 vector toVector(const double v[3])
 {
     return vector(v[0], v[1], v[2]);
@@ -139,6 +144,12 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesHeader
     files_.writeTabbed(os, "maxBendAngle");
     files_.writeTabbed(os, "maxTwistAngle");
     files_.writeTabbed(os, "substeps");
+    files_.writeTabbed(os, "centre_x");
+    files_.writeTabbed(os, "centre_y");
+    files_.writeTabbed(os, "centre_z");
+    files_.writeTabbed(os, "maxTension");
+    files_.writeTabbed(os, "maxBendingMoment");
+    files_.writeTabbed(os, "elastoviscousNumber");
     os  << endl;
 }
 
@@ -153,7 +164,8 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
     const double fiberTime
 )
 {
-    // Every processor's rows to the master, 8 numbers a row; the lists kept
+    // Every processor's rows to the master, rowValues numbers a row; the
+    // lists kept
     // (a row may be due every step)
     DynamicList<scalar>& mine = seriesValues_;
     mine.clear();
@@ -168,6 +180,13 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         mine.append(d.max_bend_angle);
         mine.append(d.max_twist_angle);
         mine.append(d.substeps);
+        for (int c = 0; c < 3; ++c)
+        {
+            mine.append(d.centre[c]);
+        }
+        mine.append(d.max_tension);
+        mine.append(d.max_bending_moment);
+        mine.append(d.elastoviscous_number);
     }
     const scalarList gathered = Pstream::parRun() ? onMaster(mine) : scalarList();
     const UList<scalar>& all = Pstream::parRun() ? gathered : mine;
@@ -176,10 +195,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         return;
     }
     DynamicList<SeriesRow>& rows = seriesRows_;
-    rows.setSize(all.size()/8);
+    rows.setSize(all.size()/rowValues);
     forAll(rows, r)
     {
-        const scalar* v = &all[8*r];
+        const scalar* v = &all[rowValues*r];
         SeriesRow& row = rows[r];
         row.fiber = label(v[0]);
         row.diagnostics = fiberfoam_fiber_diagnostics();
@@ -191,6 +210,13 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         row.diagnostics.max_bend_angle = v[5];
         row.diagnostics.max_twist_angle = v[6];
         row.diagnostics.substeps = uint32_t(v[7]);
+        for (int c = 0; c < 3; ++c)
+        {
+            row.diagnostics.centre[c] = v[8 + c];
+        }
+        row.diagnostics.max_tension = v[11];
+        row.diagnostics.max_bending_moment = v[12];
+        row.diagnostics.elastoviscous_number = v[13];
     }
     std::sort
     (
@@ -265,6 +291,12 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesRows
             fiberTime, d.end_to_end[0], d.end_to_end[1], d.end_to_end[2],
             d.length_error, d.max_bend_angle, d.max_twist_angle
         };
+        // and after the sub-steps
+        const double after[] =
+        {
+            d.centre[0], d.centre[1], d.centre[2], d.max_tension,
+            d.max_bending_moment, d.elastoviscous_number
+        };
 
         OFstream& os = *osPtr;
         std::ostream& stream = os.stdStream();
@@ -280,7 +312,12 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesRows
             {
                 os  << tab << v;
             }
-            os  << tab << d.substeps << nl;
+            os  << tab << d.substeps;
+            for (const double v : after)
+            {
+                os  << tab << v;
+            }
+            os  << nl;
             continue;
         }
         const int precision = int(stream.precision());
@@ -308,6 +345,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesRows
             appendFormatted(text, format, precision, v);
         }
         appendTabbed(text, static_cast<unsigned long>(d.substeps));
+        for (const double v : after)
+        {
+            appendFormatted(text, format, precision, v);
+        }
         text += '\n';
         stream.write(text.data(), std::streamsize(text.size()));
     }
@@ -411,6 +452,11 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     (
         cloud.fieldIOobject("twistAngle", IOobject::NO_READ), np
     );
+    IOField<scalar> tension(cloud.fieldIOobject("tension", IOobject::NO_READ), np);
+    IOField<scalar> bendingMoment
+    (
+        cloud.fieldIOobject("bendingMoment", IOobject::NO_READ), np
+    );
     IOField<vector> velocity(cloud.fieldIOobject("velocity", IOobject::NO_READ), np);
     IOField<vector> angularVelocity
     (
@@ -447,6 +493,8 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
         length[k] = s.length;
         bendAngle[k] = s.bend_angle;
         twistAngle[k] = s.twist_angle;
+        tension[k] = s.tension;
+        bendingMoment[k] = s.bending_moment;
         velocity[k] = toVector(s.velocity);
         angularVelocity[k] = toVector(s.angular_velocity);
         const double* f = s.frame;
@@ -463,6 +511,8 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     length.write(valid);
     bendAngle.write(valid);
     twistAngle.write(valid);
+    tension.write(valid);
+    bendingMoment.write(valid);
     velocity.write(valid);
     angularVelocity.write(valid);
     orientation.write(valid);

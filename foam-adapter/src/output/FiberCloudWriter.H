@@ -9,7 +9,9 @@ Description
     Output of a fibre cloud:
     - postProcessing/<name>/<startTime>/fiber<i>.dat: per fibre the time
       series Time, fibre time, end-to-end vector, length error, largest bend
-      angle, largest twist angle, sub-steps (functionObjects::writeFile
+      angle, largest twist angle, sub-steps, centre of mass, largest
+      tension, largest bending moment, elastoviscous number
+      (functionObjects::writeFile
       convention; with more fibres than maxFiberFiles one file fibers.dat
       with a column for the fibre);
     - postProcessing/<name>/<startTime>/removedFibers.dat: fibres removed
@@ -19,7 +21,8 @@ Description
       cloud (positions of a passiveParticleCloud: the segment centres, or
       with cyclic patches their periodic images in the mesh, so that the
       particles lie in their cells) with the per-segment fields fiberId,
-      segmentIndex (label), diameter, length, bendAngle, twistAngle
+      segmentIndex (label), diameter, length, bendAngle, twistAngle,
+      tension, bendingMoment
       (scalar), velocity, angularVelocity, unwrappedCentre (vector: the
       segment centre as the fibre carries it, whole across cyclic patches;
       what a restart reads) and orientation (tensor: the segment's frame,

@@ -36,6 +36,8 @@ void Foam::fiberFoam::packState
     out.append(s.length);
     out.append(s.bend_angle);
     out.append(s.twist_angle);
+    out.append(s.tension);
+    out.append(s.bending_moment);
 }
 
 
@@ -61,6 +63,8 @@ void Foam::fiberFoam::packState
     s.length = v[21];
     s.bend_angle = v[22];
     s.twist_angle = v[23];
+    s.tension = v[24];
+    s.bending_moment = v[25];
     return s;
 }
 

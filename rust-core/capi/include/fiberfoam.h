@@ -515,6 +515,23 @@ enum fiberfoam_status fiberfoam_cloud_params_default(struct fiberfoam_cloud_para
 // `params_out` must be NULL or point to writable memory for one `fiberfoam_fiber_params`.
 enum fiberfoam_status fiberfoam_fiber_params_default(struct fiberfoam_fiber_params *params_out);
 
+// `*mu_bar_out` receives the elastoviscous number `8 pi eta gamma L^4 / (E I c)` of a fibre of
+// `params` (its `length`, `diameter` and `youngs_modulus`; `I = pi d^4 / 64`,
+// `c = -ln(eps^2 e)`, `eps = d / 2L`) in a fluid of dynamic viscosity `viscosity` (Pa s) at the
+// strain rate `strain_rate` (1/s, `sqrt(2 E:E)`): below about 306 a fibre in shear stays
+// straight. +inf for `youngs_modulus` 0 at a non-zero rate.
+//
+// Returns FIBERFOAM_NULL_POINTER, or FIBERFOAM_INVALID_PARAMETER for a length or diameter that
+// is not positive and finite, or a viscosity, rate or modulus that is negative or not finite;
+// `*mu_bar_out` is then not written.
+//
+// # Safety
+// `params` must be NULL or a readable struct; `mu_bar_out` NULL or writable for one double.
+enum fiberfoam_status fiberfoam_fiber_params_elastoviscous_number(const struct fiberfoam_fiber_params *params,
+                                                                  double viscosity,
+                                                                  double strain_rate,
+                                                                  double *mu_bar_out);
+
 // A static, NUL-terminated English description of a status code; "unknown status code" for a
 // number that is not a status. The pointer stays valid for the life of the program; the caller
 // must not free it.

@@ -371,3 +371,58 @@ pub unsafe extern "C" fn fiberfoam_fiber_params_default(
         Ok(())
     })
 }
+
+/// `*mu_bar_out` receives the elastoviscous number `8 pi eta gamma L^4 / (E I c)` of a fibre of
+/// `params` (its `length`, `diameter` and `youngs_modulus`; `I = pi d^4 / 64`,
+/// `c = -ln(eps^2 e)`, `eps = d / 2L`) in a fluid of dynamic viscosity `viscosity` (Pa s) at the
+/// strain rate `strain_rate` (1/s, `sqrt(2 E:E)`): below about 306 a fibre in shear stays
+/// straight. +inf for `youngs_modulus` 0 at a non-zero rate.
+///
+/// Returns FIBERFOAM_NULL_POINTER, or FIBERFOAM_INVALID_PARAMETER for a length or diameter that
+/// is not positive and finite, or a viscosity, rate or modulus that is negative or not finite;
+/// `*mu_bar_out` is then not written.
+///
+/// # Safety
+/// `params` must be NULL or a readable struct; `mu_bar_out` NULL or writable for one double.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_fiber_params_elastoviscous_number(
+    params: *const fiberfoam_fiber_params,
+    viscosity: f64,
+    strain_rate: f64,
+    mu_bar_out: *mut f64,
+) -> fiberfoam_status {
+    guard(Sink::Thread, || {
+        if params.is_null() {
+            return Err(Failure::null("params"));
+        }
+        if mu_bar_out.is_null() {
+            return Err(Failure::null("mu_bar_out"));
+        }
+        // SAFETY: non-NULL and readable by the caller's contract.
+        let p = unsafe { &*params };
+        for (name, v) in [("params.length", p.length), ("params.diameter", p.diameter)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Failure::invalid(name, v, "a positive finite number"));
+            }
+        }
+        for (name, v) in [
+            ("viscosity", viscosity),
+            ("strain_rate", strain_rate),
+            ("params.youngs_modulus", p.youngs_modulus),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(Failure::invalid(name, v, "a finite number >= 0"));
+            }
+        }
+        let mu = fiberfoam_core::elastoviscous_number(
+            viscosity,
+            strain_rate,
+            p.length,
+            p.diameter,
+            p.youngs_modulus,
+        );
+        // SAFETY: non-NULL and writable by the caller's contract.
+        unsafe { mu_bar_out.write(mu) };
+        Ok(())
+    })
+}

@@ -1144,3 +1144,29 @@ fn host_floating_point_traps_are_masked_during_calls() {
     assert_eq!(st, FIBERFOAM_INVALID_PARAMETER, "{}", last_error(&c));
     assert!(last_error(&c).contains("derived quantities are finite"));
 }
+
+#[test]
+fn elastoviscous_number_of_fibre_params() {
+    let mut p = fiber_params([1.0, 0.0, 0.0], [0.0; 3]);
+    p.length = 1.4e-3;
+    p.diameter = 7.8e-6;
+    p.youngs_modulus = 2e9;
+    let mut mu = -1.0;
+    // The rigid shear box: eta gamma = 4.69 Pa, mu_bar = 116.
+    let st = unsafe { fiberfoam_fiber_params_elastoviscous_number(&p, 1e-3, 4690.0, &mut mu) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert!((mu - 115.7).abs() < 0.1, "{mu}");
+    let st = unsafe { fiberfoam_fiber_params_elastoviscous_number(null(), 1e-3, 1.0, &mut mu) };
+    assert_eq!(st, FIBERFOAM_NULL_POINTER);
+    let st = unsafe { fiberfoam_fiber_params_elastoviscous_number(&p, 1e-3, 1.0, null_mut()) };
+    assert_eq!(st, FIBERFOAM_NULL_POINTER);
+    let before = mu;
+    let st = unsafe { fiberfoam_fiber_params_elastoviscous_number(&p, 1e-3, f64::NAN, &mut mu) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert!(thread_error().contains("strain_rate"), "{}", thread_error());
+    p.diameter = 0.0;
+    let st = unsafe { fiberfoam_fiber_params_elastoviscous_number(&p, 1e-3, 1.0, &mut mu) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert!(thread_error().contains("params.diameter"));
+    assert_eq!(mu, before, "written on failure");
+}

@@ -257,7 +257,12 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
             scene.fibers[f].line, spec.segments, length, min_ratio
         );
         let diameters = spec.diameters();
-        let mean_d = lengths.iter().zip(&diameters).map(|(l, d)| l * d).sum::<f64>() / length;
+        let mean_d = lengths
+            .iter()
+            .zip(&diameters)
+            .map(|(l, d)| l * d)
+            .sum::<f64>()
+            / length;
         let mu_bar = fiberfoam_core::elastoviscous_number(
             p.fluid.viscosity,
             strain_rate,

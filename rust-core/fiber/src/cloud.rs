@@ -6,8 +6,7 @@ use crate::step::workspace::Workspace;
 use crate::terms::external::check_loads;
 use crate::{
     CloudParams, Error, FiberDiagnostics, FiberSpec, SegmentInternalLoad, SegmentLoad,
-    SegmentReaction, SegmentState,
-    TimeStepLimits,
+    SegmentReaction, SegmentState, TimeStepLimits,
 };
 
 /// What one step did.

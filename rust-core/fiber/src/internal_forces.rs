@@ -81,7 +81,11 @@ impl Fiber {
     }
 
     fn mean_diameter(&self) -> f64 {
-        self.props.iter().map(|p| p.length * p.diameter).sum::<f64>() / self.total_length
+        self.props
+            .iter()
+            .map(|p| p.length * p.diameter)
+            .sum::<f64>()
+            / self.total_length
     }
 }
 

@@ -86,12 +86,19 @@ fn planar_extension_tension_is_the_slender_body_parabola() {
         );
         assert!(worst < 0.02, "segment centres off by {worst} of the peak");
         // The joints sum the lumped drags: the parabola itself, to the solve's round-off.
-        assert!(worst_joint < 1e-6, "joints off by {worst_joint} of the peak");
+        assert!(
+            worst_joint < 1e-6,
+            "joints off by {worst_joint} of the peak"
+        );
         // Zero at the free ends, exactly.
         assert_eq!(joints[0], 0.0);
         assert_eq!(joints[N], 0.0);
         // The series' largest is the middle joint's, and no segment centre exceeds it.
-        assert!((d.max_tension - peak).abs() < 1e-6 * peak, "{}", d.max_tension);
+        assert!(
+            (d.max_tension - peak).abs() < 1e-6 * peak,
+            "{}",
+            d.max_tension
+        );
         let largest_segment = loads.iter().map(|x| x.tension).fold(0.0, f64::max);
         assert!(largest_segment <= d.max_tension);
         let gap = (d.max_tension - largest_segment) / peak;

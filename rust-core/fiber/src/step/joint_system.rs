@@ -74,7 +74,8 @@ impl Fiber {
     ) {
         let n = self.len();
         for k in 0..=n {
-            let g = solved_joint_force(&work.system, &work.joint_force, implicit_bending, k, joints);
+            let g =
+                solved_joint_force(&work.system, &work.joint_force, implicit_bending, k, joints);
             let axis = if k == 0 {
                 self.states[0].axis()
             } else if k == n {
