@@ -33,7 +33,7 @@ fiberfoam_cargo_staticlib(fiberfoam_capi
 
 # The sources by concern, one folder each (README.md); headers are included by
 # their bare names, OpenFOAM's way, from these folders
-set(FIBERFOAM_SOURCE_DIRS src src/core src/dictionary src/sampling src/parallel src/output)
+set(FIBERFOAM_SOURCE_DIRS src src/core src/dictionary src/sampling src/parallel src/output src/boundary)
 set(FIBERFOAM_SOURCES
     src/fiberCloudFunctionObject.C
     src/FiberCoupling.C
@@ -56,7 +56,8 @@ set(FIBERFOAM_SOURCES
     src/parallel/SegmentRoutes.C
     src/output/FiberCloudWriter.C
     src/output/CloudRestart.C
-    src/output/FiberFields.C)
+    src/output/FiberFields.C
+    src/boundary/ExitPatches.C)
 add_library(fiberFoam SHARED ${FIBERFOAM_SOURCES})
 set_source_files_properties(${FIBERFOAM_SOURCES} PROPERTIES LANGUAGE CXX)
 

@@ -92,6 +92,7 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
         )
     ),
     fields_(new FiberFields(mesh, config_.fields())),
+    exits_(mesh),
     work_(),
     stepSeconds_(0),
     stepSegments_(0),
@@ -376,11 +377,23 @@ void Foam::fiberFoam::FiberCoupling::removeOutOfMesh()
         all = onMaster(removals);
         Pstream::scatter(all);
     }
+    if (all.empty())
+    {
+        return;
+    }
+    // The patch each fibre left through (collective)
+    pointField where(all.size()/5);
+    forAll(where, r)
+    {
+        where[r] = point(all[5*r + 2], all[5*r + 3], all[5*r + 4]);
+    }
+    const labelList patches = exits_.patchesOf(where);
     for (label k = 0; k + 5 <= all.size(); k += 5)
     {
         const label fi = label(all[k]);
         const label segment = label(all[k + 1]);
         const point p(all[k + 2], all[k + 3], all[k + 4]);
+        const label patchi = patches[k/5];
         // The first warned about; the others counted in the log at the
         // write times (a line each floods the log)
         if (!watch_.removalWarned)
@@ -389,13 +402,15 @@ void Foam::fiberFoam::FiberCoupling::removeOutOfMesh()
             WarningInFunction
                 << "fiberCloud " << name_ << ": fibre " << fi << " ("
                 << specs[fi].name << ") left the mesh (segment " << segment
-                << " at " << p << ", time " << mesh_.time().timeName()
+                << " at " << p << " through patch " << exits_.name(patchi)
+                << ", time " << mesh_.time().timeName()
                 << "): removed. Further removals are counted in the log at"
-                << " the write times; each is in removedFibers.dat" << endl;
+                << " the write times; each is in escaped.dat" << endl;
         }
         ++watch_.removedSinceWrite;
         ++watch_.removedInAll;
-        writer_->recordRemoval(fi, specs[fi].name, segment, p);
+        ++watch_.leftThrough[patchi];
+        writer_->recordRemoval(fi, specs[fi].name, segment, p, exits_.name(patchi));
     }
 }
 
@@ -651,7 +666,13 @@ void Foam::fiberFoam::FiberCoupling::end()
     if (watch_.removedInAll > 0)
     {
         Info<< "fiberCloud " << name_ << ": " << watch_.removedInAll
-            << " fibres left the mesh in this run (removedFibers.dat)" << nl;
+            << " fibres left the mesh in this run:";
+        for (const auto& patchCount : watch_.leftThrough)
+        {
+            Info<< ' ' << exits_.name(patchCount.first) << ' '
+                << patchCount.second;
+        }
+        Info<< " (escaped.dat)" << nl;
     }
     logCosts();
 }

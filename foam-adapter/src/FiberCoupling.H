@@ -54,11 +54,13 @@ SourceFiles
 #include "FiberDictionary.H"
 #include "FiberCloudWriter.H"
 #include "FiberFields.H"
+#include "ExitPatches.H"
 #include "CloudRestart.H"
 #include "FiberOwnership.H"
 #include "SegmentRoutes.H"
 #include "DynamicList.H"
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -83,6 +85,7 @@ class FiberCoupling
         std::unique_ptr<FiberOwnership> ownership_;
         std::unique_ptr<FiberCloudWriter> writer_;
         std::unique_ptr<FiberFields> fields_;
+        ExitPatches exits_;
 
         //- Work lists of a step, kept so that their storage is reused
         struct StepLists
@@ -135,6 +138,8 @@ class FiberCoupling
             //- The time index whose write time logged the elastoviscous
             //  numbers (end() may come to the same write time again)
             label elastoviscousTimeIndex = -1;
+            //- Fibres that left the mesh in this run, per patch index
+            std::map<label, label> leftThrough;
         };
         Watch watch_;
 

@@ -199,7 +199,7 @@ void Foam::fiberFoam::FiberCoupling::logWriteTime()
     {
         Info<< "fiberCloud " << name_ << ": " << watch_.removedSinceWrite
             << " fibres left the mesh since the last write time ("
-            << watch_.removedInAll << " in all; each in removedFibers.dat)"
+            << watch_.removedInAll << " in all; each in escaped.dat)"
             << nl;
     }
     watch_.removedSinceWrite = 0;

@@ -29,7 +29,8 @@ Description
       with a fibre column; a row per fibre at each of the solver's write
       times, or every seriesInterval time steps (buffered, flushed at the
       write times and at least once a second of wall-clock time).
-      removedFibers.dat: fibres that left the mesh.
+      escaped.dat: fibres that left the mesh (time, fibre, name, the
+      patch it left through, segment, position).
     - <time>/lagrangian/<cloudName>/ in every time folder the solver writes
       (the start time only with writeAtStart yes): the segment centres as a lagrangian cloud
       (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK;

@@ -79,7 +79,7 @@ def rows(case):
             out[(round(r[0], 6), int(r[1]))] = r[3:6]
     return out
 def removed(case):
-    files = sorted(pathlib.Path(case, "postProcessing", "fibers").glob("*/removedFibers.dat"))
+    files = sorted(pathlib.Path(case, "postProcessing", "fibers").glob("*/escaped.dat"))
     if not files:
         return []
     return sorted(int(l.split()[1]) for l in files[0].read_text().splitlines()

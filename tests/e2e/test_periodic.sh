@@ -122,11 +122,13 @@ EOF
 (cd "$wall" && pisoFoam > log.pisoFoam 2>&1) || { tail -n 20 "$wall/log.pisoFoam"; e2e_fail "wall: pisoFoam failed"; }
 removal="$(python3 - "$wall" <<'PY'
 import glob, re, sys
-f = glob.glob(sys.argv[1] + "/postProcessing/fibers/0/removedFibers.dat")
+f = glob.glob(sys.argv[1] + "/postProcessing/fibers/0/escaped.dat")
 rows = [l.split() for l in open(f[0]) if l.strip() and not l.startswith("#")] if f else []
 if len(rows) != 1 or rows[0][1] != "0":
-    sys.exit(f"removedFibers.dat: {rows or 'none'} (expected fibre 0 once)")
-x, y, z = (float(v) for v in re.findall(r"[-+0-9.eE]+", " ".join(rows[0][4:]))[:3])
+    sys.exit(f"escaped.dat: {rows or 'none'} (expected fibre 0 once)")
+if rows[0][3] != "top":
+    sys.exit(f"escaped.dat: left through '{rows[0][3]}', expected the top wall")
+x, y, z = (float(v) for v in re.findall(r"[-+0-9.eE]+", " ".join(rows[0][5:]))[:3])
 if not y > 0.005 or not x > 0.005:
     sys.exit(f"removed at ({x}, {y}, {z}): expected beyond the top wall (y > 0.005) after crossing xMax (x > 0.005)")
 print(f"t = {rows[0][0]} at ({x:.4e} {y:.4e} {z:.4e})")

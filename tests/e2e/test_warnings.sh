@@ -9,7 +9,7 @@
 #   from U = 0 inside the moving walls;
 # - fibres leaving the mesh: 20 fibres at 45 degrees, 0.55 mm from the top
 #   wall, turning upright in the shear; one warning, then a count per write
-#   time that adds up to the lines of removedFibers.dat.
+#   time that adds up to the lines of escaped.dat.
 . "$(dirname "$0")/common.sh"
 e2e_init warnings
 e2e_need pisoFoam simpleFoam blockMesh postProcess foamDictionary python3
@@ -99,11 +99,13 @@ e2e_prepare "$r" removal
 log="$(run "$r")"
 fired_once removal "$left" "$log"
 summed="$(sed -n 's/.*: \([0-9][0-9]*\) fibres left the mesh since the last write time.*/\1/p' "$log" | paste -sd+ | bc)"
-listed="$(grep -vc '^#' "$r"/postProcessing/fibers/0/removedFibers.dat || true)"
+listed="$(grep -vc '^#' "$r"/postProcessing/fibers/0/escaped.dat || true)"
 [ "${summed:-0}" -gt 1 ] && [ "${summed:-0}" = "$listed" ] \
-    || e2e_fail "removal: the write-time counts add up to ${summed:-0}, removedFibers.dat lists $listed (need more than 1, equal)"
-grep -q "$listed fibres left the mesh in this run" "$log" \
-    || e2e_fail "removal: the end of the log does not count the $listed removals"
+    || e2e_fail "removal: the write-time counts add up to ${summed:-0}, escaped.dat lists $listed (need more than 1, equal)"
+grep -q "$listed fibres left the mesh in this run: top $listed (escaped.dat)" "$log" \
+    || e2e_fail "removal: the end of the log does not count the $listed removals through the top wall: $(grep -m1 'left the mesh in this run' "$log")"
+patches="$(grep -v '^#' "$r"/postProcessing/fibers/0/escaped.dat | awk '{print $4}' | sort -u | paste -sd,)"
+[ "$patches" = top ] || e2e_fail "removal: escaped.dat names the patches '$patches', expected top (the wall the fibres turn into)"
 
 # Quiet in the tutorials (rigid to 2 s, periodic to 1 s)
 t1="$box/quiet_rigid"
@@ -117,4 +119,4 @@ printf 'endTime 1;\nwriteInterval 1;\n' > "$t2/system/testMode"
 e2e_prepare "$t2" quiet_periodic
 quiet "periodic tutorial" "$(run "$t2")"
 
-e2e_pass "each warning once where triggered (fibre Courant number $co; bend; frozen unconverged; removals $summed counted at the write times = removedFibers.dat), none in the rigid and periodic tutorials"
+e2e_pass "each warning once where triggered (fibre Courant number $co; bend; frozen unconverged; removals $summed counted at the write times = escaped.dat), none in the rigid and periodic tutorials"

@@ -389,7 +389,8 @@ void Foam::fiberFoam::FiberCloudWriter::recordRemoval
     const label fiber,
     const word& fiberName,
     const label segment,
-    const point& position
+    const point& position,
+    const word& patch
 )
 {
     removed_.append(fiber);
@@ -400,18 +401,19 @@ void Foam::fiberFoam::FiberCloudWriter::recordRemoval
     }
     if (!removedFile_.valid())
     {
-        removedFile_ = files_.createFile("removedFibers");
-        files_.writeHeader(removedFile_(), "Fibres removed from the cloud");
+        removedFile_ = files_.createFile("escaped");
+        files_.writeHeader(removedFile_(), "Fibres that left the mesh");
         files_.writeCommented(removedFile_(), "Time");
         files_.writeTabbed(removedFile_(), "fiber");
         files_.writeTabbed(removedFile_(), "name");
+        files_.writeTabbed(removedFile_(), "patch");
         files_.writeTabbed(removedFile_(), "segment");
         files_.writeTabbed(removedFile_(), "position");
         removedFile_() << endl;
     }
     files_.writeCurrentTime(removedFile_());
     removedFile_()
-        << tab << fiber << tab << fiberName << tab << segment
+        << tab << fiber << tab << fiberName << tab << patch << tab << segment
         << tab << position << endl;
 }
 

@@ -14,9 +14,9 @@ Description
       (functionObjects::writeFile
       convention; with more fibres than maxFiberFiles one file fibers.dat
       with a column for the fibre);
-    - postProcessing/<name>/<startTime>/removedFibers.dat: fibres removed
-      because they left the mesh (the segment that left and its unwrapped
-      centre);
+    - postProcessing/<name>/<startTime>/escaped.dat: fibres removed
+      because they left the mesh (the patch they left through, the segment
+      that left and its unwrapped centre);
     - <time>/lagrangian/<cloudName>/: the segments as an OpenFOAM lagrangian
       cloud (positions of a passiveParticleCloud: the segment centres, or
       with cyclic patches their periodic images in the mesh, so that the
@@ -181,13 +181,15 @@ public:
         //  written is lost
         void flushSeries();
 
-        //- Record a fibre removed at the current time (master writes)
+        //- Record a fibre removed at the current time, left through patch
+        //  (master writes)
         void recordRemoval
         (
             const label fiber,
             const word& fiberName,
             const label segment,
-            const point& position
+            const point& position,
+            const word& patch
         );
 
         //- Note fibres already removed before a restart

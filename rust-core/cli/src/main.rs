@@ -238,7 +238,7 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
         t0 = tw;
     }
     // The strain rate sqrt(2 E:E) of the flow, E the symmetric part of L.
-    let strain_rate = (2.0 * (0.5 * (l + l.transpose())).norm_squared()).sqrt();
+    let strain_rate = fiberfoam_core::strain_rate(&l);
     let mut total = 0.0;
     let mut too_many = false;
     for f in cloud.active_fibers() {
@@ -270,9 +270,14 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
             mean_d,
             spec.youngs_modulus,
         );
+        let mu_bar = if mu_bar.is_finite() {
+            format!("{mu_bar:.4}")
+        } else {
+            String::from("unbounded (no bending stiffness, or a rate beyond range)")
+        };
         let _ = writeln!(
             s,
-            "  elastoviscous number {mu_bar:.4} (8 pi eta gamma L^4 / (E I c) at the flow's strain \
+            "  elastoviscous number {mu_bar} (8 pi eta gamma L^4 / (E I c) at the flow's strain \
              rate gamma = {strain_rate:.4e} 1/s; in shear a fibre buckles above about 306)"
         );
         let (below, _) = spec.extrapolated_drag_segments();

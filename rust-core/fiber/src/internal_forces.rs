@@ -22,6 +22,7 @@
 //! N = 20).
 
 use crate::fiber::Fiber;
+use crate::Mat3;
 use std::f64::consts::{E, PI};
 
 /// Internal load at the centre of one segment: the mean of its two ends' (module docs).
@@ -89,6 +90,18 @@ impl Fiber {
     }
 }
 
+/// The strain rate `sqrt(2 E:E)` of a velocity gradient `L` (E its symmetric part), 1/s;
+/// scaled so that it does not overflow before the result does.
+pub fn strain_rate(gradient: &Mat3) -> f64 {
+    let scale = gradient.amax();
+    if scale == 0.0 || !scale.is_finite() {
+        return scale;
+    }
+    let g = gradient / scale;
+    let e = 0.5 * (g + g.transpose());
+    scale * (2.0 * e.norm_squared()).sqrt()
+}
+
 /// `mu_bar = 8 pi eta gamma L^4 / (E I c)` for a fibre of length `length` and diameter
 /// `diameter` with Young's modulus `youngs_modulus` in a flow of strain rate `strain_rate`
 /// (see [`Fiber::elastoviscous_number`]); +inf when E = 0 and the rate is not, 0 at rest.
@@ -129,5 +142,19 @@ mod tests {
             elastoviscous_number(1e-3, 1.0, 1e-3, 1e-5, 0.0),
             f64::INFINITY
         );
+    }
+
+    /// sqrt(2 E:E) is the shear rate of simple shear and 2 e of planar extension, and does not
+    /// overflow for gradients near the largest double.
+    #[test]
+    fn strain_rate_of_shear_extension_and_huge_gradients() {
+        let mut shear = Mat3::zeros();
+        shear[(0, 1)] = 3.0;
+        assert!((strain_rate(&shear) - 3.0).abs() < 1e-15);
+        let ext = Mat3::from_diagonal(&crate::Vec3::new(2.0, -2.0, 0.0));
+        assert!((strain_rate(&ext) - 4.0).abs() < 1e-15);
+        let huge = shear * 1e307;
+        assert!((strain_rate(&huge) / 3e307 - 1.0).abs() < 1e-15);
+        assert_eq!(strain_rate(&Mat3::zeros()), 0.0);
     }
 }

@@ -52,7 +52,7 @@ pub use fiber::MAX_COORDINATE;
 pub use fiber_spec::{EquilibriumShape, FiberSpec, MAX_SEGMENTS};
 pub use flow::{AnalyticFlow, FlowField, FlowSample, SampledFlow, SegmentRef};
 pub use frame::unit_vector;
-pub use internal_forces::{elastoviscous_number, SegmentInternalLoad};
+pub use internal_forces::{elastoviscous_number, strain_rate, SegmentInternalLoad};
 pub use params::{
     Bending, CloudParams, Fluid, Hydrodynamics, InertialDrag, Physics, Substepping, TimeIntegration,
 };

@@ -143,8 +143,7 @@ impl Fiber {
                 &st.position,
             );
             rate = rate.max(sample.gradient.norm());
-            let strain = 0.5 * (sample.gradient + sample.gradient.transpose());
-            strain_rate = strain_rate.max((2.0 * strain.norm_squared()).sqrt());
+            strain_rate = strain_rate.max(crate::strain_rate(&sample.gradient));
             let fluid = FluidMotion::of(&sample);
             let z = st.axis();
 

@@ -8,7 +8,7 @@ time folder (<time>/lagrangian/fibers/, ../../tools/lagrangianCloud.py) and the
 time series (postProcessing/fibers/0/fibers.dat), and checks:
 
 1. Every fibre is still there: the last cloud holds every fibre of the start
-   time with all its segments, and no fibre was removed (removedFibers.dat).
+   time with all its segments, and no fibre was removed (escaped.dat).
    No fibre can reach a wall (system/fiberCloud), so a fibre missing has been
    lost at a cyclic patch.
 2. The particles lie in the mesh: each position (the segment centre's image)
@@ -86,7 +86,7 @@ def main():
         failures += 0 if ok else 1
 
     # 1. Every fibre still there
-    removed = os.path.join(case, "postProcessing", "fibers", "0", "removedFibers.dat")
+    removed = os.path.join(case, "postProcessing", "fibers", "0", "escaped.dat")
     missing = sorted(set(start) - set(last))
     short = sorted(f for f in last if len(last[f]) != len(start.get(f, [])))
     verdict(not missing and not short and not os.path.exists(removed),
@@ -94,7 +94,7 @@ def main():
             f" {sum(len(s) for s in last.values())} segments ({segments} each)"
             + (f"; missing {missing[:10]}" if missing else "")
             + (f"; with other segment counts {short[:10]}" if short else "")
-            + ("; removedFibers.dat exists" if os.path.exists(removed) else ""))
+            + ("; escaped.dat exists" if os.path.exists(removed) else ""))
 
     # 2. Particles in the mesh, at whole periods from the unwrapped centres
     outside = 0
