@@ -10,6 +10,7 @@
 #include "DictionaryReading.H"
 #include "FiberSchema.H"
 #include "CoreCloud.H"
+#include "PeriodicImages.H"
 #include "Random.H"
 #include "boundBox.H"
 
@@ -344,13 +345,9 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
     // The same seed on every processor: every processor knows the same
     // fibres (and places the ones it owns)
     Random rnd(seed);
-    const label first = label(fibers_.size());
-    for (label i = 0; i < n; ++i)
+    auto draw = [&](const label i) -> fiberfoam_fiber_params
     {
-        FiberSpec spec;
-        spec.name = "fiber" + Foam::name(first + i);
-        spec.params = base;
-
+        fiberfoam_fiber_params params = base;
         const point c =
             randomPositions ? rnd.position<point>(box.min(), box.max())
           : positions[i];
@@ -381,9 +378,120 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
         {
             dir = directions[i];
         }
-        copyVector(c, spec.params.centre);
+        copyVector(c, params.centre);
         // The core normalises; scaled here only so that nothing overflows
-        copyVector(dir/largestComponent(dir), spec.params.direction);
+        copyVector(dir/largestComponent(dir), params.direction);
+        return params;
+    };
+
+    std::vector<fiberfoam_fiber_params> drawn;
+    drawn.reserve(size_t(n));
+    for (label i = 0; i < n; ++i)
+    {
+        drawn.push_back(draw(i));
+    }
+
+    // Random centres: a candidate that does not lie wholly inside the mesh
+    // (a segment centre or end outside every cell, e.g. in a step's solid
+    // corner) is drawn again, in rounds, in the order of the fibres, so that
+    // serial and decomposed runs draw the same fibres; the first round is
+    // the draw itself
+    if (randomPositions)
+    {
+        const PeriodicImages images(mesh);
+        CoreCloud scratch(cloudParams_);
+        bool hasScratchFiber = false;
+        std::vector<fiberfoam_segment_state> states;
+        label redrawn = 0;
+        labelList misfits(identity(n));
+        const label maxRounds = 1000;
+        for (label round = 0; !misfits.empty(); ++round)
+        {
+            if (round == maxRounds)
+            {
+                FatalIOErrorInFunction(gd)
+                    << "generate: " << misfits.size() << " of " << n
+                    << " fibres did not lie wholly inside the mesh in "
+                    << maxRounds << " draws each (" << redrawn
+                    << " candidates drawn again): the box " << box
+                    << " leaves no room for fibres of length " << base.length
+                    << " m. Give a 'box' inside the flow domain, or shorter"
+                    << " fibres" << nl << exit(FatalIOError);
+            }
+            if (round > 0)
+            {
+                for (const label i : misfits)
+                {
+                    drawn[size_t(i)] = draw(i);
+                    ++redrawn;
+                }
+            }
+            // The points of each misfit's candidate: segment centres and ends
+            DynamicList<point> points;
+            labelList start(misfits.size() + 1, 0);
+            forAll(misfits, k)
+            {
+                const fiberfoam_fiber_params& params =
+                    drawn[size_t(misfits[k])];
+                if (hasScratchFiber)
+                {
+                    // One fibre at a time: the last candidate's place
+                    scratch.deactivateFiber(0);
+                    scratch.replaceFiber
+                    (
+                        0, params, "fiberfoam_cloud_replace_fiber", &gd
+                    );
+                }
+                else
+                {
+                    scratch.addFiber(params, "fiberfoam_cloud_add_fiber", &gd);
+                    hasScratchFiber = true;
+                }
+                scratch.segmentStates(states);
+                for (const fiberfoam_segment_state& st : states)
+                {
+                    const vector axis(st.frame[2], st.frame[5], st.frame[8]);
+                    const point centre
+                    (
+                        st.position[0], st.position[1], st.position[2]
+                    );
+                    points.append(images.image(centre));
+                    points.append(images.image(centre - 0.5*st.length*axis));
+                    points.append(images.image(centre + 0.5*st.length*axis));
+                }
+                start[k + 1] = points.size();
+            }
+            labelList found(points.size(), 0);
+            forAll(points, j)
+            {
+                found[j] = mesh.findCell(points[j]) >= 0 ? 1 : 0;
+            }
+            Pstream::listCombineGather(found, maxEqOp<label>());
+            Pstream::listCombineScatter(found);
+            DynamicList<label> still;
+            forAll(misfits, k)
+            {
+                for (label j = start[k]; j < start[k + 1]; ++j)
+                {
+                    if (!found[j])
+                    {
+                        still.append(misfits[k]);
+                        break;
+                    }
+                }
+            }
+            misfits = still;
+        }
+        Info<< "    generate: every fibre wholly inside the mesh; " << redrawn
+            << " candidates outside it drawn again" << nl;
+    }
+
+    const label first = label(fibers_.size());
+    for (label i = 0; i < n; ++i)
+    {
+        FiberSpec spec;
+        spec.name = "fiber" + Foam::name(first + i);
+        spec.params = drawn[size_t(i)];
         fibers_.push_back(spec);
     }
 }
