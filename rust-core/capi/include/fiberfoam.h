@@ -276,6 +276,23 @@ typedef struct fiberfoam_time_step_limits {
   double explicit_bending;
 } fiberfoam_time_step_limits;
 
+// One contact of a segment's capsule (a cylinder of the fibre's diameter with hemispherical
+// ends) with a wall, as the host found it.
+typedef struct fiberfoam_wall_contact {
+  // Segment index within the fibre.
+  size_t segment;
+  // The contact point's offset along the segment axis from its centre, m (|offset| <= l/2).
+  double offset;
+  // The wall's normal into the fluid (need not be normalised; not zero).
+  double normal[3];
+  // How far the capsule is inside the wall along the normal, m (>= 0).
+  double depth;
+  // Coefficient of restitution, 0 to 1.
+  double restitution;
+  // Coulomb friction coefficient, >= 0.
+  double friction;
+} fiberfoam_wall_contact;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -551,6 +568,39 @@ const char *fiberfoam_status_description(int status);
 // # Safety
 // `buf` must point to `buf_len` writable bytes and `written_out` to a writable `size_t`.
 enum fiberfoam_status fiberfoam_last_error(char *buf, size_t buf_len, size_t *written_out);
+
+// Moves fibre `fiber` clear of the walls of `contacts` (`contacts_len` of them, only read;
+// NULL when 0) by the least translation of the whole fibre that clears each, and reflects its
+// velocity at the deepest contact (normal velocity times -restitution when it approaches the
+// wall, Coulomb friction on the tangential). `*translation_out` (3 doubles; NULL if not
+// wanted) receives the translation, m. A pinned or clamped fibre is not moved.
+//
+// On error nothing changes. Returns FIBERFOAM_NULL_POINTER, FIBERFOAM_FIBER_INDEX or
+// FIBERFOAM_INVALID_PARAMETER (the message names the contact and its field).
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `contacts` NULL or readable for `contacts_len`
+// structs; `translation_out` NULL or writable for 3 doubles.
+enum fiberfoam_status fiberfoam_cloud_resolve_wall_contacts(struct fiberfoam_cloud *cloud,
+                                                            size_t fiber,
+                                                            const struct fiberfoam_wall_contact *contacts,
+                                                            size_t contacts_len,
+                                                            double *translation_out);
+
+// Sticks fibre `fiber` to a wall at segment `segment`: that segment is clamped where it is, at
+// rest, from now on (a pinned or clamped fibre stays as it is). `*stuck_out` (NULL if not
+// wanted) receives 1 when the fibre is now held by the stick, 0 when it was pinned or clamped
+// before.
+//
+// On error nothing changes. Returns FIBERFOAM_NULL_POINTER, FIBERFOAM_FIBER_INDEX or
+// FIBERFOAM_INVALID_PARAMETER (a segment beyond the fibre).
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `stuck_out` NULL or writable for one int.
+enum fiberfoam_status fiberfoam_cloud_stick_fiber(struct fiberfoam_cloud *cloud,
+                                                  size_t fiber,
+                                                  size_t segment,
+                                                  int32_t *stuck_out);
 
 #ifdef __cplusplus
 }  // extern "C"

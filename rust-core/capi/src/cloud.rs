@@ -145,7 +145,7 @@ where
 }
 
 /// As `with_cloud`, for functions that change the cloud.
-fn with_cloud_mut<F>(cloud: *mut fiberfoam_cloud, body: F) -> fiberfoam_status
+pub(crate) fn with_cloud_mut<F>(cloud: *mut fiberfoam_cloud, body: F) -> fiberfoam_status
 where
     F: FnOnce(&mut Cloud, &mut Vec<f64>, &mut Vec<f64>) -> Result<(), Failure>,
 {
@@ -165,7 +165,7 @@ where
     guard(Sink::Handle(last_error), || body(cloud, centres, gradient))
 }
 
-fn check_out<T>(p: *mut T, name: &str) -> Result<(), Failure> {
+pub(crate) fn check_out<T>(p: *mut T, name: &str) -> Result<(), Failure> {
     if p.is_null() {
         Err(Failure::null(name))
     } else {
@@ -220,7 +220,7 @@ unsafe fn output<'a, T>(
     Ok(unsafe { std::slice::from_raw_parts_mut(p, len) })
 }
 
-fn check_fiber(cloud: &Cloud, fiber: usize) -> Result<(), Failure> {
+pub(crate) fn check_fiber(cloud: &Cloud, fiber: usize) -> Result<(), Failure> {
     if fiber < cloud.fiber_count() {
         Ok(())
     } else {

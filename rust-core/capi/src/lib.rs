@@ -30,6 +30,7 @@
 mod cloud;
 mod params;
 mod status;
+mod walls;
 
 #[cfg(test)]
 mod tests;
@@ -37,6 +38,7 @@ mod tests;
 pub use cloud::*;
 pub use params::*;
 pub use status::{fiberfoam_last_error, fiberfoam_status, fiberfoam_status_description};
+pub use walls::*;
 
 use std::ffi::c_char;
 

@@ -1170,3 +1170,52 @@ fn elastoviscous_number_of_fibre_params() {
     assert!(thread_error().contains("params.diameter"));
     assert_eq!(mu, before, "written on failure");
 }
+
+#[test]
+fn wall_contacts_move_the_fibre_and_bad_ones_change_nothing() {
+    let c = new_cloud(&cloud_params());
+    let f = add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
+    let before = states(&c);
+    let contact = fiberfoam_wall_contact {
+        segment: 0,
+        offset: 0.0,
+        normal: [0.0, 2.0, 0.0],
+        depth: 1e-6,
+        restitution: 1.0,
+        friction: 0.0,
+    };
+    let mut t = [f64::NAN; 3];
+    let st = unsafe { fiberfoam_cloud_resolve_wall_contacts(c.0, f, null(), 1, t.as_mut_ptr()) };
+    assert_eq!(st, FIBERFOAM_NULL_POINTER);
+    let bad = fiberfoam_wall_contact {
+        restitution: 2.0,
+        ..contact
+    };
+    let st = unsafe { fiberfoam_cloud_resolve_wall_contacts(c.0, f, &bad, 1, t.as_mut_ptr()) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert!(
+        last_error(&c).contains("contacts[0].restitution"),
+        "{}",
+        last_error(&c)
+    );
+    assert!(t[0].is_nan(), "written on failure");
+    assert_eq!(states(&c), before);
+    let st = unsafe { fiberfoam_cloud_resolve_wall_contacts(c.0, f, &contact, 1, t.as_mut_ptr()) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert_eq!(t, [0.0, 1e-6, 0.0]);
+    let after = states(&c);
+    assert!((after[0].position[1] - before[0].position[1] - 1e-6).abs() < 1e-18);
+    // No contact: nothing moves, NULL accepted with length 0.
+    let st = unsafe { fiberfoam_cloud_resolve_wall_contacts(c.0, f, null(), 0, null_mut()) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert_eq!(states(&c), after);
+    let mut stuck = -1;
+    let st = unsafe { fiberfoam_cloud_stick_fiber(c.0, f, 999, &mut stuck) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert_eq!(stuck, -1);
+    let st = unsafe { fiberfoam_cloud_stick_fiber(c.0, f, 0, &mut stuck) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert_eq!(stuck, 1);
+    let st = unsafe { fiberfoam_cloud_stick_fiber(c.0, 7, 0, null_mut()) };
+    assert_eq!(st, FIBERFOAM_FIBER_INDEX);
+}

@@ -296,7 +296,7 @@ impl Cloud {
         Ok(())
     }
 
-    fn check_index(&self, fiber: usize) -> Result<(), Error> {
+    pub(crate) fn check_index(&self, fiber: usize) -> Result<(), Error> {
         if fiber < self.fibers.len() {
             Ok(())
         } else {

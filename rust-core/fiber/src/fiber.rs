@@ -561,6 +561,21 @@ impl Fiber {
         Ok(())
     }
 
+    /// Moves every segment by `t` and changes its velocity by `dv` (a wall's response,
+    /// `wall_contact.rs`); the anchor moves with the fibre.
+    pub(crate) fn translate(&mut self, t: &Vec3, dv: &Vec3) {
+        for s in &mut self.states {
+            s.position += t;
+            s.velocity += dv;
+        }
+        self.anchor = match self.anchor {
+            Anchor::Segment(i) => Anchor::Segment(i),
+            Anchor::Start(p) => Anchor::Start(p + t),
+            Anchor::End(p) => Anchor::End(p + t),
+        };
+        self.saved.copy_from_slice(&self.states);
+    }
+
     /// Keeps the current state for [`Fiber::rollback`].
     pub(crate) fn save(&mut self) {
         self.saved.copy_from_slice(&self.states);

@@ -36,6 +36,7 @@ mod step;
 mod terms;
 mod tridiagonal;
 mod tridiagonal6;
+mod wall_contact;
 
 pub use cloud::{Cloud, StepReport, MAX_FIBERS};
 pub use constraints::Constraint;
@@ -60,6 +61,7 @@ pub use stability::TimeStepLimits;
 pub use step::reaction::SegmentReaction;
 pub use step::stepper::CloudStep;
 pub use terms::external::SegmentLoad;
+pub use wall_contact::{WallContact, WallResponse};
 
 /// A 3-vector of f64.
 pub type Vec3 = nalgebra::Vector3<f64>;
