@@ -57,7 +57,9 @@ set(FIBERFOAM_SOURCES
     src/output/FiberCloudWriter.C
     src/output/CloudRestart.C
     src/output/FiberFields.C
-    src/boundary/ExitPatches.C)
+    src/boundary/ExitPatches.C
+    src/boundary/PatchInteraction.C
+    src/boundary/WallContacts.C)
 add_library(fiberFoam SHARED ${FIBERFOAM_SOURCES})
 set_source_files_properties(${FIBERFOAM_SOURCES} PROPERTIES LANGUAGE CXX)
 

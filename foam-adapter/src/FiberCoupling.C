@@ -93,6 +93,9 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     ),
     fields_(new FiberFields(mesh, config_.fields())),
     exits_(mesh),
+    interaction_(mesh, dict),
+    walls_(mesh, interaction_),
+    stuck_(),
     work_(),
     stepSeconds_(0),
     stepSegments_(0),
@@ -288,6 +291,12 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         }
         cloud_.setTime(restart.fiberTime);
         writer_->setRemoved(restart.removed);
+        writer_->setStuck(restart.stuck);
+        for (label i = 0; i + 2 <= restart.stuck.size(); i += 2)
+        {
+            stuck_[restart.stuck[i]] = restart.stuck[i + 1];
+        }
+        holdStuck();
         warnExtrapolatedDrag();
         Info<< "fiberCloud " << name_ << ": restored "
             << returnReduce(nRestored, sumOp<label>()) << " of " << nFibers
@@ -411,6 +420,100 @@ void Foam::fiberFoam::FiberCoupling::removeOutOfMesh()
         ++watch_.removedInAll;
         ++watch_.leftThrough[patchi];
         writer_->recordRemoval(fi, specs[fi].name, segment, p, exits_.name(patchi));
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::touchWalls()
+{
+    if (!interaction_.anyWalls())
+    {
+        return;
+    }
+    std::vector<fiberfoam_segment_state>& states = work_.wallStates;
+    cloud_.segmentStates(states);
+    DynamicList<WallContacts::Contact>& found = work_.wallContacts;
+    walls_.find(states, found);
+
+    // Per fibre (the core's local index) its contacts, in the order found
+    DynamicList<scalar> newlyStuck;
+    std::vector<fiberfoam_wall_contact> contacts;
+    label k = 0;
+    while (k < found.size())
+    {
+        const size_t lf = states[found[k].state].fiber;
+        contacts.clear();
+        label stickState = -1;
+        scalar stickDepth = -1;
+        for (; k < found.size() && states[found[k].state].fiber == lf; ++k)
+        {
+            const WallContacts::Contact& c = found[k];
+            const PatchInteraction::Rule& rule = interaction_.rule(c.patch);
+            fiberfoam_wall_contact w = fiberfoam_wall_contact();
+            w.segment = states[c.state].segment;
+            w.offset = c.offset;
+            for (direction d = 0; d < vector::nComponents; ++d)
+            {
+                w.normal[d] = c.normal[d];
+            }
+            w.depth = c.depth;
+            w.restitution = rule.e;
+            w.friction = rule.mu;
+            contacts.push_back(w);
+            ++watch_.contactsSinceWrite[c.patch];
+            if (rule.kind == PatchInteraction::Kind::stick && c.depth > stickDepth)
+            {
+                stickDepth = c.depth;
+                stickState = c.state;
+            }
+        }
+        cloud_.resolveWallContacts(lf, contacts);
+        if (stickState >= 0)
+        {
+            const label segment = label(states[stickState].segment);
+            if (cloud_.stickFiber(lf, size_t(segment)))
+            {
+                newlyStuck.append(ownership_->globalOf(label(lf)));
+                newlyStuck.append(segment);
+            }
+        }
+    }
+
+    // Announced on every processor: a fibre handed on stays stuck, and the
+    // restart properties list them all
+    scalarList all(newlyStuck);
+    if (Pstream::parRun())
+    {
+        all = onMaster(newlyStuck);
+        Pstream::scatter(all);
+    }
+    for (label i = 0; i + 2 <= all.size(); i += 2)
+    {
+        stuck_[label(all[i])] = label(all[i + 1]);
+        ++watch_.stuckInAll;
+    }
+    if (!all.empty())
+    {
+        labelList pairs;
+        for (const auto& fs : stuck_)
+        {
+            pairs.append(fs.first);
+            pairs.append(fs.second);
+        }
+        writer_->setStuck(pairs);
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::holdStuck()
+{
+    for (label lf = 0; lf < ownership_->size() && !stuck_.empty(); ++lf)
+    {
+        const auto it = stuck_.find(ownership_->globalOf(lf));
+        if (it != stuck_.end())
+        {
+            cloud_.stickFiber(size_t(lf), size_t(it->second));
+        }
     }
 }
 
@@ -558,6 +661,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     (
         work_.segments, work_.holder, work_.U, work_.gradU, sampleStart
     );
+    holdStuck();
 
     // Flow at the segments of the fibres here now, in the core's order
     std::vector<double>& velocity = work_.velocity;
@@ -602,6 +706,10 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         stepSegments_ += label(velocity.size()/3);
     }
     lastReport_ = report;
+    {
+        const ScopedSeconds timing(bookkeepingSeconds_);
+        touchWalls();
+    }
 
     if (log)
     {
@@ -674,6 +782,7 @@ void Foam::fiberFoam::FiberCoupling::end()
         }
         Info<< " (escaped.dat)" << nl;
     }
+    logWallContacts(true);
     logCosts();
 }
 

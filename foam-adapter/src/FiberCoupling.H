@@ -55,6 +55,8 @@ SourceFiles
 #include "FiberCloudWriter.H"
 #include "FiberFields.H"
 #include "ExitPatches.H"
+#include "PatchInteraction.H"
+#include "WallContacts.H"
 #include "CloudRestart.H"
 #include "FiberOwnership.H"
 #include "SegmentRoutes.H"
@@ -86,6 +88,12 @@ class FiberCoupling
         std::unique_ptr<FiberCloudWriter> writer_;
         std::unique_ptr<FiberFields> fields_;
         ExitPatches exits_;
+        PatchInteraction interaction_;
+        WallContacts walls_;
+
+        //- Fibres stuck to a wall: fibre index -> the segment held (the
+        //  same on every processor)
+        std::map<label, label> stuck_;
 
         //- Work lists of a step, kept so that their storage is reused
         struct StepLists
@@ -101,6 +109,9 @@ class FiberCoupling
             DynamicList<SeriesRow> seriesRows;
             //- Each segment to the processor holding it (the cloud's output)
             SegmentRoutes routes;
+            //- The states of the fibres here and their wall contacts
+            std::vector<fiberfoam_segment_state> wallStates;
+            DynamicList<WallContacts::Contact> wallContacts;
         };
         StepLists work_;
 
@@ -140,6 +151,12 @@ class FiberCoupling
             label elastoviscousTimeIndex = -1;
             //- Fibres that left the mesh in this run, per patch index
             std::map<label, label> leftThrough;
+            //- Segment contacts with walls (rebound and stick patches) on
+            //  this processor since the last write time and in all, per
+            //  patch index; fibres stuck in all
+            std::map<label, label> contactsSinceWrite;
+            std::map<label, label> contactsInAll;
+            label stuckInAll = 0;
         };
         Watch watch_;
 
@@ -157,6 +174,16 @@ class FiberCoupling
         //- Remove fibres with a segment outside the mesh (or stop, by the
         //  out-of-mesh policy); the removals are announced on every processor
         void removeOutOfMesh();
+
+        //- After a step: the fibres that touch rebound or stick patches
+        //  moved clear and rebounded, or stuck (announced on every
+        //  processor). Collective
+        void touchWalls();
+
+        //- The fibres stuck to walls held again where they are owned now
+        //  (a fibre handed to another processor is built from its
+        //  definition)
+        void holdStuck();
 
         //- Active fibre count, over all processors
         label activeFibers() const;
@@ -195,6 +222,10 @@ class FiberCoupling
             //- At a write time: removals and the fibre Courant number since
             //  the last one
             void logWriteTime();
+
+            //- The wall contacts per patch (since the last write time, or
+            //  in all) and the stuck fibres. Collective
+            void logWallContacts(const bool inAll);
 
             //- The cost of sampling, stepping and output per segment-step
             void logCosts() const;

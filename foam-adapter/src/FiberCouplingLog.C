@@ -207,6 +207,56 @@ void Foam::fiberFoam::FiberCoupling::logWriteTime()
     {
         watch_.elastoviscousTimeIndex = mesh_.time().timeIndex();
         logElastoviscous(false);
+        logWallContacts(false);
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::logWallContacts(const bool inAll)
+{
+    if (!interaction_.anyWalls())
+    {
+        return;
+    }
+    if (!inAll)
+    {
+        for (const auto& pc : watch_.contactsSinceWrite)
+        {
+            watch_.contactsInAll[pc.first] += pc.second;
+        }
+    }
+    const std::map<label, label>& counts =
+        inAll ? watch_.contactsInAll : watch_.contactsSinceWrite;
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    labelList perPatch(patches.size(), 0);
+    for (const auto& pc : counts)
+    {
+        perPatch[pc.first] += pc.second;
+    }
+    Pstream::listCombineGather(perPatch, plusEqOp<label>());
+    Pstream::listCombineScatter(perPatch);
+    const label total = sum(perPatch);
+    Info<< "fiberCloud " << name_ << ": " << total << " segment contacts with"
+        << " walls " << (inAll ? "in this run" : "since the last write time");
+    if (total > 0)
+    {
+        Info<< " (";
+        bool first = true;
+        forAll(perPatch, patchi)
+        {
+            if (perPatch[patchi] > 0)
+            {
+                Info<< (first ? "" : ", ") << patches[patchi].name() << ' '
+                    << perPatch[patchi];
+                first = false;
+            }
+        }
+        Info<< ")";
+    }
+    Info<< "; " << label(stuck_.size()) << " fibres stuck to walls" << nl;
+    if (!inAll)
+    {
+        watch_.contactsSinceWrite.clear();
     }
 }
 

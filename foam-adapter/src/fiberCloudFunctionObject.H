@@ -140,6 +140,15 @@ Usage
         bending         implicit;   // or explicit: the paper's scheme
         outOfMeshPolicy remove;
         flow            live;       // or frozen: a converged flow, copied once
+
+        // At each patch: rebound (e, mu), stick or escape; by default walls
+        // (and symmetry planes) rebound with e 1, mu 0, other patches let
+        // fibres escape, cyclic patches pass them through
+        patchInteraction
+        {
+            "walls.*"   { type rebound; e 0.9; mu 0.1; }
+            outlet      { type escape; }
+        }
     }
     \endverbatim
 
@@ -172,6 +181,7 @@ Usage
         regularisation | Regularisation of the joint solve   | no  | 1e-12
         threads       | Threads of the core (0: all cores)   | no  | 1
         outOfMeshPolicy | remove (warning, record) or fatal  | no  | remove
+        patchInteraction | Per patch name or regular expression: type rebound (e restitution 0..1, default 1; mu friction, default 0), stick or escape | no | walls, symmetry: rebound; other patches: escape
         flow          | live: U as the solver updates it; frozen: U copied at the first fibre step and sampled from that copy for the whole run | no | live
         writeVTK      | Write the VTK polylines              | no  | yes
         maxFiberFiles | Most fibres with a file of their own | no  | 100
@@ -226,8 +236,15 @@ Note
     the nearest. A fibre placed with a segment outside the mesh is a
     FatalIOError naming it; with cyclic patches a segment may be placed
     across one, its periodic image must then be inside (outOfMeshPolicy
-    applies to fibres that leave the mesh later: through walls, inlets,
-    outlets, empty patches, never through a translational cyclic patch). On a two-dimensional mesh (one cell layer with 'empty'
+    applies to fibres that leave the mesh later: through escape patches
+    (inlets, outlets), empty patches, never through a translational cyclic
+    patch). At rebound and stick patches a segment is a capsule of the
+    fibre's diameter: after each step a fibre whose capsules are inside such
+    a patch is moved clear of it as a whole and its velocity reflected
+    (rebound), or the touching segment is held where it is from then on
+    (stick; kept across restarts). The log counts the contacts per patch at
+    the write times and in all, escapes per patch at the end
+    (escaped.dat). On a two-dimensional mesh (one cell layer with 'empty'
     patches) the fibres are integrated in three dimensions: a fibre must be
     placed within the layer, and one that leaves it (turning out of the plane)
     has left the mesh and is treated by outOfMeshPolicy. The viscosity passed

@@ -115,6 +115,7 @@ fibers
     libs            ("libfiberFoam.so");
     rhoInf          \$density;
     flow            frozen;
+    patchInteraction { top { type escape; } }
     fiberProperties { segments 10; length $L; diameter 7.8e-6; density 1380; youngsModulus 2e9; }
     fibers          { towardsWall { centre (0.0047 0.0045 0); direction (1 -1 0); } }
 }

@@ -8,8 +8,9 @@
 # - flow frozen from a field that is not converged: the rigid case started
 #   from U = 0 inside the moving walls;
 # - fibres leaving the mesh: 20 fibres at 45 degrees, 0.55 mm from the top
-#   wall, turning upright in the shear; one warning, then a count per write
-#   time that adds up to the lines of escaped.dat.
+#   wall, turning upright in the shear, the top wall letting them escape; one
+#   warning, then a count per write time that adds up to the lines of
+#   escaped.dat.
 . "$(dirname "$0")/common.sh"
 e2e_init warnings
 e2e_need pisoFoam simpleFoam blockMesh postProcess foamDictionary python3
@@ -88,6 +89,7 @@ fired_once frozen "$frozen" "$log"
 r="$box/removal"
 e2e_rigid_case "$r" 2
 sed -i "s/^writeInterval .*/writeInterval   0.5;/" "$r/system/controlDict"
+e2e_add_entry "$r/system/fiberCloud" "patchInteraction { top { type escape; } }"
 e2e_replace_fibers "$r/system/fiberCloud" "generate
 {
     number      20;

@@ -241,6 +241,39 @@ void Foam::fiberFoam::CoreCloud::segmentCentres
 }
 
 
+void Foam::fiberFoam::CoreCloud::resolveWallContacts
+(
+    const size_t fiber,
+    const std::vector<fiberfoam_wall_contact>& contacts
+)
+{
+    check
+    (
+        fiberfoam_cloud_resolve_wall_contacts
+        (
+            cloud_.get(), fiber, contacts.data(), contacts.size(), nullptr
+        ),
+        "fiberfoam_cloud_resolve_wall_contacts"
+    );
+}
+
+
+bool Foam::fiberFoam::CoreCloud::stickFiber
+(
+    const size_t fiber,
+    const size_t segment
+)
+{
+    int32_t stuck = 0;
+    check
+    (
+        fiberfoam_cloud_stick_fiber(cloud_.get(), fiber, segment, &stuck),
+        "fiberfoam_cloud_stick_fiber"
+    );
+    return stuck != 0;
+}
+
+
 void Foam::fiberFoam::CoreCloud::segmentStates
 (
     std::vector<fiberfoam_segment_state>& states

@@ -138,6 +138,17 @@ public:
 
         fiberfoam_fiber_diagnostics diagnostics(const size_t fiber) const;
 
+        //- Move a fibre clear of the walls it touches and reflect its
+        //  velocity (fiberfoam_cloud_resolve_wall_contacts)
+        void resolveWallContacts
+        (
+            const size_t fiber,
+            const std::vector<fiberfoam_wall_contact>& contacts
+        );
+
+        //- Stick a fibre at a segment; true when it is now held by it
+        bool stickFiber(const size_t fiber, const size_t segment);
+
         fiberfoam_time_step_limits timeStepLimits(const size_t fiber) const;
 
 

@@ -34,7 +34,8 @@ const wordList fiberCloudEntries
     "gravity", "g",
     "automaticSubstepping", "substepSafety", "maxSubsteps", "timeIntegration",
     "regularisation", "threads",
-    "fiberDeltaT", "outOfMeshPolicy", "writeVTK", "maxFiberFiles",
+    "fiberDeltaT", "outOfMeshPolicy", "patchInteraction", "writeVTK",
+    "maxFiberFiles",
     "flow", "seriesInterval", "fields", "restart", "writeAtStart",
     "fiberProperties", "fibers", "generate"
 });

@@ -396,11 +396,13 @@ bool Foam::fiberFoam::readRestart
     // Fibre time and removed fibres
     state.fiberTime = mesh.time().value();
     state.removed.clear();
+    state.stuck.clear();
     if (hasProps)
     {
         IOdictionary props(propsIO);
         state.fiberTime = props.getOrDefault<scalar>("fiberTime", state.fiberTime);
         state.removed = props.getOrDefault<labelList>("removedFibers", labelList());
+        state.stuck = props.getOrDefault<labelList>("stuckFibers", labelList());
     }
     return true;
 }

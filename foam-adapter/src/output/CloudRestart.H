@@ -44,6 +44,8 @@ struct RestartState
     //- Per fibre index: true when some processor holds segments of it
     boolList written;
     labelList removed;
+    //- Fibres stuck to a wall: fibre index, segment, in turn
+    labelList stuck;
 };
 
 //- What the restart properties say of the run that wrote a cloud

@@ -119,6 +119,7 @@ Foam::fiberFoam::FiberCloudWriter::FiberCloudWriter
     allFile_(),
     removedFile_(),
     removed_(),
+    stuck_(),
     lastFlush_(std::chrono::steady_clock::now())
 {}
 
@@ -536,6 +537,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     );
     props.add("fiberTime", fiberTime);
     props.add("removedFibers", removed_);
+    if (!stuck_.empty())
+    {
+        props.add("stuckFibers", stuck_);
+    }
     // What a restart compares the dictionary with: the fibres of the run
     // that wrote this, and whether it had taken a step
     props.add("fibers", label(specs.size()));

@@ -121,6 +121,10 @@ class FiberCloudWriter
         //- Fibres removed so far (written for restarts)
         labelList removed_;
 
+        //- Fibres stuck to walls: fibre, segment in turn (written for
+        //  restarts)
+        labelList stuck_;
+
         //- When the time series were last flushed
         std::chrono::steady_clock::time_point lastFlush_;
 
@@ -194,6 +198,9 @@ public:
 
         //- Note fibres already removed before a restart
         void setRemoved(const labelList& removed) { removed_ = removed; }
+
+        //- The fibres stuck to walls (fibre, segment in turn), for restarts
+        void setStuck(const labelList& stuck) { stuck_ = stuck; }
 
         //- Write the cloud into the current time folder: the segments in
         //  this processor's cells (cells[i] >= 0; states[i].fiber the fibre
