@@ -4,50 +4,66 @@
 \*---------------------------------------------------------------------------*/
 
 #include "FiberFields.H"
-#include "volFields.H"
 #include "mathematicalConstants.H"
 
-// * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-namespace
-{
-
-using namespace Foam;
-
-IOobject fieldIO(const fvMesh& mesh, const word& name)
-{
-    return IOobject
-    (
-        name,
-        mesh.time().timeName(),
-        mesh,
-        IOobject::NO_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-}
-
-//- A cell field of these values (calculated patches, the constraint types
-//  on constraint patches), written into the current time folder
-template<class Type>
-void writeField
+void Foam::fiberFoam::depositSegments
 (
-    const fvMesh& mesh,
-    const word& name,
-    const dimensionSet& dims,
-    const Field<Type>& values
+    const FieldSelection& which,
+    const label nCells,
+    const std::vector<fiberfoam_segment_state>& segments,
+    const labelUList& cells,
+    const std::vector<FiberSpec>& specs,
+    FiberCellSums& sums
 )
 {
-    GeometricField<Type, fvPatchField, volMesh> f
-    (
-        fieldIO(mesh, name), mesh, dimensioned<Type>(dims, Zero)
-    );
-    f.primitiveFieldRef() = values;
-    f.correctBoundaryConditions();
-    f.write();
+    // Sized for what is asked, each zeroed (the storage kept between calls)
+    sums.number.setSize(which.numberDensity ? nCells : 0);
+    sums.volume.setSize(which.volumeFraction ? nCells : 0);
+    sums.length.setSize(which.lengths() ? nCells : 0);
+    sums.pp.setSize(which.orientation ? nCells : 0);
+    sums.lu.setSize(which.velocity ? nCells : 0);
+    sums.number = Zero;
+    sums.volume = Zero;
+    sums.length = Zero;
+    sums.pp = Zero;
+    sums.lu = Zero;
+    forAll(cells, i)
+    {
+        const label celli = cells[i];
+        if (celli < 0 || celli >= nCells)
+        {
+            continue;
+        }
+        const fiberfoam_segment_state& s = segments[size_t(i)];
+        const scalar l = s.length;
+        if (which.numberDensity)
+        {
+            sums.number[celli] += 1.0/scalar(specs[s.fiber].params.segments);
+        }
+        if (which.volumeFraction)
+        {
+            sums.volume[celli] +=
+                constant::mathematical::pi/4*s.diameter*s.diameter*l;
+        }
+        if (which.lengths())
+        {
+            sums.length[celli] += l;
+        }
+        if (which.orientation)
+        {
+            // The segment's axis: the frame's third column (row-major)
+            const vector p(s.frame[2], s.frame[5], s.frame[8]);
+            sums.pp[celli] += l*sqr(p);
+        }
+        if (which.velocity)
+        {
+            sums.lu[celli] +=
+                l*vector(s.velocity[0], s.velocity[1], s.velocity[2]);
+        }
+    }
 }
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
@@ -71,10 +87,8 @@ Foam::fiberFoam::FiberFields::FiberFields
 )
 :
     mesh_(mesh),
-    numberDensity_(fields.found("numberDensity")),
-    volumeFraction_(fields.found("volumeFraction")),
-    orientation_(fields.found("orientation")),
-    velocity_(fields.found("velocity"))
+    which_(fields),
+    sums_()
 {}
 
 
@@ -93,79 +107,46 @@ void Foam::fiberFoam::FiberFields::write
     }
     const scalarField& V = mesh_.V();
     const label nCells = mesh_.nCells();
+    depositSegments(which_, nCells, segments, cells, specs, sums_);
 
-    // Sums per cell: fibres, segment volume, segment length, length times
-    // p p and times the velocity
-    scalarField number(numberDensity_ ? nCells : 0, Zero);
-    scalarField volume(volumeFraction_ ? nCells : 0, Zero);
-    scalarField length((orientation_ || velocity_) ? nCells : 0, Zero);
-    symmTensorField pp(orientation_ ? nCells : 0, Zero);
-    vectorField lu(velocity_ ? nCells : 0, Zero);
-    forAll(cells, i)
+    if (which_.numberDensity)
     {
-        const label celli = cells[i];
-        if (celli < 0 || celli >= nCells)
-        {
-            continue;
-        }
-        const fiberfoam_segment_state& s = segments[size_t(i)];
-        const scalar l = s.length;
-        if (numberDensity_)
-        {
-            number[celli] += 1.0/scalar(specs[s.fiber].params.segments);
-        }
-        if (volumeFraction_)
-        {
-            volume[celli] +=
-                constant::mathematical::pi/4*s.diameter*s.diameter*l;
-        }
-        if (orientation_ || velocity_)
-        {
-            length[celli] += l;
-        }
-        if (orientation_)
-        {
-            // The segment's axis: the frame's third column (row-major)
-            const vector p(s.frame[2], s.frame[5], s.frame[8]);
-            pp[celli] += l*sqr(p);
-        }
-        if (velocity_)
-        {
-            lu[celli] += l*vector(s.velocity[0], s.velocity[1], s.velocity[2]);
-        }
+        writeCellField
+        (
+            mesh_, "fiberNumberDensity", dimless/dimVolume,
+            scalarField(sums_.number/V)
+        );
     }
-
-    if (numberDensity_)
+    if (which_.volumeFraction)
     {
-        writeField(mesh_, "fiberNumberDensity", dimless/dimVolume, scalarField(number/V));
+        writeCellField
+        (
+            mesh_, "fiberVolumeFraction", dimless, scalarField(sums_.volume/V)
+        );
     }
-    if (volumeFraction_)
-    {
-        writeField(mesh_, "fiberVolumeFraction", dimless, scalarField(volume/V));
-    }
-    if (orientation_)
+    if (which_.orientation)
     {
         symmTensorField a2(nCells, Zero);
         forAll(a2, celli)
         {
-            if (length[celli] > 0)
+            if (sums_.length[celli] > 0)
             {
-                a2[celli] = pp[celli]/length[celli];
+                a2[celli] = sums_.pp[celli]/sums_.length[celli];
             }
         }
-        writeField(mesh_, "fiberOrientation", dimless, a2);
+        writeCellField(mesh_, "fiberOrientation", dimless, a2);
     }
-    if (velocity_)
+    if (which_.velocity)
     {
         vectorField u(nCells, Zero);
         forAll(u, celli)
         {
-            if (length[celli] > 0)
+            if (sums_.length[celli] > 0)
             {
-                u[celli] = lu[celli]/length[celli];
+                u[celli] = sums_.lu[celli]/sums_.length[celli];
             }
         }
-        writeField(mesh_, "fiberVelocity", dimVelocity, u);
+        writeCellField(mesh_, "fiberVelocity", dimVelocity, u);
     }
 }
 

@@ -23,7 +23,9 @@ Description
     - velocity -> fiberVelocity (volVectorField, m/s): the segment-length
       weighted mean velocity of the segments in the cell (zero where none).
 
-    A field not asked for is not computed.
+    A field not asked for is not computed. The sums per cell behind them
+    (depositSegments) are shared with their time averages
+    (FiberFieldAverage).
 
 SourceFiles
     FiberFields.C
@@ -34,6 +36,7 @@ SourceFiles
 #define fiberFoam_FiberFields_H
 
 #include "fvMesh.H"
+#include "volFields.H"
 #include "wordList.H"
 #include "fiberfoam.h"
 #include "FiberDictionary.H"
@@ -45,15 +48,101 @@ namespace Foam
 namespace fiberFoam
 {
 
+//- Which of the fields (FiberFields::names) are asked for
+struct FieldSelection
+{
+    bool numberDensity = false;
+    bool volumeFraction = false;
+    bool orientation = false;
+    bool velocity = false;
+
+    FieldSelection() = default;
+
+    explicit FieldSelection(const wordList& fields)
+    :
+        numberDensity(fields.found("numberDensity")),
+        volumeFraction(fields.found("volumeFraction")),
+        orientation(fields.found("orientation")),
+        velocity(fields.found("velocity"))
+    {}
+
+    bool any() const
+    {
+        return numberDensity || volumeFraction || orientation || velocity;
+    }
+
+    //- The segment lengths per cell are needed (the weighted means)
+    bool lengths() const
+    {
+        return orientation || velocity;
+    }
+};
+
+
+//- Sums per cell over the segments in it; a sum not needed is empty
+struct FiberCellSums
+{
+    scalarField number;     //!< fibres: 1/N per segment of a fibre of N
+    scalarField volume;     //!< segment volume pi/4 d^2 l [m3]
+    scalarField length;     //!< segment length [m]
+    symmTensorField pp;     //!< length times p p [m]
+    vectorField lu;         //!< length times velocity [m2/s]
+};
+
+
+//- The sums of the segments (cells[i] the cell of segments[i], a segment
+//  with the dictionary index of its fibre) for the fields of which
+void depositSegments
+(
+    const FieldSelection& which,
+    const label nCells,
+    const std::vector<fiberfoam_segment_state>& segments,
+    const labelUList& cells,
+    const std::vector<FiberSpec>& specs,
+    FiberCellSums& sums
+);
+
+
+//- A cell field of these values (calculated patches, the constraint types
+//  on constraint patches), written into the current time folder
+template<class Type>
+void writeCellField
+(
+    const fvMesh& mesh,
+    const word& name,
+    const dimensionSet& dims,
+    const Field<Type>& values
+)
+{
+    GeometricField<Type, fvPatchField, volMesh> f
+    (
+        IOobject
+        (
+            name,
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh,
+        dimensioned<Type>(dims, Zero)
+    );
+    f.primitiveFieldRef() = values;
+    f.correctBoundaryConditions();
+    f.write();
+}
+
+
 class FiberFields
 {
     // Private data
 
         const fvMesh& mesh_;
-        const bool numberDensity_;
-        const bool volumeFraction_;
-        const bool orientation_;
-        const bool velocity_;
+        const FieldSelection which_;
+
+        //- Work storage of the sums, kept
+        mutable FiberCellSums sums_;
 
 
 public:
@@ -72,7 +161,7 @@ public:
         //- Any field asked for
         bool any() const
         {
-            return numberDensity_ || volumeFraction_ || orientation_ || velocity_;
+            return which_.any();
         }
 
         //- The fields of the segments in this processor's cells (segments
