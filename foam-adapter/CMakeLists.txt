@@ -39,6 +39,7 @@ set(FIBERFOAM_SOURCES
     src/FiberCoupling.C
     src/FiberCouplingLog.C
     src/FiberCouplingRestart.C
+    src/FiberCouplingSegments.C
     src/core/CoreCloud.C
     src/parallel/FiberOwnership.C
     src/dictionary/FiberDictionary.C
@@ -56,7 +57,8 @@ set(FIBERFOAM_SOURCES
     src/parallel/SegmentRoutes.C
     src/output/FiberCloudWriter.C
     src/output/CloudRestart.C
-    src/output/FiberFields.C)
+    src/output/FiberFields.C
+    src/output/FiberFieldAverage.C)
 add_library(fiberFoam SHARED ${FIBERFOAM_SOURCES})
 set_source_files_properties(${FIBERFOAM_SOURCES} PROPERTIES LANGUAGE CXX)
 

@@ -92,12 +92,22 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
         )
     ),
     fields_(new FiberFields(mesh, config_.fields())),
+    average_
+    (
+        config_.fieldAverage().fields.empty()
+      ? nullptr
+      : new FiberFieldAverage
+        (
+            mesh, name, config_.cloudName(), config_.fieldAverage()
+        )
+    ),
     work_(),
     stepSeconds_(0),
     stepSegments_(0),
     seriesSeconds_(0),
     cloudSeconds_(0),
     bookkeepingSeconds_(0),
+    averageSeconds_(0),
     fieldsChecked_(false),
     lastReport_(),
     lastWriteIndex_(-1)
@@ -116,6 +126,10 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     );
 
     const bool restored = build(dict);
+    if (average_)
+    {
+        average_->start(restored);
+    }
     if (!restored)
     {
         // The initial state: the polylines, and the cloud in the start time
@@ -418,14 +432,8 @@ void Foam::fiberFoam::FiberCoupling::writeCloud
     }
     lastWriteIndex_ = mesh_.time().timeIndex();
 
-    ownership_->activeSegments(work_.segments);
-
-    std::vector<fiberfoam_segment_state> states;
-    cloud_.segmentStates(states);
-    forAll(work_.segments.localOf, k)
-    {
-        states[k].fiber = size_t(work_.segments.fiberOf[k]);
-    }
+    collectStates();
+    const std::vector<fiberfoam_segment_state>& states = work_.states;
 
     watchBending(states);
     if (!intoTimeFolder)
@@ -437,62 +445,17 @@ void Foam::fiberFoam::FiberCoupling::writeCloud
         return;
     }
 
-    // Each segment into the folder of the processor whose cell holds it
-    labelList cells;
-    sampler_->locate(work_.segments.centres, work_.segments.slots, cells);
-    labelList holder;
-    labelList holderCell;
-    exchange_->holders
-    (
-        *sampler_, work_.segments.centres, work_.segments.slots, cells, holder, holderCell
-    );
-
-    List<DynamicList<label>>& to = work_.routes.clear();
-    forAll(holder, k)
-    {
-        if (holder[k] >= 0)
-        {
-            to[holder[k]].append(k);
-        }
-    }
-    const label width = segmentStateValues + 1;
-    const List<scalarList> arrived = work_.routes.send
-    (
-        width,
-        [&](const label, const label k, DynamicList<scalar>& out)
-        {
-            packState(states[k], out);
-            out.append(holderCell[k]);
-        }
-    );
-
-    // This processor's own segments first, then the others' in processor
-    // order
-    const label me = Pstream::myProcNo();
-    std::vector<fiberfoam_segment_state> here;
-    DynamicList<label> hereCells;
-    here.reserve(states.size());
-    for (label n = -1; n < Pstream::nProcs(); ++n)
-    {
-        const label q = n < 0 ? me : n;
-        if (n == me)
-        {
-            continue;
-        }
-        const scalarList& in = arrived[q];
-        for (label k = 0; k + width <= in.size(); k += width)
-        {
-            here.push_back(unpackState(&in[k]));
-            hereCells.append(label(in[k + segmentStateValues]));
-        }
-    }
-
+    segmentsToHolders();
     writer_->writeCloud
     (
-        here, hereCells, sampler_->images(), cloud_.time(), config_.fibers(),
-        initial
+        work_.here, work_.hereCells, sampler_->images(), cloud_.time(),
+        config_.fibers(), initial
     );
-    fields_->write(here, hereCells, config_.fibers());
+    fields_->write(work_.here, work_.hereCells, config_.fibers());
+    if (average_)
+    {
+        average_->write();
+    }
     if (writer_->writesVTK())
     {
         writer_->writeVTK(cloud_, states, config_);
@@ -596,6 +559,14 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         Info<< "fiberCloud " << name_ << ": " << activeFibers() << " fibres, "
             << returnReduce(ownership_->segmentsHere(), sumOp<label>())
             << " segments, substeps " << substeps << nl << nl;
+    }
+
+    // The field averages take every step from their start
+    if (average_ && average_->due(cloud_.time(), dt))
+    {
+        const ScopedSeconds timing(averageSeconds_);
+        segmentsToHolders();
+        average_->add(work_.here, work_.hereCells, config_.fibers(), dt);
     }
 
     // The cloud goes into every time folder the solver writes

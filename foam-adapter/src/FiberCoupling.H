@@ -19,8 +19,10 @@ Description
     Each execute(): sample U and grad(U) at the segment centres
     (FlowSampler, SegmentExchange), apply the out-of-mesh policy, hand over
     the fibres that changed owner (FiberOwnership), advance the cloud by one
-    fibre time step (fiberfoam_cloud_step). write(): the time series of each
-    fibre and, at the solver's write times, the cloud (FiberCloudWriter).
+    fibre time step (fiberfoam_cloud_step), add the step to the field
+    averages (FiberFieldAverage, when asked for) and, at the solver's write
+    times, write the cloud (FiberCloudWriter) and the fields. write(): the
+    time series of each fibre.
 
     Decomposed runs: each processor owns and steps only its own fibres,
     those whose middle segment (segment N/2) lies in its cells, in its own
@@ -40,6 +42,7 @@ SourceFiles
     FiberCoupling.C
     FiberCouplingLog.C (the log's reports: costs, time-step limits, warnings)
     FiberCouplingRestart.C (a restore checked against the dictionary)
+    FiberCouplingSegments.C (the segments to the processors of their cells)
 
 \*---------------------------------------------------------------------------*/
 
@@ -54,6 +57,7 @@ SourceFiles
 #include "FiberDictionary.H"
 #include "FiberCloudWriter.H"
 #include "FiberFields.H"
+#include "FiberFieldAverage.H"
 #include "CloudRestart.H"
 #include "FiberOwnership.H"
 #include "SegmentRoutes.H"
@@ -83,6 +87,8 @@ class FiberCoupling
         std::unique_ptr<FiberOwnership> ownership_;
         std::unique_ptr<FiberCloudWriter> writer_;
         std::unique_ptr<FiberFields> fields_;
+        //- The time averages of the fields (null when not asked for)
+        std::unique_ptr<FiberFieldAverage> average_;
 
         //- Work lists of a step, kept so that their storage is reused
         struct StepLists
@@ -98,6 +104,15 @@ class FiberCoupling
             DynamicList<SeriesRow> seriesRows;
             //- Each segment to the processor holding it (the cloud's output)
             SegmentRoutes routes;
+            //- The states of the segments of the fibres here (their
+            //  fibres' dictionary indices), and the time index they are of
+            std::vector<fiberfoam_segment_state> states;
+            label statesIndex = -1;
+            //- The states of the segments in this processor's cells and
+            //  their cells, and the time index they are of
+            std::vector<fiberfoam_segment_state> here;
+            DynamicList<label> hereCells;
+            label hereIndex = -1;
         };
         StepLists work_;
 
@@ -115,6 +130,10 @@ class FiberCoupling
         //  check, the hand-over between processors, the flow packed into the
         //  core's arrays
         double bookkeepingSeconds_;
+
+        //- Seconds in the field averages' steps (segments to their cells'
+        //  processors, the sums), summed
+        double averageSeconds_;
 
         //- What the log reports at the write times, and the warnings given
         //  (each once a run)
@@ -152,6 +171,15 @@ class FiberCoupling
 
         //- Active fibre count, over all processors
         label activeFibers() const;
+
+        //- The states of the segments of the fibres here, with their
+        //  fibres' dictionary indices, into work_.states (once a time step)
+        void collectStates();
+
+        //- Each segment (of collectStates) to the processor whose cell
+        //  holds it: work_.here and work_.hereCells (once a time step).
+        //  Collective
+        void segmentsToHolders();
 
         //- Write the cloud (lagrangian, fields, VTK) at the current time
         //  (initial: the state before the first step; intoTimeFolder false:

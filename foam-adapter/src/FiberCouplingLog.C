@@ -263,6 +263,13 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
         Info<< "; segments sampled for other processors " << answered
             << ", fibres handed to another processor " << handedOn;
     }
+    if (average_)
+    {
+        const scalar averages = returnReduce(averageSeconds_, maxOp<scalar>());
+        Info<< "; field averages (segments to their cells, sums) "
+            << perStepped*averages << " us per segment-step over "
+            << average_->steps() << " steps averaged";
+    }
     Info<< endl;
 }
 

@@ -46,6 +46,24 @@ Description
       fiberOrientation (the segment-length weighted orientation tensor a2,
       a volSymmTensorField) and fiberVelocity (the segment-length weighted
       mean velocity); each segment counts in the cell of its centre.
+    - with fieldAverage { ... }: their time averages, as OpenFOAM's
+      fieldAverage takes them (arithmetic means over time, each step
+      weighted by its time step), accumulated at every fibre step that ends
+      at or after timeStart and written with the cloud as
+      fiberNumberDensityMean, fiberVolumeFractionMean (time means of the
+      fields), fiberOrientationMean and fiberVelocityMean (weighted by the
+      fibre in the cell: sum over the steps of dt times the segment length
+      times a2 or the velocity, over the sum of dt times the segment
+      length, so that the steps a cell holds no fibre do not draw them to
+      zero; trace 1 wherever a segment has been; zero where none has) and,
+      with those two, fiberLengthDensityMean (the time mean of the segment
+      length per volume, 1/m2: their weight). A restart that restores the
+      fibres continues the averages of its start time folder (the Mean
+      fields and uniform/lagrangian/<cloudName>/fieldAverageProperties:
+      fields, steps, averaging time); they start afresh, the log says why,
+      with restartOnRestart yes, when the fibres are placed from the
+      dictionary, and (a warning) when that folder's averages are of other
+      fields, another timeStart, or a Mean field is missing.
     The time series are those of the whole (unwrapped) fibres.
 
     Restart (restart auto | yes | no): with auto (the default) the fibres
@@ -130,6 +148,12 @@ Usage
             directions      random; // or a list of vectors; or: direction (1 0 0);
         }
 
+        fields          (numberDensity orientation);
+        fieldAverage                // optional: time averages (<field>Mean)
+        {
+            timeStart       0.5;    // from the step ending at t = 0.5 s
+        }
+
         inertialDrag    auto;
         bending         implicit;   // or explicit: the paper's scheme
         outOfMeshPolicy remove;
@@ -171,6 +195,7 @@ Usage
         maxFiberFiles | Most fibres with a file of their own | no  | 100
         seriesInterval | Time steps between rows of the time series; 0: at the solver's write times | no | 0
         fields        | Eulerian fields to write: any of numberDensity volumeFraction orientation velocity | no | ()
+        fieldAverage  | Time averages of fields (dictionary, below) | no |
         restart       | auto: restore an advanced run's cloud of the start time; yes: restore it; no: place from the dictionary | no | auto
         writeAtStart  | Write the cloud and fields into the start time folder too | no | no
         log           | Write one line per step              | no  | yes
@@ -206,13 +231,24 @@ Usage
         direction     | One direction for all fibres         | no  |
     \endtable
 
+    Entries of fieldAverage (as in OpenFOAM's fieldAverage function object):
+    \table
+        Property      | Description                          | Required | Default
+        fields        | The fields averaged: any of numberDensity volumeFraction orientation velocity | no | those of 'fields'
+        timeStart     | Fibre time [s] from which the steps are averaged (the first step ending at or after it, to half a step); the solver's time except under a steady solver | no | the first step of the run
+        restartOnRestart | A restart starts the averages afresh | no | no
+    \endtable
+    (timeStart of the fiberCloud dictionary itself would hold back the
+    whole function object, the fibres too, until then.)
+
     The usual function object entries (executeControl, writeControl, ...)
     apply: writeControl controls the time series files; the cloud is written
     at the solver's write times.
 
 Note
     Configuration mistakes stop the run (FatalIOError naming the entry). Every
-    dictionary (fiberCloud, fiberProperties, each fibre of fibers, generate)
+    dictionary (fiberCloud, fiberProperties, each fibre of fibers, generate,
+    fieldAverage)
     knows exactly the entries of the tables above (fiberCloud also those of
     every function object: type, libs, enabled, log, region, timeStart,
     timeEnd, executeControl, executeInterval, writeControl, writeInterval);

@@ -19,6 +19,39 @@
 
 
 
+// * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+using namespace Foam::fiberFoam;
+
+//- A list of field names (FiberFields::names), each checked
+wordList readFieldNames(const dictionary& dict, const word& key)
+{
+    const wordList fields = dict.get<wordList>(key, keyType::LITERAL);
+    for (const word& f : fields)
+    {
+        if (!FiberFields::names().found(f))
+        {
+            OStringStream allowed;
+            forAll(FiberFields::names(), i)
+            {
+                allowed<< (i ? ", " : "") << FiberFields::names()[i];
+            }
+            badEntry
+            (
+                dict, key, f, "a list of field names from " + allowed.str()
+            );
+        }
+    }
+    return fields;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * * //
 
 Foam::fiberFoam::FiberDictionary::FiberDictionary
@@ -40,6 +73,7 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     maxFiberFiles_(100),
     seriesInterval_(0),
     fields_(),
+    fieldAverage_(),
     restart_(RestartPolicy::automatic),
     writeAtStart_(false)
 {
@@ -124,28 +158,7 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     }
     writeAtStart_ = getSwitchOr(dict, "writeAtStart", false) == 1;
 
-    // Eulerian fields at the write times, each asked for by name
-    if (dict.found("fields", keyType::LITERAL))
-    {
-        fields_ = dict.get<wordList>("fields", keyType::LITERAL);
-        for (const word& f : fields_)
-        {
-            if (!FiberFields::names().found(f))
-            {
-                OStringStream allowed;
-                forAll(FiberFields::names(), i)
-                {
-                    allowed<< (i ? ", " : "") << FiberFields::names()[i];
-                }
-                badEntry
-                (
-                    dict, "fields", f,
-                    "a list of field names from " + allowed.str()
-                );
-            }
-        }
-        logChoice(dict, "fields", fields_);
-    }
+    readFields(dict);
 
     readFibers(mesh, dict);
 
@@ -407,6 +420,80 @@ void Foam::fiberFoam::FiberDictionary::readTimeStep
             << " as entry 'fiberDeltaT <s>;' in " << dict.name() << nl
             << exit(FatalIOError);
     }
+}
+
+
+void Foam::fiberFoam::FiberDictionary::readFields(const dictionary& dict)
+{
+    // Eulerian fields at the write times, each asked for by name
+    if (dict.found("fields", keyType::LITERAL))
+    {
+        fields_ = readFieldNames(dict, "fields");
+        logChoice(dict, "fields", fields_);
+    }
+
+    // Their time averages, as OpenFOAM's fieldAverage takes them
+    if (!dict.found("fieldAverage", keyType::LITERAL))
+    {
+        return;
+    }
+    if (!dict.isDict("fieldAverage"))
+    {
+        badEntry
+        (
+            dict, "fieldAverage", "(not a dictionary)",
+            "a dictionary, e.g. fieldAverage { timeStart 0.5; } (the time"
+            " averages of the fields of 'fields' from t = 0.5 s) or"
+            " fieldAverage { fields (orientation); }"
+        );
+    }
+    const dictionary& ad = dict.subDict("fieldAverage");
+    checkKnownEntries(ad, fieldAverageEntries, "'fieldAverage'");
+    FieldAverageSettings& avg = fieldAverage_;
+    avg.fields =
+        ad.found("fields", keyType::LITERAL)
+      ? readFieldNames(ad, "fields")
+      : fields_;
+    if (avg.fields.empty())
+    {
+        FatalIOErrorInFunction(ad)
+            << "Nothing to average in " << ad.name() << ": it has no entry"
+            << " 'fields' and 'fields' of " << dict.name() << " is "
+            << (dict.found("fields", keyType::LITERAL) ? "empty" : "absent")
+            << "." << nl << "    Name the fields to average, e.g."
+            << " fieldAverage { fields (numberDensity orientation); } (any of"
+            << " numberDensity, volumeFraction, orientation, velocity)."
+            << nl << exit(FatalIOError);
+    }
+    if (ad.found("timeStart", keyType::LITERAL))
+    {
+        avg.hasTimeStart = true;
+        avg.timeStart = ad.get<scalar>("timeStart", keyType::LITERAL);
+        if (!isFinite(avg.timeStart))
+        {
+            badEntry(ad, "timeStart", show(avg.timeStart), "a finite time [s]");
+        }
+    }
+    avg.restartOnRestart = getSwitchOr(ad, "restartOnRestart", false) == 1;
+    Info<< "    fieldAverage of";
+    for (const word& f : avg.fields)
+    {
+        Info<< ' ' << f;
+    }
+    Info<< ": ";
+    if (avg.hasTimeStart)
+    {
+        Info<< "the steps from fibre time " << avg.timeStart;
+    }
+    else
+    {
+        Info<< "every step";
+    }
+    if (avg.restartOnRestart)
+    {
+        Info<< ", afresh on a restart (restartOnRestart yes)";
+    }
+    Info<< nl;
 }
 
 

@@ -48,6 +48,20 @@ enum class RestartPolicy
     never       //!< no: from the dictionary, whatever is there
 };
 
+//- The time averages of the Eulerian fields (entry fieldAverage)
+struct FieldAverageSettings
+{
+    //- The fields averaged (FiberFields::names); empty: none
+    wordList fields;
+    //- Given: the steps that end at or after timeStart (fibre time, to
+    //  half a step) are averaged; else every step of the run
+    bool hasTimeStart = false;
+    scalar timeStart = 0;
+    //- A restart starts the averages afresh instead of continuing them
+    bool restartOnRestart = false;
+};
+
+
 //- One fibre to place: its name (for messages) and its parameters
 struct FiberSpec
 {
@@ -72,6 +86,7 @@ class FiberDictionary
         label maxFiberFiles_;
         label seriesInterval_;   // 0: at the solver's write times
         wordList fields_;        // Eulerian fields written at write times
+        FieldAverageSettings fieldAverage_;
         RestartPolicy restart_;
         bool writeAtStart_;      // the cloud into the start time folder too
 
@@ -82,6 +97,7 @@ class FiberDictionary
         void readPhysics(const dictionary& dict);
         void readSubstepping(const dictionary& dict);
         void readTimeStep(const fvMesh& mesh, const dictionary& dict);
+        void readFields(const dictionary& dict);
         void readFibers(const fvMesh& mesh, const dictionary& dict);
         void readGenerated
         (
@@ -139,6 +155,12 @@ public:
 
         //- The Eulerian fields asked for (FiberFields::names)
         const wordList& fields() const { return fields_; }
+
+        //- Their time averages (fieldAverage)
+        const FieldAverageSettings& fieldAverage() const
+        {
+            return fieldAverage_;
+        }
 
         RestartPolicy restart() const { return restart_; }
 

@@ -35,7 +35,8 @@ const wordList fiberCloudEntries
     "automaticSubstepping", "substepSafety", "maxSubsteps", "timeIntegration",
     "regularisation", "threads",
     "fiberDeltaT", "outOfMeshPolicy", "writeVTK", "maxFiberFiles",
-    "flow", "seriesInterval", "fields", "restart", "writeAtStart",
+    "flow", "seriesInterval", "fields", "fieldAverage", "restart",
+    "writeAtStart",
     "fiberProperties", "fibers", "generate"
 });
 
@@ -55,6 +56,9 @@ const wordList generateEntries
 ({
     "number", "seed", "positions", "box", "direction", "directions"
 });
+
+//- Entries of 'fieldAverage'
+const wordList fieldAverageEntries({"fields", "timeStart", "restartOnRestart"});
 
 } // End namespace fiberFoam
 } // End namespace Foam

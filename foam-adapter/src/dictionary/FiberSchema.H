@@ -37,6 +37,9 @@ extern const wordList fiberPlacementEntries;
 //- Entries of 'generate', besides fiberPropertyEntries
 extern const wordList generateEntries;
 
+//- Entries of 'fieldAverage'
+extern const wordList fieldAverageEntries;
+
 } // End namespace fiberFoam
 } // End namespace Foam
 

@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+    FiberCoupling: the segments' states after a step and each segment sent
+    to the processor whose cell holds it, once a time step, for the cloud
+    and the fields written at the write times and for the field averages
+    at every step.
+\*---------------------------------------------------------------------------*/
+
+#include "FiberCoupling.H"
+#include "FlowSampler.H"
+#include "SegmentExchange.H"
+#include "SegmentStateTransfer.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::fiberFoam::FiberCoupling::collectStates()
+{
+    if (work_.statesIndex == mesh_.time().timeIndex())
+    {
+        return;
+    }
+    work_.statesIndex = mesh_.time().timeIndex();
+
+    ownership_->activeSegments(work_.segments);
+
+    std::vector<fiberfoam_segment_state>& states = work_.states;
+    cloud_.segmentStates(states);
+    forAll(work_.segments.localOf, k)
+    {
+        states[k].fiber = size_t(work_.segments.fiberOf[k]);
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::segmentsToHolders()
+{
+    collectStates();
+    if (work_.hereIndex == mesh_.time().timeIndex())
+    {
+        return;
+    }
+    work_.hereIndex = mesh_.time().timeIndex();
+    const std::vector<fiberfoam_segment_state>& states = work_.states;
+
+    // Each segment into the folder of the processor whose cell holds it
+    labelList cells;
+    sampler_->locate(work_.segments.centres, work_.segments.slots, cells);
+    labelList holder;
+    labelList holderCell;
+    exchange_->holders
+    (
+        *sampler_, work_.segments.centres, work_.segments.slots, cells, holder, holderCell
+    );
+
+    List<DynamicList<label>>& to = work_.routes.clear();
+    forAll(holder, k)
+    {
+        if (holder[k] >= 0)
+        {
+            to[holder[k]].append(k);
+        }
+    }
+    const label width = segmentStateValues + 1;
+    const List<scalarList> arrived = work_.routes.send
+    (
+        width,
+        [&](const label, const label k, DynamicList<scalar>& out)
+        {
+            packState(states[k], out);
+            out.append(holderCell[k]);
+        }
+    );
+
+    // This processor's own segments first, then the others' in processor
+    // order
+    const label me = Pstream::myProcNo();
+    std::vector<fiberfoam_segment_state>& here = work_.here;
+    DynamicList<label>& hereCells = work_.hereCells;
+    here.clear();
+    hereCells.clear();
+    here.reserve(states.size());
+    for (label n = -1; n < Pstream::nProcs(); ++n)
+    {
+        const label q = n < 0 ? me : n;
+        if (n == me)
+        {
+            continue;
+        }
+        const scalarList& in = arrived[q];
+        for (label k = 0; k + width <= in.size(); k += width)
+        {
+            here.push_back(unpackState(&in[k]));
+            hereCells.append(label(in[k + segmentStateValues]));
+        }
+    }
+}
+
+
+// ************************************************************************* //
