@@ -30,6 +30,10 @@ checks=(
     "fibre outside the mesh (beyond the walls in y; x and z are periodic)|rigid|centre      (0 0 0);|centre      (0 1 0);|Fibre 0 ('rigid') is placed outside the mesh"
     "direction with a huge component|rigid|direction   (1 0 0);|direction   (1e200 0 0); length 1e300; curvatureRadius 0;|derived quantities are finite"
     "segments beyond the limit|rigid|segments        10;|segments        1000000000;|Entry 'segments' = 1000000000"
+    "misspelled timeStart in fieldAverage|rigid|rhoInf          \$density;|rhoInf \$density; fields (orientation); fieldAverage { timeStrat 0.5; }|Unknown entry 'timeStrat' in 'fieldAverage' (did you mean 'timeStart'?)"
+    "unknown field to average|rigid|rhoInf          \$density;|rhoInf \$density; fieldAverage { fields (orientation numberdensity); }|Entry 'fields' = numberdensity"
+    "fieldAverage with nothing to average|rigid|rhoInf          \$density;|rhoInf \$density; fieldAverage { timeStart 0.5; }|Nothing to average in"
+    "fieldAverage not a dictionary|rigid|rhoInf          \$density;|rhoInf \$density; fields (velocity); fieldAverage yes;|Entry 'fieldAverage' = (not a dictionary)"
 )
 
 failures=()
