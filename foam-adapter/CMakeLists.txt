@@ -39,6 +39,7 @@ set(FIBERFOAM_SOURCES
     src/FiberCoupling.C
     src/FiberCouplingLog.C
     src/FiberCouplingRestart.C
+    src/FiberCouplingSegments.C
     src/core/CoreCloud.C
     src/parallel/FiberOwnership.C
     src/dictionary/FiberDictionary.C
@@ -59,7 +60,8 @@ set(FIBERFOAM_SOURCES
     src/output/FiberFields.C
     src/boundary/ExitPatches.C
     src/boundary/PatchInteraction.C
-    src/boundary/WallContacts.C)
+    src/boundary/WallContacts.C
+    src/output/FiberFieldAverage.C)
 add_library(fiberFoam SHARED ${FIBERFOAM_SOURCES})
 set_source_files_properties(${FIBERFOAM_SOURCES} PROPERTIES LANGUAGE CXX)
 

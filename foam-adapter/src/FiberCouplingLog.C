@@ -227,8 +227,10 @@ void Foam::fiberFoam::FiberCoupling::logWallContacts(const bool inAll)
     }
     const std::map<label, label>& counts =
         inAll ? watch_.contactsInAll : watch_.contactsSinceWrite;
+    // Over the patches every processor has alike (processor patches, which
+    // rebound nothing, come after them and differ between processors)
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-    labelList perPatch(patches.size(), 0);
+    labelList perPatch(patches.nNonProcessor(), 0);
     for (const auto& pc : counts)
     {
         perPatch[pc.first] += pc.second;
@@ -425,6 +427,13 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     {
         Info<< "; segments sampled for other processors " << answered
             << ", fibres handed to another processor " << handedOn;
+    }
+    if (average_)
+    {
+        const scalar averages = returnReduce(averageSeconds_, maxOp<scalar>());
+        Info<< "; field averages (segments to their cells, sums) "
+            << perStepped*averages << " us per segment-step over "
+            << average_->steps() << " steps averaged";
     }
     Info<< endl;
 }

@@ -6,7 +6,7 @@
 #include "WallContacts.H"
 #include "treeBoundBox.H"
 #include "Random.H"
-#include "PstreamBuffers.H"
+#include "ProcessorLists.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -144,63 +144,61 @@ void Foam::fiberFoam::WallContacts::find
     }
     else
     {
-        // Every processor's points to every processor; each answers for its
-        // wall faces and sends its hits back to the points' owner, which
-        // keeps the deepest
+        // Every processor's points to every processor (x, y, z, radius,
+        // reach); each answers for its wall faces and sends its hits back to
+        // the points' owner (index, depth, normal, patch), which keeps the
+        // deepest
         const label me = Pstream::myProcNo();
-        List<pointField> allPoints(Pstream::nProcs());
-        List<scalarField> allRadius(Pstream::nProcs());
-        List<scalarField> allReach(Pstream::nProcs());
-        allPoints[me] = points;
-        allRadius[me] = radius;
-        allReach[me] = reach;
-        Pstream::gatherList(allPoints);
-        Pstream::scatterList(allPoints);
-        Pstream::gatherList(allRadius);
-        Pstream::scatterList(allRadius);
-        Pstream::gatherList(allReach);
-        Pstream::scatterList(allReach);
-
-        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-        forAll(allPoints, q)
+        List<DynamicList<scalar>> outgoing(Pstream::nProcs());
+        DynamicList<scalar>& mine = outgoing[me];
+        forAll(points, j)
         {
-            DynamicList<label> index;
-            DynamicList<scalar> d;
-            DynamicList<vector> n;
-            DynamicList<label> pa;
-            forAll(allPoints[q], j)
+            mine.append(points[j].x());
+            mine.append(points[j].y());
+            mine.append(points[j].z());
+            mine.append(radius[j]);
+            mine.append(reach[j]);
+        }
+        forAll(outgoing, q)
+        {
+            if (q != me)
             {
+                outgoing[q] = mine;
+            }
+        }
+        const List<scalarList> queries = sendToProcessors(outgoing);
+
+        List<DynamicList<scalar>> answers(Pstream::nProcs());
+        forAll(queries, q)
+        {
+            const scalarList& v = queries[q];
+            for (label j = 0; 5*j + 5 <= v.size(); ++j)
+            {
+                const scalar* x = &v[5*j];
                 scalar dj = 0;
                 vector nj = Zero;
                 label pj = -1;
-                if (nearest(allPoints[q][j], allRadius[q][j], allReach[q][j], dj, nj, pj))
+                if (nearest(point(x[0], x[1], x[2]), x[3], x[4], dj, nj, pj))
                 {
-                    index.append(j);
-                    d.append(dj);
-                    n.append(nj);
-                    pa.append(pj);
+                    answers[q].append(j);
+                    answers[q].append(dj);
+                    answers[q].append(nj.x());
+                    answers[q].append(nj.y());
+                    answers[q].append(nj.z());
+                    answers[q].append(pj);
                 }
             }
-            UOPstream os(q, buffers);
-            os << labelList(index) << scalarList(d) << List<vector>(n) << labelList(pa);
         }
-        buffers.finishedSends();
-        forAll(allPoints, q)
+        for (const scalarList& v : sendToProcessors(answers))
         {
-            UIPstream is(q, buffers);
-            labelList index;
-            scalarList d;
-            List<vector> n;
-            labelList pa;
-            is >> index >> d >> n >> pa;
-            forAll(index, k)
+            for (label k = 0; k + 6 <= v.size(); k += 6)
             {
-                const label j = index[k];
-                if (d[k] > depth[j])
+                const label j = label(v[k]);
+                if (v[k + 1] > depth[j])
                 {
-                    depth[j] = d[k];
-                    normal[j] = n[k];
-                    patch[j] = pa[k];
+                    depth[j] = v[k + 1];
+                    normal[j] = vector(v[k + 2], v[k + 3], v[k + 4]);
+                    patch[j] = label(v[k + 5]);
                 }
             }
         }

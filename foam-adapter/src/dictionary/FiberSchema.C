@@ -36,7 +36,8 @@ const wordList fiberCloudEntries
     "regularisation", "threads",
     "fiberDeltaT", "outOfMeshPolicy", "patchInteraction", "writeVTK",
     "maxFiberFiles",
-    "flow", "seriesInterval", "fields", "restart", "writeAtStart",
+    "flow", "seriesInterval", "fields", "fieldAverage", "restart",
+    "writeAtStart",
     "fiberProperties", "fibers", "generate"
 });
 
@@ -56,6 +57,9 @@ const wordList generateEntries
 ({
     "number", "seed", "positions", "box", "direction", "directions"
 });
+
+//- Entries of 'fieldAverage'
+const wordList fieldAverageEntries({"fields", "timeStart", "restartOnRestart"});
 
 } // End namespace fiberFoam
 } // End namespace Foam
