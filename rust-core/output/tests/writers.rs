@@ -251,7 +251,7 @@ fn csv_has_the_header_one_row_per_fibre_and_time_and_round_trips_the_numbers() {
     // The last rows are the current diagnostics, bit for bit.
     for (f, line) in lines[7..].iter().enumerate() {
         let v: Vec<&str> = line.split(',').collect();
-        assert_eq!(v.len(), 10);
+        assert_eq!(v.len(), CSV_HEADER.split(',').count());
         let d = cloud.diagnostics(f).unwrap();
         assert_eq!(v[0].parse::<f64>().unwrap(), cloud.time());
         assert_eq!(v[1], f.to_string());
@@ -261,6 +261,16 @@ fn csv_has_the_header_one_row_per_fibre_and_time_and_round_trips_the_numbers() {
         assert_eq!(v[7].parse::<f64>().unwrap(), d.max_bend_angle);
         assert_eq!(v[8].parse::<f64>().unwrap(), d.max_twist_angle);
         assert_eq!(v[9].parse::<u32>().unwrap(), d.substeps);
+        let rest: Vec<f64> = v[10..].iter().map(|x| x.parse().unwrap()).collect();
+        let want = [
+            d.centre.x,
+            d.centre.y,
+            d.centre.z,
+            d.max_tension,
+            d.max_bending_moment,
+            d.elastoviscous_number,
+        ];
+        assert_eq!(rest, want);
     }
     drop(w);
     // Restart at the second write time: the rows from then on go.
