@@ -51,6 +51,7 @@ set(FIBERFOAM_SOURCES
     src/sampling/CellPointInterpolation.C
     src/sampling/LocalCellPointInterpolation.C
     src/sampling/PeriodicImages.C
+    src/sampling/TurbulentDispersion.C
     src/parallel/SegmentExchange.C
     src/parallel/SegmentStateTransfer.C
     src/parallel/ProcessorLists.C

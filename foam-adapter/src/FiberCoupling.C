@@ -95,6 +95,7 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     exits_(mesh),
     interaction_(mesh, dict),
     walls_(mesh, interaction_),
+    dispersion_(mesh, dict),
     stuck_(),
     average_
     (
@@ -306,6 +307,7 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         cloud_.setTime(restart.fiberTime);
         writer_->setRemoved(restart.removed);
         writer_->setStuck(restart.stuck);
+        dispersion_.restore(restart.dispersion);
         for (label i = 0; i + 2 <= restart.stuck.size(); i += 2)
         {
             stuck_[restart.stuck[i]] = restart.stuck[i + 1];
@@ -447,7 +449,7 @@ void Foam::fiberFoam::FiberCoupling::touchWalls()
     std::vector<fiberfoam_segment_state>& states = work_.wallStates;
     cloud_.segmentStates(states);
     DynamicList<WallContacts::Contact>& found = work_.wallContacts;
-    walls_.find(states, found);
+    walls_.find(states, config_.fiberDeltaT(mesh_.time().deltaTValue()), found);
 
     // Per fibre (the core's local index) its contacts, in the order found
     DynamicList<scalar> newlyStuck;
@@ -519,6 +521,60 @@ void Foam::fiberFoam::FiberCoupling::touchWalls()
 }
 
 
+void Foam::fiberFoam::FiberCoupling::disperse
+(
+    const scalar dt,
+    const labelList& sampleStart
+)
+{
+    if (!dispersion_.active())
+    {
+        return;
+    }
+    std::vector<fiberfoam_segment_state>& states = work_.wallStates;
+    cloud_.segmentStates(states);
+    DynamicList<TurbulentDispersion::FiberSample>& fibres = work_.dispersed;
+    fibres.clear();
+    DynamicList<label> locals;
+    size_t first = 0;
+    while (first < states.size())
+    {
+        const size_t lf = states[first].fiber;
+        size_t end = first;
+        while (end < states.size() && states[end].fiber == lf)
+        {
+            ++end;
+        }
+        const label n = label(end - first);
+        const fiberfoam_segment_state& mid = states[first + size_t(n/2)];
+        fibres.append
+        (
+            TurbulentDispersion::FiberSample
+            {
+                ownership_->globalOf(label(lf)),
+                point(mid.position[0], mid.position[1], mid.position[2]),
+                vector(mid.velocity[0], mid.velocity[1], mid.velocity[2]),
+                work_.U[sampleStart[label(lf)] + n/2]
+            }
+        );
+        locals.append(label(lf));
+        first = end;
+    }
+    dispersion_.update
+    (
+        dt, label(config_.fibers().size()), fibres, work_.fluctuation
+    );
+    forAll(locals, i)
+    {
+        const label lf = locals[i];
+        for (label s = 0; s < ownership_->segmentsOf(lf); ++s)
+        {
+            work_.U[sampleStart[lf] + s] += work_.fluctuation[i];
+        }
+    }
+}
+
+
 void Foam::fiberFoam::FiberCoupling::holdStuck()
 {
     for (label lf = 0; lf < ownership_->size() && !stuck_.empty(); ++lf)
@@ -549,6 +605,10 @@ void Foam::fiberFoam::FiberCoupling::writeCloud
         return;
     }
     lastWriteIndex_ = mesh_.time().timeIndex();
+    if (dispersion_.active())
+    {
+        writer_->setDispersion(dispersion_.state());
+    }
 
     collectStates();
     const std::vector<fiberfoam_segment_state>& states = work_.states;
@@ -625,6 +685,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         work_.segments, work_.holder, work_.U, work_.gradU, sampleStart
     );
     holdStuck();
+    disperse(dt, sampleStart);
 
     // Flow at the segments of the fibres here now, in the core's order
     std::vector<double>& velocity = work_.velocity;

@@ -60,6 +60,7 @@ SourceFiles
 #include "ExitPatches.H"
 #include "PatchInteraction.H"
 #include "WallContacts.H"
+#include "TurbulentDispersion.H"
 #include "FiberFieldAverage.H"
 #include "CloudRestart.H"
 #include "FiberOwnership.H"
@@ -94,6 +95,7 @@ class FiberCoupling
         ExitPatches exits_;
         PatchInteraction interaction_;
         WallContacts walls_;
+        TurbulentDispersion dispersion_;
 
         //- Fibres stuck to a wall: fibre index -> the segment held (the
         //  same on every processor)
@@ -115,6 +117,9 @@ class FiberCoupling
             DynamicList<SeriesRow> seriesRows;
             //- Each segment to the processor holding it (the cloud's output)
             SegmentRoutes routes;
+            //- The fibres here for the dispersion and their fluctuations
+            DynamicList<TurbulentDispersion::FiberSample> dispersed;
+            List<vector> fluctuation;
             //- The states of the fibres here and their wall contacts
             std::vector<fiberfoam_segment_state> wallStates;
             DynamicList<WallContacts::Contact> wallContacts;
@@ -203,6 +208,11 @@ class FiberCoupling
         //  (a fibre handed to another processor is built from its
         //  definition)
         void holdStuck();
+
+        //- The turbulent fluctuation of each fibre here added to the flow
+        //  sampled at its segments (sampleStart: where each local fibre's
+        //  samples begin). Collective
+        void disperse(const scalar dt, const labelList& sampleStart);
 
         //- Active fibre count, over all processors
         label activeFibers() const;

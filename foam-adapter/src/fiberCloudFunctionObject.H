@@ -205,6 +205,8 @@ Usage
         regularisation | Regularisation of the joint solve   | no  | 1e-12
         threads       | Threads of the core (0: all cores)   | no  | 1
         outOfMeshPolicy | remove (warning, record) or fatal  | no  | remove
+        dispersion    | Turbulent dispersion from k and epsilon (or omega): none, stochastic (OpenFOAM's StochasticDispersionRAS), gradient (GradientDispersionRAS); one fluctuation per fibre | no | none
+        dispersionSeed | Seed of the dispersion's draws (the same fibres serial and decomposed) | no | 1
         patchInteraction | Per patch name or regular expression: type rebound (e restitution 0..1, default 1; mu friction, default 0), stick or escape | no | walls, symmetry: rebound; other patches: escape
         flow          | live: U as the solver updates it; frozen: U copied at the first fibre step and sampled from that copy for the whole run | no | live
         writeVTK      | Write the VTK polylines              | no  | yes

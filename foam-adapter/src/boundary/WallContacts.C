@@ -97,6 +97,7 @@ bool Foam::fiberFoam::WallContacts::nearest
 void Foam::fiberFoam::WallContacts::find
 (
     const std::vector<fiberfoam_segment_state>& states,
+    const scalar dt,
     DynamicList<Contact>& contacts
 )
 {
@@ -107,8 +108,8 @@ void Foam::fiberFoam::WallContacts::find
     }
 
     // The query points: each segment's two ends and centre, with the
-    // capsule's radius and how far to look (a segment length more: a point
-    // that went past a wall within the step)
+    // capsule's radius and how far to look (a segment length and the step's
+    // displacement more: a point that went past a wall within the step)
     const label nPoints = 3*label(states.size());
     pointField points(nPoints);
     scalarField radius(nPoints);
@@ -120,6 +121,12 @@ void Foam::fiberFoam::WallContacts::find
         const vector axis(s.frame[2], s.frame[5], s.frame[8]);
         const point c(s.position[0], s.position[1], s.position[2]);
         const scalar h = 0.5*s.length;
+        const vector v(s.velocity[0], s.velocity[1], s.velocity[2]);
+        const vector w
+        (
+            s.angular_velocity[0], s.angular_velocity[1], s.angular_velocity[2]
+        );
+        const scalar moved = (mag(v) + h*mag(w))*dt;
         const scalar offsets[3] = {-h, 0, h};
         for (label k = 0; k < 3; ++k)
         {
@@ -127,7 +134,7 @@ void Foam::fiberFoam::WallContacts::find
             offset[j] = offsets[k];
             points[j] = images_.image(c + offsets[k]*axis);
             radius[j] = 0.5*s.diameter;
-            reach[j] = radius[j] + s.length;
+            reach[j] = radius[j] + s.length + moved;
         }
     }
 

@@ -9,7 +9,8 @@ Description
     Where the fibres' segments touch the patches that rebound or stick them
     (PatchInteraction). A segment is a capsule of the fibre's diameter: at
     each of its two ends and its centre the nearest face of those patches
-    within the capsule's radius plus a segment length is found, and where
+    within the capsule's radius plus a segment length plus the distance the
+    segment moved in the step is found, and where
     the point lies less than the radius inside the fluid (or beyond the
     face), the capsule is that much inside the wall, along the face's inward
     normal. For a plane wall the deepest point of a capsule is one of its
@@ -106,11 +107,12 @@ public:
 
     // Member Functions
 
-        //- The contacts of the segments of this processor's fibres (states),
-        //  deepest per point. Collective
+        //- The contacts of the segments of this processor's fibres (states,
+        //  after a step of dt), deepest per point. Collective
         void find
         (
             const std::vector<fiberfoam_segment_state>& states,
+            const scalar dt,
             DynamicList<Contact>& contacts
         );
 };

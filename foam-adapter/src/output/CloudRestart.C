@@ -397,12 +397,15 @@ bool Foam::fiberFoam::readRestart
     state.fiberTime = mesh.time().value();
     state.removed.clear();
     state.stuck.clear();
+    state.dispersion.clear();
     if (hasProps)
     {
         IOdictionary props(propsIO);
         state.fiberTime = props.getOrDefault<scalar>("fiberTime", state.fiberTime);
         state.removed = props.getOrDefault<labelList>("removedFibers", labelList());
         state.stuck = props.getOrDefault<labelList>("stuckFibers", labelList());
+        state.dispersion =
+            props.getOrDefault<scalarList>("dispersionState", scalarList());
     }
     return true;
 }

@@ -46,6 +46,8 @@ struct RestartState
     labelList removed;
     //- Fibres stuck to a wall: fibre index, segment, in turn
     labelList stuck;
+    //- The turbulent dispersion's state (TurbulentDispersion::state)
+    scalarList dispersion;
 };
 
 //- What the restart properties say of the run that wrote a cloud

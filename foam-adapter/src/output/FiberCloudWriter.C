@@ -120,6 +120,7 @@ Foam::fiberFoam::FiberCloudWriter::FiberCloudWriter
     removedFile_(),
     removed_(),
     stuck_(),
+    dispersion_(),
     lastFlush_(std::chrono::steady_clock::now())
 {}
 
@@ -540,6 +541,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     if (!stuck_.empty())
     {
         props.add("stuckFibers", stuck_);
+    }
+    if (!dispersion_.empty())
+    {
+        props.add("dispersionState", dispersion_);
     }
     // What a restart compares the dictionary with: the fibres of the run
     // that wrote this, and whether it had taken a step

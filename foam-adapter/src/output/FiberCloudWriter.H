@@ -125,6 +125,9 @@ class FiberCloudWriter
         //  restarts)
         labelList stuck_;
 
+        //- The turbulent dispersion's eddies (TurbulentDispersion::state)
+        scalarList dispersion_;
+
         //- When the time series were last flushed
         std::chrono::steady_clock::time_point lastFlush_;
 
@@ -201,6 +204,9 @@ public:
 
         //- The fibres stuck to walls (fibre, segment in turn), for restarts
         void setStuck(const labelList& stuck) { stuck_ = stuck; }
+
+        //- The turbulent dispersion's state, for restarts
+        void setDispersion(const scalarList& state) { dispersion_ = state; }
 
         //- Write the cloud into the current time folder: the segments in
         //  this processor's cells (cells[i] >= 0; states[i].fiber the fibre
