@@ -1,6 +1,7 @@
 # Builds libfiberFoam.so, the OpenFOAM function-object library of fiberfoam (type
 # `fiberCloud`), against OpenFOAM (see ../cmake/FindOpenFOAM.cmake) and the Rust core's
-# C ABI (staticlib built by cargo, see ../cmake/Cargo.cmake).
+# C ABI (staticlib built by cargo, see ../cmake/Cargo.cmake); and uncoupledFiberFoam,
+# the frozen-flow tracker (applications/uncoupledFiberFoam), against OpenFOAM alone.
 #
 #   source tools/foam-env.sh
 #   cmake -S foam-adapter -B build && cmake --build build
@@ -82,3 +83,23 @@ add_custom_command(TARGET fiberFoam POST_BUILD
     VERBATIM)
 
 install(TARGETS fiberFoam LIBRARY DESTINATION lib)
+
+# uncoupledFiberFoam, the frozen-flow tracker (applications/uncoupledFiberFoam):
+# an OpenFOAM application that loads the function object through the case's
+# libs entry, as any solver does, so it links OpenFOAM's libraries only (the
+# reason is in its header); it shares one header with the library
+# (src/UncoupledRun.H). Built into the build folder beside libfiberFoam.so.
+set(UNCOUPLED_SOURCES applications/uncoupledFiberFoam/uncoupledFiberFoam.C)
+add_executable(uncoupledFiberFoam ${UNCOUPLED_SOURCES})
+set_source_files_properties(${UNCOUPLED_SOURCES} PROPERTIES LANGUAGE CXX)
+target_include_directories(uncoupledFiberFoam PRIVATE
+    applications/uncoupledFiberFoam src)
+target_compile_options(uncoupledFiberFoam PRIVATE -Wall -Wextra)
+target_link_libraries(uncoupledFiberFoam PRIVATE
+    OpenFOAM::finiteVolume OpenFOAM::meshTools OpenFOAM::OpenFOAM)
+# As wmake links OpenFOAM's applications (linux64Gcc c++ rules): libPstream, the
+# MPI layer, comes with libOpenFOAM (it chooses the MPI at run time)
+target_link_options(uncoupledFiberFoam PRIVATE
+    "LINKER:--add-needed" "LINKER:--no-as-needed")
+
+install(TARGETS uncoupledFiberFoam RUNTIME DESTINATION bin)

@@ -1,19 +1,25 @@
 #!/usr/bin/env bash
-# Build libfiberFoam.so, the fiberCloud function object, with CMake:
-# the Rust core's C ABI (cargo, release) and the OpenFOAM adapter.
+# Build libfiberFoam.so, the fiberCloud function object, and uncoupledFiberFoam,
+# the frozen-flow tracker, with CMake: the Rust core's C ABI (cargo, release),
+# the OpenFOAM adapter and the application.
 #
 #   tools/build-adapter.sh [extra cmake configure arguments]
 #
-# Build folder: <repository>/build (FIBERFOAM_BUILD_DIR to change it).
-# Then installs it where OpenFOAM finds a library by its name, so that a case
-# loads it as any OpenFOAM library, with libs (fiberFoam); or
+# Build folder: <repository>/build (FIBERFOAM_BUILD_DIR to change it); both
+# land there (build/libfiberFoam.so, build/uncoupledFiberFoam).
+# Then installs the library where OpenFOAM finds a library by its name, so that
+# a case loads it as any OpenFOAM library, with libs (fiberFoam); or
 # libs ("libfiberFoam.so"); in system/controlDict:
 # - $FOAM_USER_LIBBIN, with a sourced OpenFOAM environment (its etc/bashrc puts
 #   that folder on LD_LIBRARY_PATH);
 # - else (Debian's package, no environment) /usr/local/lib, on the dynamic
 #   loader's default path (ldconfig refreshes its cache), when writable;
 # - else nowhere: the last line says how to load it.
-# FIBERFOAM_INSTALL_DIR overrides the folder; FIBERFOAM_INSTALL_DIR=none skips it.
+# and the application where a shell finds it, the same way: $FOAM_USER_APPBIN
+# (on PATH with a sourced environment), else /usr/local/bin when writable.
+# FIBERFOAM_INSTALL_DIR overrides the library's folder, FIBERFOAM_INSTALL_BIN_DIR
+# the application's; FIBERFOAM_INSTALL_DIR=none skips both (and
+# FIBERFOAM_INSTALL_BIN_DIR=none the application's alone).
 # Prints the path of the built library last.
 set -euo pipefail
 
@@ -55,6 +61,9 @@ cmake --build "$BUILD" --parallel "$(nproc 2>/dev/null || echo 2)" \
 LIB="$BUILD/libfiberFoam.so"
 [ -f "$LIB" ] || fail "build finished but $LIB is missing"
 say "built $LIB"
+APP="$BUILD/uncoupledFiberFoam"
+[ -x "$APP" ] || fail "build finished but $APP is missing"
+say "built $APP"
 
 # --- install where OpenFOAM's libs (fiberFoam); finds it ------------------------------
 dest="${FIBERFOAM_INSTALL_DIR:-${FOAM_USER_LIBBIN:-}}"
@@ -77,5 +86,29 @@ elif [ -n "$dest" ]; then
 else
     say "not installed (no FOAM_USER_LIBBIN and /usr/local/lib is not writable):"
     say "load it with libs (\"$LIB\"); or put $BUILD on LD_LIBRARY_PATH"
+fi
+
+# --- install the tracker where a shell finds it ---------------------------------------
+if [ "$dest" = none ]; then
+    binDest="${FIBERFOAM_INSTALL_BIN_DIR:-none}"
+else
+    binDest="${FIBERFOAM_INSTALL_BIN_DIR:-${FOAM_USER_APPBIN:-}}"
+fi
+if [ -z "$binDest" ] && [ -w /usr/local/bin ]; then
+    binDest=/usr/local/bin
+fi
+if [ "$binDest" = none ]; then
+    say "uncoupledFiberFoam not installed: run it as $APP"
+elif [ -n "$binDest" ]; then
+    mkdir -p "$binDest" || fail "cannot create the install folder $binDest"
+    # As the library: a new file renamed over the old one (a running tracker
+    # keeps its copy)
+    install -m 755 "$APP" "$binDest/.uncoupledFiberFoam.new" \
+        && mv -f "$binDest/.uncoupledFiberFoam.new" "$binDest/uncoupledFiberFoam" \
+        || fail "cannot install $APP into $binDest"
+    say "installed $binDest/uncoupledFiberFoam (the frozen-flow tracker)"
+else
+    say "uncoupledFiberFoam not installed (no FOAM_USER_APPBIN and /usr/local/bin is"
+    say "not writable): run it as $APP"
 fi
 echo "$LIB"

@@ -118,6 +118,15 @@ Description
     the cost per segment-step (location, interpolation, building, core,
     output of the time series and of the cloud, bookkeeping).
 
+    Frozen-flow tracker: under uncoupledFiberFoam
+    (applications/uncoupledFiberFoam), which reads U once from the start
+    time and never solves it, the same dictionary gives the same output as
+    under pisoFoam with flow frozen. The flow is frozen by construction
+    (flow frozen whatever the dictionary says) and the run's time is the
+    fibres' physical time even where the ddt scheme is steadyState (a case
+    copied from simpleFoam): deltaT is the fibre time step, and fiberDeltaT
+    must be absent or equal to it.
+
 Usage
     Example of function object specification (in system/controlDict):
     \verbatim
@@ -197,7 +206,7 @@ Usage
         bending       | Bending scheme: implicit (no bending time-step limit) or explicit (the paper's) | no | implicit
         gravity       | Gravity and buoyancy                 | no  | no
         g             | Gravity [m/s2] (gravity yes)         | with gravity |
-        fiberDeltaT   | Fibre time [s] per solver iteration (steadyState ddt only; an error otherwise) | steadyState ddt | the solver's deltaT
+        fiberDeltaT   | Fibre time [s] per solver iteration (steadyState ddt only; an error otherwise; under uncoupledFiberFoam absent or equal to deltaT) | steadyState ddt | the solver's deltaT
         automaticSubstepping | Sub-steps from the stability limits | no | yes
         substepSafety | Fraction of the stability limit, (0, 1] | no | 0.5
         maxSubsteps   | Largest number of sub-steps per step | no  | 10000000
@@ -206,7 +215,7 @@ Usage
         threads       | Threads of the core (0: all cores)   | no  | 1
         outOfMeshPolicy | remove (warning, record) or fatal  | no  | remove
         patchInteraction | Per patch name or regular expression: type rebound (e restitution 0..1, default 1; mu friction, default 0), stick or escape | no | walls, symmetry: rebound; other patches: escape
-        flow          | live: U as the solver updates it; frozen: U copied at the first fibre step and sampled from that copy for the whole run | no | live
+        flow          | live: U as the solver updates it; frozen: U copied at the first fibre step and sampled from that copy for the whole run (always frozen under uncoupledFiberFoam) | no | live
         writeVTK      | Write the VTK polylines              | no  | yes
         maxFiberFiles | Most fibres with a file of their own | no  | 100
         seriesInterval | Time steps between rows of the time series; 0: at the solver's write times | no | 0

@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
-# Builds the function object from scratch and fails on any compiler warning from our sources
-# (the CMake build uses -Wall -Wextra; OpenFOAM's own headers are system headers).
+# Builds the function object and the tracker (uncoupledFiberFoam) from scratch and fails on
+# any compiler warning from our sources (the CMake build uses -Wall -Wextra for both;
+# OpenFOAM's own headers are system headers).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/../.." && pwd)"
 log="$(mktemp)"
 build="$ROOT/build"
-rm -rf "$build/CMakeFiles/fiberFoam.dir"
+rm -rf "$build/CMakeFiles/fiberFoam.dir" "$build/CMakeFiles/uncoupledFiberFoam.dir"
 if ! "$ROOT/tools/build-adapter.sh" 2>&1 | tee "$log"; then
-    echo "FAIL: the function object does not build"
+    echo "FAIL: the function object or the tracker does not build"
     exit 1
 fi
 # Cargo's note about dependencies that a future Rust will reject (printed whenever cargo
 # compiles part of the graph) is not a warning of the function object's build.
 if grep -E "warning:" "$log" | grep -v "packages contain code that will be rejected by a future version of Rust"; then
-    echo "FAIL: compiler warnings in the function object build"
+    echo "FAIL: compiler warnings in the function object or tracker build"
     exit 1
 fi
-echo "PASS: libfiberFoam.so builds without warnings"
+echo "PASS: libfiberFoam.so and uncoupledFiberFoam build without warnings"

@@ -8,6 +8,7 @@
 #include "FiberSchema.H"
 #include "FiberFields.H"
 #include "CoreCloud.H"
+#include "UncoupledRun.H"
 #include "IOdictionary.H"
 #include "OStringStream.H"
 #include "Switch.H"
@@ -67,6 +68,7 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     fibers_(),
     outOfMeshPolicy_(OutOfMeshPolicy::remove),
     flowFrozen_(false),
+    uncoupled_(isUncoupledRun(mesh)),
     steady_(false),
     fiberDeltaT_(-1),
     writeVTK_(true),
@@ -120,11 +122,23 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     }
 
     // frozen: a converged flow, sampled from one copy taken at the first
-    // fibre step; live (default): U as the solver updates it
+    // fibre step; live (default): U as the solver updates it. Under
+    // uncoupledFiberFoam frozen by construction: U is read once, never solved
     {
         static const Enum<bool> names({{false, "live"}, {true, "frozen"}});
         flowFrozen_ = getKeywordOr(dict, "flow", names, false, "live or frozen");
-        if (flowFrozen_)
+        if (uncoupled_)
+        {
+            Info<< "    flow frozen (" << uncoupledRunApplication << " reads "
+                << UName_ << " once and never solves it";
+            if (!flowFrozen_ && dict.found("flow", keyType::LITERAL))
+            {
+                Info<< "; the dictionary's flow live has no effect here";
+            }
+            Info<< ")" << nl;
+            flowFrozen_ = true;
+        }
+        else if (flowFrozen_)
         {
             logChoice(dict, "flow", names.get(flowFrozen_));
         }
@@ -380,6 +394,40 @@ void Foam::fiberFoam::FiberDictionary::readTimeStep
     const dictionary& dict
 )
 {
+    if (uncoupled_)
+    {
+        // The run's time is the fibres' physical time, whatever the ddt
+        // scheme (a case copied from simpleFoam's says steadyState): each
+        // time step advances the fibres by deltaT
+        steady_ = false;
+        const scalar deltaT = mesh.time().deltaTValue();
+        if (dict.found("fiberDeltaT", keyType::LITERAL))
+        {
+            const scalar given = getScalar(dict, "fiberDeltaT", 0, false);
+            if (mag(given - deltaT) > 1e-12*deltaT)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry 'fiberDeltaT " << given << "' in " << dict.name()
+                    << ", but under " << uncoupledRunApplication << " the"
+                    << " run's time is the fibres' physical time: each time"
+                    << " step advances them by deltaT (" << deltaT << " in"
+                    << " system/controlDict)." << nl
+                    << "    Set 'deltaT " << given << ";' in"
+                    << " system/controlDict and remove 'fiberDeltaT' (a"
+                    << " steady solver's entry: the physical time of an"
+                    << " iteration)." << nl
+                    << exit(FatalIOError);
+            }
+            Info<< "    fiberDeltaT " << given << " (equal to deltaT, which"
+                << " sets the fibre time step under "
+                << uncoupledRunApplication << ")" << nl;
+        }
+        Info<< "    " << uncoupledRunApplication << ": the run's time is the"
+            << " fibres' physical time, deltaT " << deltaT << " s a step"
+            << nl;
+        return;
+    }
+
     // The solver is steady when the ddt scheme of U is steadyState
     // (simpleFoam and the other SIMPLE solvers).
     word ddtScheme("unknown");

@@ -80,6 +80,9 @@ class FiberDictionary
         std::vector<FiberSpec> fibers_;
         OutOfMeshPolicy outOfMeshPolicy_;
         bool flowFrozen_;
+        //- Run by uncoupledFiberFoam (UncoupledRun.H): U frozen by
+        //  construction, the run's time physical
+        bool uncoupled_;
         bool steady_;
         scalar fiberDeltaT_;     // <= 0: use the solver's time step
         bool writeVTK_;
@@ -133,10 +136,15 @@ public:
         const std::vector<FiberSpec>& fibers() const { return fibers_; }
         OutOfMeshPolicy outOfMeshPolicy() const { return outOfMeshPolicy_; }
 
-        //- flow frozen: U is copied once and never sampled anew
+        //- flow frozen: U is copied once and never sampled anew (always
+        //  under uncoupledFiberFoam)
         bool flowFrozen() const { return flowFrozen_; }
 
-        //- The solver's ddt scheme is steadyState
+        //- Run by uncoupledFiberFoam, the frozen-flow tracker
+        bool uncoupled() const { return uncoupled_; }
+
+        //- The solver's ddt scheme is steadyState (never under
+        //  uncoupledFiberFoam: its time is physical time)
         bool steady() const { return steady_; }
 
         //- Physical time the fibres advance per solver time step
