@@ -10,6 +10,9 @@
 #   e2e_pass MESSAGE       print "PASS: NAME: MESSAGE", exit 0
 #   e2e_fail MESSAGE       print "FAIL: NAME: MESSAGE", exit 1
 #   e2e_need COMMAND...    fail unless every command exists
+#   e2e_tracker            set E2E_TRACKER to this checkout's uncoupledFiberFoam (in the
+#                          build folder, FIBERFOAM_BUILD_DIR or <repository>/build, whether
+#                          installed or not), or fail
 #   e2e_replace FILE OLD NEW [OLD NEW]...
 #                          replace each OLD (found exactly once) by NEW in FILE, or fail
 #   e2e_prepare DIR [WHAT] prepareShearBox (shearBoxFunctions, sourced by the test) in DIR,
@@ -72,6 +75,11 @@ e2e_need() {
     for c in "$@"; do
         command -v "$c" >/dev/null 2>&1 || e2e_fail "'$c' not found (tools/install-dependencies.sh)"
     done
+}
+
+e2e_tracker() {
+    E2E_TRACKER="${FIBERFOAM_BUILD_DIR:-$E2E_ROOT/build}/uncoupledFiberFoam"
+    [ -x "$E2E_TRACKER" ] || e2e_fail "no $E2E_TRACKER: build it with tools/build-adapter.sh"
 }
 
 e2e_replace() {
