@@ -129,6 +129,10 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
         }
     );
 
+    // flow frozen: the start time's U, before the solver's first step
+    // (uncoupledFiberFoam's U, which it never solves)
+    sampler_->freeze();
+
     const bool restored = build(dict);
     if (average_)
     {

@@ -126,8 +126,8 @@ void Foam::fiberFoam::FiberCoupling::checkFrozenFlow()
         return;
     }
     watch_.frozenChecked = true;
-    // The solver's residuals of this time step: its first, when the fibres
-    // first sample the frozen copy
+    // The solver's residuals of this time step: its first, which say how far
+    // from converged the frozen copy (the start time's U) was
     const dictionary& performance = mesh_.solverPerformanceDict();
     scalar worst = 0;
     word field;
@@ -157,7 +157,7 @@ void Foam::fiberFoam::FiberCoupling::checkFrozenFlow()
             << " step starts from a flow that is not converged (initial"
             << " residual of " << field << " " << worst << ", above "
             << convergedResidual << "): the fibres follow the flow of time "
-            << mesh_.time().timeName() << " for the whole run." << nl
+            << sampler_->frozenTime() << " for the whole run." << nl
             << "    Converge the flow first (or use flow live;)." << endl;
     }
 }

@@ -114,7 +114,8 @@ Description
     tetrahedron of the cell holding it, searched from its previous one) and
     U and grad(U) are interpolated from that one location. grad(U) and the
     point interpolations are built again only when U has changed; with
-    flow frozen they are built once. At the end of the run the log gives
+    flow frozen they are built once, from a copy of the start time's U
+    (taken before the solver's first step). At the end of the run the log gives
     the cost per segment-step (location, interpolation, building, core,
     output of the time series and of the cloud, bookkeeping).
 
@@ -125,7 +126,8 @@ Description
     (flow frozen whatever the dictionary says) and the run's time is the
     fibres' physical time even where the ddt scheme is steadyState (a case
     copied from simpleFoam): deltaT is the fibre time step, and fiberDeltaT
-    must be absent or equal to it.
+    must be absent or equal to it. Both freeze the start time's U, so that
+    the fibres are the same to the last bit.
 
 Usage
     Example of function object specification (in system/controlDict):
@@ -215,7 +217,7 @@ Usage
         threads       | Threads of the core (0: all cores)   | no  | 1
         outOfMeshPolicy | remove (warning, record) or fatal  | no  | remove
         patchInteraction | Per patch name or regular expression: type rebound (e restitution 0..1, default 1; mu friction, default 0), stick or escape | no | walls, symmetry: rebound; other patches: escape
-        flow          | live: U as the solver updates it; frozen: U copied at the first fibre step and sampled from that copy for the whole run (always frozen under uncoupledFiberFoam) | no | live
+        flow          | live: U as the solver updates it; frozen: U copied when the run starts (the start time's, before the solver's first step) and sampled from that copy for the whole run (always frozen under uncoupledFiberFoam) | no | live
         writeVTK      | Write the VTK polylines              | no  | yes
         maxFiberFiles | Most fibres with a file of their own | no  | 100
         seriesInterval | Time steps between rows of the time series; 0: at the solver's write times | no | 0

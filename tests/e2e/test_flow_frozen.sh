@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # End-to-end test: `flow frozen;` in the exact steady shear of shearBox/rigid
 # (pisoFoam, 40 s, 800 steps, through the flip at 37 s). The flow does not change, so the fibre trajectory
-# with the flow frozen (U copied at the first step, grad(U) and the point
-# interpolations built once) equals the one with the flow live (rebuilt every
-# step, as pisoFoam changes U at round-off level) to 1e-10 of the fibre length;
+# with the flow frozen (the start time's U copied before pisoFoam's first step,
+# grad(U) and the point interpolations built once) equals the one with the flow
+# live (rebuilt every step, as pisoFoam changes U at round-off level) to 1e-10
+# of the fibre length;
 # the frozen run builds its flow structures once, the live run once per step.
 . "$(dirname "$0")/common.sh"
 e2e_init flow_frozen

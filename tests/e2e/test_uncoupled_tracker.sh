@@ -11,8 +11,9 @@
 #   and fiberTime, the end-to-end vector to 1e-10 L), the cloud in the same time
 #   folders (0, 10, 20, 30, 40) with the same files (ids equal, segment centres to
 #   1e-10 L, segment frames to 1e-10), the VTK polylines at the same times (1e-10
-#   L). Not bit for bit: pisoFoam's frozen copy of U is taken after its first
-#   step, which changes U at round-off.
+#   L); and then byte for byte, with the restart records: both freeze the start
+#   time's U (flow frozen copies it before pisoFoam's first step, which changes U
+#   at round-off) and run the same code on it.
 # - The tracker leaves U alone: U of its last time folder equals 0/U to the 12
 #   digits written (relative 1e-11, value by value).
 # - Decomposed on 2 ranks (the tutorial's split at x = 0, across the fibre, which
@@ -98,6 +99,16 @@ read -r vtkErr vtkTimes _ <<< "$result"
 python3 -c "import sys; sys.exit(0 if $vtkErr <= $tolerance else 1)" \
     || e2e_fail "tracker vs pisoFoam polylines: $vtkErr L (tolerance $tolerance)"
 
+# Byte for byte: the series, the polylines, every written cloud and its restart
+# record
+identical=0
+for f in postProcessing/fibers VTK/fibers 0/lagrangian/fibers 0/uniform/lagrangian/fibers \
+         {10,20,30,40}/lagrangian/fibers {10,20,30,40}/uniform/lagrangian/fibers; do
+    [ -e "$piso/$f" ] || e2e_fail "pisoFoam wrote no $f"
+    diff -r "$piso/$f" "$trk/$f" > /dev/null || e2e_fail "$f differs between pisoFoam and the tracker (diff -r)"
+    identical=$((identical + $(find "$piso/$f" -type f | wc -l)))
+done
+
 # U as it was: the last time folder's against the start's (and none solved);
 # same_u START LAST: both hold at least 3 values of 500 cells (a processor's half)
 same_u() {
@@ -161,4 +172,4 @@ refused missing "The fiberCloud function object fibers did not start"
 e2e_add_entry "$box/deltaT/system/fiberCloud" "fiberDeltaT     0.01;"
 refused deltaT "Entry 'fiberDeltaT 0.01'"
 
-e2e_pass "tracker vs pisoFoam (flow frozen), 800 steps through the flip: series $err L, clouds at $cloudTimes times $cloudErr L (frames $frameErr), polylines at $vtkTimes times $vtkErr L (tolerance $tolerance); U unchanged; 2 ranks vs serial: series $parErr L, polylines $parVtk L (fibre handed over $handed time(s)); pisoFoam $tPiso s, tracker $tTracker s; refused: no fiberCloud, library not loaded, fiberDeltaT != deltaT"
+e2e_pass "tracker vs pisoFoam (flow frozen), 800 steps through the flip: series $err L, clouds at $cloudTimes times $cloudErr L (frames $frameErr), polylines at $vtkTimes times $vtkErr L (tolerance $tolerance), $identical output files byte-identical; U unchanged; 2 ranks vs serial: series $parErr L, polylines $parVtk L (fibre handed over $handed time(s)); pisoFoam $tPiso s, tracker $tTracker s; refused: no fiberCloud, library not loaded, fiberDeltaT != deltaT"

@@ -121,8 +121,9 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
         }
     }
 
-    // frozen: a converged flow, sampled from one copy taken at the first
-    // fibre step; live (default): U as the solver updates it. Under
+    // frozen: a converged flow, sampled from one copy of the start time's U
+    // (taken when the function object starts, before the solver's first
+    // step); live (default): U as the solver updates it. Under
     // uncoupledFiberFoam frozen by construction: U is read once, never solved
     {
         static const Enum<bool> names({{false, "live"}, {true, "frozen"}});

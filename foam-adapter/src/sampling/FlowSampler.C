@@ -106,6 +106,33 @@ Foam::tmp<Foam::volTensorField> Foam::fiberFoam::FlowSampler::ownGradient
 }
 
 
+void Foam::fiberFoam::FlowSampler::freeze()
+{
+    if (!frozen_ || frozenU_)
+    {
+        return;
+    }
+    // Set-up, as the first sample (not in the costs)
+    checkFields();
+    frozenU_.reset
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                UName_ + ":fiberCloudFrozen",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_.lookupObject<volVectorField>(UName_)
+        )
+    );
+}
+
+
 void Foam::fiberFoam::FlowSampler::update()
 {
     const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
@@ -117,23 +144,8 @@ void Foam::fiberFoam::FlowSampler::update()
         {
             return;
         }
+        freeze();
         const auto t0 = std::chrono::steady_clock::now();
-        frozenU_.reset
-        (
-            new volVectorField
-            (
-                IOobject
-                (
-                    UName_ + ":fiberCloudFrozen",
-                    mesh_.time().timeName(),
-                    mesh_,
-                    IOobject::NO_READ,
-                    IOobject::NO_WRITE,
-                    false
-                ),
-                U
-            )
-        );
         gradU_ = ownGradient(*frozenU_, gradName);
         buildInterpolations(*frozenU_);
         costs_.build += secondsSince(t0);

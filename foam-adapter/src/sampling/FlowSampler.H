@@ -35,8 +35,10 @@ Description
     for the current time step) and the point interpolation of U and grad(U)
     (CellPointInterpolation, mesh-wide) are built again only when U (or the
     registered gradient) has changed since they were built (regIOobject
-    event number). With frozen, U is copied at the first sample and these
-    structures are built once for the whole run.
+    event number). With frozen, U is copied when the function object
+    starts (freeze(): the start time's U, before the solver's first step,
+    the same U as uncoupledFiberFoam's) and these structures are built from
+    the copy once, at the first sample, for the whole run.
 
     When U has changed (pisoFoam, simpleFoam: every step) and the points'
     tetrahedra touch no boundary face, only what those tetrahedra need is
@@ -286,6 +288,17 @@ public:
 
         //- Fatal error unless the velocity field exists
         void checkFields() const;
+
+        //- With frozen: copy U now (once; the copy is what every sample
+        //  reads). The function object calls it when it starts, so that
+        //  the copy is the start time's U, before the solver's first step
+        void freeze();
+
+        //- The time the frozen copy was taken at (empty: none taken)
+        fileName frozenTime() const
+        {
+            return frozenU_ ? frozenU_->instance() : fileName();
+        }
 
         //- Room for the slots 0..nSlots-1 (grown once, not per slot)
         void reserveSlots(const label nSlots);
