@@ -58,6 +58,7 @@ Usage
     \verbatim
     mkdir -p 0 && cp <converged time>/U 0/     // the tracker reads only U
     // system/controlDict:
+    //     application uncoupledFiberFoam;   // read by tools/check-case
     //     startFrom startTime; startTime 0;
     //     deltaT    1e-3;      // the fibre time step [s]
     //     endTime   2;         // the physical time tracked [s]
