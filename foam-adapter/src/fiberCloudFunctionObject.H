@@ -114,9 +114,20 @@ Description
     tetrahedron of the cell holding it, searched from its previous one) and
     U and grad(U) are interpolated from that one location. grad(U) and the
     point interpolations are built again only when U has changed; with
-    flow frozen they are built once. At the end of the run the log gives
+    flow frozen they are built once, from a copy of the start time's U
+    (taken before the solver's first step). At the end of the run the log gives
     the cost per segment-step (location, interpolation, building, core,
     output of the time series and of the cloud, bookkeeping).
+
+    Frozen-flow tracker: under uncoupledFiberFoam
+    (applications/uncoupledFiberFoam), which reads U once from the start
+    time and never solves it, the same dictionary gives the same output as
+    under pisoFoam with flow frozen. The flow is frozen by construction
+    (flow frozen whatever the dictionary says) and the run's time is the
+    fibres' physical time even where the ddt scheme is steadyState (a case
+    copied from simpleFoam): deltaT is the fibre time step, and fiberDeltaT
+    must be absent or equal to it. Both freeze the start time's U, so that
+    the fibres are the same to the last bit.
 
 Usage
     Example of function object specification (in system/controlDict):
@@ -197,7 +208,7 @@ Usage
         bending       | Bending scheme: implicit (no bending time-step limit) or explicit (the paper's) | no | implicit
         gravity       | Gravity and buoyancy                 | no  | no
         g             | Gravity [m/s2] (gravity yes)         | with gravity |
-        fiberDeltaT   | Fibre time [s] per solver iteration (steadyState ddt only; an error otherwise) | steadyState ddt | the solver's deltaT
+        fiberDeltaT   | Fibre time [s] per solver iteration (steadyState ddt only; an error otherwise; under uncoupledFiberFoam absent or equal to deltaT) | steadyState ddt | the solver's deltaT
         automaticSubstepping | Sub-steps from the stability limits | no | yes
         substepSafety | Fraction of the stability limit, (0, 1] | no | 0.5
         maxSubsteps   | Largest number of sub-steps per step | no  | 10000000
@@ -208,7 +219,7 @@ Usage
         dispersion    | Turbulent dispersion from k and epsilon (or omega): none, stochastic (OpenFOAM's StochasticDispersionRAS), gradient (GradientDispersionRAS); one fluctuation per fibre | no | none
         dispersionSeed | Seed of the dispersion's draws (the same fibres serial and decomposed) | no | 1
         patchInteraction | Per patch name or regular expression: type rebound (e restitution 0..1, default 1; mu friction, default 0), stick or escape | no | walls, symmetry: rebound; other patches: escape
-        flow          | live: U as the solver updates it; frozen: U copied at the first fibre step and sampled from that copy for the whole run | no | live
+        flow          | live: U as the solver updates it; frozen: U copied when the run starts (the start time's, before the solver's first step) and sampled from that copy for the whole run (always frozen under uncoupledFiberFoam) | no | live
         writeVTK      | Write the VTK polylines              | no  | yes
         maxFiberFiles | Most fibres with a file of their own | no  | 100
         seriesInterval | Time steps between rows of the time series; 0: at the solver's write times | no | 0
