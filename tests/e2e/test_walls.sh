@@ -3,8 +3,9 @@
 # shear box's top wall (type wall), turn into it in the shear (pisoFoam, flow
 # frozen, to t = 2):
 # - by default (walls rebound) none leaves, the log counts the contacts with
-#   the top wall, and no segment's capsule is ever inside a wall (1e-6 d) at
-#   the write times; 2 processors give the serial run's fibres;
+#   the top wall, and no segment's capsule is inside a wall (1e-6 d) after any
+#   of the 40 steps (every step written); 2 processors give the serial run's
+#   fibres;
 # - with patchInteraction { top { type stick; } } fibres stick: each holds its
 #   touching segment in place from one write time to the next, also across a
 #   restart; the log counts them;
@@ -47,6 +48,8 @@ check() { # NAME ARGS...
 # Rebound (the default at walls), serial and on 2 processors
 reb="$box/rebound"
 make_case "$reb"
+# Every step written: the capsules are checked after every step
+sed -i "s/^writeInterval .*/writeInterval   0.05;/" "$reb/system/controlDict"
 run "$reb"
 [ ! -e "$reb/postProcessing/fibers/0/escaped.dat" ] \
     || e2e_fail "rebound: fibres left the mesh: $(grep -v '^#' "$reb/postProcessing/fibers/0/escaped.dat" | head -n 3)"
@@ -54,7 +57,7 @@ grep -q "patch interaction: top rebound (e 1, mu 0) bottom rebound (e 1, mu 0)" 
     || e2e_fail "rebound: the log does not give the walls' default interaction: $(grep -m1 'patch interaction' "$reb/log.pisoFoam")"
 contacts="$(sed -n 's/.*: \([0-9][0-9]*\) segment contacts with walls in this run (top \([0-9]*\)).*/\2/p' "$reb/log.pisoFoam")"
 [ "${contacts:-0}" -gt 0 ] || e2e_fail "rebound: no contact with the top wall counted ($(grep -m1 'contacts with walls in this run' "$reb/log.pisoFoam"))"
-check rebound "$reb" 0.5 1 1.5 2
+check rebound "$reb" $(cd "$reb" && ls -d [0-9]* | grep -E '^[0-9.]+$' | grep -v '^0$' | sort -g)
 par="$box/rebound2"
 make_case "$par"
 (cd "$par" && decomposePar > log.decomposePar 2>&1) || e2e_fail "decomposePar failed"
