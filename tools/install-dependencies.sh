@@ -5,7 +5,8 @@
 #
 # Steps (default: all):
 #   openfoam          OpenFOAM v1912 from Debian's packages (solvers in /usr/bin,
-#                     libraries in /usr/lib, etc tree in /usr/share/openfoam).
+#                     libraries in /usr/lib, etc tree in /usr/share/openfoam) and its
+#                     tutorials (openfoam-examples, /usr/share/doc/openfoam-examples/examples).
 #   openfoam-headers  Debian's package ships no headers: fetch Debian's source package of
 #                     the same version into the cache folder, extract the trees the adapter
 #                     compiles against and create their lnInclude folders.
@@ -59,14 +60,18 @@ apt_install() {
         || fail "apt-get install $* failed (see apt's messages above)"
 }
 
+# OpenFOAM's own tutorials (tutorials/pitzDaily starts from pitzDaily's case files).
+OPENFOAM_EXAMPLES=/usr/share/doc/openfoam-examples/examples
+
 step_openfoam() {
-    if [ -x /usr/bin/simpleFoam ]; then
-        say "openfoam: present ($(dpkg-query -W -f='${Version}' openfoam 2>/dev/null || echo 'version unknown'))"
+    if [ -x /usr/bin/simpleFoam ] && [ -d "$OPENFOAM_EXAMPLES" ]; then
+        say "openfoam: present ($(dpkg-query -W -f='${Version}' openfoam 2>/dev/null || echo 'version unknown'), tutorials in $OPENFOAM_EXAMPLES)"
         return
     fi
-    say "openfoam: installing Debian's OpenFOAM v1912 package"
-    apt_install openfoam
+    say "openfoam: installing Debian's OpenFOAM v1912 package and its tutorials (openfoam-examples)"
+    apt_install openfoam openfoam-examples
     [ -x /usr/bin/simpleFoam ] || fail "openfoam: installed, but /usr/bin/simpleFoam is still missing"
+    [ -d "$OPENFOAM_EXAMPLES" ] || fail "openfoam: openfoam-examples installed, but $OPENFOAM_EXAMPLES is missing"
     say "openfoam: installed $(dpkg-query -W -f='${Version}' openfoam)"
 }
 

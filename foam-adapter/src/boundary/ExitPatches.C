@@ -26,7 +26,7 @@ void Foam::fiberFoam::ExitPatches::build()
     DynamicList<label> faces;
     for (const polyPatch& pp : mesh_.boundaryMesh())
     {
-        if (isA<coupledPolyPatch>(pp) || isA<emptyPolyPatch>(pp))
+        if (isA<coupledPolyPatch>(pp))
         {
             continue;
         }
@@ -44,6 +44,13 @@ void Foam::fiberFoam::ExitPatches::build()
     overall = overall.extend(rndGen, 1e-4);
     overall.min() -= point::uniform(ROOTVSMALL);
     overall.max() += point::uniform(ROOTVSMALL);
+    // A cube: a two-dimensional mesh's box is flat, and its boundary faces,
+    // which span the thin direction, would be copied into both halves of
+    // every split across it, stopping the refinement (duplicity) at a few
+    // hundred faces a leaf
+    const point mid = overall.midpoint();
+    const scalar half = 0.5*cmptMax(overall.span());
+    overall = treeBoundBox(mid - point::uniform(half), mid + point::uniform(half));
     tree_.reset
     (
         new indexedOctree<treeDataFace>

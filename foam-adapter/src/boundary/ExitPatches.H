@@ -8,8 +8,9 @@ Class
 Description
     The patch through which a point outside the mesh left it: the patch of
     the nearest boundary face, over every processor, among the patches a
-    fibre can leave through (not processor, cyclic or empty patches: cyclic
-    patches pass fibres on, the others do not bound the flow). A fibre moves
+    fibre can leave through (not processor or cyclic patches, which pass
+    fibres on; empty ones too: a fibre that turns out of a two-dimensional
+    mesh's layer leaves through them). A fibre moves
     less than a cell per step (the fibre Courant number of the log), so the
     nearest face of a segment centre just outside is the face it crossed.
 

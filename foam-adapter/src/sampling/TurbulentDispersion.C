@@ -6,6 +6,9 @@
 #include "TurbulentDispersion.H"
 #include "DictionaryReading.H"
 #include "fvcGrad.H"
+#include "IFstream.H"
+#include "OSspecific.H"
+#include "zeroGradientFvPatchFields.H"
 #include "mathematicalConstants.H"
 
 #include <cstdint>
@@ -94,14 +97,32 @@ const Foam::volScalarField* Foam::fiberFoam::TurbulentDispersion::field
     }
     if (!read)
     {
-        IOobject io
+        // Only the cell values: the file's boundary conditions may be wall
+        // functions of a turbulence library this run has not loaded
+        const IOobject io
         (
-            name, startTime_, mesh_,
-            IOobject::MUST_READ, IOobject::NO_WRITE, false
+            name, startTime_, mesh_, IOobject::NO_READ, IOobject::NO_WRITE, false
         );
-        if (io.typeHeaderOk<volScalarField>(true))
+        if (isFile(io.objectPath()))
         {
-            read.reset(new volScalarField(io, mesh_));
+            IFstream is(io.objectPath());
+            const dictionary d(is);
+            read.reset
+            (
+                new volScalarField
+                (
+                    io,
+                    mesh_,
+                    dimensionedScalar
+                    (
+                        name, dimensionSet(d.lookup("dimensions")), scalar(0)
+                    ),
+                    zeroGradientFvPatchScalarField::typeName
+                )
+            );
+            read->primitiveFieldRef() =
+                scalarField("internalField", d, mesh_.nCells());
+            read->correctBoundaryConditions();
         }
     }
     return read.get();
@@ -185,6 +206,7 @@ void Foam::fiberFoam::TurbulentDispersion::update
         tgradk = fvc::grad(*k);
     }
     const bool twoD = mesh_.nSolutionD() == 2;
+    const Vector<label>& solved = mesh_.solutionD();
 
     // This processor's fibres: new state; the others' entries zero, so that
     // a sum over the processors gives every fibre's once
@@ -249,6 +271,17 @@ void Foam::fiberFoam::TurbulentDispersion::update
                         }
                     }
                     u = sigma*fac*dir;
+                    // On a two-dimensional mesh the component across the
+                    // layer is dropped (each in-plane component keeps the
+                    // statistics it has in three dimensions): it would take
+                    // the fibre out of the one cell layer
+                    for (direction d = 0; d < vector::nComponents; ++d)
+                    {
+                        if (solved[d] < 0)
+                        {
+                            u[d] = 0;
+                        }
+                    }
                     ++n;
                 }
             }

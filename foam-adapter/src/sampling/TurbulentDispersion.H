@@ -16,7 +16,8 @@ Description
     when the eddy starts: sqrt(2k/3) |g| along a direction uniform on the
     sphere (stochastic) or along -grad(k) (gradient; g signed on a
     two-dimensional mesh), g standard normal. A step longer than the eddy
-    feels none (OpenFOAM's rule). Unlike OpenFOAM's parcels, whose first
+    feels none (OpenFOAM's rule). On a two-dimensional mesh the component
+    across the layer is dropped. Unlike OpenFOAM's parcels, whose first
     eddy starts only after one has elapsed, a fibre draws its first eddy at
     its first step.
 
