@@ -53,6 +53,7 @@ set(FIBERFOAM_SOURCES
     src/sampling/LocalCellPointInterpolation.C
     src/sampling/PeriodicImages.C
     src/sampling/TurbulentDispersion.C
+    src/sampling/CellSearch.C
     src/parallel/SegmentExchange.C
     src/parallel/SegmentStateTransfer.C
     src/parallel/ProcessorLists.C

@@ -535,6 +535,26 @@ void Foam::fiberFoam::FiberCoupling::disperse
     {
         return;
     }
+    // The cell of each fibre's middle segment as this step's sampling located
+    // it here (the owner holds that cell: a fibre whose middle segment moved
+    // was handed to the processor holding it, which searches for it)
+    std::map<label, label>& middleCell = work_.middleCell;
+    middleCell.clear();
+    const labelList& cells = sampler_->cells();
+    const ActiveSegments& segs = work_.segments;
+    forAll(cells, i)
+    {
+        const label fi = segs.fiberOf[i];
+        if
+        (
+            cells[i] >= 0
+         && segs.segmentOf[i] == label(config_.fibers()[fi].params.segments)/2
+        )
+        {
+            middleCell[fi] = cells[i];
+        }
+    }
+
     std::vector<fiberfoam_segment_state>& states = work_.wallStates;
     cloud_.segmentStates(states);
     DynamicList<TurbulentDispersion::FiberSample>& fibres = work_.dispersed;
@@ -551,14 +571,17 @@ void Foam::fiberFoam::FiberCoupling::disperse
         }
         const label n = label(end - first);
         const fiberfoam_segment_state& mid = states[first + size_t(n/2)];
+        const label fi = ownership_->globalOf(label(lf));
+        const auto known = middleCell.find(fi);
         fibres.append
         (
             TurbulentDispersion::FiberSample
             {
-                ownership_->globalOf(label(lf)),
+                fi,
                 point(mid.position[0], mid.position[1], mid.position[2]),
                 vector(mid.velocity[0], mid.velocity[1], mid.velocity[2]),
-                work_.U[sampleStart[label(lf)] + n/2]
+                work_.U[sampleStart[label(lf)] + n/2],
+                known == middleCell.end() ? -1 : known->second
             }
         );
         locals.append(label(lf));

@@ -119,6 +119,7 @@ class FiberCoupling
             SegmentRoutes routes;
             //- The fibres here for the dispersion and their fluctuations
             DynamicList<TurbulentDispersion::FiberSample> dispersed;
+            std::map<label, label> middleCell;
             List<vector> fluctuation;
             //- The states of the fibres here and their wall contacts
             std::vector<fiberfoam_segment_state> wallStates;

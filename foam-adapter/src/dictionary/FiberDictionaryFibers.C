@@ -11,6 +11,7 @@
 #include "FiberSchema.H"
 #include "CoreCloud.H"
 #include "PeriodicImages.H"
+#include "CellSearch.H"
 #include "Random.H"
 #include "boundBox.H"
 
@@ -399,6 +400,7 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
     if (randomPositions)
     {
         const PeriodicImages images(mesh);
+        CellSearch cells(mesh);
         CoreCloud scratch(cloudParams_);
         bool hasScratchFiber = false;
         std::vector<fiberfoam_segment_state> states;
@@ -464,7 +466,7 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
             labelList found(points.size(), 0);
             forAll(points, j)
             {
-                found[j] = mesh.findCell(points[j]) >= 0 ? 1 : 0;
+                found[j] = cells.findCell(points[j]) >= 0 ? 1 : 0;
             }
             Pstream::listCombineGather(found, maxEqOp<label>());
             Pstream::listCombineScatter(found);

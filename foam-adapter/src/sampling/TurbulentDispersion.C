@@ -65,6 +65,7 @@ Foam::fiberFoam::TurbulentDispersion::TurbulentDispersion
     ),
     seed_(getLabelOr(dict, "dispersionSeed", 1, 0, labelMax)),
     images_(mesh),
+    cells_(mesh),
     startTime_(mesh.time().timeName()),
     kRead_(),
     epsilonRead_(),
@@ -221,7 +222,8 @@ void Foam::fiberFoam::TurbulentDispersion::update
         scalar a = age_[fi];
         vector u = uTurb_[fi];
         label n = draws_[fi];
-        const label celli = mesh_.findCell(images_.image(f.centre));
+        const label celli =
+            f.cell >= 0 ? f.cell : cells_.findCell(images_.image(f.centre));
         if (celli >= 0)
         {
             const scalar kc = max(k->primitiveField()[celli], 0);

@@ -57,6 +57,7 @@ SourceFiles
 #include "volFields.H"
 #include "Enum.H"
 #include "PeriodicImages.H"
+#include "CellSearch.H"
 #include "fiberfoam.h"
 
 #include <memory>
@@ -85,6 +86,9 @@ public:
         vector velocity;
         //- The flow sampled there
         vector flow;
+        //- Its cell here as the sampling located it (-1: not known, the
+        //  fibre was just handed here: searched for)
+        label cell;
     };
 
 
@@ -96,6 +100,7 @@ private:
         const Model model_;
         const label seed_;
         const PeriodicImages images_;
+        CellSearch cells_;
 
         //- The start time, where k and epsilon are read from when no
         //  turbulence model registers them
