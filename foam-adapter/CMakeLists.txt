@@ -62,6 +62,7 @@ set(FIBERFOAM_SOURCES
     src/output/CloudRestart.C
     src/output/FiberFields.C
     src/boundary/ExitPatches.C
+    src/boundary/BoundaryFaceSearch.C
     src/boundary/PatchInteraction.C
     src/boundary/WallContacts.C
     src/output/FiberFieldAverage.C)

@@ -5,17 +5,13 @@
 
 #include "ExitPatches.H"
 #include "coupledPolyPatch.H"
-#include "emptyPolyPatch.H"
-#include "treeBoundBox.H"
-#include "Random.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::fiberFoam::ExitPatches::ExitPatches(const fvMesh& mesh)
 :
     mesh_(mesh),
-    faces_(),
-    tree_()
+    search_()
 {}
 
 
@@ -35,33 +31,7 @@ void Foam::fiberFoam::ExitPatches::build()
             faces.append(pp.start() + i);
         }
     }
-    faces_.transfer(faces);
-
-    // As meshSearch builds its boundary tree: the mesh's bounding box,
-    // slightly enlarged and extended so that no point is on its faces
-    Random rndGen(123456);
-    treeBoundBox overall(mesh_.points());
-    overall = overall.extend(rndGen, 1e-4);
-    overall.min() -= point::uniform(ROOTVSMALL);
-    overall.max() += point::uniform(ROOTVSMALL);
-    // A cube: a two-dimensional mesh's box is flat, and its boundary faces,
-    // which span the thin direction, would be copied into both halves of
-    // every split across it, stopping the refinement (duplicity) at a few
-    // hundred faces a leaf
-    const point mid = overall.midpoint();
-    const scalar half = 0.5*cmptMax(overall.span());
-    overall = treeBoundBox(mid - point::uniform(half), mid + point::uniform(half));
-    tree_.reset
-    (
-        new indexedOctree<treeDataFace>
-        (
-            treeDataFace(false, mesh_, faces_),
-            overall,
-            8,      // maximum levels
-            10,     // faces per leaf before it is split
-            3.0     // duplicity
-        )
-    );
+    search_.reset(new BoundaryFaceSearch(mesh_, faces));
 }
 
 
@@ -72,7 +42,7 @@ Foam::labelList Foam::fiberFoam::ExitPatches::patchesOf
     const UList<point>& points
 )
 {
-    if (!tree_)
+    if (!search_)
     {
         build();
     }
@@ -83,15 +53,12 @@ Foam::labelList Foam::fiberFoam::ExitPatches::patchesOf
     labelList patch(points.size(), -1);
     forAll(points, i)
     {
-        if (faces_.empty())
+        point where;
+        const label facei = search_->nearest(points[i], far, where);
+        if (facei >= 0)
         {
-            continue;
-        }
-        const pointIndexHit hit = tree_->findNearest(points[i], sqr(far));
-        if (hit.hit())
-        {
-            distance[i] = mag(hit.hitPoint() - points[i]);
-            patch[i] = mesh_.boundaryMesh().whichPatch(faces_[hit.index()]);
+            distance[i] = mag(where - points[i]);
+            patch[i] = mesh_.boundaryMesh().whichPatch(facei);
         }
     }
     scalarList nearest(distance);

@@ -26,8 +26,7 @@ SourceFiles
 #define fiberFoam_ExitPatches_H
 
 #include "fvMesh.H"
-#include "indexedOctree.H"
-#include "treeDataFace.H"
+#include "BoundaryFaceSearch.H"
 #include "pointField.H"
 #include "wordList.H"
 
@@ -44,9 +43,8 @@ class ExitPatches
 
         const fvMesh& mesh_;
 
-        //- The faces of the patches a fibre leaves through, and their tree
-        labelList faces_;
-        std::unique_ptr<indexedOctree<treeDataFace>> tree_;
+        //- The faces of the patches a fibre leaves through
+        std::unique_ptr<BoundaryFaceSearch> search_;
 
 
     // Private Member Functions

@@ -4,8 +4,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "WallContacts.H"
-#include "treeBoundBox.H"
-#include "Random.H"
 #include "ProcessorLists.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -19,8 +17,7 @@ Foam::fiberFoam::WallContacts::WallContacts
     mesh_(mesh),
     interaction_(interaction),
     images_(mesh),
-    faces_(),
-    tree_()
+    search_()
 {}
 
 
@@ -42,26 +39,7 @@ void Foam::fiberFoam::WallContacts::build()
             faces.append(patches[patchi].start() + i);
         }
     }
-    faces_.transfer(faces);
-    Random rndGen(123456);
-    treeBoundBox overall(mesh_.points());
-    overall = overall.extend(rndGen, 1e-4);
-    overall.min() -= point::uniform(ROOTVSMALL);
-    overall.max() += point::uniform(ROOTVSMALL);
-    // A cube: a two-dimensional mesh's box is flat, and its boundary faces,
-    // which span the thin direction, would be copied into both halves of
-    // every split across it, stopping the refinement (duplicity) at a few
-    // hundred faces a leaf
-    const point mid = overall.midpoint();
-    const scalar half = 0.5*cmptMax(overall.span());
-    overall = treeBoundBox(mid - point::uniform(half), mid + point::uniform(half));
-    tree_.reset
-    (
-        new indexedOctree<treeDataFace>
-        (
-            treeDataFace(false, mesh_, faces_), overall, 8, 10, 3.0
-        )
-    );
+    search_.reset(new BoundaryFaceSearch(mesh_, faces));
 }
 
 
@@ -75,19 +53,15 @@ bool Foam::fiberFoam::WallContacts::nearest
     label& patch
 ) const
 {
-    if (faces_.empty())
+    point where;
+    const label facei = search_->nearest(p, reach, where);
+    if (facei < 0)
     {
         return false;
     }
-    const pointIndexHit hit = tree_->findNearest(p, sqr(reach));
-    if (!hit.hit())
-    {
-        return false;
-    }
-    const label facei = faces_[hit.index()];
     // Boundary face normals point out of the domain
     const vector out = mesh_.faceAreas()[facei]/mag(mesh_.faceAreas()[facei]);
-    const scalar inside = (hit.hitPoint() - p) & out;
+    const scalar inside = (where - p) & out;
     depth = r - inside;
     if (depth <= 0)
     {
@@ -109,7 +83,7 @@ void Foam::fiberFoam::WallContacts::find
 )
 {
     contacts.clear();
-    if (!tree_)
+    if (!search_)
     {
         build();
     }

@@ -33,8 +33,7 @@ SourceFiles
 #define fiberFoam_WallContacts_H
 
 #include "fvMesh.H"
-#include "indexedOctree.H"
-#include "treeDataFace.H"
+#include "BoundaryFaceSearch.H"
 #include "DynamicList.H"
 #include "PatchInteraction.H"
 #include "PeriodicImages.H"
@@ -77,8 +76,8 @@ private:
         //- The points are searched at their periodic images in the mesh
         //  (a translation moves no wall)
         const PeriodicImages images_;
-        labelList faces_;
-        std::unique_ptr<indexedOctree<treeDataFace>> tree_;
+        //- The faces of the rebound and stick patches
+        std::unique_ptr<BoundaryFaceSearch> search_;
 
 
     // Private Member Functions

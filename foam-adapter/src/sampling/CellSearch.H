@@ -25,6 +25,7 @@ SourceFiles
 #include "polyMesh.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
+#include "treeBoundBox.H"
 
 #include <memory>
 
@@ -32,6 +33,12 @@ namespace Foam
 {
 namespace fiberFoam
 {
+
+//- A cube around the mesh's points, slightly enlarged (as meshSearch
+//  extends its boxes) so that no point lies on its faces: the box of the
+//  search trees
+treeBoundBox searchCube(const polyMesh& mesh);
+
 
 class CellSearch
 {
