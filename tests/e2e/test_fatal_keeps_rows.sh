@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end test: a fatal error of the fibres in the middle of a run loses no row of the
 # time series already written. shearBox/rigid with the fibre near the upper wall
-# (centre y = 4.5 mm, the wall at 5 mm) and `outOfMeshPolicy fatal;`: the fibre turns
+# (centre y = 4.5 mm, the wall at 5 mm, which lets it escape: `patchInteraction { top {
+# type escape; } }`, walls rebound by default) and `outOfMeshPolicy fatal;`: the fibre turns
 # during its first flip (about t = 37 s) until its end leaves the mesh, and pisoFoam stops
 # with the error naming the segment. The solver last wrote at t = 30 s (writeInterval 10);
 # the rows of every step after it, up to the one before the error, must be in fiber0.dat.
@@ -17,7 +18,7 @@ dir="$E2E_TMP/shearBox/nearWall"
 e2e_rigid_case "$dir" 45
 e2e_replace "$dir/system/fiberCloud" \
     "centre      (0 0 0);" "centre      (0 0.0045 0);" \
-    "    seriesInterval  1;"$'\n' "    seriesInterval  1;"$'\n'"    outOfMeshPolicy fatal;"$'\n'
+    "    seriesInterval  1;"$'\n' "    seriesInterval  1;"$'\n'"    outOfMeshPolicy fatal;"$'\n'"    patchInteraction { top { type escape; } }"$'\n'
 e2e_prepare "$dir"
 set +e
 (cd "$dir" && pisoFoam > log.pisoFoam 2>&1)
