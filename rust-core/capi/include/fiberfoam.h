@@ -322,7 +322,10 @@ enum fiberfoam_status fiberfoam_cloud_new(const struct fiberfoam_cloud_params *p
 void fiberfoam_cloud_free(struct fiberfoam_cloud *cloud);
 
 // Adds a fibre in its equilibrium shape, at rest; `*fiber_out` receives its index (fibres are
-// numbered 0, 1, ... in the order they are added). `params` is only read.
+// numbered 0, 1, ... in the order they are added). `params` is only read. A cloud that has
+// stepped takes new fibres too (injection over time): the fibre joins at the cloud's time, its
+// segments after every active segment, and the next step takes it along as a fresh cloud
+// started at that time would.
 //
 // Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_INVALID_PARAMETER (the message names the field).
 //
@@ -495,6 +498,24 @@ enum fiberfoam_status fiberfoam_cloud_write_vtk(const struct fiberfoam_cloud *cl
                                                 const char *directory,
                                                 const char *name,
                                                 double time);
+
+// As `fiberfoam_cloud_write_vtk`, with the `fiber` field of each polyline (point and cell
+// data) the caller's label of the fibre, `labels[fiber]`, instead of its index in this cloud:
+// a host that rebuilds its fibres in a scratch cloud (a decomposed run's master) or builds new
+// fibres in the places of removed ones writes its own fibre numbers. `labels_len` must be the
+// fibre count (every fibre ever added, active or not); `labels` is only read.
+//
+// Returns what `fiberfoam_cloud_write_vtk` returns, and FIBERFOAM_NULL_POINTER (`labels` NULL
+// with a length) or FIBERFOAM_BUFFER_LENGTH (`labels_len` not the fibre count).
+//
+// # Safety
+// As `fiberfoam_cloud_write_vtk`; `labels` NULL or readable for `labels_len` values.
+enum fiberfoam_status fiberfoam_cloud_write_vtk_labelled(const struct fiberfoam_cloud *cloud,
+                                                         const char *directory,
+                                                         const char *name,
+                                                         double time,
+                                                         const size_t *labels,
+                                                         size_t labels_len);
 
 // Copies the message of the last failure on this handle into `buf` (owned by the caller): at
 // most `buf_len - 1` bytes plus a NUL; `*written_out` receives the bytes copied, without the

@@ -316,7 +316,10 @@ pub unsafe extern "C" fn fiberfoam_cloud_free(cloud: *mut fiberfoam_cloud) {
 }
 
 /// Adds a fibre in its equilibrium shape, at rest; `*fiber_out` receives its index (fibres are
-/// numbered 0, 1, ... in the order they are added). `params` is only read.
+/// numbered 0, 1, ... in the order they are added). `params` is only read. A cloud that has
+/// stepped takes new fibres too (injection over time): the fibre joins at the cloud's time, its
+/// segments after every active segment, and the next step takes it along as a fresh cloud
+/// started at that time would.
 ///
 /// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_INVALID_PARAMETER (the message names the field).
 ///
@@ -796,6 +799,52 @@ pub unsafe extern "C" fn fiberfoam_cloud_write_vtk(
             ));
         }
         fiberfoam_output::write_vtk(&h.cloud, Path::new(directory), name, time)?;
+        Ok(())
+    })
+}
+
+/// As `fiberfoam_cloud_write_vtk`, with the `fiber` field of each polyline (point and cell
+/// data) the caller's label of the fibre, `labels[fiber]`, instead of its index in this cloud:
+/// a host that rebuilds its fibres in a scratch cloud (a decomposed run's master) or builds new
+/// fibres in the places of removed ones writes its own fibre numbers. `labels_len` must be the
+/// fibre count (every fibre ever added, active or not); `labels` is only read.
+///
+/// Returns what `fiberfoam_cloud_write_vtk` returns, and FIBERFOAM_NULL_POINTER (`labels` NULL
+/// with a length) or FIBERFOAM_BUFFER_LENGTH (`labels_len` not the fibre count).
+///
+/// # Safety
+/// As `fiberfoam_cloud_write_vtk`; `labels` NULL or readable for `labels_len` values.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_write_vtk_labelled(
+    cloud: *const fiberfoam_cloud,
+    directory: *const c_char,
+    name: *const c_char,
+    time: f64,
+    labels: *const usize,
+    labels_len: usize,
+) -> fiberfoam_status {
+    with_cloud(cloud, |h| {
+        let directory = c_string(directory, "directory")?;
+        let name = c_string(name, "name")?;
+        // SAFETY: forwarded from the caller's contract.
+        let labels = unsafe { input(labels, labels_len, "labels", h.cloud.fiber_count()) }?;
+        if !time.is_finite() {
+            return Err(Failure::invalid("time", time, "a finite time in s"));
+        }
+        if name.is_empty() || name.contains(['/', '\\']) {
+            return Err(Failure::invalid(
+                "name",
+                format!("\"{name}\""),
+                "a non-empty file name without a path separator",
+            ));
+        }
+        fiberfoam_output::write_vtk_labelled(
+            &h.cloud,
+            Some(labels),
+            Path::new(directory),
+            name,
+            time,
+        )?;
         Ok(())
     })
 }

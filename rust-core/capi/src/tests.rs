@@ -962,6 +962,103 @@ fn write_vtk_files_and_string_errors() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// A fibre added to a cloud that has stepped (injection over time) joins at the cloud's time:
+/// the time stays, the per-segment buffers grow by its segments at the end, and the next step
+/// takes it along, as a fresh cloud started at that time would.
+#[test]
+fn a_fibre_added_to_a_live_cloud_joins_at_its_time() {
+    let c = new_cloud(&cloud_params());
+    add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
+    for _ in 0..3 {
+        let (v, g) = shear_inputs(&c, 2.0);
+        assert_eq!(step(&c, 1e-3, &v, &g).0, FIBERFOAM_OK, "{}", last_error(&c));
+    }
+    let mut t = 0.0;
+    unsafe { fiberfoam_cloud_time(c.0, &mut t) };
+    let late = fiber_params([0.0, 1.0, 0.0], [0.0, 2e-3, 0.0]);
+    assert_eq!(add(&c, &late), 1);
+    let mut after = 0.0;
+    unsafe { fiberfoam_cloud_time(c.0, &mut after) };
+    assert_eq!(after, t);
+    assert_eq!(segment_count(&c), 8);
+    let fresh = new_cloud(&cloud_params());
+    assert_eq!(
+        unsafe { fiberfoam_cloud_set_time(fresh.0, t) },
+        FIBERFOAM_OK
+    );
+    add(&fresh, &late);
+    for _ in 0..3 {
+        let (v, g) = shear_inputs(&c, 2.0);
+        assert_eq!(step(&c, 1e-3, &v, &g).0, FIBERFOAM_OK, "{}", last_error(&c));
+        let (v, g) = shear_inputs(&fresh, 2.0);
+        assert_eq!(step(&fresh, 1e-3, &v, &g).0, FIBERFOAM_OK);
+    }
+    let joined: Vec<_> = states(&c)[4..]
+        .iter()
+        .map(|s| (s.position, s.frame, s.velocity))
+        .collect();
+    let alone: Vec<_> = states(&fresh)
+        .iter()
+        .map(|s| (s.position, s.frame, s.velocity))
+        .collect();
+    assert_eq!(joined, alone);
+}
+
+/// Labelled polylines: the caller's numbers in the `fiber` field; the label list must have one
+/// entry per fibre ever added.
+#[test]
+fn write_vtk_labelled_writes_the_callers_numbers() {
+    let c = new_cloud(&cloud_params());
+    add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
+    add(&c, &fiber_params([0.0, 1.0, 0.0], [0.0, 2e-3, 0.0]));
+    let dir = std::env::temp_dir().join(format!("fiberfoam-capi-vtkl-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let cdir = std::ffi::CString::new(dir.to_str().unwrap()).unwrap();
+    let labels = [17usize, 4];
+    let st = unsafe {
+        fiberfoam_cloud_write_vtk_labelled(
+            c.0,
+            cdir.as_ptr(),
+            c"f".as_ptr(),
+            0.0,
+            labels.as_ptr(),
+            labels.len(),
+        )
+    };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+    let text = std::fs::read_to_string(dir.join("f_0.vtp")).unwrap();
+    assert!(text.contains("Name=\"fiber\""), "{text}");
+    let st = unsafe {
+        fiberfoam_cloud_write_vtk_labelled(
+            c.0,
+            cdir.as_ptr(),
+            c"f".as_ptr(),
+            1.0,
+            labels.as_ptr(),
+            1,
+        )
+    };
+    assert_eq!(st, FIBERFOAM_BUFFER_LENGTH);
+    assert!(last_error(&c).contains("'labels'"), "{}", last_error(&c));
+    let st = unsafe {
+        fiberfoam_cloud_write_vtk_labelled(c.0, cdir.as_ptr(), c"f".as_ptr(), 1.0, null(), 2)
+    };
+    assert_eq!(st, FIBERFOAM_NULL_POINTER);
+    let nc: *const fiberfoam_cloud = null();
+    let st = unsafe {
+        fiberfoam_cloud_write_vtk_labelled(
+            nc,
+            cdir.as_ptr(),
+            c"f".as_ptr(),
+            1.0,
+            labels.as_ptr(),
+            2,
+        )
+    };
+    assert_eq!(st, FIBERFOAM_NULL_POINTER);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn status_descriptions_and_version() {
     let mut seen = std::collections::HashSet::new();

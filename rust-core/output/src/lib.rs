@@ -17,4 +17,4 @@ mod vtk;
 pub use csv::{CsvWriter, CSV_HEADER};
 pub use geometry::{fiber_points, FiberPoints};
 pub use series::{read_series, write_series, SeriesEntry, SERIES_TIME_TOLERANCE};
-pub use vtk::{fiber_polydata, write_vtk};
+pub use vtk::{fiber_polydata, fiber_polydata_labelled, write_vtk, write_vtk_labelled};

@@ -32,6 +32,24 @@ fn core_error(e: Error) -> io::Error {
 /// the lagrangian cloud): a polyline file is the same whether written from the stepping cloud
 /// or from a cloud rebuilt from the segment states (as a decomposed run's master does).
 pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
+    fiber_polydata_labelled(cloud, None)
+}
+
+/// As [`fiber_polydata`], with `fiber` (point and cell data) the label `labels[f]` of fibre
+/// `f` instead of its index: a host that holds its fibres in another order than its own
+/// numbering (a cloud rebuilt from the fibres alive, fibres added in freed places) writes its
+/// own numbers. `labels` must have one entry per fibre ever added.
+pub fn fiber_polydata_labelled(cloud: &Cloud, labels: Option<&[usize]>) -> Result<Vtk, Error> {
+    if let Some(l) = labels {
+        if l.len() != cloud.fiber_count() {
+            return Err(Error::BufferLength {
+                name: "labels",
+                expected: cloud.fiber_count(),
+                got: l.len(),
+            });
+        }
+    }
+    let label = |f: usize| labels.map_or(f, |l| l[f]) as i64;
     let mut points = Vec::new();
     let mut connectivity = Vec::new();
     let mut offsets = Vec::new();
@@ -58,7 +76,7 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
         for (k, x) in fp.positions.iter().enumerate() {
             connectivity.push((points.len() / 3) as u64);
             points.extend_from_slice(x.as_slice());
-            p_fiber.push(f as i64);
+            p_fiber.push(label(f));
             p_index.push(k as i64);
         }
         offsets.push(connectivity.len() as u64);
@@ -70,7 +88,7 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
         for v in &fp.velocities {
             p_velocity.extend_from_slice(v.as_slice());
         }
-        c_fiber.push(f as i64);
+        c_fiber.push(label(f));
         c_segments.push(fp.positions.len().saturating_sub(1) as i64);
         c_length_error.push(d.length_error);
         c_bend.push(d.max_bend_angle);
@@ -132,6 +150,17 @@ pub fn fiber_polydata(cloud: &Cloud) -> Result<Vtk, Error> {
 /// uses), so a run numbers its files 0, 1, 2, ... and a restarted run continues the numbering.
 /// `directory` is created if missing. The `.vtp` is complete on disk before the series names it.
 pub fn write_vtk(cloud: &Cloud, directory: &Path, name: &str, time: f64) -> io::Result<PathBuf> {
+    write_vtk_labelled(cloud, None, directory, name, time)
+}
+
+/// As [`write_vtk`], the fibres labelled as [`fiber_polydata_labelled`] says.
+pub fn write_vtk_labelled(
+    cloud: &Cloud,
+    labels: Option<&[usize]>,
+    directory: &Path,
+    name: &str,
+    time: f64,
+) -> io::Result<PathBuf> {
     if !time.is_finite() {
         return Err(io::Error::new(
             io::ErrorKind::InvalidInput,
@@ -158,7 +187,7 @@ pub fn write_vtk(cloud: &Cloud, directory: &Path, name: &str, time: f64) -> io::
         index += 1;
     };
     let path = directory.join(&file_name);
-    let vtk = fiber_polydata(cloud).map_err(core_error)?;
+    let vtk = fiber_polydata_labelled(cloud, labels).map_err(core_error)?;
     let tmp = directory.join(format!(".{file_name}.tmp"));
     {
         let file = fs::File::create(&tmp)

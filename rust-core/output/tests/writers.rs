@@ -1,7 +1,7 @@
 //! The writers against a real cloud: files read back with vtkio, series order on restart, CSV.
 
 use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, Vec3};
-use fiberfoam_output::{read_series, write_vtk, CsvWriter, CSV_HEADER};
+use fiberfoam_output::{read_series, write_vtk, write_vtk_labelled, CsvWriter, CSV_HEADER};
 use std::fs;
 use std::path::PathBuf;
 use vtkio::model::{Attribute, DataSet, IOBuffer, Piece, PolyDataPiece, VertexNumbers, Vtk};
@@ -283,4 +283,32 @@ fn csv_has_the_header_one_row_per_fibre_and_time_and_round_trips_the_numbers() {
     // Another file is not taken over.
     fs::write(dir.join("other.csv"), "a,b\n1,2\n").unwrap();
     assert!(CsvWriter::resume(&dir.join("other.csv"), 0.0).is_err());
+}
+
+/// Labelled polylines: `fiber` holds each fibre's label instead of its index, for the active
+/// fibres only; the geometry is that of the unlabelled file; a label list of another length
+/// than the fibre count is refused.
+#[test]
+fn labelled_polylines_carry_the_labels() {
+    let dir = scratch("labelled");
+    let mut cloud = two_fibres(CloudParams::default());
+    let mut c = FiberSpec::straight(3, 0.3e-3, 7.8e-6);
+    c.centre = Vec3::new(0.0, -1e-3, 0.0);
+    cloud.add_fiber(&c).unwrap();
+    cloud.deactivate(1).unwrap();
+    let plain = read_piece(&write_vtk(&cloud, &dir, "plain", 0.0).unwrap());
+    let labelled =
+        read_piece(&write_vtk_labelled(&cloud, Some(&[7, 8, 42]), &dir, "labelled", 0.0).unwrap());
+    assert_eq!(f64s(field(&plain.data.cell, "fiber")), vec![0.0, 2.0]);
+    assert_eq!(f64s(field(&labelled.data.cell, "fiber")), vec![7.0, 42.0]);
+    let points = f64s(field(&labelled.data.point, "fiber"));
+    assert_eq!(points.len(), 11 + 4);
+    assert!(points[..11].iter().all(|&f| f == 7.0));
+    assert!(points[11..].iter().all(|&f| f == 42.0));
+    assert_eq!(
+        f64s(field(&plain.data.point, "arc_length")),
+        f64s(field(&labelled.data.point, "arc_length"))
+    );
+    let e = write_vtk_labelled(&cloud, Some(&[1, 2]), &dir, "short", 0.0).unwrap_err();
+    assert!(e.to_string().contains("labels"), "{e}");
 }
