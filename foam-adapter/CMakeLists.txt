@@ -34,7 +34,7 @@ fiberfoam_cargo_staticlib(fiberfoam_capi
 
 # The sources by concern, one folder each (README.md); headers are included by
 # their bare names, OpenFOAM's way, from these folders
-set(FIBERFOAM_SOURCE_DIRS src src/core src/dictionary src/sampling src/parallel src/output src/boundary)
+set(FIBERFOAM_SOURCE_DIRS src src/core src/dictionary src/sampling src/parallel src/output src/boundary src/injection)
 set(FIBERFOAM_SOURCES
     src/fiberCloudFunctionObject.C
     src/FiberCoupling.C
@@ -65,7 +65,12 @@ set(FIBERFOAM_SOURCES
     src/boundary/BoundaryFaceSearch.C
     src/boundary/PatchInteraction.C
     src/boundary/WallContacts.C
-    src/output/FiberFieldAverage.C)
+    src/output/FiberFieldAverage.C
+    src/injection/FiberInjection.C
+    src/injection/FiberInjectionRestart.C
+    src/injection/InjectionSite.C
+    src/injection/SizeDistribution.C
+    src/injection/FiberFit.C)
 add_library(fiberFoam SHARED ${FIBERFOAM_SOURCES})
 set_source_files_properties(${FIBERFOAM_SOURCES} PROPERTIES LANGUAGE CXX)
 

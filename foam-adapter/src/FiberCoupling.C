@@ -106,6 +106,12 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
             mesh, name, config_.cloudName(), config_.fieldAverage()
         )
     ),
+    injection_
+    (
+        FiberInjection::configured(dict)
+      ? new FiberInjection(mesh, name, dict, config_)
+      : nullptr
+    ),
     work_(),
     stepSeconds_(0),
     stepSegments_(0),
@@ -158,12 +164,6 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
 {
     const auto setupStart = std::chrono::steady_clock::now();
     const std::vector<FiberSpec>& specs = config_.fibers();
-    const label nFibers = label(specs.size());
-    labelList segments(nFibers);
-    forAll(segments, fi)
-    {
-        segments[fi] = label(specs[fi].params.segments);
-    }
 
     // Restore, or place from the dictionary: by restart auto | yes | no and
     // what the start time folder holds
@@ -204,6 +204,27 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
             << nl;
     }
     const string overridden = restore ? checkRestore(record, dict) : string();
+    if (restore)
+    {
+        // The fibres injected before the restart follow the dictionary's
+        if (injection_)
+        {
+            injection_->restore(config_.cloudName());
+        }
+        else
+        {
+            FiberInjection::refuseUnconfiguredRestore
+            (
+                mesh_, config_.cloudName(), dict
+            );
+        }
+    }
+    const label nFibers = label(specs.size());
+    labelList segments(nFibers);
+    forAll(segments, fi)
+    {
+        segments[fi] = label(specs[fi].params.segments);
+    }
 
     RestartState restart;
     if
@@ -327,6 +348,10 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
         {
             Info<< "    " << overridden.c_str() << nl;
         }
+        if (injection_)
+        {
+            injection_->logBudget(activeFibers(), false);
+        }
         logTimeStepLimits();
         return true;
     }
@@ -335,6 +360,10 @@ bool Foam::fiberFoam::FiberCoupling::build(const dictionary& dict)
     // starts at zero and advances by fiberDeltaT per iteration.
     const double t0 = config_.steady() ? 0.0 : mesh_.time().value();
     cloud_.setTime(t0);
+    if (injection_)
+    {
+        injection_->start(t0);
+    }
     ownership_->placeOwn(config_.cloudParams(), dict);
     warnExtrapolatedDrag();
     Info<< "fiberCloud " << name_ << ": placed " << nFibers << " fibres ("
@@ -439,6 +468,10 @@ void Foam::fiberFoam::FiberCoupling::removeOutOfMesh()
         ++watch_.removedSinceWrite;
         ++watch_.removedInAll;
         ++watch_.leftThrough[patchi];
+        if (injection_)
+        {
+            injection_->noteRemoval(fi, patchi < 0 ? word::null : exits_.name(patchi));
+        }
         writer_->recordRemoval(fi, specs[fi].name, segment, p, exits_.name(patchi));
     }
 }
@@ -641,20 +674,32 @@ void Foam::fiberFoam::FiberCoupling::writeCloud
     const std::vector<fiberfoam_segment_state>& states = work_.states;
 
     watchBending(states);
+    std::vector<label> globalOf(size_t(ownership_->size()));
+    for (label lf = 0; lf < ownership_->size(); ++lf)
+    {
+        globalOf[size_t(lf)] = ownership_->globalOf(lf);
+    }
     if (!intoTimeFolder)
     {
         if (writer_->writesVTK())
         {
-            writer_->writeVTK(cloud_, states, config_);
+            writer_->writeVTK(cloud_, states, globalOf, config_);
         }
         return;
     }
 
     segmentsToHolders();
+    // The injection's counts and its fibres' record, for a restart
+    dictionary injectionState;
+    if (injection_)
+    {
+        injection_->addState(injectionState);
+        injection_->writeRecord(config_.cloudName());
+    }
     writer_->writeCloud
     (
         work_.here, work_.hereCells, sampler_->images(), cloud_.time(),
-        config_.fibers(), initial
+        config_.fibers(), config_.dictionaryFibers(), initial, injectionState
     );
     fields_->write(work_.here, work_.hereCells, config_.fibers());
     if (average_)
@@ -663,7 +708,7 @@ void Foam::fiberFoam::FiberCoupling::writeCloud
     }
     if (writer_->writesVTK())
     {
-        writer_->writeVTK(cloud_, states, config_);
+        writer_->writeVTK(cloud_, states, globalOf, config_);
     }
 }
 
@@ -762,6 +807,16 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         touchWalls();
     }
 
+    // The fibres due by the end of the step join now, stepped from the next
+    if (injection_)
+    {
+        const ScopedSeconds timing(bookkeepingSeconds_);
+        injection_->inject
+        (
+            cloud_.time(), *ownership_, sampler_->images(), sampler_->velocity()
+        );
+    }
+
     if (log)
     {
         const label substeps =
@@ -786,6 +841,10 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         const ScopedSeconds timing(cloudSeconds_);
         writeCloud();
         logWriteTime();
+        if (injection_)
+        {
+            injection_->logWriteTime(activeFibers());
+        }
     }
 }
 
@@ -815,10 +874,13 @@ void Foam::fiberFoam::FiberCoupling::write()
         }
         rows.append(SeriesRow{ownership_->globalOf(lf), cloud_.diagnostics(lf)});
     }
-    writer_->writeSeries
-    (
-        rows, label(config_.fibers().size()), config_.fibers(), cloud_.time()
-    );
+    // With injection: as many fibres as the run can hold, so that the
+    // series choose one file per fibre or one for all once
+    const label seriesFibers =
+        injection_
+      ? max(label(config_.fibers().size()), injection_->maxFibers())
+      : label(config_.fibers().size());
+    writer_->writeSeries(rows, seriesFibers, config_.fibers(), cloud_.time());
 }
 
 
@@ -842,6 +904,10 @@ void Foam::fiberFoam::FiberCoupling::end()
         Info<< " (escaped.dat)" << nl;
     }
     logWallContacts(true);
+    if (injection_)
+    {
+        injection_->logBudget(activeFibers(), true);
+    }
     logCosts();
 }
 

@@ -62,6 +62,7 @@ SourceFiles
 #include "WallContacts.H"
 #include "TurbulentDispersion.H"
 #include "FiberFieldAverage.H"
+#include "FiberInjection.H"
 #include "CloudRestart.H"
 #include "FiberOwnership.H"
 #include "SegmentRoutes.H"
@@ -102,6 +103,8 @@ class FiberCoupling
         std::map<label, label> stuck_;
         //- The time averages of the fields (null when not asked for)
         std::unique_ptr<FiberFieldAverage> average_;
+        //- Fibres injected over time (null without 'injection')
+        std::unique_ptr<FiberInjection> injection_;
 
         //- Work lists of a step, kept so that their storage is reused
         struct StepLists

@@ -18,8 +18,9 @@ Foam::string Foam::fiberFoam::FiberCoupling::checkRestore
     const dictionary& dict
 ) const
 {
+    // The dictionary's fibres (injected ones are restored by FiberInjection)
     const std::vector<FiberSpec>& specs = config_.fibers();
-    const label nFibers = label(specs.size());
+    const label nFibers = config_.dictionaryFibers();
     const fileName time(mesh_.time().timeName());
     const fileName cloudDir(time/cloud::prefix/config_.cloudName());
     const fileName propsDir(time/restartProperties(config_.cloudName()).path());

@@ -347,4 +347,24 @@ void Foam::fiberFoam::CoreCloud::writeVTK
 }
 
 
+void Foam::fiberFoam::CoreCloud::writeVTK
+(
+    const fileName& dir,
+    const word& name,
+    const double solverTime,
+    const std::vector<size_t>& labels
+) const
+{
+    check
+    (
+        fiberfoam_cloud_write_vtk_labelled
+        (
+            cloud_.get(), dir.c_str(), name.c_str(), solverTime,
+            labels.data(), labels.size()
+        ),
+        "fiberfoam_cloud_write_vtk_labelled"
+    );
+}
+
+
 // ************************************************************************* //

@@ -183,6 +183,16 @@ public:
             const word& name,
             const double solverTime
         ) const;
+
+        //- The same, each fibre's polyline labelled labels[fibre] (one per
+        //  fibre ever added) in the field 'fiber'
+        void writeVTK
+        (
+            const fileName& dir,
+            const word& name,
+            const double solverTime,
+            const std::vector<size_t>& labels
+        ) const;
 };
 
 

@@ -66,6 +66,7 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     cloudName_(functionObjectName),
     cloudParams_(),
     fibers_(),
+    dictionaryFibers_(0),
     outOfMeshPolicy_(OutOfMeshPolicy::remove),
     flowFrozen_(false),
     uncoupled_(isUncoupledRun(mesh)),
@@ -176,8 +177,23 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     readFields(dict);
 
     readFibers(mesh, dict);
+    dictionaryFibers_ = label(fibers_.size());
 
-    Info<< "    (" << fibers_.size() << " fibres)" << nl << endl;
+    Info<< "    (" << fibers_.size() << " fibres";
+    if (dict.found("injection", keyType::LITERAL))
+    {
+        Info<< "; more injected during the run";
+    }
+    Info<< ")" << nl << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::fiberFoam::FiberDictionary::addFiber(const FiberSpec& spec)
+{
+    fibers_.push_back(spec);
+    return label(fibers_.size()) - 1;
 }
 
 

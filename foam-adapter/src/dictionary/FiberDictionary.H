@@ -78,6 +78,7 @@ class FiberDictionary
         word cloudName_;
         fiberfoam_cloud_params cloudParams_;
         std::vector<FiberSpec> fibers_;
+        label dictionaryFibers_;
         OutOfMeshPolicy outOfMeshPolicy_;
         bool flowFrozen_;
         //- Run by uncoupledFiberFoam (UncoupledRun.H): U frozen by
@@ -108,11 +109,6 @@ class FiberDictionary
             const dictionary& genDict,
             const dictionary& propsDict
         );
-        fiberfoam_fiber_params readFiberParams
-        (
-            const dictionary& fiberDict,
-            const dictionary& propsDict
-        ) const;
 
 
 public:
@@ -133,7 +129,25 @@ public:
         const word& UName() const { return UName_; }
         const word& cloudName() const { return cloudName_; }
         const fiberfoam_cloud_params& cloudParams() const { return cloudParams_; }
+        //- Every fibre of the run by its index: the dictionary's (fibers,
+        //  generate) first, then those injected (FiberInjection), which
+        //  are appended as they come
         const std::vector<FiberSpec>& fibers() const { return fibers_; }
+
+        //- The fibres of the dictionary (fibers, generate): the first of
+        //  fibers()
+        label dictionaryFibers() const { return dictionaryFibers_; }
+
+        //- Append a fibre that joins during the run (injected); its index
+        label addFiber(const FiberSpec& spec);
+
+        //- A fibre's parameters from its own dictionary, each entry else
+        //  from propsDict (the shared fiberProperties)
+        fiberfoam_fiber_params readFiberParams
+        (
+            const dictionary& fiberDict,
+            const dictionary& propsDict
+        ) const;
         OutOfMeshPolicy outOfMeshPolicy() const { return outOfMeshPolicy_; }
 
         //- flow frozen: U is copied once and never sampled anew (always

@@ -150,13 +150,15 @@ void Foam::fiberFoam::FiberDictionary::readFibers
 
     const bool hasList = dict.found("fibers", keyType::LITERAL);
     const bool hasGen = dict.found("generate", keyType::LITERAL);
-    if (!hasList && !hasGen)
+    const bool injected = dict.found("injection", keyType::LITERAL);
+    if (!hasList && !hasGen && !injected)
     {
         FatalIOErrorInFunction(dict)
             << "No fibres in " << dict.name() << ": give a dictionary"
             << " 'fibers' of named fibres { centre (x y z); direction"
-            << " (x y z); } and/or a dictionary 'generate' { number N; }"
-            << nl << exit(FatalIOError);
+            << " (x y z); }, a dictionary 'generate' { number N; } and/or a"
+            << " dictionary 'injection' of injectors" << nl
+            << exit(FatalIOError);
     }
 
     if (hasList)
@@ -202,7 +204,7 @@ void Foam::fiberFoam::FiberDictionary::readFibers
         readGenerated(mesh, dict.subDict("generate"), props);
     }
 
-    if (fibers_.empty())
+    if (fibers_.empty() && !injected)
     {
         FatalIOErrorInFunction(dict)
             << "No fibres in " << dict.name() << ": 'fibers' is empty"

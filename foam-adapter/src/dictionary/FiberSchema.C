@@ -39,7 +39,7 @@ const wordList fiberCloudEntries
     "maxFiberFiles",
     "flow", "seriesInterval", "fields", "fieldAverage", "restart",
     "writeAtStart",
-    "fiberProperties", "fibers", "generate"
+    "fiberProperties", "fibers", "generate", "injection"
 });
 
 //- Entries of fiberProperties (each fibre and 'generate' may override them)
@@ -61,6 +61,20 @@ const wordList generateEntries
 
 //- Entries of 'fieldAverage'
 const wordList fieldAverageEntries({"fields", "timeStart", "restartOnRestart"});
+//- Entries of one injector of 'injection' (its fibre properties in its own
+//  fiberProperties, over the shared ones)
+const wordList injectorEntries
+({
+    "type", "patch", "box", "cellZone", "rate", "number", "start", "duration",
+    "direction", "seed", "fiberProperties", "lengthDistribution",
+    "youngsModulusDistribution"
+});
+
+//- Entries of a distribution of each type
+const wordList distributionFixedEntries({"type", "value"});
+const wordList distributionUniformEntries({"type", "min", "max"});
+const wordList distributionNormalEntries({"type", "mean", "sigma", "min", "max"});
+const wordList distributionListEntries({"type", "values", "weights"});
 
 } // End namespace fiberFoam
 } // End namespace Foam

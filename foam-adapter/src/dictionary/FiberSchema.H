@@ -39,6 +39,14 @@ extern const wordList generateEntries;
 
 //- Entries of 'fieldAverage'
 extern const wordList fieldAverageEntries;
+//- Entries of one injector of 'injection'
+extern const wordList injectorEntries;
+
+//- Entries of a distribution (lengthDistribution, ...) of each type
+extern const wordList distributionFixedEntries;
+extern const wordList distributionUniformEntries;
+extern const wordList distributionNormalEntries;
+extern const wordList distributionListEntries;
 
 } // End namespace fiberFoam
 } // End namespace Foam

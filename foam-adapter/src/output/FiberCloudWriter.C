@@ -427,7 +427,9 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     const PeriodicImages& images,
     const double fiberTime,
     const std::vector<FiberSpec>& specs,
-    const bool initial
+    const label dictionaryFibers,
+    const bool initial,
+    const dictionary& extraProperties
 )
 {
     passiveParticleCloud cloud(mesh_, cloudName_, IDLList<passiveParticle>());
@@ -548,9 +550,17 @@ void Foam::fiberFoam::FiberCloudWriter::writeCloud
     }
     // What a restart compares the dictionary with: the fibres of the run
     // that wrote this, and whether it had taken a step
-    props.add("fibers", label(specs.size()));
+    props.add("fibers", dictionaryFibers);
     props.add("initial", initial);
-    writeFiberRecord(mesh_, cloudName_, specs);
+    for (const entry& e : extraProperties)
+    {
+        props.add(e.clone(props).ptr());
+    }
+    writeFiberRecord
+    (
+        mesh_, cloudName_,
+        std::vector<FiberSpec>(specs.begin(), specs.begin() + dictionaryFibers)
+    );
     // ASCII whatever the writeFormat: a small dictionary, and an empty list
     // written in binary inside a dictionary does not read back in v1912
     props.regIOobject::writeObject
@@ -567,6 +577,7 @@ void Foam::fiberFoam::FiberCloudWriter::writeVTK
 (
     const CoreCloud& cloud,
     const std::vector<fiberfoam_segment_state>& states,
+    const std::vector<label>& globalOf,
     const FiberDictionary& config
 )
 {
@@ -577,13 +588,31 @@ void Foam::fiberFoam::FiberCloudWriter::writeVTK
         config.steady() ? cloud.time() : mesh_.time().value();
     if (!Pstream::parRun())
     {
-        cloud.writeVTK(dir, cloudName_, seriesTime);
-        return;
+        // The core's own cloud, labelled with the fibres' indices, when it
+        // holds them in their order (always, unless fibres were injected
+        // into the places of removed ones)
+        std::vector<size_t> labels(globalOf.size(), 0);
+        bool ordered = true;
+        label last = -1;
+        for (size_t lf = 0; lf < globalOf.size(); ++lf)
+        {
+            if (globalOf[lf] >= 0)
+            {
+                ordered = ordered && globalOf[lf] > last;
+                last = globalOf[lf];
+                labels[lf] = size_t(globalOf[lf]);
+            }
+        }
+        if (ordered)
+        {
+            cloud.writeVTK(dir, cloudName_, seriesTime, labels);
+            return;
+        }
     }
 
-    // Every processor's fibres to the master, which builds them all in a
-    // scratch cloud (in the dictionary's order, so that the file is the
-    // serial run's) and writes the polylines whole
+    // Every processor's fibres to the master, which builds them in a
+    // scratch cloud in the order of their indices (so that the file is the
+    // serial run's) and writes the polylines whole, labelled with them
     DynamicList<scalar> mine;
     for (const fiberfoam_segment_state& st : states)
     {
@@ -595,36 +624,33 @@ void Foam::fiberFoam::FiberCloudWriter::writeVTK
         return;
     }
 
-    CoreCloud whole(config.cloudParams());
     const std::vector<FiberSpec>& specs = config.fibers();
-    for (size_t fi = 0; fi < specs.size(); ++fi)
-    {
-        whole.addFiber(specs[fi].params, "fiberfoam_cloud_add_fiber", nullptr);
-    }
-    std::vector<bool> seen(specs.size(), false);
-    std::vector<fiberfoam_segment_state> segs;
+    std::map<label, std::vector<fiberfoam_segment_state>> fibers;
     for (label i = 0; i < all.size(); i += segmentStateValues)
     {
-        const label fi = label(all[i]);
-        const label n = label(specs[fi].params.segments);
-        segs.clear();
-        for (label s = 0; s < n; ++s, i += segmentStateValues)
-        {
-            segs.push_back(unpackState(&all[i]));
-        }
-        i -= segmentStateValues;
-        whole.restoreFiber(size_t(fi), segs, "fiberfoam_cloud_restore_fiber");
-        seen[fi] = true;
+        const fiberfoam_segment_state s = unpackState(&all[i]);
+        fibers[label(s.fiber)].push_back(s);
     }
-    for (size_t fi = 0; fi < specs.size(); ++fi)
+    CoreCloud whole(config.cloudParams());
+    std::vector<size_t> labels;
+    labels.reserve(fibers.size());
+    for (auto& entry : fibers)
     {
-        if (!seen[fi])
+        const label fi = entry.first;
+        std::vector<fiberfoam_segment_state>& segs = entry.second;
+        const size_t index = whole.addFiber
+        (
+            specs[size_t(fi)].params, "fiberfoam_cloud_add_fiber", nullptr
+        );
+        for (fiberfoam_segment_state& s : segs)
         {
-            whole.deactivateFiber(fi);
+            s.fiber = index;
         }
+        whole.restoreFiber(index, segs, "fiberfoam_cloud_restore_fiber");
+        labels.push_back(size_t(fi));
     }
     whole.setTime(cloud.time());
-    whole.writeVTK(dir, cloudName_, seriesTime);
+    whole.writeVTK(dir, cloudName_, seriesTime, labels);
 }
 
 

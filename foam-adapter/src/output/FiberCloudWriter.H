@@ -211,8 +211,10 @@ public:
         //- Write the cloud into the current time folder: the segments in
         //  this processor's cells (cells[i] >= 0; states[i].fiber the fibre
         //  index) as a lagrangian cloud, and the restart properties with
-        //  the record of the dictionary's fibres (specs) and whether this
-        //  is the initial state (no step taken)
+        //  the record of the dictionary's fibres (the first
+        //  dictionaryFibers of specs), whether this is the initial state (no
+        //  step taken), and the entries of extraProperties (the
+        //  injection's state)
         void writeCloud
         (
             const std::vector<fiberfoam_segment_state>& states,
@@ -220,18 +222,23 @@ public:
             const PeriodicImages& images,
             const double fiberTime,
             const std::vector<FiberSpec>& specs,
-            const bool initial
+            const label dictionaryFibers,
+            const bool initial,
+            const dictionary& extraProperties = dictionary::null
         );
 
         //- The VTK polylines of every processor's fibres (states: the
         //  segment states of this processor's fibres, with the fibres'
-        //  dictionary indices), written whole by the master in the
-        //  dictionary's order (a serial run writes the core's own cloud).
-        //  Collective
+        //  indices; globalOf: per fibre of the core's cloud its index, -1
+        //  for a free place), written whole by the master in the order of
+        //  the fibres' indices, each labelled with its index (a serial run
+        //  whose core holds them in that order writes the core's own
+        //  cloud). Collective
         void writeVTK
         (
             const CoreCloud& cloud,
             const std::vector<fiberfoam_segment_state>& states,
+            const std::vector<label>& globalOf,
             const FiberDictionary& config
         );
 

@@ -97,6 +97,11 @@ Foam::label Foam::fiberFoam::FiberOwnership::place
         }
     }
     globalOf_[local] = fiber;
+    if (fiber >= label(localOf_.size()))
+    {
+        // A fibre injected during the run
+        localOf_.resize(size_t(fiber) + 1, -1);
+    }
     localOf_[fiber] = local;
     return local;
 }
@@ -117,18 +122,30 @@ void Foam::fiberFoam::FiberOwnership::placeOwn
     const dictionary& dict
 )
 {
+    placeRange(0, label(specs_.size()), params, dict);
+}
+
+
+void Foam::fiberFoam::FiberOwnership::placeRange
+(
+    const label firstFiber,
+    const label lastFiber,
+    const fiberfoam_cloud_params& params,
+    const dictionary& dict
+)
+{
     // Which processor owns a fibre depends on where its middle segment is,
     // known once the core has built it: every processor builds the fibres
     // batch by batch in a scratch cloud, locates the segments it holds, and
     // keeps the fibres whose middle segment is in its cells. The same pass
     // checks that every segment is in the mesh.
     const std::vector<FiberSpec>& specs = specs_;
-    const label nFibers = label(specs.size());
+    const label nFibers = lastFiber;
     const label me = Pstream::myProcNo();
     const label batchSegments = 1 << 20;
     sampler_.prepareSearch();
 
-    label first = 0;
+    label first = firstFiber;
     while (first < nFibers)
     {
         CoreCloud scratch(params, dict);

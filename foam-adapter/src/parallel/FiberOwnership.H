@@ -86,7 +86,9 @@ class FiberOwnership
         //- Free places of the core's cloud, by segment count
         std::map<label, std::vector<label>> freePlaces_;
 
-        //- Per dictionary fibre: its local index here (-1: not here)
+        //- Per fibre (dictionary index, or an injected fibre's index after
+        //  them): its local index here (-1: not here); grows with the
+        //  fibres injected
         std::vector<label> localOf_;
 
         //- Fibres handed to other processors, summed
@@ -126,6 +128,16 @@ public:
         //  once. Collective
         void placeOwn(const fiberfoam_cloud_params& params, const dictionary& dict);
 
+        //- The same for the fibres first to last - 1 (fibres injected
+        //  during the run, appended to the fibres' list). Collective
+        void placeRange
+        (
+            const label first,
+            const label last,
+            const fiberfoam_cloud_params& params,
+            const dictionary& dict
+        );
+
         //- The active segments here
         void activeSegments(ActiveSegments& segments) const;
 
@@ -157,7 +169,10 @@ public:
         label slotStart(const label local) const { return localSlotStart_[local]; }
 
         //- Local index of a dictionary fibre (-1: not here)
-        label localOf(const label fiber) const { return localOf_[fiber]; }
+        label localOf(const label fiber) const
+        {
+            return fiber < label(localOf_.size()) ? localOf_[fiber] : -1;
+        }
 
         //- Fibres held here
         label activeHere() const;

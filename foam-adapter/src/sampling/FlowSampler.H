@@ -374,6 +374,14 @@ public:
 
         //- The periodic images of points (locate and sample use them)
         const PeriodicImages& images() const { return images_; }
+
+        //- The velocity the fibres are sampled in: with flow frozen the
+        //  copy once it is taken, else the solver's U
+        const volVectorField& velocity() const
+        {
+            return frozenU_
+                ? *frozenU_ : mesh_.lookupObject<volVectorField>(UName_);
+        }
 };
 
 
