@@ -827,6 +827,14 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
             << " segments, substeps " << substeps << nl << nl;
     }
 
+    // A fibre that left the mesh in this step is removed now at a write
+    // time, not at the next step: the cloud written holds whole fibres
+    if (mesh_.time().writeTime())
+    {
+        const ScopedSeconds timing(bookkeepingSeconds_);
+        removeLeftBeforeWrite();
+    }
+
     // The field averages take every step from their start
     if (average_ && average_->due(cloud_.time(), dt))
     {

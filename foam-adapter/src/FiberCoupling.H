@@ -230,6 +230,12 @@ class FiberCoupling
         //  Collective
         void segmentsToHolders();
 
+        //- At a write time, after the step: remove the fibres that left the
+        //  mesh in it (a segment found on no processor), so that the cloud
+        //  written (and averaged) holds whole fibres only, as a restart
+        //  needs them. Collective
+        void removeLeftBeforeWrite();
+
         //- Write the cloud (lagrangian, fields, VTK) at the current time
         //  (initial: the state before the first step; intoTimeFolder false:
         //  the VTK polylines alone)

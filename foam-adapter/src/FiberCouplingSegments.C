@@ -99,4 +99,37 @@ void Foam::fiberFoam::FiberCoupling::segmentsToHolders()
 }
 
 
+void Foam::fiberFoam::FiberCoupling::removeLeftBeforeWrite()
+{
+    work_.statesIndex = -1;
+    work_.hereIndex = -1;
+    ownership_->activeSegments(work_.segments);
+    labelList cells;
+    labelList holder;
+    labelList holderCell;
+    sampler_->locate(work_.segments.centres, work_.segments.slots, cells);
+    exchange_->holders
+    (
+        *sampler_, work_.segments.centres, work_.segments.slots, cells, holder,
+        holderCell
+    );
+    bool outside = false;
+    forAll(holder, k)
+    {
+        outside = outside || holder[k] < 0;
+    }
+    if (!returnReduce(outside, orOp<bool>()))
+    {
+        return;
+    }
+    // Removed as before a step: by the out-of-mesh policy, each recorded
+    work_.found.setSize(holder.size());
+    forAll(holder, k)
+    {
+        work_.found[k] = holder[k] >= 0 ? 1 : 0;
+    }
+    removeOutOfMesh();
+}
+
+
 // ************************************************************************* //
