@@ -31,6 +31,8 @@ Description
       write times and at least once a second of wall-clock time).
       escaped.dat: fibres that left the mesh (time, fibre, name, the
       patch it left through, segment, position).
+      injected.dat: fibres injected (time, fibre, injector, the point
+      drawn, direction, length, Young's modulus).
     - <time>/lagrangian/<cloudName>/ in every time folder the solver writes
       (the start time only with writeAtStart yes): the segment centres as a lagrangian cloud
       (ParaView's OpenFOAM reader: region lagrangian/<cloudName>; foamToVTK;
@@ -197,8 +199,9 @@ Usage
         rhoInf        | Fluid density [kg/m3]                | yes |
         nu            | Kinematic viscosity [m2/s]           | no  | nu of constant/transportProperties
         fiberProperties | Geometry and material shared by the fibres | no |
-        fibers        | Dictionary of named fibres           | one of fibers, generate |
-        generate      | Generator of N fibres                | one of fibers, generate |
+        fibers        | Dictionary of named fibres           | one of fibers, generate, injection |
+        generate      | Generator of N fibres                | one of fibers, generate, injection |
+        injection     | Dictionary of named injectors (below) | one of fibers, generate, injection |
         hydrodynamics | slenderBody (whole-fibre resistance, independent of segments) or segments (the paper's model) | no | slenderBody
         inertia       | Fibre inertia                        | no  | yes
         inertialDrag  | Drag quadratic in the slip: off, on, auto | no | off
@@ -270,6 +273,37 @@ Usage
     (timeStart of the fiberCloud dictionary itself would hold back the
     whole function object, the fibres too, until then.)
 
+    Entries of an injector of injection (injection { <name> { ... } }):
+    \table
+        Property      | Description                          | Required | Default
+        type          | patch (uniform over its area), box or cellZone (uniform in the volume) | yes |
+        patch         | The patch (type patch; not coupled, not empty) | type patch |
+        box           | ((min) (max)) (type box)             | type box |
+        cellZone      | The cell zone (type cellZone)        | type cellZone |
+        rate          | Fibres per second of fibre time      | one of rate, number |
+        number        | Fibres in all over the duration      | one of rate, number |
+        start         | Start, s of fibre time               | no  | 0
+        duration      | Duration, s                          | yes |
+        direction     | random, flow (along U at the point: a patch face's value, else its cell's) or a vector | no | random
+        seed          | Seed of the fibres' random streams   | no  | 1
+        fiberProperties | The injected fibres' properties, over the shared fiberProperties | no |
+        lengthDistribution | Lengths drawn: { type fixed; value; }, uniform (min max), normal (mean sigma, truncated to (min, max], min 0), list (values, weights) | no | the length
+        youngsModulusDistribution | Young's moduli drawn, alike | no | youngsModulus
+    \endtable
+    By fibre time t an injector has injected floor(rate (t - start))
+    (number: floor(number (t - start)/duration)) fibres, within its window:
+    the fibres due in a step are drawn at its end and stepped from the next
+    one. A patch's fibre starts with its first end a fibre diameter in from
+    the drawn point along the face's inward normal, pointing into the mesh.
+    A candidate that would not lie wholly inside the mesh is drawn again
+    (counted in the log; 1000 times is a FatalIOError). Every processor
+    draws every fibre from streams of its own (the seed, the injector, the
+    fibre's number): the same fibres on any number of processors and after a
+    restart. Injected fibres are numbered after the dictionary's. The log
+    gives per injector the fibres injected since the last write time and in
+    all, and the budget: placed + injected = in the domain + escaped (per
+    patch) + removed.
+
     The usual function object entries (executeControl, writeControl, ...)
     apply: writeControl controls the time series files; the cloud is written
     at the solver's write times.
@@ -277,7 +311,7 @@ Usage
 Note
     Configuration mistakes stop the run (FatalIOError naming the entry). Every
     dictionary (fiberCloud, fiberProperties, each fibre of fibers, generate,
-    fieldAverage)
+    fieldAverage, each injector of injection and its distributions)
     knows exactly the entries of the tables above (fiberCloud also those of
     every function object: type, libs, enabled, log, region, timeStart,
     timeEnd, executeControl, executeInterval, writeControl, writeInterval);
