@@ -10,6 +10,7 @@
 #include "DictionaryReading.H"
 #include "FiberSchema.H"
 #include "CoreCloud.H"
+#include "FiberFit.H"
 #include "PeriodicImages.H"
 #include "CellSearch.H"
 #include "Random.H"
@@ -387,6 +388,7 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
         return params;
     };
 
+    const label first = label(fibers_.size());
     std::vector<fiberfoam_fiber_params> drawn;
     drawn.reserve(size_t(n));
     for (label i = 0; i < n; ++i)
@@ -403,9 +405,6 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
     {
         const PeriodicImages images(mesh);
         CellSearch cells(mesh);
-        CoreCloud scratch(cloudParams_);
-        bool hasScratchFiber = false;
-        std::vector<fiberfoam_segment_state> states;
         label redrawn = 0;
         labelList misfits(identity(n));
         const label maxRounds = 1000;
@@ -430,58 +429,29 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
                     ++redrawn;
                 }
             }
-            // The points of each misfit's candidate: segment centres and ends
-            DynamicList<point> points;
-            labelList start(misfits.size() + 1, 0);
-            forAll(misfits, k)
+            // The misfits' candidates, over every processor (FiberFit)
+            std::vector<fiberfoam_fiber_params> candidates;
+            candidates.reserve(size_t(misfits.size()));
+            for (const label i : misfits)
             {
-                const fiberfoam_fiber_params& params =
-                    drawn[size_t(misfits[k])];
-                if (hasScratchFiber)
-                {
-                    // One fibre at a time: the last candidate's place
-                    scratch.deactivateFiber(0);
-                    scratch.replaceFiber
-                    (
-                        0, params, "fiberfoam_cloud_replace_fiber", &gd
-                    );
-                }
-                else
-                {
-                    scratch.addFiber(params, "fiberfoam_cloud_add_fiber", &gd);
-                    hasScratchFiber = true;
-                }
-                scratch.segmentStates(states);
-                for (const fiberfoam_segment_state& st : states)
-                {
-                    const vector axis(st.frame[2], st.frame[5], st.frame[8]);
-                    const point centre
-                    (
-                        st.position[0], st.position[1], st.position[2]
-                    );
-                    points.append(images.image(centre));
-                    points.append(images.image(centre - 0.5*st.length*axis));
-                    points.append(images.image(centre + 0.5*st.length*axis));
-                }
-                start[k + 1] = points.size();
+                candidates.push_back(drawn[size_t(i)]);
             }
-            labelList found(points.size(), 0);
-            forAll(points, j)
-            {
-                found[j] = cells.findCell(points[j]) >= 0 ? 1 : 0;
-            }
-            Pstream::listCombineGather(found, maxEqOp<label>());
-            Pstream::listCombineScatter(found);
+            const boolList fits = whollyInside
+            (
+                cells, images, cloudParams_, candidates,
+                [&](const label k)
+                {
+                    return "generating fibre "
+                      + std::to_string(first + misfits[k]);
+                },
+                gd
+            );
             DynamicList<label> still;
             forAll(misfits, k)
             {
-                for (label j = start[k]; j < start[k + 1]; ++j)
+                if (!fits[k])
                 {
-                    if (!found[j])
-                    {
-                        still.append(misfits[k]);
-                        break;
-                    }
+                    still.append(misfits[k]);
                 }
             }
             misfits = still;
@@ -490,7 +460,6 @@ void Foam::fiberFoam::FiberDictionary::readGenerated
             << " candidates outside it drawn again" << nl;
     }
 
-    const label first = label(fibers_.size());
     for (label i = 0; i < n; ++i)
     {
         FiberSpec spec;
