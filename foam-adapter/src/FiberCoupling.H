@@ -62,6 +62,7 @@ SourceFiles
 #include "WallContacts.H"
 #include "TurbulentDispersion.H"
 #include "FiberFieldAverage.H"
+#include "FiberInjection.H"
 #include "CloudRestart.H"
 #include "FiberOwnership.H"
 #include "SegmentRoutes.H"
@@ -102,6 +103,8 @@ class FiberCoupling
         std::map<label, label> stuck_;
         //- The time averages of the fields (null when not asked for)
         std::unique_ptr<FiberFieldAverage> average_;
+        //- Fibres injected over time (null without 'injection')
+        std::unique_ptr<FiberInjection> injection_;
 
         //- Work lists of a step, kept so that their storage is reused
         struct StepLists
@@ -226,6 +229,12 @@ class FiberCoupling
         //  holds it: work_.here and work_.hereCells (once a time step).
         //  Collective
         void segmentsToHolders();
+
+        //- At a write time, after the step: remove the fibres that left the
+        //  mesh in it (a segment found on no processor), so that the cloud
+        //  written (and averaged) holds whole fibres only, as a restart
+        //  needs them. Collective
+        void removeLeftBeforeWrite();
 
         //- Write the cloud (lagrangian, fields, VTK) at the current time
         //  (initial: the state before the first step; intoTimeFolder false:
