@@ -276,6 +276,22 @@ typedef struct fiberfoam_time_step_limits {
   double explicit_bending;
 } fiberfoam_time_step_limits;
 
+// What one segment gave the fluid over the sub-steps of the last step (the sign of
+// OpenFOAM's `dUTrans`: minus the hydrodynamic impulse on the segment). Zero before the first
+// booked step and for a clamped segment.
+typedef struct fiberfoam_segment_reaction {
+  // Impulse the segment gave the fluid, N s: minus the time integral of the drag on it.
+  double impulse[3];
+  // Angular impulse about the segment centre, N m s: minus the time integral of the drag
+  // torque.
+  double angular_impulse[3];
+  // Time integral of the translational resistance of the drag, kg, row-major 3x3: the
+  // coefficient of the fluid's velocity in `impulse` (OpenFOAM's `Spu` times the step).
+  double coefficient[9];
+  // Time integral of the rotational resistance, kg m2, row-major 3x3.
+  double angular_coefficient[9];
+} fiberfoam_segment_reaction;
+
 // One contact of a segment's capsule (a cylinder of the fibre's diameter with hemispherical
 // ends) with a wall, as the host found it.
 typedef struct fiberfoam_wall_contact {
@@ -548,6 +564,29 @@ enum fiberfoam_status fiberfoam_fiber_params_elastoviscous_number(const struct f
                                                                   double viscosity,
                                                                   double strain_rate,
                                                                   double *mu_bar_out);
+
+// Starts (`on` non-zero) or stops booking what each segment gives the fluid in a step; a
+// fibre added later books too. The reactions are zero until the next step.
+//
+// Returns FIBERFOAM_NULL_POINTER.
+//
+// # Safety
+// `cloud` must be NULL or a live handle.
+enum fiberfoam_status fiberfoam_cloud_book_reactions(struct fiberfoam_cloud *cloud, int32_t on);
+
+// Writes what every active segment (fibre by fibre, segment by segment: the order of
+// `fiberfoam_cloud_segment_states`) gave the fluid in the last step into `reactions`, owned
+// by the caller; `reactions_len` must be the active segment count (NULL is accepted when it
+// is 0). All zero when booking is off.
+//
+// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_BUFFER_LENGTH; `reactions` is then not written.
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `reactions` NULL or writable for `reactions_len`
+// structs.
+enum fiberfoam_status fiberfoam_cloud_reactions(const struct fiberfoam_cloud *cloud,
+                                                struct fiberfoam_segment_reaction *reactions,
+                                                size_t reactions_len);
 
 // A static, NUL-terminated English description of a status code; "unknown status code" for a
 // number that is not a status. The pointer stays valid for the life of the program; the caller

@@ -27,6 +27,13 @@ pub struct fiberfoam_cloud {
     last_error: ErrorSlot,
 }
 
+impl fiberfoam_cloud {
+    /// The core's cloud, for the functions of the other modules.
+    pub(crate) fn cloud(&self) -> &Cloud {
+        &self.cloud
+    }
+}
+
 /// Step report: what one `fiberfoam_cloud_step` did.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -131,7 +138,7 @@ pub struct fiberfoam_time_step_limits {
 }
 
 /// Runs `body` on a non-NULL handle; a NULL handle is reported in this thread's slot.
-fn with_cloud<F>(cloud: *const fiberfoam_cloud, body: F) -> fiberfoam_status
+pub(crate) fn with_cloud<F>(cloud: *const fiberfoam_cloud, body: F) -> fiberfoam_status
 where
     F: FnOnce(&fiberfoam_cloud) -> Result<(), Failure>,
 {
@@ -201,7 +208,7 @@ unsafe fn input<'a, T>(
 ///
 /// # Safety
 /// `p` must be NULL or valid for writing `len` values.
-unsafe fn output<'a, T>(
+pub(crate) unsafe fn output<'a, T>(
     p: *mut T,
     len: usize,
     name: &str,

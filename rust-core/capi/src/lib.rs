@@ -29,6 +29,7 @@
 
 mod cloud;
 mod params;
+mod reactions;
 mod status;
 mod walls;
 
@@ -37,6 +38,7 @@ mod tests;
 
 pub use cloud::*;
 pub use params::*;
+pub use reactions::*;
 pub use status::{fiberfoam_last_error, fiberfoam_status, fiberfoam_status_description};
 pub use walls::*;
 

@@ -1219,3 +1219,61 @@ fn wall_contacts_move_the_fibre_and_bad_ones_change_nothing() {
     let st = unsafe { fiberfoam_cloud_stick_fiber(c.0, 7, 0, null_mut()) };
     assert_eq!(st, FIBERFOAM_FIBER_INDEX);
 }
+
+fn reactions(cloud: &Owned) -> Vec<fiberfoam_segment_reaction> {
+    let n = segment_count(cloud);
+    let mut r = vec![fiberfoam_segment_reaction::default(); n];
+    let st = unsafe { fiberfoam_cloud_reactions(cloud.0, r.as_mut_ptr(), n) };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(cloud));
+    r
+}
+
+#[test]
+fn reactions_are_booked_only_when_asked_and_oppose_the_drag() {
+    let c = new_cloud(&cloud_params());
+    add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
+    let n = segment_count(&c);
+    // A fibre at rest in a uniform stream along y: the fluid gives it a drag along +y
+    let v: Vec<f64> = (0..n).flat_map(|_| [0.0, 1e-3, 0.0]).collect();
+    let g = vec![0.0; 9 * n];
+    let (st, _) = step(&c, 1e-4, &v, &g);
+    assert_eq!(st, FIBERFOAM_OK);
+    assert!(reactions(&c)
+        .iter()
+        .all(|r| *r == fiberfoam_segment_reaction::default()));
+    assert_eq!(
+        unsafe { fiberfoam_cloud_book_reactions(c.0, 1) },
+        FIBERFOAM_OK
+    );
+    let (st, _) = step(&c, 1e-4, &v, &g);
+    assert_eq!(st, FIBERFOAM_OK);
+    let r = reactions(&c);
+    for s in &r {
+        // What the fluid got: along -y, and the coefficient's yy entry positive
+        assert!(s.impulse[1] < 0.0, "{s:?}");
+        assert!(s.impulse[0].abs() < 1e-9 * s.impulse[1].abs(), "{s:?}");
+        assert!(s.coefficient[4] > 0.0, "{s:?}");
+        // Impulse = -coefficient (u - v) within the step's change of v: same order
+        assert!(
+            -s.impulse[1] <= s.coefficient[4] * 1e-3 * (1.0 + 1e-12),
+            "{s:?}"
+        );
+    }
+    // Wrong length: nothing written, the message names the buffer
+    let mut short = vec![fiberfoam_segment_reaction::default(); n - 1];
+    let st = unsafe { fiberfoam_cloud_reactions(c.0, short.as_mut_ptr(), n - 1) };
+    assert_eq!(st, FIBERFOAM_BUFFER_LENGTH);
+    assert!(last_error(&c).contains("reactions"), "{}", last_error(&c));
+    assert_eq!(
+        unsafe { fiberfoam_cloud_reactions(null(), null_mut(), 0) },
+        FIBERFOAM_NULL_POINTER
+    );
+    // Off again: zero
+    assert_eq!(
+        unsafe { fiberfoam_cloud_book_reactions(c.0, 0) },
+        FIBERFOAM_OK
+    );
+    assert!(reactions(&c)
+        .iter()
+        .all(|r| *r == fiberfoam_segment_reaction::default()));
+}
