@@ -34,13 +34,17 @@ fiberfoam_cargo_staticlib(fiberfoam_capi
 
 # The sources by concern, one folder each (README.md); headers are included by
 # their bare names, OpenFOAM's way, from these folders
-set(FIBERFOAM_SOURCE_DIRS src src/core src/dictionary src/sampling src/parallel src/output src/boundary)
+set(FIBERFOAM_SOURCE_DIRS src src/core src/dictionary src/sampling src/parallel src/output src/boundary src/coupling src/fvOptions)
 set(FIBERFOAM_SOURCES
     src/fiberCloudFunctionObject.C
     src/FiberCoupling.C
     src/FiberCouplingLog.C
     src/FiberCouplingRestart.C
     src/FiberCouplingSegments.C
+    src/FiberCouplingTwoWay.C
+    src/coupling/CellPointSpreading.C
+    src/coupling/FiberForceDeposit.C
+    src/fvOptions/fiberForceSource.C
     src/core/CoreCloud.C
     src/parallel/FiberOwnership.C
     src/dictionary/FiberDictionary.C

@@ -8,6 +8,7 @@
 #include "CloudRestart.H"
 #include "FlowSampler.H"
 #include "SegmentExchange.H"
+#include "FiberForceDeposit.H"
 #include "PeriodicImages.H"
 #include "SegmentStateTransfer.H"
 #include "ProcessorLists.H"
@@ -135,6 +136,10 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     sampler_->freeze();
 
     const bool restored = build(dict);
+    if (config_.twoWay())
+    {
+        startTwoWay(dict);
+    }
     if (average_)
     {
         average_->start(restored);
@@ -657,6 +662,10 @@ void Foam::fiberFoam::FiberCoupling::writeCloud
         config_.fibers(), initial
     );
     fields_->write(work_.here, work_.hereCells, config_.fibers());
+    if (deposit_)
+    {
+        deposit_->writeFields();
+    }
     if (average_)
     {
         average_->write();
@@ -760,6 +769,10 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     {
         const ScopedSeconds timing(bookkeepingSeconds_);
         touchWalls();
+    }
+    if (deposit_)
+    {
+        depositForces(dt);
     }
 
     if (log)

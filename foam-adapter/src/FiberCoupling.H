@@ -43,6 +43,7 @@ SourceFiles
     FiberCouplingLog.C (the log's reports: costs, time-step limits, warnings)
     FiberCouplingRestart.C (a restore checked against the dictionary)
     FiberCouplingSegments.C (the segments to the processors of their cells)
+    FiberCouplingTwoWay.C (coupling twoWay: the force deposited)
 
 \*---------------------------------------------------------------------------*/
 
@@ -78,6 +79,7 @@ namespace fiberFoam
 
 class FlowSampler;
 class SegmentExchange;
+class FiberForceDeposit;
 
 class FiberCoupling
 {
@@ -102,6 +104,9 @@ class FiberCoupling
         std::map<label, label> stuck_;
         //- The time averages of the fields (null when not asked for)
         std::unique_ptr<FiberFieldAverage> average_;
+        //- coupling twoWay: the segments' force on the fluid, for the
+        //  fvOption fiberForceSource (null for oneWay)
+        std::unique_ptr<FiberForceDeposit> deposit_;
 
         //- Work lists of a step, kept so that their storage is reused
         struct StepLists
@@ -133,6 +138,13 @@ class FiberCoupling
             std::vector<fiberfoam_segment_state> here;
             DynamicList<label> hereCells;
             label hereIndex = -1;
+            //- Two-way: what the segments of the fibres here gave the
+            //  fluid, and the segments in this processor's cells (their
+            //  images, forces and drag coefficients)
+            std::vector<fiberfoam_segment_reaction> reactions;
+            DynamicList<point> depositPoints;
+            DynamicList<vector> depositForces;
+            DynamicList<scalar> depositCoefficients;
         };
         StepLists work_;
 
@@ -226,6 +238,18 @@ class FiberCoupling
         //  holds it: work_.here and work_.hereCells (once a time step).
         //  Collective
         void segmentsToHolders();
+
+        // Two-way coupling (FiberCouplingTwoWay.C)
+
+            //- coupling twoWay: the deposit registered (a fatal error when
+            //  another cloud deposits into the same field) and the core
+            //  booking the reactions
+            void startTwoWay(const dictionary& dict);
+
+            //- After a step: each segment's force on the fluid (its
+            //  reaction over the step) spread into the deposit's fields
+            //  from its cell on the processor holding it. Collective
+            void depositForces(const scalar dt);
 
         //- Write the cloud (lagrangian, fields, VTK) at the current time
         //  (initial: the state before the first step; intoTimeFolder false:

@@ -294,6 +294,36 @@ void Foam::fiberFoam::CoreCloud::segmentStates
 }
 
 
+void Foam::fiberFoam::CoreCloud::bookReactions(const bool on)
+{
+    check
+    (
+        fiberfoam_cloud_book_reactions(cloud_.get(), on ? 1 : 0),
+        "fiberfoam_cloud_book_reactions"
+    );
+}
+
+
+void Foam::fiberFoam::CoreCloud::reactions
+(
+    std::vector<fiberfoam_segment_reaction>& reactions
+) const
+{
+    reactions.assign(segmentCount(), fiberfoam_segment_reaction());
+    if (!reactions.empty())
+    {
+        check
+        (
+            fiberfoam_cloud_reactions
+            (
+                cloud_.get(), reactions.data(), reactions.size()
+            ),
+            "fiberfoam_cloud_reactions"
+        );
+    }
+}
+
+
 double Foam::fiberFoam::CoreCloud::time() const
 {
     double t = 0;

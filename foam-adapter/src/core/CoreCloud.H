@@ -163,6 +163,13 @@ public:
         //- States of the active fibres' segments
         void segmentStates(std::vector<fiberfoam_segment_state>& states) const;
 
+        //- Book what each segment gives the fluid in a step (two-way)
+        void bookReactions(const bool on);
+
+        //- What each active segment gave the fluid in the last step, in
+        //  the order of segmentStates
+        void reactions(std::vector<fiberfoam_segment_reaction>& reactions) const;
+
         double time() const;
 
         void setTime(const double t);

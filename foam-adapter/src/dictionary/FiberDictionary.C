@@ -77,7 +77,9 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     fields_(),
     fieldAverage_(),
     restart_(RestartPolicy::automatic),
-    writeAtStart_(false)
+    writeAtStart_(false),
+    twoWay_(false),
+    forceField_("fiberForce")
 {
     checkStatus
     (
@@ -174,6 +176,7 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     writeAtStart_ = getSwitchOr(dict, "writeAtStart", false) == 1;
 
     readFields(dict);
+    readCoupling(dict);
 
     readFibers(mesh, dict);
 
@@ -182,6 +185,53 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::fiberFoam::FiberDictionary::readCoupling(const dictionary& dict)
+{
+    // oneWay (default): the fluid moves the fibres and never feels them;
+    // twoWay: the segments' reaction is deposited into forceField for the
+    // fvOption fiberForceSource (coupling/FiberForceDeposit)
+    static const Enum<bool> names({{false, "oneWay"}, {true, "twoWay"}});
+    twoWay_ = getKeywordOr(dict, "coupling", names, false, "oneWay or twoWay");
+    if (dict.found("forceField", keyType::LITERAL))
+    {
+        if (!twoWay_)
+        {
+            badEntry
+            (
+                dict, "forceField", dict.get<word>("forceField"),
+                "only with coupling twoWay; (a one-way cloud deposits no force)"
+            );
+        }
+        forceField_ = dict.get<word>("forceField", keyType::LITERAL);
+    }
+    if (!twoWay_)
+    {
+        return;
+    }
+    logChoice(dict, "coupling", names.get(twoWay_));
+    if (forceField_ != "fiberForce") logChoice(dict, "forceField", forceField_);
+    if (uncoupled_)
+    {
+        badEntry
+        (
+            dict, "coupling", "twoWay",
+            "oneWay under " + word(uncoupledRunApplication) + ", which never"
+            " solves the flow (run pisoFoam, pimpleFoam or simpleFoam with the"
+            " fvOption fiberForceSource for two-way coupling)"
+        );
+    }
+    if (flowFrozen_)
+    {
+        badEntry
+        (
+            dict, "coupling", "twoWay",
+            "oneWay with flow frozen (a frozen flow cannot feel the fibres);"
+            " or flow live; with twoWay"
+        );
+    }
+}
+
 
 void Foam::fiberFoam::FiberDictionary::readFluid
 (

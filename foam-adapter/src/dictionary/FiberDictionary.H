@@ -92,6 +92,8 @@ class FiberDictionary
         FieldAverageSettings fieldAverage_;
         RestartPolicy restart_;
         bool writeAtStart_;      // the cloud into the start time folder too
+        bool twoWay_;            // coupling twoWay: the fibres' force on the flow
+        word forceField_;        // the field it is deposited into
 
 
     // Private Member Functions
@@ -101,6 +103,7 @@ class FiberDictionary
         void readSubstepping(const dictionary& dict);
         void readTimeStep(const fvMesh& mesh, const dictionary& dict);
         void readFields(const dictionary& dict);
+        void readCoupling(const dictionary& dict);
         void readFibers(const fvMesh& mesh, const dictionary& dict);
         void readGenerated
         (
@@ -175,6 +178,11 @@ public:
         //- The cloud (and fields) into the start time folder too: the
         //  solver's input, left alone by default
         bool writeAtStart() const { return writeAtStart_; }
+
+        //- coupling twoWay: the segments' force on the fluid is deposited
+        //  into forceField() for the fvOption fiberForceSource
+        bool twoWay() const { return twoWay_; }
+        const word& forceField() const { return forceField_; }
 };
 
 

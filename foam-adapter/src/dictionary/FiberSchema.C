@@ -38,7 +38,7 @@ const wordList fiberCloudEntries
     "dispersionSeed", "writeVTK",
     "maxFiberFiles",
     "flow", "seriesInterval", "fields", "fieldAverage", "restart",
-    "writeAtStart",
+    "writeAtStart", "coupling", "forceField",
     "fiberProperties", "fibers", "generate"
 });
 

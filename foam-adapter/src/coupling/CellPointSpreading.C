@@ -1,0 +1,253 @@
+/*---------------------------------------------------------------------------*\
+    fiberfoam: flexible fibres in OpenFOAM
+    License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "CellPointSpreading.H"
+#include "emptyPolyPatch.H"
+#include "globalMeshData.H"
+#include "pointConstraints.H"
+#include "pointFields.H"
+#include "polyMeshTetDecomposition.H"
+#include "syncTools.H"
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
+
+Foam::fiberFoam::CellPointSpreading::CellPointSpreading(const fvMesh& mesh)
+:
+    mesh_(mesh),
+    start_(mesh.nPoints() + 1, 0),
+    cells_(),
+    weights_(),
+    coupledPoints_(mesh.globalData().coupledPatch().meshPoints()),
+    sync_(false)
+{
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    const pointField& points = mesh.points();
+    const vectorField& Cf = mesh.faceCentres();
+    const vectorField& C = mesh.cellCentres();
+    const labelListList& pointFaces = mesh.pointFaces();
+    const labelListList& pointCells = mesh.pointCells();
+    const labelList& owner = mesh.faceOwner();
+
+    // The faces whose boundary values set point values (volPointInterpolation's
+    // "proper patch" faces: neither coupled nor empty)
+    auto setsValues = [&](const label facei)
+    {
+        if (mesh.isInternalFace(facei))
+        {
+            return false;
+        }
+        const polyPatch& pp = patches[patches.whichPatch(facei)];
+        return !pp.coupled() && !isA<emptyPolyPatch>(pp);
+    };
+
+    // Coupled points: from faces when a proper patch face touches any copy
+    // (CoupledPointValues); the others as volPointInterpolation decides
+    // locally
+    boolList fromFaces(max(mesh.nPoints(), label(0)), false);
+    forAll(points, pointi)
+    {
+        for (const label facei : pointFaces[pointi])
+        {
+            if (setsValues(facei))
+            {
+                fromFaces[pointi] = true;
+                break;
+            }
+        }
+    }
+    labelList coupledOnFaces(coupledPoints_.size(), 0);
+    forAll(coupledPoints_, i)
+    {
+        coupledOnFaces[i] = fromFaces[coupledPoints_[i]] ? 1 : 0;
+    }
+    syncTools::syncPointList
+    (
+        mesh, coupledPoints_, coupledOnFaces, maxEqOp<label>(), label(0)
+    );
+    forAll(coupledPoints_, i)
+    {
+        fromFaces[coupledPoints_[i]] = coupledOnFaces[i] > 0;
+    }
+
+    // The weights of each point and their sums (this copy's)
+    DynamicList<label> cells(8*mesh.nPoints());
+    DynamicList<scalar> weights(8*mesh.nPoints());
+    scalarField sumWeights(mesh.nPoints(), Zero);
+    forAll(points, pointi)
+    {
+        const point& p = points[pointi];
+        start_[pointi] = cells.size();
+        if (fromFaces[pointi])
+        {
+            for (const label facei : pointFaces[pointi])
+            {
+                if (setsValues(facei))
+                {
+                    cells.append(owner[facei]);
+                    weights.append(1.0/mag(p - Cf[facei]));
+                    sumWeights[pointi] += weights.last();
+                }
+            }
+        }
+        else
+        {
+            for (const label celli : pointCells[pointi])
+            {
+                cells.append(celli);
+                weights.append(1.0/mag(p - C[celli]));
+                sumWeights[pointi] += weights.last();
+            }
+        }
+    }
+    start_[mesh.nPoints()] = cells.size();
+
+    // Coupled points: the sum over every copy
+    scalarList coupledSums(coupledPoints_.size());
+    forAll(coupledPoints_, i)
+    {
+        coupledSums[i] = sumWeights[coupledPoints_[i]];
+    }
+    syncTools::syncPointList
+    (
+        mesh, coupledPoints_, coupledSums, plusEqOp<scalar>(), scalar(0)
+    );
+    forAll(coupledPoints_, i)
+    {
+        sumWeights[coupledPoints_[i]] = coupledSums[i];
+    }
+
+    forAll(points, pointi)
+    {
+        for (label k = start_[pointi]; k < start_[pointi + 1]; ++k)
+        {
+            weights[k] /= sumWeights[pointi];
+        }
+    }
+    cells_.transfer(cells);
+    weights_.transfer(weights);
+    sync_ = returnReduce(coupledPoints_.size() > 0, orOp<bool>());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fiberFoam::CellPointSpreading::locate
+(
+    const point& p,
+    const label celli,
+    tetIndices& tet,
+    barycentric& w
+) const
+{
+    scalar best = -GREAT;
+    for (const tetIndices& candidate : polyMeshTetDecomposition::cellTetIndices(mesh_, celli))
+    {
+        barycentric b;
+        candidate.tet(mesh_).pointToBarycentric(p, b);
+        const scalar least = min(min(b[0], b[1]), min(b[2], b[3]));
+        if (least > best)
+        {
+            best = least;
+            tet = candidate;
+            w = b;
+        }
+        if (least >= 0)
+        {
+            return;
+        }
+    }
+}
+
+
+template<class Type>
+void Foam::fiberFoam::CellPointSpreading::spread
+(
+    const UList<tetIndices>& tets,
+    const UList<barycentric>& w,
+    const UList<Type>& values,
+    Field<Type>& sums
+) const
+{
+    // To the tetrahedra's cells and points
+    const pointMesh& pMesh = pointMesh::New(mesh_);
+    GeometricField<Type, pointPatchField, pointMesh> atPoints
+    (
+        IOobject
+        (
+            "fiberSpreading",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        pMesh,
+        dimensioned<Type>(dimless, Zero)
+    );
+    Field<Type>& pv = atPoints.primitiveFieldRef();
+    forAll(values, i)
+    {
+        const tetIndices& tet = tets[i];
+        const triFace tri = tet.faceTriIs(mesh_);
+        const barycentric& b = w[i];
+        sums[tet.cell()] += b[0]*values[i];
+        pv[tri[0]] += b[1]*values[i];
+        pv[tri[1]] += b[2]*values[i];
+        pv[tri[2]] += b[3]*values[i];
+    }
+
+    // Every copy of a coupled point holds the sum over the copies
+    if (sync_)
+    {
+        List<Type> coupled(coupledPoints_.size());
+        forAll(coupledPoints_, i)
+        {
+            coupled[i] = pv[coupledPoints_[i]];
+        }
+        syncTools::syncPointList
+        (
+            mesh_, coupledPoints_, coupled, plusEqOp<Type>(), Type(Zero)
+        );
+        forAll(coupledPoints_, i)
+        {
+            pv[coupledPoints_[i]] = coupled[i];
+        }
+    }
+
+    // The point constraints (symmetric projections), as the interpolation
+    // applies them
+    pointConstraints::New(pMesh).constrain(atPoints, false);
+
+    // From the points to the cells around them
+    forAll(pv, pointi)
+    {
+        const Type& v = pv[pointi];
+        if (v == Type(Zero))
+        {
+            continue;
+        }
+        for (label k = start_[pointi]; k < start_[pointi + 1]; ++k)
+        {
+            sums[cells_[k]] += weights_[k]*v;
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * Explicit instantiations * * * * * * * * * * * * //
+
+template void Foam::fiberFoam::CellPointSpreading::spread<Foam::scalar>
+(
+    const UList<tetIndices>&, const UList<barycentric>&, const UList<scalar>&,
+    Field<scalar>&
+) const;
+
+template void Foam::fiberFoam::CellPointSpreading::spread<Foam::vector>
+(
+    const UList<tetIndices>&, const UList<barycentric>&, const UList<vector>&,
+    Field<vector>&
+) const;
+
+// ************************************************************************* //
