@@ -28,7 +28,7 @@ void Foam::fiberFoam::FiberCoupling::startTwoWay(const dictionary& dict)
         FatalIOErrorInFunction(dict)
             << "fiberCloud " << name_ << ": coupling twoWay deposits the force"
             << " into '" << field << "', which "
-            << (other ? "fiberCloud " + other->cloudName() + " deposits into" : word("the mesh already holds"))
+            << (other ? "fiberCloud " + other->cloudName() + " deposits into" : std::string("the mesh already holds")).c_str()
             << ": two clouds cannot write one field." << nl
             << "    Give this cloud its own field (forceField " << field
             << "2;) and add a fiberForceSource with 'field " << field

@@ -175,6 +175,8 @@ Usage
         bending         implicit;   // or explicit: the paper's scheme
         outOfMeshPolicy remove;
         flow            live;       // or frozen: a converged flow, copied once
+        coupling        oneWay;     // or twoWay: with the fvOption fiberForceSource
+                                    // in constant/fvOptions (see its header)
 
         // At each patch: rebound (e, mu), stick or escape; by default walls
         // (and symmetry planes) rebound with e 1, mu 0, other patches let
@@ -227,6 +229,8 @@ Usage
         fieldAverage  | Time averages of fields (dictionary, below) | no |
         restart       | auto: restore an advanced run's cloud of the start time; yes: restore it; no: place from the dictionary | no | auto
         writeAtStart  | Write the cloud and fields into the start time folder too | no | no
+        coupling      | oneWay: the fluid moves the fibres and never feels them; twoWay: each segment's force on the fluid (minus the drag on it, averaged over the step) is spread with the transpose of the cellPoint sampling into forceField (N/m3) and forceField Coeff (the drag's isotropic coefficient, kg/(m3 s)), written at the write times, for the fvOption fiberForceSource (needed: an error when nothing reads the force; not with flow frozen or under uncoupledFiberFoam) | no | oneWay
+        forceField    | The field of the force (twoWay only; one per cloud) | no | fiberForce
         log           | Write one line per step              | no  | yes
     \endtable
 

@@ -144,7 +144,7 @@ void Foam::fiberFoam::FiberForceDeposit::checkRead() const
         << "        type            fiberForceSource;" << nl
         << "        libs            (\"libfiberFoam.so\");" << nl
         << "        fields          (U);" << nl
-        << (force_.name() == "fiberForce" ? "" : "        field           " + force_.name() + ";\n")
+        << (force_.name() == "fiberForce" ? std::string() : "        field           " + force_.name() + ";\n").c_str()
         << "    }" << nl << nl
         << "    and run a solver that calls fvOptions(U) (pisoFoam, pimpleFoam,"
         << " simpleFoam; icoFoam has no fvOptions), or set coupling oneWay;"

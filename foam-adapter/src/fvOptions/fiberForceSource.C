@@ -104,7 +104,7 @@ bool Foam::fv::fiberForceSource::read(const dictionary& dict)
     }
     Info<< "fvOption " << name_ << " (fiberForceSource): the force " << field_
         << " of the fibres on " << fieldNames_[0] << ", "
-        << (semiImplicit_ ? "semi-implicit (" + field_ + "Coeff implicit)" : word("explicit"));
+        << (semiImplicit_ ? "semi-implicit (" + field_ + "Coeff implicit)" : std::string("explicit")).c_str();
     if (relaxation_ < 1)
     {
         Info<< ", relaxed by " << relaxation_ << " between iterations";
@@ -126,7 +126,7 @@ Foam::fiberFoam::FiberForceDeposit& Foam::fv::fiberForceSource::deposit() const
             << " nothing." << nl
             << "    Set 'coupling twoWay;' in the fiberCloud function object"
             << " of system/controlDict"
-            << (field_ == "fiberForce" ? word::null : word(" (with forceField " + field_ + ";)"))
+            << (field_ == "fiberForce" ? std::string() : " (with forceField " + field_ + ";)").c_str()
             << ", or remove the fiberForceSource from fvOptions for a one-way"
             << " run" << exit(FatalError);
     }
