@@ -8,6 +8,7 @@
 #include "CloudRestart.H"
 #include "FlowSampler.H"
 #include "SegmentExchange.H"
+#include "FiberForceDeposit.H"
 #include "PeriodicImages.H"
 #include "SegmentStateTransfer.H"
 #include "ProcessorLists.H"
@@ -141,6 +142,10 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     sampler_->freeze();
 
     const bool restored = build(dict);
+    if (config_.twoWay())
+    {
+        startTwoWay(dict);
+    }
     if (average_)
     {
         average_->start(restored);
@@ -702,6 +707,10 @@ void Foam::fiberFoam::FiberCoupling::writeCloud
         config_.fibers(), config_.dictionaryFibers(), initial, injectionState
     );
     fields_->write(work_.here, work_.hereCells, config_.fibers());
+    if (deposit_)
+    {
+        deposit_->writeFields();
+    }
     if (average_)
     {
         average_->write();
@@ -805,6 +814,10 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     {
         const ScopedSeconds timing(bookkeepingSeconds_);
         touchWalls();
+    }
+    if (deposit_)
+    {
+        depositForces(dt);
     }
 
     // The fibres due by the end of the step join now, stepped from the next

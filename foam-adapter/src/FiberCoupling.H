@@ -43,6 +43,7 @@ SourceFiles
     FiberCouplingLog.C (the log's reports: costs, time-step limits, warnings)
     FiberCouplingRestart.C (a restore checked against the dictionary)
     FiberCouplingSegments.C (the segments to the processors of their cells)
+    FiberCouplingTwoWay.C (coupling twoWay: the force deposited)
 
 \*---------------------------------------------------------------------------*/
 
@@ -79,6 +80,7 @@ namespace fiberFoam
 
 class FlowSampler;
 class SegmentExchange;
+class FiberForceDeposit;
 
 class FiberCoupling
 {
@@ -105,6 +107,9 @@ class FiberCoupling
         std::unique_ptr<FiberFieldAverage> average_;
         //- Fibres injected over time (null without 'injection')
         std::unique_ptr<FiberInjection> injection_;
+        //- coupling twoWay: the segments' force on the fluid, for the
+        //  fvOption fiberForceSource (null for oneWay)
+        std::unique_ptr<FiberForceDeposit> deposit_;
 
         //- Work lists of a step, kept so that their storage is reused
         struct StepLists
@@ -136,6 +141,13 @@ class FiberCoupling
             std::vector<fiberfoam_segment_state> here;
             DynamicList<label> hereCells;
             label hereIndex = -1;
+            //- Two-way: what the segments of the fibres here gave the
+            //  fluid, and the segments in this processor's cells (their
+            //  images, forces and drag coefficients)
+            std::vector<fiberfoam_segment_reaction> reactions;
+            DynamicList<point> depositPoints;
+            DynamicList<vector> depositForces;
+            DynamicList<scalar> depositCoefficients;
         };
         StepLists work_;
 
@@ -235,6 +247,17 @@ class FiberCoupling
         //  written (and averaged) holds whole fibres only, as a restart
         //  needs them. Collective
         void removeLeftBeforeWrite();
+        // Two-way coupling (FiberCouplingTwoWay.C)
+
+            //- coupling twoWay: the deposit registered (a fatal error when
+            //  another cloud deposits into the same field) and the core
+            //  booking the reactions
+            void startTwoWay(const dictionary& dict);
+
+            //- After a step: each segment's force on the fluid (its
+            //  reaction over the step) spread into the deposit's fields
+            //  from its cell on the processor holding it. Collective
+            void depositForces(const scalar dt);
 
         //- Write the cloud (lagrangian, fields, VTK) at the current time
         //  (initial: the state before the first step; intoTimeFolder false:
