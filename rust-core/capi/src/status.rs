@@ -83,7 +83,11 @@ impl From<fiberfoam_core::Error> for Failure {
             E::InvalidParameter { .. } => FIBERFOAM_INVALID_PARAMETER,
             E::BufferLength { .. } => FIBERFOAM_BUFFER_LENGTH,
             E::FiberIndex { .. } => FIBERFOAM_FIBER_INDEX,
-            E::NonFinite { .. } | E::Unstable { .. } | E::Runaway { .. } => FIBERFOAM_NON_FINITE,
+            // Contacts cannot be switched on through the C ABI yet; a contact failure is an
+            // unstable step.
+            E::NonFinite { .. } | E::Unstable { .. } | E::Runaway { .. } | E::Contacts { .. } => {
+                FIBERFOAM_NON_FINITE
+            }
             E::OutOfMemory { .. } => FIBERFOAM_OUT_OF_MEMORY,
             E::TooManySubsteps { .. } => FIBERFOAM_TOO_MANY_SUBSTEPS,
         };

@@ -56,6 +56,7 @@ Writes into DIR (created if missing):
   DIR/fibers.csv             one row per fibre at t = 0 and every write interval
   DIR/fibers_<k>.vtp         the fibres as polylines (VTK PolyData), one file per write
   DIR/fibers.vtp.series      the index ParaView opens as one time series
+  DIR/contacts.csv           with [contacts]: touching pairs, smallest gap, contact forces
   DIR/summary.txt            steps, sub-steps, wall time, segment-steps per second, status
   DIR/scene.toml             a copy of the scene
   DIR/.fiberfoam-run         the list of the files above (what --force may replace)
@@ -224,6 +225,46 @@ fn check_report(path: &Path, scene: &Scene, cloud: &fiberfoam_core::Cloud) -> St
             }
         }
     );
+    let c = &p.contacts;
+    match c.model {
+        // Nothing said: the report of a scene without contacts is as before.
+        fiberfoam_core::ContactModel::None => {}
+        model => {
+            let _ = writeln!(
+                s,
+                "contacts: {} model, static friction {:?}, kinetic friction {:?}; {}",
+                if model == fiberfoam_core::ContactModel::Constraint {
+                    "constraint"
+                } else {
+                    "repulsive"
+                },
+                c.static_friction,
+                c.kinetic_friction,
+                match scene.contact_box {
+                    Some(b) if b.shear_rate != 0.0 => format!(
+                        "Lees-Edwards box {:?} m, shear rate {:?} 1/s",
+                        b.size.as_slice(),
+                        b.shear_rate
+                    ),
+                    Some(b) => format!("periodic box {:?} m", b.size.as_slice()),
+                    None => "unbounded".to_string(),
+                }
+            );
+            if let Some(limit) = cloud.contact_step_limit() {
+                let _ = writeln!(
+                    s,
+                    "contacts: repulsive step limit {limit:.4e} s (2 zeta_eff / k, k = F* a / b); \
+                     dt {:?} s is {}",
+                    t.dt,
+                    if t.dt <= limit {
+                        "within it"
+                    } else {
+                        "BEYOND it: the run will stop at the first step"
+                    }
+                );
+            }
+        }
+    }
     let writes = t.write_times().len() + 1;
     let _ = writeln!(
         s,

@@ -41,7 +41,16 @@ pub struct Stats {
 struct Writer<'a> {
     out: &'a Path,
     csv: CsvWriter,
+    /// `contacts.csv`, when contacts are on.
+    contacts: Option<io::BufWriter<fs::File>>,
 }
+
+/// The header of `contacts.csv` (contacts on): time s; touching pairs; overlapping pairs (gap
+/// below -1e-4 d); the smallest gap, m; over the last step the pairs carrying a force, the sum
+/// of the normal forces, N, and of the friction forces' magnitudes, N; the passes of the
+/// constraint iteration.
+pub const CONTACTS_CSV_HEADER: &str =
+    "time,touching,overlapping,min_gap,force_pairs,normal_force,friction_force,passes";
 
 impl Writer<'_> {
     fn write(&mut self, cloud: &Cloud, time: f64, stats: &mut Stats) -> Result<(), RunError> {
@@ -51,6 +60,25 @@ impl Writer<'_> {
             .map_err(|e| RunError::Failed(format!("writing fibers.csv: {e}")))?;
         write_vtk(cloud, self.out, VTK_NAME, time)
             .map_err(|e| RunError::Failed(format!("writing the VTK series: {e}")))?;
+        if let Some(out) = &mut self.contacts {
+            use std::io::Write as _;
+            let failed = |e: String| RunError::Failed(format!("writing contacts.csv: {e}"));
+            let census = cloud.contact_census().map_err(|e| failed(e.to_string()))?;
+            let last = cloud.contact_step_summary();
+            writeln!(
+                out,
+                "{time:?},{},{},{:e},{},{:e},{:e},{}",
+                census.touching,
+                census.overlapping,
+                census.min_gap,
+                last.pairs,
+                last.normal_force,
+                last.friction_force,
+                last.passes
+            )
+            .and_then(|()| out.flush())
+            .map_err(|e| failed(e.to_string()))?;
+        }
         stats.writes += 1;
         stats.last_write = time;
         stats.output += start.elapsed();
@@ -99,8 +127,37 @@ fn run_inner(
     let copy = dir.join("scene.toml");
     fs::write(&copy, scene_text).map_err(|e| io_err("writing", &copy, e))?;
     let csv_path = dir.join("fibers.csv");
-    let csv = CsvWriter::create(&csv_path).map_err(|e| io_err("creating", &csv_path, e))?;
-    let mut writer = Writer { out: dir, csv };
+    let contacts_on = cloud.params().contacts.on();
+    let csv = if contacts_on {
+        CsvWriter::create_with_contacts(&csv_path)
+    } else {
+        CsvWriter::create(&csv_path)
+    }
+    .map_err(|e| io_err("creating", &csv_path, e))?;
+    let contacts = if contacts_on {
+        use std::io::Write as _;
+        let path = dir.join("contacts.csv");
+        let mut w =
+            io::BufWriter::new(fs::File::create(&path).map_err(|e| io_err("creating", &path, e))?);
+        writeln!(w, "{CONTACTS_CSV_HEADER}").map_err(|e| io_err("writing", &path, e))?;
+        Some(w)
+    } else {
+        None
+    };
+    if contacts_on {
+        if let Ok(c) = cloud.contact_census() {
+            eprintln!(
+                "contacts: {} pairs touching and {} overlapping at the start (the overlaps are \
+                 pushed apart by the first steps)",
+                c.touching, c.overlapping
+            );
+        }
+    }
+    let mut writer = Writer {
+        out: dir,
+        csv,
+        contacts,
+    };
     writer.write(&cloud, 0.0, stats)?;
 
     // Segments per fibre, when all fibres have the same count (the common case): then the

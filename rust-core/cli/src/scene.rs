@@ -6,8 +6,8 @@
 
 use crate::document::{self, Entry, Lines, Table, Value};
 use fiberfoam_core::{
-    AnalyticFlow, Bending, Cloud, CloudParams, Constraint, EquilibriumShape, Error, FiberSpec,
-    Hydrodynamics, InertialDrag, Mat3, TimeIntegration, Vec3,
+    AnalyticFlow, Bending, Cloud, CloudParams, Constraint, ContactModel, EquilibriumShape, Error,
+    FiberSpec, Hydrodynamics, InertialDrag, Mat3, TimeIntegration, Vec3,
 };
 use std::fmt;
 
@@ -95,6 +95,8 @@ pub struct Scene {
     pub flow: AnalyticFlow,
     pub time: TimeControl,
     pub fibers: Vec<FiberEntry>,
+    /// The periodic box of the contacts (`[box]`), Lees-Edwards in a shear flow.
+    pub contact_box: Option<fiberfoam_core::PeriodicBox>,
     /// Lines of the cloud-level keys ("fluid.viscosity" -> line), for errors from the core.
     key_lines: Vec<(String, usize)>,
 }
@@ -164,8 +166,24 @@ const TABLES: &[&str] = &[
     "physics",
     "substepping",
     "solver",
+    "contacts",
+    "box",
     "fiber",
 ];
+
+const CONTACTS_KEYS: &[&str] = &[
+    "model",
+    "static_friction",
+    "kinetic_friction",
+    "repulsion",
+    "repulsion_decay",
+    "repulsion_range",
+    "shear_rate",
+    "tolerance",
+    "max_passes",
+];
+
+const BOX_KEYS: &[&str] = &["size"];
 
 /// One table of the scene as the reader sees it.
 #[derive(Clone, Copy)]
@@ -590,6 +608,99 @@ impl Scene {
         let flow = Scene::flow(table("flow"), lines)?;
         let time = Scene::time(table("time"), lines)?;
 
+        let contacts_table = table("contacts");
+        let contacts_given = contacts_table.line.is_some();
+        let contacts = Reader::new(contacts_table, lines, "[contacts]".into(), CONTACTS_KEYS)?;
+        let model_allowed = "one of \"none\", \"constraint\", \"repulsive\"";
+        if contacts_given {
+            // A [contacts] table switches them on: the constraint model unless told otherwise.
+            params.contacts.model = ContactModel::Constraint;
+        }
+        if let Some(s) = contacts.string("model", model_allowed)? {
+            params.contacts.model = match s {
+                "none" => ContactModel::None,
+                "constraint" => ContactModel::Constraint,
+                "repulsive" => ContactModel::Repulsive,
+                _ => {
+                    let e = contacts.entry("model").expect("present");
+                    return Err(contacts.wrong(e, model_allowed));
+                }
+            };
+        }
+        let c = &mut params.contacts;
+        for (key, slot, allowed) in [
+            ("static_friction", &mut c.static_friction, "a number >= 0"),
+            (
+                "kinetic_friction",
+                &mut c.kinetic_friction,
+                "a number >= 0, at most static_friction",
+            ),
+            (
+                "repulsion",
+                &mut c.repulsion,
+                "a number > 0 (units of 6 pi eta g l b)",
+            ),
+            ("repulsion_decay", &mut c.repulsion_decay, "a number > 0"),
+            (
+                "repulsion_range",
+                &mut c.repulsion_range,
+                "a number > 0 (radii)",
+            ),
+            ("tolerance", &mut c.tolerance, "a number > 0 (diameters)"),
+        ] {
+            if let Some(v) = contacts.f64(key, allowed)? {
+                *slot = v;
+            }
+        }
+        match contacts.f64("shear_rate", "a number >= 0, 1/s")? {
+            Some(v) => c.shear_rate = v,
+            // The repulsive force's scale: the flow's strain rate sqrt(2 E:E) (the shear rate
+            // of a simple shear).
+            None => c.shear_rate = fiberfoam_core::strain_rate(&flow.as_linear().1),
+        }
+        let passes_allowed = "an integer in 1..=4294967295";
+        if let Some(v) = contacts.int("max_passes", passes_allowed)? {
+            c.max_passes = u32::try_from(v).map_err(|_| {
+                contacts.wrong(
+                    contacts.entry("max_passes").expect("present"),
+                    passes_allowed,
+                )
+            })?;
+        }
+        key_lines.extend(contacts.lines());
+
+        let box_table = table("box");
+        let box_line = box_table.line;
+        let boxed = Reader::new(box_table, lines, "[box]".into(), BOX_KEYS)?;
+        let contact_box = match boxed.vec3("size", "Lx, Ly, Lz in m")? {
+            None if box_line.is_some() => {
+                return Err(boxed.missing("size", "[Lx, Ly, Lz], m"));
+            }
+            None => None,
+            Some(size) => {
+                if !params.contacts.on() {
+                    return scene_err(
+                        box_line,
+                        "[box] is the periodic box of the contacts: add [contacts] (or remove \
+                         [box])",
+                    );
+                }
+                let shear_rate = match flow {
+                    AnalyticFlow::Shear { shear_rate } => shear_rate,
+                    AnalyticFlow::Uniform { .. } => 0.0,
+                    _ => {
+                        return scene_err(
+                            box_line,
+                            "a periodic [box] needs a uniform flow or a simple shear \
+                             (Lees-Edwards); this [flow] is neither",
+                        );
+                    }
+                };
+                Some(fiberfoam_core::PeriodicBox { size, shear_rate })
+            }
+        };
+        key_lines.extend(boxed.lines());
+
         let fibers: Vec<FiberEntry> = fiber_tables
             .into_iter()
             .enumerate()
@@ -603,6 +714,7 @@ impl Scene {
             flow,
             time,
             fibers,
+            contact_box,
             key_lines,
         })
     }
@@ -829,6 +941,14 @@ impl Scene {
                 message: e.to_string(),
             }
         })?;
+        if let Some(b) = self.contact_box {
+            cloud
+                .set_contact_domain(fiberfoam_core::ContactDomain::Periodic(b))
+                .map_err(|e| SceneError {
+                    line: self.cloud_line("box.size"),
+                    message: e.to_string(),
+                })?;
+        }
         for (i, f) in self.fibers.iter().enumerate() {
             cloud.add_fiber(&f.spec).map_err(|e| {
                 let line = match &e {

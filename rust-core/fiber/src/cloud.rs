@@ -39,6 +39,12 @@ pub struct Cloud {
     pub(crate) reactions: bool,
     /// Each fibre's clock within the step being taken (`step/clock.rs`).
     pub(crate) clocks: Vec<FiberClock>,
+    /// Where contacts are looked for (`contacts/domain.rs`).
+    pub(crate) contact_domain: crate::ContactDomain,
+    /// The contact forces of the last step, by pair (the constraint model's warm start).
+    pub(crate) contact_memory: crate::contacts::ContactMemory,
+    /// What the contacts of the last step did.
+    pub(crate) contact_summary: crate::contacts::ContactStepSummary,
 }
 
 impl Cloud {
@@ -54,6 +60,9 @@ impl Cloud {
             time: 0.0,
             reactions: false,
             clocks: Vec::new(),
+            contact_domain: crate::ContactDomain::Unbounded,
+            contact_memory: Default::default(),
+            contact_summary: Default::default(),
         })
     }
 

@@ -59,6 +59,15 @@ pub enum Error {
         dt: f64,
         limit: f64,
     },
+    /// The contacts of a step could not be resolved: the constraint iteration did not meet its
+    /// tolerance, or the repulsive model's step is beyond its stability limit. The cloud keeps
+    /// its last good state.
+    Contacts {
+        time: f64,
+        dt: f64,
+        /// What failed, with the figures.
+        message: String,
+    },
 }
 
 impl Error {
@@ -135,6 +144,11 @@ impl fmt::Display for Error {
                 f,
                 "fibre {fiber} needs {needed} sub-steps for dt = {dt:e} s (stable limit {limit:e} s), \
                  more than max_substeps = {max}"
+            ),
+            Error::Contacts { time, dt, message } => write!(
+                f,
+                "contacts of the step of {dt:e} s from time {time:e} s: {message}. The last \
+                 good state is kept"
             ),
         }
     }

@@ -21,6 +21,7 @@
 
 mod cloud;
 mod constraints;
+pub mod contacts;
 mod diagnostics;
 mod drag_slender_body;
 mod drag_viscous;
@@ -40,6 +41,7 @@ mod wall_contact;
 
 pub use cloud::{Cloud, StepReport, MAX_FIBERS};
 pub use constraints::Constraint;
+pub use contacts::{ContactDomain, ContactModel, Contacts, PeriodicBox};
 pub use diagnostics::FiberDiagnostics;
 pub use drag_slender_body::{
     cylinder_drag_per_length, fiber_shape_factor, MIN_SLENDER_ASPECT_RATIO,

@@ -185,6 +185,9 @@ pub struct CloudParams {
     /// Worker threads for stepping fibres in parallel. 0 means all available cores. Default 1:
     /// inside a CFD solver the cores are usually taken by the solver's own MPI ranks.
     pub threads: usize,
+    /// Contacts between fibres ([`crate::Contacts`]). Default off: a dilute suspension, and
+    /// the paper's model; a cloud without contacts pays nothing for them.
+    pub contacts: crate::Contacts,
 }
 
 impl Default for CloudParams {
@@ -195,6 +198,7 @@ impl Default for CloudParams {
             substepping: Substepping::default(),
             regularisation: 1e-12,
             threads: 1,
+            contacts: crate::Contacts::default(),
         }
     }
 }
@@ -289,6 +293,7 @@ impl CloudParams {
                 "an integer >= 1",
             ));
         }
+        self.contacts.validate()?;
         let r = self.regularisation;
         if !(r.is_finite() && (0.0..1e-3).contains(&r)) {
             return Err(Error::invalid("regularisation", r, "a number in [0, 1e-3)"));

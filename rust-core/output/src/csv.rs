@@ -15,6 +15,12 @@ pub const CSV_HEADER: &str = "time,fiber,end_to_end_x,end_to_end_y,end_to_end_z,
 end_to_end_distance,length_error,max_bend_angle,max_twist_angle,substeps,centre_x,centre_y,\
 centre_z,max_tension,max_bending_moment,elastoviscous_number";
 
+/// The columns added after [`CSV_HEADER`] when contacts are on
+/// ([`CsvWriter::create_with_contacts`]): the segment pairs touching the fibre (gap below
+/// `fiberfoam_core::contacts::TOUCHING_GAP` diameters, overlaps included), and its smallest gap
+/// to any segment within one diameter, m (`inf` when none is that close; negative: overlap).
+pub const CSV_CONTACT_COLUMNS: &str = "contacts,min_gap";
+
 /// Columns of a row.
 fn csv_columns() -> usize {
     CSV_HEADER.split(',').count()
@@ -29,6 +35,8 @@ pub struct CsvWriter {
     out: BufWriter<File>,
     path: PathBuf,
     rows: u64,
+    /// The contact columns are written.
+    contacts: bool,
 }
 
 fn named(path: &Path, e: io::Error) -> io::Error {
@@ -43,8 +51,24 @@ impl CsvWriter {
             out: BufWriter::new(file),
             path: path.to_path_buf(),
             rows: 0,
+            contacts: false,
         };
         writeln!(w.out, "{CSV_HEADER}").map_err(|e| named(path, e))?;
+        w.out.flush().map_err(|e| named(path, e))?;
+        Ok(w)
+    }
+
+    /// Creates (or truncates) the file with the contact columns ([`CSV_CONTACT_COLUMNS`])
+    /// after the others, which are as [`CsvWriter::create`] writes them.
+    pub fn create_with_contacts(path: &Path) -> io::Result<CsvWriter> {
+        let file = File::create(path).map_err(|e| named(path, e))?;
+        let mut w = CsvWriter {
+            out: BufWriter::new(file),
+            path: path.to_path_buf(),
+            rows: 0,
+            contacts: true,
+        };
+        writeln!(w.out, "{CSV_HEADER},{CSV_CONTACT_COLUMNS}").map_err(|e| named(path, e))?;
         w.out.flush().map_err(|e| named(path, e))?;
         Ok(w)
     }
@@ -93,18 +117,28 @@ impl CsvWriter {
             out: BufWriter::new(file),
             path: path.to_path_buf(),
             rows,
+            contacts: false,
         })
     }
 
     /// Appends one row per active fibre at `time` (s) and flushes; returns the rows written.
     pub fn write(&mut self, cloud: &Cloud, time: f64) -> io::Result<usize> {
         let mut n = 0;
-        for f in cloud.active_fibers() {
+        let census = if self.contacts {
+            Some(
+                cloud
+                    .contact_census()
+                    .map_err(|e| io::Error::other(e.to_string()))?,
+            )
+        } else {
+            None
+        };
+        for (k, f) in cloud.active_fibers().enumerate() {
             let d = cloud
                 .diagnostics(f)
                 .map_err(|e| io::Error::other(e.to_string()))?;
             let e = d.end_to_end;
-            writeln!(
+            write!(
                 self.out,
                 "{time:?},{f},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{:e},{:e},{:e},{:e},{:e},{:e}",
                 e.x,
@@ -123,6 +157,12 @@ impl CsvWriter {
                 d.elastoviscous_number
             )
             .map_err(|e| named(&self.path, e))?;
+            if let Some(c) = &census {
+                let c = &c.fibers[k];
+                write!(self.out, ",{},{:e}", c.contacts, c.min_gap)
+                    .map_err(|e| named(&self.path, e))?;
+            }
+            writeln!(self.out).map_err(|e| named(&self.path, e))?;
             n += 1;
         }
         self.out.flush().map_err(|e| named(&self.path, e))?;

@@ -14,7 +14,7 @@ mod geometry;
 mod series;
 mod vtk;
 
-pub use csv::{CsvWriter, CSV_HEADER};
+pub use csv::{CsvWriter, CSV_CONTACT_COLUMNS, CSV_HEADER};
 pub use geometry::{fiber_points, FiberPoints};
 pub use series::{read_series, write_series, SeriesEntry, SERIES_TIME_TOLERANCE};
 pub use vtk::{fiber_polydata, write_vtk};

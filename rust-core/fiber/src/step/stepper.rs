@@ -25,7 +25,25 @@ pub struct CloudStep<'a> {
 impl Cloud {
     /// Advances every active fibre by `dt`, sub-stepping as the parameters say. The flow is
     /// sampled at each segment's current centre at every sub-step. On error no fibre changes.
+    ///
+    /// With contacts on ([`crate::Contacts`]) the step also finds and resolves them
+    /// (`contacts/`); [`Cloud::begin_step`] does not.
     pub fn step(&mut self, dt: f64, flow: &dyn FlowField) -> Result<StepReport, Error> {
+        if self.params.contacts.on() {
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(Error::invalid("dt", dt, "a finite time step > 0 s"));
+            }
+            return self.step_with_contacts(dt, flow);
+        }
+        self.step_plain(dt, flow)
+    }
+
+    /// A step without contacts.
+    pub(crate) fn step_plain(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+    ) -> Result<StepReport, Error> {
         let mut step = self.begin_step(dt)?;
         step.advance_to(dt, flow)?;
         step.finish()
@@ -56,6 +74,11 @@ impl Cloud {
 impl CloudStep<'_> {
     /// The cloud, every active fibre at the time reached ([`CloudStep::time`]).
     pub fn cloud(&self) -> &Cloud {
+        self.cloud
+    }
+
+    /// The cloud, to resolve contacts inside the step.
+    pub(crate) fn cloud_mut(&mut self) -> &mut Cloud {
         self.cloud
     }
 
@@ -144,7 +167,12 @@ impl Drop for CloudStep<'_> {
 
 impl Cloud {
     /// Every active fibre to `until` into the step of `dt`, on the worker threads.
-    fn advance_fibers(&mut self, dt: f64, until: f64, flow: &dyn FlowField) -> Result<(), Error> {
+    pub(crate) fn advance_fibers(
+        &mut self,
+        dt: f64,
+        until: f64,
+        flow: &dyn FlowField,
+    ) -> Result<(), Error> {
         let time = self.time;
         let params = self.params;
         let threads = match params.threads {

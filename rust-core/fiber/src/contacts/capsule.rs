@@ -1,0 +1,88 @@
+//! A segment as a capsule: the segment's axis (centre +- half its length along z) swept by a
+//! sphere of the fibre's radius, and the geometry of two capsules that may touch.
+
+use super::closest::closest_points;
+use super::domain::ContactDomain;
+use crate::Vec3;
+
+/// One segment as a capsule.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Capsule {
+    /// Centre, m (unbounded coordinates).
+    pub centre: Vec3,
+    /// Half the axis: the ends are `centre +- half_axis`, m.
+    pub half_axis: Vec3,
+    /// Radius (half the fibre's diameter), m.
+    pub radius: f64,
+    /// The fibre it belongs to.
+    pub fiber: usize,
+    /// Its index along that fibre.
+    pub segment: usize,
+}
+
+impl Capsule {
+    /// Half its length plus its radius: how far its surface reaches from its centre, m.
+    pub fn reach(&self) -> f64 {
+        self.half_axis.norm() + self.radius
+    }
+
+    /// Neighbours along a chain never touch (their joint is shared): the same fibre and
+    /// segments at most one apart.
+    pub fn excluded(&self, other: &Capsule) -> bool {
+        self.fiber == other.fiber && self.segment.abs_diff(other.segment) <= 1
+    }
+}
+
+/// Two capsules at their closest points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PairGeometry {
+    /// Surface gap: the axes' distance minus the two radii, m (negative: overlap).
+    pub gap: f64,
+    /// Unit normal from the first capsule's closest point to the second's.
+    pub normal: Vec3,
+    /// The closest point's offset from the first capsule's centre, along its axis, m.
+    pub offset_first: f64,
+    /// The same on the second capsule, m.
+    pub offset_second: f64,
+    /// The second capsule's centre minus the first's, minimum image, m.
+    pub separation: Vec3,
+}
+
+/// The closest points of two capsules, the second taken at its image nearest the first.
+pub fn pair_geometry(a: &Capsule, b: &Capsule, domain: &ContactDomain, time: f64) -> PairGeometry {
+    let r = domain.minimum_image(&(b.centre - a.centre), time);
+    let c = closest_points(
+        &(-a.half_axis),
+        &a.half_axis,
+        &(r - b.half_axis),
+        &(r + b.half_axis),
+    );
+    let d = c.on_second - c.on_first;
+    let normal = if c.distance > 1e-300 {
+        d / c.distance
+    } else {
+        // The axes cross: push apart across both (or along the separation when parallel).
+        let n = a.half_axis.cross(&b.half_axis);
+        if n.norm() > 0.0 {
+            let n = n.normalize();
+            if n.dot(&r) < 0.0 {
+                -n
+            } else {
+                n
+            }
+        } else if r.norm() > 0.0 {
+            r.normalize()
+        } else {
+            Vec3::x()
+        }
+    };
+    let la = a.half_axis.norm();
+    let lb = b.half_axis.norm();
+    PairGeometry {
+        gap: c.distance - a.radius - b.radius,
+        normal,
+        offset_first: (2.0 * c.s - 1.0) * la,
+        offset_second: (2.0 * c.t - 1.0) * lb,
+        separation: r,
+    }
+}

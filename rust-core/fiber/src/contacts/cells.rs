@@ -1,0 +1,227 @@
+//! Finding the pairs of capsules closer than a cut-off: a cell list, linear in the number of
+//! segments.
+//!
+//! Cells are at least `reach = 2 (largest half length + largest radius) + cut-off` wide, so two
+//! capsules whose surfaces are closer than the cut-off have centres in the same or adjacent
+//! cells. The capsules are sorted into the cells by a counting sort (O(M)); each then looks at
+//! its cell's neighbours (27, fewer distinct ones in a box of fewer than 3 cells). In a
+//! periodic box the cells wrap; in a Lees-Edwards box a cell next to the y faces looks at five
+//! cells in x, shifted by the offset, on the other side (a superset of the three it touches).
+//! Unbounded, the cells cover the bounding box of the centres, and are made wider if there
+//! would be more than four cells per capsule (so the memory stays linear too).
+
+use super::capsule::{pair_geometry, Capsule};
+use super::domain::ContactDomain;
+use crate::Error;
+
+/// A pair of capsules (indices into the list, `first < second`) closer than the cut-off.
+pub type CapsulePair = (usize, usize);
+
+/// The grid of cells.
+struct Grid {
+    n: [usize; 3],
+    origin: [f64; 3],
+    width: [f64; 3],
+    periodic: bool,
+}
+
+impl Grid {
+    fn index(&self, c: [usize; 3]) -> usize {
+        (c[2] * self.n[1] + c[1]) * self.n[0] + c[0]
+    }
+
+    fn cell_of(&self, x: &crate::Vec3) -> [usize; 3] {
+        let mut c = [0; 3];
+        for k in 0..3 {
+            let i = ((x[k] - self.origin[k]) / self.width[k]).floor();
+            c[k] = if i.is_finite() && i > 0.0 {
+                (i as usize).min(self.n[k] - 1)
+            } else {
+                0
+            };
+        }
+        c
+    }
+}
+
+/// How many cells of width at least `reach` fit along `length` (at least 1).
+fn cells_along(length: f64, reach: f64) -> usize {
+    ((length / reach).floor() as usize).max(1)
+}
+
+/// Every pair of capsules whose surfaces are closer than `cutoff` (m), neighbours along a chain
+/// excluded, each pair once, in `pairs` (cleared first). Distances are between minimum images
+/// in a periodic box at time `time`. A periodic box must be at least twice the reach (twice the
+/// longest segment plus its diameter plus the cut-off) along every edge, so that no capsule
+/// meets two images of another; else an error names the box.
+pub fn find_pairs(
+    capsules: &[Capsule],
+    domain: &ContactDomain,
+    time: f64,
+    cutoff: f64,
+    pairs: &mut Vec<CapsulePair>,
+) -> Result<(), Error> {
+    pairs.clear();
+    if capsules.len() < 2 {
+        return Ok(());
+    }
+    let reach_one = capsules.iter().map(Capsule::reach).fold(0.0, f64::max);
+    let reach = 2.0 * reach_one + cutoff.max(0.0);
+    if !(reach.is_finite() && reach > 0.0) {
+        return Err(Error::invalid(
+            "contact cut-off",
+            reach,
+            "a finite search distance > 0 m",
+        ));
+    }
+    let wrapped: Vec<crate::Vec3> = capsules
+        .iter()
+        .map(|c| domain.wrap(&c.centre, time))
+        .collect();
+    let grid = match domain {
+        ContactDomain::Periodic(b) => {
+            if domain.shortest_edge() < 2.0 * reach {
+                return Err(Error::invalid(
+                    "box.size",
+                    format!("{:?}", b.size.as_slice()),
+                    &format!(
+                        "edges of at least twice the contact reach, {:e} m (the longest \
+                         segment plus its diameter plus the cut-off, twice)",
+                        2.0 * reach
+                    ),
+                ));
+            }
+            let n = [0, 1, 2].map(|k| cells_along(b.size[k], reach));
+            Grid {
+                n,
+                origin: [0.0; 3],
+                width: [0, 1, 2].map(|k| b.size[k] / n[k] as f64),
+                periodic: true,
+            }
+        }
+        ContactDomain::Unbounded => {
+            let mut lo = [f64::INFINITY; 3];
+            let mut hi = [f64::NEG_INFINITY; 3];
+            for x in &wrapped {
+                for k in 0..3 {
+                    lo[k] = lo[k].min(x[k]);
+                    hi[k] = hi[k].max(x[k]);
+                }
+            }
+            let mut width = reach;
+            let mut n = [0, 1, 2].map(|k| cells_along(hi[k] - lo[k], width));
+            while n.iter().map(|&c| c as f64).product::<f64>() > 4.0 * capsules.len() as f64 {
+                width *= 2.0;
+                n = [0, 1, 2].map(|k| cells_along(hi[k] - lo[k], width));
+            }
+            Grid {
+                n,
+                origin: lo,
+                width: [0, 1, 2].map(|k| ((hi[k] - lo[k]) / n[k] as f64).max(width)),
+                periodic: false,
+            }
+        }
+    };
+    let cells = grid.n[0] * grid.n[1] * grid.n[2];
+    // Counting sort of the capsules into the cells.
+    let cell: Vec<[usize; 3]> = wrapped.iter().map(|x| grid.cell_of(x)).collect();
+    let mut start = vec![0usize; cells + 1];
+    for c in &cell {
+        start[grid.index(*c) + 1] += 1;
+    }
+    for k in 0..cells {
+        start[k + 1] += start[k];
+    }
+    let mut fill = start.clone();
+    let mut sorted = vec![0usize; capsules.len()];
+    for (i, c) in cell.iter().enumerate() {
+        let k = grid.index(*c);
+        sorted[fill[k]] = i;
+        fill[k] += 1;
+    }
+    let shift_cells = match domain {
+        ContactDomain::Periodic(b) if b.shear_rate != 0.0 => {
+            (domain.shear_offset(time) / grid.width[0]).floor() as i64
+        }
+        _ => 0,
+    };
+    let sheared = matches!(domain, ContactDomain::Periodic(b) if b.shear_rate != 0.0);
+    let mut neighbours: Vec<usize> = Vec::with_capacity(45);
+    for (i, a) in capsules.iter().enumerate() {
+        let c = cell[i];
+        neighbours.clear();
+        for dz in -1i64..=1 {
+            for dy in -1i64..=1 {
+                let y = c[1] as i64 + dy;
+                let crosses = y < 0 || y >= grid.n[1] as i64;
+                // Across a Lees-Edwards face: five cells in x about the shifted one.
+                let (x_from, x_to, x_shift) = if crosses && sheared {
+                    (-2i64, 2i64, if y < 0 { shift_cells } else { -shift_cells })
+                } else {
+                    (-1, 1, 0)
+                };
+                for dx in x_from..=x_to {
+                    let mut at = [c[0] as i64 + dx + x_shift, y, c[2] as i64 + dz];
+                    let mut inside = true;
+                    for k in 0..3 {
+                        let n = grid.n[k] as i64;
+                        if grid.periodic {
+                            at[k] = at[k].rem_euclid(n);
+                        } else if at[k] < 0 || at[k] >= n {
+                            inside = false;
+                        }
+                    }
+                    if inside {
+                        neighbours.push(grid.index([
+                            at[0] as usize,
+                            at[1] as usize,
+                            at[2] as usize,
+                        ]));
+                    }
+                }
+            }
+        }
+        neighbours.sort_unstable();
+        neighbours.dedup();
+        for &k in &neighbours {
+            for &j in &sorted[start[k]..start[k + 1]] {
+                if j <= i {
+                    continue;
+                }
+                let b = &capsules[j];
+                if a.excluded(b) {
+                    continue;
+                }
+                let r = domain.minimum_image(&(b.centre - a.centre), time);
+                let near = a.reach() + b.reach() + cutoff;
+                if r.norm_squared() > near * near {
+                    continue;
+                }
+                if pair_geometry(a, b, domain, time).gap < cutoff {
+                    pairs.push((i, j));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Every pair by brute force, O(M^2): the reference for the tests.
+pub fn find_pairs_brute_force(
+    capsules: &[Capsule],
+    domain: &ContactDomain,
+    time: f64,
+    cutoff: f64,
+) -> Vec<CapsulePair> {
+    let mut pairs = Vec::new();
+    for i in 0..capsules.len() {
+        for j in i + 1..capsules.len() {
+            if !capsules[i].excluded(&capsules[j])
+                && pair_geometry(&capsules[i], &capsules[j], domain, time).gap < cutoff
+            {
+                pairs.push((i, j));
+            }
+        }
+    }
+    pairs
+}

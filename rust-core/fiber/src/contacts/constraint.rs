@@ -1,0 +1,521 @@
+//! The constraint model: contact forces that keep every gap >= 0 at the end of a step, solved
+//! with the fibres' own implicit step.
+//!
+//! # The problem
+//!
+//! A contact k joins segment a (of fibre A) and segment b (of fibre B, or of A itself) at their
+//! closest points at the start of the step: the gap `g_k`, the unit normal `n_k` from a to b,
+//! the points' offsets along the axes. It carries a normal force `f_k >= 0` (on b along +n, on
+//! a along -n) and a friction force `t_k` normal to n_k, `|t_k| <= mu f_k`; each is a load at
+//! the segment's centre and a torque about it (`offset z x force`), constant over the step and
+//! added to the loads the caller set. The fibre step is linear in its loads (the implicit
+//! system's right-hand side is; the mobilities do not depend on them): the end-of-step
+//! displacement of the contact points is `dx = dx0 + M F`, M the fibres' mobility over the step
+//! (symmetric positive definite, block-diagonal by fibre). The conditions, per contact:
+//!
+//! - Signorini: `g_k + n_k.(dx_b - dx_a) >= target_k`, `f_k >= 0`, one of them at its bound;
+//! - Coulomb: the tangential relative displacement `u_k` zero while `|t_k| < mu f_k` (stick),
+//!   else `t_k = -mu f_k u_k / |u_k|` (slide);
+//!
+//! with `target_k = 0` for a pair that does not overlap and `target_k = g_k / 2` for one that
+//! does (an overlap at the start, from a random placement, halves every step: pushed apart
+//! within a few steps without an impulse). This is the velocity-level (linearised) contact
+//! problem of Anitescu & Potra and of Yan, Zhang & Shelley (2019): the normals and the contact
+//! points are those of the start of the step.
+//!
+//! # The solve
+//!
+//! A projected gradient iteration with Barzilai-Borwein steps (BBPGD, as Yan et al.): the
+//! residual `(g + n.dx - target, u)` at the forces `F` is the gradient; `F <- proj(F - alpha r)`
+//! projects onto `f >= 0` and the friction disc. Every pass evaluates the residual by stepping
+//! again the fibres whose loads changed: each fibre's O(N) block solve with the new loads (no
+//! matrix is ever formed), from the state saved at the start of the step. The iteration stops
+//! when no gap is below `target - tol`, every contact carrying force is at its target within
+//! tol, every sticking contact slips less than tol and every sliding one slides against its
+//! friction force within tol (tol = `Contacts::tolerance` times the smallest diameter).
+//! The forces of the step before start the iteration (warm start), by pair.
+//!
+//! # Static and kinetic friction
+//!
+//! A contact that stuck at the end of the step before (or is new) has the bound `mu_s f`; if
+//! the solve finds it slipping at that bound, it breaks loose and the step is solved again with
+//! `mu_k f` for it. A sliding contact keeps `mu_k f` until a step ends with it inside its disc
+//! (stuck). What this approximates: Coulomb's law with the friction force constant over the step
+//! and the sliding direction that of the whole step (the maximal dissipation of the step), the
+//! switch from static to kinetic at step resolution.
+//!
+//! # No tunnelling
+//!
+//! The pairs are searched after the free step (no contact forces). A segment's end moves by the
+//! flow at its start (`u dt` at the centre, `L a dt` for the half axis a) plus a non-affine
+//! part; two points r apart (r at most twice the largest reach plus the cut-off) approach by
+//! at most twice the largest non-affine displacement D plus `|L| dt r`. The cut-off is
+//! `c = (2 D + 2 |L| dt reach + margin) / (1 - |L| dt)` (margin a quarter diameter), so no pair
+//! beyond it can close its gap in the step; after the solve D is measured again and a search
+//! with the new D follows when c no longer covers it. Every point of a segment moves at most as
+//! far as one of its ends (to first order in the rotation), so this holds however thin the
+//! fibres. The bound on the flow's part assumes a linear flow between the two points (the
+//! runner's flows are linear); |L| dt must stay below 0.5.
+
+use super::capsule::{pair_geometry, Capsule, PairGeometry};
+use super::cells::find_pairs;
+use super::ContactMemory;
+use crate::cloud::Cloud;
+use crate::step::clock::{advance_fiber, FiberClock};
+use crate::step::workspace::StepContext;
+use crate::{Error, FlowField, SegmentLoad, SegmentRef, Vec3};
+
+/// One contact of the step.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Contact {
+    pub a: usize,
+    pub b: usize,
+    pub normal: Vec3,
+    pub offset_a: f64,
+    pub offset_b: f64,
+    pub gap: f64,
+    pub target: f64,
+    /// Which point of the pair: 0 the closest points, 1 and 2 the ends of a nearly parallel
+    /// pair's overlap.
+    pub point: u8,
+    /// The friction bound is the kinetic one.
+    pub sliding: bool,
+}
+
+/// What the solve of a step found.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Solved {
+    pub contacts: Vec<Contact>,
+    pub normal: Vec<f64>,
+    pub friction: Vec<Vec3>,
+    pub passes: u32,
+}
+
+/// The displacement of the point at `offset` along the axis of capsule `c0` -> `c`.
+fn point_displacement(c0: &Capsule, c: &Capsule, offset: f64) -> Vec3 {
+    let l0 = c0.half_axis.norm();
+    let l = c.half_axis.norm();
+    c.centre + c.half_axis * (offset / l) - c0.centre - c0.half_axis * (offset / l0)
+}
+
+/// Below this sine of the angle between them a pair also has constraints at the two ends of
+/// its overlap: the closest points of nearly parallel segments jump along them as they tilt,
+/// and a single constraint at the middle lets an end dip in by (l/2) times the tilt. 0.2:
+/// about 11 degrees.
+const PARALLEL_PAIR_SINE: f64 = 0.2;
+
+/// The constrained points of a pair: its closest points, and for a nearly parallel pair the
+/// two ends of its overlap (on the first segment, with the nearest points of the second) when
+/// their gaps are within the cut-off.
+fn contact_points(
+    a: &Capsule,
+    b: &Capsule,
+    domain: &super::ContactDomain,
+    time: f64,
+    cutoff: f64,
+) -> Vec<(u8, PairGeometry)> {
+    let g = pair_geometry(a, b, domain, time);
+    let mut points = vec![(0u8, g)];
+    let (la, lb) = (a.half_axis.norm(), b.half_axis.norm());
+    let (za, zb) = (a.half_axis / la, b.half_axis / lb);
+    if za.cross(&zb).norm() >= PARALLEL_PAIR_SINE {
+        return points;
+    }
+    let r = g.separation;
+    // b's ends projected on a's axis.
+    let (s0, s1) = ((r - b.half_axis).dot(&za), (r + b.half_axis).dot(&za));
+    let (lo, hi) = (s0.min(s1).max(-la), s0.max(s1).min(la));
+    if lo >= hi {
+        return points;
+    }
+    for (k, s) in [(1u8, lo), (2u8, hi)] {
+        let p = za * s;
+        let t = (p - r).dot(&zb).clamp(-lb, lb);
+        let q = r + zb * t;
+        let dist = (q - p).norm();
+        if dist <= 1e-300 {
+            continue;
+        }
+        let gap = dist - a.radius - b.radius;
+        if gap < cutoff {
+            points.push((
+                k,
+                PairGeometry {
+                    gap,
+                    normal: (q - p) / dist,
+                    offset_first: s,
+                    offset_second: t,
+                    separation: r,
+                },
+            ));
+        }
+    }
+    points
+}
+
+impl Cloud {
+    /// The capsules of the active fibres, in order.
+    pub(crate) fn capsules(&self, out: &mut Vec<Capsule>) {
+        out.clear();
+        for f in self.active_fibers() {
+            let fiber = &self.fibers[f];
+            for (i, st) in fiber.states.iter().enumerate() {
+                let p = &fiber.props[i];
+                out.push(Capsule {
+                    centre: st.position,
+                    half_axis: st.axis() * p.half,
+                    radius: 0.5 * p.diameter,
+                    fiber: f,
+                    segment: i,
+                });
+            }
+        }
+    }
+
+    /// Steps fibre `f` again from the saved start of the step with the caller's loads plus
+    /// `extra` (one per segment).
+    fn restep_fiber(
+        &mut self,
+        f: usize,
+        extra: &[SegmentLoad],
+        user: &[SegmentLoad],
+        dt: f64,
+        flow: &dyn FlowField,
+    ) -> Result<(), Error> {
+        let params = self.params;
+        let fiber = &mut self.fibers[f];
+        fiber.rollback();
+        let mut loads: Vec<SegmentLoad> = extra.to_vec();
+        if !user.is_empty() {
+            for (l, u) in loads.iter_mut().zip(user) {
+                l.force += u.force;
+                l.torque += u.torque;
+            }
+        }
+        fiber.set_loads(&loads);
+        let mut clock = FiberClock::start();
+        let ctx = StepContext {
+            params: &params,
+            flow,
+            fiber: f,
+            offset: self.offsets[f],
+        };
+        let time = self.time;
+        let result = advance_fiber(
+            fiber,
+            &mut clock,
+            &ctx,
+            (dt, time, dt),
+            &mut self.workspaces[0],
+        );
+        fiber.set_loads(user);
+        result
+    }
+
+    /// The constraint model's part of a step of `dt` (module docs), after the free step of
+    /// every fibre: `start` the capsules at the start of the step. Leaves every fibre at the end
+    /// of the step with its contact forces.
+    pub(crate) fn solve_contact_constraints(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+        start: &[Capsule],
+        memory: &ContactMemory,
+    ) -> Result<Solved, Error> {
+        let settings = self.params.contacts;
+        let time = self.time;
+        let domain = self.contact_domain;
+        let d_min = start
+            .iter()
+            .map(|c| 2.0 * c.radius)
+            .fold(f64::INFINITY, f64::min);
+        let tol = settings.tolerance * d_min;
+        let margin = 0.25 * d_min;
+        let user: Vec<Vec<SegmentLoad>> = self.fibers.iter().map(|f| f.loads.clone()).collect();
+        let mut now = Vec::with_capacity(start.len());
+        self.capsules(&mut now);
+        // The flow at every segment's start: its motion is taken off the displacements, the
+        // relative motion it gives a pair is bounded by its gradient (module docs).
+        let mut affine = Vec::with_capacity(start.len());
+        let mut rate = 0.0f64;
+        for c in start {
+            let s = flow.sample(
+                SegmentRef {
+                    fiber: c.fiber,
+                    segment: c.segment,
+                    global: self.offsets[c.fiber] + c.segment,
+                },
+                &c.centre,
+            );
+            rate = rate.max(s.gradient.norm());
+            affine.push(s);
+        }
+        let reach_one = start.iter().map(Capsule::reach).fold(0.0, f64::max);
+        let strain = rate * dt;
+        if strain >= 0.5 {
+            return Err(Error::Contacts {
+                time,
+                dt,
+                message: format!(
+                    "the flow strains by |L| dt = {strain:e} in the step: at most 0.5 for the \
+                     contact search"
+                ),
+            });
+        }
+        let non_affine = |now: &[Capsule]| {
+            start
+                .iter()
+                .zip(now)
+                .zip(&affine)
+                .map(|((a, b), s)| {
+                    let u = s.velocity * dt;
+                    let du = s.gradient * a.half_axis * dt;
+                    let dc = b.centre - a.centre - u;
+                    let da = b.half_axis - a.half_axis - du;
+                    (dc + da).norm().max((dc - da).norm())
+                })
+                .fold(0.0, f64::max)
+        };
+        // The cut-off that no pair can close in the step: twice the largest non-affine end
+        // displacement plus what the flow's gradient moves two points within reach apart.
+        let needed = |moved: f64, extra: f64| {
+            (2.0 * moved + 2.0 * strain * reach_one + extra) / (1.0 - strain)
+        };
+        let mut moved = non_affine(&now);
+        let mut pairs = Vec::new();
+        for _search in 0..8 {
+            let cutoff = needed(moved, margin);
+            find_pairs(start, &domain, time, cutoff, &mut pairs)?;
+            let mut contacts = Vec::with_capacity(pairs.len());
+            let mut normal = Vec::with_capacity(pairs.len());
+            let mut friction = Vec::with_capacity(pairs.len());
+            for &(a, b) in &pairs {
+                for (point, g) in contact_points(&start[a], &start[b], &domain, time, cutoff) {
+                    let key = (super::pair_key(&start[a], &start[b]), point);
+                    let old = memory.get(&key);
+                    contacts.push(Contact {
+                        a,
+                        b,
+                        normal: g.normal,
+                        offset_a: g.offset_first,
+                        offset_b: g.offset_second,
+                        gap: g.gap,
+                        target: g.gap.min(0.0) * 0.5,
+                        point,
+                        sliding: old.is_some_and(|m| m.sliding),
+                    });
+                    let (f0, t0) = old.map_or((0.0, Vec3::zeros()), |m| (m.normal, m.friction));
+                    // The old friction force projected onto the new tangent plane.
+                    normal.push(f0);
+                    friction.push(t0 - g.normal * t0.dot(&g.normal));
+                }
+            }
+            let mut solved = Solved {
+                contacts,
+                normal,
+                friction,
+                passes: 0,
+            };
+            self.iterate(dt, flow, start, &user, tol, &mut solved)?;
+            self.capsules(&mut now);
+            let after = non_affine(&now);
+            if needed(after, 0.0) <= cutoff {
+                return Ok(solved);
+            }
+            moved = after;
+        }
+        Err(Error::Contacts {
+            time,
+            dt,
+            message: format!(
+                "segments moved {moved:e} m in the step, more than every search distance \
+                 tried: the step is too long for the contacts"
+            ),
+        })
+    }
+
+    /// The projected gradient iteration of one pair list.
+    fn iterate(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+        start: &[Capsule],
+        user: &[Vec<SegmentLoad>],
+        tol: f64,
+        s: &mut Solved,
+    ) -> Result<(), Error> {
+        let settings = self.params.contacts;
+        let n = s.contacts.len();
+        // The fibres of the contacts, and the contacts of each fibre.
+        let mut touched: Vec<usize> = s
+            .contacts
+            .iter()
+            .flat_map(|c| [start[c.a].fiber, start[c.b].fiber])
+            .collect();
+        touched.sort_unstable();
+        touched.dedup();
+        // The loads each touched fibre was last stepped with (none: the free step).
+        let mut stepped: Vec<Vec<SegmentLoad>> = touched
+            .iter()
+            .map(|&f| vec![SegmentLoad::default(); self.fibers[f].len()])
+            .collect();
+        let slot = |f: usize| touched.binary_search(&f).expect("a touched fibre");
+        // The initial step length: half a segment's drag over the step (the mobility of one
+        // free segment, both sides), from the first contact.
+        let mut alpha = s.contacts.first().map_or(1.0, |c| {
+            let p = &self.fibers[start[c.a].fiber].props[start[c.a].segment];
+            0.5 * p.viscous.trans_perp / dt
+        });
+        let mut loads: Vec<Vec<SegmentLoad>> = stepped.clone();
+        let mut residual = vec![(0.0f64, Vec3::zeros()); n];
+        let mut now = Vec::with_capacity(start.len());
+        // Evaluate the residual at the current forces: restep what changed.
+        let mut evaluate = |cloud: &mut Cloud,
+                            s: &Solved,
+                            stepped: &mut Vec<Vec<SegmentLoad>>,
+                            loads: &mut Vec<Vec<SegmentLoad>>,
+                            residual: &mut Vec<(f64, Vec3)>|
+         -> Result<(), Error> {
+            for l in loads.iter_mut() {
+                l.fill(SegmentLoad::default());
+            }
+            for (k, c) in s.contacts.iter().enumerate() {
+                let force = c.normal * s.normal[k] + s.friction[k];
+                for (cap, offset, sign) in [(c.a, c.offset_a, -1.0), (c.b, c.offset_b, 1.0)] {
+                    let cp = &start[cap];
+                    let z = cp.half_axis / cp.half_axis.norm();
+                    let l = &mut loads[slot(cp.fiber)][cp.segment];
+                    l.force += force * sign;
+                    l.torque += (z * offset).cross(&(force * sign));
+                }
+            }
+            for (t, &f) in touched.iter().enumerate() {
+                if loads[t] != stepped[t] {
+                    cloud.restep_fiber(f, &loads[t], &user[f], dt, flow)?;
+                    stepped[t].copy_from_slice(&loads[t]);
+                }
+            }
+            cloud.capsules(&mut now);
+            for (k, c) in s.contacts.iter().enumerate() {
+                let da = point_displacement(&start[c.a], &now[c.a], c.offset_a);
+                let db = point_displacement(&start[c.b], &now[c.b], c.offset_b);
+                let rel = db - da;
+                let rn = rel.dot(&c.normal);
+                residual[k] = (c.gap + rn - c.target, rel - c.normal * rn);
+            }
+            Ok(())
+        };
+        evaluate(self, s, &mut stepped, &mut loads, &mut residual)?;
+        let bound = |c: &Contact| {
+            if c.sliding {
+                settings.kinetic_friction
+            } else {
+                settings.static_friction
+            }
+        };
+        let project = |c: &Contact, f: f64, t: Vec3| -> (f64, Vec3) {
+            let f = f.max(0.0);
+            let t = t - c.normal * t.dot(&c.normal);
+            let r = bound(c) * f;
+            let m = t.norm();
+            (f, if m > r { t * (r / m) } else { t })
+        };
+        let converged = |s: &Solved, residual: &[(f64, Vec3)], alpha: f64| -> bool {
+            s.contacts.iter().enumerate().all(|(k, c)| {
+                let (rn, u) = residual[k];
+                let f = s.normal[k];
+                let normal_ok = rn >= -tol && (rn <= tol || f <= alpha * tol);
+                let t = s.friction[k];
+                let r = bound(c) * f;
+                let friction_ok = if r <= 0.0 {
+                    true
+                } else if t.norm() < r * (1.0 - 1e-9) {
+                    u.norm() <= tol
+                } else {
+                    (u + t * (u.norm() / t.norm())).norm() <= tol
+                };
+                normal_ok && friction_ok
+            })
+        };
+        let mut passes = 0u32;
+        loop {
+            if converged(s, &residual, alpha) {
+                // A sticking contact that slips at its static bound breaks loose.
+                let mut broke = false;
+                for k in 0..n {
+                    let c = &mut s.contacts[k];
+                    let r = settings.static_friction * s.normal[k];
+                    if !c.sliding
+                        && r > 0.0
+                        && s.friction[k].norm() >= r * (1.0 - 1e-9)
+                        && residual[k].1.norm() > tol
+                    {
+                        c.sliding = true;
+                        broke = true;
+                    }
+                }
+                if !broke {
+                    break;
+                }
+                for k in 0..n {
+                    let (f, t) = project(&s.contacts[k], s.normal[k], s.friction[k]);
+                    s.normal[k] = f;
+                    s.friction[k] = t;
+                }
+                evaluate(self, s, &mut stepped, &mut loads, &mut residual)?;
+                continue;
+            }
+            if passes >= settings.max_passes {
+                let worst = residual.iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
+                return Err(Error::Contacts {
+                    time: self.time,
+                    dt,
+                    message: format!(
+                        "the constraint iteration did not converge in {passes} passes \
+                         ({n} contacts, smallest gap residual {worst:e} m, tolerance {tol:e} m)"
+                    ),
+                });
+            }
+            passes += 1;
+            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() && passes % 50 == 0 {
+                let worst = residual.iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
+                let over = residual
+                    .iter()
+                    .zip(&s.normal)
+                    .filter(|(r, &f)| f > 0.0 && r.0 > tol)
+                    .map(|(r, _)| r.0)
+                    .fold(0.0, f64::max);
+                eprintln!("pass {passes}: alpha {alpha:e}, worst gap residual {worst:e}, worst open with force {over:e}");
+            }
+            let old_normal = s.normal.clone();
+            let old_friction = s.friction.clone();
+            let old_residual = residual.clone();
+            for k in 0..n {
+                let (rn, u) = residual[k];
+                let (f, t) = project(
+                    &s.contacts[k],
+                    s.normal[k] - alpha * rn,
+                    s.friction[k] - u * alpha,
+                );
+                s.normal[k] = f;
+                s.friction[k] = t;
+            }
+            evaluate(self, s, &mut stepped, &mut loads, &mut residual)?;
+            // Barzilai-Borwein: alpha = s.s / s.y.
+            let (mut ss, mut sy) = (0.0, 0.0);
+            for k in 0..n {
+                let dn = s.normal[k] - old_normal[k];
+                let dt_ = s.friction[k] - old_friction[k];
+                let yn = residual[k].0 - old_residual[k].0;
+                let yt = residual[k].1 - old_residual[k].1;
+                ss += dn * dn + dt_.norm_squared();
+                sy += dn * yn + dt_.dot(&yt);
+            }
+            if sy > 0.0 && ss > 0.0 {
+                alpha = ss / sy;
+            }
+        }
+        s.passes = passes;
+        Ok(())
+    }
+}

@@ -1,0 +1,105 @@
+//! Where contacts are looked for: all of space, or a periodic box, sheared (Lees & Edwards,
+//! J. Phys. C 5, 1972) when the flow is simple shear.
+//!
+//! The fibres keep their unbounded coordinates: in the linear shear `v = (g y, 0, 0)` a fibre
+//! one box height `Ly` above another moves `g Ly` faster in x, which is exactly what a
+//! Lees-Edwards image does, so the dynamics need no wrapping. Only the distances are taken
+//! between minimum images: across the y faces an image is shifted in x by the offset
+//! `g Ly t` (t the cloud time), then x, y and z are wrapped as usual.
+
+use crate::{Error, Vec3};
+
+/// A periodic box for contacts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PeriodicBox {
+    /// Edge lengths Lx, Ly, Lz, m.
+    pub size: Vec3,
+    /// The shear rate g of a Lees-Edwards box, 1/s (v = (g y, 0, 0)); 0: a plain periodic box.
+    pub shear_rate: f64,
+}
+
+/// All of space or a periodic box.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum ContactDomain {
+    /// No images (the default).
+    #[default]
+    Unbounded,
+    /// A periodic box, sheared or not.
+    Periodic(PeriodicBox),
+}
+
+impl ContactDomain {
+    /// Checks the box: finite positive edges, a finite shear rate.
+    pub fn validate(&self) -> Result<(), Error> {
+        if let ContactDomain::Periodic(b) = self {
+            if !b.size.iter().all(|c| c.is_finite() && *c > 0.0) {
+                return Err(Error::invalid(
+                    "box.size",
+                    format!("{:?}", b.size.as_slice()),
+                    "three finite edge lengths > 0 m",
+                ));
+            }
+            if !b.shear_rate.is_finite() {
+                return Err(Error::invalid(
+                    "box.shear_rate",
+                    b.shear_rate,
+                    "a finite shear rate, 1/s",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The shortest edge of the box (infinite when unbounded), m.
+    pub(crate) fn shortest_edge(&self) -> f64 {
+        match self {
+            ContactDomain::Unbounded => f64::INFINITY,
+            ContactDomain::Periodic(b) => b.size.min(),
+        }
+    }
+
+    /// The x shift of the image one box above at time `time`, wrapped into [0, Lx), m.
+    pub(crate) fn shear_offset(&self, time: f64) -> f64 {
+        match self {
+            ContactDomain::Unbounded => 0.0,
+            ContactDomain::Periodic(b) => (b.shear_rate * b.size.y * time).rem_euclid(b.size.x),
+        }
+    }
+
+    /// The minimum image of the separation `r` at time `time` (module docs).
+    pub fn minimum_image(&self, r: &Vec3, time: f64) -> Vec3 {
+        match self {
+            ContactDomain::Unbounded => *r,
+            ContactDomain::Periodic(b) => {
+                let mut r = *r;
+                let ky = (r.y / b.size.y).round();
+                r.y -= ky * b.size.y;
+                r.x -= ky * self.shear_offset(time);
+                r.x -= (r.x / b.size.x).round() * b.size.x;
+                r.z -= (r.z / b.size.z).round() * b.size.z;
+                r
+            }
+        }
+    }
+
+    /// A point wrapped into the box [0, L) (its image there), m.
+    pub(crate) fn wrap(&self, x: &Vec3, time: f64) -> Vec3 {
+        match self {
+            ContactDomain::Unbounded => *x,
+            ContactDomain::Periodic(b) => {
+                let mut x = *x;
+                let ky = (x.y / b.size.y).floor();
+                x.y -= ky * b.size.y;
+                x.x -= ky * self.shear_offset(time);
+                for k in 0..3 {
+                    x[k] = x[k].rem_euclid(b.size[k]);
+                    // rem_euclid of a tiny negative number can round to L itself.
+                    if x[k] >= b.size[k] {
+                        x[k] = 0.0;
+                    }
+                }
+                x
+            }
+        }
+    }
+}

@@ -1,0 +1,169 @@
+//! Contacts between fibres: segments are capsules of their fibre's diameter that must not
+//! overlap. Off by default ([`ContactModel::None`]): a cloud without contacts steps exactly as
+//! before, with no search.
+//!
+//! One concept per file: `closest.rs` the segment-segment closest points, `capsule.rs` a
+//! segment as a capsule and the geometry of a pair, `domain.rs` all of space or a periodic
+//! (Lees-Edwards) box, `cells.rs` the cell list that finds the pairs, `params.rs` the
+//! parameters, `constraint.rs` the constraint model and its solve with the fibre step,
+//! `repulsive.rs` the repulsive model of Schmid, Switzer & Klingenberg, `census.rs` what is
+//! reported (contacts per fibre, smallest gaps, forces). See docs/contacts.md.
+
+mod capsule;
+mod cells;
+mod census;
+mod closest;
+mod constraint;
+mod domain;
+mod params;
+mod repulsive;
+
+pub use capsule::{pair_geometry, Capsule, PairGeometry};
+pub use cells::{find_pairs, find_pairs_brute_force, CapsulePair};
+pub use census::{ContactCensus, ContactStepSummary, FiberContacts, TOUCHING_GAP};
+pub use closest::{closest_points, ClosestPoints};
+pub use domain::{ContactDomain, PeriodicBox};
+pub use params::{ContactModel, Contacts};
+
+use crate::cloud::Cloud;
+use crate::{Error, FlowField, StepReport, Vec3};
+use std::collections::HashMap;
+
+/// A pair by its segments: (fibre, segment) of each, in capsule order.
+pub(crate) type PairKey = (usize, usize, usize, usize);
+
+pub(crate) fn pair_key(a: &Capsule, b: &Capsule) -> PairKey {
+    (a.fiber, a.segment, b.fiber, b.segment)
+}
+
+/// A contact's forces and state at the end of the step before.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Remembered {
+    pub normal: f64,
+    pub friction: Vec3,
+    pub sliding: bool,
+}
+
+/// By pair and point (`constraint.rs`).
+pub(crate) type ContactMemory = HashMap<(PairKey, u8), Remembered>;
+
+impl Cloud {
+    /// Sets where contacts are looked for (default [`ContactDomain::Unbounded`]). Checked.
+    pub fn set_contact_domain(&mut self, domain: ContactDomain) -> Result<(), Error> {
+        domain.validate()?;
+        self.contact_domain = domain;
+        Ok(())
+    }
+
+    /// Where contacts are looked for.
+    pub fn contact_domain(&self) -> &ContactDomain {
+        &self.contact_domain
+    }
+
+    /// What the contacts of the last step did (zero before the first step or with contacts
+    /// off).
+    pub fn contact_step_summary(&self) -> &ContactStepSummary {
+        &self.contact_summary
+    }
+
+    /// A step with contacts on (`Cloud::step` comes here).
+    pub(crate) fn step_with_contacts(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+    ) -> Result<StepReport, Error> {
+        let mut start = Vec::new();
+        self.capsules(&mut start);
+        let time = self.time;
+        match self.params.contacts.model {
+            ContactModel::None => unreachable!("contacts are on"),
+            ContactModel::Repulsive => {
+                if let Some(limit) = self.contact_step_limit() {
+                    if dt > limit {
+                        return Err(Error::Contacts {
+                            time,
+                            dt,
+                            message: format!(
+                                "the repulsive model is stable for steps up to {limit:e} s \
+                                 (2 zeta_eff / k, see fiberfoam check); take a shorter step \
+                                 or the constraint model"
+                            ),
+                        });
+                    }
+                }
+                let (loads, normal, friction, contacts) = self.repulsive_loads(&start, dt)?;
+                let user: Vec<_> = self.fibers.iter().map(|f| f.loads.clone()).collect();
+                for (f, extra) in loads.iter().enumerate() {
+                    if extra.is_empty() {
+                        continue;
+                    }
+                    let mut l = extra.clone();
+                    for (a, u) in l.iter_mut().zip(&user[f]) {
+                        a.force += u.force;
+                        a.torque += u.torque;
+                    }
+                    self.fibers[f].set_loads(&l);
+                }
+                let result = self.step_plain(dt, flow);
+                for (f, u) in user.iter().enumerate() {
+                    self.fibers[f].set_loads(u);
+                }
+                let report = result?;
+                self.contact_summary = ContactStepSummary {
+                    pairs: contacts,
+                    normal_force: normal,
+                    friction_force: friction,
+                    passes: 0,
+                };
+                Ok(report)
+            }
+            ContactModel::Constraint => {
+                let memory = std::mem::take(&mut self.contact_memory);
+                let mut step = self.begin_step(dt)?;
+                step.advance_to(dt, flow)?;
+                let solved = step
+                    .cloud_mut()
+                    .solve_contact_constraints(dt, flow, &start, &memory);
+                let solved = match solved {
+                    Ok(s) => s,
+                    Err(e) => {
+                        drop(step);
+                        self.contact_memory = memory;
+                        return Err(e);
+                    }
+                };
+                let report = step.finish()?;
+                let mut kept = HashMap::with_capacity(solved.contacts.len());
+                let (mut normal, mut friction, mut pairs) = (0.0, 0.0, 0);
+                for (k, c) in solved.contacts.iter().enumerate() {
+                    let f = solved.normal[k];
+                    if f > 0.0 {
+                        let t = solved.friction[k];
+                        let bound = self.params.contacts.kinetic_friction * f;
+                        // Sliding on: at its bound (it broke loose or kept sliding).
+                        let sliding = c.sliding && t.norm() >= bound * (1.0 - 1e-9) && bound > 0.0;
+                        kept.insert(
+                            (pair_key(&start[c.a], &start[c.b]), c.point),
+                            Remembered {
+                                normal: f,
+                                friction: t,
+                                sliding,
+                            },
+                        );
+                        normal += f;
+                        friction += t.norm();
+                        pairs += 1;
+                    }
+                }
+                self.contact_memory = kept;
+                self.contact_summary = ContactStepSummary {
+                    pairs,
+                    normal_force: normal,
+                    friction_force: friction,
+                    passes: solved.passes,
+                };
+                Ok(report)
+            }
+        }
+    }
+}

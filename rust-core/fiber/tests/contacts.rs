@@ -1,0 +1,439 @@
+//! Contacts between fibres (`contacts/`, docs/contacts.md): the pair list against brute
+//! force, contact counts against Onsager's excluded volume, two fibres crossing in shear
+//! against the hard-contact result, Coulomb friction, the repulsive model's step limit, and a
+//! dense sheared box that never overlaps and never tunnels.
+
+use fiberfoam_core::contacts::{
+    find_pairs, find_pairs_brute_force, pair_geometry, Capsule, ContactDomain, PeriodicBox,
+};
+use fiberfoam_core::{
+    AnalyticFlow, Cloud, CloudParams, Constraint, ContactModel, Contacts, Error, FiberSpec,
+    SegmentLoad, Vec3,
+};
+use std::collections::HashMap;
+use std::f64::consts::PI;
+
+/// SplitMix64 in [0, 1).
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn isotropic(&mut self) -> Vec3 {
+        let z = 2.0 * self.next() - 1.0;
+        let phi = 2.0 * PI * self.next();
+        let s = (1.0 - z * z).sqrt();
+        Vec3::new(s * phi.cos(), s * phi.sin(), z)
+    }
+    fn planar(&mut self) -> Vec3 {
+        let phi = PI * self.next();
+        Vec3::new(phi.cos(), phi.sin(), 0.0)
+    }
+    fn in_box(&mut self, size: &Vec3) -> Vec3 {
+        Vec3::new(
+            self.next() * size.x,
+            self.next() * size.y,
+            self.next() * size.z,
+        )
+    }
+}
+
+fn capsules(rng: &mut Rng, m: usize, size: &Vec3, l: f64, d: f64, planar: bool) -> Vec<Capsule> {
+    (0..m)
+        .map(|k| {
+            let dir = if planar {
+                rng.planar()
+            } else {
+                rng.isotropic()
+            };
+            Capsule {
+                centre: rng.in_box(size),
+                half_axis: dir * (0.5 * l),
+                radius: 0.5 * d,
+                fiber: k / 3,
+                segment: k % 3,
+            }
+        })
+        .collect()
+}
+
+/// The cell list finds exactly the pairs brute force finds (no pair missed, none extra),
+/// unbounded, periodic and Lees-Edwards at several offsets, for cut-offs 0 to 2 d.
+#[test]
+fn pair_list_equals_brute_force() {
+    let mut rng = Rng(7);
+    let d = 1.0;
+    let l = 6.0;
+    let size = Vec3::new(31.0, 27.0, 29.0);
+    for (case, domain) in [
+        ContactDomain::Unbounded,
+        ContactDomain::Periodic(PeriodicBox {
+            size,
+            shear_rate: 0.0,
+        }),
+        ContactDomain::Periodic(PeriodicBox {
+            size,
+            shear_rate: 0.37,
+        }),
+    ]
+    .iter()
+    .enumerate()
+    {
+        for (k, time) in [0.0, 1.3, 2.9, 17.7].iter().enumerate() {
+            let caps = capsules(&mut rng, 900, &size, l, d, k % 2 == 1);
+            for cutoff in [0.0, 0.5 * d, 2.0 * d] {
+                let mut list = Vec::new();
+                find_pairs(&caps, domain, *time, cutoff, &mut list).unwrap();
+                list.sort_unstable();
+                let brute = find_pairs_brute_force(&caps, domain, *time, cutoff);
+                assert!(!brute.is_empty());
+                assert_eq!(list, brute, "domain {case}, time {time}, cut-off {cutoff}");
+            }
+        }
+    }
+}
+
+/// Onsager: two capsules of length l and diameter D overlap in an excluded volume
+/// `(4 pi / 3) D^3 + 2 pi D^2 l + 2 D l^2 <|sin g|>`, `<|sin g|>` = pi/4 isotropic, 2/pi planar.
+/// M capsules placed at random in a periodic box of volume V give `M (M - 1) / 2 V_ex / V`
+/// overlapping pairs on average: 4 samples of about 3000 pairs each agree within 4 standard
+/// errors (sqrt of the count, about 3.6 %).
+#[test]
+fn contact_counts_equal_the_excluded_volume() {
+    let d = 1.0;
+    let l = 5.0;
+    let size = Vec3::new(37.0, 37.0, 37.0);
+    let domain = ContactDomain::Periodic(PeriodicBox {
+        size,
+        shear_rate: 0.0,
+    });
+    let m = 2000;
+    for (planar, sin_mean) in [(false, PI / 4.0), (true, 2.0 / PI)] {
+        let v_ex = 4.0 * PI / 3.0 * d * d * d + 2.0 * PI * d * d * l + 2.0 * d * l * l * sin_mean;
+        let samples = 4;
+        let expected =
+            samples as f64 * (m * (m - 1)) as f64 / 2.0 * v_ex / (size.x * size.y * size.z);
+        let mut rng = Rng(11 + planar as u64);
+        let mut count = 0usize;
+        for _ in 0..samples {
+            let mut caps = capsules(&mut rng, m, &size, l, d, planar);
+            for (k, c) in caps.iter_mut().enumerate() {
+                c.fiber = k;
+                c.segment = 0;
+            }
+            let mut list = Vec::new();
+            find_pairs(&caps, &domain, 0.0, 0.0, &mut list).unwrap();
+            count += list.len();
+        }
+        let sigma = expected.sqrt();
+        eprintln!(
+            "excluded volume, planar {planar}: {count} pairs against {expected:.1} \
+             ({:+.2} standard errors)",
+            (count as f64 - expected) / sigma
+        );
+        assert!((count as f64 - expected).abs() < 4.0 * sigma);
+    }
+}
+
+fn contact_params(model: ContactModel, static_friction: f64, kinetic_friction: f64) -> CloudParams {
+    CloudParams {
+        contacts: Contacts {
+            model,
+            static_friction,
+            kinetic_friction,
+            ..Contacts::default()
+        },
+        ..CloudParams::default()
+    }
+}
+
+/// Two straight fibres along the vorticity axis z in the shear v = (g y, 0, 0), their axes
+/// `h = d / 2` apart in y, frictionless. Hard contact (derived in docs/contacts.md): while
+/// touching, the relative position r = d (cos t, sin t) slides on the circle |r| = d with
+/// `dt/dtime = -g sin^2 t`, so cot t = X / Y grows at the rate g: contact lasts
+/// `sqrt(d^2 - h^2) / (g h)` and ends at Y = d, which the fibres keep: the final offset in y is
+/// d. Measured: the offset within 1 % of d, the contact time within 3 steps.
+#[test]
+fn crossing_fibres_in_shear_end_one_diameter_apart() {
+    let d = 2e-5;
+    let length = 4e-4;
+    let g = 1.0;
+    let h = 0.5 * d;
+    let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, 0.0, 0.0)).unwrap();
+    for (x, y) in [(-2.0 * d, 0.5 * h), (2.0 * d, -0.5 * h)] {
+        let mut spec = FiberSpec::straight(4, length, d);
+        spec.direction = Vec3::z();
+        spec.centre = Vec3::new(x, y, 0.0);
+        cloud.add_fiber(&spec).unwrap();
+    }
+    let flow = AnalyticFlow::Shear { shear_rate: g };
+    let dt = 0.01 / g;
+    let (mut first, mut last) = (None, None);
+    let mut min_gap = f64::INFINITY;
+    for k in 0..1200 {
+        cloud.step(dt, &flow).unwrap();
+        if cloud.contact_step_summary().pairs > 0 {
+            first.get_or_insert(k);
+            last = Some(k);
+        }
+        min_gap = min_gap.min(cloud.contact_census().unwrap().min_gap);
+    }
+    let centre = |f: usize| {
+        let s = cloud.segments(f).unwrap();
+        s.iter().map(|s| s.position).sum::<Vec3>() / s.len() as f64
+    };
+    let offset = centre(0).y - centre(1).y;
+    let contact_time = (last.unwrap() - first.unwrap() + 1) as f64 * dt;
+    let expected = (d * d - h * h).sqrt() / (g * h);
+    eprintln!(
+        "crossing: offset {:.5} d (1 expected), contact {contact_time:.4} s against \
+         {expected:.4} s, smallest gap {:.2e} d",
+        offset / d,
+        min_gap / d
+    );
+    assert!((offset / d - 1.0).abs() < 0.01);
+    assert!((contact_time - expected).abs() <= 3.0 * dt);
+    assert!(min_gap >= -1e-3 * d);
+}
+
+/// A fibre lying on a held one (both along x, touching), pressed down with N and pulled along
+/// its axis with P. Below the static limit (P = 0.35 N < 0.4 N) it stays: its centre moves less
+/// than 1e-3 of what it would slide freely. Above (P = 0.5 N), it slides at the speed of a free
+/// fibre pulled with P - mu_k N = 0.2 N, within 1 %.
+#[test]
+fn friction_sticks_below_the_static_limit_and_slides_at_the_kinetic_one() {
+    let d = 2e-5;
+    let length = 1e-3;
+    let (mu_s, mu_k) = (0.4, 0.3);
+    let press = 1e-6;
+    let dt = 2e-3;
+    let steps = 100;
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    let pulled = |model: ContactModel, pull: f64, pressed: bool| {
+        let mut cloud = Cloud::new(contact_params(model, mu_s, mu_k)).unwrap();
+        let mut top = FiberSpec::straight(4, length, d);
+        top.centre = Vec3::new(0.0, d, 0.0);
+        cloud.add_fiber(&top).unwrap();
+        let mut held = FiberSpec::straight(1, length, d);
+        held.constraint = Constraint::Clamped { segment: 0 };
+        cloud.add_fiber(&held).unwrap();
+        let n = if pressed { press } else { 0.0 };
+        let loads = vec![
+            SegmentLoad {
+                force: Vec3::new(pull / 4.0, -n / 4.0, 0.0),
+                torque: Vec3::zeros(),
+            };
+            4
+        ];
+        cloud.set_external_loads(0, &loads).unwrap();
+        let x0 = cloud.segments(0).unwrap()[0].position.x;
+        // A transient of 20 steps, then the speed over the rest.
+        for _ in 0..20 {
+            cloud.step(dt, &flow).unwrap();
+        }
+        let x1 = cloud.segments(0).unwrap()[0].position.x;
+        for _ in 20..steps {
+            cloud.step(dt, &flow).unwrap();
+        }
+        let x2 = cloud.segments(0).unwrap()[0].position.x;
+        let census = cloud.contact_census().unwrap();
+        (
+            x2 - x0,
+            (x2 - x1) / ((steps - 20) as f64 * dt),
+            census.min_gap,
+        )
+    };
+    let (_, free_speed, _) = pulled(ContactModel::None, (0.5 - mu_k) * press, false);
+    let (_, free_stuck, _) = pulled(ContactModel::None, 0.35 * press, false);
+    let (stuck, _, gap) = pulled(ContactModel::Constraint, 0.35 * press, true);
+    let (_, sliding, gap2) = pulled(ContactModel::Constraint, 0.5 * press, true);
+    eprintln!(
+        "friction: stuck moved {:.3e} of the free slide; sliding {sliding:.6e} m/s against \
+         {free_speed:.6e} ({:+.3} %); gaps {:.2e} d, {:.2e} d",
+        stuck / (free_stuck * steps as f64 * dt),
+        100.0 * (sliding / free_speed - 1.0),
+        gap / d,
+        gap2 / d
+    );
+    assert!(stuck.abs() < 1e-3 * free_stuck * steps as f64 * dt);
+    assert!((sliding / free_speed - 1.0).abs() < 0.01);
+    assert!(gap >= -1e-3 * d && gap2 >= -1e-3 * d);
+}
+
+/// The repulsive model: two parallel one-segment fibres pressed together settle at a steady gap at half its
+/// step limit (over the last 100 of 2000 steps the gap varies by less than 1e-4 d, and no
+/// change of the gap alternates in sign, as an unstable explicit step's would), and a step above the limit
+/// is refused with an error naming it, the cloud unchanged.
+#[test]
+fn repulsive_model_is_stable_below_its_limit_and_refused_above() {
+    let d = 2e-5;
+    let length = 1e-3;
+    let params = CloudParams {
+        contacts: Contacts {
+            model: ContactModel::Repulsive,
+            shear_rate: 1.0,
+            ..Contacts::default()
+        },
+        ..CloudParams::default()
+    };
+    let mut cloud = Cloud::new(params).unwrap();
+    for y in [0.0, 1.05 * d] {
+        let mut spec = FiberSpec::straight(1, length, d);
+        spec.centre = Vec3::new(0.0, y, 0.0);
+        cloud.add_fiber(&spec).unwrap();
+    }
+    let press = 1e-5;
+    for (f, sign) in [(0usize, 1.0), (1, -1.0)] {
+        let loads = vec![
+            SegmentLoad {
+                force: Vec3::new(0.0, sign * press, 0.0),
+                torque: Vec3::zeros(),
+            };
+            1
+        ];
+        cloud.set_external_loads(f, &loads).unwrap();
+    }
+    let limit = cloud.contact_step_limit().unwrap();
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    let gap = |c: &Cloud| c.contact_census().unwrap().min_gap;
+    let mut gaps = Vec::new();
+    for _ in 0..2000 {
+        cloud.step(0.5 * limit, &flow).unwrap();
+        gaps.push(gap(&cloud));
+    }
+    let tail = &gaps[1900..];
+    let spread = tail.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        - tail.iter().cloned().fold(f64::INFINITY, f64::min);
+    // An unstable explicit step would alternate: successive changes of opposite sign.
+    let alternating = gaps
+        .windows(3)
+        .filter(|w| (w[1] - w[0]) * (w[2] - w[1]) < 0.0 && (w[2] - w[1]).abs() > 1e-9 * d)
+        .count();
+    eprintln!(
+        "repulsive: limit {limit:e} s, settled gap {:.4} d (spread of the last 100 steps \
+         {:.1e} d, {alternating} alternating changes)",
+        tail[99] / d,
+        spread / d
+    );
+    assert!(spread < 1e-4 * d && tail[99] > 0.0 && alternating == 0);
+    let before = cloud.segments(0).unwrap().to_vec();
+    let refused = cloud.step(1.5 * limit, &flow);
+    assert!(
+        matches!(refused, Err(Error::Contacts { .. })),
+        "{refused:?}"
+    );
+    assert_eq!(cloud.segments(0).unwrap(), &before[..]);
+}
+
+/// A dense sheared box: `fibres` fibres of 5 segments, L/d = 50, at the crowding number
+/// N = (2/3) phi (L/d)^2 = 60, in a Lees-Edwards box, placed at random (overlaps and all).
+/// After 20 steps (the start's overlaps halve every step), for `strain` strain units: the
+/// smallest gap, and the pairs that passed through each other (the sign of
+/// (p_i x p_j).(x_j - x_i) at interior closest points, axes at least 0.1 rad from parallel,
+/// flipping between steps). Returns (overlaps at the start, smallest gap / d, pass-throughs).
+fn dense_box(fibres: usize, strain: f64, model: ContactModel) -> (usize, f64, usize) {
+    let d = 1e-5;
+    let length = 50.0 * d;
+    let crowding = 60.0;
+    let phi = 1.5 * crowding / 2500.0;
+    let volume = fibres as f64 * PI / 4.0 * d * d * length / phi;
+    let edge = volume.cbrt();
+    let size = Vec3::new(edge, edge, edge);
+    let g = 1.0;
+    let mut cloud = Cloud::new(contact_params(model, 0.0, 0.0)).unwrap();
+    cloud
+        .set_contact_domain(ContactDomain::Periodic(PeriodicBox {
+            size,
+            shear_rate: g,
+        }))
+        .unwrap();
+    let mut rng = Rng(2024);
+    for _ in 0..fibres {
+        let mut spec = FiberSpec::straight(5, length, d);
+        spec.centre = rng.in_box(&size);
+        spec.direction = rng.isotropic();
+        cloud.add_fiber(&spec).unwrap();
+    }
+    let start = cloud.contact_census().unwrap().overlapping;
+    let flow = AnalyticFlow::Shear { shear_rate: g };
+    let dt = 0.02 / g;
+    let steps = (strain / (g * dt)).ceil() as usize;
+    let domain = *cloud.contact_domain();
+    let mut signs: HashMap<(usize, usize, usize, usize), f64> = HashMap::new();
+    let (mut min_gap, mut through) = (f64::INFINITY, 0);
+    for k in 0..20 + steps {
+        cloud.step(dt, &flow).unwrap();
+        if k < 20 {
+            continue;
+        }
+        let mut caps = Vec::new();
+        for f in 0..cloud.fiber_count() {
+            for (i, s) in cloud.segments(f).unwrap().iter().enumerate() {
+                caps.push(Capsule {
+                    centre: s.position,
+                    half_axis: s.axis() * (0.1 * length),
+                    radius: 0.5 * d,
+                    fiber: f,
+                    segment: i,
+                });
+            }
+        }
+        let mut pairs = Vec::new();
+        find_pairs(&caps, &domain, cloud.time(), d, &mut pairs).unwrap();
+        let mut next = HashMap::with_capacity(pairs.len());
+        for &(a, b) in &pairs {
+            let (ca, cb) = (&caps[a], &caps[b]);
+            let geo = pair_geometry(ca, cb, &domain, cloud.time());
+            min_gap = min_gap.min(geo.gap);
+            let (la, lb) = (ca.half_axis.norm(), cb.half_axis.norm());
+            let cross = (ca.half_axis / la).cross(&(cb.half_axis / lb));
+            if cross.norm() < 0.1 || geo.offset_first.abs() >= la || geo.offset_second.abs() >= lb {
+                continue;
+            }
+            let between = geo.separation + cb.half_axis * (geo.offset_second / lb)
+                - ca.half_axis * (geo.offset_first / la);
+            let sign = cross.dot(&between).signum();
+            let key = (ca.fiber, ca.segment, cb.fiber, cb.segment);
+            if signs.get(&key).is_some_and(|&s| s != sign) {
+                through += 1;
+            }
+            next.insert(key, sign);
+        }
+        signs = next;
+    }
+    (start, min_gap / d, through)
+}
+
+/// 500 fibres at N = 60 over 2 strain units with the constraint model: no gap below
+/// -1e-3 d, no pass-through; with contacts off, both fail. The full 1000 strain units:
+/// `cargo test --release -p fiberfoam-core --test contacts -- --ignored dense_box_1000`.
+#[test]
+fn dense_sheared_box_never_overlaps_nor_tunnels() {
+    let (start, gap, through) = dense_box(500, 2.0, ContactModel::Constraint);
+    eprintln!("dense box: {start} overlaps at the start; then smallest gap {gap:.3e} d, {through} pass-throughs");
+    assert!(start > 0);
+    assert!(gap >= -1e-3, "smallest gap {gap} d");
+    assert_eq!(through, 0);
+    let (_, gap, through) = dense_box(500, 2.0, ContactModel::None);
+    eprintln!("dense box, contacts off: smallest gap {gap:.3e} d, {through} pass-throughs");
+    assert!(gap < -1e-3 && through > 0);
+}
+
+/// The full run of the issue: 1000 strain units (long; run by hand, see above).
+#[test]
+#[ignore]
+fn dense_box_1000_strain_units() {
+    let (start, gap, through) = dense_box(500, 1000.0, ContactModel::Constraint);
+    eprintln!("dense box 1000: {start} overlaps at the start; smallest gap {gap:.3e} d, {through} pass-throughs");
+    assert!(gap >= -1e-3);
+    assert_eq!(through, 0);
+}
