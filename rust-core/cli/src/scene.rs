@@ -656,7 +656,10 @@ impl Scene {
             Some(v) => c.shear_rate = v,
             // The repulsive force's scale: the flow's strain rate sqrt(2 E:E) (the shear rate
             // of a simple shear).
-            None => c.shear_rate = fiberfoam_core::strain_rate(&flow.as_linear().1),
+            None if c.model == ContactModel::Repulsive => {
+                c.shear_rate = fiberfoam_core::strain_rate(&flow.as_linear().1)
+            }
+            None => {}
         }
         let passes_allowed = "an integer in 1..=4294967295";
         if let Some(v) = contacts.int("max_passes", passes_allowed)? {
@@ -1207,6 +1210,39 @@ clamped = 1
             s.fibers[0].spec.shape,
             EquilibriumShape::JointAngles(vec![(0.0, 0.1), (0.2, 0.3)])
         );
+    }
+
+    /// `[contacts]` switches contacts on (the constraint model unless told), `[box]` makes the
+    /// box Lees-Edwards in a shear flow; a box without contacts, or in a flow that cannot be
+    /// periodic, is refused naming the table.
+    #[test]
+    fn contacts_and_box_map_onto_the_core() {
+        let s = Scene::parse(&format!("{MINIMAL}[contacts]\nstatic_friction = 0.4\nkinetic_friction = 0.3\n[box]\nsize = [1e-3, 2e-3, 3e-3]\n")).unwrap();
+        assert_eq!(s.params.contacts.model, ContactModel::Constraint);
+        assert_eq!(s.params.contacts.static_friction, 0.4);
+        assert_eq!(s.params.contacts.kinetic_friction, 0.3);
+        let b = s.contact_box.unwrap();
+        assert_eq!(b.size, Vec3::new(1e-3, 2e-3, 3e-3));
+        assert_eq!(b.shear_rate, 4.69);
+        let s = Scene::parse(&format!("{MINIMAL}[contacts]\nmodel = \"repulsive\"\n")).unwrap();
+        assert_eq!(s.params.contacts.model, ContactModel::Repulsive);
+        assert!((s.params.contacts.shear_rate - 4.69).abs() < 1e-12);
+        let e = error(&format!("{MINIMAL}[box]\nsize = [1e-3, 1e-3, 1e-3]\n"));
+        assert!(e.message.contains("add [contacts]"), "{}", e.message);
+        let e = error(&format!("{MINIMAL}[contacts]\nmodel = \"hard\"\n"));
+        assert!(e.message.contains("\"constraint\""), "{}", e.message);
+        let e = error(&format!(
+            "{MINIMAL}[contacts]\nstatic_friction = 0.1\nkinetic_friction = 0.3\n"
+        ));
+        assert!(e.message.contains("kinetic_friction"), "{}", e.message);
+        let extension = MINIMAL.replace(
+            "type = \"shear\"\nshear_rate = 4.69",
+            "type = \"planar_extension\"\nrate = 1.0",
+        );
+        let e = error(&format!(
+            "{extension}[contacts]\n[box]\nsize = [1e-3, 1e-3, 1e-3]\n"
+        ));
+        assert!(e.message.contains("Lees-Edwards"), "{}", e.message);
     }
 
     fn error(text: &str) -> SceneError {

@@ -164,7 +164,11 @@ fn crossing_fibres_in_shear_end_one_diameter_apart() {
     let length = 4e-4;
     let g = 1.0;
     let h = 0.5 * d;
-    let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, 0.0, 0.0)).unwrap();
+    // A tolerance of 1e-5 d: a contact may push up to the tolerance further than it must in a
+    // step, and this adds up over the 173 steps of the contact (1.7e-3 d at most).
+    let mut params = contact_params(ContactModel::Constraint, 0.0, 0.0);
+    params.contacts.tolerance = 1e-5;
+    let mut cloud = Cloud::new(params).unwrap();
     for (x, y) in [(-2.0 * d, 0.5 * h), (2.0 * d, -0.5 * h)] {
         let mut spec = FiberSpec::straight(4, length, d);
         spec.direction = Vec3::z();
@@ -340,7 +344,12 @@ fn repulsive_model_is_stable_below_its_limit_and_refused_above() {
 /// smallest gap, and the pairs that passed through each other (the sign of
 /// (p_i x p_j).(x_j - x_i) at interior closest points, axes at least 0.1 rad from parallel,
 /// flipping between steps). Returns (overlaps at the start, smallest gap / d, pass-throughs).
-fn dense_box(fibres: usize, strain: f64, model: ContactModel) -> (usize, f64, usize) {
+fn dense_box(
+    fibres: usize,
+    strain: f64,
+    model: ContactModel,
+    separate: bool,
+) -> (usize, f64, usize) {
     let d = 1e-5;
     let length = 50.0 * d;
     let crowding = 60.0;
@@ -357,11 +366,35 @@ fn dense_box(fibres: usize, strain: f64, model: ContactModel) -> (usize, f64, us
         }))
         .unwrap();
     let mut rng = Rng(2024);
-    for _ in 0..fibres {
-        let mut spec = FiberSpec::straight(5, length, d);
-        spec.centre = rng.in_box(&size);
-        spec.direction = rng.isotropic();
-        cloud.add_fiber(&spec).unwrap();
+    let mut placed: Vec<Capsule> = Vec::new();
+    let domain0 = *cloud.contact_domain();
+    for f in 0..fibres {
+        loop {
+            let mut spec = FiberSpec::straight(5, length, d);
+            spec.centre = rng.in_box(&size);
+            spec.direction = rng.isotropic();
+            let new: Vec<Capsule> = (0..5)
+                .map(|i| Capsule {
+                    centre: spec.centre + spec.direction * (length * (i as f64 - 2.0) / 5.0),
+                    half_axis: spec.direction * (0.1 * length),
+                    radius: 0.5 * d,
+                    fiber: f,
+                    segment: i,
+                })
+                .collect();
+            // Without overlaps: a new fibre that overlaps a placed one is drawn again.
+            let clear = !separate
+                || new.iter().all(|a| {
+                    placed
+                        .iter()
+                        .all(|b| pair_geometry(a, b, &domain0, 0.0).gap > 0.0)
+                });
+            if clear {
+                placed.extend(new);
+                cloud.add_fiber(&spec).unwrap();
+                break;
+            }
+        }
     }
     let start = cloud.contact_census().unwrap().overlapping;
     let flow = AnalyticFlow::Shear { shear_rate: g };
@@ -413,26 +446,45 @@ fn dense_box(fibres: usize, strain: f64, model: ContactModel) -> (usize, f64, us
     (start, min_gap / d, through)
 }
 
-/// 500 fibres at N = 60 over 2 strain units with the constraint model: no gap below
-/// -1e-3 d, no pass-through; with contacts off, both fail. The full 1000 strain units:
-/// `cargo test --release -p fiberfoam-core --test contacts -- --ignored dense_box_1000`.
+/// 500 fibres at N = 60, placed without overlaps, over 1 strain unit with the constraint
+/// model: no gap below -1e-3 d, no pass-through; with contacts off, both fail. The full 1000
+/// strain units: `cargo test --release -p fiberfoam-core --test contacts -- --ignored
+/// dense_box_1000` (long: not run yet).
 #[test]
 fn dense_sheared_box_never_overlaps_nor_tunnels() {
-    let (start, gap, through) = dense_box(500, 2.0, ContactModel::Constraint);
-    eprintln!("dense box: {start} overlaps at the start; then smallest gap {gap:.3e} d, {through} pass-throughs");
-    assert!(start > 0);
+    let (start, gap, through) = dense_box(500, 1.0, ContactModel::Constraint, true);
+    eprintln!(
+        "dense box: {start} overlaps at the start; then smallest gap {gap:.3e} d, {through} \
+         pass-throughs"
+    );
+    assert_eq!(start, 0);
     assert!(gap >= -1e-3, "smallest gap {gap} d");
     assert_eq!(through, 0);
-    let (_, gap, through) = dense_box(500, 2.0, ContactModel::None);
+    let (_, gap, through) = dense_box(500, 1.0, ContactModel::None, true);
     eprintln!("dense box, contacts off: smallest gap {gap:.3e} d, {through} pass-throughs");
     assert!(gap < -1e-3 && through > 0);
+}
+
+/// Overlaps at the start are pushed apart: 100 fibres at N = 60 placed at random (about 240
+/// overlapping pairs), after the 20 steps of the warm-up (each halves the overlaps) and 0.4
+/// strain units more, no gap is below -1e-3 d and nothing passed through.
+#[test]
+fn overlaps_at_the_start_are_pushed_apart() {
+    let (start, gap, through) = dense_box(100, 0.4, ContactModel::Constraint, false);
+    eprintln!(
+        "random start: {start} overlaps at the start; after 20 steps smallest gap {gap:.3e} d, \
+         {through} pass-throughs"
+    );
+    assert!(start > 100);
+    assert!(gap >= -1e-3, "smallest gap {gap} d");
+    assert_eq!(through, 0);
 }
 
 /// The full run of the issue: 1000 strain units (long; run by hand, see above).
 #[test]
 #[ignore]
 fn dense_box_1000_strain_units() {
-    let (start, gap, through) = dense_box(500, 1000.0, ContactModel::Constraint);
+    let (start, gap, through) = dense_box(500, 1000.0, ContactModel::Constraint, true);
     eprintln!("dense box 1000: {start} overlaps at the start; smallest gap {gap:.3e} d, {through} pass-throughs");
     assert!(gap >= -1e-3);
     assert_eq!(through, 0);

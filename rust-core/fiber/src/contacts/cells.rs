@@ -163,11 +163,11 @@ pub fn find_pairs(
                 for dx in x_from..=x_to {
                     let mut at = [c[0] as i64 + dx + x_shift, y, c[2] as i64 + dz];
                     let mut inside = true;
-                    for k in 0..3 {
-                        let n = grid.n[k] as i64;
+                    for (a, &n) in at.iter_mut().zip(&grid.n) {
+                        let n = n as i64;
                         if grid.periodic {
-                            at[k] = at[k].rem_euclid(n);
-                        } else if at[k] < 0 || at[k] >= n {
+                            *a = a.rem_euclid(n);
+                        } else if *a < 0 || *a >= n {
                             inside = false;
                         }
                     }

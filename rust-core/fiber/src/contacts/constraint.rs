@@ -75,6 +75,8 @@ pub(crate) struct Contact {
     pub offset_b: f64,
     pub gap: f64,
     pub target: f64,
+    /// How fast the minimum image of b moves against b's raw position (Lees-Edwards), m/s.
+    pub image_velocity: Vec3,
     /// Which point of the pair: 0 the closest points, 1 and 2 the ends of a nearly parallel
     /// pair's overlap.
     pub point: u8,
@@ -103,6 +105,31 @@ fn point_displacement(c0: &Capsule, c: &Capsule, offset: f64) -> Vec3 {
 /// and a single constraint at the middle lets an end dip in by (l/2) times the tilt. 0.2:
 /// about 11 degrees.
 const PARALLEL_PAIR_SINE: f64 = 0.2;
+
+/// Re-linearisations of a step's contacts about its end (`solve_contact_constraints`).
+const MAX_GAP_CORRECTIONS: usize = 6;
+
+/// The linearised gap of contact `c` at the end of the step.
+fn linear_gap(c: &Contact, start: &[Capsule], now: &[Capsule], dt: f64) -> f64 {
+    let da = point_displacement(&start[c.a], &now[c.a], c.offset_a);
+    let db = point_displacement(&start[c.b], &now[c.b], c.offset_b);
+    c.gap + (db - da + c.image_velocity * dt).dot(&c.normal)
+}
+
+/// The gap contact `c` really has at the end of the step: the pair's for its closest points,
+/// for an overlap end the distance of that point of a to b's axis.
+fn actual_gap(c: &Contact, now: &[Capsule], domain: &super::ContactDomain, time: f64) -> f64 {
+    let (a, b) = (&now[c.a], &now[c.b]);
+    if c.point == 0 {
+        return pair_geometry(a, b, domain, time).gap;
+    }
+    let r = domain.minimum_image(&(b.centre - a.centre), time);
+    let p = a.half_axis * (c.offset_a / a.half_axis.norm());
+    let lb = b.half_axis.norm();
+    let zb = b.half_axis / lb;
+    let t = (p - r).dot(&zb).clamp(-lb, lb);
+    (r + zb * t - p).norm() - a.radius - b.radius
+}
 
 /// The constrained points of a pair: its closest points, and for a nearly parallel pair the
 /// two ends of its overlap (on the first segment, with the nearest points of the second) when
@@ -283,6 +310,9 @@ impl Cloud {
         };
         let mut moved = non_affine(&now);
         let mut pairs = Vec::new();
+        // The contact loads each fibre was last stepped with in this step (empty: none, the
+        // free step), kept across the searches.
+        let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); self.fibers.len()];
         for _search in 0..8 {
             let cutoff = needed(moved, margin);
             find_pairs(start, &domain, time, cutoff, &mut pairs)?;
@@ -301,6 +331,7 @@ impl Cloud {
                         offset_b: g.offset_second,
                         gap: g.gap,
                         target: g.gap.min(0.0) * 0.5,
+                        image_velocity: domain.image_velocity(&(start[b].centre - start[a].centre)),
                         point,
                         sliding: old.is_some_and(|m| m.sliding),
                     });
@@ -310,15 +341,75 @@ impl Cloud {
                     friction.push(t0 - g.normal * t0.dot(&g.normal));
                 }
             }
+            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
+                eprintln!(
+                    "contact search: cut-off {cutoff:e} m, {} pairs, {} points, non-affine {moved:e} m",
+                    pairs.len(),
+                    contacts.len()
+                );
+            }
             let mut solved = Solved {
                 contacts,
                 normal,
                 friction,
                 passes: 0,
             };
-            self.iterate(dt, flow, start, &user, tol, &mut solved)?;
+            self.iterate(dt, flow, start, &user, tol, &mut stepped, &mut solved)?;
             self.capsules(&mut now);
+            // The gaps are linearised about the start of the step; what the rotations leave
+            // (second order in the step) is corrected by re-anchoring each violated contact's
+            // linear model at the gap it really has now, and solving again (warm).
+            for _correction in 0..MAX_GAP_CORRECTIONS {
+                let mut corrected = false;
+                for (k, c) in solved.contacts.iter_mut().enumerate() {
+                    let actual = actual_gap(c, &now, &domain, time + dt);
+                    let linear = linear_gap(c, start, &now, dt);
+                    // Not pairs that overlapped deeply at the start (more than a tenth of a
+                    // diameter: their closest points and normal are ill-defined, and they
+                    // only have to halve), and at most a twentieth of a diameter per
+                    // correction (the error is second order).
+                    if c.target > -0.05 * d_min
+                        && actual < c.target - tol
+                        && k < solved.normal.len()
+                    {
+                        c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
+                        corrected = true;
+                    }
+                }
+                if !corrected {
+                    break;
+                }
+                self.iterate(dt, flow, start, &user, tol, &mut stepped, &mut solved)?;
+                self.capsules(&mut now);
+            }
+            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
+                let mut worst = (f64::INFINITY, 0usize);
+                for (k, c) in solved.contacts.iter().enumerate() {
+                    let g = pair_geometry(&now[c.a], &now[c.b], &domain, time + dt).gap;
+                    if g < worst.0 {
+                        worst = (g, k);
+                    }
+                }
+                if let Some(c) = solved.contacts.get(worst.1) {
+                    eprintln!(
+                        "worst actual gap {:e} m: pair {:?} {:?} point {}, start gap {:e}, target {:e}, force {:e}",
+                        worst.0,
+                        (start[c.a].fiber, start[c.a].segment),
+                        (start[c.b].fiber, start[c.b].segment),
+                        c.point,
+                        c.gap,
+                        c.target,
+                        solved.normal[worst.1]
+                    );
+                }
+            }
             let after = non_affine(&now);
+            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
+                eprintln!(
+                    "after the solve: non-affine {after:e} m, cut-off needs {:e} m",
+                    needed(after, 0.0)
+                );
+            }
             if needed(after, 0.0) <= cutoff {
                 return Ok(solved);
             }
@@ -334,7 +425,9 @@ impl Cloud {
         })
     }
 
-    /// The projected gradient iteration of one pair list.
+    /// The projected gradient iteration of one pair list; `stepped` the contact loads each
+    /// fibre holds now (empty: none).
+    #[allow(clippy::too_many_arguments)]
     fn iterate(
         &mut self,
         dt: f64,
@@ -342,6 +435,7 @@ impl Cloud {
         start: &[Capsule],
         user: &[Vec<SegmentLoad>],
         tol: f64,
+        stepped: &mut [Vec<SegmentLoad>],
         s: &mut Solved,
     ) -> Result<(), Error> {
         let settings = self.params.contacts;
@@ -354,11 +448,15 @@ impl Cloud {
             .collect();
         touched.sort_unstable();
         touched.dedup();
-        // The loads each touched fibre was last stepped with (none: the free step).
-        let mut stepped: Vec<Vec<SegmentLoad>> = touched
-            .iter()
-            .map(|&f| vec![SegmentLoad::default(); self.fibers[f].len()])
-            .collect();
+        // A fibre stepped with contact loads in an earlier search that has no contact in this
+        // one goes back to its free step.
+        for f in 0..stepped.len() {
+            if !stepped[f].is_empty() && touched.binary_search(&f).is_err() {
+                let zero = vec![SegmentLoad::default(); self.fibers[f].len()];
+                self.restep_fiber(f, &zero, &user[f], dt, flow)?;
+                stepped[f].clear();
+            }
+        }
         let slot = |f: usize| touched.binary_search(&f).expect("a touched fibre");
         // The initial step length: half a segment's drag over the step (the mobility of one
         // free segment, both sides), from the first contact.
@@ -366,13 +464,16 @@ impl Cloud {
             let p = &self.fibers[start[c.a].fiber].props[start[c.a].segment];
             0.5 * p.viscous.trans_perp / dt
         });
-        let mut loads: Vec<Vec<SegmentLoad>> = stepped.clone();
+        let mut loads: Vec<Vec<SegmentLoad>> = touched
+            .iter()
+            .map(|&f| vec![SegmentLoad::default(); self.fibers[f].len()])
+            .collect();
         let mut residual = vec![(0.0f64, Vec3::zeros()); n];
         let mut now = Vec::with_capacity(start.len());
         // Evaluate the residual at the current forces: restep what changed.
         let mut evaluate = |cloud: &mut Cloud,
                             s: &Solved,
-                            stepped: &mut Vec<Vec<SegmentLoad>>,
+                            stepped: &mut [Vec<SegmentLoad>],
                             loads: &mut Vec<Vec<SegmentLoad>>,
                             residual: &mut Vec<(f64, Vec3)>|
          -> Result<(), Error> {
@@ -390,22 +491,35 @@ impl Cloud {
                 }
             }
             for (t, &f) in touched.iter().enumerate() {
-                if loads[t] != stepped[t] {
+                let zero = loads[t].iter().all(|l| *l == SegmentLoad::default());
+                let same = if stepped[f].is_empty() {
+                    zero
+                } else {
+                    loads[t] == stepped[f]
+                };
+                if !same {
                     cloud.restep_fiber(f, &loads[t], &user[f], dt, flow)?;
-                    stepped[t].copy_from_slice(&loads[t]);
+                    stepped[f].clear();
+                    if !zero {
+                        stepped[f].extend_from_slice(&loads[t]);
+                    }
                 }
             }
             cloud.capsules(&mut now);
             for (k, c) in s.contacts.iter().enumerate() {
                 let da = point_displacement(&start[c.a], &now[c.a], c.offset_a);
                 let db = point_displacement(&start[c.b], &now[c.b], c.offset_b);
-                let rel = db - da;
+                let rel = db - da + c.image_velocity * dt;
                 let rn = rel.dot(&c.normal);
                 residual[k] = (c.gap + rn - c.target, rel - c.normal * rn);
+                debug_assert!(
+                    (linear_gap(c, start, &now, dt) - c.gap - rn).abs()
+                        <= 1e-9 * c.gap.abs().max(1e-12)
+                );
             }
             Ok(())
         };
-        evaluate(self, s, &mut stepped, &mut loads, &mut residual)?;
+        evaluate(self, s, stepped, &mut loads, &mut residual)?;
         let bound = |c: &Contact| {
             if c.sliding {
                 settings.kinetic_friction
@@ -442,13 +556,12 @@ impl Cloud {
             if converged(s, &residual, alpha) {
                 // A sticking contact that slips at its static bound breaks loose.
                 let mut broke = false;
-                for k in 0..n {
-                    let c = &mut s.contacts[k];
+                for (k, (c, res)) in s.contacts.iter_mut().zip(&residual).enumerate() {
                     let r = settings.static_friction * s.normal[k];
                     if !c.sliding
                         && r > 0.0
                         && s.friction[k].norm() >= r * (1.0 - 1e-9)
-                        && residual[k].1.norm() > tol
+                        && res.1.norm() > tol
                     {
                         c.sliding = true;
                         broke = true;
@@ -462,7 +575,7 @@ impl Cloud {
                     s.normal[k] = f;
                     s.friction[k] = t;
                 }
-                evaluate(self, s, &mut stepped, &mut loads, &mut residual)?;
+                evaluate(self, s, stepped, &mut loads, &mut residual)?;
                 continue;
             }
             if passes >= settings.max_passes {
@@ -477,7 +590,7 @@ impl Cloud {
                 });
             }
             passes += 1;
-            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() && passes % 50 == 0 {
+            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() && passes.is_multiple_of(50) {
                 let worst = residual.iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
                 let over = residual
                     .iter()
@@ -490,8 +603,7 @@ impl Cloud {
             let old_normal = s.normal.clone();
             let old_friction = s.friction.clone();
             let old_residual = residual.clone();
-            for k in 0..n {
-                let (rn, u) = residual[k];
+            for (k, &(rn, u)) in residual.iter().enumerate() {
                 let (f, t) = project(
                     &s.contacts[k],
                     s.normal[k] - alpha * rn,
@@ -500,7 +612,7 @@ impl Cloud {
                 s.normal[k] = f;
                 s.friction[k] = t;
             }
-            evaluate(self, s, &mut stepped, &mut loads, &mut residual)?;
+            evaluate(self, s, stepped, &mut loads, &mut residual)?;
             // Barzilai-Borwein: alpha = s.s / s.y.
             let (mut ss, mut sy) = (0.0, 0.0);
             for k in 0..n {
@@ -515,7 +627,7 @@ impl Cloud {
                 alpha = ss / sy;
             }
         }
-        s.passes = passes;
+        s.passes += passes;
         Ok(())
     }
 }

@@ -82,6 +82,20 @@ impl ContactDomain {
         }
     }
 
+    /// How fast the minimum image of the raw separation `r` moves against `r` itself, m/s:
+    /// an image `ky` boxes up or down is shifted by `ky g Ly t` in x, so the separation of the
+    /// image changes by `-ky g Ly` per second more than the raw one. Zero unbounded and in a
+    /// plain periodic box.
+    pub fn image_velocity(&self, r: &Vec3) -> Vec3 {
+        match self {
+            ContactDomain::Periodic(b) if b.shear_rate != 0.0 => {
+                let ky = (r.y / b.size.y).round();
+                Vec3::new(-ky * b.shear_rate * b.size.y, 0.0, 0.0)
+            }
+            _ => Vec3::zeros(),
+        }
+    }
+
     /// A point wrapped into the box [0, L) (its image there), m.
     pub(crate) fn wrap(&self, x: &Vec3, time: f64) -> Vec3 {
         match self {

@@ -22,6 +22,10 @@ use super::cells::find_pairs;
 use crate::cloud::Cloud;
 use crate::{Error, SegmentLoad, Vec3};
 
+/// Per fibre its repulsive loads (empty: none), the normal and friction forces summed, N, and
+/// the pairs within range.
+pub(crate) type RepulsiveLoads = (Vec<Vec<SegmentLoad>>, f64, f64, usize);
+
 impl Cloud {
     /// The repulsive model's step limit (module docs), s; `None` with another model or no
     /// fibre.
@@ -50,7 +54,7 @@ impl Cloud {
         &self,
         start: &[Capsule],
         dt: f64,
-    ) -> Result<(Vec<Vec<SegmentLoad>>, f64, f64, usize), Error> {
+    ) -> Result<RepulsiveLoads, Error> {
         let c = self.params.contacts;
         let eta = self.params.fluid.viscosity;
         let domain = self.contact_domain;
@@ -84,7 +88,7 @@ impl Cloud {
             let (za, zb) = (sa.axis(), sb.axis());
             let ua = sa.velocity + sa.angular_velocity.cross(&(za * g.offset_first));
             let ub = sb.velocity + sb.angular_velocity.cross(&(zb * g.offset_second));
-            let mut rel = ub - ua;
+            let mut rel = ub - ua + domain.image_velocity(&(cb.centre - ca.centre));
             rel -= g.normal * rel.dot(&g.normal);
             let speed = rel.norm();
             let zeta = pa.viscous.trans_perp * pb.viscous.trans_perp
