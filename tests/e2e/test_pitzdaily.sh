@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end test: the pitzDaily tutorial as a user runs it (./Allrun):
-# OpenFOAM's own pitzDaily converged by simpleFoam, 100 fibres from near
-# the inlet tracked by uncoupledFiberFoam for 0.06 s with stochastic dispersion and
-# rebounding walls; its validation checks the budget (placed = in the channel +
+# OpenFOAM's own pitzDaily converged by simpleFoam, 100 fibres injected at the inlet
+# and tracked by uncoupledFiberFoam for 0.06 s with stochastic dispersion and
+# rebounding walls; its validation checks the budget (injected = in the channel +
 # escaped, through the outlet or the inlet only), that some reach the outlet and some
 # are caught behind the step; then the picture under pvbatch.
 . "$(dirname "$0")/common.sh"

@@ -3,10 +3,12 @@
 
     validate.py CASE
 
-Reads CASE's log.uncoupledFiberFoam (how many fibres were placed), the cloud of the last time
-folder (CASE/<t>/lagrangian/fibers: the fibres still in the channel, by fiberId), and
-postProcessing/fibers/<start>/escaped.dat (the fibres that left, with the patch). Checks:
-- placed = in the channel + escaped, exactly, and no fibre both in the channel and escaped;
+Reads CASE's postProcessing/fibers/<start>/injected.dat (the fibres injected at the inlet), the
+cloud of the last time folder (CASE/<t>/lagrangian/fibers: the fibres still in the channel, by
+fiberId), escaped.dat (the fibres that left, with the patch), and the budget the log ends with.
+Checks:
+- injected = in the channel + escaped, exactly, fibre by fibre (no fibre both in the channel and
+  escaped, none lost), and the log's budget says the same and closes;
 - fibres left only through the outlet or the inlet (walls rebound them, the front and back
   are the two-dimensional mesh's empty patches): none through a wall or 'none';
 - some fibres reached the outlet, and some are caught in the recirculation behind the step
@@ -30,10 +32,18 @@ def fail(message):
 def main():
     case = pathlib.Path(sys.argv[1])
     log = (case / "log.uncoupledFiberFoam").read_text()
-    m = re.search(r"placed (\d+) fibres", log)
-    if not m:
-        fail("the log does not say how many fibres were placed")
-    placed = int(m.group(1))
+    injected = set()
+    for f in sorted((case / "postProcessing" / "fibers").glob("*/injected.dat")):
+        for line in f.read_text().splitlines():
+            if line.strip() and not line.startswith("#"):
+                injected.add(int(line.split()[1]))
+    placed = len(injected)
+    if placed == 0:
+        fail("no fibre injected (injected.dat)")
+    budget = re.findall(r"fibre budget at the end: 0 placed \+ (\d+) injected .*= (\d+) in the "
+                        r"domain \+ (\d+) escaped.* \+ (\d+) removed: (\w+)", log)
+    if not budget:
+        fail("the log gives no fibre budget at the end")
     times = sorted((d for d in case.iterdir() if re.fullmatch(r"[0-9.e+-]+", d.name)
                     and d.name != "0"), key=lambda d: float(d.name))
     if not times:
@@ -52,9 +62,15 @@ def main():
     both = set(inside) & set(escaped)
     if both:
         fail(f"fibres both in the channel and escaped: {sorted(both)[:5]}")
-    if len(inside) + len(escaped) != placed:
-        fail(f"placed {placed}, in the channel {len(inside)}, escaped {len(escaped)}: "
-             f"{placed - len(inside) - len(escaped)} unaccounted for")
+    if set(inside) | set(escaped) != injected:
+        fail(f"injected {placed}, in the channel {len(inside)}, escaped {len(escaped)}: "
+             f"{sorted(injected - set(inside) - set(escaped))[:5]} unaccounted for, "
+             f"{sorted((set(inside) | set(escaped)) - injected)[:5]} never injected")
+    n_inj, n_in, n_esc, n_rem, closes = budget[-1]
+    if (int(n_inj), int(n_in), int(n_esc), int(n_rem), closes) != \
+            (placed, len(inside), len(escaped), 0, "closes"):
+        fail(f"the log's budget {budget[-1]} against the files' {placed} injected, "
+             f"{len(inside)} in the channel, {len(escaped)} escaped")
     by_patch = {}
     for p in escaped.values():
         by_patch[p] = by_patch.get(p, 0) + 1
@@ -70,7 +86,7 @@ def main():
         for c in cs:
             if not (-0.0206 - 1e-9 <= c[0] <= 0.29 + 1e-9 and -0.0254 - 1e-9 <= c[1] <= 0.0254 + 1e-9):
                 fail(f"fibre {f}: a segment centre at {c} is outside the channel")
-    print(f"t = {last.name} s: placed {placed} = in the channel {len(inside)} "
+    print(f"t = {last.name} s: injected {placed} = in the channel {len(inside)} "
           f"+ escaped {len(escaped)} {dict(sorted(by_patch.items()))}; "
           f"in the recirculation behind the step {caught}")
     if by_patch.get("outlet", 0) == 0:
