@@ -13,7 +13,7 @@ mkdir -p "$E2E_TMP/pitzDaily"
 (cd "$E2E_ROOT/tutorials/pitzDaily" && tar cf - --exclude=flow --exclude=fibres --exclude=output \
     Allrun Allclean system validation) | (cd "$E2E_TMP/pitzDaily" && tar xf -)
 out="$(cd "$E2E_TMP/pitzDaily" && ./Allrun 2>&1)" || { echo "$out" | tail -n 30; e2e_fail "./Allrun failed"; }
-budget="$(echo "$out" | grep -m1 "placed .* = in the channel")"
+budget="$(echo "$out" | grep -m1 "injected .* = in the channel" || true)"
 echo "$out" | grep -q "validate.py: PASS" || e2e_fail "the validation did not pass: $budget"
 [ -s "$E2E_TMP/pitzDaily/validation/output/pitzDaily.png" ] || e2e_fail "no picture"
 log="$E2E_TMP/pitzDaily/fibres/log.uncoupledFiberFoam"
