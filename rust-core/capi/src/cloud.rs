@@ -774,6 +774,21 @@ pub unsafe extern "C" fn fiberfoam_cloud_time_step_limits(
     })
 }
 
+/// The VTK writers' checks of the file name and the time.
+fn check_vtk_name_and_time(name: &str, time: f64) -> Result<(), Failure> {
+    if !time.is_finite() {
+        return Err(Failure::invalid("time", time, "a finite time in s"));
+    }
+    if name.is_empty() || name.contains(['/', '\\']) {
+        return Err(Failure::invalid(
+            "name",
+            format!("\"{name}\""),
+            "a non-empty file name without a path separator",
+        ));
+    }
+    Ok(())
+}
+
 /// Writes the active fibres as VTK PolyData (one polyline per fibre, per-point fields) to
 /// `<directory>/<name>_<index>.vtp` and updates `<directory>/<name>.vtp.series` (entries at
 /// times >= `time` replaced) so that ParaView plays the files as one time series. The directory
@@ -795,16 +810,7 @@ pub unsafe extern "C" fn fiberfoam_cloud_write_vtk(
     with_cloud(cloud, |h| {
         let directory = c_string(directory, "directory")?;
         let name = c_string(name, "name")?;
-        if !time.is_finite() {
-            return Err(Failure::invalid("time", time, "a finite time in s"));
-        }
-        if name.is_empty() || name.contains(['/', '\\']) {
-            return Err(Failure::invalid(
-                "name",
-                format!("\"{name}\""),
-                "a non-empty file name without a path separator",
-            ));
-        }
+        check_vtk_name_and_time(name, time)?;
         fiberfoam_output::write_vtk(&h.cloud, Path::new(directory), name, time)?;
         Ok(())
     })
@@ -835,16 +841,7 @@ pub unsafe extern "C" fn fiberfoam_cloud_write_vtk_labelled(
         let name = c_string(name, "name")?;
         // SAFETY: forwarded from the caller's contract.
         let labels = unsafe { input(labels, labels_len, "labels", h.cloud.fiber_count()) }?;
-        if !time.is_finite() {
-            return Err(Failure::invalid("time", time, "a finite time in s"));
-        }
-        if name.is_empty() || name.contains(['/', '\\']) {
-            return Err(Failure::invalid(
-                "name",
-                format!("\"{name}\""),
-                "a non-empty file name without a path separator",
-            ));
-        }
+        check_vtk_name_and_time(name, time)?;
         fiberfoam_output::write_vtk_labelled(
             &h.cloud,
             Some(labels),
