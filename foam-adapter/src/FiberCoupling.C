@@ -563,16 +563,8 @@ void Foam::fiberFoam::FiberCoupling::touchWalls()
 }
 
 
-void Foam::fiberFoam::FiberCoupling::disperse
-(
-    const scalar dt,
-    const labelList& sampleStart
-)
+void Foam::fiberFoam::FiberCoupling::findMiddleCells()
 {
-    if (!dispersion_.active())
-    {
-        return;
-    }
     // The cell of each fibre's middle segment as this step's sampling located
     // it here (the owner holds that cell: a fibre whose middle segment moved
     // was handed to the processor holding it, which searches for it)
@@ -592,6 +584,20 @@ void Foam::fiberFoam::FiberCoupling::disperse
             middleCell[fi] = cells[i];
         }
     }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::disperse
+(
+    const scalar dt,
+    const labelList& sampleStart
+)
+{
+    if (!dispersion_.active())
+    {
+        return;
+    }
+    const std::map<label, label>& middleCell = work_.middleCell;
 
     std::vector<fiberfoam_segment_state>& states = work_.wallStates;
     cloud_.segmentStates(states);
@@ -766,7 +772,15 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         work_.segments, work_.holder, work_.U, work_.gradU, sampleStart
     );
     holdStuck();
+    if (dispersion_.active() || deposit_)
+    {
+        findMiddleCells();
+    }
     disperse(dt, sampleStart);
+    if (deposit_)
+    {
+        setTwoWayDrag();
+    }
 
     // Flow at the segments of the fibres here now, in the core's order
     std::vector<double>& velocity = work_.velocity;

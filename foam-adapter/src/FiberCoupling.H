@@ -109,6 +109,10 @@ class FiberCoupling
         std::unique_ptr<FiberInjection> injection_;
         //- coupling twoWay: the segments' force on the fluid, for the
         //  fvOption fiberForceSource (null for oneWay)
+        //- coupling twoWay: the warning of fibres thick against their cells
+        //  given
+        bool warnedThickOnMesh_ = false;
+
         std::unique_ptr<FiberForceDeposit> deposit_;
 
         //- Work lists of a step, kept so that their storage is reused
@@ -258,6 +262,14 @@ class FiberCoupling
             //  reaction over the step) spread into the deposit's fields
             //  from its cell on the processor holding it. Collective
             void depositForces(const scalar dt);
+
+            //- The cell of each fibre's middle segment here
+            //  (work_.middleCell), from this step's sampling
+            void findMiddleCells();
+
+            //- coupling twoWay: each fibre's drag outer radius from the size
+            //  of its middle segment's cell (selfInteraction corrected)
+            void setTwoWayDrag();
 
         //- Write the cloud (lagrangian, fields, VTK) at the current time
         //  (initial: the state before the first step; intoTimeFolder false:

@@ -16,6 +16,7 @@
 #include "FlowSampler.H"
 #include "PeriodicImages.H"
 #include "Time.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -34,6 +35,22 @@ void Foam::fiberFoam::FiberCoupling::startTwoWay(const dictionary& dict)
             << "2;) and add a fiberForceSource with 'field " << field
             << "2;' to fvOptions beside the first" << exit(FatalIOError);
     }
+    if
+    (
+        config_.selfInteractionCorrected()
+     && config_.cloudParams().hydrodynamics != FIBERFOAM_HYDRODYNAMICS_SLENDER_BODY
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "fiberCloud " << name_ << ": coupling twoWay corrects the"
+            << " fibres' drag for their own disturbance on the mesh, which"
+            << " needs hydrodynamics slenderBody (each segment of the paper's"
+            << " model is an isolated spheroid, whose drag has no outer"
+            << " radius)." << nl
+            << "    Use hydrodynamics slenderBody, or selfInteraction"
+            << " uncorrected; to couple the paper's model as it is"
+            << exit(FatalIOError);
+    }
     deposit_.reset
     (
         new FiberForceDeposit
@@ -46,6 +63,74 @@ void Foam::fiberFoam::FiberCoupling::startTwoWay(const dictionary& dict)
         << " the fluid goes into " << field << " (N/m3) and " << field
         << "Coeff, for the fvOption fiberForceSource (the force of step n"
         << " enters the momentum equation of step n+1)" << nl;
+    if (config_.selfInteractionCorrected())
+    {
+        double across = 0, along = 0;
+        fiberfoam_two_way_radius_per_cell(&across, &along);
+        Info<< "fiberCloud " << name_ << ": selfInteraction corrected: each"
+            << " segment's drag is slender-body theory's out to the"
+            << " spreading's radius, " << across << " dx across and " << along
+            << " dx along (dx of the fibre's middle cell); the mesh flow"
+            << " carries the fibre's own disturbance beyond it" << nl;
+    }
+}
+
+
+void Foam::fiberFoam::FiberCoupling::setTwoWayDrag()
+{
+    if (!config_.selfInteractionCorrected())
+    {
+        return;
+    }
+    // The mesh flow the segments sample holds the fibre's own disturbance
+    // beyond the spreading's radius, a fraction of the cell size dx (the
+    // core's drag_two_way.rs), dx the cube root of the volume of the fibre's
+    // middle cell
+    double across = 0, along = 0;
+    fiberfoam_two_way_radius_per_cell(&across, &along);
+    const scalar perCell = min(across, along);
+    const scalarField& V = mesh_.V();
+    label clamped = 0;
+    scalar finest = GREAT;
+    for (label lf = 0; lf < ownership_->size(); ++lf)
+    {
+        const label fi = ownership_->globalOf(lf);
+        if (fi < 0)
+        {
+            continue;
+        }
+        const auto known = work_.middleCell.find(fi);
+        if (known == work_.middleCell.end())
+        {
+            continue;   // not located this step: the size stays
+        }
+        scalar dx = Foam::cbrt(V[known->second]);
+        // Below outer radii of e d/2 the fibre is not slender on the mesh's
+        // scale: the drag is taken at that limit, and the log says so once
+        const scalar least = constant::mathematical::e*0.5
+            *config_.fibers()[fi].params.diameter/perCell;
+        if (dx < least)
+        {
+            finest = min(finest, dx/least);
+            dx = least;
+            ++clamped;
+        }
+        cloud_.setTwoWayCellSize(size_t(lf), dx);
+    }
+    reduce(clamped, sumOp<label>());
+    if (clamped && !warnedThickOnMesh_)
+    {
+        reduce(finest, minOp<scalar>());
+        warnedThickOnMesh_ = true;
+        WarningInFunction
+            << "fiberCloud " << name_ << ": " << clamped << " fibres are thick"
+            << " against their cells (cells down to " << finest << " of the"
+            << " size at which the spreading's radius is e d/2): their"
+            << " two-way drag takes that size, and the mesh resolves scales"
+            << " near the fibre's own radius, where the correction for its"
+            << " self-interaction does not hold (docs/two-way.md). Coarser"
+            << " cells near the fibres keep d well below dx" << endl;
+    }
 }
 
 

@@ -179,6 +179,8 @@ Usage
         flow            live;       // or frozen: a converged flow, copied once
         coupling        oneWay;     // or twoWay: with the fvOption fiberForceSource
                                     // in constant/fvOptions (see its header)
+        // selfInteraction corrected; // twoWay: the drag consistent with the
+                                    // spreading (uncorrected: the whole fibre's)
 
         // At each patch: rebound (e, mu), stick or escape; by default walls
         // (and symmetry planes) rebound with e 1, mu 0, other patches let
@@ -234,6 +236,7 @@ Usage
         writeAtStart  | Write the cloud and fields into the start time folder too | no | no
         coupling      | oneWay: the fluid moves the fibres and never feels them; twoWay: each segment's force on the fluid (minus the drag on it, averaged over the step) is spread with the transpose of the cellPoint sampling into forceField (N/m3) and forceField Coeff (the drag's isotropic coefficient, kg/(m3 s)), written at the write times, for the fvOption fiberForceSource (needed: an error when nothing reads the force; not with flow frozen or under uncoupledFiberFoam) | no | oneWay
         forceField    | The field of the force (twoWay only; one per cloud) | no | fiberForce
+        selfInteraction | twoWay only: corrected: each segment's drag is slender-body theory's out to the spreading's radius, 0.652 dx across and 0.741 dx along (dx the cube root of the volume of the fibre's middle cell), the mesh flow carrying the fibre's own disturbance beyond it (the core's drag_two_way.rs; slender-body hydrodynamics only); uncorrected: the whole fibre's drag, its self-interaction counted twice | no | corrected
         log           | Write one line per step              | no  | yes
     \endtable
 

@@ -1,6 +1,7 @@
 # Sourced by the two-way tests: closed boxes for pisoFoam written from scratch.
 #   tw_case DIR N SIDE GRADING XPATCH   a cube of SIDE m, N^3 cells, blockMesh simpleGrading GRADING
-#                                       ("(3 0.4 2)"), walls everywhere or XPATCH cyclic in x; nu 1e-4,
+#                                       ("(3 0.4 2)"), walls everywhere, XPATCH cyclic in x, or
+#                                       XPATCH periodic: cyclic in x, y and z; nu 1e-4 (NU to change it),
 #                                       laminar, fluid at rest, decomposeParDict simple (2 1 1)
 #   tw_control DIR END DT WRITE FIBRES EXTRA   controlDict with a fiberCloud: 10-segment fibres, L 1 mm,
 #                                       d 20 um, density 8000, gravity -y, rhoInf 1000; FIBRES its fibres
@@ -19,7 +20,15 @@ blocks ( hex (0 1 2 3 4 5 6 7) ($n $n $n) simpleGrading $g );
 boundary
 (
 EOF2
-if [ "$xp" = cyclic ]; then cat <<EOF2
+if [ "$xp" = periodic ]; then cat <<EOF2
+  xMin { type cyclic; neighbourPatch xMax; faces ((0 4 7 3)); }
+  xMax { type cyclic; neighbourPatch xMin; faces ((1 2 6 5)); }
+  yMin { type cyclic; neighbourPatch yMax; faces ((0 1 5 4)); }
+  yMax { type cyclic; neighbourPatch yMin; faces ((3 7 6 2)); }
+  zMin { type cyclic; neighbourPatch zMax; faces ((0 3 2 1)); }
+  zMax { type cyclic; neighbourPatch zMin; faces ((4 5 6 7)); }
+EOF2
+elif [ "$xp" = cyclic ]; then cat <<EOF2
   xMin { type cyclic; neighbourPatch xMax; faces ((0 4 7 3)); }
   xMax { type cyclic; neighbourPatch xMin; faces ((1 2 6 5)); }
   walls { type wall; faces ((0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); }
@@ -30,9 +39,10 @@ EOF2
 fi
 echo ");"; } > $d/system/blockMeshDict
 cyc=""; [ "$xp" = cyclic ] && cyc='"x.*" { type cyclic; }'
-{ hdr volVectorField U; echo "dimensions [0 1 -1 0 0 0 0]; internalField uniform (0 0 0); boundaryField { walls { type noSlip; } $cyc }"; } > $d/0/U
-{ hdr volScalarField p; echo "dimensions [0 2 -2 0 0 0 0]; internalField uniform 0; boundaryField { walls { type zeroGradient; } $cyc }"; } > $d/0/p
-{ hdr dictionary transportProperties; echo "transportModel Newtonian; nu 1e-4;"; } > $d/constant/transportProperties
+[ "$xp" = periodic ] && cyc='"(x|y|z).*" { type cyclic; }'
+{ hdr volVectorField U; echo "dimensions [0 1 -1 0 0 0 0]; internalField uniform (0 0 0); boundaryField { \"walls.*\" { type noSlip; } $cyc }"; } > $d/0/U
+{ hdr volScalarField p; echo "dimensions [0 2 -2 0 0 0 0]; internalField uniform 0; boundaryField { \"walls.*\" { type zeroGradient; } $cyc }"; } > $d/0/p
+{ hdr dictionary transportProperties; echo "transportModel Newtonian; nu ${NU:-1e-4};"; } > $d/constant/transportProperties
 { hdr dictionary turbulenceProperties; echo "simulationType laminar;"; } > $d/constant/turbulenceProperties
 { hdr dictionary fvSchemes; cat <<EOF2
 ddtSchemes { default Euler; }
@@ -86,4 +96,36 @@ EOF2
 tw_checks() {
     grep "spreading check" "$1" \
         | sed 's/.*relative difference \([0-9eE.+-]*\);.*relative difference \([0-9eE.+-]*\)$/\1 \2/'
+}
+
+# tw_settling_case DIR K BOX   a closed cube of BOX fibre lengths (L = 1 mm) with cubic cells of L/K in
+#                              its middle 2 L and cells growing by at most 15 % from there to the
+#                              walls (blockMesh multi-grading), otherwise as tw_case walls
+tw_settling_case() {
+local d=$1 k=$2 box=$3
+tw_case "$d" 1 "$(python3 -c "print($box * 1e-3)")" "(1 1 1)" wall
+local grading
+grading=$(python3 - "$k" "$box" <<'PY'
+import math, sys
+k, box = int(sys.argv[1]), float(sys.argv[2])
+dx, outer = 1.0 / k, (box - 2.0) / 2            # in fibre lengths
+# m cells growing geometrically by q from dx next to the middle: dx (q^m - 1)/(q - 1) = outer
+m = 1
+while True:
+    lo, hi = 1.0, 1.15
+    if dx * (hi**m - 1) / (hi - 1) >= outer:
+        for _ in range(100):
+            q = 0.5 * (lo + hi)
+            lo, hi = (q, hi) if dx * (q**m - 1) / (q - 1) < outer else (lo, q)
+        break
+    m += 1
+r = q ** (m - 1)
+n = 2 * m + 2 * k
+f = lambda x: repr(x)
+sec = f"(({f(outer / box)} {f(m / n)} {f(1 / r)}) ({f(2 / box)} {f(2 * k / n)} 1) ({f(outer / box)} {f(m / n)} {f(r)}))"
+print(n, sec)
+PY
+)
+local n=${grading%% *} sec=${grading#* }
+sed -i "s/hex (0 1 2 3 4 5 6 7) (1 1 1) simpleGrading (1 1 1)/hex (0 1 2 3 4 5 6 7) ($n $n $n) simpleGrading ($sec $sec $sec)/" "$d/system/blockMeshDict"
 }

@@ -274,6 +274,20 @@ bool Foam::fiberFoam::CoreCloud::stickFiber
 }
 
 
+void Foam::fiberFoam::CoreCloud::setTwoWayCellSize
+(
+    const size_t fiber,
+    const double cellSize
+)
+{
+    check
+    (
+        fiberfoam_cloud_set_two_way_cell_size(cloud_.get(), fiber, cellSize),
+        "fiberfoam_cloud_set_two_way_cell_size"
+    );
+}
+
+
 void Foam::fiberFoam::CoreCloud::segmentStates
 (
     std::vector<fiberfoam_segment_state>& states

@@ -149,6 +149,10 @@ public:
         //- Stick a fibre at a segment; true when it is now held by it
         bool stickFiber(const size_t fiber, const size_t segment);
 
+        //- The size of the cells whose flow fibre samples under two-way
+        //  coupling, m, for its drag (0: the whole fibre's drag)
+        void setTwoWayCellSize(const size_t fiber, const double cellSize);
+
         fiberfoam_time_step_limits timeStepLimits(const size_t fiber) const;
 
 

@@ -80,6 +80,7 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     restart_(RestartPolicy::automatic),
     writeAtStart_(false),
     twoWay_(false),
+    selfInteractionCorrected_(true),
     forceField_("fiberForce")
 {
     checkStatus
@@ -209,6 +210,15 @@ void Foam::fiberFoam::FiberDictionary::readCoupling(const dictionary& dict)
     // fvOption fiberForceSource (coupling/FiberForceDeposit)
     static const Enum<bool> names({{false, "oneWay"}, {true, "twoWay"}});
     twoWay_ = getKeywordOr(dict, "coupling", names, false, "oneWay or twoWay");
+    if (!twoWay_ && dict.found("selfInteraction", keyType::LITERAL))
+    {
+        badEntry
+        (
+            dict, "selfInteraction", dict.get<word>("selfInteraction"),
+            "only with coupling twoWay; (a one-way cloud's drag is the whole"
+            " fibre's)"
+        );
+    }
     if (dict.found("forceField", keyType::LITERAL))
     {
         if (!twoWay_)
@@ -227,6 +237,23 @@ void Foam::fiberFoam::FiberDictionary::readCoupling(const dictionary& dict)
     }
     logChoice(dict, "coupling", names.get(twoWay_));
     if (forceField_ != "fiberForce") logChoice(dict, "forceField", forceField_);
+    // corrected (default): the segments' drag the local slender-body drag
+    // out to the spreading's radius, the mesh flow carrying the rest of the
+    // fibre's own disturbance (the core's drag_two_way.rs); uncorrected: the
+    // whole fibre's drag, its self-interaction then counted twice (to show
+    // the error)
+    static const Enum<bool> corrections
+    (
+        {{true, "corrected"}, {false, "uncorrected"}}
+    );
+    selfInteractionCorrected_ = getKeywordOr
+    (
+        dict, "selfInteraction", corrections, true, "corrected or uncorrected"
+    );
+    if (!selfInteractionCorrected_)
+    {
+        logChoice(dict, "selfInteraction", "uncorrected");
+    }
     if (uncoupled_)
     {
         badEntry

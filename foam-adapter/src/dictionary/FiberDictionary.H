@@ -94,6 +94,7 @@ class FiberDictionary
         RestartPolicy restart_;
         bool writeAtStart_;      // the cloud into the start time folder too
         bool twoWay_;            // coupling twoWay: the fibres' force on the flow
+        bool selfInteractionCorrected_; // twoWay: the drag consistent with the spreading
         word forceField_;        // the field it is deposited into
 
 
@@ -196,6 +197,12 @@ public:
         //- coupling twoWay: the segments' force on the fluid is deposited
         //  into forceField() for the fvOption fiberForceSource
         bool twoWay() const { return twoWay_; }
+        //- twoWay: the segments' drag is slender-body theory's out to the
+        //  spreading's radius (selfInteraction corrected, the default)
+        bool selfInteractionCorrected() const
+        {
+            return selfInteractionCorrected_;
+        }
         const word& forceField() const { return forceField_; }
 };
 

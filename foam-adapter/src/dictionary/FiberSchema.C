@@ -38,7 +38,7 @@ const wordList fiberCloudEntries
     "dispersionSeed", "writeVTK",
     "maxFiberFiles",
     "flow", "seriesInterval", "fields", "fieldAverage", "restart",
-    "writeAtStart", "coupling", "forceField",
+    "writeAtStart", "coupling", "forceField", "selfInteraction",
     "fiberProperties", "fibers", "generate", "injection"
 });
 

@@ -609,6 +609,32 @@ enum fiberfoam_status fiberfoam_cloud_reactions(const struct fiberfoam_cloud *cl
                                                 struct fiberfoam_segment_reaction *reactions,
                                                 size_t reactions_len);
 
+// The outer radii of the two-way drag per cell size, R / dx, across and along a segment's axis
+// (the core's `drag_two_way.rs`: measured for a line of forces on cubic cells). Written only
+// on success.
+//
+// Returns FIBERFOAM_NULL_POINTER.
+//
+// # Safety
+// `across_out` and `along_out` must be NULL or writable for one double each.
+enum fiberfoam_status fiberfoam_two_way_radius_per_cell(double *across_out, double *along_out);
+
+// Sets the size of the cells, m, whose flow fibre `fiber` samples under two-way coupling (the
+// cube root of a cell's volume): its segments then feel slender-body theory's local drag out
+// to the spreading's radius on such cells, beyond which that flow carries their own
+// disturbance (the core's `drag_two_way.rs`). `cell_size` 0 goes back to the whole fibre's
+// drag (the default, for a flow that does not feel the fibres).
+//
+// On error nothing changes. Returns FIBERFOAM_NULL_POINTER, FIBERFOAM_FIBER_INDEX or
+// FIBERFOAM_INVALID_PARAMETER (cells too small for the fibre's diameter, a negative or
+// non-finite size, or a fibre with segment hydrodynamics).
+//
+// # Safety
+// `cloud` must be NULL or a live handle.
+enum fiberfoam_status fiberfoam_cloud_set_two_way_cell_size(struct fiberfoam_cloud *cloud,
+                                                            size_t fiber,
+                                                            double cell_size);
+
 // A static, NUL-terminated English description of a status code; "unknown status code" for a
 // number that is not a status. The pointer stays valid for the life of the program; the caller
 // must not free it.

@@ -96,3 +96,58 @@ pub unsafe extern "C" fn fiberfoam_cloud_reactions(
         Ok(())
     })
 }
+
+/// The outer radii of the two-way drag per cell size, R / dx, across and along a segment's axis
+/// (the core's `drag_two_way.rs`: measured for a line of forces on cubic cells). Written only
+/// on success.
+///
+/// Returns FIBERFOAM_NULL_POINTER.
+///
+/// # Safety
+/// `across_out` and `along_out` must be NULL or writable for one double each.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_two_way_radius_per_cell(
+    across_out: *mut f64,
+    along_out: *mut f64,
+) -> fiberfoam_status {
+    crate::status::guard(crate::status::Sink::Thread, || {
+        crate::cloud::check_out(across_out, "across_out")?;
+        crate::cloud::check_out(along_out, "along_out")?;
+        // SAFETY: non-NULL; writable for one double each by the caller's contract.
+        unsafe {
+            across_out.write(fiberfoam_core::SPREADING_RADIUS_ACROSS_PER_CELL);
+            along_out.write(fiberfoam_core::SPREADING_RADIUS_ALONG_PER_CELL);
+        }
+        Ok(())
+    })
+}
+
+/// Sets the size of the cells, m, whose flow fibre `fiber` samples under two-way coupling (the
+/// cube root of a cell's volume): its segments then feel slender-body theory's local drag out
+/// to the spreading's radius on such cells, beyond which that flow carries their own
+/// disturbance (the core's `drag_two_way.rs`). `cell_size` 0 goes back to the whole fibre's
+/// drag (the default, for a flow that does not feel the fibres).
+///
+/// On error nothing changes. Returns FIBERFOAM_NULL_POINTER, FIBERFOAM_FIBER_INDEX or
+/// FIBERFOAM_INVALID_PARAMETER (cells too small for the fibre's diameter, a negative or
+/// non-finite size, or a fibre with segment hydrodynamics).
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_set_two_way_cell_size(
+    cloud: *mut fiberfoam_cloud,
+    fiber: usize,
+    cell_size: f64,
+) -> fiberfoam_status {
+    with_cloud_mut(cloud, |cloud, _, _| {
+        crate::cloud::check_fiber(cloud, fiber)?;
+        let size = if cell_size == 0.0 {
+            None
+        } else {
+            Some(cell_size)
+        };
+        cloud.set_two_way_cell_size(fiber, size)?;
+        Ok(())
+    })
+}

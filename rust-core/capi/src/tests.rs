@@ -1374,3 +1374,64 @@ fn reactions_are_booked_only_when_asked_and_oppose_the_drag() {
         .iter()
         .all(|r| *r == fiberfoam_segment_reaction::default()));
 }
+
+#[test]
+fn the_two_way_cell_size_sets_the_drag_and_is_checked() {
+    let (mut across, mut along) = (0.0, 0.0);
+    assert_eq!(
+        unsafe { fiberfoam_two_way_radius_per_cell(&mut across, &mut along) },
+        FIBERFOAM_OK
+    );
+    assert!(across > 0.0 && along > 0.0 && across < 1.0 && along < 1.0);
+    assert_eq!(
+        unsafe { fiberfoam_two_way_radius_per_cell(null_mut(), &mut along) },
+        FIBERFOAM_NULL_POINTER
+    );
+    let c = new_cloud(&cloud_params());
+    add(&c, &fiber_params([1.0, 0.0, 0.0], [0.0; 3]));
+    let n = segment_count(&c);
+    // A fibre at rest in a uniform stream across it: a finer cell gives the segments more drag
+    let v: Vec<f64> = (0..n).flat_map(|_| [0.0, 1e-3, 0.0]).collect();
+    let g = vec![0.0; 9 * n];
+    let speed = |c: &Owned| states(c).iter().map(|s| s.velocity[1]).sum::<f64>() / n as f64;
+    let before = states(&c);
+    step(&c, 1e-6, &v, &g);
+    let whole = speed(&c);
+    let p = fiber_params([1.0, 0.0, 0.0], [0.0; 3]);
+    let c2 = new_cloud(&cloud_params());
+    add(&c2, &p);
+    assert_eq!(
+        unsafe { fiberfoam_cloud_set_two_way_cell_size(c2.0, 0, 0.3 * p.length) },
+        FIBERFOAM_OK
+    );
+    step(&c2, 1e-6, &v, &g);
+    assert!(speed(&c2) > whole, "{} vs {whole}", speed(&c2));
+    // Cells too small for the fibre, a negative size, NaN: refused, named, nothing changed
+    for bad in [0.5 * p.diameter, -1.0, f64::NAN] {
+        assert_eq!(
+            unsafe { fiberfoam_cloud_set_two_way_cell_size(c.0, 0, bad) },
+            FIBERFOAM_INVALID_PARAMETER
+        );
+        assert!(last_error(&c).contains("cell size"), "{}", last_error(&c));
+    }
+    assert_eq!(
+        unsafe { fiberfoam_cloud_set_two_way_cell_size(c.0, 7, p.length) },
+        FIBERFOAM_FIBER_INDEX
+    );
+    assert_eq!(
+        unsafe { fiberfoam_cloud_set_two_way_cell_size(null_mut(), 0, p.length) },
+        FIBERFOAM_NULL_POINTER
+    );
+    // 0: the whole fibre's drag, as a fibre never given a size
+    let c3 = new_cloud(&cloud_params());
+    add(&c3, &p);
+    for size in [0.3 * p.length, 0.0] {
+        assert_eq!(
+            unsafe { fiberfoam_cloud_set_two_way_cell_size(c3.0, 0, size) },
+            FIBERFOAM_OK
+        );
+    }
+    step(&c3, 1e-6, &v, &g);
+    assert_eq!(speed(&c3), whole);
+    assert_eq!(before.len(), n);
+}

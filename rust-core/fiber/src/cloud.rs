@@ -286,6 +286,27 @@ impl Cloud {
         Ok(self.fibers[fiber].reactions())
     }
 
+    /// Sets the size of the cells (m) whose flow fibre `fiber` samples under two-way coupling:
+    /// its segments then feel slender-body theory's local drag out to the spreading's radius
+    /// on such cells, beyond which that flow carries their own disturbance (`drag_two_way.rs`).
+    /// None (the default) is the whole fibre's drag, for a flow that does not feel the fibres.
+    /// Fails with no change on cells too small for the fibre
+    /// ([`crate::least_two_way_cell_size`]) or a fibre with segment hydrodynamics.
+    pub fn set_two_way_cell_size(
+        &mut self,
+        fiber: usize,
+        cell_size: Option<f64>,
+    ) -> Result<(), Error> {
+        self.check_index(fiber)?;
+        self.fibers[fiber].set_two_way_cell_size(cell_size, &self.params)
+    }
+
+    /// The cell size of fibre `fiber`'s two-way drag, m ([`Cloud::set_two_way_cell_size`]).
+    pub fn two_way_cell_size(&self, fiber: usize) -> Result<Option<f64>, Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].two_way_cell_size())
+    }
+
     /// Sets the loads from outside on the segments of fibre `fiber` (one per segment: a force
     /// at the centre, N, and a torque about it, N m), applied in every sub-step from the next
     /// step on until changed or cleared. Fails with no change on a wrong length or a

@@ -119,17 +119,27 @@ pub fn fiber_shape_factor(lengths: &[f64], diameters: &[f64]) -> f64 {
 
 /// The per-segment resistances of a fibre with slender-body hydrodynamics (module docs).
 /// `lengths` and `diameters` are per segment, m; the caller has checked them (positive,
-/// `L / d_i >= MIN_SLENDER_ASPECT_RATIO`).
+/// `L / d_i >= MIN_SLENDER_ASPECT_RATIO`). `cell_size`: none for the whole fibre's
+/// resistance; with two-way coupling, the size of the cells whose flow carries the fibre's own
+/// disturbance beyond the spreading's radius (`drag_two_way.rs`), m, checked by
+/// [`crate::check_two_way_cell_size`].
 pub(crate) fn slender_body_resistances(
     viscosity: f64,
     lengths: &[f64],
     diameters: &[f64],
+    cell_size: Option<f64>,
 ) -> Vec<ViscousResistance> {
     let total: f64 = lengths.iter().sum();
     let lambda = fiber_shape_factor(lengths, diameters);
     let drag: Vec<(f64, f64)> = diameters
         .iter()
-        .map(|d| cylinder_drag_per_length(viscosity, total / d))
+        .map(|d| {
+            let whole = cylinder_drag_per_length(viscosity, total / d);
+            match cell_size {
+                None => whole,
+                Some(dx) => crate::drag_two_way::local_drag_per_length(viscosity, dx, *d, whole),
+            }
+        })
         .collect();
     // Arclength of each centre, and the centre of resistance of the straightened fibre.
     let mut centres = Vec::with_capacity(lengths.len());
@@ -204,7 +214,7 @@ mod tests {
         let lambda = (r_e * r_e - 1.0) / (r_e * r_e + 1.0);
         for n in [1usize, 2, 5, 10, 40, 60] {
             let lengths = vec![total / n as f64; n];
-            let r = slender_body_resistances(eta, &lengths, &vec![d; n]);
+            let r = slender_body_resistances(eta, &lengths, &vec![d; n], None);
             let (a, c, h) = chain_sums(&r, &lengths);
             assert!((a / (perp * total) - 1.0).abs() < 1e-13, "N {n}: A");
             assert!(
@@ -216,7 +226,7 @@ mod tests {
         // Unequal lengths and diameters: H = lambda C still holds exactly.
         let lengths = [1e-4, 3e-4, 2e-4, 5e-4, 1.5e-4];
         let diameters = [8e-6, 7e-6, 9e-6, 7.5e-6, 8.5e-6];
-        let r = slender_body_resistances(eta, &lengths, &diameters);
+        let r = slender_body_resistances(eta, &lengths, &diameters, None);
         let (_, c, h) = chain_sums(&r, &lengths);
         assert!((h / c - fiber_shape_factor(&lengths, &diameters)).abs() < 1e-13);
     }

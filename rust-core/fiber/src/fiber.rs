@@ -67,6 +67,8 @@ pub(crate) struct Fiber {
     pub(crate) total_length: f64,
     /// How the drag was shared among the segments.
     hydrodynamics: Hydrodynamics,
+    /// The cell size of the two-way drag (`drag_two_way.rs`), m; none: the whole fibre's drag.
+    two_way_cell_size: Option<f64>,
     limits: TimeStepLimits,
     last_substeps: u32,
     saved_substeps: u32,
@@ -138,7 +140,7 @@ impl Fiber {
                         ),
                     ));
                 }
-                slender_body_resistances(eta, &lengths, &diameters)
+                slender_body_resistances(eta, &lengths, &diameters, None)
             }
         };
         let props: Vec<SegmentProps> = (0..n)
@@ -263,6 +265,7 @@ impl Fiber {
             anchor,
             total_length,
             hydrodynamics: params.physics.hydrodynamics,
+            two_way_cell_size: None,
             limits: TimeStepLimits {
                 bending: f64::INFINITY,
                 explicit_bending: f64::INFINITY,
@@ -494,6 +497,49 @@ impl Fiber {
             max_bending_moment: max_moment,
             elastoviscous_number: self.elastoviscous_number(viscosity),
         }
+    }
+
+    /// Sets the cell size of the two-way drag (`drag_two_way.rs`) and the resistances and
+    /// time-step limits that follow from it; none goes back to the whole fibre's drag. Fails
+    /// with no change on a size [`crate::check_two_way_cell_size`] refuses, or with the paper's
+    /// segment hydrodynamics, whose drag has no outer radius.
+    pub(crate) fn set_two_way_cell_size(
+        &mut self,
+        cell_size: Option<f64>,
+        params: &CloudParams,
+    ) -> Result<(), Error> {
+        if cell_size == self.two_way_cell_size {
+            return Ok(());
+        }
+        if let Some(dx) = cell_size {
+            if self.hydrodynamics != Hydrodynamics::SlenderBody {
+                return Err(Error::invalid(
+                    "hydrodynamics",
+                    "segments",
+                    "slenderBody for the two-way drag (each segment of the paper's model is an \
+                     isolated spheroid, whose drag has no outer radius)",
+                ));
+            }
+            let thickest = self.diameters.iter().cloned().fold(0.0, f64::max);
+            crate::check_two_way_cell_size(dx, thickest)?;
+        }
+        let viscous = slender_body_resistances(
+            params.fluid.viscosity,
+            &self.lengths,
+            &self.diameters,
+            cell_size,
+        );
+        for (p, v) in self.props.iter_mut().zip(viscous) {
+            p.viscous = v;
+        }
+        self.two_way_cell_size = cell_size;
+        self.limits = self.compute_limits(params);
+        Ok(())
+    }
+
+    /// The cell size of the two-way drag, m; none: the whole fibre's drag.
+    pub(crate) fn two_way_cell_size(&self) -> Option<f64> {
+        self.two_way_cell_size
     }
 
     pub(crate) fn restore(&mut self, states: &[SegmentState]) -> Result<(), Error> {

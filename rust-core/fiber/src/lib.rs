@@ -24,6 +24,7 @@ mod constraints;
 pub mod contacts;
 mod diagnostics;
 mod drag_slender_body;
+mod drag_two_way;
 mod drag_viscous;
 mod error;
 mod fiber;
@@ -45,6 +46,10 @@ pub use contacts::{ContactDomain, ContactModel, Contacts, PeriodicBox};
 pub use diagnostics::FiberDiagnostics;
 pub use drag_slender_body::{
     cylinder_drag_per_length, fiber_shape_factor, MIN_SLENDER_ASPECT_RATIO,
+};
+pub use drag_two_way::{
+    check_two_way_cell_size, least_two_way_cell_size, SPREADING_RADIUS_ACROSS_PER_CELL,
+    SPREADING_RADIUS_ALONG_PER_CELL,
 };
 pub use drag_viscous::{
     cox_equivalent_aspect_ratio, SpheroidCoefficients, COX_FIT_MIN_ASPECT_RATIO,
