@@ -132,5 +132,11 @@ fresh frozen && tw_control frozen 0.003 0.001 1 "$walls" "coupling twoWay; flow 
 expect_error frozen pisoFoam "Entry 'coupling' = twoWay" "a frozen flow cannot feel the fibres"
 fresh misspelt && tw_control misspelt 0.003 0.001 1 "$walls" "coupling twoway;"
 expect_error misspelt pisoFoam "Entry 'coupling' = twoway" "oneWay or twoWay"
+fresh oneWaySelf && tw_control oneWaySelf 0.003 0.001 1 "$walls" "selfInteraction uncorrected;"
+expect_error oneWaySelf pisoFoam "Entry 'selfInteraction' = uncorrected" "only with coupling twoWay"
+fresh selfMisspelt && tw_control selfMisspelt 0.003 0.001 1 "$walls" "coupling twoWay; selfInteraction yes;"
+expect_error selfMisspelt pisoFoam "Entry 'selfInteraction' = yes" "corrected or uncorrected"
+fresh paperSelf && tw_control paperSelf 0.003 0.001 1 "$walls" "coupling twoWay; hydrodynamics segments;"
+expect_error paperSelf pisoFoam "needs hydrodynamics slenderBody" "selfInteraction uncorrected;"
 
-e2e_pass "spreading adjoint and conservative to 1e-12 (graded walls, cyclic; serial and 2 ranks), 2 ranks = serial to 1e-10, six silent one-way set-ups refused"
+e2e_pass "spreading adjoint and conservative to 1e-12 (graded walls, cyclic; serial and 2 ranks), 2 ranks = serial to 1e-10, six silent one-way set-ups and three wrong selfInteraction set-ups refused"
