@@ -1,51 +1,40 @@
 #!/usr/bin/env bash
-# End-to-end test: a rigid fibre (L 1 mm, d 20 um, density 8000 in a fluid of 1000 and
-# nu 1e-4, broadside, gravity -y) settling in a closed box of 8 L (pisoFoam, dt 1 ms, 50 steps,
-# the flow at rest at the start), one-way and two-way at two uniform meshes, 16^3 (L/dx = 2)
-# and 32^3 (L/dx = 4). The speed is the centre's over the last 10 steps.
-#   - One-way: the same speed on both meshes (the fluid stays at rest) to 1e-9.
-#   - Two-way: faster than one-way (the fibre drags the fluid along) and finite: the run
-#     holds together. The ratio to one-way is printed for both meshes: it grows with L/dx
-#     (the fibre's slender-body drag already holds its own long-range disturbance, which the
-#     mesh then adds again; the correction is a later milestone of issue 24), and the test
-#     requires that it does, so that it fails once the correction removes the dependence and
-#     has to be changed to require mesh independence.
+# End-to-end test: a rigid fibre settling two-way, at L/dx 4 and 8 (tools/sweep-two-way-settling.sh:
+# L 1 mm, d 5 um, density 8000 in a fluid of 1000 with nu 1e-3, oblique, in the middle of a
+# closed box of 4 L, cubic cells of L/K over the middle 2 L; pisoFoam at nu dt/dx^2 = 16 with 4
+# correctors, semi-implicit source).
+#   - Corrected (the default): the speed does not depend on the mesh: L/dx 8 within 2 % of
+#     L/dx 4 (docs/two-way.md: 16 too, in the sweep), and slower than one-way (slender-body
+#     theory unbounded) by the box's wall effect, between 0 and 15 % at 4 L (docs/two-way.md
+#     extrapolates it from boxes of 4 and 8 L).
+#   - Uncorrected (the whole fibre's drag, its self-interaction counted twice): faster than
+#     one-way, and by more on the finer mesh (at least 5 % more at L/dx 8 than at 4), so that
+#     the test fails if the correction does nothing.
 . "$(dirname "$0")/common.sh"
-. "$(dirname "$0")/two_way_case.sh"
 e2e_init two_way_settling
 e2e_need pisoFoam blockMesh python3
-export LD_LIBRARY_PATH="${FIBERFOAM_BUILD_DIR:-$E2E_ROOT/build}${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-cd "$E2E_TMP"
-
-fibre='fibers { settling { centre (0.004 0.005 0.004); direction (1 0 0); } }'
-for n in 16 32; do
-    for c in oneWay twoWay; do
-        d="n${n}_$c"
-        tw_case "$d" "$n" 0.008 "(1 1 1)" wall
-        tw_control "$d" 0.05 0.001 50 "$fibre" "coupling $c;"
-        [ "$c" = oneWay ] || tw_fvoptions "$d"
-        (cd "$d" && blockMesh > log.blockMesh 2>&1 && pisoFoam > log.pisoFoam 2>&1) \
-            || { tail -n 20 "$d/log.pisoFoam"; e2e_fail "$d: pisoFoam failed"; }
-    done
-done
-python3 - <<'PY' || e2e_fail "settling speeds (above)"
-import math, sys
-def speed(d):
-    rows = [l.split() for l in open(d + "/postProcessing/fibers/0/fiber0.dat") if not l.startswith("#")]
-    t = [float(r[0]) for r in rows]
-    y = [float(r[10]) for r in rows]
-    return -(y[-1] - y[-11]) / (t[-1] - t[-11])
-v = {(n, c): speed(f"n{n}_{c}") for n in (16, 32) for c in ("oneWay", "twoWay")}
-one = v[(16, "oneWay")]
-print(f"one-way: {one:.5e} m/s (32^3: {v[(32, 'oneWay')]:.5e})")
-ok = abs(v[(32, "oneWay")] / one - 1) < 1e-9
-ratios = []
-for n in (16, 32):
-    r = v[(n, "twoWay")] / one
-    ratios.append(r)
-    print(f"two-way, {n}^3 (L/dx = {n // 8}): {v[(n, 'twoWay')]:.5e} m/s, {r:.4f} x one-way")
-    ok = ok and math.isfinite(r) and 1 < r < 2
-ok = ok and ratios[1] > ratios[0]
+"$E2E_ROOT/tools/sweep-two-way-settling.sh" --cells-per-length "4 8" --boxes 4 \
+    --work "$E2E_TMP/sweep" > "$E2E_TMP/sweep.log" 2>&1 \
+    || { tail -n 20 "$E2E_TMP/sweep.log"; e2e_fail "the settling sweep failed"; }
+cat "$E2E_TMP/sweep.log"
+python3 - "$E2E_TMP/sweep/table" <<'PY' || e2e_fail "settling speeds (above)"
+import sys
+v = {}
+for line in open(sys.argv[1]):
+    _, k, _, c, _, ratio = line.split()
+    v[(int(k), c)] = float(ratio)
+ok = True
+def check(what, cond):
+    global ok
+    print(("ok   " if cond else "FAIL ") + what)
+    ok = ok and cond
+c4, c8 = v[(4, "corrected")], v[(8, "corrected")]
+u4, u8 = v[(4, "uncorrected")], v[(8, "uncorrected")]
+check(f"corrected, L/dx 8 against 4: {c8 / c4:.4f} (within 2 %)", abs(c8 / c4 - 1) < 0.02)
+for k, c in ((4, c4), (8, c8)):
+    check(f"corrected, L/dx {k}: {c:.4f} x one-way (the wall slows it by 0 to 15 %)", 0.85 < c < 1.0)
+check(f"uncorrected: {u4:.4f} and {u8:.4f} x one-way, faster than one-way", u4 > 1 and u8 > 1)
+check(f"uncorrected, L/dx 8 against 4: {u8 / u4:.4f} (the double counting grows: > 1.05)", u8 / u4 > 1.05)
 sys.exit(0 if ok else 1)
 PY
-e2e_pass "two-way settling runs at L/dx 2 and 4, faster than one-way, by more on the finer mesh (self-interaction not yet corrected)"
+e2e_pass "two-way settling speed mesh-independent with the corrected drag (L/dx 4 and 8 within 2 %), growing with L/dx uncorrected"

@@ -110,15 +110,16 @@ import math, sys
 k, box = int(sys.argv[1]), float(sys.argv[2])
 dx, outer = 1.0 / k, (box - 2.0) / 2            # in fibre lengths
 # m cells growing geometrically by q from dx next to the middle: dx (q^m - 1)/(q - 1) = outer
+def span(q, m):
+    return dx * (m if q - 1 < 1e-12 else (q**m - 1) / (q - 1))
 m = 1
-while True:
-    lo, hi = 1.0, 1.15
-    if dx * (hi**m - 1) / (hi - 1) >= outer:
-        for _ in range(100):
-            q = 0.5 * (lo + hi)
-            lo, hi = (q, hi) if dx * (q**m - 1) / (q - 1) < outer else (lo, q)
-        break
+while span(1.15, m) < outer:
     m += 1
+lo, hi = 1.0, 1.15
+for _ in range(100):
+    q = 0.5 * (lo + hi)
+    lo, hi = (q, hi) if span(q, m) < outer else (lo, q)
+q = hi
 r = q ** (m - 1)
 n = 2 * m + 2 * k
 f = lambda x: repr(x)
