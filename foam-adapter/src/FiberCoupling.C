@@ -831,6 +831,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     }
     if (deposit_)
     {
+        const ScopedSeconds timing(depositSeconds_);
         depositForces(dt);
     }
 

@@ -174,6 +174,11 @@ class FiberCoupling
         //  processors, the sums), summed
         double averageSeconds_;
 
+        //- coupling twoWay: seconds in the deposit (the segments to the
+        //  processors holding their cells, their reactions, the spreading),
+        //  summed
+        double depositSeconds_ = 0;
+
         //- What the log reports at the write times, and the warnings given
         //  (each once a run)
         struct Watch

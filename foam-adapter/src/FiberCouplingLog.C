@@ -428,6 +428,12 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
         Info<< "; segments sampled for other processors " << answered
             << ", fibres handed to another processor " << handedOn;
     }
+    if (deposit_)
+    {
+        const scalar deposits = returnReduce(depositSeconds_, maxOp<scalar>());
+        Info<< "; two-way deposit (segments to their cells, reactions, the"
+            << " spreading) " << perStepped*deposits << " us per segment-step";
+    }
     if (average_)
     {
         const scalar averages = returnReduce(averageSeconds_, maxOp<scalar>());
