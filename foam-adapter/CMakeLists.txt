@@ -55,6 +55,7 @@ set(FIBERFOAM_SOURCES
     src/sampling/FlowSamplerLocate.C
     src/sampling/CellPointInterpolation.C
     src/sampling/LocalCellPointInterpolation.C
+    src/sampling/PointValueRule.C
     src/sampling/PeriodicImages.C
     src/sampling/TurbulentDispersion.C
     src/sampling/CellSearch.C

@@ -4,7 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "CellPointSpreading.H"
-#include "emptyPolyPatch.H"
+#include "PointValueRule.H"
 #include "globalMeshData.H"
 #include "pointConstraints.H"
 #include "pointFields.H"
@@ -22,54 +22,13 @@ Foam::fiberFoam::CellPointSpreading::CellPointSpreading(const fvMesh& mesh)
     coupledPoints_(mesh.globalData().coupledPatch().meshPoints()),
     sync_(false)
 {
-    const polyBoundaryMesh& patches = mesh.boundaryMesh();
     const pointField& points = mesh.points();
-    const vectorField& Cf = mesh.faceCentres();
-    const vectorField& C = mesh.cellCentres();
-    const labelListList& pointFaces = mesh.pointFaces();
-    const labelListList& pointCells = mesh.pointCells();
     const labelList& owner = mesh.faceOwner();
 
-    // The faces whose boundary values set point values (volPointInterpolation's
-    // "proper patch" faces: neither coupled nor empty)
-    auto setsValues = [&](const label facei)
-    {
-        if (mesh.isInternalFace(facei))
-        {
-            return false;
-        }
-        const polyPatch& pp = patches[patches.whichPatch(facei)];
-        return !pp.coupled() && !isA<emptyPolyPatch>(pp);
-    };
-
-    // Coupled points: from faces when a proper patch face touches any copy
-    // (CoupledPointValues); the others as volPointInterpolation decides
-    // locally
-    boolList fromFaces(max(mesh.nPoints(), label(0)), false);
-    forAll(points, pointi)
-    {
-        for (const label facei : pointFaces[pointi])
-        {
-            if (setsValues(facei))
-            {
-                fromFaces[pointi] = true;
-                break;
-            }
-        }
-    }
-    labelList coupledOnFaces(coupledPoints_.size(), 0);
-    forAll(coupledPoints_, i)
-    {
-        coupledOnFaces[i] = fromFaces[coupledPoints_[i]] ? 1 : 0;
-    }
-    syncTools::syncPointList
-    (
-        mesh, coupledPoints_, coupledOnFaces, maxEqOp<label>(), label(0)
-    );
-    forAll(coupledPoints_, i)
-    {
-        fromFaces[coupledPoints_[i]] = coupledOnFaces[i] > 0;
-    }
+    // Which points take face values (sampling/PointValueRule: the rule of
+    // volPointInterpolation, which the sampling's coupled point values
+    // follow, over every copy of a coupled point)
+    const boolList fromFaces = pointsFromFaces(mesh, identity(mesh.nPoints()));
 
     // The weights of each point and their sums (this copy's)
     DynamicList<label> cells(8*mesh.nPoints());
@@ -77,29 +36,17 @@ Foam::fiberFoam::CellPointSpreading::CellPointSpreading(const fvMesh& mesh)
     scalarField sumWeights(mesh.nPoints(), Zero);
     forAll(points, pointi)
     {
-        const point& p = points[pointi];
         start_[pointi] = cells.size();
-        if (fromFaces[pointi])
-        {
-            for (const label facei : pointFaces[pointi])
+        visitPointSources
+        (
+            mesh, pointi, fromFaces[pointi],
+            [&](const label source, const scalar w)
             {
-                if (setsValues(facei))
-                {
-                    cells.append(owner[facei]);
-                    weights.append(1.0/mag(p - Cf[facei]));
-                    sumWeights[pointi] += weights.last();
-                }
+                cells.append(fromFaces[pointi] ? owner[source] : source);
+                weights.append(w);
+                sumWeights[pointi] += w;
             }
-        }
-        else
-        {
-            for (const label celli : pointCells[pointi])
-            {
-                cells.append(celli);
-                weights.append(1.0/mag(p - C[celli]));
-                sumWeights[pointi] += weights.last();
-            }
-        }
+        );
     }
     start_[mesh.nPoints()] = cells.size();
 

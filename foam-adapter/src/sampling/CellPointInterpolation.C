@@ -5,7 +5,7 @@
 
 #include "CellPointInterpolation.H"
 #include "DebugSwitch.H"
-#include "emptyPolyPatch.H"
+#include "PointValueRule.H"
 #include "globalMeshData.H"
 #include "pointConstraints.H"
 #include "syncTools.H"
@@ -35,73 +35,38 @@ Foam::fiberFoam::CoupledPointValues::CoupledPointValues(const fvMesh& mesh)
         return;
     }
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
-    const pointField& points = mesh.points();
-    const vectorField& Cf = mesh.faceCentres();
-    const vectorField& C = mesh.cellCentres();
-    const labelListList& pointFaces = mesh.pointFaces();
-    const labelListList& pointCells = mesh.pointCells();
 
-    // The faces that set point values (volPointInterpolation's "proper
-    // patch" faces: neither coupled nor empty)
-    auto setsValues = [&](const label patchi)
-    {
-        const polyPatch& pp = patches[patchi];
-        return !pp.coupled() && !isA<emptyPolyPatch>(pp);
-    };
-
-    labelList onFaces(meshPoints_.size(), 0);
+    // Which coupled points take face values, over every copy
+    // (sampling/PointValueRule: volPointInterpolation's rule)
+    fromFaces_ = pointsFromFaces(mesh, meshPoints_);
     forAll(meshPoints_, i)
     {
-        for (const label facei : pointFaces[meshPoints_[i]])
-        {
-            if (!mesh.isInternalFace(facei) && setsValues(patches.whichPatch(facei)))
-            {
-                onFaces[i] = 1;
-                break;
-            }
-        }
-    }
-    syncTools::syncPointList(mesh, meshPoints_, onFaces, maxEqOp<label>(), label(0));
-
-    forAll(meshPoints_, i)
-    {
-        const label pointi = meshPoints_[i];
-        const point& p = points[pointi];
-        fromFaces_[i] = onFaces[i] > 0;
+        DynamicList<label> facePatch;
+        DynamicList<label> patchFace;
+        DynamicList<label> cells;
         DynamicList<scalar> w;
-        if (fromFaces_[i])
-        {
-            DynamicList<label> facePatch;
-            DynamicList<label> patchFace;
-            for (const label facei : pointFaces[pointi])
+        visitPointSources
+        (
+            mesh, meshPoints_[i], fromFaces_[i],
+            [&](const label source, const scalar wk)
             {
-                if (mesh.isInternalFace(facei))
+                if (fromFaces_[i])
                 {
-                    continue;
-                }
-                const label patchi = patches.whichPatch(facei);
-                if (setsValues(patchi))
-                {
+                    const label patchi = patches.whichPatch(source);
                     facePatch.append(patchi);
-                    patchFace.append(facei - patches[patchi].start());
-                    w.append(1.0/mag(p - Cf[facei]));
+                    patchFace.append(source - patches[patchi].start());
                 }
+                else
+                {
+                    cells.append(source);
+                }
+                w.append(wk);
+                sumWeights_[i] += wk;
             }
-            facePatches_[i].transfer(facePatch);
-            patchFaces_[i].transfer(patchFace);
-        }
-        else
-        {
-            cells_[i] = pointCells[pointi];
-            for (const label celli : cells_[i])
-            {
-                w.append(1.0/mag(p - C[celli]));
-            }
-        }
-        for (const scalar wk : w)
-        {
-            sumWeights_[i] += wk;
-        }
+        );
+        facePatches_[i].transfer(facePatch);
+        patchFaces_[i].transfer(patchFace);
+        cells_[i].transfer(cells);
         weights_[i].transfer(w);
     }
     syncTools::syncPointList
