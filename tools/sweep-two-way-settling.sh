@@ -42,18 +42,9 @@ while [ $# -gt 0 ]; do
            exit 2 ;;
     esac
 done
-# shellcheck source=/dev/null
-. "$ROOT/tools/foam-env.sh"
 # shellcheck source=../tests/e2e/two_way_case.sh
 . "$ROOT/tests/e2e/two_way_case.sh"
-export LD_LIBRARY_PATH="${FIBERFOAM_BUILD_DIR:-$ROOT/build}${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-if [ -z "$work" ]; then
-    work=$(mktemp -d "${TMPDIR:-/tmp}/fiberfoam-settling.XXXXXX")
-    trap 'rm -rf "$work"' EXIT
-fi
-mkdir -p "$work"
-cd "$work"
-export NU=1e-3
+tw_sweep_start "$ROOT" settling "$work"
 
 run() {
     local d=$1 k=$2 box=$3 coupling=$4

@@ -37,18 +37,9 @@ while [ $# -gt 0 ]; do
         *) echo "unknown option $1 (--densities, --steps-ms, --sources, --work)" >&2; exit 2 ;;
     esac
 done
-# shellcheck source=/dev/null
-. "$ROOT/tools/foam-env.sh"
 # shellcheck source=../tests/e2e/two_way_case.sh
 . "$ROOT/tests/e2e/two_way_case.sh"
-export LD_LIBRARY_PATH="${FIBERFOAM_BUILD_DIR:-$ROOT/build}${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-if [ -z "$work" ]; then
-    work=$(mktemp -d "${TMPDIR:-/tmp}/fiberfoam-stability.XXXXXX")
-    trap 'rm -rf "$work"' EXIT
-fi
-mkdir -p "$work"
-cd "$work"
-export NU=1e-3
+tw_sweep_start "$ROOT" stability "$work"
 end_ms=15
 for rho in $densities; do
     for source in $sources; do

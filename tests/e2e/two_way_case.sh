@@ -130,3 +130,22 @@ PY
 local n=${grading%% *} sec=${grading#* }
 sed -i "s/hex (0 1 2 3 4 5 6 7) (1 1 1) simpleGrading (1 1 1)/hex (0 1 2 3 4 5 6 7) ($n $n $n) simpleGrading ($sec $sec $sec)/" "$d/system/blockMeshDict"
 }
+
+# tw_sweep_start ROOT NAME [DIR]  for the two-way sweeps in tools/: OpenFOAM's environment, the
+#                                  build's library first on the library path, the work folder DIR
+#                                  (or a temporary one, removed at exit) made the current folder,
+#                                  NU 1e-3
+tw_sweep_start() {
+    local root=$1 name=$2 dir=${3:-}
+    # shellcheck source=/dev/null
+    . "$root/tools/foam-env.sh"
+    export LD_LIBRARY_PATH="${FIBERFOAM_BUILD_DIR:-$root/build}${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+    if [ -z "$dir" ]; then
+        dir=$(mktemp -d "${TMPDIR:-/tmp}/fiberfoam-$name.XXXXXX")
+        # shellcheck disable=SC2064
+        trap "rm -rf '$dir'" EXIT
+    fi
+    mkdir -p "$dir"
+    cd "$dir"
+    export NU=1e-3
+}
