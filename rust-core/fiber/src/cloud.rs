@@ -37,6 +37,8 @@ pub struct Cloud {
     pub(crate) time: f64,
     /// Whether the fibres book their reactions (a fibre added later books them too).
     pub(crate) reactions: bool,
+    /// Whether the fibres record their stresslets (a fibre added later records them too).
+    pub(crate) stresslets: bool,
     /// Each fibre's clock within the step being taken (`step/clock.rs`).
     pub(crate) clocks: Vec<FiberClock>,
     /// Where contacts are looked for (`contacts/domain.rs`).
@@ -59,6 +61,7 @@ impl Cloud {
             workspaces: Vec::new(),
             time: 0.0,
             reactions: false,
+            stresslets: false,
             clocks: Vec::new(),
             contact_domain: crate::ContactDomain::Unbounded,
             contact_memory: Default::default(),
@@ -93,6 +96,7 @@ impl Cloud {
         })?;
         let mut fiber = Fiber::new(spec, &self.params)?;
         fiber.book_reactions(self.reactions);
+        fiber.record_stresslets(self.stresslets);
         // Its first segment follows every active segment: one offset appended, so that placing
         // n fibres takes time in proportion to n.
         let offset = match (self.offsets.last(), self.fibers.last(), self.active.last()) {
@@ -140,6 +144,7 @@ impl Cloud {
         }
         let mut built = Fiber::new(spec, &self.params)?;
         built.book_reactions(self.reactions);
+        built.record_stresslets(self.stresslets);
         self.fibers[fiber] = built;
         self.active[fiber] = true;
         self.update_offsets();
@@ -284,6 +289,25 @@ impl Cloud {
     pub fn reactions(&self, fiber: usize) -> Result<&[SegmentReaction], Error> {
         self.check_index(fiber)?;
         Ok(self.fibers[fiber].reactions())
+    }
+
+    /// Starts (`true`) or stops recording, for every fibre, its stresslet
+    /// ([`FiberDiagnostics::stresslet`], `stresslet.rs`) and its segments' shares of it
+    /// ([`Cloud::stresslet_shares`]). Off by default, so that a run that does not ask keeps its
+    /// cost; recording changes no result. Zero until the next step.
+    pub fn record_stresslets(&mut self, on: bool) {
+        self.stresslets = on;
+        for fiber in &mut self.fibers {
+            fiber.record_stresslets(on);
+        }
+    }
+
+    /// Per segment of fibre `fiber` its share of the fibre's stresslet in the last sub-step,
+    /// N m, symmTensor order (they sum to [`FiberDiagnostics::stresslet`]); empty unless
+    /// [`Cloud::record_stresslets`] is on.
+    pub fn stresslet_shares(&self, fiber: usize) -> Result<&[crate::SymmTensor], Error> {
+        self.check_index(fiber)?;
+        Ok(self.fibers[fiber].stresslet_shares())
     }
 
     /// Sets the loads from outside on the segments of fibre `fiber` (one per segment: a force

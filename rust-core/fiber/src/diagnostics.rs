@@ -31,4 +31,10 @@ pub struct FiberDiagnostics {
     /// The elastoviscous number 8 pi eta gamma L^4 / (E I c) in the strain rate of the last
     /// sub-step (see [`crate::elastoviscous_number`]).
     pub elastoviscous_number: f64,
+    /// The stresslet, N m: the symmetric first moment of the fluid's forces on the fibre about
+    /// its centre in its last sub-step, in OpenFOAM's symmTensor order xx, xy, xz, yy, yz, zz
+    /// (`stresslet.rs`: the full moment, trace included; positive S_xy in shear is extra
+    /// viscosity). Zero unless [`crate::Cloud::record_stresslets`] is on, and before the
+    /// first step.
+    pub stresslet: [f64; 6],
 }

@@ -87,6 +87,10 @@ pub(crate) struct Fiber {
     /// copy for a rollback; empty while the fibre does not book them.
     pub(crate) reactions: Vec<SegmentReaction>,
     saved_reactions: Vec<SegmentReaction>,
+    /// Per segment its share of the stresslet in the last sub-step (`stresslet.rs`), and its
+    /// copy for a rollback; empty while the fibre does not record it.
+    pub(crate) stresslets: Vec<crate::SymmTensor>,
+    pub(crate) saved_stresslets: Vec<crate::SymmTensor>,
 }
 
 /// The `(twist, bend)` angles of each joint of a shape.
@@ -279,6 +283,8 @@ impl Fiber {
             loads: Vec::new(),
             reactions: Vec::new(),
             saved_reactions: Vec::new(),
+            stresslets: Vec::new(),
+            saved_stresslets: Vec::new(),
         };
         fiber.limits = fiber.compute_limits(params);
         fiber.check_derived()?;
@@ -493,6 +499,7 @@ impl Fiber {
             max_tension: self.max_tension(),
             max_bending_moment: max_moment,
             elastoviscous_number: self.elastoviscous_number(viscosity),
+            stresslet: self.stresslet(),
         }
     }
 
@@ -582,6 +589,7 @@ impl Fiber {
         self.saved_substeps = self.last_substeps;
         self.saved_reactions.copy_from_slice(&self.reactions);
         self.saved_tension.copy_from_slice(&self.tension);
+        self.save_stresslets();
     }
 
     pub(crate) fn rollback(&mut self) {
@@ -589,6 +597,7 @@ impl Fiber {
         self.last_substeps = self.saved_substeps;
         self.reactions.copy_from_slice(&self.saved_reactions);
         self.tension.copy_from_slice(&self.saved_tension);
+        self.rollback_stresslets();
     }
 
     /// Sets the external loads, one per segment (checked by the caller), or none (`&[]`).

@@ -34,6 +34,7 @@ mod internal_forces;
 mod params;
 mod stability;
 mod step;
+mod stresslet;
 mod terms;
 mod tridiagonal;
 mod tridiagonal6;
@@ -62,6 +63,7 @@ pub use params::{
 pub use stability::TimeStepLimits;
 pub use step::reaction::SegmentReaction;
 pub use step::stepper::CloudStep;
+pub use stresslet::{sum_symm, SymmTensor};
 pub use terms::external::SegmentLoad;
 pub use wall_contact::{WallContact, WallResponse};
 

@@ -42,11 +42,13 @@ impl Default for SegmentReaction {
 }
 
 /// The drag of one segment in the sub-step being computed: its implicit and explicit parts
-/// (`terms/viscous_drag.rs`), kept by stage 2 for the booking.
+/// (`terms/viscous_drag.rs`), kept by stage 2 for the booking and the stresslet
+/// (`stresslet.rs`), with the fluid's stretching rate along the segment `z . E z`, 1/s.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct DragParts {
     pub resistance: Resistance,
     pub explicit: Load,
+    pub axial_strain: f64,
 }
 
 impl SegmentReaction {

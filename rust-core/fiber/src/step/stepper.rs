@@ -186,7 +186,7 @@ impl Cloud {
                 .resize_with(threads, || Workspace::for_segments(longest));
         }
         for w in &mut self.workspaces {
-            w.fit(longest, self.reactions);
+            w.fit(longest, self.reactions || self.stresslets);
         }
         let active = &self.active;
         let offsets = &self.offsets;

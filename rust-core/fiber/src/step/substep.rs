@@ -102,8 +102,16 @@ impl Fiber {
             return Ok(Some(allowed));
         }
 
-        // 6. Update (the tension recorded first: with the axes it was solved with).
+        // 6. Update (the tension and the stresslet recorded first: with the axes and positions
+        // they were solved with).
         self.record_tension(scheme.implicit_bending, joints, work);
+        if self.records_stresslets() {
+            self.record_stresslet_shares(
+                &work.drag,
+                &work.new_velocity,
+                &work.new_angular_velocity,
+            );
+        }
         self.update(h, at, work)?;
         Ok(None)
     }
@@ -125,7 +133,7 @@ impl Fiber {
         let physics = &ctx.params.physics;
         let fluid_properties = (ctx.params.fluid.density, ctx.params.fluid.viscosity);
         let spin_solve = scheme.spin_solve();
-        let book = self.books_reactions();
+        let book = self.books_reactions() || self.records_stresslets();
         let (mut rate, mut strain_rate) = (0.0f64, 0.0f64);
         for i in 0..self.len() {
             let p = &self.props[i];
@@ -157,6 +165,7 @@ impl Fiber {
                 work.drag[i] = DragParts {
                     resistance: drag.resistance,
                     explicit: drag_explicit,
+                    axial_strain: z.dot(&(fluid.strain * z)),
                 };
             }
             let mut implicit = drag.resistance;

@@ -40,8 +40,8 @@ pub(crate) struct Workspace {
     /// The extrapolated sub-step: the state at its start and after its single sub-step of h.
     pub step_start: Vec<SegmentState>,
     pub single_step: Vec<SegmentState>,
-    /// Per segment the drag of the sub-step, for the booking of the reactions (filled only
-    /// when the fibre books them); the extrapolated sub-step's reactions at its start and after
+    /// Per segment the drag of the sub-step, for the booking of the reactions and the
+    /// stresslet (filled only when the fibre books or records them); the extrapolated sub-step's reactions at its start and after
     /// its single sub-step.
     pub drag: Vec<DragParts>,
     pub reaction_start: Vec<SegmentReaction>,
@@ -91,7 +91,7 @@ impl Workspace {
     }
 
     /// Grows (never shrinks) to fibres of `n` segments; `reactions`: with room for the drag
-    /// of the booking.
+    /// of the booking (or of the stresslet).
     pub(crate) fn fit(&mut self, n: usize, reactions: bool) {
         if self.torque.len() < n {
             *self = Workspace::for_segments(n);
