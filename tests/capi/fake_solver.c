@@ -325,6 +325,10 @@ int main(int argc, char **argv) {
   STATUS(fiberfoam_cloud_fiber_diagnostics(cloud, f1, &d0), FIBERFOAM_OK);
   CHECK(fabs(atan2(d0.end_to_end[1], d0.end_to_end[0]) - M_PI / 4) < 1e-12);
 
+  /* The stresslets recorded from here on (off by default; recording changes no result). */
+  STATUS(fiberfoam_cloud_record_stresslets(cloud, 1), FIBERFOAM_OK);
+  STATUS(fiberfoam_cloud_record_stresslets(NULL, 1), FIBERFOAM_NULL_POINTER);
+
   /* 50 steps of 1 ms in simple shear at 10 1/s. */
   const double rate = 10.0, dt = 1e-3;
   const int steps = 50;
@@ -411,6 +415,31 @@ int main(int argc, char **argv) {
     CHECK(fabs(fr[0] * fr[2] + fr[3] * fr[5] + fr[6] * fr[8]) < 1e-12);
     CHECK(fabs(fr[0] * fr[0] + fr[3] * fr[3] + fr[6] * fr[6] - 1.0) < 1e-12);
     CHECK(fabs(e - 1e-3) < 1e-6); /* fibre 0's chord: a slightly flexed 1 mm fibre */
+  }
+  /* The stresslet: fibre 0's is the sum of its segments' shares; fibre 1, one rigid segment
+     turning with the flow, has zeta_par L^3/12 (p.E p) p p (the core's tests/stresslet.rs),
+     zeta_par = 2 pi eta / (ln 2r - 0.807), r = L/d = 20, p.E p = rate p_x p_y: its xy
+     component within 1 % (the direction of the last sub-step's start against the current
+     one). Positive: a fibre stretched in shear adds viscosity. */
+  {
+    fiberfoam_fiber_diagnostics df0, df1;
+    STATUS(fiberfoam_cloud_fiber_diagnostics(cloud, f0, &df0), FIBERFOAM_OK);
+    STATUS(fiberfoam_cloud_fiber_diagnostics(cloud, f1, &df1), FIBERFOAM_OK);
+    int sums = 1;
+    for (int k = 0; k < 6; ++k) {
+      double sum = 0.0;
+      for (int s = 0; s < 4; ++s) sum += states[s].stresslet[k];
+      sums &= fabs(sum - df0.stresslet[k]) <= 1e-12 * fabs(df0.stresslet[1]);
+    }
+    CHECK(sums);
+    CHECK(df0.stresslet[1] > 0.0 && df1.stresslet[1] > 0.0);
+    const double px = df1.end_to_end[0] / 1e-3, py = df1.end_to_end[1] / 1e-3;
+    const double zeta_par = 2.0 * M_PI * cp.viscosity / (log(2.0 * 20.0) - 0.807);
+    const double want = zeta_par * 1e-9 / 12.0 * rate * px * py * px * py;
+    printf("fibre 1 stresslet S_xy = %.6e N m, zeta_par L^3/12 (p.E p) p_x p_y = %.6e N m\n",
+           df1.stresslet[1], want);
+    CHECK(fabs(df1.stresslet[1] - want) < 0.01 * want);
+    CHECK(memcmp(states[4].stresslet, df1.stresslet, sizeof df1.stresslet) == 0);
   }
   fiberfoam_segment_state sentinel[6];
   memset(sentinel, 0xab, sizeof sentinel);

@@ -227,6 +227,11 @@ typedef struct fiberfoam_segment_state {
   // Bending moment at the segment's centre, N m: the mean of the elastic moments k_b times
   // the bend at its two ends (zero at the ends of the fibre; output only).
   double bending_moment;
+  // The segment's share of its fibre's stresslet in the last sub-step, N m, in OpenFOAM's
+  // symmTensor order xx, xy, xz, yy, yz, zz: the moment of the fluid's force on it about the
+  // fibre's centre plus its own moment (the shares of a fibre sum to the diagnostics'
+  // `stresslet`); zero unless `fiberfoam_cloud_record_stresslets` is on (output only).
+  double stresslet[6];
 } fiberfoam_segment_state;
 
 // Diagnostics of one fibre.
@@ -258,6 +263,13 @@ typedef struct fiberfoam_fiber_diagnostics {
   // with gamma the largest strain rate sqrt(2 E:E) at the fibre in its last sub-step (0
   // before the first step; +inf for E = 0).
   double elastoviscous_number;
+  // The stresslet, N m: the symmetric first moment of the fluid's forces on the fibre about
+  // its centre in its last sub-step (the full moment, trace included; the deviatoric part is
+  // the particle stress of rheology), in OpenFOAM's symmTensor order xx, xy, xz, yy, yz, zz.
+  // Positive xy for a fibre aligned with p_x p_y > 0 in the shear (y, 0, 0): extra
+  // viscosity. Zero unless `fiberfoam_cloud_record_stresslets` is on, and before the first
+  // step.
+  double stresslet[6];
 } fiberfoam_fiber_diagnostics;
 
 // Time-step limits of one fibre, s; +inf where a limit does not apply.
@@ -594,6 +606,17 @@ enum fiberfoam_status fiberfoam_fiber_params_elastoviscous_number(const struct f
 // # Safety
 // `cloud` must be NULL or a live handle.
 enum fiberfoam_status fiberfoam_cloud_book_reactions(struct fiberfoam_cloud *cloud, int32_t on);
+
+// Starts (`on` non-zero) or stops recording each fibre's stresslet (the diagnostics'
+// `stresslet`) and its segments' shares of it (the segment states' `stresslet`); a fibre
+// added later records too. Off by default: a host that does not ask keeps the core's cost.
+// Recording changes no result. Zero until the next step.
+//
+// Returns FIBERFOAM_NULL_POINTER.
+//
+// # Safety
+// `cloud` must be NULL or a live handle.
+enum fiberfoam_status fiberfoam_cloud_record_stresslets(struct fiberfoam_cloud *cloud, int32_t on);
 
 // Writes what every active segment (fibre by fibre, segment by segment: the order of
 // `fiberfoam_cloud_segment_states`) gave the fluid in the last step into `reactions`, owned

@@ -80,6 +80,11 @@ pub struct fiberfoam_segment_state {
     /// Bending moment at the segment's centre, N m: the mean of the elastic moments k_b times
     /// the bend at its two ends (zero at the ends of the fibre; output only).
     pub bending_moment: f64,
+    /// The segment's share of its fibre's stresslet in the last sub-step, N m, in OpenFOAM's
+    /// symmTensor order xx, xy, xz, yy, yz, zz: the moment of the fluid's force on it about the
+    /// fibre's centre plus its own moment (the shares of a fibre sum to the diagnostics'
+    /// `stresslet`); zero unless `fiberfoam_cloud_record_stresslets` is on (output only).
+    pub stresslet: [f64; 6],
 }
 
 /// Diagnostics of one fibre.
@@ -113,6 +118,13 @@ pub struct fiberfoam_fiber_diagnostics {
     /// with gamma the largest strain rate sqrt(2 E:E) at the fibre in its last sub-step (0
     /// before the first step; +inf for E = 0).
     pub elastoviscous_number: f64,
+    /// The stresslet, N m: the symmetric first moment of the fluid's forces on the fibre about
+    /// its centre in its last sub-step (the full moment, trace included; the deviatoric part is
+    /// the particle stress of rheology), in OpenFOAM's symmTensor order xx, xy, xz, yy, yz, zz.
+    /// Positive xy for a fibre aligned with p_x p_y > 0 in the shear (y, 0, 0): extra
+    /// viscosity. Zero unless `fiberfoam_cloud_record_stresslets` is on, and before the first
+    /// step.
+    pub stresslet: [f64; 6],
 }
 
 /// Smallest segment aspect ratio l/d inside the range of Cox's fit (the core's
@@ -582,7 +594,7 @@ fn to_c_state(
     length: f64,
     diameter: f64,
     joint: (f64, f64),
-    internal: SegmentInternalLoad,
+    (internal, stresslet): (SegmentInternalLoad, [f64; 6]),
 ) -> fiberfoam_segment_state {
     let mut frame = [0.0; 9];
     for i in 0..3 {
@@ -607,6 +619,7 @@ fn to_c_state(
         twist_angle: joint.1,
         tension: internal.tension,
         bending_moment: internal.bending_moment,
+        stresslet,
     }
 }
 
@@ -635,10 +648,12 @@ pub unsafe extern "C" fn fiberfoam_cloud_segment_states(
             let diameters = c.segment_diameters(f)?;
             let joints = c.joint_deviations(f)?;
             let internal = c.internal_loads(f)?;
+            let shares = c.stresslet_shares(f)?;
             for (k, s) in segments.iter().enumerate() {
                 let joint = if k == 0 { (0.0, 0.0) } else { joints[k - 1] };
                 let (l, d) = (lengths[k], diameters[k]);
-                all.push(to_c_state(f, k, s, l, d, joint, internal[k]));
+                let share = shares.get(k).copied().unwrap_or([0.0; 6]);
+                all.push(to_c_state(f, k, s, l, d, joint, (internal[k], share)));
             }
         }
         out.copy_from_slice(&all);
@@ -739,6 +754,7 @@ pub unsafe extern "C" fn fiberfoam_cloud_fiber_diagnostics(
             max_tension: d.max_tension,
             max_bending_moment: d.max_bending_moment,
             elastoviscous_number: d.elastoviscous_number,
+            stresslet: d.stresslet,
         };
         // SAFETY: non-NULL and writable by the caller's contract.
         unsafe { diagnostics_out.write(out) };

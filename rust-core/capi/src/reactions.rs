@@ -41,6 +41,26 @@ pub unsafe extern "C" fn fiberfoam_cloud_book_reactions(
     })
 }
 
+/// Starts (`on` non-zero) or stops recording each fibre's stresslet (the diagnostics'
+/// `stresslet`) and its segments' shares of it (the segment states' `stresslet`); a fibre
+/// added later records too. Off by default: a host that does not ask keeps the core's cost.
+/// Recording changes no result. Zero until the next step.
+///
+/// Returns FIBERFOAM_NULL_POINTER.
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_record_stresslets(
+    cloud: *mut fiberfoam_cloud,
+    on: i32,
+) -> fiberfoam_status {
+    with_cloud_mut(cloud, |cloud, _, _| {
+        cloud.record_stresslets(on != 0);
+        Ok(())
+    })
+}
+
 /// Writes what every active segment (fibre by fibre, segment by segment: the order of
 /// `fiberfoam_cloud_segment_states`) gave the fluid in the last step into `reactions`, owned
 /// by the caller; `reactions_len` must be the active segment count (NULL is accepted when it

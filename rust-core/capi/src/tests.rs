@@ -1374,3 +1374,52 @@ fn reactions_are_booked_only_when_asked_and_oppose_the_drag() {
         .iter()
         .all(|r| *r == fiberfoam_segment_reaction::default()));
 }
+
+#[test]
+fn stresslets_are_recorded_only_when_asked_and_sum_over_the_segments() {
+    let c = new_cloud(&cloud_params());
+    add(&c, &fiber_params([1.0, 1.0, 0.0], [0.0; 3]));
+    let diagnostics = |c: &Owned| {
+        let mut d = fiberfoam_fiber_diagnostics::default();
+        assert_eq!(
+            unsafe { fiberfoam_cloud_fiber_diagnostics(c.0, 0, &mut d) },
+            FIBERFOAM_OK
+        );
+        d
+    };
+    let (v, g) = shear_inputs(&c, 10.0);
+    assert_eq!(step(&c, 1e-4, &v, &g).0, FIBERFOAM_OK);
+    assert_eq!(diagnostics(&c).stresslet, [0.0; 6]);
+    assert!(states(&c).iter().all(|s| s.stresslet == [0.0; 6]));
+    assert_eq!(
+        unsafe { fiberfoam_cloud_record_stresslets(c.0, 1) },
+        FIBERFOAM_OK
+    );
+    let (v, g) = shear_inputs(&c, 10.0);
+    assert_eq!(step(&c, 1e-4, &v, &g).0, FIBERFOAM_OK);
+    let s = diagnostics(&c).stresslet;
+    // A fibre at 45 degrees in the shear (y, 0, 0) is stretched: S_xy > 0, in the plane
+    assert!(s[1] > 0.0, "{s:?}");
+    assert!(
+        s[2].abs() < 1e-12 * s[1] && s[4].abs() < 1e-12 * s[1],
+        "{s:?}"
+    );
+    let mut summed = [0.0; 6];
+    for st in states(&c) {
+        for (a, b) in summed.iter_mut().zip(st.stresslet) {
+            *a += b;
+        }
+    }
+    for (a, b) in summed.iter().zip(s) {
+        assert!((a - b).abs() <= 1e-14 * s[1], "{summed:?} vs {s:?}");
+    }
+    assert_eq!(
+        unsafe { fiberfoam_cloud_record_stresslets(null_mut(), 1) },
+        FIBERFOAM_NULL_POINTER
+    );
+    assert_eq!(
+        unsafe { fiberfoam_cloud_record_stresslets(c.0, 0) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(diagnostics(&c).stresslet, [0.0; 6]);
+}
