@@ -57,6 +57,7 @@ Writes into DIR (created if missing):
   DIR/fibers_<k>.vtp         the fibres as polylines (VTK PolyData), one file per write
   DIR/fibers.vtp.series      the index ParaView opens as one time series
   DIR/contacts.csv           with [contacts]: touching pairs, smallest gap, contact forces
+  DIR/stress.csv             with a periodic [box]: the fibres' extra stress, sum(S)/V, Pa
   DIR/summary.txt            steps, sub-steps, wall time, segment-steps per second, status
   DIR/scene.toml             a copy of the scene
   DIR/.fiberfoam-run         the list of the files above (what --force may replace)

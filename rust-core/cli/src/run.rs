@@ -43,6 +43,32 @@ struct Writer<'a> {
     csv: CsvWriter,
     /// `contacts.csv`, when contacts are on.
     contacts: Option<io::BufWriter<fs::File>>,
+    /// `stress.csv` and the box volume, m3, when the scene has a periodic `[box]`.
+    stress: Option<(io::BufWriter<fs::File>, f64)>,
+}
+
+/// The header of `stress.csv` (a periodic `[box]`): time s; active fibres; the suspension's
+/// extra stress, Pa: the sum of the fibres' stresslets (the `stresslet_*` columns of
+/// `fibers.csv`) over the box volume Lx Ly Lz, in OpenFOAM's symmTensor order. The full
+/// symmetric moment: its deviatoric part is the particle stress of rheology (the off-diagonal
+/// components are the same in both); in the shear `(g y, 0, 0)` the fibres' extra viscosity is
+/// `extra_stress_xy / g`.
+pub const STRESS_CSV_HEADER: &str = "time,fibers,extra_stress_xx,extra_stress_xy,\
+extra_stress_xz,extra_stress_yy,extra_stress_yz,extra_stress_zz";
+
+/// The suspension's extra stress of the active fibres in a box of `volume` m3, Pa
+/// ([`STRESS_CSV_HEADER`]), and the number of fibres.
+pub fn extra_stress(cloud: &Cloud, volume: f64) -> Result<([f64; 6], usize), String> {
+    let mut sum = [0.0; 6];
+    let mut n = 0;
+    for f in cloud.active_fibers() {
+        let d = cloud.diagnostics(f).map_err(|e| e.to_string())?;
+        for (a, b) in sum.iter_mut().zip(d.stresslet) {
+            *a += b;
+        }
+        n += 1;
+    }
+    Ok((sum.map(|s| s / volume), n))
 }
 
 /// The header of `contacts.csv` (contacts on): time s; touching pairs; overlapping pairs (gap
@@ -78,6 +104,18 @@ impl Writer<'_> {
             )
             .and_then(|()| out.flush())
             .map_err(|e| failed(e.to_string()))?;
+        }
+        if let Some((out, volume)) = &mut self.stress {
+            use std::io::Write as _;
+            let failed = |e: String| RunError::Failed(format!("writing stress.csv: {e}"));
+            let (sigma, n) = extra_stress(cloud, *volume).map_err(failed)?;
+            write!(out, "{time:?},{n}").map_err(|e| failed(e.to_string()))?;
+            for c in sigma {
+                write!(out, ",{c:e}").map_err(|e| failed(e.to_string()))?;
+            }
+            writeln!(out)
+                .and_then(|()| out.flush())
+                .map_err(|e| failed(e.to_string()))?;
         }
         stats.writes += 1;
         stats.last_write = time;
@@ -153,10 +191,25 @@ fn run_inner(
             );
         }
     }
+    // The stresslets in fibers.csv (and stress.csv): recorded from the first step on.
+    cloud.record_stresslets(true);
+    let stress = match &scene.contact_box {
+        Some(b) => {
+            use std::io::Write as _;
+            let path = dir.join("stress.csv");
+            let mut w = io::BufWriter::new(
+                fs::File::create(&path).map_err(|e| io_err("creating", &path, e))?,
+            );
+            writeln!(w, "{STRESS_CSV_HEADER}").map_err(|e| io_err("writing", &path, e))?;
+            Some((w, b.size.x * b.size.y * b.size.z))
+        }
+        None => None,
+    };
     let mut writer = Writer {
         out: dir,
         csv,
         contacts,
+        stress,
     };
     writer.write(&cloud, 0.0, stats)?;
 
@@ -286,8 +339,14 @@ pub fn summary(
     }
     let _ = writeln!(
         s,
-        "writes:             {} (last at t = {:?} s): fibers.csv, {VTK_NAME}.vtp.series",
-        stats.writes, stats.last_write
+        "writes:             {} (last at t = {:?} s): fibers.csv, {VTK_NAME}.vtp.series{}",
+        stats.writes,
+        stats.last_write,
+        if scene.contact_box.is_some() {
+            ", stress.csv"
+        } else {
+            ""
+        }
     );
     match result {
         Ok(()) => {

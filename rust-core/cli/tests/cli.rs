@@ -196,7 +196,7 @@ fn a_good_scene_writes_every_write_time_exactly() {
     let rows = csv_rows(&out.join("fibers.csv"));
     assert_eq!(rows.len(), 2 * times.len());
     for (i, r) in rows.iter().enumerate() {
-        assert_eq!(r.len(), 16);
+        assert_eq!(r.len(), 22);
         // Bit-exact write times: 0.3, not 0.30000000000000004.
         assert_eq!(r[0].parse::<f64>().unwrap(), times[i / 2], "row {i}");
         assert_eq!(r[1], (i % 2).to_string());
@@ -405,4 +405,71 @@ fn the_tutorial_scene_is_valid() {
         "{}",
         text(&o.stdout)
     );
+}
+
+/// The fibre stress: `fibers.csv` has each fibre's stresslet; with a periodic `[box]`,
+/// `stress.csv` has their sum over the box volume at every write time (to 1e-12 relative:
+/// the sum of numbers that read back to the same doubles); without one there is no
+/// `stress.csv`. Fibres stretched in the shear: positive xy.
+#[test]
+fn the_stresslets_and_the_extra_stress_of_a_box() {
+    let dir = scratch("stress");
+    let boxed = format!("{GOOD}[contacts]\n[box]\nsize = [4e-3, 4e-3, 4e-3]\n");
+    for (name, scene_text) in [("boxed", boxed.as_str()), ("unboxed", GOOD)] {
+        let scene = dir.join(format!("{name}.toml"));
+        fs::write(&scene, scene_text).unwrap();
+        let out = dir.join(name);
+        let o = run(&[
+            "run",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{name}: {}", text(&o.stderr));
+        let header = fs::read_to_string(out.join("fibers.csv")).unwrap();
+        let header: Vec<&str> = header.lines().next().unwrap().split(',').collect();
+        let col = |c: &str| header.iter().position(|h| *h == c).unwrap();
+        let rows = csv_rows(&out.join("fibers.csv"));
+        let last = &rows[rows.len() - 2..];
+        for r in last {
+            let xy: f64 = r[col("stresslet_xy")].parse().unwrap();
+            assert!(xy > 0.0, "{name}: {r:?}");
+        }
+        if name == "unboxed" {
+            assert!(!out.join("stress.csv").exists());
+            continue;
+        }
+        let stress = fs::read_to_string(out.join("stress.csv")).unwrap();
+        let mut lines = stress.lines();
+        assert_eq!(lines.next().unwrap(), fiberfoam_cli_stress_header());
+        let rows_by_time: Vec<Vec<f64>> = lines
+            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+            .collect();
+        assert_eq!(rows_by_time.len(), rows.len() / 2);
+        let volume = 4e-3f64.powi(3);
+        for (k, s) in rows_by_time.iter().enumerate() {
+            assert_eq!(s[1], 2.0);
+            for (c, name) in ["xx", "xy", "xz", "yy", "yz", "zz"].iter().enumerate() {
+                let i = col(&format!("stresslet_{name}"));
+                let sum: f64 = rows[2 * k..2 * k + 2]
+                    .iter()
+                    .map(|r| r[i].parse::<f64>().unwrap())
+                    .sum();
+                let want = sum / volume;
+                assert!(
+                    (s[2 + c] - want).abs() <= 1e-12 * want.abs(),
+                    "t {}: {name} {} vs {want}",
+                    s[0],
+                    s[2 + c]
+                );
+            }
+        }
+        assert!(rows_by_time.last().unwrap()[3] > 0.0);
+    }
+}
+
+/// The header of `stress.csv` (`run::STRESS_CSV_HEADER`; the binary's, not a library's).
+fn fiberfoam_cli_stress_header() -> &'static str {
+    "time,fibers,extra_stress_xx,extra_stress_xy,extra_stress_xz,extra_stress_yy,\
+     extra_stress_yz,extra_stress_zz"
 }

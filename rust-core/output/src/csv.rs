@@ -9,11 +9,14 @@ use std::path::{Path, PathBuf};
 /// The header line of `fibers.csv`. Units: time s, end-to-end vector and distance m, angles
 /// rad, length error dimensionless (joint gaps / fibre length), sub-steps of the fibre's last
 /// step, centre of mass m, largest tension N (signed: negative is the largest compression),
-/// largest bending moment N m, elastoviscous number dimensionless (see
-/// `fiberfoam_core::FiberDiagnostics`).
+/// largest bending moment N m, elastoviscous number dimensionless, the stresslet N m in
+/// OpenFOAM's symmTensor order (the symmetric first moment of the fluid's forces about the
+/// centre in the last sub-step; zero unless the cloud records it,
+/// `fiberfoam_core::Cloud::record_stresslets`) (see `fiberfoam_core::FiberDiagnostics`).
 pub const CSV_HEADER: &str = "time,fiber,end_to_end_x,end_to_end_y,end_to_end_z,\
 end_to_end_distance,length_error,max_bend_angle,max_twist_angle,substeps,centre_x,centre_y,\
-centre_z,max_tension,max_bending_moment,elastoviscous_number";
+centre_z,max_tension,max_bending_moment,elastoviscous_number,stresslet_xx,stresslet_xy,\
+stresslet_xz,stresslet_yy,stresslet_yz,stresslet_zz";
 
 /// The columns added after [`CSV_HEADER`] when contacts are on
 /// ([`CsvWriter::create_with_contacts`]): the segment pairs touching the fibre (gap below
@@ -157,6 +160,9 @@ impl CsvWriter {
                 d.elastoviscous_number
             )
             .map_err(|e| named(&self.path, e))?;
+            for c in d.stresslet {
+                write!(self.out, ",{c:e}").map_err(|e| named(&self.path, e))?;
+            }
             if let Some(c) = &census {
                 let c = &c.fibers[k];
                 write!(self.out, ",{},{:e}", c.contacts, c.min_gap)

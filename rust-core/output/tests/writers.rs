@@ -232,6 +232,7 @@ fn csv_has_the_header_one_row_per_fibre_and_time_and_round_trips_the_numbers() {
     fs::create_dir_all(&dir).unwrap();
     let path = dir.join("fibers.csv");
     let mut cloud = two_fibres(CloudParams::default());
+    cloud.record_stresslets(true);
     let flow = AnalyticFlow::Shear { shear_rate: 4.69 };
     let mut w = CsvWriter::create(&path).unwrap();
     assert_eq!(w.write(&cloud, 0.0).unwrap(), 2);
@@ -262,7 +263,7 @@ fn csv_has_the_header_one_row_per_fibre_and_time_and_round_trips_the_numbers() {
         assert_eq!(v[8].parse::<f64>().unwrap(), d.max_twist_angle);
         assert_eq!(v[9].parse::<u32>().unwrap(), d.substeps);
         let rest: Vec<f64> = v[10..].iter().map(|x| x.parse().unwrap()).collect();
-        let want = [
+        let mut want = vec![
             d.centre.x,
             d.centre.y,
             d.centre.z,
@@ -270,6 +271,8 @@ fn csv_has_the_header_one_row_per_fibre_and_time_and_round_trips_the_numbers() {
             d.max_bending_moment,
             d.elastoviscous_number,
         ];
+        want.extend_from_slice(&d.stresslet);
+        assert!(d.stresslet.iter().any(|s| *s != 0.0));
         assert_eq!(rest, want);
     }
     drop(w);
