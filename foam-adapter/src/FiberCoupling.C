@@ -124,6 +124,11 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     lastReport_(),
     lastWriteIndex_(-1)
 {
+    // The stresslets: in every time series row (S_xx ... S_zz) and, asked
+    // for, in the field fiberStress; recorded in every step (about 60 flops
+    // per segment and sub-step, a few per cent of a sub-step)
+    cloud_.recordStresslets(true);
+
     // A failure of the core ends the run: the rows written since the last
     // write time reach the files first
     cloud_.onFailure

@@ -25,7 +25,10 @@ Description
       sub-steps, centre_x/y/z (centre of mass), maxTension (the axial force
       of largest magnitude at a joint, N, signed), maxBendingMoment (N m),
       elastoviscousNumber (8 pi mu gamma L^4/(E I c) at the largest strain
-      rate along the fibre); with more than maxFiberFiles fibres one file fibers.dat
+      rate along the fibre), S_xx S_xy S_xz S_yy S_yz S_zz (the fibre's
+      stresslet, N m: the symmetric first moment of the fluid's forces on
+      it about its centre in its last sub-step, docs/fibre-stress.md;
+      positive S_xy in the shear (y, 0, 0) is extra viscosity); with more than maxFiberFiles fibres one file fibers.dat
       with a fibre column; a row per fibre at each of the solver's write
       times, or every seriesInterval time steps (buffered, flushed at the
       write times and at least once a second of wall-clock time).
@@ -53,13 +56,16 @@ Description
       (fibres per m3, integrating to the fibre count), fiberVolumeFraction,
       fiberOrientation (the segment-length weighted orientation tensor a2,
       a volSymmTensorField) and fiberVelocity (the segment-length weighted
-      mean velocity); each segment counts in the cell of its centre.
+      mean velocity) and fiberStress (stress: the particle stress, N/m2,
+      the segments' shares of their fibres' stresslets per cell volume, so
+      that its integral over the mesh is the sum of the stresslets); each
+      segment counts in the cell of its centre.
     - with fieldAverage { ... }: their time averages, as OpenFOAM's
       fieldAverage takes them (arithmetic means over time, each step
       weighted by its time step), accumulated at every fibre step that ends
       at or after timeStart and written with the cloud as
-      fiberNumberDensityMean, fiberVolumeFractionMean (time means of the
-      fields), fiberOrientationMean and fiberVelocityMean (weighted by the
+      fiberNumberDensityMean, fiberVolumeFractionMean, fiberStressMean (time
+      means of the fields), fiberOrientationMean and fiberVelocityMean (weighted by the
       fibre in the cell: sum over the steps of dt times the segment length
       times a2 or the velocity, over the sum of dt times the segment
       length, so that the steps a cell holds no fibre do not draw them to

@@ -304,6 +304,16 @@ void Foam::fiberFoam::CoreCloud::bookReactions(const bool on)
 }
 
 
+void Foam::fiberFoam::CoreCloud::recordStresslets(const bool on)
+{
+    check
+    (
+        fiberfoam_cloud_record_stresslets(cloud_.get(), on ? 1 : 0),
+        "fiberfoam_cloud_record_stresslets"
+    );
+}
+
+
 void Foam::fiberFoam::CoreCloud::reactions
 (
     std::vector<fiberfoam_segment_reaction>& reactions

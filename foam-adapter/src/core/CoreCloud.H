@@ -166,6 +166,10 @@ public:
         //- Book what each segment gives the fluid in a step (two-way)
         void bookReactions(const bool on);
 
+        //- Record each fibre's stresslet and its segments' shares (the
+        //  diagnostics' and the segment states' stresslet)
+        void recordStresslets(const bool on);
+
         //- What each active segment gave the fluid in the last step, in
         //  the order of segmentStates
         void reactions(std::vector<fiberfoam_segment_reaction>& reactions) const;

@@ -577,7 +577,7 @@ void Foam::fiberFoam::FiberDictionary::readFields(const dictionary& dict)
             << (dict.found("fields", keyType::LITERAL) ? "empty" : "absent")
             << "." << nl << "    Name the fields to average, e.g."
             << " fieldAverage { fields (numberDensity orientation); } (any of"
-            << " numberDensity, volumeFraction, orientation, velocity)."
+            << " numberDensity, volumeFraction, orientation, velocity, stress)."
             << nl << exit(FatalIOError);
     }
     if (ad.found("timeStart", keyType::LITERAL))

@@ -28,7 +28,7 @@ using namespace Foam;
 // Numbers of a time-series row sent to the master: the fibre, the end-to-end
 // vector, length error, largest bend and twist, sub-steps, centre, largest
 // tension and bending moment, elastoviscous number
-const label rowValues = 14;
+const label rowValues = 20;
 
 vector toVector(const double v[3])
 {
@@ -152,6 +152,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesHeader
     files_.writeTabbed(os, "maxTension");
     files_.writeTabbed(os, "maxBendingMoment");
     files_.writeTabbed(os, "elastoviscousNumber");
+    for (const char* c : {"S_xx", "S_xy", "S_xz", "S_yy", "S_yz", "S_zz"})
+    {
+        files_.writeTabbed(os, c);
+    }
     os  << endl;
 }
 
@@ -189,6 +193,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         mine.append(d.max_tension);
         mine.append(d.max_bending_moment);
         mine.append(d.elastoviscous_number);
+        for (int c = 0; c < 6; ++c)
+        {
+            mine.append(d.stresslet[c]);
+        }
     }
     const scalarList gathered = Pstream::parRun() ? onMaster(mine) : scalarList();
     const UList<scalar>& all = Pstream::parRun() ? gathered : mine;
@@ -219,6 +227,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         row.diagnostics.max_tension = v[11];
         row.diagnostics.max_bending_moment = v[12];
         row.diagnostics.elastoviscous_number = v[13];
+        for (int c = 0; c < 6; ++c)
+        {
+            row.diagnostics.stresslet[c] = v[14 + c];
+        }
     }
     std::sort
     (
@@ -297,7 +309,9 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesRows
         const double after[] =
         {
             d.centre[0], d.centre[1], d.centre[2], d.max_tension,
-            d.max_bending_moment, d.elastoviscous_number
+            d.max_bending_moment, d.elastoviscous_number,
+            d.stresslet[0], d.stresslet[1], d.stresslet[2], d.stresslet[3],
+            d.stresslet[4], d.stresslet[5]
         };
 
         OFstream& os = *osPtr;

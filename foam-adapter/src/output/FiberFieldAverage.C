@@ -85,6 +85,7 @@ Foam::fiberFoam::FiberFieldAverage::FiberFieldAverage
     lengthMean_(which_.lengths() ? mesh.nCells() : 0, Zero),
     orientationMean_(which_.orientation ? mesh.nCells() : 0, Zero),
     velocityMean_(which_.velocity ? mesh.nCells() : 0, Zero),
+    stressMean_(which_.stress ? mesh.nCells() : 0, Zero),
     sums_()
 {}
 
@@ -98,6 +99,7 @@ Foam::wordList Foam::fiberFoam::FiberFieldAverage::meanFieldNames() const
     if (which_.volumeFraction) names.append("fiberVolumeFractionMean");
     if (which_.orientation) names.append("fiberOrientationMean");
     if (which_.velocity) names.append("fiberVelocityMean");
+    if (which_.stress) names.append("fiberStressMean");
     if (which_.lengths()) names.append("fiberLengthDensityMean");
     return names;
 }
@@ -137,6 +139,7 @@ bool Foam::fiberFoam::FiberFieldAverage::readState(string& reason)
      || recorded.volumeFraction != which_.volumeFraction
      || recorded.orientation != which_.orientation
      || recorded.velocity != which_.velocity
+     || recorded.stress != which_.stress
     )
     {
         OStringStream os;
@@ -172,7 +175,8 @@ bool Foam::fiberFoam::FiberFieldAverage::readState(string& reason)
     for (const word& f : meanFieldNames())
     {
         const bool found =
-            f == "fiberOrientationMean" ? meanFound<symmTensor>(mesh_, f)
+            f == "fiberOrientationMean" || f == "fiberStressMean"
+          ? meanFound<symmTensor>(mesh_, f)
           : f == "fiberVelocityMean" ? meanFound<vector>(mesh_, f)
           : meanFound<scalar>(mesh_, f);
         if (!found)
@@ -200,6 +204,10 @@ bool Foam::fiberFoam::FiberFieldAverage::readState(string& reason)
     if (which_.velocity)
     {
         readMean(mesh_, "fiberVelocityMean", velocityMean_);
+    }
+    if (which_.stress)
+    {
+        readMean(mesh_, "fiberStressMean", stressMean_);
     }
     if (which_.lengths())
     {
@@ -296,6 +304,10 @@ void Foam::fiberFoam::FiberFieldAverage::add
     {
         volumeMean_ = (1 - beta)*volumeMean_ + beta*(sums_.volume/V);
     }
+    if (which_.stress)
+    {
+        stressMean_ = (1 - beta)*stressMean_ + beta*(sums_.stress/V);
+    }
     if (!which_.lengths())
     {
         return;
@@ -353,6 +365,10 @@ void Foam::fiberFoam::FiberFieldAverage::write() const
     if (which_.velocity)
     {
         writeCellField(mesh_, "fiberVelocityMean", dimVelocity, velocityMean_);
+    }
+    if (which_.stress)
+    {
+        writeCellField(mesh_, "fiberStressMean", dimPressure, stressMean_);
     }
     if (which_.lengths())
     {

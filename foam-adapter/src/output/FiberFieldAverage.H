@@ -12,8 +12,10 @@ Description
     function object's timeStart), each step weighted by its time step dt,
     and written at the solver's write times as <field>Mean:
 
-    - fiberNumberDensityMean, fiberVolumeFractionMean: the time means
-      sum_k dt_k x_k / sum_k dt_k of the instantaneous fields x;
+    - fiberNumberDensityMean, fiberVolumeFractionMean, fiberStressMean: the
+      time means sum_k dt_k x_k / sum_k dt_k of the instantaneous fields x
+      (fiberStressMean: the mean particle stress, N/m2, zero-weighted where
+      the cell held no fibre, as a suspension's mean stress is);
     - fiberOrientationMean, fiberVelocityMean: weighted by the amount of
       fibre in the cell, the segment length there at each step:
           a2Mean = sum_k dt_k sum_s l_s p_s p_s / sum_k dt_k sum_s l_s
@@ -79,6 +81,7 @@ class FiberFieldAverage
         scalarField lengthMean_;
         symmTensorField orientationMean_;
         vectorField velocityMean_;
+        symmTensorField stressMean_;
 
         //- Work storage of a step's sums
         FiberCellSums sums_;

@@ -24,11 +24,13 @@ void Foam::fiberFoam::depositSegments
     sums.length.setSize(which.lengths() ? nCells : 0);
     sums.pp.setSize(which.orientation ? nCells : 0);
     sums.lu.setSize(which.velocity ? nCells : 0);
+    sums.stress.setSize(which.stress ? nCells : 0);
     sums.number = Zero;
     sums.volume = Zero;
     sums.length = Zero;
     sums.pp = Zero;
     sums.lu = Zero;
+    sums.stress = Zero;
     forAll(cells, i)
     {
         const label celli = cells[i];
@@ -62,6 +64,12 @@ void Foam::fiberFoam::depositSegments
             sums.lu[celli] +=
                 l*vector(s.velocity[0], s.velocity[1], s.velocity[2]);
         }
+        if (which.stress)
+        {
+            // symmTensor order, as the core's: xx xy xz yy yz zz
+            const double* S = s.stresslet;
+            sums.stress[celli] += symmTensor(S[0], S[1], S[2], S[3], S[4], S[5]);
+        }
     }
 }
 
@@ -72,7 +80,8 @@ const Foam::wordList& Foam::fiberFoam::FiberFields::names()
 {
     static const wordList all
     ({
-        "numberDensity", "volumeFraction", "orientation", "velocity"
+        "numberDensity", "volumeFraction", "orientation", "velocity",
+        "stress"
     });
     return all;
 }
@@ -147,6 +156,13 @@ void Foam::fiberFoam::FiberFields::write
             }
         }
         writeCellField(mesh_, "fiberVelocity", dimVelocity, u);
+    }
+    if (which_.stress)
+    {
+        writeCellField
+        (
+            mesh_, "fiberStress", dimPressure, symmTensorField(sums_.stress/V)
+        );
     }
 }
 

@@ -22,6 +22,11 @@ Description
       where there are segments, zero elsewhere);
     - velocity -> fiberVelocity (volVectorField, m/s): the segment-length
       weighted mean velocity of the segments in the cell (zero where none).
+    - stress -> fiberStress (volSymmTensorField, N/m2): the particle stress,
+      the sum of the segments' shares of their fibres' stresslets (the
+      segment states' stresslet, docs/fibre-stress.md) per cell volume, so
+      that the sum over the cells of fiberStress times the cell volume is
+      the sum of the fibres' stresslets (the series' S_xx ... S_zz).
 
     A field not asked for is not computed. The sums per cell behind them
     (depositSegments) are shared with their time averages
@@ -55,6 +60,7 @@ struct FieldSelection
     bool volumeFraction = false;
     bool orientation = false;
     bool velocity = false;
+    bool stress = false;
 
     FieldSelection() = default;
 
@@ -63,12 +69,15 @@ struct FieldSelection
         numberDensity(fields.found("numberDensity")),
         volumeFraction(fields.found("volumeFraction")),
         orientation(fields.found("orientation")),
-        velocity(fields.found("velocity"))
+        velocity(fields.found("velocity")),
+        stress(fields.found("stress"))
     {}
 
     bool any() const
     {
-        return numberDensity || volumeFraction || orientation || velocity;
+        return
+            numberDensity || volumeFraction || orientation || velocity
+         || stress;
     }
 
     //- The segment lengths per cell are needed (the weighted means)
@@ -87,6 +96,7 @@ struct FiberCellSums
     scalarField length;     //!< segment length [m]
     symmTensorField pp;     //!< length times p p [m]
     vectorField lu;         //!< length times velocity [m2/s]
+    symmTensorField stress; //!< the segments' stresslet shares [N m]
 };
 
 

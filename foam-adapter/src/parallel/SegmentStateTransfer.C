@@ -38,6 +38,10 @@ void Foam::fiberFoam::packState
     out.append(s.twist_angle);
     out.append(s.tension);
     out.append(s.bending_moment);
+    for (int c = 0; c < 6; ++c)
+    {
+        out.append(s.stresslet[c]);
+    }
 }
 
 
@@ -65,6 +69,10 @@ void Foam::fiberFoam::packState
     s.twist_angle = v[23];
     s.tension = v[24];
     s.bending_moment = v[25];
+    for (int c = 0; c < 6; ++c)
+    {
+        s.stresslet[c] = v[26 + c];
+    }
     return s;
 }
 

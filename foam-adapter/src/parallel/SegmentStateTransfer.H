@@ -27,7 +27,7 @@ namespace fiberFoam
 {
 
 //- Numbers per packed segment state
-const label segmentStateValues = 26;
+const label segmentStateValues = 32;
 
 //- Append a segment state to out as segmentStateValues numbers
 void packState(const fiberfoam_segment_state& s, DynamicList<scalar>& out);
