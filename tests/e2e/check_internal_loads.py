@@ -25,7 +25,8 @@ from check_fields import read_list  # noqa: E402
 
 COLUMNS = ["Time", "fiberTime", "endToEnd_x", "endToEnd_y", "endToEnd_z", "lengthError",
            "maxBendAngle", "maxTwistAngle", "substeps", "centre_x", "centre_y", "centre_z",
-           "maxTension", "maxBendingMoment", "elastoviscousNumber"]
+           "maxTension", "maxBendingMoment", "elastoviscousNumber",
+           "S_xx", "S_xy", "S_xz", "S_yy", "S_yz", "S_zz"]
 LENGTH = 1.4e-3  # the tutorial's fibre, m
 
 
