@@ -125,8 +125,9 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     lastWriteIndex_(-1)
 {
     // The stresslets: in every time series row (S_xx ... S_zz) and, asked
-    // for, in the field fiberStress; recorded in every step (about 60 flops
-    // per segment and sub-step, a few per cent of a sub-step)
+    // for, in the field fiberStress; recorded in every step (about 100 flops
+    // per segment and sub-step: in the core's CPU time per segment-sub-step,
+    // about 0.5 us, within the noise of a shared machine, +-7 %)
     cloud_.recordStresslets(true);
 
     // A failure of the core ends the run: the rows written since the last

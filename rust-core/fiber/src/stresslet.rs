@@ -45,8 +45,10 @@
 //!
 //! # Cost
 //! Off until [`crate::Cloud::record_stresslets`] turns it on: a one-way run that does not ask
-//! keeps its cost and memory (one test per sub-step). On, it adds about 60 flops per segment
-//! and sub-step and 96 bytes per segment (the shares and their saved copy).
+//! keeps its cost and memory (one test per sub-step). On, it adds about 100 flops per segment
+//! and sub-step and 96 bytes per segment (the shares and their saved copy): 100 fibres of 20
+//! segments in shear took 0.46 to 0.52 us of CPU time per segment-sub-step either way, the
+//! difference within the noise of a shared 2-core machine (+-7 %).
 
 use crate::fiber::Fiber;
 use crate::step::reaction::DragParts;
