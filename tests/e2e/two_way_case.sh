@@ -149,3 +149,44 @@ tw_sweep_start() {
     cd "$dir"
     export NU=1e-3
 }
+
+# tw_couette_case DIR NX NY NZ LX H LZ U   plane Couette flow: a box LX x H x LZ m of NX x NY x NZ
+#                                         cells, walls bottom (y 0) moving at -U and top (y H) at +U
+#                                         in x, cyclic in x and z; otherwise as tw_case (fluid at rest)
+tw_couette_case() {
+local d=$1 nx=$2 ny=$3 nz=$4 lx=$5 h=$6 lz=$7 u=$8
+tw_case "$d" 1 1 "(1 1 1)" wall
+cat > $d/system/blockMeshDict <<EOF2
+FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
+vertices ( (0 0 0) ($lx 0 0) ($lx $h 0) (0 $h 0) (0 0 $lz) ($lx 0 $lz) ($lx $h $lz) (0 $h $lz) );
+blocks ( hex (0 1 2 3 4 5 6 7) ($nx $ny $nz) simpleGrading (1 1 1) );
+boundary
+(
+  bottom { type wall; faces ((0 1 5 4)); }
+  top { type wall; faces ((3 7 6 2)); }
+  xMin { type cyclic; neighbourPatch xMax; faces ((0 4 7 3)); }
+  xMax { type cyclic; neighbourPatch xMin; faces ((1 2 6 5)); }
+  zMin { type cyclic; neighbourPatch zMax; faces ((0 3 2 1)); }
+  zMax { type cyclic; neighbourPatch zMin; faces ((4 5 6 7)); }
+);
+EOF2
+cat > $d/0/U <<EOF2
+FoamFile { version 2.0; format ascii; class volVectorField; object U; }
+dimensions [0 1 -1 0 0 0 0]; internalField uniform (0 0 0);
+boundaryField { bottom { type fixedValue; value uniform (-$u 0 0); } top { type fixedValue; value uniform ($u 0 0); } "(x|z).*" { type cyclic; } }
+EOF2
+cat > $d/0/p <<EOF2
+FoamFile { version 2.0; format ascii; class volScalarField; object p; }
+dimensions [0 2 -2 0 0 0 0]; internalField uniform 0;
+boundaryField { "(bottom|top)" { type zeroGradient; } "(x|z).*" { type cyclic; } }
+EOF2
+}
+
+# tw_wall_stress DIR   per time step, the area-averaged wall shear stress on bottom and top
+#                      (postProcessing/bottomStress, topStress: volFieldValue's surface sibling)
+tw_wall_stress() {
+local fo='wallShearStress { type wallShearStress; libs (fieldFunctionObjects); patches (bottom top); writeControl writeTime; log false; }'
+local b='bottomStress { type surfaceFieldValue; libs (fieldFunctionObjects); regionType patch; name bottom; operation areaAverage; fields (wallShearStress); writeFields false; log false; }'
+local t='topStress { type surfaceFieldValue; libs (fieldFunctionObjects); regionType patch; name top; operation areaAverage; fields (wallShearStress); writeFields false; log false; }'
+sed -i "/^functions\$/{n;s/^{\$/{ $fo $b $t/}" "$1/system/controlDict"
+}
