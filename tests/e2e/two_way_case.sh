@@ -150,6 +150,25 @@ tw_sweep_start() {
     export NU=1e-3
 }
 
+# tw_sweep_start ROOT NAME [DIR]  for the two-way sweeps in tools/: OpenFOAM's environment, the
+#                                  build's library first on the library path, the work folder DIR
+#                                  (or a temporary one, removed at exit) made the current folder,
+#                                  NU 1e-3
+tw_sweep_start() {
+    local root=$1 name=$2 dir=${3:-}
+    # shellcheck source=/dev/null
+    . "$root/tools/foam-env.sh"
+    export LD_LIBRARY_PATH="${FIBERFOAM_BUILD_DIR:-$root/build}${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+    if [ -z "$dir" ]; then
+        dir=$(mktemp -d "${TMPDIR:-/tmp}/fiberfoam-$name.XXXXXX")
+        # shellcheck disable=SC2064
+        trap "rm -rf '$dir'" EXIT
+    fi
+    mkdir -p "$dir"
+    cd "$dir"
+    export NU=1e-3
+}
+
 # tw_couette_case DIR NX NY NZ LX H LZ U   plane Couette flow: a box LX x H x LZ m of NX x NY x NZ
 #                                         cells, walls bottom (y 0) moving at -U and top (y H) at +U
 #                                         in x, cyclic in x and z; otherwise as tw_case (fluid at rest)
