@@ -47,6 +47,13 @@ pub struct ContactStepSummary {
     pub friction_force: f64,
     /// Passes of the constraint iteration (0 for the repulsive model).
     pub passes: u32,
+    /// Wall-clock time of the step's fibre steps without contact forces (the free step), s.
+    pub free_step_seconds: f64,
+    /// Wall-clock time of the step's pair searches (cell list and contact points), s.
+    pub search_seconds: f64,
+    /// Wall-clock time of the rest of the contacts' part of the step (the solve, the fibres
+    /// stepped with the contact forces, the gap corrections), s.
+    pub solve_seconds: f64,
 }
 
 impl Cloud {

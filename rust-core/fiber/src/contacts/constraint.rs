@@ -91,6 +91,8 @@ pub(crate) struct Solved {
     pub normal: Vec<f64>,
     pub friction: Vec<Vec3>,
     pub passes: u32,
+    /// Wall-clock time of the searches, s.
+    pub search_seconds: f64,
 }
 
 /// The displacement of the point at `offset` along the axis of capsule `c0` -> `c`.
@@ -313,7 +315,9 @@ impl Cloud {
         // The contact loads each fibre was last stepped with in this step (empty: none, the
         // free step), kept across the searches.
         let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); self.fibers.len()];
+        let mut search_seconds = 0.0;
         for _search in 0..8 {
+            let searching = std::time::Instant::now();
             let cutoff = needed(moved, margin);
             find_pairs(start, &domain, time, cutoff, &mut pairs)?;
             let mut contacts = Vec::with_capacity(pairs.len());
@@ -348,11 +352,13 @@ impl Cloud {
                     contacts.len()
                 );
             }
+            search_seconds += searching.elapsed().as_secs_f64();
             let mut solved = Solved {
                 contacts,
                 normal,
                 friction,
                 passes: 0,
+                search_seconds: 0.0,
             };
             self.iterate(dt, flow, start, &user, tol, &mut stepped, &mut solved)?;
             self.capsules(&mut now);
@@ -411,6 +417,7 @@ impl Cloud {
                 );
             }
             if needed(after, 0.0) <= cutoff {
+                solved.search_seconds = search_seconds;
                 return Ok(solved);
             }
             moved = after;

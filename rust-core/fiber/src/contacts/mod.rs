@@ -91,7 +91,9 @@ impl Cloud {
                         });
                     }
                 }
+                let searching = std::time::Instant::now();
                 let (loads, normal, friction, contacts) = self.repulsive_loads(&start, dt)?;
+                let search_seconds = searching.elapsed().as_secs_f64();
                 let user: Vec<_> = self.fibers.iter().map(|f| f.loads.clone()).collect();
                 for (f, extra) in loads.iter().enumerate() {
                     if extra.is_empty() {
@@ -104,7 +106,9 @@ impl Cloud {
                     }
                     self.fibers[f].set_loads(&l);
                 }
+                let stepping = std::time::Instant::now();
                 let result = self.step_plain(dt, flow);
+                let free_step_seconds = stepping.elapsed().as_secs_f64();
                 for (f, u) in user.iter().enumerate() {
                     self.fibers[f].set_loads(u);
                 }
@@ -114,13 +118,19 @@ impl Cloud {
                     normal_force: normal,
                     friction_force: friction,
                     passes: 0,
+                    free_step_seconds,
+                    search_seconds,
+                    solve_seconds: 0.0,
                 };
                 Ok(report)
             }
             ContactModel::Constraint => {
                 let memory = std::mem::take(&mut self.contact_memory);
+                let stepping = std::time::Instant::now();
                 let mut step = self.begin_step(dt)?;
                 step.advance_to(dt, flow)?;
+                let free_step_seconds = stepping.elapsed().as_secs_f64();
+                let solving = std::time::Instant::now();
                 let solved = step
                     .cloud_mut()
                     .solve_contact_constraints(dt, flow, &start, &memory);
@@ -133,6 +143,7 @@ impl Cloud {
                     }
                 };
                 let report = step.finish()?;
+                let solve_seconds = solving.elapsed().as_secs_f64() - solved.search_seconds;
                 let mut kept = HashMap::with_capacity(solved.contacts.len());
                 let (mut normal, mut friction, mut pairs) = (0.0, 0.0, 0);
                 for (k, c) in solved.contacts.iter().enumerate() {
@@ -161,6 +172,9 @@ impl Cloud {
                     normal_force: normal,
                     friction_force: friction,
                     passes: solved.passes,
+                    free_step_seconds,
+                    search_seconds: solved.search_seconds,
+                    solve_seconds,
                 };
                 Ok(report)
             }
