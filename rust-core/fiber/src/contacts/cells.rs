@@ -44,6 +44,58 @@ impl Grid {
     }
 }
 
+/// The minimum image of the separation of two points already wrapped into the box ([0, L)
+/// along every edge), by comparisons (no rounding calls): the search's first, cheap test.
+struct WrappedImage {
+    size: [f64; 3],
+    offset: f64,
+    periodic: bool,
+}
+
+impl WrappedImage {
+    fn new(domain: &ContactDomain, time: f64) -> WrappedImage {
+        match domain {
+            ContactDomain::Unbounded => WrappedImage {
+                size: [f64::INFINITY; 3],
+                offset: 0.0,
+                periodic: false,
+            },
+            ContactDomain::Periodic(b) => WrappedImage {
+                size: [b.size.x, b.size.y, b.size.z],
+                offset: domain.shear_offset(time),
+                periodic: true,
+            },
+        }
+    }
+
+    fn separation(&self, a: &crate::Vec3, b: &crate::Vec3) -> crate::Vec3 {
+        let mut r = b - a;
+        if !self.periodic {
+            return r;
+        }
+        let [lx, ly, lz] = self.size;
+        if r.y > 0.5 * ly {
+            r.y -= ly;
+            r.x -= self.offset;
+        } else if r.y < -0.5 * ly {
+            r.y += ly;
+            r.x += self.offset;
+        }
+        while r.x > 0.5 * lx {
+            r.x -= lx;
+        }
+        while r.x < -0.5 * lx {
+            r.x += lx;
+        }
+        if r.z > 0.5 * lz {
+            r.z -= lz;
+        } else if r.z < -0.5 * lz {
+            r.z += lz;
+        }
+        r
+    }
+}
+
 /// How many cells of width at least `reach` fit along `length` (at least 1).
 fn cells_along(length: f64, reach: f64) -> usize {
     ((length / reach).floor() as usize).max(1)
@@ -146,6 +198,8 @@ pub fn find_pairs(
         _ => 0,
     };
     let sheared = matches!(domain, ContactDomain::Periodic(b) if b.shear_rate != 0.0);
+    let reaches: Vec<f64> = capsules.iter().map(Capsule::reach).collect();
+    let image = WrappedImage::new(domain, time);
     let mut neighbours: Vec<usize> = Vec::with_capacity(45);
     for (i, a) in capsules.iter().enumerate() {
         let c = cell[i];
@@ -192,8 +246,9 @@ pub fn find_pairs(
                 if a.excluded(b) {
                     continue;
                 }
-                let r = domain.minimum_image(&(b.centre - a.centre), time);
-                let near = a.reach() + b.reach() + cutoff;
+                let r = image.separation(&wrapped[i], &wrapped[j]);
+                // A hair wider than the reach: the exact test is pair_geometry's.
+                let near = (reaches[i] + reaches[j] + cutoff) * (1.0 + 1e-9);
                 if r.norm_squared() > near * near {
                     continue;
                 }

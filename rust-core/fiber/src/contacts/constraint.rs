@@ -59,6 +59,7 @@
 
 use super::capsule::{pair_geometry, Capsule, PairGeometry};
 use super::cells::find_pairs;
+use super::delassus::Delassus;
 use super::ContactMemory;
 use crate::cloud::Cloud;
 use crate::step::clock::{advance_fiber, FiberClock};
@@ -96,7 +97,7 @@ pub(crate) struct Solved {
 }
 
 /// The displacement of the point at `offset` along the axis of capsule `c0` -> `c`.
-fn point_displacement(c0: &Capsule, c: &Capsule, offset: f64) -> Vec3 {
+pub(crate) fn point_displacement(c0: &Capsule, c: &Capsule, offset: f64) -> Vec3 {
     let l0 = c0.half_axis.norm();
     let l = c.half_axis.norm();
     c.centre + c.half_axis * (offset / l) - c0.centre - c0.half_axis * (offset / l0)
@@ -203,7 +204,7 @@ impl Cloud {
 
     /// Steps fibre `f` again from the saved start of the step with the caller's loads plus
     /// `extra` (one per segment).
-    fn restep_fiber(
+    pub(crate) fn restep_fiber(
         &mut self,
         f: usize,
         extra: &[SegmentLoad],
@@ -353,6 +354,8 @@ impl Cloud {
                 );
             }
             search_seconds += searching.elapsed().as_secs_f64();
+            // The fibres' responses to this search's contacts, measured at the first solve.
+            let mut model = None;
             let mut solved = Solved {
                 contacts,
                 normal,
@@ -360,7 +363,16 @@ impl Cloud {
                 passes: 0,
                 search_seconds: 0.0,
             };
-            self.iterate(dt, flow, start, &user, tol, &mut stepped, &mut solved)?;
+            self.solve_pairs(
+                dt,
+                flow,
+                start,
+                &user,
+                tol,
+                &mut stepped,
+                &mut solved,
+                &mut model,
+            )?;
             self.capsules(&mut now);
             // The gaps are linearised about the start of the step; what the rotations leave
             // (second order in the step) is corrected by re-anchoring each violated contact's
@@ -385,7 +397,16 @@ impl Cloud {
                 if !corrected {
                     break;
                 }
-                self.iterate(dt, flow, start, &user, tol, &mut stepped, &mut solved)?;
+                self.solve_pairs(
+                    dt,
+                    flow,
+                    start,
+                    &user,
+                    tol,
+                    &mut stepped,
+                    &mut solved,
+                    &mut model,
+                )?;
                 self.capsules(&mut now);
             }
             if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
@@ -432,8 +453,31 @@ impl Cloud {
         })
     }
 
-    /// The projected gradient iteration of one pair list; `stepped` the contact loads each
-    /// fibre holds now (empty: none).
+    /// The solve of one pair list: on the fibres' linear responses (`delassus.rs`), and if
+    /// that does not converge on from its forces by the iteration on real steps.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_pairs(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+        start: &[Capsule],
+        user: &[Vec<SegmentLoad>],
+        tol: f64,
+        stepped: &mut [Vec<SegmentLoad>],
+        s: &mut Solved,
+        model: &mut Option<Delassus>,
+    ) -> Result<(), Error> {
+        if !s.contacts.is_empty()
+            && self.iterate_linear(dt, flow, start, user, tol, stepped, s, model)?
+        {
+            return Ok(());
+        }
+        self.iterate(dt, flow, start, user, tol, stepped, s)
+    }
+
+    /// The projected gradient iteration of one pair list on real steps: every pass steps again
+    /// the fibres whose loads changed; `stepped` the contact loads each fibre holds now
+    /// (empty: none).
     #[allow(clippy::too_many_arguments)]
     fn iterate(
         &mut self,

@@ -14,6 +14,7 @@ mod cells;
 mod census;
 mod closest;
 mod constraint;
+mod delassus;
 mod domain;
 mod params;
 mod repulsive;
