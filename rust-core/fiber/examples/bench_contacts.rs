@@ -103,6 +103,7 @@ struct Figures {
     solve: f64,
     passes: f64,
     forces: f64,
+    searches: f64,
     touching: f64,
     min_gap: f64,
 }
@@ -142,6 +143,7 @@ fn run(
         solve: 0.0,
         passes: 0.0,
         forces: 0.0,
+        searches: 0.0,
         touching: 0.0,
         min_gap: f64::INFINITY,
     };
@@ -159,6 +161,7 @@ fn run(
         f.solve += s.solve_seconds;
         f.passes += s.passes as f64;
         f.forces += s.pairs as f64;
+        f.searches += s.cell_searches as f64;
         if model != ContactModel::None {
             let census = cloud.contact_census().expect("the census");
             f.touching += census.touching as f64;
@@ -173,6 +176,7 @@ fn run(
         solve: f.solve / segment_steps,
         passes: f.passes / steps as f64,
         forces: 2.0 * f.forces / (steps * start.len()) as f64,
+        searches: f.searches / steps as f64,
         touching: 2.0 * f.touching / (steps * start.len()) as f64,
         min_gap: f.min_gap,
     }
@@ -235,6 +239,7 @@ fn main() {
         "  contacts (search + solve) / fibre step alone: {:.2}",
         (on.search + on.solve) / off.step
     );
+    println!("  cell-list searches per step {:.2}", on.searches);
     println!(
         "  per fibre: {:.2} touching pairs (gap < 1e-2 d), {:.2} contact points with force; \
          passes per step {:.1}, smallest gap {:.2e} d",

@@ -43,6 +43,8 @@ pub struct Cloud {
     pub(crate) contact_domain: crate::ContactDomain,
     /// The contact forces of the last step, by pair (the constraint model's warm start).
     pub(crate) contact_memory: crate::contacts::ContactMemory,
+    /// The constraint model's pair list, kept across steps (`contacts/verlet.rs`).
+    pub(crate) contact_pairs: crate::contacts::PairList,
     /// What the contacts of the last step did.
     pub(crate) contact_summary: crate::contacts::ContactStepSummary,
 }
@@ -62,6 +64,7 @@ impl Cloud {
             clocks: Vec::new(),
             contact_domain: crate::ContactDomain::Unbounded,
             contact_memory: Default::default(),
+            contact_pairs: Default::default(),
             contact_summary: Default::default(),
         })
     }

@@ -4,7 +4,8 @@
 //! dense sheared box that never overlaps and never tunnels.
 
 use fiberfoam_core::contacts::{
-    find_pairs, find_pairs_brute_force, pair_geometry, Capsule, ContactDomain, PeriodicBox,
+    find_pairs, find_pairs_brute_force, pair_geometry, Capsule, ContactDomain, PairList,
+    PeriodicBox, DEFAULT_SKIN,
 };
 use fiberfoam_core::{
     AnalyticFlow, Cloud, CloudParams, Constraint, ContactModel, Contacts, Error, FiberSpec,
@@ -95,6 +96,82 @@ fn pair_list_equals_brute_force() {
                 assert_eq!(list, brute, "domain {case}, time {time}, cut-off {cutoff}");
             }
         }
+    }
+}
+
+/// The Verlet list (`contacts/verlet.rs`) stays complete while it says it covers the pairs: 600
+/// capsules (l = 6 d) built into a list at cut-off 0.5 d with a skin of 1 d, then moved for
+/// 40 steps (the shear of the box, g dt = 0.01, plus peculiar moves of up to 0.05 d of the
+/// centre and 0.05 d of each end's rotation a step), unbounded, periodic and Lees-Edwards
+/// (starting at t = 1.3, images shifted). At every step the list's pairs within the cut-off
+/// equal brute force's exactly, whether it held (no search) or searched again; it must hold
+/// for some steps with pairs that came within the cut-off after the build, and search again
+/// before the bound would let a pair through.
+#[test]
+fn verlet_list_stays_complete_without_rebuild() {
+    let mut rng = Rng(11);
+    let d = 1.0;
+    let l = 6.0;
+    let size = Vec3::new(31.0, 27.0, 29.0);
+    let (cutoff, skin, g, dt) = (0.5 * d, DEFAULT_SKIN * d, 0.37, 0.01 / 0.37);
+    for (case, domain) in [
+        ContactDomain::Unbounded,
+        ContactDomain::Periodic(PeriodicBox {
+            size,
+            shear_rate: 0.0,
+        }),
+        ContactDomain::Periodic(PeriodicBox {
+            size,
+            shear_rate: g,
+        }),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let shear = match domain {
+            ContactDomain::Periodic(b) => b.shear_rate,
+            ContactDomain::Unbounded => 0.0,
+        };
+        let mut caps = capsules(&mut rng, 600, &size, l, d, false);
+        let mut time = 1.3;
+        let mut list = PairList::new();
+        let mut pairs = Vec::new();
+        list.find(&caps, domain, time, cutoff, skin, &mut pairs)
+            .unwrap();
+        let first: std::collections::HashSet<_> = pairs.iter().copied().collect();
+        let (mut held, mut newcomers) = (0, 0);
+        for step in 0..40 {
+            for c in &mut caps {
+                let mut ball = || loop {
+                    let v = Vec3::new(rng.next(), rng.next(), rng.next()) * 2.0
+                        - Vec3::new(1.0, 1.0, 1.0);
+                    if v.norm() <= 1.0 {
+                        return v;
+                    }
+                };
+                c.centre.x += shear * c.centre.y * dt;
+                c.half_axis.x += shear * c.half_axis.y * dt;
+                c.centre += ball() * (0.05 * d);
+                c.half_axis = (c.half_axis + ball() * (0.05 * d)).normalize() * (0.5 * l);
+            }
+            time += dt;
+            let searches = list.searches();
+            list.find(&caps, domain, time, cutoff, skin, &mut pairs)
+                .unwrap();
+            let brute = find_pairs_brute_force(&caps, domain, time, cutoff);
+            assert_eq!(pairs, brute, "domain {case}, step {step}");
+            if list.searches() == searches {
+                held += 1;
+                newcomers += pairs.iter().filter(|p| !first.contains(p)).count();
+            }
+        }
+        eprintln!("verlet, domain {case}: held {held} of 40 steps, {newcomers} pairs came within the cut-off meanwhile, {} searches", list.searches());
+        assert!(held >= 3, "domain {case}: held {held} steps");
+        assert!(
+            newcomers > 0,
+            "domain {case}: no pair came closer while the list held"
+        );
+        assert!(held < 40, "domain {case}: never searched again");
     }
 }
 

@@ -47,9 +47,12 @@ pub struct ContactStepSummary {
     pub friction_force: f64,
     /// Passes of the constraint iteration (0 for the repulsive model).
     pub passes: u32,
+    /// Searches of the cell list in the step (0: the Verlet list held, `verlet.rs`).
+    pub cell_searches: u32,
     /// Wall-clock time of the step's fibre steps without contact forces (the free step), s.
     pub free_step_seconds: f64,
-    /// Wall-clock time of the step's pair searches (cell list and contact points), s.
+    /// Wall-clock time of the step's pair searches (the Verlet list, the cell list when it is
+    /// searched again, the contact points; repulsive: the search and the forces), s.
     pub search_seconds: f64,
     /// Wall-clock time of the rest of the contacts' part of the step (the solve, the fibres
     /// stepped with the contact forces, the gap corrections), s.

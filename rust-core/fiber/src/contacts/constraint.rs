@@ -58,7 +58,6 @@
 //! runner's flows are linear); |L| dt must stay below 0.5.
 
 use super::capsule::{pair_geometry, Capsule, PairGeometry};
-use super::cells::find_pairs;
 use super::delassus::Delassus;
 use super::ContactMemory;
 use crate::cloud::Cloud;
@@ -261,6 +260,7 @@ impl Cloud {
             .fold(f64::INFINITY, f64::min);
         let tol = settings.tolerance * d_min;
         let margin = 0.25 * d_min;
+        let skin = super::verlet::DEFAULT_SKIN * d_min;
         let user: Vec<Vec<SegmentLoad>> = self.fibers.iter().map(|f| f.loads.clone()).collect();
         let mut now = Vec::with_capacity(start.len());
         self.capsules(&mut now);
@@ -320,7 +320,8 @@ impl Cloud {
         for _search in 0..8 {
             let searching = std::time::Instant::now();
             let cutoff = needed(moved, margin);
-            find_pairs(start, &domain, time, cutoff, &mut pairs)?;
+            self.contact_pairs
+                .find(start, &domain, time, cutoff, skin, &mut pairs)?;
             let mut contacts = Vec::with_capacity(pairs.len());
             let mut normal = Vec::with_capacity(pairs.len());
             let mut friction = Vec::with_capacity(pairs.len());

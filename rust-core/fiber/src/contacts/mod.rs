@@ -18,6 +18,7 @@ mod delassus;
 mod domain;
 mod params;
 mod repulsive;
+mod verlet;
 
 pub use capsule::{pair_geometry, Capsule, PairGeometry};
 pub use cells::{find_pairs, find_pairs_brute_force, CapsulePair};
@@ -25,6 +26,7 @@ pub use census::{ContactCensus, ContactStepSummary, FiberContacts, TOUCHING_GAP}
 pub use closest::{closest_points, ClosestPoints};
 pub use domain::{ContactDomain, PeriodicBox};
 pub use params::{ContactModel, Contacts};
+pub use verlet::{PairList, DEFAULT_SKIN};
 
 use crate::cloud::Cloud;
 use crate::{Error, FlowField, StepReport, Vec3};
@@ -122,11 +124,13 @@ impl Cloud {
                     free_step_seconds,
                     search_seconds,
                     solve_seconds: 0.0,
+                    cell_searches: 1,
                 };
                 Ok(report)
             }
             ContactModel::Constraint => {
                 let memory = std::mem::take(&mut self.contact_memory);
+                let searches = self.contact_pairs.searches();
                 let stepping = std::time::Instant::now();
                 let mut step = self.begin_step(dt)?;
                 step.advance_to(dt, flow)?;
@@ -176,6 +180,7 @@ impl Cloud {
                     free_step_seconds,
                     search_seconds: solved.search_seconds,
                     solve_seconds,
+                    cell_searches: (self.contact_pairs.searches() - searches) as u32,
                 };
                 Ok(report)
             }

@@ -1,0 +1,143 @@
+//! A Verlet list: the pairs closer than a search distance plus a skin, kept across steps and
+//! searched again (by the cell list, `cells.rs`) only when some segment may have come closer
+//! to one outside it than the skin allows.
+//!
+//! # When the list still holds
+//!
+//! The list is built at time `t0` from the capsules then, with the distance `L = c0 + skin`
+//! (c0 the cut-off asked for then). A point at parameter s along a segment is the convex
+//! combination of its ends, so it moves as they do. Let every end move as the reference flow
+//! carries it plus a peculiar part: `e(t) = e0 + (t - t0) v(e0) + p`, with `v(x) = (g x_y, 0,
+//! 0)` in a Lees-Edwards box of shear rate g (whose images move with that flow, so the
+//! minimum-image separation of two points changes by `(t - t0) G r0` plus the difference of
+//! their peculiar parts, G the shear's gradient, |G| = |g|), and `v = 0` elsewhere. With P the
+//! largest `|p|` of all ends, two points r0 apart at `t0` are at t at least
+//! `|r0| (1 - |g| (t - t0)) - 2 P` apart. So a pair that was not listed (its gap at least L,
+//! the sum of its radii at most `d_max`, the largest diameter) has at t a gap of at least
+//! `L - (L + d_max) |g| (t - t0) - 2 P`, and the list is complete for a cut-off c while this
+//! is at least c; [`PairList::covers`] checks it. The list also stops holding when the capsules
+//! are not the same ones (a fibre added, removed, switched on or off).
+
+use super::capsule::{pair_geometry, Capsule};
+use super::cells::{find_pairs, CapsulePair};
+use super::domain::ContactDomain;
+use crate::Error;
+
+/// The default skin, in diameters (the smallest of the cloud): about one diameter lets a
+/// dense sheared box at `g dt = 0.02` (segments of 10 d) go tens of steps between searches
+/// (the shear brings points within `L + d` of each other closer by `(L + d) g dt`, about
+/// 0.05 d a step, the non-affine motion less), while the list holds the pairs within about 1.5 d
+/// instead of 0.5 d, a few times more pairs to check each step.
+pub const DEFAULT_SKIN: f64 = 1.0;
+
+/// The pairs within a search distance plus a skin, at the time of their search.
+#[derive(Clone, Debug, Default)]
+pub struct PairList {
+    /// Pairs of capsules closer than `distance` at `time`, sorted.
+    pairs: Vec<CapsulePair>,
+    /// The capsules at the search.
+    built: Vec<Capsule>,
+    /// Time of the search, s.
+    time: f64,
+    /// The distance searched, m.
+    distance: f64,
+    /// Searches made (the cell list).
+    searches: u64,
+}
+
+impl PairList {
+    /// An empty list (the first [`PairList::find`] searches).
+    pub fn new() -> PairList {
+        PairList::default()
+    }
+
+    /// How many times the cell list was searched.
+    pub fn searches(&self) -> u64 {
+        self.searches
+    }
+
+    /// Searches the cell list again: the pairs of `capsules` closer than `cutoff + skin` at
+    /// `time`.
+    pub fn build(
+        &mut self,
+        capsules: &[Capsule],
+        domain: &ContactDomain,
+        time: f64,
+        cutoff: f64,
+        skin: f64,
+    ) -> Result<(), Error> {
+        let distance = cutoff + skin;
+        find_pairs(capsules, domain, time, distance, &mut self.pairs)?;
+        self.pairs.sort_unstable();
+        self.built.clear();
+        self.built.extend_from_slice(capsules);
+        self.time = time;
+        self.distance = distance;
+        self.searches += 1;
+        Ok(())
+    }
+
+    /// Whether the list holds every pair of `capsules` closer than `cutoff` at `time` (module
+    /// docs).
+    pub fn covers(
+        &self,
+        capsules: &[Capsule],
+        domain: &ContactDomain,
+        time: f64,
+        cutoff: f64,
+    ) -> bool {
+        if self.built.len() != capsules.len()
+            || self.built.is_empty()
+            || time < self.time
+            || !self
+                .built
+                .iter()
+                .zip(capsules)
+                .all(|(a, b)| a.fiber == b.fiber && a.segment == b.segment)
+        {
+            return false;
+        }
+        let tau = time - self.time;
+        let g = match domain {
+            ContactDomain::Periodic(b) => b.shear_rate,
+            ContactDomain::Unbounded => 0.0,
+        };
+        let mut peculiar = 0.0f64;
+        let mut d_max = 0.0f64;
+        for (a, b) in self.built.iter().zip(capsules) {
+            d_max = d_max.max(2.0 * a.radius.max(b.radius));
+            for sign in [-1.0, 1.0] {
+                let e0 = a.centre + a.half_axis * sign;
+                let e = b.centre + b.half_axis * sign;
+                let mut p = e - e0;
+                p.x -= tau * g * e0.y;
+                peculiar = peculiar.max(p.norm());
+            }
+        }
+        let closest = self.distance - (self.distance + d_max) * g.abs() * tau - 2.0 * peculiar;
+        closest.is_finite() && closest >= cutoff
+    }
+
+    /// The pairs of `capsules` closer than `cutoff` at `time`, sorted, in `out` (cleared
+    /// first): from the list when it covers them, else after a search at `cutoff + skin`.
+    pub fn find(
+        &mut self,
+        capsules: &[Capsule],
+        domain: &ContactDomain,
+        time: f64,
+        cutoff: f64,
+        skin: f64,
+        out: &mut Vec<CapsulePair>,
+    ) -> Result<(), Error> {
+        if !self.covers(capsules, domain, time, cutoff) {
+            self.build(capsules, domain, time, cutoff, skin)?;
+        }
+        out.clear();
+        for &(a, b) in &self.pairs {
+            if pair_geometry(&capsules[a], &capsules[b], domain, time).gap < cutoff {
+                out.push((a, b));
+            }
+        }
+        Ok(())
+    }
+}
