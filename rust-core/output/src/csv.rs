@@ -21,11 +21,6 @@ centre_z,max_tension,max_bending_moment,elastoviscous_number";
 /// to any segment within one diameter, m (`inf` when none is that close; negative: overlap).
 pub const CSV_CONTACT_COLUMNS: &str = "contacts,min_gap";
 
-/// Columns of a row.
-fn csv_columns() -> usize {
-    CSV_HEADER.split(',').count()
-}
-
 /// Writes `fibers.csv`. Every [`CsvWriter::write`] ends with a flush, so the file holds whole
 /// rows for every write time so far, also when the run fails later.
 ///
@@ -74,8 +69,9 @@ impl CsvWriter {
     }
 
     /// Continues an existing file for a run restarted at `time`: the rows at times >= `time`
-    /// (within [`crate::SERIES_TIME_TOLERANCE`]) are dropped, the others kept. A missing file is
-    /// created; a file with another header is an error naming it.
+    /// (within [`crate::SERIES_TIME_TOLERANCE`]) are dropped, the others kept. A file with the
+    /// contact columns ([`CsvWriter::create_with_contacts`]) goes on with them. A missing file
+    /// is created (without them); a file with another header is an error naming it.
     pub fn resume(path: &Path, time: f64) -> io::Result<CsvWriter> {
         let text = match fs::read_to_string(path) {
             Ok(t) => t,
@@ -83,24 +79,30 @@ impl CsvWriter {
             Err(e) => return Err(named(path, e)),
         };
         let mut lines = text.lines();
-        if lines.next() != Some(CSV_HEADER) {
+        let with_contacts = format!("{CSV_HEADER},{CSV_CONTACT_COLUMNS}");
+        let header = lines.next();
+        let contacts = header == Some(with_contacts.as_str());
+        if header != Some(CSV_HEADER) && !contacts {
             return Err(io::Error::new(
                 io::ErrorKind::InvalidData,
                 format!(
-                    "{}: not a fibre CSV file (its first line is not '{CSV_HEADER}')",
+                    "{}: not a fibre CSV file (its first line is neither '{CSV_HEADER}' nor \
+                     that with ',{CSV_CONTACT_COLUMNS}')",
                     path.display()
                 ),
             ));
         }
+        let header = header.expect("a header");
+        let columns = header.split(',').count();
         let cut = time - SERIES_TIME_TOLERANCE * time.abs();
-        let mut kept = String::from(CSV_HEADER);
+        let mut kept = String::from(header);
         kept.push('\n');
         let mut rows = 0;
         for line in lines {
             let t = line.split(',').next().and_then(|t| t.parse::<f64>().ok());
             // A truncated last line (a run killed mid-write) parses as a time too; keep whole
             // rows only.
-            if matches!(t, Some(t) if t < cut) && line.split(',').count() == csv_columns() {
+            if matches!(t, Some(t) if t < cut) && line.split(',').count() == columns {
                 kept.push_str(line);
                 kept.push('\n');
                 rows += 1;
@@ -117,7 +119,7 @@ impl CsvWriter {
             out: BufWriter::new(file),
             path: path.to_path_buf(),
             rows,
-            contacts: false,
+            contacts,
         })
     }
 

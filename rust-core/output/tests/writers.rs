@@ -1,7 +1,9 @@
 //! The writers against a real cloud: files read back with vtkio, series order on restart, CSV.
 
 use fiberfoam_core::{AnalyticFlow, Cloud, CloudParams, FiberSpec, Vec3};
-use fiberfoam_output::{read_series, write_vtk, write_vtk_labelled, CsvWriter, CSV_HEADER};
+use fiberfoam_output::{
+    read_series, write_vtk, write_vtk_labelled, CsvWriter, CSV_CONTACT_COLUMNS, CSV_HEADER,
+};
 use std::fs;
 use std::path::PathBuf;
 use vtkio::model::{Attribute, DataSet, IOBuffer, Piece, PolyDataPiece, VertexNumbers, Vtk};
@@ -283,6 +285,24 @@ fn csv_has_the_header_one_row_per_fibre_and_time_and_round_trips_the_numbers() {
     // Another file is not taken over.
     fs::write(dir.join("other.csv"), "a,b\n1,2\n").unwrap();
     assert!(CsvWriter::resume(&dir.join("other.csv"), 0.0).is_err());
+    // A file with the contact columns goes on with them: rows before the restart kept (a
+    // truncated one dropped), the new rows with the contact columns.
+    let path = dir.join("contacts.csv");
+    let mut w = CsvWriter::create_with_contacts(&path).unwrap();
+    w.write(&cloud, 0.5).unwrap();
+    w.write(&cloud, 1.0).unwrap();
+    drop(w);
+    let text = fs::read_to_string(&path).unwrap();
+    let columns = CSV_HEADER.split(',').count() + CSV_CONTACT_COLUMNS.split(',').count();
+    fs::write(&path, format!("{text}1.5,0,1")).unwrap();
+    let mut w = CsvWriter::resume(&path, 1.0).unwrap();
+    assert_eq!(w.rows(), cloud.fiber_count() as u64);
+    w.write(&cloud, 1.0).unwrap();
+    let text = fs::read_to_string(&path).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], format!("{CSV_HEADER},{CSV_CONTACT_COLUMNS}"));
+    assert_eq!(lines.len(), 1 + 2 * cloud.fiber_count());
+    assert!(lines[1..].iter().all(|l| l.split(',').count() == columns));
 }
 
 /// Labelled polylines: `fiber` holds each fibre's label instead of its index, for the active
