@@ -5,7 +5,7 @@
 
 use fiberfoam_core::contacts::{
     find_pairs, find_pairs_brute_force, pair_geometry, Capsule, ContactDomain, PairList,
-    PeriodicBox, DEFAULT_SKIN,
+    PeriodicBox,
 };
 use fiberfoam_core::{
     AnalyticFlow, Cloud, CloudParams, Constraint, ContactModel, Contacts, Error, FiberSpec,
@@ -113,7 +113,7 @@ fn verlet_list_stays_complete_without_rebuild() {
     let d = 1.0;
     let l = 6.0;
     let size = Vec3::new(31.0, 27.0, 29.0);
-    let (cutoff, skin, g, dt) = (0.5 * d, DEFAULT_SKIN * d, 0.37, 0.01 / 0.37);
+    let (cutoff, skin, g, dt) = (0.5 * d, 1.0 * d, 0.37, 0.01 / 0.37);
     for (case, domain) in [
         ContactDomain::Unbounded,
         ContactDomain::Periodic(PeriodicBox {
@@ -565,4 +565,21 @@ fn dense_box_1000_strain_units() {
     eprintln!("dense box 1000: {start} overlaps at the start; smallest gap {gap:.3e} d, {through} pass-throughs");
     assert!(gap >= -1e-3);
     assert_eq!(through, 0);
+}
+
+/// With contacts on, a step in parts (`Cloud::begin_step`) is refused and leaves the cloud as
+/// it was, since the contacts are solved over whole steps; `Cloud::step` goes on.
+#[test]
+fn begin_step_is_refused_with_contacts_on() {
+    let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, 0.0, 0.0)).unwrap();
+    cloud
+        .add_fiber(&FiberSpec::straight(5, 5e-4, 1e-5))
+        .unwrap();
+    let before = cloud.segments(0).unwrap().to_vec();
+    assert!(cloud.begin_step(1e-3).is_err());
+    assert_eq!(cloud.segments(0).unwrap(), &before[..]);
+    assert_eq!(cloud.time(), 0.0);
+    let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
+    cloud.step(1e-3, &flow).unwrap();
+    assert!(cloud.time() > 0.0);
 }

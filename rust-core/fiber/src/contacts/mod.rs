@@ -132,7 +132,7 @@ impl Cloud {
                 let memory = std::mem::take(&mut self.contact_memory);
                 let searches = self.contact_pairs.searches();
                 let stepping = std::time::Instant::now();
-                let mut step = self.begin_step(dt)?;
+                let mut step = self.begin_free_step(dt)?;
                 step.advance_to(dt, flow)?;
                 let free_step_seconds = stepping.elapsed().as_secs_f64();
                 let solving = std::time::Instant::now();

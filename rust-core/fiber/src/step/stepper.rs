@@ -27,7 +27,7 @@ impl Cloud {
     /// sampled at each segment's current centre at every sub-step. On error no fibre changes.
     ///
     /// With contacts on ([`crate::Contacts`]) the step also finds and resolves them
-    /// (`contacts/`); [`Cloud::begin_step`] does not.
+    /// (`contacts/`); [`Cloud::begin_step`] is then refused.
     pub fn step(&mut self, dt: f64, flow: &dyn FlowField) -> Result<StepReport, Error> {
         if self.params.contacts.on() {
             if !(dt.is_finite() && dt > 0.0) {
@@ -44,14 +44,30 @@ impl Cloud {
         dt: f64,
         flow: &dyn FlowField,
     ) -> Result<StepReport, Error> {
-        let mut step = self.begin_step(dt)?;
+        let mut step = self.begin_free_step(dt)?;
         step.advance_to(dt, flow)?;
         step.finish()
     }
 
     /// Starts a step of `dt`, s: every fibre's state is saved (a failure rolls all of them back
     /// to it) and its reactions are zeroed. Nothing moves until [`CloudStep::advance_to`].
+    ///
+    /// Refused with contacts on: their forces are solved over whole steps ([`Cloud::step`]),
+    /// and a step taken in parts would let the fibres pass through each other.
     pub fn begin_step(&mut self, dt: f64) -> Result<CloudStep<'_>, Error> {
+        if self.params.contacts.on() {
+            return Err(Error::invalid(
+                "step",
+                "begin_step with contacts on",
+                "Cloud::step, which resolves the contacts over the whole step",
+            ));
+        }
+        self.begin_free_step(dt)
+    }
+
+    /// [`Cloud::begin_step`] without contacts, whatever the parameters say (the contacts'
+    /// own free step).
+    pub(crate) fn begin_free_step(&mut self, dt: f64) -> Result<CloudStep<'_>, Error> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(Error::invalid("dt", dt, "a finite time step > 0 s"));
         }
