@@ -1,10 +1,11 @@
 //! The cost of contacts per segment-step (tools/bench-contacts.sh): a dense periodic box in
 //! simple shear (Lees-Edwards), fibres of 5 segments, L/d = 50, at the crowding number
-//! N = (2/3) phi (L/d)^2 = 60 (about four touching segment pairs per fibre once sheared),
+//! N = (2/3) phi (L/d)^2 = 60 (about 3.6 segment pairs per fibre within the search's cut-off),
 //! straight fibres placed at random without overlaps (seeded), step `g dt = 0.02`, one thread.
 //! The same box is stepped with contacts off (the fibre step alone) and with the constraint
 //! model; printed per segment-step: the fibre step alone, and with contacts its free step,
-//! the search, the solve, the total.
+//! the search, the solve, the total: the CPU time of the thread, split in proportion to the
+//! wall-clock timers of `ContactStepSummary`.
 //!
 //! `bench_contacts FIBRES [STEPS] [WARMUP] [CROWDING]` (defaults: 20 steps after 10 of warm-up,
 //! N = 60).
@@ -96,8 +97,17 @@ fn placement(fibres: usize, domain: &ContactDomain, size: &Vec3) -> Vec<(Vec3, V
     out
 }
 
+/// The CPU time of this thread so far, s (Linux: /proc/thread-self/schedstat; NaN elsewhere).
+fn thread_cpu() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(f64::NAN, |ns| ns * 1e-9)
+}
+
 struct Figures {
     step: f64,
+    cpu: f64,
     free: f64,
     search: f64,
     solve: f64,
@@ -138,6 +148,7 @@ fn run(
     let dt = 0.02 / g;
     let mut f = Figures {
         step: 0.0,
+        cpu: 0.0,
         free: 0.0,
         search: 0.0,
         solve: 0.0,
@@ -148,14 +159,16 @@ fn run(
         min_gap: f64::INFINITY,
     };
     for k in 0..warmup + steps {
-        let t = Instant::now();
+        let (t, cpu) = (Instant::now(), thread_cpu());
         cloud.step(dt, &flow).expect("a step");
         let elapsed = t.elapsed().as_secs_f64();
+        let cpu = thread_cpu() - cpu;
         if k < warmup {
             continue;
         }
         let s = cloud.contact_step_summary();
         f.step += elapsed;
+        f.cpu += cpu;
         f.free += s.free_step_seconds;
         f.search += s.search_seconds;
         f.solve += s.solve_seconds;
@@ -169,11 +182,18 @@ fn run(
         }
     }
     let segment_steps = (steps * start.len() * SEGMENTS) as f64;
+    // The wall-clock split scaled to the CPU time (the machine may be shared).
+    let scale = if f.cpu.is_finite() && f.step > 0.0 {
+        f.cpu / f.step
+    } else {
+        1.0
+    };
     Figures {
-        step: f.step / segment_steps,
-        free: f.free / segment_steps,
-        search: f.search / segment_steps,
-        solve: f.solve / segment_steps,
+        step: f.step * scale / segment_steps,
+        cpu: scale,
+        free: f.free * scale / segment_steps,
+        search: f.search * scale / segment_steps,
+        solve: f.solve * scale / segment_steps,
         passes: f.passes / steps as f64,
         forces: 2.0 * f.forces / (steps * start.len()) as f64,
         searches: f.searches / steps as f64,
@@ -214,6 +234,11 @@ fn main() {
         "{fibres} fibres of {SEGMENTS} segments, N = {crowding}, box {:.1} d, {steps} steps of \
          g dt = 0.02 after {warmup} (placed in {placed:.1} s)",
         edge / D
+    );
+    println!(
+        "  CPU time of the thread per segment-step, split by the wall-clock timers (CPU / wall \
+         {:.2} off, {:.2} on)",
+        off.cpu, on.cpu
     );
     println!(
         "  fibre step alone (contacts off)   {:9.3} us per segment-step",

@@ -347,13 +347,6 @@ impl Cloud {
                     friction.push(t0 - g.normal * t0.dot(&g.normal));
                 }
             }
-            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
-                eprintln!(
-                    "contact search: cut-off {cutoff:e} m, {} pairs, {} points, non-affine {moved:e} m",
-                    pairs.len(),
-                    contacts.len()
-                );
-            }
             search_seconds += searching.elapsed().as_secs_f64();
             // The fibres' responses to this search's contacts, measured at the first solve.
             let mut model = None;
@@ -410,34 +403,7 @@ impl Cloud {
                 )?;
                 self.capsules(&mut now);
             }
-            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
-                let mut worst = (f64::INFINITY, 0usize);
-                for (k, c) in solved.contacts.iter().enumerate() {
-                    let g = pair_geometry(&now[c.a], &now[c.b], &domain, time + dt).gap;
-                    if g < worst.0 {
-                        worst = (g, k);
-                    }
-                }
-                if let Some(c) = solved.contacts.get(worst.1) {
-                    eprintln!(
-                        "worst actual gap {:e} m: pair {:?} {:?} point {}, start gap {:e}, target {:e}, force {:e}",
-                        worst.0,
-                        (start[c.a].fiber, start[c.a].segment),
-                        (start[c.b].fiber, start[c.b].segment),
-                        c.point,
-                        c.gap,
-                        c.target,
-                        solved.normal[worst.1]
-                    );
-                }
-            }
             let after = non_affine(&now);
-            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
-                eprintln!(
-                    "after the solve: non-affine {after:e} m, cut-off needs {:e} m",
-                    needed(after, 0.0)
-                );
-            }
             if needed(after, 0.0) <= cutoff {
                 solved.search_seconds = search_seconds;
                 return Ok(solved);
@@ -642,16 +608,6 @@ impl Cloud {
                 });
             }
             passes += 1;
-            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() && passes.is_multiple_of(50) {
-                let worst = residual.iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
-                let over = residual
-                    .iter()
-                    .zip(&s.normal)
-                    .filter(|(r, &f)| f > 0.0 && r.0 > tol)
-                    .map(|(r, _)| r.0)
-                    .fold(0.0, f64::max);
-                eprintln!("pass {passes}: alpha {alpha:e}, worst gap residual {worst:e}, worst open with force {over:e}");
-            }
             let old_normal = s.normal.clone();
             let old_friction = s.friction.clone();
             let old_residual = residual.clone();

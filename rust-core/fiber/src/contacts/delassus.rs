@@ -199,23 +199,40 @@ impl Delassus {
                 {
                     continue;
                 }
-                let slot = self.slots[p];
-                let t = slot.fiber;
-                let c0 = &set.start[slot.capsule];
-                let props = &cloud.fibers[c0.fiber].props[c0.segment];
-                // A probe that moves the segment by about a hundredth of its diameter.
-                let probe = 0.01 * props.diameter * props.viscous.trans_perp / set.dt;
-                let mut l = self.loads(cloud, t, set.start, f_ref, t_ref);
-                let e = direction(self.dirs, d, &slot.normal);
-                add_point_load(&mut l, c0, slot.offset, &(e * probe));
-                self.step_to(cloud, set, t, &l, stepped, x)?;
-                let column = self.fiber_slots[t]
-                    .iter()
-                    .map(|&q| (x[q] - x_ref[q]) / probe)
-                    .collect();
-                self.columns[p * self.dirs + d] = Some(column);
+                self.measure_one(cloud, set, (p, d), f_ref, t_ref, x_ref, stepped, x)?;
             }
         }
+        Ok(())
+    }
+
+    /// Measures the column of slot p and direction d (`measure`); `x` scratch.
+    #[allow(clippy::too_many_arguments)]
+    fn measure_one(
+        &mut self,
+        cloud: &mut Cloud,
+        set: &Setting,
+        (p, d): (usize, usize),
+        f_ref: &[f64],
+        t_ref: &[Vec3],
+        x_ref: &[Vec3],
+        stepped: &mut [Vec<SegmentLoad>],
+        x: &mut [Vec3],
+    ) -> Result<(), Error> {
+        let slot = self.slots[p];
+        let t = slot.fiber;
+        let c0 = &set.start[slot.capsule];
+        let props = &cloud.fibers[c0.fiber].props[c0.segment];
+        // A probe that moves the segment by about a hundredth of its diameter.
+        let probe = 0.01 * props.diameter * props.viscous.trans_perp / set.dt;
+        let mut l = self.loads(cloud, t, set.start, f_ref, t_ref);
+        let e = direction(self.dirs, d, &slot.normal);
+        add_point_load(&mut l, c0, slot.offset, &(e * probe));
+        self.step_to(cloud, set, t, &l, stepped, x)?;
+        let column = self.fiber_slots[t]
+            .iter()
+            .map(|&q| (x[q] - x_ref[q]) / probe)
+            .collect();
+        self.columns[p * self.dirs + d] = Some(column);
         Ok(())
     }
 

@@ -23,12 +23,13 @@ use super::cells::{find_pairs, CapsulePair};
 use super::domain::ContactDomain;
 use crate::Error;
 
-/// The default skin, in diameters (the smallest of the cloud): about one diameter lets a
-/// dense sheared box at `g dt = 0.02` (segments of 10 d) go tens of steps between searches
-/// (the shear brings points within `L + d` of each other closer by `(L + d) g dt`, about
-/// 0.05 d a step, the non-affine motion less), while the list holds the pairs within about 1.5 d
-/// instead of 0.5 d, a few times more pairs to check each step.
-pub const DEFAULT_SKIN: f64 = 1.0;
+/// The default skin, in diameters (the smallest of the cloud). In the dense sheared box of
+/// tools/bench-contacts.sh (N = 60, segments of 10 d, `g dt = 0.02`) the fibres' rotation
+/// moves segment ends by up to about half a diameter a step against the affine shear, so the
+/// list holds for a few steps only: the cell list was searched 0.5 times a step with a skin of
+/// 1 d, 0.3 with 2 d, 0.25 with 3 d, and the search's cost (the list's pairs checked every step
+/// against the searches saved) was lowest at 2 d.
+pub const DEFAULT_SKIN: f64 = 2.0;
 
 /// The pairs within a search distance plus a skin, at the time of their search.
 #[derive(Clone, Debug, Default)]
