@@ -45,7 +45,9 @@ pub struct ContactStepSummary {
     pub normal_force: f64,
     /// The magnitudes of the friction forces summed over the pairs, N.
     pub friction_force: f64,
-    /// Passes of the constraint iteration (0 for the repulsive model).
+    /// Passes of the constraint iteration (0 for the repulsive model): on the linear model
+    /// the passes of its slowest group at every anchoring, plus one real check per anchoring
+    /// (and the passes on real steps, should it fall back to them).
     pub passes: u32,
     /// Searches of the cell list in the step (0: the Verlet list held, `verlet.rs`).
     pub cell_searches: u32,

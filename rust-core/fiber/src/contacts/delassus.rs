@@ -13,6 +13,13 @@
 //! again at the real state (`x_ref`, `F_ref` the present ones, W kept) and solved again. A
 //! model that does not converge within `MAX_ANCHORS` gives the forces it reached to the
 //! iteration on real steps, which goes on from there.
+//!
+//! At each anchoring only the contacts that carry force or are within the inner tolerance of
+//! their target take part, in groups that share no fibre; each group iterates on its own,
+//! with its own Barzilai-Borwein step, so that one slow cluster does not hold up the passes
+//! of all the others (the passes a step needs then follow the hardest cluster, not the
+//! number of contacts times it). A group that has not converged in `BB_PASSES` passes goes
+//! on with the fixed step 1 / trace(W), which cannot cycle.
 
 use super::capsule::Capsule;
 use super::constraint::{point_displacement, Contact, Solved};
@@ -21,6 +28,9 @@ use crate::{Error, FlowField, SegmentLoad, Vec3};
 
 /// Anchorings of the linear model at the real state before giving up on it.
 const MAX_ANCHORS: usize = 20;
+
+/// Barzilai-Borwein passes of a group before its fixed step (`iterate_linear`).
+const BB_PASSES: u32 = 50;
 
 /// The linear model's tolerance, as a fraction of the real one: what the fibre step's
 /// non-linearity adds is then within the rest.
@@ -191,8 +201,9 @@ impl Delassus {
         x_ref: &[Vec3],
         stepped: &mut [Vec<SegmentLoad>],
         x: &mut [Vec3],
+        group: &[usize],
     ) -> Result<(), Error> {
-        for p in 0..self.slots.len() {
+        for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
             for d in 0..self.dirs {
                 if self.columns[p * self.dirs + d].is_some()
                     || self.amount(p, d, s, f_ref, t_ref) == 0.0
@@ -236,10 +247,24 @@ impl Delassus {
         Ok(())
     }
 
-    /// The linear model's displacements at the forces of `s` (every column needed measured).
-    fn model(&self, s: &Solved, f_ref: &[f64], t_ref: &[Vec3], x_ref: &[Vec3], x: &mut [Vec3]) {
-        x.copy_from_slice(x_ref);
-        for p in 0..self.slots.len() {
+    /// The linear model's displacements at the forces of `s`, at every slot of the fibres of
+    /// the contacts in `group` (every column needed measured, the other contacts on those
+    /// fibres at their reference forces).
+    fn model(
+        &self,
+        s: &Solved,
+        f_ref: &[f64],
+        t_ref: &[Vec3],
+        x_ref: &[Vec3],
+        x: &mut [Vec3],
+        group: &[usize],
+    ) {
+        for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
+            for &q in &self.fiber_slots[self.slots[p].fiber] {
+                x[q] = x_ref[q];
+            }
+        }
+        for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
             for d in 0..self.dirs {
                 let amount = self.amount(p, d, s, f_ref, t_ref);
                 if amount == 0.0 {
@@ -253,6 +278,65 @@ impl Delassus {
                 }
             }
         }
+    }
+
+    /// The trace of contact k's diagonal block of W (how its residual, normal and tangential,
+    /// follows its own force; every column of its slots measured), m/N.
+    fn trace(&self, k: usize) -> f64 {
+        let mut sum = 0.0;
+        for d in 0..self.dirs {
+            let e = direction(self.dirs, d, &self.slots[2 * k].normal);
+            let mut rel = Vec3::zeros();
+            for p in [2 * k, 2 * k + 1] {
+                let column = self.columns[p * self.dirs + d]
+                    .as_ref()
+                    .expect("a measured column");
+                let sign = self.slots[p].sign;
+                for (&q, r) in self.fiber_slots[self.slots[p].fiber].iter().zip(column) {
+                    if q == 2 * k + 1 {
+                        rel += r * sign;
+                    } else if q == 2 * k {
+                        rel -= r * sign;
+                    }
+                }
+            }
+            sum += rel.dot(&e);
+        }
+        sum
+    }
+
+    /// The contacts that carry force or whose normal residual is below `tol`, in groups that
+    /// share no fibre (union-find over the fibres), each in contact order.
+    fn groups(&self, s: &Solved, residual: &[(f64, Vec3)], tol: f64) -> Vec<Vec<usize>> {
+        let mut parent: Vec<usize> = (0..self.touched.len()).collect();
+        fn root(parent: &mut [usize], mut i: usize) -> usize {
+            while parent[i] != i {
+                parent[i] = parent[parent[i]];
+                i = parent[i];
+            }
+            i
+        }
+        let active: Vec<usize> = (0..s.contacts.len())
+            .filter(|&k| s.normal[k] > 0.0 || s.friction[k] != Vec3::zeros() || residual[k].0 < tol)
+            .collect();
+        for &k in &active {
+            let (a, b) = (self.slots[2 * k].fiber, self.slots[2 * k + 1].fiber);
+            let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+            if ra != rb {
+                parent[ra.max(rb)] = ra.min(rb);
+            }
+        }
+        let mut slot_of = vec![usize::MAX; self.touched.len()];
+        let mut groups: Vec<Vec<usize>> = Vec::new();
+        for &k in &active {
+            let r = root(&mut parent, self.slots[2 * k].fiber);
+            if slot_of[r] == usize::MAX {
+                slot_of[r] = groups.len();
+                groups.push(Vec::new());
+            }
+            groups[slot_of[r]].push(k);
+        }
+        groups
     }
 }
 
@@ -318,27 +402,30 @@ impl Cloud {
             let m = t.norm();
             (f, if m > r { t * (r / m) } else { t })
         };
-        let converged = |s: &Solved, residual: &[(f64, Vec3)], alpha: f64, tol: f64| -> bool {
-            s.contacts.iter().enumerate().all(|(k, c)| {
-                let (rn, u) = residual[k];
-                let f = s.normal[k];
-                let normal_ok = rn >= -tol && (rn <= tol || f <= alpha * tol);
-                let t = s.friction[k];
-                let r = bound(c) * f;
-                let friction_ok = if r <= 0.0 {
-                    true
-                } else if t.norm() < r * (1.0 - 1e-9) {
-                    u.norm() <= tol
-                } else {
-                    (u + t * (u.norm() / t.norm())).norm() <= tol
-                };
-                normal_ok && friction_ok
-            })
-        };
+        let converged =
+            |s: &Solved, residual: &[(f64, Vec3)], alpha: f64, tol: f64, group: &[usize]| -> bool {
+                group.iter().all(|&k| {
+                    let c = &s.contacts[k];
+                    let (rn, u) = residual[k];
+                    let f = s.normal[k];
+                    let normal_ok = rn >= -tol && (rn <= tol || f <= alpha * tol);
+                    let t = s.friction[k];
+                    let r = bound(c) * f;
+                    let friction_ok = if r <= 0.0 {
+                        true
+                    } else if t.norm() < r * (1.0 - 1e-9) {
+                        u.norm() <= tol
+                    } else {
+                        (u + t * (u.norm() / t.norm())).norm() <= tol
+                    };
+                    normal_ok && friction_ok
+                })
+            };
         // A sticking contact that slips at its static bound breaks loose.
-        let break_loose = |s: &mut Solved, residual: &[(f64, Vec3)], tol: f64| -> bool {
+        let break_loose = |s: &mut Solved, residual: &[(f64, Vec3)], tol: f64, group: &[usize]| {
             let mut broke = false;
-            for (k, (c, res)) in s.contacts.iter_mut().zip(residual).enumerate() {
+            for &k in group {
+                let (c, res) = (&mut s.contacts[k], &residual[k]);
                 let r = settings.static_friction * s.normal[k];
                 if !c.sliding
                     && r > 0.0
@@ -350,7 +437,7 @@ impl Cloud {
                 }
             }
             if broke {
-                for k in 0..s.contacts.len() {
+                for &k in group {
                     let (f, t) = project(&s.contacts[k], s.normal[k], s.friction[k]);
                     s.normal[k] = f;
                     s.friction[k] = t;
@@ -359,22 +446,26 @@ impl Cloud {
             broke
         };
         // The residuals from the slots' displacements.
-        let residual_of = |s: &Solved, x: &[Vec3], residual: &mut [(f64, Vec3)]| {
-            for (k, c) in s.contacts.iter().enumerate() {
-                let rel = x[2 * k + 1] - x[2 * k] + c.image_velocity * dt;
-                let rn = rel.dot(&c.normal);
-                residual[k] = (c.gap + rn - c.target, rel - c.normal * rn);
-            }
-        };
-        let mut alpha = s.contacts.first().map_or(1.0, |c| {
+        let residual_of =
+            |s: &Solved, x: &[Vec3], residual: &mut [(f64, Vec3)], group: &[usize]| {
+                for &k in group {
+                    let c = &s.contacts[k];
+                    let rel = x[2 * k + 1] - x[2 * k] + c.image_velocity * dt;
+                    let rn = rel.dot(&c.normal);
+                    residual[k] = (c.gap + rn - c.target, rel - c.normal * rn);
+                }
+            };
+        let alpha0 = s.contacts.first().map_or(1.0, |c| {
             let p = &self.fibers[start[c.a].fiber].props[start[c.a].segment];
             0.5 * p.viscous.trans_perp / dt
         });
         let mut residual = vec![(0.0f64, Vec3::zeros()); n];
         let mut x_ref = vec![Vec3::zeros(); 2 * n];
         let mut x = vec![Vec3::zeros(); 2 * n];
+        let mut scratch = vec![Vec3::zeros(); 2 * n];
         let mut passes = 0u32;
         let inner_tol = INNER_TOLERANCE * tol;
+        let all: Vec<usize> = (0..n).collect();
         let mut converged_real = false;
         for anchor in 0..=MAX_ANCHORS {
             // The real state at the present forces.
@@ -382,10 +473,10 @@ impl Cloud {
                 let l = w.loads(self, t, start, &s.normal, &s.friction);
                 w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
             }
-            residual_of(s, &x_ref, &mut residual);
+            residual_of(s, &x_ref, &mut residual, &all);
             passes += 1;
-            if converged(s, &residual, alpha, tol) {
-                if break_loose(s, &residual, tol) {
+            if converged(s, &residual, alpha0, tol, &all) {
+                if break_loose(s, &residual, tol, &all) {
                     continue;
                 }
                 converged_real = true;
@@ -397,52 +488,103 @@ impl Cloud {
             // The linear problem about the real state now.
             let f_ref = s.normal.clone();
             let t_ref = s.friction.clone();
+            // The contacts that carry force or are within the inner tolerance of their target,
+            // in groups joined by the fibres they share: each group's linear problem is
+            // independent of the others' (the contacts left out carry no force and are open;
+            // one that a group's forces close is found by the real check, and joins at the
+            // next anchoring). Each group iterates with its own step length.
+            let groups = w.groups(s, &residual, inner_tol);
             let mut inner = 0u32;
-            loop {
-                if converged(s, &residual, alpha, inner_tol) {
-                    if !break_loose(s, &residual, inner_tol) {
+            let mut failed = false;
+            for group in &groups {
+                let mut alpha = alpha0;
+                let mut count = 0u32;
+                // After BB_PASSES passes without convergence (Barzilai-Borwein steps can
+                // cycle on nearly dependent contacts, two points of one joint on one
+                // segment) the group goes on with the fixed step 1 / trace(W), at most the
+                // reciprocal of W's largest eigenvalue: projected gradient descent with it
+                // decreases the error every pass.
+                let mut fixed = false;
+                loop {
+                    if count == BB_PASSES && !fixed {
+                        for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
+                            for d in 0..w.dirs {
+                                if w.columns[p * w.dirs + d].is_none() {
+                                    w.measure_one(
+                                        self,
+                                        &set,
+                                        (p, d),
+                                        &f_ref,
+                                        &t_ref,
+                                        &x_ref,
+                                        stepped,
+                                        &mut scratch,
+                                    )?;
+                                }
+                            }
+                        }
+                        let trace: f64 = group.iter().map(|&k| w.trace(k)).sum();
+                        if trace > 0.0 {
+                            alpha = 1.0 / trace;
+                            fixed = true;
+                        }
+                    }
+                    if converged(s, &residual, alpha, inner_tol, group) {
+                        if !break_loose(s, &residual, inner_tol, group) {
+                            break;
+                        }
+                        w.measure(
+                            self, &set, s, &f_ref, &t_ref, &x_ref, stepped, &mut x, group,
+                        )?;
+                        w.model(s, &f_ref, &t_ref, &x_ref, &mut x, group);
+                        residual_of(s, &x, &mut residual, group);
+                        continue;
+                    }
+                    if count >= settings.max_passes {
+                        failed = true;
                         break;
                     }
-                    w.measure(self, &set, s, &f_ref, &t_ref, &x_ref, stepped, &mut x)?;
-                    w.model(s, &f_ref, &t_ref, &x_ref, &mut x);
-                    residual_of(s, &x, &mut residual);
-                    continue;
+                    count += 1;
+                    let old: Vec<(f64, Vec3, (f64, Vec3))> = group
+                        .iter()
+                        .map(|&k| (s.normal[k], s.friction[k], residual[k]))
+                        .collect();
+                    for &k in group {
+                        let (rn, u) = residual[k];
+                        let (f, t) = project(
+                            &s.contacts[k],
+                            s.normal[k] - alpha * rn,
+                            s.friction[k] - u * alpha,
+                        );
+                        s.normal[k] = f;
+                        s.friction[k] = t;
+                    }
+                    w.measure(
+                        self, &set, s, &f_ref, &t_ref, &x_ref, stepped, &mut x, group,
+                    )?;
+                    w.model(s, &f_ref, &t_ref, &x_ref, &mut x, group);
+                    residual_of(s, &x, &mut residual, group);
+                    // Barzilai-Borwein: alpha = s.s / s.y.
+                    let (mut ss, mut sy) = (0.0, 0.0);
+                    for (&k, (f0, t0, r0)) in group.iter().zip(&old) {
+                        let dn = s.normal[k] - f0;
+                        let dt_ = s.friction[k] - t0;
+                        let yn = residual[k].0 - r0.0;
+                        let yt = residual[k].1 - r0.1;
+                        ss += dn * dn + dt_.norm_squared();
+                        sy += dn * yn + dt_.dot(&yt);
+                    }
+                    if sy > 0.0 && ss > 0.0 && !fixed {
+                        alpha = ss / sy;
+                    }
                 }
-                if inner >= settings.max_passes {
+                inner = inner.max(count);
+                if failed {
                     break;
-                }
-                inner += 1;
-                let old_normal = s.normal.clone();
-                let old_friction = s.friction.clone();
-                let old_residual = residual.clone();
-                for (k, &(rn, u)) in old_residual.iter().enumerate() {
-                    let (f, t) = project(
-                        &s.contacts[k],
-                        s.normal[k] - alpha * rn,
-                        s.friction[k] - u * alpha,
-                    );
-                    s.normal[k] = f;
-                    s.friction[k] = t;
-                }
-                w.measure(self, &set, s, &f_ref, &t_ref, &x_ref, stepped, &mut x)?;
-                w.model(s, &f_ref, &t_ref, &x_ref, &mut x);
-                residual_of(s, &x, &mut residual);
-                // Barzilai-Borwein: alpha = s.s / s.y.
-                let (mut ss, mut sy) = (0.0, 0.0);
-                for k in 0..n {
-                    let dn = s.normal[k] - old_normal[k];
-                    let dt_ = s.friction[k] - old_friction[k];
-                    let yn = residual[k].0 - old_residual[k].0;
-                    let yt = residual[k].1 - old_residual[k].1;
-                    ss += dn * dn + dt_.norm_squared();
-                    sy += dn * yn + dt_.dot(&yt);
-                }
-                if sy > 0.0 && ss > 0.0 {
-                    alpha = ss / sy;
                 }
             }
             passes += inner;
-            if inner >= settings.max_passes {
+            if failed {
                 // The fibres to the forces reached, for the iteration on real steps.
                 for t in 0..w.touched.len() {
                     let l = w.loads(self, t, start, &s.normal, &s.friction);
