@@ -58,7 +58,7 @@
 //! runner's flows are linear); |L| dt must stay below 0.5.
 
 use super::capsule::{pair_geometry, Capsule, PairGeometry};
-use super::cells::find_pairs;
+use super::delassus::Delassus;
 use super::ContactMemory;
 use crate::cloud::Cloud;
 use crate::step::clock::{advance_fiber, FiberClock};
@@ -91,10 +91,12 @@ pub(crate) struct Solved {
     pub normal: Vec<f64>,
     pub friction: Vec<Vec3>,
     pub passes: u32,
+    /// Wall-clock time of the searches, s.
+    pub search_seconds: f64,
 }
 
 /// The displacement of the point at `offset` along the axis of capsule `c0` -> `c`.
-fn point_displacement(c0: &Capsule, c: &Capsule, offset: f64) -> Vec3 {
+pub(crate) fn point_displacement(c0: &Capsule, c: &Capsule, offset: f64) -> Vec3 {
     let l0 = c0.half_axis.norm();
     let l = c.half_axis.norm();
     c.centre + c.half_axis * (offset / l) - c0.centre - c0.half_axis * (offset / l0)
@@ -201,7 +203,7 @@ impl Cloud {
 
     /// Steps fibre `f` again from the saved start of the step with the caller's loads plus
     /// `extra` (one per segment).
-    fn restep_fiber(
+    pub(crate) fn restep_fiber(
         &mut self,
         f: usize,
         extra: &[SegmentLoad],
@@ -258,6 +260,7 @@ impl Cloud {
             .fold(f64::INFINITY, f64::min);
         let tol = settings.tolerance * d_min;
         let margin = 0.25 * d_min;
+        let skin = super::verlet::DEFAULT_SKIN * d_min;
         let user: Vec<Vec<SegmentLoad>> = self.fibers.iter().map(|f| f.loads.clone()).collect();
         let mut now = Vec::with_capacity(start.len());
         self.capsules(&mut now);
@@ -313,9 +316,12 @@ impl Cloud {
         // The contact loads each fibre was last stepped with in this step (empty: none, the
         // free step), kept across the searches.
         let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); self.fibers.len()];
+        let mut search_seconds = 0.0;
         for _search in 0..8 {
+            let searching = std::time::Instant::now();
             let cutoff = needed(moved, margin);
-            find_pairs(start, &domain, time, cutoff, &mut pairs)?;
+            self.contact_pairs
+                .find(start, &domain, time, cutoff, skin, &mut pairs)?;
             let mut contacts = Vec::with_capacity(pairs.len());
             let mut normal = Vec::with_capacity(pairs.len());
             let mut friction = Vec::with_capacity(pairs.len());
@@ -341,20 +347,26 @@ impl Cloud {
                     friction.push(t0 - g.normal * t0.dot(&g.normal));
                 }
             }
-            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
-                eprintln!(
-                    "contact search: cut-off {cutoff:e} m, {} pairs, {} points, non-affine {moved:e} m",
-                    pairs.len(),
-                    contacts.len()
-                );
-            }
+            search_seconds += searching.elapsed().as_secs_f64();
+            // The fibres' responses to this search's contacts, measured at the first solve.
+            let mut model = None;
             let mut solved = Solved {
                 contacts,
                 normal,
                 friction,
                 passes: 0,
+                search_seconds: 0.0,
             };
-            self.iterate(dt, flow, start, &user, tol, &mut stepped, &mut solved)?;
+            self.solve_pairs(
+                dt,
+                flow,
+                start,
+                &user,
+                tol,
+                &mut stepped,
+                &mut solved,
+                &mut model,
+            )?;
             self.capsules(&mut now);
             // The gaps are linearised about the start of the step; what the rotations leave
             // (second order in the step) is corrected by re-anchoring each violated contact's
@@ -379,38 +391,21 @@ impl Cloud {
                 if !corrected {
                     break;
                 }
-                self.iterate(dt, flow, start, &user, tol, &mut stepped, &mut solved)?;
+                self.solve_pairs(
+                    dt,
+                    flow,
+                    start,
+                    &user,
+                    tol,
+                    &mut stepped,
+                    &mut solved,
+                    &mut model,
+                )?;
                 self.capsules(&mut now);
             }
-            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
-                let mut worst = (f64::INFINITY, 0usize);
-                for (k, c) in solved.contacts.iter().enumerate() {
-                    let g = pair_geometry(&now[c.a], &now[c.b], &domain, time + dt).gap;
-                    if g < worst.0 {
-                        worst = (g, k);
-                    }
-                }
-                if let Some(c) = solved.contacts.get(worst.1) {
-                    eprintln!(
-                        "worst actual gap {:e} m: pair {:?} {:?} point {}, start gap {:e}, target {:e}, force {:e}",
-                        worst.0,
-                        (start[c.a].fiber, start[c.a].segment),
-                        (start[c.b].fiber, start[c.b].segment),
-                        c.point,
-                        c.gap,
-                        c.target,
-                        solved.normal[worst.1]
-                    );
-                }
-            }
             let after = non_affine(&now);
-            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() {
-                eprintln!(
-                    "after the solve: non-affine {after:e} m, cut-off needs {:e} m",
-                    needed(after, 0.0)
-                );
-            }
             if needed(after, 0.0) <= cutoff {
+                solved.search_seconds = search_seconds;
                 return Ok(solved);
             }
             moved = after;
@@ -425,8 +420,31 @@ impl Cloud {
         })
     }
 
-    /// The projected gradient iteration of one pair list; `stepped` the contact loads each
-    /// fibre holds now (empty: none).
+    /// The solve of one pair list: on the fibres' linear responses (`delassus.rs`), and if
+    /// that does not converge on from its forces by the iteration on real steps.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_pairs(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+        start: &[Capsule],
+        user: &[Vec<SegmentLoad>],
+        tol: f64,
+        stepped: &mut [Vec<SegmentLoad>],
+        s: &mut Solved,
+        model: &mut Option<Delassus>,
+    ) -> Result<(), Error> {
+        if !s.contacts.is_empty()
+            && self.iterate_linear(dt, flow, start, user, tol, stepped, s, model)?
+        {
+            return Ok(());
+        }
+        self.iterate(dt, flow, start, user, tol, stepped, s)
+    }
+
+    /// The projected gradient iteration of one pair list on real steps: every pass steps again
+    /// the fibres whose loads changed; `stepped` the contact loads each fibre holds now
+    /// (empty: none).
     #[allow(clippy::too_many_arguments)]
     fn iterate(
         &mut self,
@@ -590,16 +608,6 @@ impl Cloud {
                 });
             }
             passes += 1;
-            if std::env::var_os("FIBERFOAM_CONTACT_TRACE").is_some() && passes.is_multiple_of(50) {
-                let worst = residual.iter().map(|r| r.0).fold(f64::INFINITY, f64::min);
-                let over = residual
-                    .iter()
-                    .zip(&s.normal)
-                    .filter(|(r, &f)| f > 0.0 && r.0 > tol)
-                    .map(|(r, _)| r.0)
-                    .fold(0.0, f64::max);
-                eprintln!("pass {passes}: alpha {alpha:e}, worst gap residual {worst:e}, worst open with force {over:e}");
-            }
             let old_normal = s.normal.clone();
             let old_friction = s.friction.clone();
             let old_residual = residual.clone();

@@ -14,9 +14,11 @@ mod cells;
 mod census;
 mod closest;
 mod constraint;
+mod delassus;
 mod domain;
 mod params;
 mod repulsive;
+mod verlet;
 
 pub use capsule::{pair_geometry, Capsule, PairGeometry};
 pub use cells::{find_pairs, find_pairs_brute_force, CapsulePair};
@@ -24,6 +26,7 @@ pub use census::{ContactCensus, ContactStepSummary, FiberContacts, TOUCHING_GAP}
 pub use closest::{closest_points, ClosestPoints};
 pub use domain::{ContactDomain, PeriodicBox};
 pub use params::{ContactModel, Contacts};
+pub use verlet::{PairList, DEFAULT_SKIN};
 
 use crate::cloud::Cloud;
 use crate::{Error, FlowField, StepReport, Vec3};
@@ -91,7 +94,9 @@ impl Cloud {
                         });
                     }
                 }
+                let searching = std::time::Instant::now();
                 let (loads, normal, friction, contacts) = self.repulsive_loads(&start, dt)?;
+                let search_seconds = searching.elapsed().as_secs_f64();
                 let user: Vec<_> = self.fibers.iter().map(|f| f.loads.clone()).collect();
                 for (f, extra) in loads.iter().enumerate() {
                     if extra.is_empty() {
@@ -104,7 +109,9 @@ impl Cloud {
                     }
                     self.fibers[f].set_loads(&l);
                 }
+                let stepping = std::time::Instant::now();
                 let result = self.step_plain(dt, flow);
+                let free_step_seconds = stepping.elapsed().as_secs_f64();
                 for (f, u) in user.iter().enumerate() {
                     self.fibers[f].set_loads(u);
                 }
@@ -114,13 +121,21 @@ impl Cloud {
                     normal_force: normal,
                     friction_force: friction,
                     passes: 0,
+                    free_step_seconds,
+                    search_seconds,
+                    solve_seconds: 0.0,
+                    cell_searches: 1,
                 };
                 Ok(report)
             }
             ContactModel::Constraint => {
                 let memory = std::mem::take(&mut self.contact_memory);
-                let mut step = self.begin_step(dt)?;
+                let searches = self.contact_pairs.searches();
+                let stepping = std::time::Instant::now();
+                let mut step = self.begin_free_step(dt)?;
                 step.advance_to(dt, flow)?;
+                let free_step_seconds = stepping.elapsed().as_secs_f64();
+                let solving = std::time::Instant::now();
                 let solved = step
                     .cloud_mut()
                     .solve_contact_constraints(dt, flow, &start, &memory);
@@ -133,6 +148,7 @@ impl Cloud {
                     }
                 };
                 let report = step.finish()?;
+                let solve_seconds = solving.elapsed().as_secs_f64() - solved.search_seconds;
                 let mut kept = HashMap::with_capacity(solved.contacts.len());
                 let (mut normal, mut friction, mut pairs) = (0.0, 0.0, 0);
                 for (k, c) in solved.contacts.iter().enumerate() {
@@ -161,6 +177,10 @@ impl Cloud {
                     normal_force: normal,
                     friction_force: friction,
                     passes: solved.passes,
+                    free_step_seconds,
+                    search_seconds: solved.search_seconds,
+                    solve_seconds,
+                    cell_searches: (self.contact_pairs.searches() - searches) as u32,
                 };
                 Ok(report)
             }

@@ -1,0 +1,599 @@
+//! The constraint model's iteration on each fibre's linear response (`constraint.rs`).
+//!
+//! The fibre step is linear in its loads to within its own small non-linearity (the tension
+//! correction, the sub-steps): the end-of-step displacement of a contact point is `x = x_ref +
+//! W (F - F_ref)`, W the block of the fibre's mobility over the step between its contact
+//! points (the Delassus operator's block). Its columns are measured when first needed (a
+//! contact point whose force leaves zero), by stepping the fibre once per such point and force
+//! direction (the normal without friction, the three axes with it), and kept for the search's
+//! solves; the projected-gradient passes run on `x_ref + W (F - F_ref)`: each pass costs
+//! O(contacts), not a fibre step, and a contact that never carries force costs no step. When the linear problem has converged the touched
+//! fibres are stepped with its forces, the real residuals checked with the tolerance the
+//! iteration on real steps uses (`Cloud::iterate`), and if they miss it the model is anchored
+//! again at the real state (`x_ref`, `F_ref` the present ones, W kept) and solved again. A
+//! model that does not converge within `MAX_ANCHORS` gives the forces it reached to the
+//! iteration on real steps, which goes on from there.
+//!
+//! At each anchoring only the contacts that carry force or are within the inner tolerance of
+//! their target take part, in groups that share no fibre; each group iterates on its own,
+//! with its own Barzilai-Borwein step, so that one slow cluster does not hold up the passes
+//! of all the others (the passes a step needs then follow the hardest cluster, not the
+//! number of contacts times it). A group that has not converged in `BB_PASSES` passes goes
+//! on with the fixed step 1 / trace(W), which cannot cycle.
+
+use super::capsule::Capsule;
+use super::constraint::{point_displacement, Contact, Solved};
+use crate::cloud::Cloud;
+use crate::{Error, FlowField, SegmentLoad, Vec3};
+
+/// Anchorings of the linear model at the real state before giving up on it.
+const MAX_ANCHORS: usize = 20;
+
+/// Barzilai-Borwein passes of a group before its fixed step (`iterate_linear`).
+const BB_PASSES: u32 = 50;
+
+/// The linear model's tolerance, as a fraction of the real one: what the fibre step's
+/// non-linearity adds is then within the rest.
+const INNER_TOLERANCE: f64 = 0.25;
+
+/// One end of a contact on its fibre.
+#[derive(Clone, Copy, Debug)]
+struct Slot {
+    capsule: usize,
+    offset: f64,
+    /// -1 on the contact's first segment (the force is -n f - t), +1 on its second.
+    sign: f64,
+    /// The contact's normal.
+    normal: Vec3,
+    /// Its fibre, as an index into the touched fibres.
+    fiber: usize,
+}
+
+/// The measured responses of one search's contacts.
+pub(crate) struct Delassus {
+    touched: Vec<usize>,
+    /// Slots 2k (first segment) and 2k + 1 (second) of contact k.
+    slots: Vec<Slot>,
+    /// Per touched fibre, its slots.
+    fiber_slots: Vec<Vec<usize>>,
+    /// Per slot p and direction d, `columns[p * dirs + d]`: the displacement of each slot of
+    /// p's fibre (in `fiber_slots` order) per unit force along d at p, m/N; None until needed.
+    columns: Vec<Option<Vec<Vec3>>>,
+    /// Force directions per slot: 1 (the contact's normal) or 3 (x, y, z).
+    dirs: usize,
+}
+
+/// What the steps of one solve share.
+struct Setting<'a> {
+    dt: f64,
+    flow: &'a dyn FlowField,
+    start: &'a [Capsule],
+    user: &'a [Vec<SegmentLoad>],
+}
+
+/// Force direction d of a slot: the contact's normal (one direction) or the axes.
+fn direction(dirs: usize, d: usize, normal: &Vec3) -> Vec3 {
+    if dirs == 1 {
+        *normal
+    } else {
+        let mut e = Vec3::zeros();
+        e[d] = 1.0;
+        e
+    }
+}
+
+/// Adds `force` at `offset` along capsule `c`'s axis to its segment's load (the force at the
+/// centre and the torque of its lever arm).
+fn add_point_load(loads: &mut [SegmentLoad], c: &Capsule, offset: f64, force: &Vec3) {
+    let z = c.half_axis / c.half_axis.norm();
+    let l = &mut loads[c.segment];
+    l.force += force;
+    l.torque += (z * offset).cross(force);
+}
+
+impl Delassus {
+    fn new(s: &Solved, start: &[Capsule], friction: bool) -> Delassus {
+        let mut touched: Vec<usize> = s
+            .contacts
+            .iter()
+            .flat_map(|c| [start[c.a].fiber, start[c.b].fiber])
+            .collect();
+        touched.sort_unstable();
+        touched.dedup();
+        let mut slots = Vec::with_capacity(2 * s.contacts.len());
+        let mut fiber_slots = vec![Vec::new(); touched.len()];
+        for c in &s.contacts {
+            for (capsule, offset, sign) in [(c.a, c.offset_a, -1.0), (c.b, c.offset_b, 1.0)] {
+                let t = touched
+                    .binary_search(&start[capsule].fiber)
+                    .expect("a touched fibre");
+                fiber_slots[t].push(slots.len());
+                slots.push(Slot {
+                    capsule,
+                    offset,
+                    sign,
+                    normal: c.normal,
+                    fiber: t,
+                });
+            }
+        }
+        let dirs = if friction { 3 } else { 1 };
+        Delassus {
+            columns: vec![None; slots.len() * dirs],
+            touched,
+            slots,
+            fiber_slots,
+            dirs,
+        }
+    }
+
+    /// The contact loads of touched fibre t for the forces (normal, friction) of every contact.
+    fn loads(
+        &self,
+        cloud: &Cloud,
+        t: usize,
+        start: &[Capsule],
+        normal: &[f64],
+        friction: &[Vec3],
+    ) -> Vec<SegmentLoad> {
+        let mut l = vec![SegmentLoad::default(); cloud.fibers[self.touched[t]].len()];
+        for &p in &self.fiber_slots[t] {
+            let k = p / 2;
+            let slot = &self.slots[p];
+            let force = (slot.normal * normal[k] + friction[k]) * slot.sign;
+            add_point_load(&mut l, &start[slot.capsule], slot.offset, &force);
+        }
+        l
+    }
+
+    /// Steps touched fibre t with `loads` unless it holds them; its slots' displacements in x.
+    fn step_to(
+        &self,
+        cloud: &mut Cloud,
+        set: &Setting,
+        t: usize,
+        loads: &[SegmentLoad],
+        stepped: &mut [Vec<SegmentLoad>],
+        x: &mut [Vec3],
+    ) -> Result<(), Error> {
+        let f = self.touched[t];
+        let zero = loads.iter().all(|l| *l == SegmentLoad::default());
+        let same = if stepped[f].is_empty() {
+            zero
+        } else {
+            stepped[f] == loads
+        };
+        if !same {
+            cloud.restep_fiber(f, loads, &set.user[f], set.dt, set.flow)?;
+            stepped[f].clear();
+            if !zero {
+                stepped[f].extend_from_slice(loads);
+            }
+        }
+        for &p in &self.fiber_slots[t] {
+            let slot = &self.slots[p];
+            let c0 = &set.start[slot.capsule];
+            let now = cloud.capsule_now(f, c0.segment);
+            x[p] = point_displacement(c0, &now, slot.offset);
+        }
+        Ok(())
+    }
+
+    /// The change of the forces at slot p from the reference along each direction.
+    fn amount(&self, p: usize, d: usize, s: &Solved, f_ref: &[f64], t_ref: &[Vec3]) -> f64 {
+        let k = p / 2;
+        let slot = &self.slots[p];
+        let df = (slot.normal * (s.normal[k] - f_ref[k]) + (s.friction[k] - t_ref[k])) * slot.sign;
+        df.dot(&direction(self.dirs, d, &slot.normal))
+    }
+
+    /// Measures every column the forces of `s` need (a slot whose force differs from the
+    /// reference) that is not measured yet: a step of its fibre with a probe force added to
+    /// the reference loads. `x_ref` the real displacements at the reference.
+    #[allow(clippy::too_many_arguments)]
+    fn measure(
+        &mut self,
+        cloud: &mut Cloud,
+        set: &Setting,
+        s: &Solved,
+        f_ref: &[f64],
+        t_ref: &[Vec3],
+        x_ref: &[Vec3],
+        stepped: &mut [Vec<SegmentLoad>],
+        x: &mut [Vec3],
+        group: &[usize],
+    ) -> Result<(), Error> {
+        for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
+            for d in 0..self.dirs {
+                if self.columns[p * self.dirs + d].is_some()
+                    || self.amount(p, d, s, f_ref, t_ref) == 0.0
+                {
+                    continue;
+                }
+                self.measure_one(cloud, set, (p, d), f_ref, t_ref, x_ref, stepped, x)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Measures the column of slot p and direction d (`measure`); `x` scratch.
+    #[allow(clippy::too_many_arguments)]
+    fn measure_one(
+        &mut self,
+        cloud: &mut Cloud,
+        set: &Setting,
+        (p, d): (usize, usize),
+        f_ref: &[f64],
+        t_ref: &[Vec3],
+        x_ref: &[Vec3],
+        stepped: &mut [Vec<SegmentLoad>],
+        x: &mut [Vec3],
+    ) -> Result<(), Error> {
+        let slot = self.slots[p];
+        let t = slot.fiber;
+        let c0 = &set.start[slot.capsule];
+        let props = &cloud.fibers[c0.fiber].props[c0.segment];
+        // A probe that moves the segment by about a hundredth of its diameter.
+        let probe = 0.01 * props.diameter * props.viscous.trans_perp / set.dt;
+        let mut l = self.loads(cloud, t, set.start, f_ref, t_ref);
+        let e = direction(self.dirs, d, &slot.normal);
+        add_point_load(&mut l, c0, slot.offset, &(e * probe));
+        self.step_to(cloud, set, t, &l, stepped, x)?;
+        let column = self.fiber_slots[t]
+            .iter()
+            .map(|&q| (x[q] - x_ref[q]) / probe)
+            .collect();
+        self.columns[p * self.dirs + d] = Some(column);
+        Ok(())
+    }
+
+    /// The linear model's displacements at the forces of `s`, at every slot of the fibres of
+    /// the contacts in `group` (every column needed measured, the other contacts on those
+    /// fibres at their reference forces).
+    fn model(
+        &self,
+        s: &Solved,
+        f_ref: &[f64],
+        t_ref: &[Vec3],
+        x_ref: &[Vec3],
+        x: &mut [Vec3],
+        group: &[usize],
+    ) {
+        for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
+            for &q in &self.fiber_slots[self.slots[p].fiber] {
+                x[q] = x_ref[q];
+            }
+        }
+        for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
+            for d in 0..self.dirs {
+                let amount = self.amount(p, d, s, f_ref, t_ref);
+                if amount == 0.0 {
+                    continue;
+                }
+                let column = self.columns[p * self.dirs + d]
+                    .as_ref()
+                    .expect("a measured column");
+                for (&q, r) in self.fiber_slots[self.slots[p].fiber].iter().zip(column) {
+                    x[q] += r * amount;
+                }
+            }
+        }
+    }
+
+    /// The trace of contact k's diagonal block of W (how its residual, normal and tangential,
+    /// follows its own force; every column of its slots measured), m/N.
+    fn trace(&self, k: usize) -> f64 {
+        let mut sum = 0.0;
+        for d in 0..self.dirs {
+            let e = direction(self.dirs, d, &self.slots[2 * k].normal);
+            let mut rel = Vec3::zeros();
+            for p in [2 * k, 2 * k + 1] {
+                let column = self.columns[p * self.dirs + d]
+                    .as_ref()
+                    .expect("a measured column");
+                let sign = self.slots[p].sign;
+                for (&q, r) in self.fiber_slots[self.slots[p].fiber].iter().zip(column) {
+                    if q == 2 * k + 1 {
+                        rel += r * sign;
+                    } else if q == 2 * k {
+                        rel -= r * sign;
+                    }
+                }
+            }
+            sum += rel.dot(&e);
+        }
+        sum
+    }
+
+    /// The contacts that carry force or whose normal residual is below `tol`, in groups that
+    /// share no fibre (union-find over the fibres), each in contact order.
+    fn groups(&self, s: &Solved, residual: &[(f64, Vec3)], tol: f64) -> Vec<Vec<usize>> {
+        let mut parent: Vec<usize> = (0..self.touched.len()).collect();
+        fn root(parent: &mut [usize], mut i: usize) -> usize {
+            while parent[i] != i {
+                parent[i] = parent[parent[i]];
+                i = parent[i];
+            }
+            i
+        }
+        let active: Vec<usize> = (0..s.contacts.len())
+            .filter(|&k| s.normal[k] > 0.0 || s.friction[k] != Vec3::zeros() || residual[k].0 < tol)
+            .collect();
+        for &k in &active {
+            let (a, b) = (self.slots[2 * k].fiber, self.slots[2 * k + 1].fiber);
+            let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+            if ra != rb {
+                parent[ra.max(rb)] = ra.min(rb);
+            }
+        }
+        let mut slot_of = vec![usize::MAX; self.touched.len()];
+        let mut groups: Vec<Vec<usize>> = Vec::new();
+        for &k in &active {
+            let r = root(&mut parent, self.slots[2 * k].fiber);
+            if slot_of[r] == usize::MAX {
+                slot_of[r] = groups.len();
+                groups.push(Vec::new());
+            }
+            groups[slot_of[r]].push(k);
+        }
+        groups
+    }
+}
+
+impl Cloud {
+    /// Segment `i` of fibre `f` as a capsule now.
+    fn capsule_now(&self, f: usize, i: usize) -> Capsule {
+        let fiber = &self.fibers[f];
+        let (st, p) = (&fiber.states[i], &fiber.props[i]);
+        Capsule {
+            centre: st.position,
+            half_axis: st.axis() * p.half,
+            radius: 0.5 * p.diameter,
+            fiber: f,
+            segment: i,
+        }
+    }
+
+    /// The projected-gradient iteration on the fibres' linear responses (module docs).
+    /// Returns false when the linear model did not converge (the forces in `s` are then those
+    /// it reached, the fibres stepped with them, for the iteration on real steps to go on).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn iterate_linear(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+        start: &[Capsule],
+        user: &[Vec<SegmentLoad>],
+        tol: f64,
+        stepped: &mut [Vec<SegmentLoad>],
+        s: &mut Solved,
+        cache: &mut Option<Delassus>,
+    ) -> Result<bool, Error> {
+        let settings = self.params.contacts;
+        let n = s.contacts.len();
+        let friction_on = settings.static_friction > 0.0 || settings.kinetic_friction > 0.0;
+        let set = Setting {
+            dt,
+            flow,
+            start,
+            user,
+        };
+        let w = cache.get_or_insert_with(|| Delassus::new(s, start, friction_on));
+        // A fibre stepped with contact loads in an earlier search that has no contact in this
+        // one goes back to its free step.
+        for f in 0..stepped.len() {
+            if !stepped[f].is_empty() && w.touched.binary_search(&f).is_err() {
+                let zero = vec![SegmentLoad::default(); self.fibers[f].len()];
+                self.restep_fiber(f, &zero, &user[f], dt, flow)?;
+                stepped[f].clear();
+            }
+        }
+        let bound = |c: &Contact| {
+            if c.sliding {
+                settings.kinetic_friction
+            } else {
+                settings.static_friction
+            }
+        };
+        let project = |c: &Contact, f: f64, t: Vec3| -> (f64, Vec3) {
+            let f = f.max(0.0);
+            let t = t - c.normal * t.dot(&c.normal);
+            let r = bound(c) * f;
+            let m = t.norm();
+            (f, if m > r { t * (r / m) } else { t })
+        };
+        let converged =
+            |s: &Solved, residual: &[(f64, Vec3)], alpha: f64, tol: f64, group: &[usize]| -> bool {
+                group.iter().all(|&k| {
+                    let c = &s.contacts[k];
+                    let (rn, u) = residual[k];
+                    let f = s.normal[k];
+                    let normal_ok = rn >= -tol && (rn <= tol || f <= alpha * tol);
+                    let t = s.friction[k];
+                    let r = bound(c) * f;
+                    let friction_ok = if r <= 0.0 {
+                        true
+                    } else if t.norm() < r * (1.0 - 1e-9) {
+                        u.norm() <= tol
+                    } else {
+                        (u + t * (u.norm() / t.norm())).norm() <= tol
+                    };
+                    normal_ok && friction_ok
+                })
+            };
+        // A sticking contact that slips at its static bound breaks loose.
+        let break_loose = |s: &mut Solved, residual: &[(f64, Vec3)], tol: f64, group: &[usize]| {
+            let mut broke = false;
+            for &k in group {
+                let (c, res) = (&mut s.contacts[k], &residual[k]);
+                let r = settings.static_friction * s.normal[k];
+                if !c.sliding
+                    && r > 0.0
+                    && s.friction[k].norm() >= r * (1.0 - 1e-9)
+                    && res.1.norm() > tol
+                {
+                    c.sliding = true;
+                    broke = true;
+                }
+            }
+            if broke {
+                for &k in group {
+                    let (f, t) = project(&s.contacts[k], s.normal[k], s.friction[k]);
+                    s.normal[k] = f;
+                    s.friction[k] = t;
+                }
+            }
+            broke
+        };
+        // The residuals from the slots' displacements.
+        let residual_of =
+            |s: &Solved, x: &[Vec3], residual: &mut [(f64, Vec3)], group: &[usize]| {
+                for &k in group {
+                    let c = &s.contacts[k];
+                    let rel = x[2 * k + 1] - x[2 * k] + c.image_velocity * dt;
+                    let rn = rel.dot(&c.normal);
+                    residual[k] = (c.gap + rn - c.target, rel - c.normal * rn);
+                }
+            };
+        let alpha0 = s.contacts.first().map_or(1.0, |c| {
+            let p = &self.fibers[start[c.a].fiber].props[start[c.a].segment];
+            0.5 * p.viscous.trans_perp / dt
+        });
+        let mut residual = vec![(0.0f64, Vec3::zeros()); n];
+        let mut x_ref = vec![Vec3::zeros(); 2 * n];
+        let mut x = vec![Vec3::zeros(); 2 * n];
+        let mut scratch = vec![Vec3::zeros(); 2 * n];
+        let mut passes = 0u32;
+        let inner_tol = INNER_TOLERANCE * tol;
+        let all: Vec<usize> = (0..n).collect();
+        let mut converged_real = false;
+        for anchor in 0..=MAX_ANCHORS {
+            // The real state at the present forces.
+            for t in 0..w.touched.len() {
+                let l = w.loads(self, t, start, &s.normal, &s.friction);
+                w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
+            }
+            residual_of(s, &x_ref, &mut residual, &all);
+            passes += 1;
+            if converged(s, &residual, alpha0, tol, &all) {
+                if break_loose(s, &residual, tol, &all) {
+                    continue;
+                }
+                converged_real = true;
+                break;
+            }
+            if anchor == MAX_ANCHORS {
+                break;
+            }
+            // The linear problem about the real state now.
+            let f_ref = s.normal.clone();
+            let t_ref = s.friction.clone();
+            // The contacts that carry force or are within the inner tolerance of their target,
+            // in groups joined by the fibres they share: each group's linear problem is
+            // independent of the others' (the contacts left out carry no force and are open;
+            // one that a group's forces close is found by the real check, and joins at the
+            // next anchoring). Each group iterates with its own step length.
+            let groups = w.groups(s, &residual, inner_tol);
+            let mut inner = 0u32;
+            let mut failed = false;
+            for group in &groups {
+                let mut alpha = alpha0;
+                let mut count = 0u32;
+                // After BB_PASSES passes without convergence (Barzilai-Borwein steps can
+                // cycle on nearly dependent contacts, two points of one joint on one
+                // segment) the group goes on with the fixed step 1 / trace(W), at most the
+                // reciprocal of W's largest eigenvalue: projected gradient descent with it
+                // decreases the error every pass.
+                let mut fixed = false;
+                loop {
+                    if count == BB_PASSES && !fixed {
+                        for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
+                            for d in 0..w.dirs {
+                                if w.columns[p * w.dirs + d].is_none() {
+                                    w.measure_one(
+                                        self,
+                                        &set,
+                                        (p, d),
+                                        &f_ref,
+                                        &t_ref,
+                                        &x_ref,
+                                        stepped,
+                                        &mut scratch,
+                                    )?;
+                                }
+                            }
+                        }
+                        let trace: f64 = group.iter().map(|&k| w.trace(k)).sum();
+                        if trace > 0.0 {
+                            alpha = 1.0 / trace;
+                            fixed = true;
+                        }
+                    }
+                    if converged(s, &residual, alpha, inner_tol, group) {
+                        if !break_loose(s, &residual, inner_tol, group) {
+                            break;
+                        }
+                        w.measure(
+                            self, &set, s, &f_ref, &t_ref, &x_ref, stepped, &mut x, group,
+                        )?;
+                        w.model(s, &f_ref, &t_ref, &x_ref, &mut x, group);
+                        residual_of(s, &x, &mut residual, group);
+                        continue;
+                    }
+                    if count >= settings.max_passes {
+                        failed = true;
+                        break;
+                    }
+                    count += 1;
+                    let old: Vec<(f64, Vec3, (f64, Vec3))> = group
+                        .iter()
+                        .map(|&k| (s.normal[k], s.friction[k], residual[k]))
+                        .collect();
+                    for &k in group {
+                        let (rn, u) = residual[k];
+                        let (f, t) = project(
+                            &s.contacts[k],
+                            s.normal[k] - alpha * rn,
+                            s.friction[k] - u * alpha,
+                        );
+                        s.normal[k] = f;
+                        s.friction[k] = t;
+                    }
+                    w.measure(
+                        self, &set, s, &f_ref, &t_ref, &x_ref, stepped, &mut x, group,
+                    )?;
+                    w.model(s, &f_ref, &t_ref, &x_ref, &mut x, group);
+                    residual_of(s, &x, &mut residual, group);
+                    // Barzilai-Borwein: alpha = s.s / s.y.
+                    let (mut ss, mut sy) = (0.0, 0.0);
+                    for (&k, (f0, t0, r0)) in group.iter().zip(&old) {
+                        let dn = s.normal[k] - f0;
+                        let dt_ = s.friction[k] - t0;
+                        let yn = residual[k].0 - r0.0;
+                        let yt = residual[k].1 - r0.1;
+                        ss += dn * dn + dt_.norm_squared();
+                        sy += dn * yn + dt_.dot(&yt);
+                    }
+                    if sy > 0.0 && ss > 0.0 && !fixed {
+                        alpha = ss / sy;
+                    }
+                }
+                inner = inner.max(count);
+                if failed {
+                    break;
+                }
+            }
+            passes += inner;
+            if failed {
+                // The fibres to the forces reached, for the iteration on real steps.
+                for t in 0..w.touched.len() {
+                    let l = w.loads(self, t, start, &s.normal, &s.friction);
+                    w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
+                }
+                break;
+            }
+        }
+        s.passes += passes;
+        Ok(converged_real)
+    }
+}
