@@ -95,6 +95,105 @@ pub(crate) struct Solved {
     pub search_seconds: f64,
 }
 
+impl Contact {
+    /// The Coulomb coefficient that bounds this contact's friction: the kinetic one while it
+    /// slides, else the static one.
+    fn friction_coefficient(&self, settings: &crate::Contacts) -> f64 {
+        if self.sliding {
+            settings.kinetic_friction
+        } else {
+            settings.static_friction
+        }
+    }
+
+    /// A normal force `f` and friction `t` projected onto this contact's cone: `f >= 0`, the
+    /// friction tangential and within the Coulomb bound.
+    pub(crate) fn project(&self, f: f64, t: Vec3, settings: &crate::Contacts) -> (f64, Vec3) {
+        let f = f.max(0.0);
+        let t = t - self.normal * t.dot(&self.normal);
+        let r = self.friction_coefficient(settings) * f;
+        let m = t.norm();
+        (f, if m > r { t * (r / m) } else { t })
+    }
+}
+
+impl Solved {
+    /// A projected-gradient step of length `alpha` for contact `k` against its residual.
+    pub(crate) fn descend(
+        &mut self,
+        k: usize,
+        alpha: f64,
+        (rn, u): (f64, Vec3),
+        settings: &crate::Contacts,
+    ) {
+        let (f, t) = self.contacts[k].project(
+            self.normal[k] - alpha * rn,
+            self.friction[k] - u * alpha,
+            settings,
+        );
+        self.normal[k] = f;
+        self.friction[k] = t;
+    }
+
+    /// Whether contact `k` meets the complementarity conditions within `tol` (module docs):
+    /// no overlap, and a gap only where the normal force is spent (to `alpha tol`); friction
+    /// that stops the slip inside its cone, or opposes it on the cone's rim.
+    pub(crate) fn converged_at(
+        &self,
+        k: usize,
+        (rn, u): (f64, Vec3),
+        alpha: f64,
+        tol: f64,
+        settings: &crate::Contacts,
+    ) -> bool {
+        let f = self.normal[k];
+        let normal_ok = rn >= -tol && (rn <= tol || f <= alpha * tol);
+        let t = self.friction[k];
+        let r = self.contacts[k].friction_coefficient(settings) * f;
+        let friction_ok = if r <= 0.0 {
+            true
+        } else if t.norm() < r * (1.0 - 1e-9) {
+            u.norm() <= tol
+        } else {
+            (u + t * (u.norm() / t.norm())).norm() <= tol
+        };
+        normal_ok && friction_ok
+    }
+
+    /// The sticking contacts of `group` whose friction is at its static bound while they still
+    /// slip (beyond `tol`) break loose; when one does, the forces of `group` are projected onto
+    /// their cones again. Whether one did.
+    pub(crate) fn break_loose(
+        &mut self,
+        group: &[usize],
+        residual: &[(f64, Vec3)],
+        tol: f64,
+        settings: &crate::Contacts,
+    ) -> bool {
+        let mut broke = false;
+        for &k in group {
+            let r = settings.static_friction * self.normal[k];
+            let c = &mut self.contacts[k];
+            if !c.sliding
+                && r > 0.0
+                && self.friction[k].norm() >= r * (1.0 - 1e-9)
+                && residual[k].1.norm() > tol
+            {
+                c.sliding = true;
+                broke = true;
+            }
+        }
+        if broke {
+            for &k in group {
+                let (f, t) = self.contacts[k].project(self.normal[k], self.friction[k], settings);
+                self.normal[k] = f;
+                self.friction[k] = t;
+            }
+        }
+        broke
+    }
+}
+
 /// The displacement of the point at `offset` along the axis of capsule `c0` -> `c`.
 pub(crate) fn point_displacement(c0: &Capsule, c: &Capsule, offset: f64) -> Vec3 {
     let l0 = c0.half_axis.norm();
@@ -538,60 +637,16 @@ impl Cloud {
             Ok(())
         };
         evaluate(self, s, stepped, &mut loads, &mut residual)?;
-        let bound = |c: &Contact| {
-            if c.sliding {
-                settings.kinetic_friction
-            } else {
-                settings.static_friction
-            }
-        };
-        let project = |c: &Contact, f: f64, t: Vec3| -> (f64, Vec3) {
-            let f = f.max(0.0);
-            let t = t - c.normal * t.dot(&c.normal);
-            let r = bound(c) * f;
-            let m = t.norm();
-            (f, if m > r { t * (r / m) } else { t })
-        };
-        let converged = |s: &Solved, residual: &[(f64, Vec3)], alpha: f64| -> bool {
-            s.contacts.iter().enumerate().all(|(k, c)| {
-                let (rn, u) = residual[k];
-                let f = s.normal[k];
-                let normal_ok = rn >= -tol && (rn <= tol || f <= alpha * tol);
-                let t = s.friction[k];
-                let r = bound(c) * f;
-                let friction_ok = if r <= 0.0 {
-                    true
-                } else if t.norm() < r * (1.0 - 1e-9) {
-                    u.norm() <= tol
-                } else {
-                    (u + t * (u.norm() / t.norm())).norm() <= tol
-                };
-                normal_ok && friction_ok
-            })
-        };
+        let all: Vec<usize> = (0..n).collect();
         let mut passes = 0u32;
         loop {
-            if converged(s, &residual, alpha) {
+            if all
+                .iter()
+                .all(|&k| s.converged_at(k, residual[k], alpha, tol, &settings))
+            {
                 // A sticking contact that slips at its static bound breaks loose.
-                let mut broke = false;
-                for (k, (c, res)) in s.contacts.iter_mut().zip(&residual).enumerate() {
-                    let r = settings.static_friction * s.normal[k];
-                    if !c.sliding
-                        && r > 0.0
-                        && s.friction[k].norm() >= r * (1.0 - 1e-9)
-                        && res.1.norm() > tol
-                    {
-                        c.sliding = true;
-                        broke = true;
-                    }
-                }
-                if !broke {
+                if !s.break_loose(&all, &residual, tol, &settings) {
                     break;
-                }
-                for k in 0..n {
-                    let (f, t) = project(&s.contacts[k], s.normal[k], s.friction[k]);
-                    s.normal[k] = f;
-                    s.friction[k] = t;
                 }
                 evaluate(self, s, stepped, &mut loads, &mut residual)?;
                 continue;
@@ -611,14 +666,8 @@ impl Cloud {
             let old_normal = s.normal.clone();
             let old_friction = s.friction.clone();
             let old_residual = residual.clone();
-            for (k, &(rn, u)) in residual.iter().enumerate() {
-                let (f, t) = project(
-                    &s.contacts[k],
-                    s.normal[k] - alpha * rn,
-                    s.friction[k] - u * alpha,
-                );
-                s.normal[k] = f;
-                s.friction[k] = t;
+            for (k, &r) in residual.iter().enumerate() {
+                s.descend(k, alpha, r, &settings);
             }
             evaluate(self, s, stepped, &mut loads, &mut residual)?;
             // Barzilai-Borwein: alpha = s.s / s.y.

@@ -22,7 +22,7 @@
 //! on with the fixed step 1 / trace(W), which cannot cycle.
 
 use super::capsule::Capsule;
-use super::constraint::{point_displacement, Contact, Solved};
+use super::constraint::{point_displacement, Solved};
 use crate::cloud::Cloud;
 use crate::{Error, FlowField, SegmentLoad, Vec3};
 
@@ -388,63 +388,12 @@ impl Cloud {
                 stepped[f].clear();
             }
         }
-        let bound = |c: &Contact| {
-            if c.sliding {
-                settings.kinetic_friction
-            } else {
-                settings.static_friction
-            }
-        };
-        let project = |c: &Contact, f: f64, t: Vec3| -> (f64, Vec3) {
-            let f = f.max(0.0);
-            let t = t - c.normal * t.dot(&c.normal);
-            let r = bound(c) * f;
-            let m = t.norm();
-            (f, if m > r { t * (r / m) } else { t })
-        };
         let converged =
-            |s: &Solved, residual: &[(f64, Vec3)], alpha: f64, tol: f64, group: &[usize]| -> bool {
-                group.iter().all(|&k| {
-                    let c = &s.contacts[k];
-                    let (rn, u) = residual[k];
-                    let f = s.normal[k];
-                    let normal_ok = rn >= -tol && (rn <= tol || f <= alpha * tol);
-                    let t = s.friction[k];
-                    let r = bound(c) * f;
-                    let friction_ok = if r <= 0.0 {
-                        true
-                    } else if t.norm() < r * (1.0 - 1e-9) {
-                        u.norm() <= tol
-                    } else {
-                        (u + t * (u.norm() / t.norm())).norm() <= tol
-                    };
-                    normal_ok && friction_ok
-                })
+            |s: &Solved, residual: &[(f64, Vec3)], alpha: f64, tol: f64, group: &[usize]| {
+                group
+                    .iter()
+                    .all(|&k| s.converged_at(k, residual[k], alpha, tol, &settings))
             };
-        // A sticking contact that slips at its static bound breaks loose.
-        let break_loose = |s: &mut Solved, residual: &[(f64, Vec3)], tol: f64, group: &[usize]| {
-            let mut broke = false;
-            for &k in group {
-                let (c, res) = (&mut s.contacts[k], &residual[k]);
-                let r = settings.static_friction * s.normal[k];
-                if !c.sliding
-                    && r > 0.0
-                    && s.friction[k].norm() >= r * (1.0 - 1e-9)
-                    && res.1.norm() > tol
-                {
-                    c.sliding = true;
-                    broke = true;
-                }
-            }
-            if broke {
-                for &k in group {
-                    let (f, t) = project(&s.contacts[k], s.normal[k], s.friction[k]);
-                    s.normal[k] = f;
-                    s.friction[k] = t;
-                }
-            }
-            broke
-        };
         // The residuals from the slots' displacements.
         let residual_of =
             |s: &Solved, x: &[Vec3], residual: &mut [(f64, Vec3)], group: &[usize]| {
@@ -476,7 +425,7 @@ impl Cloud {
             residual_of(s, &x_ref, &mut residual, &all);
             passes += 1;
             if converged(s, &residual, alpha0, tol, &all) {
-                if break_loose(s, &residual, tol, &all) {
+                if s.break_loose(&all, &residual, tol, &settings) {
                     continue;
                 }
                 converged_real = true;
@@ -530,7 +479,7 @@ impl Cloud {
                         }
                     }
                     if converged(s, &residual, alpha, inner_tol, group) {
-                        if !break_loose(s, &residual, inner_tol, group) {
+                        if !s.break_loose(group, &residual, inner_tol, &settings) {
                             break;
                         }
                         w.measure(
@@ -550,14 +499,7 @@ impl Cloud {
                         .map(|&k| (s.normal[k], s.friction[k], residual[k]))
                         .collect();
                     for &k in group {
-                        let (rn, u) = residual[k];
-                        let (f, t) = project(
-                            &s.contacts[k],
-                            s.normal[k] - alpha * rn,
-                            s.friction[k] - u * alpha,
-                        );
-                        s.normal[k] = f;
-                        s.friction[k] = t;
+                        s.descend(k, alpha, residual[k], &settings);
                     }
                     w.measure(
                         self, &set, s, &f_ref, &t_ref, &x_ref, stepped, &mut x, group,
