@@ -10,6 +10,7 @@ e2e_init pitzdaily
 e2e_need simpleFoam blockMesh foamListTimes python3 pvbatch xvfb-run
 e2e_copy_cases
 mkdir -p "$E2E_TMP/pitzDaily"
+cp -r "$E2E_ROOT/tutorials/tools" "$E2E_TMP/tools"    # the pictures' shared parts
 (cd "$E2E_ROOT/tutorials/pitzDaily" && tar cf - --exclude=flow --exclude=fibres --exclude=output \
     Allrun Allclean system validation) | (cd "$E2E_TMP/pitzDaily" && tar xf -)
 out="$(cd "$E2E_TMP/pitzDaily" && ./Allrun 2>&1)" || { echo "$out" | tail -n 30; e2e_fail "./Allrun failed"; }

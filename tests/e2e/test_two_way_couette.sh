@@ -11,6 +11,7 @@ e2e_need pisoFoam blockMesh python3
 mkdir -p "$E2E_TMP/tutorials/shearBox" "$E2E_TMP/tutorials/couette"
 cp "$E2E_ROOT/tutorials/shearBox/shearBoxFunctions" "$E2E_TMP/tutorials/shearBox/"
 cp -r "$E2E_ROOT/tutorials/couette/suspension" "$E2E_TMP/tutorials/couette/"
+cp -r "$E2E_ROOT/tutorials/tools" "$E2E_TMP/tutorials/tools"
 case="$E2E_TMP/tutorials/couette/suspension"
 (cd "$case" && ./Allclean && ./Allrun -test) > "$E2E_TMP/log.Allrun" 2>&1 \
     || { tail -n 20 "$E2E_TMP/log.Allrun"; e2e_fail "the tutorial's Allrun -test failed"; }

@@ -8,20 +8,18 @@ as tubes (their diameter exaggerated) over it, seen along z. Exits non-zero with
 part is missing.
 """
 import argparse
-import json
 import os
 import sys
 
-from paraview import servermanager
-from paraview.simple import (
-    ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, GetScalarBar, OpenFOAMReader,
-    Render, SaveScreenshot, Show, Text, Tube, XMLPolyDataReader,
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from fibreScene import (  # noqa: E402
+    last_fibres, look_along_z, save, show_fibre_tubes, show_title, white_view,
+)
+from paraview.simple import (  # noqa: E402
+    ColorBy, GetColorTransferFunction, GetScalarBar, OpenFOAMReader, Show,
 )
 
-
-def fail(message):
-    print(f"renderPitzDaily.py: ERROR: {message}", file=sys.stderr)
-    sys.exit(1)
+SCRIPT = "renderPitzDaily.py"
 
 
 def main():
@@ -30,25 +28,10 @@ def main():
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
     case = os.path.abspath(args.case)
-    series = os.path.join(case, "VTK", "fibers", "fibers.vtp.series")
-    if not os.path.exists(series):
-        fail(f"no {series}")
-    with open(series) as f:
-        entries = json.load(f)["files"]
-    if not entries:
-        fail(f"{series} lists no files")
-    last = entries[-1]
+    last = last_fibres(SCRIPT, case)
     foam = os.path.join(case, "case.foam")
     open(foam, "a").close()
-
-    view = GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [1600, 520]
-    view.OrientationAxesVisibility = 0
-    view.Background = [1.0, 1.0, 1.0]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    view = white_view([1600, 520])
 
     flow = OpenFOAMReader(FileName=foam)
     flow.MeshRegions = ["internalMesh"]
@@ -67,37 +50,13 @@ def main():
     bar.Orientation = "Horizontal"
     bar.WindowLocation = "Lower Center"
 
-    fibres = XMLPolyDataReader(FileName=[os.path.join(case, "VTK", "fibers", last["name"])])
-    data = servermanager.Fetch(fibres)
-    if data.GetNumberOfLines() < 1:
-        fail(f"{last['name']}: no fibre in the channel")
-    tube = Tube(Input=fibres)
-    tube.Radius = 2.5e-4
-    tube.NumberofSides = 8
-    tube_display = Show(tube, view)
-    ColorBy(tube_display, None)
-    tube_display.DiffuseColor = [0.05, 0.05, 0.05]
-    tube_display.AmbientColor = [0.05, 0.05, 0.05]
     # The fibres in front of the mesh's mid-plane
-    tube_display.Position = [0.0, 0.0, 0.002]
-
-    title = Text(Text=f"pitzDaily: the speed of the k-epsilon flow and the {data.GetNumberOfLines()}"
-                      f" fibres still in the channel at t = {last['time']:g} s")
-    title_display = Show(title, view)
-    title_display.Color = [0.0, 0.0, 0.0]
-    title_display.FontSize = 14
-    title_display.WindowLocation = "Upper Center"
-
-    Render(view)
-    view.CameraPosition = [0.135, 0.0, 1.0]
-    view.CameraFocalPoint = [0.135, 0.0, 0.0]
-    view.CameraViewUp = [0.0, 1.0, 0.0]
-    view.CameraParallelProjection = 1
-    view.CameraParallelScale = 0.055
-    Render(view)
-    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    SaveScreenshot(args.out, view, ImageResolution=view.ViewSize)
-    print(f"wrote {args.out}: flow and {data.GetNumberOfLines()} fibres at t = {last['time']:g} s")
+    n = show_fibre_tubes(SCRIPT, view, case, last, 2.5e-4, [0.0, 0.0, 0.002], "in the channel")
+    show_title(view, f"pitzDaily: the speed of the k-epsilon flow and the {n}"
+                     f" fibres still in the channel at t = {last['time']:g} s")
+    look_along_z(view, [0.135, 0.0, 0.0], 0.055)
+    save(view, args.out)
+    print(f"wrote {args.out}: flow and {n} fibres at t = {last['time']:g} s")
 
 
 main()
