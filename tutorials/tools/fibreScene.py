@@ -8,7 +8,8 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import (
-    ColorBy, GetActiveViewOrCreate, Render, SaveScreenshot, Show, Text, Tube, XMLPolyDataReader,
+    ColorBy, GetActiveViewOrCreate, GetScalarBar, Render, SaveScreenshot, Show, Text, Tube,
+    XMLPolyDataReader,
 )
 
 
@@ -40,6 +41,17 @@ def white_view(size):
     except AttributeError:
         pass
     return view
+
+
+def scalar_bar(lut, view, title):
+    """LUT's bar, horizontal and black, under the picture, titled TITLE."""
+    bar = GetScalarBar(lut, view)
+    bar.Title = title
+    bar.ComponentTitle = ""
+    bar.TitleColor = [0.0, 0.0, 0.0]
+    bar.LabelColor = [0.0, 0.0, 0.0]
+    bar.Orientation = "Horizontal"
+    bar.WindowLocation = "Lower Center"
 
 
 def show_fibre_tubes(script, view, case, last, radius, position, where):

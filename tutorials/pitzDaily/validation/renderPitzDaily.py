@@ -13,10 +13,10 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from fibreScene import (  # noqa: E402
-    last_fibres, look_along_z, save, show_fibre_tubes, show_title, white_view,
+    last_fibres, look_along_z, save, scalar_bar, show_fibre_tubes, show_title, white_view,
 )
 from paraview.simple import (  # noqa: E402
-    ColorBy, GetColorTransferFunction, GetScalarBar, OpenFOAMReader, Show,
+    ColorBy, GetColorTransferFunction, OpenFOAMReader, Show,
 )
 
 SCRIPT = "renderPitzDaily.py"
@@ -42,13 +42,7 @@ def main():
     lut = GetColorTransferFunction("U")
     lut.ApplyPreset("Cool to Warm", True)
     flow_display.SetScalarBarVisibility(view, True)
-    bar = GetScalarBar(lut, view)
-    bar.Title = "|U| (m/s)"
-    bar.ComponentTitle = ""
-    bar.TitleColor = [0.0, 0.0, 0.0]
-    bar.LabelColor = [0.0, 0.0, 0.0]
-    bar.Orientation = "Horizontal"
-    bar.WindowLocation = "Lower Center"
+    scalar_bar(lut, view, "|U| (m/s)")
 
     # The fibres in front of the mesh's mid-plane
     n = show_fibre_tubes(SCRIPT, view, case, last, 2.5e-4, [0.0, 0.0, 0.002], "in the channel")

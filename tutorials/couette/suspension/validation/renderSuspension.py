@@ -13,10 +13,11 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tools"))
 from fibreScene import (  # noqa: E402
-    fail, last_fibres, look_along_z, save, show_fibre_tubes, show_title, white_view,
+    fail, last_fibres, look_along_z, save, scalar_bar, show_fibre_tubes, show_title,
+    white_view,
 )
 from paraview.simple import (  # noqa: E402
-    ColorBy, GetColorTransferFunction, GetScalarBar, OpenFOAMReader, Show, Slice,
+    ColorBy, GetColorTransferFunction, OpenFOAMReader, Show, Slice,
 )
 
 SCRIPT = "renderSuspension.py"
@@ -59,13 +60,7 @@ def main():
     bound = max(abs(low), abs(high)) or 1.0
     lut.RescaleTransferFunction(-bound, bound)
     plane_display.SetScalarBarVisibility(view, True)
-    bar = GetScalarBar(lut, view)
-    bar.Title = "fiberForce x (N/m3)"
-    bar.ComponentTitle = ""
-    bar.TitleColor = [0.0, 0.0, 0.0]
-    bar.LabelColor = [0.0, 0.0, 0.0]
-    bar.Orientation = "Horizontal"
-    bar.WindowLocation = "Lower Center"
+    scalar_bar(lut, view, "fiberForce x (N/m3)")
 
     n = show_fibre_tubes(SCRIPT, view, case, last, 1.25e-5, [0.0, 0.0, 0.002], "in the cell")
     show_title(view, f"Couette suspension: {n} fibres and their force on the fluid at z = 1 mm,"
