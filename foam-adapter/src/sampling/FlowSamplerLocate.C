@@ -119,8 +119,34 @@ bool Foam::fiberFoam::FlowSampler::inCell
         }
     }
 
+    // The tetrahedra of the face whose pyramid (apex the cell centre) holds
+    // p first: the face the ray from the centre through p leaves by, the
+    // one of the largest (p - C).S/(Cf - C).S. In a convex cell that is
+    // p's pyramid, so about two tetrahedra are tested instead of half the
+    // cell's; the others follow in the mesh's order, so the tetrahedron
+    // accepted is the same whenever p is inside only one
     const faceList& faces = mesh_.faces();
-    for (const label facei : mesh_.cells()[celli])
+    const cell& faceLabels = mesh_.cells()[celli];
+    const point& C = mesh_.cellCentres()[celli];
+    const vectorField& Cf = mesh_.faceCentres();
+    const vectorField& Sf = mesh_.faceAreas();
+    label first = -1;
+    scalar furthest = -VGREAT;
+    for (const label facei : faceLabels)
+    {
+        const scalar height = (Cf[facei] - C) & Sf[facei];
+        if (height == 0)
+        {
+            continue;
+        }
+        const scalar along = ((p - C) & Sf[facei])/height;
+        if (along > furthest)
+        {
+            furthest = along;
+            first = facei;
+        }
+    }
+    const auto inFace = [&](const label facei)
     {
         const label nTets = faces[facei].size() - 2;
         for (label tetPti = 1; tetPti <= nTets; ++tetPti)
@@ -135,6 +161,18 @@ bool Foam::fiberFoam::FlowSampler::inCell
                 tet = t;
                 return true;
             }
+        }
+        return false;
+    };
+    if (first >= 0 && inFace(first))
+    {
+        return true;
+    }
+    for (const label facei : faceLabels)
+    {
+        if (facei != first && inFace(facei))
+        {
+            return true;
         }
     }
     return false;
