@@ -838,6 +838,10 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     if (deposit_)
     {
         const ScopedSeconds timing(depositSeconds_);
+        {
+            const ScopedSeconds locating(depositLocateSeconds_);
+            segmentsToHolders();
+        }
         depositForces(dt);
     }
 

@@ -67,6 +67,7 @@ SourceFiles
 #include "CloudRestart.H"
 #include "FiberOwnership.H"
 #include "SegmentRoutes.H"
+#include "TetLocation.H"
 #include "DynamicList.H"
 
 #include <map>
@@ -144,6 +145,9 @@ class FiberCoupling
             //  their cells, and the time index they are of
             std::vector<fiberfoam_segment_state> here;
             DynamicList<label> hereCells;
+            //- Their tetrahedra where this processor located them (cell
+            //  -1 for those located elsewhere)
+            DynamicList<TetLocation> hereLocations;
             label hereIndex = -1;
             //- Two-way: what the segments of the fibres here gave the
             //  fluid, and the segments in this processor's cells (their
@@ -178,6 +182,8 @@ class FiberCoupling
         //  processors holding their cells, their reactions, the spreading),
         //  summed
         double depositSeconds_ = 0;
+        //- Of which locating the segments where the step left them
+        double depositLocateSeconds_ = 0;
 
         //- What the log reports at the write times, and the warnings given
         //  (each once a run)

@@ -431,8 +431,14 @@ void Foam::fiberFoam::FiberCoupling::logCosts() const
     if (deposit_)
     {
         const scalar deposits = returnReduce(depositSeconds_, maxOp<scalar>());
-        Info<< "; two-way deposit (segments to their cells, reactions, the"
-            << " spreading) " << perStepped*deposits << " us per segment-step";
+        const scalar locating =
+            returnReduce(depositLocateSeconds_, maxOp<scalar>());
+        Info<< "; two-way deposit " << perStepped*deposits
+            << " us per segment-step (the segments located where the step"
+            << " left them, which spares the next sampling's search, and"
+            << " their states " << perStepped*locating
+            << "; their reactions and the spreading "
+            << perStepped*(deposits - locating) << ")";
     }
     if (average_)
     {

@@ -63,29 +63,48 @@ void Foam::fiberFoam::FiberCoupling::segmentsToHolders()
             to[holder[k]].append(k);
         }
     }
+    // This processor's own segments are not packed: they are copied, with
+    // the tetrahedra the sampler found them in
+    const label me = Pstream::myProcNo();
     const label width = segmentStateValues + 1;
     const List<scalarList> arrived = work_.routes.send
     (
         width,
-        [&](const label, const label k, DynamicList<scalar>& out)
+        [&](const label q, const label k, DynamicList<scalar>& out)
         {
-            packState(states[k], out);
-            out.append(holderCell[k]);
+            if (q != me)
+            {
+                packState(states[k], out);
+                out.append(holderCell[k]);
+            }
         }
     );
 
     // This processor's own segments first, then the others' in processor
     // order
-    const label me = Pstream::myProcNo();
     std::vector<fiberfoam_segment_state>& here = work_.here;
     DynamicList<label>& hereCells = work_.hereCells;
+    DynamicList<TetLocation>& located = work_.hereLocations;
     here.clear();
     hereCells.clear();
+    located.clear();
     here.reserve(states.size());
-    for (label n = -1; n < Pstream::nProcs(); ++n)
+    for (const label k : work_.routes.to(me))
     {
-        const label q = n < 0 ? me : n;
-        if (n == me)
+        here.push_back(states[k]);
+        hereCells.append(holderCell[k]);
+        TetLocation at;
+        if (cells[k] >= 0 && cells[k] == holderCell[k])
+        {
+            at.tet = sampler_->locatedTet(k);
+            at.tri = sampler_->locatedTriangle(k);
+            at.w = sampler_->locatedWeights(k);
+        }
+        located.append(at);
+    }
+    for (label q = 0; q < Pstream::nProcs(); ++q)
+    {
+        if (q == me)
         {
             continue;
         }
@@ -94,6 +113,7 @@ void Foam::fiberFoam::FiberCoupling::segmentsToHolders()
         {
             here.push_back(unpackState(&in[k]));
             hereCells.append(label(in[k + segmentStateValues]));
+            located.append(TetLocation());
         }
     }
 }

@@ -146,36 +146,48 @@ void Foam::fiberFoam::FiberCoupling::depositForces(const scalar dt)
 
     // Per segment: its force on the fluid and the drag's isotropic
     // coefficient, averaged over the step
+    const auto force = [&](const fiberfoam_segment_reaction& r)
+    {
+        return vector(r.impulse[0], r.impulse[1], r.impulse[2])/dt;
+    };
+    const auto coefficient = [&](const fiberfoam_segment_reaction& r)
+    {
+        return (r.coefficient[0] + r.coefficient[4] + r.coefficient[8])/(3*dt);
+    };
+    const label me = Pstream::myProcNo();
     const label width = 4;
     const List<scalarList> arrived = work_.routes.send
     (
         width,
-        [&](const label, const label k, DynamicList<scalar>& out)
+        [&](const label q, const label k, DynamicList<scalar>& out)
         {
-            const fiberfoam_segment_reaction& r = reactions[k];
-            out.append(r.impulse[0]/dt);
-            out.append(r.impulse[1]/dt);
-            out.append(r.impulse[2]/dt);
-            out.append
-            (
-                (r.coefficient[0] + r.coefficient[4] + r.coefficient[8])/(3*dt)
-            );
+            if (q != me)
+            {
+                const vector f = force(reactions[k]);
+                out.append(f.x());
+                out.append(f.y());
+                out.append(f.z());
+                out.append(coefficient(reactions[k]));
+            }
         }
     );
 
-    // In the order of work_.here: this processor's own first, then the
-    // others' in processor order (segmentsToHolders)
+    // In the order of work_.here: this processor's own first (not packed),
+    // then the others' in processor order (segmentsToHolders)
     DynamicList<point>& points = work_.depositPoints;
     DynamicList<vector>& forces = work_.depositForces;
     DynamicList<scalar>& coefficients = work_.depositCoefficients;
     points.clear();
     forces.clear();
     coefficients.clear();
-    const label me = Pstream::myProcNo();
-    for (label n = -1; n < Pstream::nProcs(); ++n)
+    for (const label k : work_.routes.to(me))
     {
-        const label q = n < 0 ? me : n;
-        if (n == me)
+        forces.append(force(reactions[k]));
+        coefficients.append(coefficient(reactions[k]));
+    }
+    for (label q = 0; q < Pstream::nProcs(); ++q)
+    {
+        if (q == me)
         {
             continue;
         }
@@ -201,7 +213,10 @@ void Foam::fiberFoam::FiberCoupling::depositForces(const scalar dt)
             << " reactions arrived for " << points.size() << " segments"
             << abort(FatalError);
     }
-    deposit_->deposit(points, work_.hereCells, forces, coefficients);
+    deposit_->deposit
+    (
+        points, work_.hereCells, work_.hereLocations, forces, coefficients
+    );
 }
 
 

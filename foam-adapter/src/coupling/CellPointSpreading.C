@@ -8,7 +8,6 @@
 #include "globalMeshData.H"
 #include "pointConstraints.H"
 #include "pointFields.H"
-#include "polyMeshTetDecomposition.H"
 #include "syncTools.H"
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * * //
@@ -84,35 +83,43 @@ void Foam::fiberFoam::CellPointSpreading::locate
 (
     const point& p,
     const label celli,
-    tetIndices& tet,
-    barycentric& w
+    TetLocation& at
 ) const
 {
+    // The tetrahedra of polyMeshTetDecomposition::cellTetIndices, visited
+    // without building their list
     scalar best = -GREAT;
-    for (const tetIndices& candidate : polyMeshTetDecomposition::cellTetIndices(mesh_, celli))
+    const faceList& faces = mesh_.faces();
+    for (const label facei : mesh_.cells()[celli])
     {
-        barycentric b;
-        candidate.tet(mesh_).pointToBarycentric(p, b);
-        const scalar least = min(min(b[0], b[1]), min(b[2], b[3]));
-        if (least > best)
+        const label nTets = faces[facei].size() - 2;
+        for (label tetPti = 1; tetPti <= nTets; ++tetPti)
         {
-            best = least;
-            tet = candidate;
-            w = b;
-        }
-        if (least >= 0)
-        {
-            return;
+            const tetIndices candidate(celli, facei, tetPti);
+            barycentric b;
+            candidate.tet(mesh_).pointToBarycentric(p, b);
+            const scalar least = min(min(b[0], b[1]), min(b[2], b[3]));
+            if (least > best)
+            {
+                best = least;
+                at.tet = candidate;
+                at.w = b;
+            }
+            if (least >= 0)
+            {
+                at.tri = at.tet.faceTriIs(mesh_);
+                return;
+            }
         }
     }
+    at.tri = at.tet.faceTriIs(mesh_);
 }
 
 
 template<class Type>
 void Foam::fiberFoam::CellPointSpreading::spread
 (
-    const UList<tetIndices>& tets,
-    const UList<barycentric>& w,
+    const UList<TetLocation>& located,
     const UList<Type>& values,
     Field<Type>& sums
 ) const
@@ -136,10 +143,9 @@ void Foam::fiberFoam::CellPointSpreading::spread
     Field<Type>& pv = atPoints.primitiveFieldRef();
     forAll(values, i)
     {
-        const tetIndices& tet = tets[i];
-        const triFace tri = tet.faceTriIs(mesh_);
-        const barycentric& b = w[i];
-        sums[tet.cell()] += b[0]*values[i];
+        const triFace& tri = located[i].tri;
+        const barycentric& b = located[i].w;
+        sums[located[i].tet.cell()] += b[0]*values[i];
         pv[tri[0]] += b[1]*values[i];
         pv[tri[1]] += b[2]*values[i];
         pv[tri[2]] += b[3]*values[i];
@@ -187,14 +193,12 @@ void Foam::fiberFoam::CellPointSpreading::spread
 
 template void Foam::fiberFoam::CellPointSpreading::spread<Foam::scalar>
 (
-    const UList<tetIndices>&, const UList<barycentric>&, const UList<scalar>&,
-    Field<scalar>&
+    const UList<TetLocation>&, const UList<scalar>&, Field<scalar>&
 ) const;
 
 template void Foam::fiberFoam::CellPointSpreading::spread<Foam::vector>
 (
-    const UList<tetIndices>&, const UList<barycentric>&, const UList<vector>&,
-    Field<vector>&
+    const UList<TetLocation>&, const UList<vector>&, Field<vector>&
 ) const;
 
 // ************************************************************************* //

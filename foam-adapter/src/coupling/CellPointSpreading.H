@@ -57,8 +57,7 @@ SourceFiles
 #define fiberFoam_CellPointSpreading_H
 
 #include "fvMesh.H"
-#include "barycentric.H"
-#include "tetIndices.H"
+#include "TetLocation.H"
 
 namespace Foam
 {
@@ -101,18 +100,16 @@ public:
         (
             const point& p,
             const label celli,
-            tetIndices& tet,
-            barycentric& w
+            TetLocation& at
         ) const;
 
-        //- values[i] at (tets[i], w[i]) spread to the cells: added to sums
+        //- values[i] at located[i] spread to the cells: added to sums
         //  (sized to the cells). Collective in parallel (every processor
         //  calls it, with or without values)
         template<class Type>
         void spread
         (
-            const UList<tetIndices>& tets,
-            const UList<barycentric>& w,
+            const UList<TetLocation>& located,
             const UList<Type>& values,
             Field<Type>& sums
         ) const;

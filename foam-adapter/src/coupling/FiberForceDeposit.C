@@ -79,8 +79,7 @@ Foam::fiberFoam::FiberForceDeposit::FiberForceDeposit
     deposits_(0),
     reads_(0),
     check_(debugSwitch("FIBERFOAM_CHECK_SPREADING")),
-    tets_(),
-    weights_()
+    located_()
 {}
 
 
@@ -100,21 +99,24 @@ void Foam::fiberFoam::FiberForceDeposit::deposit
 (
     const UList<point>& points,
     const labelUList& cells,
+    const UList<TetLocation>& located,
     const UList<vector>& forces,
     const UList<scalar>& coefficients
 )
 {
-    tets_.setSize(points.size());
-    weights_.setSize(points.size());
+    located_ = located;
     forAll(points, i)
     {
-        spreading_.locate(points[i], cells[i], tets_[i], weights_[i]);
+        if (located_[i].tet.cell() < 0)
+        {
+            spreading_.locate(points[i], cells[i], located_[i]);
+        }
     }
 
     vectorField forceSums(mesh_.nCells(), Zero);
     scalarField coeffSums(mesh_.nCells(), Zero);
-    spreading_.spread(tets_, weights_, forces, forceSums);
-    spreading_.spread(tets_, weights_, coefficients, coeffSums);
+    spreading_.spread(located_, forces, forceSums);
+    spreading_.spread(located_, coefficients, coeffSums);
     if (check_)
     {
         checkSpreading(forces, forceSums);
@@ -212,7 +214,8 @@ void Foam::fiberFoam::FiberForceDeposit::checkSpreading
     vector segmentTotal = Zero;
     forAll(forces, i)
     {
-        const scalar term = forces[i] & interp.interpolate(weights_[i], tets_[i]);
+        const scalar term =
+            forces[i] & interp.interpolate(located_[i].w, located_[i].tet);
         lhs += term;
         scale += mag(term);
         segmentTotal += forces[i];

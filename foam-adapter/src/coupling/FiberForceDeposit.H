@@ -71,9 +71,8 @@ class FiberForceDeposit
         //- FIBERFOAM_CHECK_SPREADING set
         const bool check_;
 
-        //- Work lists
-        List<tetIndices> tets_;
-        List<barycentric> weights_;
+        //- The segments' locations of the last deposit
+        List<TetLocation> located_;
 
 
     // Private Member Functions
@@ -115,13 +114,16 @@ public:
         static FiberForceDeposit* find(const fvMesh& mesh, const word& field);
 
         //- The segments here (points in the mesh, their cells on this
-        //  processor): the force each gave the fluid [N] and its isotropic
-        //  drag coefficient [kg/s], both averaged over the step, spread
-        //  into the fields (which they replace). Collective
+        //  processor, and where known their locations in the cells'
+        //  tetrahedra, as the sampling found them; a location of cell -1 is
+        //  searched in the cell): the force each gave the fluid [N] and its
+        //  isotropic drag coefficient [kg/s], both averaged over the step,
+        //  spread into the fields (which they replace). Collective
         void deposit
         (
             const UList<point>& points,
             const labelUList& cells,
+            const UList<TetLocation>& located,
             const UList<vector>& forces,
             const UList<scalar>& coefficients
         );

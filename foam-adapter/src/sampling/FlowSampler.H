@@ -312,6 +312,16 @@ public:
             labelList& cells
         );
 
+        //- Of point i of the last locate (where its cell was found): its
+        //  tetrahedron, the tetrahedron's face triangle and the point's
+        //  barycentric coordinates, the ones the interpolation uses
+        const tetIndices& locatedTet(const label i) const { return tets_[i]; }
+        const triFace& locatedTriangle(const label i) const { return tris_[i]; }
+        const barycentric& locatedWeights(const label i) const
+        {
+            return weights_[i];
+        }
+
         //- Locations of the slots start..start+n-1 forgotten (a new fibre
         //  took their place)
         void resetSlots(const label start, const label n);
