@@ -12,4 +12,5 @@ pub mod segments;
 pub mod stability;
 pub mod svg;
 pub mod term_cost;
+pub mod two_way;
 pub mod util;

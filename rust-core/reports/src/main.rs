@@ -3,17 +3,20 @@
 //! says otherwise, so that they never overwrite the committed reports).
 
 use fiberfoam_reports::util::{self, RunInfo, Stopwatch};
-use fiberfoam_reports::{buckling, error_runtime, mode_damping, segments, stability, term_cost};
+use fiberfoam_reports::{
+    buckling, error_runtime, mode_damping, segments, stability, term_cost, two_way,
+};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-const REPORTS: [&str; 6] = [
+const REPORTS: [&str; 7] = [
     "error-vs-runtime",
     "stability",
     "mode-damping",
     "term-cost",
     "buckling",
     "segments",
+    "two-way",
 ];
 
 fn usage() -> String {
@@ -42,6 +45,7 @@ fn run_one(name: &str, quick: bool, out: &Path) -> Result<(), String> {
         B(buckling::Data),
         G(segments::Data),
         M(mode_damping::Data),
+        W(two_way::Data),
     }
     let data = match name {
         "error-vs-runtime" => Any::E(Box::new(error_runtime::run(quick).map_err(fail)?)),
@@ -50,6 +54,10 @@ fn run_one(name: &str, quick: bool, out: &Path) -> Result<(), String> {
         "buckling" => Any::B(buckling::run(quick).map_err(fail)?),
         "segments" => Any::G(segments::run(quick).map_err(fail)?),
         "mode-damping" => Any::M(mode_damping::run(quick).map_err(fail)?),
+        // The OpenFOAM sweeps' figures, read (the sweeps take hours: tools/sweep-two-way-*.sh)
+        "two-way" => Any::W(
+            two_way::read(&repo_root().join("docs/data")).map_err(|e| format!("{name}: {e}"))?,
+        ),
         _ => return Err(format!("unknown report '{name}'\n{}", usage())),
     };
     let (cpu, wall) = clock.elapsed();
@@ -76,6 +84,7 @@ fn run_one(name: &str, quick: bool, out: &Path) -> Result<(), String> {
         Any::B(d) => buckling::render(d, &info),
         Any::G(d) => segments::render(d, &info),
         Any::M(d) => mode_damping::render(d, &info),
+        Any::W(d) => two_way::render(d),
     };
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     for (file, text) in files {
