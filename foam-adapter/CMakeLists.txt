@@ -42,6 +42,8 @@ set(FIBERFOAM_SOURCES
     src/FiberCouplingRestart.C
     src/FiberCouplingSegments.C
     src/FiberCouplingTwoWay.C
+    src/FiberCouplingWalls.C
+    src/FiberCouplingDispersion.C
     src/coupling/CellPointSpreading.C
     src/coupling/FiberForceDeposit.C
     src/fvOptions/fiberForceSource.C
