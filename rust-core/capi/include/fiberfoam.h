@@ -23,6 +23,15 @@
 // `COX_FIT_MIN_ASPECT_RATIO`, tested); fibres are accepted down to l/d = 2.
 #define FIBERFOAM_COX_FIT_MIN_ASPECT_RATIO 3.0
 
+// No contacts: fibres pass through each other (the default).
+#define FIBERFOAM_CONTACTS_NONE 0
+
+// Non-negative contact forces solved with the implicit step, no overlap at the end of a step.
+#define FIBERFOAM_CONTACTS_CONSTRAINT 1
+
+// The explicit repulsion of Schmid, Switzer & Klingenberg (2000), with its step limit.
+#define FIBERFOAM_CONTACTS_REPULSIVE 2
+
 // `fiberfoam_cloud_params.inertial_drag`: never compute the inertial drag.
 #define FIBERFOAM_INERTIAL_DRAG_OFF 0
 
@@ -287,6 +296,55 @@ typedef struct fiberfoam_time_step_limits {
   // FIBERFOAM_BENDING_EXPLICIT would need).
   double explicit_bending;
 } fiberfoam_time_step_limits;
+
+// The contact model and its coefficients (the core's `Contacts`; units SI).
+typedef struct fiberfoam_contact_params {
+  // One of FIBERFOAM_CONTACTS_* (default FIBERFOAM_CONTACTS_NONE).
+  int32_t model;
+  // Coulomb's static coefficient (default 0).
+  double static_friction;
+  // Coulomb's kinetic coefficient, at most the static one (default 0).
+  double kinetic_friction;
+  // The repulsive model's force scale in units of 6 pi eta g l b (default 150).
+  double repulsion;
+  // The repulsive model's decay a in exp(-a h / b) (default 20).
+  double repulsion_decay;
+  // The repulsive model's range in radii (default 0.66).
+  double repulsion_range;
+  // The shear rate scaling the repulsive force, 1/s (> 0 with that model; default 0).
+  double shear_rate;
+  // The constraint model's gap tolerance, in diameters (default 1e-4).
+  double tolerance;
+  // The constraint model's most passes in a step (default 2000).
+  uint32_t max_passes;
+} fiberfoam_contact_params;
+
+// One fibre's contacts now.
+typedef struct fiberfoam_fiber_contacts {
+  // Segment pairs touching it (gap below 1e-2 d), overlaps included.
+  size_t contacts;
+  // The smallest gap of its segments to any segment within one diameter, m (negative: an
+  // overlap); +infinity when none is that close.
+  double min_gap;
+} fiberfoam_fiber_contacts;
+
+// The cloud's contacts now and what those of the last step did.
+typedef struct fiberfoam_contact_totals {
+  // Touching pairs (gap below 1e-2 d), overlaps included.
+  size_t touching;
+  // Overlapping pairs (gap below -1e-4 d).
+  size_t overlapping;
+  // The smallest gap of all, m (+infinity when no pair is within a diameter).
+  double min_gap;
+  // Contact points that carried a force in the last step.
+  size_t forced_points;
+  // The normal forces of the last step, summed, N.
+  double normal_force;
+  // The friction forces' magnitudes of the last step, summed, N.
+  double friction_force;
+  // Passes of the constraint solve in the last step.
+  uint32_t passes;
+} fiberfoam_contact_totals;
 
 // What one segment gave the fluid over the sub-steps of the last step (the sign of
 // OpenFOAM's `dUTrans`: minus the hydrodynamic impulse on the segment). Zero before the first
@@ -562,6 +620,62 @@ enum fiberfoam_status fiberfoam_cloud_last_error(const struct fiberfoam_cloud *c
                                                  char *buf,
                                                  size_t buf_len,
                                                  size_t *written_out);
+
+// Fills `*params_out` with the default contact parameters (contacts off; the coefficients
+// documented on each field).
+//
+// Returns FIBERFOAM_NULL_POINTER when `params_out` is NULL (message in `fiberfoam_last_error`).
+//
+// # Safety
+// `params_out` must be NULL or point to writable memory for one `fiberfoam_contact_params`.
+enum fiberfoam_status fiberfoam_contact_params_default(struct fiberfoam_contact_params *params_out);
+
+// Sets the contact model of the cloud (`model` FIBERFOAM_CONTACTS_NONE switches them off). The
+// contacts remembered from earlier steps are dropped. On error nothing changes.
+//
+// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_INVALID_PARAMETER (the message names the entry).
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `params` NULL or readable for one struct.
+enum fiberfoam_status fiberfoam_cloud_set_contacts(struct fiberfoam_cloud *cloud,
+                                                   const struct fiberfoam_contact_params *params);
+
+// Where contacts are looked for: `size` NULL for all of space (the default), else a periodic
+// box of edges `size[0..3]`, m, sheared at `shear_rate` (1/s, Lees-Edwards, the flow
+// `(g y, 0, 0)`; 0 for a plain periodic box). On error nothing changes.
+//
+// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_INVALID_PARAMETER.
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `size` NULL or readable for 3 doubles.
+enum fiberfoam_status fiberfoam_cloud_set_contact_box(struct fiberfoam_cloud *cloud,
+                                                      const double *size,
+                                                      double shear_rate);
+
+// The contacts now: per active fibre (`fibers_out`, `fibers_len` structs, exactly the active
+// fibres; NULL with 0 to skip) and the totals (`totals_out`), searched afresh in the contact
+// domain whatever the model; the forces and passes are those of the last step. Written only
+// on success.
+//
+// Returns FIBERFOAM_NULL_POINTER, FIBERFOAM_BUFFER_LENGTH or FIBERFOAM_INVALID_PARAMETER.
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `fibers_out` NULL or writable for `fibers_len`
+// structs; `totals_out` writable for one.
+enum fiberfoam_status fiberfoam_cloud_contact_census(const struct fiberfoam_cloud *cloud,
+                                                     struct fiberfoam_fiber_contacts *fibers_out,
+                                                     size_t fibers_len,
+                                                     struct fiberfoam_contact_totals *totals_out);
+
+// The repulsive model's largest stable step, s, in `*limit_out`; 0 when the model is not the
+// repulsive one (no contact step limit: the constraint model's step is set by geometry).
+//
+// Returns FIBERFOAM_NULL_POINTER.
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `limit_out` writable for one double.
+enum fiberfoam_status fiberfoam_cloud_contact_step_limit(const struct fiberfoam_cloud *cloud,
+                                                         double *limit_out);
 
 // Fills `*params_out` with the default cloud parameters (those documented on each field).
 // The caller owns the struct.

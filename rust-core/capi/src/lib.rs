@@ -28,6 +28,7 @@
 #![allow(non_camel_case_types)]
 
 mod cloud;
+mod contacts;
 mod params;
 mod reactions;
 mod status;
@@ -37,6 +38,7 @@ mod walls;
 mod tests;
 
 pub use cloud::*;
+pub use contacts::*;
 pub use params::*;
 pub use reactions::*;
 pub use status::{fiberfoam_last_error, fiberfoam_status, fiberfoam_status_description};

@@ -1484,3 +1484,129 @@ fn stresslets_are_recorded_only_when_asked_and_sum_over_the_segments() {
     );
     assert_eq!(diagnostics(&c).stresslet, [0.0; 6]);
 }
+
+/// Two straight fibres along z in the shear (g y, 0, 0), their axes h = d/2 apart in y,
+/// stepped until they have passed each other; returns their final y offset over d and the
+/// smallest gap the census saw over d.
+fn crossing_offset(contacts: Option<fiberfoam_contact_params>) -> (f64, f64) {
+    let c = new_cloud(&cloud_params());
+    let d = 5e-5;
+    let h = 0.5 * d;
+    let a = add(&c, &fiber_params([0.0, 0.0, 1.0], [-3.0 * d, 0.5 * h, 0.0]));
+    let b = add(&c, &fiber_params([0.0, 0.0, 1.0], [3.0 * d, -0.5 * h, 0.0]));
+    if let Some(p) = contacts {
+        let st = unsafe { fiberfoam_cloud_set_contacts(c.0, &p) };
+        assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+    }
+    let rate = 10.0;
+    let mut least_gap = f64::INFINITY;
+    let mut totals = fiberfoam_contact_totals::default();
+    let mut per_fibre = [fiberfoam_fiber_contacts::default(); 2];
+    for _ in 0..1000 {
+        let (v, g) = shear_inputs(&c, rate);
+        let (st, _) = step(&c, 2e-3, &v, &g);
+        assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+        let st =
+            unsafe { fiberfoam_cloud_contact_census(c.0, per_fibre.as_mut_ptr(), 2, &mut totals) };
+        assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+        least_gap = least_gap.min(totals.min_gap);
+        assert_eq!(per_fibre[0].contacts, per_fibre[1].contacts);
+    }
+    let s = states(&c);
+    let (ya, yb) = (s[4 * a].position[1], s[4 * b].position[1]);
+    assert!(
+        s[4 * a].position[0] > s[4 * b].position[0] + 2.0 * d,
+        "not passed yet"
+    );
+    ((ya - yb) / d, least_gap / d)
+}
+
+#[test]
+fn contacts_keep_crossing_fibres_apart_and_bad_ones_are_refused() {
+    let mut p = fiberfoam_contact_params {
+        model: -1,
+        static_friction: 0.0,
+        kinetic_friction: 0.0,
+        repulsion: 0.0,
+        repulsion_decay: 0.0,
+        repulsion_range: 0.0,
+        shear_rate: 0.0,
+        tolerance: 0.0,
+        max_passes: 0,
+    };
+    assert_eq!(
+        unsafe { fiberfoam_contact_params_default(null_mut()) },
+        FIBERFOAM_NULL_POINTER
+    );
+    assert_eq!(
+        unsafe { fiberfoam_contact_params_default(&mut p) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(p.model, FIBERFOAM_CONTACTS_NONE);
+    assert_eq!(p.tolerance, 1e-4);
+
+    let c = new_cloud(&cloud_params());
+    add(&c, &fiber_params([0.0, 0.0, 1.0], [0.0; 3]));
+    let bad_model = fiberfoam_contact_params { model: 7, ..p };
+    let st = unsafe { fiberfoam_cloud_set_contacts(c.0, &bad_model) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert!(
+        last_error(&c).contains("contact_params.model"),
+        "{}",
+        last_error(&c)
+    );
+    let bad_friction = fiberfoam_contact_params {
+        model: FIBERFOAM_CONTACTS_CONSTRAINT,
+        static_friction: 0.2,
+        kinetic_friction: 0.3,
+        ..p
+    };
+    let st = unsafe { fiberfoam_cloud_set_contacts(c.0, &bad_friction) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert!(
+        last_error(&c).contains("kinetic_friction"),
+        "{}",
+        last_error(&c)
+    );
+    assert_eq!(
+        unsafe { fiberfoam_cloud_set_contacts(c.0, null()) },
+        FIBERFOAM_NULL_POINTER
+    );
+    let bad_box = [1e-3, -1.0, 1e-3];
+    let st = unsafe { fiberfoam_cloud_set_contact_box(c.0, bad_box.as_ptr(), 0.0) };
+    assert_eq!(st, FIBERFOAM_INVALID_PARAMETER);
+    assert!(last_error(&c).contains("box.size"), "{}", last_error(&c));
+    let mut totals = fiberfoam_contact_totals {
+        passes: 99,
+        ..Default::default()
+    };
+    let mut one = [fiberfoam_fiber_contacts::default(); 2];
+    let st = unsafe { fiberfoam_cloud_contact_census(c.0, one.as_mut_ptr(), 2, &mut totals) };
+    assert_eq!(st, FIBERFOAM_BUFFER_LENGTH);
+    assert_eq!(totals.passes, 99, "written on failure");
+    let mut limit = f64::NAN;
+    assert_eq!(
+        unsafe { fiberfoam_cloud_contact_step_limit(c.0, &mut limit) },
+        FIBERFOAM_OK
+    );
+    assert_eq!(limit, 0.0);
+
+    // Frictionless hard contact: the fibres leave each other one diameter apart in y
+    // (docs/contacts.md: the final offset is d, whatever h < d), never overlapping; without
+    // contacts they pass through each other at their offset h = d/2.
+    let on = fiberfoam_contact_params {
+        model: FIBERFOAM_CONTACTS_CONSTRAINT,
+        tolerance: 1e-5,
+        ..p
+    };
+    let (offset, least) = crossing_offset(Some(on));
+    println!("crossing with contacts: offset {offset:.5} d, smallest gap {least:.3e} d");
+    assert!((offset - 1.0).abs() < 0.01, "offset {offset} d");
+    assert!(least > -1e-3, "smallest gap {least} d");
+    let (offset, least) = crossing_offset(None);
+    assert!(
+        (offset - 0.5).abs() < 1e-3,
+        "offset without contacts {offset} d"
+    );
+    assert!(least < -0.4, "smallest gap without contacts {least} d");
+}

@@ -51,6 +51,18 @@ pub(crate) struct Remembered {
 pub(crate) type ContactMemory = HashMap<(PairKey, u8), Remembered>;
 
 impl Cloud {
+    /// Sets the contact model and its coefficients (checked: on error nothing changes). The
+    /// contacts remembered from earlier steps (forces, sticking) and the pair list are dropped:
+    /// the next step searches afresh.
+    pub fn set_contacts(&mut self, contacts: Contacts) -> Result<(), Error> {
+        contacts.validate()?;
+        self.params.contacts = contacts;
+        self.contact_memory.clear();
+        self.contact_pairs = PairList::default();
+        self.contact_summary = ContactStepSummary::default();
+        Ok(())
+    }
+
     /// Sets where contacts are looked for (default [`ContactDomain::Unbounded`]). Checked.
     pub fn set_contact_domain(&mut self, domain: ContactDomain) -> Result<(), Error> {
         domain.validate()?;

@@ -1,0 +1,268 @@
+//! The contacts' side of the ABI: switching fibre-fibre contacts on (`fiberfoam_cloud_set_contacts`,
+//! off by default), where they are looked for (`fiberfoam_cloud_set_contact_box`: all of space or
+//! a periodic box), and what they did (`fiberfoam_cloud_contact_census`,
+//! `fiberfoam_cloud_contact_step_limit`). The physics is the core's `contacts/`
+//! (docs/contacts.md).
+
+use crate::cloud::{check_out, fiberfoam_cloud, with_cloud, with_cloud_mut};
+use crate::status::{fiberfoam_status, guard, Failure, Sink};
+use fiberfoam_core::{ContactDomain, ContactModel, Contacts, PeriodicBox, Vec3};
+
+/// No contacts: fibres pass through each other (the default).
+pub const FIBERFOAM_CONTACTS_NONE: i32 = 0;
+/// Non-negative contact forces solved with the implicit step, no overlap at the end of a step.
+pub const FIBERFOAM_CONTACTS_CONSTRAINT: i32 = 1;
+/// The explicit repulsion of Schmid, Switzer & Klingenberg (2000), with its step limit.
+pub const FIBERFOAM_CONTACTS_REPULSIVE: i32 = 2;
+
+/// The contact model and its coefficients (the core's `Contacts`; units SI).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct fiberfoam_contact_params {
+    /// One of FIBERFOAM_CONTACTS_* (default FIBERFOAM_CONTACTS_NONE).
+    pub model: i32,
+    /// Coulomb's static coefficient (default 0).
+    pub static_friction: f64,
+    /// Coulomb's kinetic coefficient, at most the static one (default 0).
+    pub kinetic_friction: f64,
+    /// The repulsive model's force scale in units of 6 pi eta g l b (default 150).
+    pub repulsion: f64,
+    /// The repulsive model's decay a in exp(-a h / b) (default 20).
+    pub repulsion_decay: f64,
+    /// The repulsive model's range in radii (default 0.66).
+    pub repulsion_range: f64,
+    /// The shear rate scaling the repulsive force, 1/s (> 0 with that model; default 0).
+    pub shear_rate: f64,
+    /// The constraint model's gap tolerance, in diameters (default 1e-4).
+    pub tolerance: f64,
+    /// The constraint model's most passes in a step (default 2000).
+    pub max_passes: u32,
+}
+
+impl From<&Contacts> for fiberfoam_contact_params {
+    fn from(c: &Contacts) -> Self {
+        fiberfoam_contact_params {
+            model: match c.model {
+                ContactModel::None => FIBERFOAM_CONTACTS_NONE,
+                ContactModel::Constraint => FIBERFOAM_CONTACTS_CONSTRAINT,
+                ContactModel::Repulsive => FIBERFOAM_CONTACTS_REPULSIVE,
+            },
+            static_friction: c.static_friction,
+            kinetic_friction: c.kinetic_friction,
+            repulsion: c.repulsion,
+            repulsion_decay: c.repulsion_decay,
+            repulsion_range: c.repulsion_range,
+            shear_rate: c.shear_rate,
+            tolerance: c.tolerance,
+            max_passes: c.max_passes,
+        }
+    }
+}
+
+impl fiberfoam_contact_params {
+    fn to_core(self) -> Result<Contacts, Failure> {
+        let model = match self.model {
+            FIBERFOAM_CONTACTS_NONE => ContactModel::None,
+            FIBERFOAM_CONTACTS_CONSTRAINT => ContactModel::Constraint,
+            FIBERFOAM_CONTACTS_REPULSIVE => ContactModel::Repulsive,
+            other => {
+                return Err(Failure::invalid(
+                    "contact_params.model",
+                    other,
+                    "FIBERFOAM_CONTACTS_NONE (0), FIBERFOAM_CONTACTS_CONSTRAINT (1) or \
+                     FIBERFOAM_CONTACTS_REPULSIVE (2)",
+                ))
+            }
+        };
+        Ok(Contacts {
+            model,
+            static_friction: self.static_friction,
+            kinetic_friction: self.kinetic_friction,
+            repulsion: self.repulsion,
+            repulsion_decay: self.repulsion_decay,
+            repulsion_range: self.repulsion_range,
+            shear_rate: self.shear_rate,
+            tolerance: self.tolerance,
+            max_passes: self.max_passes,
+        })
+    }
+}
+
+/// One fibre's contacts now.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct fiberfoam_fiber_contacts {
+    /// Segment pairs touching it (gap below 1e-2 d), overlaps included.
+    pub contacts: usize,
+    /// The smallest gap of its segments to any segment within one diameter, m (negative: an
+    /// overlap); +infinity when none is that close.
+    pub min_gap: f64,
+}
+
+/// The cloud's contacts now and what those of the last step did.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct fiberfoam_contact_totals {
+    /// Touching pairs (gap below 1e-2 d), overlaps included.
+    pub touching: usize,
+    /// Overlapping pairs (gap below -1e-4 d).
+    pub overlapping: usize,
+    /// The smallest gap of all, m (+infinity when no pair is within a diameter).
+    pub min_gap: f64,
+    /// Contact points that carried a force in the last step.
+    pub forced_points: usize,
+    /// The normal forces of the last step, summed, N.
+    pub normal_force: f64,
+    /// The friction forces' magnitudes of the last step, summed, N.
+    pub friction_force: f64,
+    /// Passes of the constraint solve in the last step.
+    pub passes: u32,
+}
+
+/// Fills `*params_out` with the default contact parameters (contacts off; the coefficients
+/// documented on each field).
+///
+/// Returns FIBERFOAM_NULL_POINTER when `params_out` is NULL (message in `fiberfoam_last_error`).
+///
+/// # Safety
+/// `params_out` must be NULL or point to writable memory for one `fiberfoam_contact_params`.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_contact_params_default(
+    params_out: *mut fiberfoam_contact_params,
+) -> fiberfoam_status {
+    guard(Sink::Thread, || {
+        check_out(params_out, "params_out")?;
+        let p = fiberfoam_contact_params::from(&Contacts::default());
+        // SAFETY: non-NULL, and valid for writing by the caller's contract.
+        unsafe { params_out.write(p) };
+        Ok(())
+    })
+}
+
+/// Sets the contact model of the cloud (`model` FIBERFOAM_CONTACTS_NONE switches them off). The
+/// contacts remembered from earlier steps are dropped. On error nothing changes.
+///
+/// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_INVALID_PARAMETER (the message names the entry).
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle; `params` NULL or readable for one struct.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_set_contacts(
+    cloud: *mut fiberfoam_cloud,
+    params: *const fiberfoam_contact_params,
+) -> fiberfoam_status {
+    with_cloud_mut(cloud, |cloud, _, _| {
+        if params.is_null() {
+            return Err(Failure::null("params"));
+        }
+        // SAFETY: non-NULL; readable for one struct by the caller's contract.
+        let p = unsafe { params.read() };
+        cloud.set_contacts(p.to_core()?)?;
+        Ok(())
+    })
+}
+
+/// Where contacts are looked for: `size` NULL for all of space (the default), else a periodic
+/// box of edges `size[0..3]`, m, sheared at `shear_rate` (1/s, Lees-Edwards, the flow
+/// `(g y, 0, 0)`; 0 for a plain periodic box). On error nothing changes.
+///
+/// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_INVALID_PARAMETER.
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle; `size` NULL or readable for 3 doubles.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_set_contact_box(
+    cloud: *mut fiberfoam_cloud,
+    size: *const f64,
+    shear_rate: f64,
+) -> fiberfoam_status {
+    with_cloud_mut(cloud, |cloud, _, _| {
+        let domain = if size.is_null() {
+            ContactDomain::Unbounded
+        } else {
+            // SAFETY: non-NULL; readable for 3 doubles by the caller's contract.
+            let s = unsafe { std::slice::from_raw_parts(size, 3) };
+            ContactDomain::Periodic(PeriodicBox {
+                size: Vec3::new(s[0], s[1], s[2]),
+                shear_rate,
+            })
+        };
+        cloud.set_contact_domain(domain)?;
+        Ok(())
+    })
+}
+
+/// The contacts now: per active fibre (`fibers_out`, `fibers_len` structs, exactly the active
+/// fibres; NULL with 0 to skip) and the totals (`totals_out`), searched afresh in the contact
+/// domain whatever the model; the forces and passes are those of the last step. Written only
+/// on success.
+///
+/// Returns FIBERFOAM_NULL_POINTER, FIBERFOAM_BUFFER_LENGTH or FIBERFOAM_INVALID_PARAMETER.
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle; `fibers_out` NULL or writable for `fibers_len`
+/// structs; `totals_out` writable for one.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_contact_census(
+    cloud: *const fiberfoam_cloud,
+    fibers_out: *mut fiberfoam_fiber_contacts,
+    fibers_len: usize,
+    totals_out: *mut fiberfoam_contact_totals,
+) -> fiberfoam_status {
+    with_cloud(cloud, |handle| {
+        check_out(totals_out, "totals_out")?;
+        let cloud = handle.cloud();
+        let active = cloud.active_fibers().count();
+        if fibers_len != 0 && fibers_len != active {
+            return Err(Failure::buffer_length("fibers_len", active, fibers_len));
+        }
+        if fibers_len != 0 && fibers_out.is_null() {
+            return Err(Failure::null("fibers_out"));
+        }
+        let census = cloud.contact_census()?;
+        let step = cloud.contact_step_summary();
+        let totals = fiberfoam_contact_totals {
+            touching: census.touching,
+            overlapping: census.overlapping,
+            min_gap: census.min_gap,
+            forced_points: step.pairs,
+            normal_force: step.normal_force,
+            friction_force: step.friction_force,
+            passes: step.passes,
+        };
+        if fibers_len != 0 {
+            // SAFETY: non-NULL; writable for fibers_len structs by the caller's contract.
+            let out = unsafe { std::slice::from_raw_parts_mut(fibers_out, fibers_len) };
+            for (o, f) in out.iter_mut().zip(&census.fibers) {
+                *o = fiberfoam_fiber_contacts {
+                    contacts: f.contacts,
+                    min_gap: f.min_gap,
+                };
+            }
+        }
+        // SAFETY: non-NULL; writable for one struct by the caller's contract.
+        unsafe { totals_out.write(totals) };
+        Ok(())
+    })
+}
+
+/// The repulsive model's largest stable step, s, in `*limit_out`; 0 when the model is not the
+/// repulsive one (no contact step limit: the constraint model's step is set by geometry).
+///
+/// Returns FIBERFOAM_NULL_POINTER.
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle; `limit_out` writable for one double.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_contact_step_limit(
+    cloud: *const fiberfoam_cloud,
+    limit_out: *mut f64,
+) -> fiberfoam_status {
+    with_cloud(cloud, |handle| {
+        check_out(limit_out, "limit_out")?;
+        let limit = handle.cloud().contact_step_limit().unwrap_or(0.0);
+        // SAFETY: non-NULL; writable for one double by the caller's contract.
+        unsafe { limit_out.write(limit) };
+        Ok(())
+    })
+}
