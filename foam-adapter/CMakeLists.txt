@@ -43,6 +43,7 @@ set(FIBERFOAM_SOURCES
     src/FiberCouplingSegments.C
     src/FiberCouplingTwoWay.C
     src/FiberCouplingWalls.C
+    src/FiberCouplingContacts.C
     src/FiberCouplingDispersion.C
     src/coupling/CellPointSpreading.C
     src/coupling/FiberForceDeposit.C
@@ -51,6 +52,7 @@ set(FIBERFOAM_SOURCES
     src/parallel/FiberOwnership.C
     src/dictionary/FiberDictionary.C
     src/dictionary/FiberDictionaryFibers.C
+    src/dictionary/FiberDictionaryContacts.C
     src/dictionary/FiberSchema.C
     src/dictionary/DictionaryReading.C
     src/sampling/FlowSampler.C

@@ -148,6 +148,7 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
     sampler_->freeze();
 
     const bool restored = build(dict);
+    startContacts(dict);
     if (config_.twoWay())
     {
         startTwoWay(dict);
@@ -614,6 +615,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
         const ScopedSeconds timing(cloudSeconds_);
         writeCloud();
         logWriteTime();
+        logContacts();
         if (injection_)
         {
             injection_->logWriteTime(activeFibers());

@@ -262,6 +262,16 @@ class FiberCoupling
         //  written (and averaged) holds whole fibres only, as a restart
         //  needs them. Collective
         void removeLeftBeforeWrite();
+        // Contacts between fibres (FiberCouplingContacts.C)
+
+            //- A 'contacts' dictionary: the core's contacts on, where they
+            //  are looked for, the pairs touching at the start (serial only:
+            //  a fatal error in a decomposed run)
+            void startContacts(const dictionary& dict);
+
+            //- The contacts now and the last step's forces, in the log
+            void logContacts() const;
+
         // Two-way coupling (FiberCouplingTwoWay.C)
 
             //- coupling twoWay: the deposit registered (a fatal error when

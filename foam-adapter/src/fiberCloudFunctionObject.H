@@ -185,6 +185,7 @@ Usage
         flow            live;       // or frozen: a converged flow, copied once
         coupling        oneWay;     // or twoWay: with the fvOption fiberForceSource
                                     // in constant/fvOptions (see its header)
+        // contacts { model constraint; staticFriction 0.4; kineticFriction 0.3; }
         // selfInteraction corrected; // twoWay: the drag consistent with the
                                     // spreading (uncorrected: the whole fibre's)
 
@@ -243,6 +244,7 @@ Usage
         coupling      | oneWay: the fluid moves the fibres and never feels them; twoWay: each segment's force on the fluid (minus the drag on it, averaged over the step) is spread with the transpose of the cellPoint sampling into forceField (N/m3) and forceField Coeff (the drag's isotropic coefficient, kg/(m3 s)), written at the write times, for the fvOption fiberForceSource (needed: an error when nothing reads the force; not with flow frozen or under uncoupledFiberFoam) | no | oneWay
         forceField    | The field of the force (twoWay only; one per cloud) | no | fiberForce
         selfInteraction | twoWay only: corrected: each segment's drag is slender-body theory's out to the spreading's radius, 0.652 dx across and 0.741 dx along (dx the cube root of the volume of the fibre's middle cell), the mesh flow carrying the fibre's own disturbance beyond it (the core's drag_two_way.rs; slender-body hydrodynamics only); uncorrected: the whole fibre's drag, its self-interaction counted twice | no | corrected
+        contacts      | contacts between fibres (docs/contacts.md): model constraint (the default with the dictionary: non-negative forces solved with the step, no overlap; tolerance, in diameters, default 1e-4; maxPasses, default 2000), repulsive (Schmid, Switzer & Klingenberg's explicit repulsion; shearRate, 1/s, required; a fibre time step above its stability limit is refused) or none; staticFriction and kineticFriction (Coulomb, default 0, kinetic at most static). Across cyclic patches along the axes (a periodic box); serial runs only (an error in a decomposed run) | no | none
         log           | Write one line per step              | no  | yes
     \endtable
 

@@ -318,6 +318,53 @@ void Foam::fiberFoam::CoreCloud::bookReactions(const bool on)
 }
 
 
+void Foam::fiberFoam::CoreCloud::setContacts
+(
+    const fiberfoam_contact_params& params
+)
+{
+    check
+    (
+        fiberfoam_cloud_set_contacts(cloud_.get(), &params),
+        "fiberfoam_cloud_set_contacts"
+    );
+}
+
+
+void Foam::fiberFoam::CoreCloud::setContactBox(const double* size)
+{
+    check
+    (
+        fiberfoam_cloud_set_contact_box(cloud_.get(), size, 0),
+        "fiberfoam_cloud_set_contact_box"
+    );
+}
+
+
+fiberfoam_contact_totals Foam::fiberFoam::CoreCloud::contactTotals() const
+{
+    fiberfoam_contact_totals totals = fiberfoam_contact_totals();
+    check
+    (
+        fiberfoam_cloud_contact_census(cloud_.get(), nullptr, 0, &totals),
+        "fiberfoam_cloud_contact_census"
+    );
+    return totals;
+}
+
+
+double Foam::fiberFoam::CoreCloud::contactStepLimit() const
+{
+    double limit = 0;
+    check
+    (
+        fiberfoam_cloud_contact_step_limit(cloud_.get(), &limit),
+        "fiberfoam_cloud_contact_step_limit"
+    );
+    return limit;
+}
+
+
 void Foam::fiberFoam::CoreCloud::recordStresslets(const bool on)
 {
     check

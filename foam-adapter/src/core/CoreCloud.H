@@ -170,6 +170,19 @@ public:
         //- Book what each segment gives the fluid in a step (two-way)
         void bookReactions(const bool on);
 
+        //- Contacts between fibres (fiberfoam_cloud_set_contacts), looked
+        //  for in all of space (size nullptr) or a periodic box of edges
+        //  size[0..3], m
+        void setContacts(const fiberfoam_contact_params& params);
+        void setContactBox(const double* size);
+
+        //- The contacts now in total (a search afresh) and the forces of
+        //  the last step
+        fiberfoam_contact_totals contactTotals() const;
+
+        //- The repulsive model's largest stable step, s (0: no limit)
+        double contactStepLimit() const;
+
         //- Record each fibre's stresslet and its segments' shares (the
         //  diagnostics' and the segment states' stresslet)
         void recordStresslets(const bool on);

@@ -81,7 +81,8 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
     writeAtStart_(false),
     twoWay_(false),
     selfInteractionCorrected_(true),
-    forceField_("fiberForce")
+    forceField_("fiberForce"),
+    contacts_()
 {
     checkStatus
     (
@@ -179,6 +180,7 @@ Foam::fiberFoam::FiberDictionary::FiberDictionary
 
     readFields(dict);
     readCoupling(dict);
+    readContacts(dict);
 
     readFibers(mesh, dict);
     dictionaryFibers_ = label(fibers_.size());

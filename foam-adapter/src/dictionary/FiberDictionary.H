@@ -96,6 +96,7 @@ class FiberDictionary
         bool twoWay_;            // coupling twoWay: the fibres' force on the flow
         bool selfInteractionCorrected_; // twoWay: the drag consistent with the spreading
         word forceField_;        // the field it is deposited into
+        fiberfoam_contact_params contacts_;  // off unless 'contacts' is given
 
 
     // Private Member Functions
@@ -106,6 +107,7 @@ class FiberDictionary
         void readTimeStep(const fvMesh& mesh, const dictionary& dict);
         void readFields(const dictionary& dict);
         void readCoupling(const dictionary& dict);
+        void readContacts(const dictionary& dict);
         void readFibers(const fvMesh& mesh, const dictionary& dict);
         void readGenerated
         (
@@ -204,6 +206,13 @@ public:
             return selfInteractionCorrected_;
         }
         const word& forceField() const { return forceField_; }
+
+        //- Contacts between fibres (model FIBERFOAM_CONTACTS_NONE: off)
+        const fiberfoam_contact_params& contacts() const { return contacts_; }
+        bool contactsOn() const
+        {
+            return contacts_.model != FIBERFOAM_CONTACTS_NONE;
+        }
 };
 
 

@@ -38,7 +38,7 @@ const wordList fiberCloudEntries
     "dispersionSeed", "writeVTK",
     "maxFiberFiles",
     "flow", "seriesInterval", "fields", "fieldAverage", "restart",
-    "writeAtStart", "coupling", "forceField", "selfInteraction",
+    "writeAtStart", "coupling", "forceField", "selfInteraction", "contacts",
     "fiberProperties", "fibers", "generate", "injection"
 });
 
@@ -57,6 +57,13 @@ const wordList fiberPlacementEntries({"centre", "direction"});
 const wordList generateEntries
 ({
     "number", "seed", "positions", "box", "direction", "directions"
+});
+
+//- Entries of 'contacts'
+const wordList contactsEntries
+({
+    "model", "staticFriction", "kineticFriction", "tolerance", "maxPasses",
+    "shearRate"
 });
 
 //- Entries of 'fieldAverage'

@@ -39,6 +39,7 @@ extern const wordList generateEntries;
 
 //- Entries of 'fieldAverage'
 extern const wordList fieldAverageEntries;
+extern const wordList contactsEntries;
 //- Entries of one injector of 'injection'
 extern const wordList injectorEntries;
 
