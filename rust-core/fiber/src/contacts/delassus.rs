@@ -6,20 +6,26 @@
 //! points (the Delassus operator's block). Its columns are measured when first needed (a
 //! contact point whose force leaves zero), by stepping the fibre once per such point and force
 //! direction (the normal without friction, the three axes with it), and kept for the search's
-//! solves; the projected-gradient passes run on `x_ref + W (F - F_ref)`: each pass costs
-//! O(contacts), not a fibre step, and a contact that never carries force costs no step. When the linear problem has converged the touched
-//! fibres are stepped with its forces, the real residuals checked with the tolerance the
-//! iteration on real steps uses (`Cloud::iterate`), and if they miss it the model is anchored
-//! again at the real state (`x_ref`, `F_ref` the present ones, W kept) and solved again. A
-//! model that does not converge within `MAX_ANCHORS` gives the forces it reached to the
-//! iteration on real steps, which goes on from there.
+//! solves; the solves run on `x_ref + W (F - F_ref)`: they cost O(contacts), not a fibre step
+//! each, and a contact that never carries force costs no step. When the linear problem has
+//! converged the touched fibres are stepped with its forces, the real residuals checked with
+//! the tolerance the iteration on real steps uses (`Cloud::iterate`), and if they miss it the
+//! model is anchored again at the real state (`x_ref`, `F_ref` the present ones, W kept) and
+//! solved again. The first anchoring of a step is at the free step (`F_ref = 0`), which the
+//! fibres hold already; the forces of the step before only start the solve. A model that does
+//! not converge within `MAX_ANCHORS` gives the forces it reached to the iteration on real
+//! steps, which goes on from there.
 //!
 //! At each anchoring only the contacts that carry force or are within the inner tolerance of
-//! their target take part, in groups that share no fibre; each group iterates on its own,
-//! with its own Barzilai-Borwein step, so that one slow cluster does not hold up the passes
-//! of all the others (the passes a step needs then follow the hardest cluster, not the
-//! number of contacts times it). A group that has not converged in `BB_PASSES` passes goes
-//! on with the fixed step 1 / trace(W), which cannot cycle.
+//! their target take part, in groups that share no fibre, each solved on its own; a group
+//! that already meets the tolerance at the real state keeps its forces, and only the fibres
+//! of the groups solved again are stepped at the next anchoring. A frictionless group of up
+//! to `DIRECT_GROUP` contacts is solved directly on its block of W (`lcp.rs`: principal
+//! pivoting, exact for nearly dependent contacts). The others (with friction, or larger)
+//! iterate by projected gradients with their own Barzilai-Borwein step, so that one slow
+//! cluster does not hold up the passes of all the others (the passes a step needs then follow
+//! the hardest cluster, not the number of contacts times it); a group that has not converged
+//! in `BB_PASSES` passes goes on with the fixed step 1 / trace(W), which cannot cycle.
 
 use super::capsule::Capsule;
 use super::constraint::{point_displacement, Solved};
@@ -31,6 +37,13 @@ const MAX_ANCHORS: usize = 20;
 
 /// Barzilai-Borwein passes of a group before its fixed step (`iterate_linear`).
 const BB_PASSES: u32 = 50;
+
+/// The largest group of frictionless contacts solved directly on its block of W (`lcp.rs`)
+/// instead of by the projected-gradient passes. At 10 000 fibres in the benchmark's box
+/// groups of 14 to 36 contacts formed, and some took the 2000 passes of `max_passes` by
+/// projected gradients; a pivot of the direct solve costs O(n^3), at 64 about 10^5 flops,
+/// little against the fibre step each measured column costs.
+const DIRECT_GROUP: usize = 64;
 
 /// The linear model's tolerance, as a fraction of the real one: what the fibre step's
 /// non-linearity adds is then within the rest.
@@ -305,6 +318,42 @@ impl Delassus {
         sum
     }
 
+    /// Column `j` of group's normal block of W (frictionless: one direction per slot): how
+    /// the normal residual of each contact of the group follows contact `group[j]`'s normal
+    /// force, m/N; `local` maps a contact to its place in the group (`usize::MAX` outside).
+    /// Measures its slots' columns if they are not yet.
+    #[allow(clippy::too_many_arguments)]
+    fn normal_column(
+        &mut self,
+        cloud: &mut Cloud,
+        set: &Setting,
+        (f_ref, t_ref, x_ref): (&[f64], &[Vec3], &[Vec3]),
+        stepped: &mut [Vec<SegmentLoad>],
+        scratch: &mut [Vec3],
+        (j, local): (usize, &[usize]),
+        out: &mut [f64],
+    ) -> Result<(), Error> {
+        debug_assert_eq!(self.dirs, 1);
+        out.fill(0.0);
+        for p in [2 * j, 2 * j + 1] {
+            if self.columns[p].is_none() {
+                self.measure_one(cloud, set, (p, 0), f_ref, t_ref, x_ref, stepped, scratch)?;
+            }
+            let sign = self.slots[p].sign;
+            let column = self.columns[p].as_ref().expect("a measured column");
+            for (&q, r) in self.fiber_slots[self.slots[p].fiber].iter().zip(column) {
+                let i = local[q / 2];
+                if i == usize::MAX {
+                    continue;
+                }
+                // The residual is n.(x_b - x_a): the second slot counts up, the first down.
+                let side = if q % 2 == 1 { 1.0 } else { -1.0 };
+                out[i] += side * sign * r.dot(&self.slots[q].normal);
+            }
+        }
+        Ok(())
+    }
+
     /// The contacts that carry force or whose normal residual is below `tol`, in groups that
     /// share no fibre (union-find over the fibres), each in contact order.
     fn groups(&self, s: &Solved, residual: &[(f64, Vec3)], tol: f64) -> Vec<Vec<usize>> {
@@ -416,38 +465,123 @@ impl Cloud {
         let inner_tol = INNER_TOLERANCE * tol;
         let all: Vec<usize> = (0..n).collect();
         let mut converged_real = false;
+        // The touched fibres whose forces may have changed since they were last stepped.
+        let mut dirty = vec![true; w.touched.len()];
         for anchor in 0..=MAX_ANCHORS {
-            // The real state at the present forces.
-            for t in 0..w.touched.len() {
-                let l = w.loads(self, t, start, &s.normal, &s.friction);
-                w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
-            }
-            residual_of(s, &x_ref, &mut residual, &all);
-            passes += 1;
-            if converged(s, &residual, alpha0, tol, &all) {
-                if s.break_loose(&all, &residual, tol, &settings) {
-                    continue;
+            // The first linear problem of a step is anchored at the free step (no contact
+            // forces), which every touched fibre then holds already: that costs no step, where
+            // anchoring at the forces of the step before (they start the solve all the same)
+            // would step every fibre that carried force.
+            let free = anchor == 0 && w.touched.iter().all(|&f| stepped[f].is_empty());
+            let (f_ref, t_ref) = if free {
+                for t in 0..w.touched.len() {
+                    let l = vec![SegmentLoad::default(); self.fibers[w.touched[t]].len()];
+                    w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
                 }
-                converged_real = true;
-                break;
-            }
-            if anchor == MAX_ANCHORS {
-                break;
-            }
-            // The linear problem about the real state now.
-            let f_ref = s.normal.clone();
-            let t_ref = s.friction.clone();
+                dirty.fill(false);
+                residual_of(s, &x_ref, &mut residual, &all);
+                (vec![0.0; n], vec![Vec3::zeros(); n])
+            } else {
+                // The real state at the present forces: the fibres of the groups solved at the
+                // last anchoring are stepped again, the others hold their forces already and
+                // `x_ref` is theirs.
+                for (t, dirty) in dirty.iter_mut().enumerate() {
+                    if *dirty {
+                        let l = w.loads(self, t, start, &s.normal, &s.friction);
+                        w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
+                        *dirty = false;
+                    }
+                }
+                residual_of(s, &x_ref, &mut residual, &all);
+                passes += 1;
+                if converged(s, &residual, alpha0, tol, &all) {
+                    if s.break_loose(&all, &residual, tol, &settings) {
+                        dirty.fill(true);
+                        continue;
+                    }
+                    converged_real = true;
+                    break;
+                }
+                if anchor == MAX_ANCHORS {
+                    break;
+                }
+                // The linear problem about the real state now.
+                (s.normal.clone(), s.friction.clone())
+            };
             // The contacts that carry force or are within the inner tolerance of their target,
             // in groups joined by the fibres they share: each group's linear problem is
             // independent of the others' (the contacts left out carry no force and are open;
             // one that a group's forces close is found by the real check, and joins at the
             // next anchoring). Each group iterates with its own step length.
             let groups = w.groups(s, &residual, inner_tol);
+            let mut local = vec![usize::MAX; n];
             let mut inner = 0u32;
             let mut failed = false;
             for group in &groups {
+                // A group that meets the tolerance at the real state keeps its forces: the
+                // groups share no fibre, so its residuals do not depend on the others', and
+                // its fibres need no step at the next anchoring.
+                if !free
+                    && converged(s, &residual, alpha0, tol, group)
+                    && !s.break_loose(group, &residual, tol, &settings)
+                {
+                    continue;
+                }
                 let mut alpha = alpha0;
                 let mut count = 0u32;
+                if !friction_on && group.len() <= DIRECT_GROUP {
+                    // A small frictionless group is solved directly on its block of W
+                    // (`lcp.rs`): nearly dependent contacts, where the passes below crawl,
+                    // are exact there. The passes go on from its answer if it failed or
+                    // the answer misses the inner tolerance (it should not).
+                    for (i, &k) in group.iter().enumerate() {
+                        local[k] = i;
+                    }
+                    let m = group.len();
+                    // The residual at zero force: the reference's less W f_ref.
+                    let mut q: Vec<f64> = group.iter().map(|&k| residual[k].0).collect();
+                    let mut col = vec![0.0; m];
+                    for (j, &k) in group.iter().enumerate() {
+                        if f_ref[k] > 0.0 {
+                            w.normal_column(
+                                self,
+                                &set,
+                                (&f_ref, &t_ref, &x_ref),
+                                stepped,
+                                &mut scratch,
+                                (k, &local),
+                                &mut col,
+                            )?;
+                            for i in 0..m {
+                                q[i] -= col[i] * f_ref[group[j]];
+                            }
+                        }
+                    }
+                    let mut f: Vec<f64> = group.iter().map(|&k| s.normal[k]).collect();
+                    let mut column = |j: usize, out: &mut [f64]| {
+                        w.normal_column(
+                            self,
+                            &set,
+                            (&f_ref, &t_ref, &x_ref),
+                            stepped,
+                            &mut scratch,
+                            (group[j], &local),
+                            out,
+                        )
+                    };
+                    let direct = super::lcp::solve(&q, &mut f, 0.01 * inner_tol, &mut column)?;
+                    for &k in group {
+                        local[k] = usize::MAX;
+                    }
+                    if direct {
+                        for (&k, &fk) in group.iter().zip(&f) {
+                            s.normal[k] = fk;
+                        }
+                        w.model(s, &f_ref, &t_ref, &x_ref, &mut x, group);
+                        residual_of(s, &x, &mut residual, group);
+                        count += 1;
+                    }
+                }
                 // After BB_PASSES passes without convergence (Barzilai-Borwein steps can
                 // cycle on nearly dependent contacts, two points of one joint on one
                 // segment) the group goes on with the fixed step 1 / trace(W), at most the
@@ -519,6 +653,10 @@ impl Cloud {
                     if sy > 0.0 && ss > 0.0 && !fixed {
                         alpha = ss / sy;
                     }
+                }
+                for &k in group {
+                    dirty[w.slots[2 * k].fiber] = true;
+                    dirty[w.slots[2 * k + 1].fiber] = true;
                 }
                 inner = inner.max(count);
                 if failed {

@@ -6,7 +6,9 @@
 //! segment as a capsule and the geometry of a pair, `domain.rs` all of space or a periodic
 //! (Lees-Edwards) box, `cells.rs` the cell list that finds the pairs, `params.rs` the
 //! parameters, `constraint.rs` the constraint model and its solve with the fibre step,
-//! `repulsive.rs` the repulsive model of Schmid, Switzer & Klingenberg, `census.rs` what is
+//! `delassus.rs` that solve on the fibres' measured linear responses, `lcp.rs` the direct
+//! solve of a small frictionless group of contacts, `verlet.rs` the pair list kept across
+//! steps, `repulsive.rs` the repulsive model of Schmid, Switzer & Klingenberg, `census.rs` what is
 //! reported (contacts per fibre, smallest gaps, forces). See docs/contacts.md.
 
 mod capsule;
@@ -16,6 +18,7 @@ mod closest;
 mod constraint;
 mod delassus;
 mod domain;
+mod lcp;
 mod params;
 mod repulsive;
 mod verlet;
