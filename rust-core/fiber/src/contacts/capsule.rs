@@ -26,6 +26,23 @@ impl Capsule {
         self.half_axis.norm() + self.radius
     }
 
+    /// Whether `other`, its centre at `r` from this one's (the minimum image), may come
+    /// closer than `cutoff`: false only when it cannot. Every point of `other`'s axis is within
+    /// its half length of its centre, so the axes are at least the distance of that centre
+    /// from this axis less that half length apart, and the gap at least that less the two
+    /// radii; the same the other way round. Much tighter than the centres' distance for long
+    /// segments, and no closest points. A hair wide: the exact test is [`pair_geometry`]'s.
+    pub fn could_touch(&self, other: &Capsule, r: &Vec3, cutoff: f64) -> bool {
+        // The distance squared of the point `p` from the axis `h` (both from its centre).
+        let from_axis = |h: &Vec3, p: &Vec3| {
+            let t = (p.dot(h) / h.norm_squared()).clamp(-1.0, 1.0);
+            (p - h * t).norm_squared()
+        };
+        let near = |c: &Capsule, o: &Capsule| (o.reach() + c.radius + cutoff) * (1.0 + 1e-9);
+        let (na, nb) = (near(self, other), near(other, self));
+        from_axis(&self.half_axis, r) <= na * na && from_axis(&other.half_axis, &-r) <= nb * nb
+    }
+
     /// Neighbours along a chain never touch (their joint is shared): the same fibre and
     /// segments at most one apart.
     pub fn excluded(&self, other: &Capsule) -> bool {

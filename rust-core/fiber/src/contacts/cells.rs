@@ -200,56 +200,81 @@ pub fn find_pairs(
     let sheared = matches!(domain, ContactDomain::Periodic(b) if b.shear_rate != 0.0);
     let reaches: Vec<f64> = capsules.iter().map(Capsule::reach).collect();
     let image = WrappedImage::new(domain, time);
-    let mut neighbours: Vec<usize> = Vec::with_capacity(45);
+    // What the first test needs of each capsule, in cell order: the neighbours of a capsule
+    // are then read from a few contiguous runs, not from all over the capsules (at 10 000
+    // fibres of the benchmark the first read of each candidate, missing the cache, was the
+    // largest single cost of the contacts' step in a profile).
+    let by_cell: Vec<(usize, crate::Vec3, f64)> = sorted
+        .iter()
+        .map(|&j| (j, wrapped[j], reaches[j]))
+        .collect();
+    // Each occupied cell's neighbours, found once (not once per capsule in it): `listed[k]`
+    // the range of cell k's in `lists`, empty until needed.
+    let mut listed: Vec<(u32, u32)> = vec![(0, 0); cells];
+    let mut lists: Vec<usize> = Vec::new();
     for (i, a) in capsules.iter().enumerate() {
         let c = cell[i];
-        neighbours.clear();
-        for dz in -1i64..=1 {
-            for dy in -1i64..=1 {
-                let y = c[1] as i64 + dy;
-                let crosses = y < 0 || y >= grid.n[1] as i64;
-                // Across a Lees-Edwards face: five cells in x about the shifted one.
-                let (x_from, x_to, x_shift) = if crosses && sheared {
-                    (-2i64, 2i64, if y < 0 { shift_cells } else { -shift_cells })
-                } else {
-                    (-1, 1, 0)
-                };
-                for dx in x_from..=x_to {
-                    let mut at = [c[0] as i64 + dx + x_shift, y, c[2] as i64 + dz];
-                    let mut inside = true;
-                    for (a, &n) in at.iter_mut().zip(&grid.n) {
-                        let n = n as i64;
-                        if grid.periodic {
-                            *a = a.rem_euclid(n);
-                        } else if *a < 0 || *a >= n {
-                            inside = false;
+        let here = grid.index(c);
+        if listed[here].1 == 0 {
+            let from = lists.len();
+            for dz in -1i64..=1 {
+                for dy in -1i64..=1 {
+                    let y = c[1] as i64 + dy;
+                    let crosses = y < 0 || y >= grid.n[1] as i64;
+                    // Across a Lees-Edwards face: five cells in x about the shifted one.
+                    let (x_from, x_to, x_shift) = if crosses && sheared {
+                        (-2i64, 2i64, if y < 0 { shift_cells } else { -shift_cells })
+                    } else {
+                        (-1, 1, 0)
+                    };
+                    for dx in x_from..=x_to {
+                        let mut at = [c[0] as i64 + dx + x_shift, y, c[2] as i64 + dz];
+                        let mut inside = true;
+                        for (a, &n) in at.iter_mut().zip(&grid.n) {
+                            let n = n as i64;
+                            if grid.periodic {
+                                *a = a.rem_euclid(n);
+                            } else if *a < 0 || *a >= n {
+                                inside = false;
+                            }
                         }
-                    }
-                    if inside {
-                        neighbours.push(grid.index([
-                            at[0] as usize,
-                            at[1] as usize,
-                            at[2] as usize,
-                        ]));
+                        if inside {
+                            lists.push(grid.index([
+                                at[0] as usize,
+                                at[1] as usize,
+                                at[2] as usize,
+                            ]));
+                        }
                     }
                 }
             }
+            lists[from..].sort_unstable();
+            let mut kept = from;
+            for k in from..lists.len() {
+                if k == from || lists[k] != lists[kept - 1] {
+                    lists[kept] = lists[k];
+                    kept += 1;
+                }
+            }
+            lists.truncate(kept);
+            // A cell is its own neighbour: never an empty range.
+            listed[here] = (from as u32, (kept - from) as u32);
         }
-        neighbours.sort_unstable();
-        neighbours.dedup();
-        for &k in &neighbours {
-            for &j in &sorted[start[k]..start[k + 1]] {
+        let (from, count) = listed[here];
+        let neighbours = &lists[from as usize..(from + count) as usize];
+        for &k in neighbours {
+            for &(j, centre, reach) in &by_cell[start[k]..start[k + 1]] {
                 if j <= i {
                     continue;
                 }
-                let b = &capsules[j];
-                if a.excluded(b) {
+                let r = image.separation(&wrapped[i], &centre);
+                // A hair wider than the reach: the exact test is pair_geometry's.
+                let near = (reaches[i] + reach + cutoff) * (1.0 + 1e-9);
+                if r.norm_squared() > near * near {
                     continue;
                 }
-                let r = image.separation(&wrapped[i], &wrapped[j]);
-                // A hair wider than the reach: the exact test is pair_geometry's.
-                let near = (reaches[i] + reaches[j] + cutoff) * (1.0 + 1e-9);
-                if r.norm_squared() > near * near {
+                let b = &capsules[j];
+                if a.excluded(b) || !a.could_touch(b, &r, cutoff) {
                     continue;
                 }
                 if pair_geometry(a, b, domain, time).gap < cutoff {

@@ -232,17 +232,15 @@ fn actual_gap(c: &Contact, now: &[Capsule], domain: &super::ContactDomain, time:
     (r + zb * t - p).norm() - a.radius - b.radius
 }
 
-/// The constrained points of a pair: its closest points, and for a nearly parallel pair the
-/// two ends of its overlap (on the first segment, with the nearest points of the second) when
-/// their gaps are within the cut-off.
+/// The constrained points of a pair (`g` its geometry): its closest points, and for a nearly
+/// parallel pair the two ends of its overlap (on the first segment, with the nearest points
+/// of the second) when their gaps are within the cut-off.
 fn contact_points(
     a: &Capsule,
     b: &Capsule,
-    domain: &super::ContactDomain,
-    time: f64,
+    g: PairGeometry,
     cutoff: f64,
 ) -> Vec<(u8, PairGeometry)> {
-    let g = pair_geometry(a, b, domain, time);
     let mut points = vec![(0u8, g)];
     let (la, lb) = (a.half_axis.norm(), b.half_axis.norm());
     let (za, zb) = (a.half_axis / la, b.half_axis / lb);
@@ -420,12 +418,12 @@ impl Cloud {
             let searching = std::time::Instant::now();
             let cutoff = needed(moved, margin);
             self.contact_pairs
-                .find(start, &domain, time, cutoff, skin, &mut pairs)?;
+                .find_geometry(start, &domain, time, cutoff, skin, &mut pairs)?;
             let mut contacts = Vec::with_capacity(pairs.len());
             let mut normal = Vec::with_capacity(pairs.len());
             let mut friction = Vec::with_capacity(pairs.len());
-            for &(a, b) in &pairs {
-                for (point, g) in contact_points(&start[a], &start[b], &domain, time, cutoff) {
+            for &((a, b), g) in &pairs {
+                for (point, g) in contact_points(&start[a], &start[b], g, cutoff) {
                     let key = (super::pair_key(&start[a], &start[b]), point);
                     let old = memory.get(&key);
                     contacts.push(Contact {

@@ -9,6 +9,28 @@
 
 use crate::{Error, Vec3};
 
+/// `x.round()` (half away from zero, the sign of zero kept), without the library call that
+/// `f64::round` is on the default x86-64 target: the minimum image takes three per pair and
+/// they were a tenth of the contacts' search. Below 2^52 the truncation by a cast and
+/// `x - trunc(x)` are exact; above, x is an integer already.
+#[inline]
+pub(crate) fn round(x: f64) -> f64 {
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let t = x as i64 as f64;
+        let d = x - t;
+        let r = if d >= 0.5 {
+            t + 1.0
+        } else if d <= -0.5 {
+            t - 1.0
+        } else {
+            t
+        };
+        r.copysign(x)
+    } else {
+        x.round()
+    }
+}
+
 /// A periodic box for contacts.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PeriodicBox {
@@ -72,11 +94,14 @@ impl ContactDomain {
             ContactDomain::Unbounded => *r,
             ContactDomain::Periodic(b) => {
                 let mut r = *r;
-                let ky = (r.y / b.size.y).round();
+                let ky = round(r.y / b.size.y);
                 r.y -= ky * b.size.y;
-                r.x -= ky * self.shear_offset(time);
-                r.x -= (r.x / b.size.x).round() * b.size.x;
-                r.z -= (r.z / b.size.z).round() * b.size.z;
+                // The offset's remainder is a library call too; most pairs do not cross.
+                if ky != 0.0 {
+                    r.x -= ky * self.shear_offset(time);
+                }
+                r.x -= round(r.x / b.size.x) * b.size.x;
+                r.z -= round(r.z / b.size.z) * b.size.z;
                 r
             }
         }
@@ -89,7 +114,7 @@ impl ContactDomain {
     pub fn image_velocity(&self, r: &Vec3) -> Vec3 {
         match self {
             ContactDomain::Periodic(b) if b.shear_rate != 0.0 => {
-                let ky = (r.y / b.size.y).round();
+                let ky = round(r.y / b.size.y);
                 Vec3::new(-ky * b.shear_rate * b.size.y, 0.0, 0.0)
             }
             _ => Vec3::zeros(),
@@ -115,5 +140,48 @@ impl ContactDomain {
                 x
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::round;
+
+    #[test]
+    fn round_is_f64_round() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.5,
+            -1.5,
+            2.5,
+            -2.5,
+            0.49999999999999994,
+            -0.49999999999999994,
+            1e-300,
+            -1e-300,
+            4_503_599_627_370_495.5,
+            -4_503_599_627_370_495.5,
+            9.1e15,
+            -9.1e15,
+            1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        // A spread of magnitudes and fractions.
+        let mut x = 1.234_567e-3;
+        while x < 1e17 {
+            for f in [0.0, 0.25, 0.5, 0.75, 0.999_999_999_999] {
+                values.push(x + f);
+                values.push(-(x + f));
+            }
+            x *= 1.37;
+        }
+        for v in values {
+            assert_eq!(round(v).to_bits(), v.round().to_bits(), "{v:e}");
+        }
+        assert!(round(f64::NAN).is_nan());
     }
 }

@@ -18,7 +18,7 @@
 //! is at least c; [`PairList::covers`] checks it. The list also stops holding when the capsules
 //! are not the same ones (a fibre added, removed, switched on or off).
 
-use super::capsule::{pair_geometry, Capsule};
+use super::capsule::{pair_geometry, Capsule, PairGeometry};
 use super::cells::{find_pairs, CapsulePair};
 use super::domain::ContactDomain;
 use crate::Error;
@@ -130,13 +130,53 @@ impl PairList {
         skin: f64,
         out: &mut Vec<CapsulePair>,
     ) -> Result<(), Error> {
+        out.clear();
+        self.visit(capsules, domain, time, cutoff, skin, |pair, _| {
+            out.push(pair)
+        })
+    }
+
+    /// [`PairList::find`] with each pair's geometry at `time`.
+    pub(crate) fn find_geometry(
+        &mut self,
+        capsules: &[Capsule],
+        domain: &ContactDomain,
+        time: f64,
+        cutoff: f64,
+        skin: f64,
+        out: &mut Vec<(CapsulePair, PairGeometry)>,
+    ) -> Result<(), Error> {
+        out.clear();
+        self.visit(capsules, domain, time, cutoff, skin, |pair, g| {
+            out.push((pair, *g))
+        })
+    }
+
+    /// Calls `found` with each pair closer than `cutoff` and its geometry, in order (searching
+    /// again when the list does not cover them).
+    fn visit(
+        &mut self,
+        capsules: &[Capsule],
+        domain: &ContactDomain,
+        time: f64,
+        cutoff: f64,
+        skin: f64,
+        mut found: impl FnMut(CapsulePair, &PairGeometry),
+    ) -> Result<(), Error> {
         if !self.covers(capsules, domain, time, cutoff) {
             self.build(capsules, domain, time, cutoff, skin)?;
         }
-        out.clear();
         for &(a, b) in &self.pairs {
-            if pair_geometry(&capsules[a], &capsules[b], domain, time).gap < cutoff {
-                out.push((a, b));
+            let (ca, cb) = (&capsules[a], &capsules[b]);
+            // Most listed pairs are further apart than the cut-off by more than the skin's
+            // worth: they need no closest points.
+            let r = domain.minimum_image(&(cb.centre - ca.centre), time);
+            if !ca.could_touch(cb, &r, cutoff) {
+                continue;
+            }
+            let g = pair_geometry(ca, cb, domain, time);
+            if g.gap < cutoff {
+                found((a, b), &g);
             }
         }
         Ok(())
