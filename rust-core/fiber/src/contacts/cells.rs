@@ -3,9 +3,9 @@
 //!
 //! Cells are at least `reach = 2 (largest half length + largest radius) + cut-off` wide, so two
 //! capsules whose surfaces are closer than the cut-off have centres in the same or adjacent
-//! cells. The capsules are sorted into the cells by a counting sort (O(M)); each then looks at
-//! its cell's neighbours (27, fewer distinct ones in a box of fewer than 3 cells). In a
-//! periodic box the cells wrap; in a Lees-Edwards box a cell next to the y faces looks at five
+//! cells. The capsules are sorted into the cells by a counting sort (O(M)); each cell then
+//! looks at its own pairs and at the capsules of its neighbours (27, fewer distinct ones in a
+//! box of fewer than 3 cells) that come after it, each pair of cells once. In a periodic box the cells wrap; in a Lees-Edwards box a cell next to the y faces looks at five
 //! cells in x, shifted by the offset, on the other side (a superset of the three it touches).
 //! Unbounded, the cells cover the bounding box of the centres, and are made wider if there
 //! would be more than four cells per capsule (so the memory stays linear too).
@@ -102,7 +102,7 @@ fn cells_along(length: f64, reach: f64) -> usize {
 }
 
 /// Every pair of capsules whose surfaces are closer than `cutoff` (m), neighbours along a chain
-/// excluded, each pair once, in `pairs` (cleared first). Distances are between minimum images
+/// excluded, each pair once, in `pairs` (cleared first, sorted). Distances are between minimum images
 /// in a periodic box at time `time`. A periodic box must be at least twice the reach (twice the
 /// longest segment plus its diameter plus the cut-off) along every edge, so that no capsule
 /// meets two images of another; else an error names the box.
@@ -200,89 +200,84 @@ pub fn find_pairs(
     let sheared = matches!(domain, ContactDomain::Periodic(b) if b.shear_rate != 0.0);
     let reaches: Vec<f64> = capsules.iter().map(Capsule::reach).collect();
     let image = WrappedImage::new(domain, time);
-    // What the first test needs of each capsule, in cell order: the neighbours of a capsule
-    // are then read from a few contiguous runs, not from all over the capsules (at 10 000
-    // fibres of the benchmark the first read of each candidate, missing the cache, was the
-    // largest single cost of the contacts' step in a profile).
+    // What the first test needs of each capsule, in cell order: the candidates are then read
+    // from a few contiguous runs, not from all over the capsules (at 10 000 fibres of the
+    // benchmark the first read of each candidate, missing the cache, was the largest single
+    // cost of the contacts' step in a profile).
     let by_cell: Vec<(usize, crate::Vec3, f64)> = sorted
         .iter()
         .map(|&j| (j, wrapped[j], reaches[j]))
         .collect();
-    // Each occupied cell's neighbours, found once (not once per capsule in it): `listed[k]`
-    // the range of cell k's in `lists`, empty until needed.
-    let mut listed: Vec<(u32, u32)> = vec![(0, 0); cells];
-    let mut lists: Vec<usize> = Vec::new();
-    for (i, a) in capsules.iter().enumerate() {
-        let c = cell[i];
-        let here = grid.index(c);
-        if listed[here].1 == 0 {
-            let from = lists.len();
-            for dz in -1i64..=1 {
-                for dy in -1i64..=1 {
-                    let y = c[1] as i64 + dy;
-                    let crosses = y < 0 || y >= grid.n[1] as i64;
-                    // Across a Lees-Edwards face: five cells in x about the shifted one.
-                    let (x_from, x_to, x_shift) = if crosses && sheared {
-                        (-2i64, 2i64, if y < 0 { shift_cells } else { -shift_cells })
-                    } else {
-                        (-1, 1, 0)
-                    };
-                    for dx in x_from..=x_to {
-                        let mut at = [c[0] as i64 + dx + x_shift, y, c[2] as i64 + dz];
-                        let mut inside = true;
-                        for (a, &n) in at.iter_mut().zip(&grid.n) {
-                            let n = n as i64;
-                            if grid.periodic {
-                                *a = a.rem_euclid(n);
-                            } else if *a < 0 || *a >= n {
-                                inside = false;
-                            }
+    let mut neighbours: Vec<usize> = Vec::with_capacity(45);
+    for here in 0..cells {
+        if start[here] == start[here + 1] {
+            continue;
+        }
+        let c = cell[by_cell[start[here]].0];
+        neighbours.clear();
+        for dz in -1i64..=1 {
+            for dy in -1i64..=1 {
+                let y = c[1] as i64 + dy;
+                let crosses = y < 0 || y >= grid.n[1] as i64;
+                // Across a Lees-Edwards face: five cells in x about the shifted one.
+                let (x_from, x_to, x_shift) = if crosses && sheared {
+                    (-2i64, 2i64, if y < 0 { shift_cells } else { -shift_cells })
+                } else {
+                    (-1, 1, 0)
+                };
+                for dx in x_from..=x_to {
+                    let mut at = [c[0] as i64 + dx + x_shift, y, c[2] as i64 + dz];
+                    let mut inside = true;
+                    for (a, &n) in at.iter_mut().zip(&grid.n) {
+                        let n = n as i64;
+                        if grid.periodic {
+                            *a = a.rem_euclid(n);
+                        } else if *a < 0 || *a >= n {
+                            inside = false;
                         }
-                        if inside {
-                            lists.push(grid.index([
-                                at[0] as usize,
-                                at[1] as usize,
-                                at[2] as usize,
-                            ]));
-                        }
+                    }
+                    if inside {
+                        neighbours.push(grid.index([
+                            at[0] as usize,
+                            at[1] as usize,
+                            at[2] as usize,
+                        ]));
                     }
                 }
             }
-            lists[from..].sort_unstable();
-            let mut kept = from;
-            for k in from..lists.len() {
-                if k == from || lists[k] != lists[kept - 1] {
-                    lists[kept] = lists[k];
-                    kept += 1;
-                }
-            }
-            lists.truncate(kept);
-            // A cell is its own neighbour: never an empty range.
-            listed[here] = (from as u32, (kept - from) as u32);
         }
-        let (from, count) = listed[here];
-        let neighbours = &lists[from as usize..(from + count) as usize];
-        for &k in neighbours {
-            for &(j, centre, reach) in &by_cell[start[k]..start[k + 1]] {
-                if j <= i {
-                    continue;
-                }
-                let r = image.separation(&wrapped[i], &centre);
-                // A hair wider than the reach: the exact test is pair_geometry's.
-                let near = (reaches[i] + reach + cutoff) * (1.0 + 1e-9);
-                if r.norm_squared() > near * near {
-                    continue;
-                }
-                let b = &capsules[j];
-                if a.excluded(b) || !a.could_touch(b, &r, cutoff) {
-                    continue;
-                }
-                if pair_geometry(a, b, domain, time).gap < cutoff {
-                    pairs.push((i, j));
+        // Cells are neighbours both ways (across a Lees-Edwards face too: cell x of the top
+        // row sees x - shift +- 2 of the bottom one, which sees x + shift +- 2 of the top), so
+        // each pair of cells is visited once, from the lower one, and a cell's own pairs once.
+        neighbours.retain(|&k| k >= here);
+        neighbours.sort_unstable();
+        neighbours.dedup();
+        for at_a in start[here]..start[here + 1] {
+            let (i, centre_a, reach_a) = by_cell[at_a];
+            let a = &capsules[i];
+            for &k in &neighbours {
+                let from = if k == here { at_a + 1 } else { start[k] };
+                for &(j, centre_b, reach_b) in &by_cell[from..start[k + 1]] {
+                    let r = image.separation(&centre_a, &centre_b);
+                    // A hair wider than the reach: the exact test is pair_geometry's.
+                    let near = (reach_a + reach_b + cutoff) * (1.0 + 1e-9);
+                    if r.norm_squared() > near * near {
+                        continue;
+                    }
+                    let b = &capsules[j];
+                    if a.excluded(b) || !a.could_touch(b, &r, cutoff) {
+                        continue;
+                    }
+                    // The pair in capsule order, its gap as brute force takes it.
+                    let (lo, hi) = (i.min(j), i.max(j));
+                    if pair_geometry(&capsules[lo], &capsules[hi], domain, time).gap < cutoff {
+                        pairs.push((lo, hi));
+                    }
                 }
             }
         }
     }
+    pairs.sort_unstable();
     Ok(())
 }
 
