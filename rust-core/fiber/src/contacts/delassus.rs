@@ -74,6 +74,10 @@ pub(crate) struct Delassus {
     columns: Vec<Option<Vec<Vec3>>>,
     /// Force directions per slot: 1 (the contact's normal) or 3 (x, y, z).
     dirs: usize,
+    /// Every slot's displacement at the forces the last solve that converged left the fibres
+    /// with (None: not known), where the next solve of the search (after a correction of the
+    /// gaps, which moves nothing) starts without looking at every fibre again.
+    held: Option<Vec<Vec3>>,
 }
 
 /// What the steps of one solve share.
@@ -137,6 +141,7 @@ impl Delassus {
             slots,
             fiber_slots,
             dirs,
+            held: None,
         }
     }
 
@@ -467,6 +472,10 @@ impl Cloud {
         let mut converged_real = false;
         // The touched fibres whose forces may have changed since they were last stepped.
         let mut dirty = vec![true; w.touched.len()];
+        if let Some(held) = w.held.take() {
+            x_ref = held;
+            dirty.fill(false);
+        }
         for anchor in 0..=MAX_ANCHORS {
             // The first linear problem of a step is anchored at the free step (no contact
             // forces), which every touched fibre then holds already: that costs no step, where
@@ -674,6 +683,9 @@ impl Cloud {
             }
         }
         s.passes += passes;
+        if converged_real {
+            w.held = Some(x_ref);
+        }
         Ok(converged_real)
     }
 }
