@@ -418,11 +418,11 @@ impl Cloud {
             let searching = std::time::Instant::now();
             let cutoff = needed(moved, margin);
             self.contact_pairs
-                .find_geometry(start, &domain, time, cutoff, skin, &mut pairs)?;
+                .find(start, &domain, time, cutoff, skin, &mut pairs)?;
             let mut contacts = Vec::with_capacity(pairs.len());
             let mut normal = Vec::with_capacity(pairs.len());
             let mut friction = Vec::with_capacity(pairs.len());
-            for &((a, b), g) in &pairs {
+            for (&(a, b), &g) in pairs.iter().zip(self.contact_pairs.geometry()) {
                 for (point, g) in contact_points(&start[a], &start[b], g, cutoff) {
                     let key = (super::pair_key(&start[a], &start[b]), point);
                     let old = memory.get(&key);

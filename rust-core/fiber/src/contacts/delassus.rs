@@ -547,26 +547,6 @@ impl Cloud {
                         local[k] = i;
                     }
                     let m = group.len();
-                    // The residual at zero force: the reference's less W f_ref.
-                    let mut q: Vec<f64> = group.iter().map(|&k| residual[k].0).collect();
-                    let mut col = vec![0.0; m];
-                    for (j, &k) in group.iter().enumerate() {
-                        if f_ref[k] > 0.0 {
-                            w.normal_column(
-                                self,
-                                &set,
-                                (&f_ref, &t_ref, &x_ref),
-                                stepped,
-                                &mut scratch,
-                                (k, &local),
-                                &mut col,
-                            )?;
-                            for i in 0..m {
-                                q[i] -= col[i] * f_ref[group[j]];
-                            }
-                        }
-                    }
-                    let mut f: Vec<f64> = group.iter().map(|&k| s.normal[k]).collect();
                     let mut column = |j: usize, out: &mut [f64]| {
                         w.normal_column(
                             self,
@@ -578,6 +558,18 @@ impl Cloud {
                             out,
                         )
                     };
+                    // The residual at zero force: the reference's less W f_ref.
+                    let mut q: Vec<f64> = group.iter().map(|&k| residual[k].0).collect();
+                    let mut col = vec![0.0; m];
+                    for (j, &k) in group.iter().enumerate() {
+                        if f_ref[k] > 0.0 {
+                            column(j, &mut col)?;
+                            for i in 0..m {
+                                q[i] -= col[i] * f_ref[k];
+                            }
+                        }
+                    }
+                    let mut f: Vec<f64> = group.iter().map(|&k| s.normal[k]).collect();
                     let direct = super::lcp::solve(&q, &mut f, 0.01 * inner_tol, &mut column)?;
                     for &k in group {
                         local[k] = usize::MAX;

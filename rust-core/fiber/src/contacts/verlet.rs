@@ -44,6 +44,8 @@ pub struct PairList {
     distance: f64,
     /// Searches made (the cell list).
     searches: u64,
+    /// The geometry of each pair the last [`PairList::find`] gave, in its order.
+    geometry: Vec<PairGeometry>,
 }
 
 impl PairList {
@@ -121,6 +123,7 @@ impl PairList {
 
     /// The pairs of `capsules` closer than `cutoff` at `time`, sorted, in `out` (cleared
     /// first): from the list when it covers them, else after a search at `cutoff + skin`.
+    /// Their geometry at `time` is then [`PairList::geometry`].
     pub fn find(
         &mut self,
         capsules: &[Capsule],
@@ -130,42 +133,11 @@ impl PairList {
         skin: f64,
         out: &mut Vec<CapsulePair>,
     ) -> Result<(), Error> {
-        out.clear();
-        self.visit(capsules, domain, time, cutoff, skin, |pair, _| {
-            out.push(pair)
-        })
-    }
-
-    /// [`PairList::find`] with each pair's geometry at `time`.
-    pub(crate) fn find_geometry(
-        &mut self,
-        capsules: &[Capsule],
-        domain: &ContactDomain,
-        time: f64,
-        cutoff: f64,
-        skin: f64,
-        out: &mut Vec<(CapsulePair, PairGeometry)>,
-    ) -> Result<(), Error> {
-        out.clear();
-        self.visit(capsules, domain, time, cutoff, skin, |pair, g| {
-            out.push((pair, *g))
-        })
-    }
-
-    /// Calls `found` with each pair closer than `cutoff` and its geometry, in order (searching
-    /// again when the list does not cover them).
-    fn visit(
-        &mut self,
-        capsules: &[Capsule],
-        domain: &ContactDomain,
-        time: f64,
-        cutoff: f64,
-        skin: f64,
-        mut found: impl FnMut(CapsulePair, &PairGeometry),
-    ) -> Result<(), Error> {
         if !self.covers(capsules, domain, time, cutoff) {
             self.build(capsules, domain, time, cutoff, skin)?;
         }
+        out.clear();
+        self.geometry.clear();
         for &(a, b) in &self.pairs {
             let (ca, cb) = (&capsules[a], &capsules[b]);
             // Most listed pairs are further apart than the cut-off by more than the skin's
@@ -176,9 +148,15 @@ impl PairList {
             }
             let g = pair_geometry(ca, cb, domain, time);
             if g.gap < cutoff {
-                found((a, b), &g);
+                out.push((a, b));
+                self.geometry.push(g);
             }
         }
         Ok(())
+    }
+
+    /// The geometry of the pairs the last [`PairList::find`] gave, in its order.
+    pub fn geometry(&self) -> &[PairGeometry] {
+        &self.geometry
     }
 }
