@@ -14,7 +14,8 @@
 #
 # Printed per box: the fibre step alone (contacts off), then with contacts the
 # free step, the pair search, the solve (everything else of the contacts' part
-# of the step) and the total, each per segment-step (wall clock), the ratio of
+# of the step) and the total, each per segment-step (the thread's CPU time, split
+# by the wall-clock timers of the step), the ratio of
 # contacts (search + solve) to the fibre step alone, the touching pairs and the
 # contact points carrying force per fibre, the solver's passes per step, and the
 # smallest gap.
