@@ -18,7 +18,7 @@
 //! is at least c; [`PairList::covers`] checks it. The list also stops holding when the capsules
 //! are not the same ones (a fibre added, removed, switched on or off).
 
-use super::capsule::{pair_geometry, Capsule};
+use super::capsule::{pair_geometry, Capsule, PairGeometry};
 use super::cells::{find_pairs, CapsulePair};
 use super::domain::ContactDomain;
 use crate::Error;
@@ -44,6 +44,8 @@ pub struct PairList {
     distance: f64,
     /// Searches made (the cell list).
     searches: u64,
+    /// The geometry of each pair the last [`PairList::find`] gave, in its order.
+    geometry: Vec<PairGeometry>,
 }
 
 impl PairList {
@@ -121,6 +123,7 @@ impl PairList {
 
     /// The pairs of `capsules` closer than `cutoff` at `time`, sorted, in `out` (cleared
     /// first): from the list when it covers them, else after a search at `cutoff + skin`.
+    /// Their geometry at `time` is then [`PairList::geometry`].
     pub fn find(
         &mut self,
         capsules: &[Capsule],
@@ -134,11 +137,26 @@ impl PairList {
             self.build(capsules, domain, time, cutoff, skin)?;
         }
         out.clear();
+        self.geometry.clear();
         for &(a, b) in &self.pairs {
-            if pair_geometry(&capsules[a], &capsules[b], domain, time).gap < cutoff {
+            let (ca, cb) = (&capsules[a], &capsules[b]);
+            // Most listed pairs are further apart than the cut-off by more than the skin's
+            // worth: they need no closest points.
+            let r = domain.minimum_image(&(cb.centre - ca.centre), time);
+            if !ca.could_touch(cb, &r, cutoff) {
+                continue;
+            }
+            let g = pair_geometry(ca, cb, domain, time);
+            if g.gap < cutoff {
                 out.push((a, b));
+                self.geometry.push(g);
             }
         }
         Ok(())
+    }
+
+    /// The geometry of the pairs the last [`PairList::find`] gave, in its order.
+    pub fn geometry(&self) -> &[PairGeometry] {
+        &self.geometry
     }
 }
