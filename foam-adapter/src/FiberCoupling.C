@@ -647,7 +647,21 @@ void Foam::fiberFoam::FiberCoupling::write()
         {
             continue;
         }
-        rows.append(SeriesRow{ownership_->globalOf(lf), cloud_.diagnostics(lf)});
+        rows.append
+        (
+            SeriesRow{ownership_->globalOf(lf), cloud_.diagnostics(lf), 0, 0}
+        );
+    }
+    if (config_.contactsOn())
+    {
+        // The core's census is of its active fibres in order: those here
+        std::vector<fiberfoam_fiber_contacts>& perFibre = work_.fiberContacts;
+        cloud_.contactCensus(size_t(rows.size()), perFibre);
+        forAll(rows, k)
+        {
+            rows[k].contacts = label(perFibre[k].contacts);
+            rows[k].minGap = perFibre[k].min_gap;
+        }
     }
     // With injection: as many fibres as the run can hold, so that the
     // series choose one file per fibre or one for all once

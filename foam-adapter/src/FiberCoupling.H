@@ -128,6 +128,8 @@ class FiberCoupling
             std::vector<double> velocity;
             std::vector<double> grad;
             DynamicList<SeriesRow> seriesRows;
+            //- With contacts: each fibre's contacts for its series row
+            std::vector<fiberfoam_fiber_contacts> fiberContacts;
             //- Each segment to the processor holding it (the cloud's output)
             SegmentRoutes routes;
             //- The fibres here for the dispersion and their fluctuations

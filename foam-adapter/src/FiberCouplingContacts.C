@@ -83,6 +83,7 @@ void Foam::fiberFoam::FiberCoupling::startContacts(const dictionary& dict)
             << " mesh's span, so that no image comes near)" << nl;
     }
     cloud_.setContacts(config_.contacts());
+    writer_->writeContacts(true);
 
     const fiberfoam_contact_params& c = config_.contacts();
     const scalar limit = cloud_.contactStepLimit();

@@ -5,7 +5,8 @@
 # approach in x with their axes h = d/2 apart in y and pass each other:
 # - frictionless hard contact (model constraint, tolerance 1e-5 d): they leave each other one
 #   diameter apart in y (docs/contacts.md: the final offset is d whatever h < d), within 1 %,
-#   never overlapping by more than 1e-3 d in the log's smallest gaps; the log reports the
+#   never overlapping by more than 1e-3 d at any step (the series' minGap; its contacts column
+#   counts the steps in contact); the log reports the
 #   periodic box the contacts are looked for in (10 mm in x and z from the cyclic pairs, three
 #   times the span in y);
 # - without contacts they pass through each other at their offset h (the test fails if the
@@ -87,10 +88,26 @@ read -r dy dx <<< "$(offset "$on")"
 echo "with contacts: final offset $dy d in y, upper fibre $dx d past the lower"
 python3 -c "import sys; dy, dx = $dy, $dx; sys.exit(0 if abs(dy - 1) < 0.01 and dx > 2 else 1)" \
     || e2e_fail "with contacts the fibres ended $dy d apart in y ($dx d in x), expected 1 d within 1 % once passed"
-least="$(sed -n 's/.*overlap, smallest gap \([-0-9.e+]*\) m.*/\1/p' "$log" | sort -g | head -n 1)"
-echo "smallest gap at the write times: $least m"
-python3 -c "import sys; sys.exit(0 if $least > -1e-3 * $d else 1)" \
-    || e2e_fail "a gap of $least m, below -1e-3 d"
+# The series: every step each fibre's touching pairs and smallest gap (columns contacts, minGap)
+read -r touching least <<< "$(python3 - "$on/postProcessing/fibers/0" <<'PY'
+import sys
+folder = sys.argv[1]
+touching, least = 0, float("inf")
+for name in ("fiber0", "fiber1"):
+    cols = None
+    for line in open(f"{folder}/{name}.dat"):
+        if line.startswith("# Time"):
+            cols = line[1:].split()
+        elif not line.startswith("#") and line.strip():
+            row = line.split()
+            touching += int(row[cols.index("contacts")]) > 0
+            least = min(least, float(row[cols.index("minGap")]))
+print(touching, least)
+PY
+)" || e2e_fail "the series have no contacts and minGap columns"
+echo "series: $touching fibre-steps touching, smallest gap $least m"
+python3 -c "import sys; sys.exit(0 if $touching > 10 and $least > -1e-3 * $d else 1)" \
+    || e2e_fail "$touching fibre-steps touching (expected the contact's), smallest gap $least m (at least -1e-3 d)"
 
 off="$box/none"
 case_with "$off" ""

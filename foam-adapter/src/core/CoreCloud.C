@@ -353,6 +353,25 @@ fiberfoam_contact_totals Foam::fiberFoam::CoreCloud::contactTotals() const
 }
 
 
+void Foam::fiberFoam::CoreCloud::contactCensus
+(
+    const size_t active,
+    std::vector<fiberfoam_fiber_contacts>& fibers
+) const
+{
+    fibers.resize(active);
+    fiberfoam_contact_totals totals = fiberfoam_contact_totals();
+    check
+    (
+        fiberfoam_cloud_contact_census
+        (
+            cloud_.get(), fibers.data(), fibers.size(), &totals
+        ),
+        "fiberfoam_cloud_contact_census"
+    );
+}
+
+
 double Foam::fiberFoam::CoreCloud::contactStepLimit() const
 {
     double limit = 0;

@@ -180,6 +180,13 @@ public:
         //  the last step
         fiberfoam_contact_totals contactTotals() const;
 
+        //- Each of the active fibres' (there are active of them) contacts now
+        void contactCensus
+        (
+            const size_t active,
+            std::vector<fiberfoam_fiber_contacts>& fibers
+        ) const;
+
         //- The repulsive model's largest stable step, s (0: no limit)
         double contactStepLimit() const;
 

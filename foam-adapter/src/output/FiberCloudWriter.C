@@ -28,7 +28,7 @@ using namespace Foam;
 // Numbers of a time-series row sent to the master: the fibre, the end-to-end
 // vector, length error, largest bend and twist, sub-steps, centre, largest
 // tension and bending moment, elastoviscous number
-const label rowValues = 20;
+const label rowValues = 22;
 
 vector toVector(const double v[3])
 {
@@ -121,7 +121,8 @@ Foam::fiberFoam::FiberCloudWriter::FiberCloudWriter
     removed_(),
     stuck_(),
     dispersion_(),
-    lastFlush_(std::chrono::steady_clock::now())
+    lastFlush_(std::chrono::steady_clock::now()),
+    contacts_(false)
 {}
 
 
@@ -155,6 +156,11 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesHeader
     for (const char* c : {"S_xx", "S_xy", "S_xz", "S_yy", "S_yz", "S_zz"})
     {
         files_.writeTabbed(os, c);
+    }
+    if (contacts_)
+    {
+        files_.writeTabbed(os, "contacts");
+        files_.writeTabbed(os, "minGap");
     }
     os  << endl;
 }
@@ -197,6 +203,8 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         {
             mine.append(d.stresslet[c]);
         }
+        mine.append(row.contacts);
+        mine.append(row.minGap);
     }
     const scalarList gathered = Pstream::parRun() ? onMaster(mine) : scalarList();
     const UList<scalar>& all = Pstream::parRun() ? gathered : mine;
@@ -231,6 +239,8 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeries
         {
             row.diagnostics.stresslet[c] = v[14 + c];
         }
+        row.contacts = label(v[20]);
+        row.minGap = v[21];
     }
     std::sort
     (
@@ -333,6 +343,10 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesRows
             {
                 os  << tab << v;
             }
+            if (contacts_)
+            {
+                os  << tab << row.contacts << tab << row.minGap;
+            }
             os  << nl;
             continue;
         }
@@ -364,6 +378,11 @@ void Foam::fiberFoam::FiberCloudWriter::writeSeriesRows
         for (const double v : after)
         {
             appendFormatted(text, format, precision, v);
+        }
+        if (contacts_)
+        {
+            appendTabbed(text, static_cast<unsigned long>(row.contacts));
+            appendFormatted(text, format, precision, row.minGap);
         }
         text += '\n';
         stream.write(text.data(), std::streamsize(text.size()));

@@ -10,7 +10,9 @@ Description
     - postProcessing/<name>/<startTime>/fiber<i>.dat: per fibre the time
       series Time, fibre time, end-to-end vector, length error, largest bend
       angle, largest twist angle, sub-steps, centre of mass, largest
-      tension, largest bending moment, elastoviscous number
+      tension, largest bending moment, elastoviscous number, the stresslet
+      S_xx..S_zz, and with contacts on the pairs touching the fibre
+      (contacts) and its smallest gap (minGap, m)
       (functionObjects::writeFile
       convention; with more fibres than maxFiberFiles one file fibers.dat
       with a column for the fibre);
@@ -70,6 +72,10 @@ struct SeriesRow
 {
     label fiber;
     fiberfoam_fiber_diagnostics diagnostics;
+    //- With contacts on: segment pairs touching the fibre, and its smallest
+    //  gap, m (+inf: none within a diameter)
+    label contacts;
+    scalar minGap;
 };
 
 
@@ -137,6 +143,8 @@ class FiberCloudWriter
         std::string rowText_;
         DynamicList<scalar> seriesValues_;
         DynamicList<SeriesRow> seriesRows_;
+        //- The contact columns in the series
+        bool contacts_;
 
 
     // Private Member Functions
@@ -175,6 +183,10 @@ public:
         //  processor's, in fibre order (collective); buffered,
         //  flushed at the solver's write times and at least once every
         //  seriesFlushSeconds of wall-clock time
+        //- The series carry the contact columns (contacts, minGap): set
+        //  before the first row
+        void writeContacts(const bool on) { contacts_ = on; }
+
         void writeSeries
         (
             const UList<SeriesRow>& localRows,
