@@ -38,6 +38,20 @@ bool isFinite(const scalar x)
     return std::isfinite(x);
 }
 
+const dictionary& getSubDict
+(
+    const dictionary& dict,
+    const word& key,
+    const string& allowed
+)
+{
+    if (!dict.isDict(key))
+    {
+        badEntry(dict, key, "(not a dictionary)", allowed);
+    }
+    return dict.subDict(key);
+}
+
 //- A scalar in (lo, hi] (or [lo, hi] when loClosed), mandatory
 scalar getScalar
 (

@@ -67,6 +67,15 @@ void logChoice(const dictionary& dict, const word& key, const T& value)
 
 bool isFinite(const scalar x);
 
+//- The sub-dictionary key of dict, which must be one (else a badEntry with
+//  allowed, an example of what it holds)
+const dictionary& getSubDict
+(
+    const dictionary& dict,
+    const word& key,
+    const string& allowed
+);
+
 //- A scalar in (lo, hi] (or [lo, hi] when loClosed), mandatory
 scalar getScalar
 (

@@ -581,17 +581,13 @@ void Foam::fiberFoam::FiberDictionary::readFields(const dictionary& dict)
     {
         return;
     }
-    if (!dict.isDict("fieldAverage"))
-    {
-        badEntry
-        (
-            dict, "fieldAverage", "(not a dictionary)",
-            "a dictionary, e.g. fieldAverage { timeStart 0.5; } (the time"
-            " averages of the fields of 'fields' from t = 0.5 s) or"
-            " fieldAverage { fields (orientation); }"
-        );
-    }
-    const dictionary& ad = dict.subDict("fieldAverage");
+    const dictionary& ad = getSubDict
+    (
+        dict, "fieldAverage",
+        "a dictionary, e.g. fieldAverage { timeStart 0.5; } (the time averages"
+        " of the fields of 'fields' from t = 0.5 s) or"
+        " fieldAverage { fields (orientation); }"
+    );
     checkKnownEntries(ad, fieldAverageEntries, "'fieldAverage'");
     FieldAverageSettings& avg = fieldAverage_;
     avg.fields =

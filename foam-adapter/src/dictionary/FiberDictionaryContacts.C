@@ -20,16 +20,12 @@ void Foam::fiberFoam::FiberDictionary::readContacts(const dictionary& dict)
     {
         return;
     }
-    if (!dict.isDict("contacts"))
-    {
-        badEntry
-        (
-            dict, "contacts", "(not a dictionary)",
-            "a dictionary, e.g. contacts { model constraint; staticFriction"
-            " 0.4; kineticFriction 0.3; }"
-        );
-    }
-    const dictionary& cd = dict.subDict("contacts");
+    const dictionary& cd = getSubDict
+    (
+        dict, "contacts",
+        "a dictionary, e.g. contacts { model constraint; staticFriction 0.4;"
+        " kineticFriction 0.3; }"
+    );
     checkKnownEntries(cd, contactsEntries, "'contacts'");
 
     // A 'contacts' dictionary switches them on: the constraint model unless

@@ -164,16 +164,12 @@ void Foam::fiberFoam::FiberDictionary::readFibers
 
     if (hasList)
     {
-        if (!dict.isDict("fibers"))
-        {
-            badEntry
-            (
-                dict, "fibers", "(not a dictionary)",
-                "a dictionary of named fibres, e.g."
-                " fibers { fiber1 { centre (0 0 0); direction (1 0 0); } }"
-            );
-        }
-        const dictionary& fibersDict = dict.subDict("fibers");
+        const dictionary& fibersDict = getSubDict
+        (
+            dict, "fibers",
+            "a dictionary of named fibres, e.g."
+            " fibers { fiber1 { centre (0 0 0); direction (1 0 0); } }"
+        );
         for (const entry& e : fibersDict)
         {
             if (!e.isDict())

@@ -40,15 +40,10 @@ Foam::fiberFoam::SizeDistribution::SizeDistribution
     {
         return;
     }
-    if (!parent.isDict(key))
-    {
-        badEntry
-        (
-            parent, key, "(not a dictionary)",
-            "a dictionary { type fixed | uniform | normal | list; ... }"
-        );
-    }
-    const dictionary& d = parent.subDict(key);
+    const dictionary& d = getSubDict
+    (
+        parent, key, "a dictionary { type fixed | uniform | normal | list; ... }"
+    );
     static const Enum<Kind> names
     ({
         {Kind::fixed, "fixed"},
