@@ -131,6 +131,74 @@ local n=${grading%% *} sec=${grading#* }
 sed -i "s/hex (0 1 2 3 4 5 6 7) (1 1 1) simpleGrading (1 1 1)/hex (0 1 2 3 4 5 6 7) ($n $n $n) simpleGrading ($sec $sec $sec)/" "$d/system/blockMeshDict"
 }
 
+# tw_couette DIR K [BOX [PROFILE]]  plane Couette flow, shear rate 10/s: walls at y = 0 and BOX L
+#                                  (L = 1 mm, BOX 4 unless told) moving at -U and +U, cyclic in x
+#                                  and z, a cube of BOX L with cubic cells of L/K, PISO with 4
+#                                  correctors; the fluid at rest, or with PROFILE linear already in
+#                                  the Couette profile (no start-up transient: in a gap of BOX L its
+#                                  slowest mode decays in (BOX L)^2/(pi^2 nu), 0.065 s at 8 L)
+tw_couette() {
+    local d=$1 k=$2 box=${3:-4} profile=${4:-rest}
+    local n=$((box * k)) u internal="uniform (0 0 0)"
+    u=$(python3 -c "print(repr(10.0 * $box * 1e-3 / 2))")
+    tw_case "$d" 1 1 "(1 1 1)" wall
+    cat > "$d/system/blockMeshDict" <<EOF
+FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }
+convertToMeters 1e-3;
+vertices ( (0 0 0) ($box 0 0) ($box $box 0) (0 $box 0) (0 0 $box) ($box 0 $box) ($box $box $box) (0 $box $box) );
+blocks ( hex (0 1 2 3 4 5 6 7) ($n $n $n) simpleGrading (1 1 1) );
+boundary
+(
+    bottom { type wall; faces ((0 1 5 4)); }
+    top { type wall; faces ((3 7 6 2)); }
+    xMin { type cyclic; neighbourPatch xMax; faces ((0 4 7 3)); }
+    xMax { type cyclic; neighbourPatch xMin; faces ((1 2 6 5)); }
+    zMin { type cyclic; neighbourPatch zMax; faces ((0 3 2 1)); }
+    zMax { type cyclic; neighbourPatch zMin; faces ((4 5 6 7)); }
+);
+EOF
+    if [ "$profile" = linear ]; then
+        # blockMesh numbers a block's cells x fastest, then y, then z
+        internal=$(python3 -c "
+n, u = $n, $u
+row = '\n'.join(f'({u * (2 * (j + 0.5) / n - 1)!r} 0 0)' for j in range(n) for _ in range(n))
+print(f'nonuniform List<vector> {n ** 3} (')
+print('\n'.join([row] * n))
+print(')')")
+    fi
+    cat > "$d/0/U" <<EOF
+FoamFile { version 2.0; format ascii; class volVectorField; object U; }
+dimensions [0 1 -1 0 0 0 0]; internalField $internal;
+boundaryField { bottom { type fixedValue; value uniform (-$u 0 0); } top { type fixedValue; value uniform ($u 0 0); } "(x|z).*" { type cyclic; } }
+EOF
+    cat > "$d/0/p" <<EOF
+FoamFile { version 2.0; format ascii; class volScalarField; object p; }
+dimensions [0 2 -2 0 0 0 0]; internalField uniform 0;
+boundaryField { "(bottom|top)" { type zeroGradient; } "(x|z).*" { type cyclic; } }
+EOF
+    sed -i "s/PISO { nCorrectors 2;/PISO { nCorrectors 4;/" "$d/system/fvSolution"
+}
+
+# tw_couette_run DIR COUPLING END DT FIBRES  the tw_couette case in DIR run by pisoFoam to END in
+#                                  steps of DT with the fibres dictionary FIBRES (neutrally buoyant
+#                                  fibres, no gravity), fields written at the end only; COUPLING
+#                                  oneWay, corrected (twoWay, the default drag) or uncorrected
+#                                  (selfInteraction uncorrected), two-way with the semi-implicit source
+tw_couette_run() {
+    local d=$1 coupling=$2 end=$3 dt=$4 fibres=$5 extra steps
+    case "$coupling" in
+        oneWay) extra="coupling oneWay;" ;;
+        corrected) extra="coupling twoWay;" ;;
+        uncorrected) extra="coupling twoWay; selfInteraction uncorrected;" ;;
+        *) echo "tw_couette_run: unknown coupling $coupling" >&2; return 2 ;;
+    esac
+    steps=$(python3 -c "print(round($end / $dt))")
+    tw_control "$d" "$end" "$dt" "$steps" "$fibres" "$extra gravity no;"
+    [ "$coupling" = oneWay ] || tw_fvoptions "$d" "semiImplicit yes;"
+    (cd "$d" && blockMesh > log.blockMesh 2>&1 && pisoFoam > log.pisoFoam 2>&1) \
+        || { tail -n 20 "$d/log.pisoFoam" >&2; echo "$d: pisoFoam failed" >&2; return 1; }
+}
+
 # tw_sweep_start ROOT NAME [DIR]  for the two-way sweeps in tools/: OpenFOAM's environment, the
 #                                  build's library first on the library path, the work folder DIR
 #                                  (or a temporary one, removed at exit) made the current folder,
