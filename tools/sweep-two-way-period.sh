@@ -9,7 +9,8 @@
 # Prints a table and writes it to WORK/table. A sweep of its own, not a test.
 #
 #   tools/sweep-two-way-period.sh [--cells-per-length "4 8"] [--aspect "20 180"]
-#       [--step "16"] [--box 4] [--couplings "oneWay corrected uncorrected"] [--work DIR]
+#       [--step "16"] [--box 4] [--segments 10] [--couplings "oneWay corrected uncorrected"]
+#       [--margin 1.06] [--work DIR]
 #
 #   --cells-per-length  K = L/dx, cubic cells
 #   --aspect            r = L/d; 180 is the paper's rigid fibre (L 1.40 mm, d 7.8 um, Andric et
@@ -19,15 +20,19 @@
 #                       docs/two-way.md)
 #   --box               the cube's side in fibre lengths (the walls at +-box/2 L slow the
 #                       two-way fibre)
+#   --segments          the fibre's segments; two-way wants them no longer than about half a
+#                       cell (docs/two-way.md), which 10 are up to L/dx 5, and the core wants
+#                       them at least 2 d long (at r 20 no more than 10)
 #
 # The flow: plane Couette flow (tw_couette in tests/e2e/two_way_case.sh), shear rate 10/s,
 # nu 1e-4, rho 1000 (Re = gamma L^2/nu = 0.1), started in its linear profile. The fibre: L 1 mm,
-# 10 segments, neutrally buoyant, at the middle, in the shear plane at -45 degrees, as stiff in
+# neutrally buoyant, at the middle, in the shear plane at -45 degrees, as stiff in
 # bending as the flip's (E d^4 that of E 1e12 at d 50 um). It runs to the first pass through
 # -90 degrees plus 1.06 x Jeffery's T/2 (--margin to change it).
 # The cost: K^2/(16 Re) x (16/step) fluid steps per strain unit, T/2 is 45 strain units at r 20
-# and 308 at r 180, on (box K)^3 cells; on this machine r 20 at K 4 takes about 1 min per
-# coupling (docs/two-way.md has the figures for the others).
+# and 308 at r 180, on (box K)^3 cells. On this machine (2 cores, shared) a run of r 20 at K 4
+# took 15 s at step 64 and 30 s at 16, of r 180 at K 4 1 and 3 min, of r 20 at K 8 (step 64)
+# 8 min; at K 16 a step takes 14 s (step 64), so that r 20 would take 7 h a run.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 ks="4 8"
@@ -36,6 +41,7 @@ steps="16"
 box=4
 couplings="oneWay corrected uncorrected"
 margin=1.06
+segments=10
 work=""
 while [ $# -gt 0 ]; do
     case "$1" in
@@ -45,8 +51,9 @@ while [ $# -gt 0 ]; do
         --box) box=$2; shift 2 ;;
         --couplings) couplings=$2; shift 2 ;;
         --margin) margin=$2; shift 2 ;;
+        --segments) segments=$2; shift 2 ;;
         --work) work=$2; shift 2 ;;
-        *) echo "unknown option $1 (--cells-per-length, --aspect, --step, --box, --couplings, --margin, --work)" >&2
+        *) echo "unknown option $1 (--cells-per-length, --aspect, --step, --box, --segments, --couplings, --margin, --work)" >&2
            exit 2 ;;
     esac
 done
@@ -58,7 +65,7 @@ export PYTHONPATH="$ROOT/tools${PYTHONPATH:+:$PYTHONPATH}"
 
 # run R K STEP COUPLING: one case, named after them; appends its row to table
 run() {
-    local r=$1 k=$2 s=$3 coupling=$4 d="r$1_k$2_s$3_b${box}_$4" dt end fibre start
+    local r=$1 k=$2 s=$3 coupling=$4 d="r$1_k$2_s$3_b${box}_n${segments}_$4" dt end fibre start
     tw_couette "$d" "$k" "$box" linear
     [ "${s%.*}" -le 16 ] || sed -i "s/PISO { nCorrectors 4;/PISO { nCorrectors 8;/" "$d/system/fvSolution"
     # the same tolerance as tw_case's, reached in about 40 iterations instead of 400 (the
@@ -72,22 +79,22 @@ from couette_orbit import cox, half_period, jeffery_time
 r_e = cox($r)
 print(repr(jeffery_time(r_e, math.radians(-45), math.radians(-90)) + $margin * half_period(r_e)))")
     read -r fibre <<EOF
-fibers { orbit { centre ($(python3 -c "c = repr($box * 5e-4); print(c, c, c)")); direction (0.7071067811865476 -0.7071067811865476 0); segments 10; diameter $(python3 -c "print(repr(1e-3 / $r))"); density 1000; youngsModulus $(python3 -c "print(repr(1e12 * ($r / 20) ** 4))"); } }
+fibers { orbit { centre ($(python3 -c "c = repr($box * 5e-4); print(c, c, c)")); direction (0.7071067811865476 -0.7071067811865476 0); segments $segments; diameter $(python3 -c "print(repr(1e-3 / $r))"); density 1000; youngsModulus $(python3 -c "print(repr(1e12 * ($r / 20) ** 4))"); } }
 EOF
     start=$SECONDS
     tw_couette_run "$d" "$coupling" "$end" "$dt" "$fibre"
-    python3 - "$d" "$r" "$k" "$s" "$box" "$coupling" $((SECONDS - start)) >> table <<'PY'
+    python3 - "$d" "$r" "$k" "$s" "$box" "$segments" "$coupling" $((SECONDS - start)) >> table <<'PY'
 import sys
 from couette_orbit import angles, cox, crossings, half_period
-d, r, k, s, box, coupling, seconds = sys.argv[1:]
+d, r, k, s, box, segments, coupling, seconds = sys.argv[1:]
 times = crossings(*angles(d), -90)
 half = times[1] - times[0] if len(times) > 1 else float("nan")
-print(r, k, s, box, coupling, f"{half:.5f}", f"{half / half_period(cox(float(r))):.4f}", seconds)
+print(r, k, s, box, segments, coupling, f"{half:.5f}", f"{half / half_period(cox(float(r))):.4f}", seconds)
 PY
     tail -n 1 table
 }
 
-echo "# r L/dx nu_dt/dx^2 box/L coupling T/2[s] T/2/Jeffery run[s]" > table
+echo "# r L/dx nu_dt/dx^2 box/L segments coupling T/2[s] T/2/Jeffery run[s]" > table
 for r in $aspects; do
     for k in $ks; do
         for s in $steps; do
