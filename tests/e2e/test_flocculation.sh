@@ -17,4 +17,4 @@ case="$E2E_TMP/tutorials/flocculation"
     || { tail -n 20 "$E2E_TMP/log.Allrun"; e2e_fail "the tutorial's Allrun -test failed"; }
 grep -q "^PASS" "$case/log.flocMeasure" || e2e_fail "no PASS in the floc measure's log"
 tail -n 4 "$case/validation/output/flocs.txt"
-e2e_pass "flocculation: both runs finish, the floc measure is finite, its touching pairs are the runner's, no gap below -1e-3 d"
+e2e_pass "both runs finish, the floc measure is finite, its touching pairs are the runner's, no gap below -1e-3 d"
