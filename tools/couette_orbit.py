@@ -29,14 +29,17 @@ def half_period(r_e):
     return math.pi * (r_e + 1 / r_e) / GAMMA
 
 
-def angles(case):
-    """The times and axis angles (degrees, in (-180, 0]) of the case's first fibre."""
+def angles(case, flow_angle=0.0):
+    """The times and axis angles (degrees, in (-180, 0]) of the case's first fibre, from the flow
+    direction (cos a, 0, sin a), a = flow_angle degrees from x in the walls' plane."""
+    c, s = math.cos(math.radians(flow_angle)), math.sin(math.radians(flow_angle))
     t, th = [], []
     for line in open(case + "/postProcessing/fibers/0/fiber0.dat"):
         if line.startswith("#"):
             continue
         row = line.split()
-        a = math.degrees(math.atan2(float(row[3]), float(row[2])))
+        along = c * float(row[2]) + s * float(row[4])
+        a = math.degrees(math.atan2(float(row[3]), along))
         t.append(float(row[0]))
         th.append(a - 180 if a > 0 else a)
     return t, th

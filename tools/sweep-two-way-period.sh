@@ -10,7 +10,7 @@
 #
 #   tools/sweep-two-way-period.sh [--cells-per-length "4 8"] [--aspect "20 180"]
 #       [--step "16"] [--box 4] [--segments 10] [--couplings "oneWay corrected uncorrected"]
-#       [--margin 1.06] [--work DIR]
+#       [--margin 1.06] [--flow-angle 0] [--work DIR]
 #
 #   --cells-per-length  K = L/dx, cubic cells
 #   --aspect            r = L/d; 180 is the paper's rigid fibre (L 1.40 mm, d 7.8 um, Andric et
@@ -20,6 +20,8 @@
 #                       docs/two-way.md)
 #   --box               the cube's side in fibre lengths (the walls at +-box/2 L slow the
 #                       two-way fibre)
+#   --flow-angle        the flow's direction in the walls' plane, degrees from x (towards z):
+#                       the same shear at an angle to the grid (the fibre's orbit turns with it)
 #   --segments          the fibre's segments; two-way wants them no longer than about half a
 #                       cell (docs/two-way.md), which 10 are up to L/dx 5, and the core wants
 #                       them at least 2 d long (at r 20 no more than 10)
@@ -42,6 +44,7 @@ box=4
 couplings="oneWay corrected uncorrected"
 margin=1.06
 segments=10
+flow_angle=0
 work=""
 while [ $# -gt 0 ]; do
     case "$1" in
@@ -52,6 +55,7 @@ while [ $# -gt 0 ]; do
         --couplings) couplings=$2; shift 2 ;;
         --margin) margin=$2; shift 2 ;;
         --segments) segments=$2; shift 2 ;;
+        --flow-angle) flow_angle=$2; shift 2 ;;
         --work) work=$2; shift 2 ;;
         *) echo "unknown option $1 (--cells-per-length, --aspect, --step, --box, --segments, --couplings, --margin, --work)" >&2
            exit 2 ;;
@@ -65,8 +69,31 @@ export PYTHONPATH="$ROOT/tools${PYTHONPATH:+:$PYTHONPATH}"
 
 # run R K STEP COUPLING: one case, named after them; appends its row to table
 run() {
-    local r=$1 k=$2 s=$3 coupling=$4 d="r$1_k$2_s$3_b${box}_n${segments}_$4" dt end fibre start
-    tw_couette "$d" "$k" "$box" linear
+    local r=$1 k=$2 s=$3 coupling=$4 d="r$1_k$2_s$3_b${box}_n${segments}_a${flow_angle}_$4"
+    local dt end fibre start direction profile=linear
+    # At an angle to the grid the flow starts from rest (the linear profile is along x); the
+    # gap's slowest mode decays in (box L)^2/(pi^2 nu), 0.016 s at box 4, long before the first
+    # pass through -90 degrees
+    [ "$flow_angle" = 0 ] || profile=rest
+    tw_couette "$d" "$k" "$box" "$profile"
+    if [ "$flow_angle" != 0 ]; then
+        python3 - "$d/0/U" "$flow_angle" <<'PY'
+import math, re, sys
+path, a = sys.argv[1], math.radians(float(sys.argv[2]))
+t = open(path).read()
+def turned(m):
+    u = float(m.group(1))
+    return f"uniform ({u * math.cos(a)!r} 0 {u * math.sin(a)!r})"
+t, n = re.subn(r"uniform \((-?[0-9.e+-]+) 0 0\)", turned, t)
+assert n == 3, n  # the internal field and the two walls
+open(path, "w").write(t)
+PY
+    fi
+    direction=$(python3 -c "
+import math
+a = math.radians($flow_angle)
+h = math.sqrt(0.5)
+print(repr(h * math.cos(a)), repr(-h), repr(h * math.sin(a)))")
     [ "${s%.*}" -le 16 ] || sed -i "s/PISO { nCorrectors 4;/PISO { nCorrectors 8;/" "$d/system/fvSolution"
     # the same tolerance as tw_case's, reached in about 40 iterations instead of 400 (the
     # symmetric Gauss-Seidel's) per component and step: at L/dx 8 the run takes half the time
@@ -79,15 +106,15 @@ from couette_orbit import cox, half_period, jeffery_time
 r_e = cox($r)
 print(repr(jeffery_time(r_e, math.radians(-45), math.radians(-90)) + $margin * half_period(r_e)))")
     read -r fibre <<EOF
-fibers { orbit { centre ($(python3 -c "c = repr($box * 5e-4); print(c, c, c)")); direction (0.7071067811865476 -0.7071067811865476 0); segments $segments; diameter $(python3 -c "print(repr(1e-3 / $r))"); density 1000; youngsModulus $(python3 -c "print(repr(1e12 * ($r / 20) ** 4))"); } }
+fibers { orbit { centre ($(python3 -c "c = repr($box * 5e-4); print(c, c, c)")); direction ($direction); segments $segments; diameter $(python3 -c "print(repr(1e-3 / $r))"); density 1000; youngsModulus $(python3 -c "print(repr(1e12 * ($r / 20) ** 4))"); } }
 EOF
     start=$SECONDS
     tw_couette_run "$d" "$coupling" "$end" "$dt" "$fibre"
-    python3 - "$d" "$r" "$k" "$s" "$box" "$segments" "$coupling" $((SECONDS - start)) >> table <<'PY'
+    python3 - "$d" "$r" "$k" "$s" "$box" "$segments" "$coupling" $((SECONDS - start)) "$flow_angle" >> table <<'PY'
 import sys
 from couette_orbit import angles, cox, crossings, half_period
-d, r, k, s, box, segments, coupling, seconds = sys.argv[1:]
-times = crossings(*angles(d), -90)
+d, r, k, s, box, segments, coupling, seconds, flow_angle = sys.argv[1:]
+times = crossings(*angles(d, float(flow_angle)), -90)
 half = times[1] - times[0] if len(times) > 1 else float("nan")
 print(r, k, s, box, segments, coupling, f"{half:.5f}", f"{half / half_period(cox(float(r))):.4f}", seconds)
 PY
