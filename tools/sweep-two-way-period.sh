@@ -10,7 +10,7 @@
 #
 #   tools/sweep-two-way-period.sh [--cells-per-length "4 8"] [--aspect "20 180"]
 #       [--step "16"] [--box 4] [--segments 10] [--couplings "oneWay corrected uncorrected"]
-#       [--margin 1.06] [--flow-angle 0] [--work DIR]
+#       [--margin 1.06] [--flow-angle 0] [--offset 0] [--work DIR]
 #
 #   --cells-per-length  K = L/dx, cubic cells
 #   --aspect            r = L/d; 180 is the paper's rigid fibre (L 1.40 mm, d 7.8 um, Andric et
@@ -20,6 +20,8 @@
 #                       docs/two-way.md)
 #   --box               the cube's side in fibre lengths (the walls at +-box/2 L slow the
 #                       two-way fibre)
+#   --offset            the fibre's centre moved by this fraction of a cell in x, y and z from
+#                       the middle of the box (a mesh point there): 0.5 puts it at a cell centre
 #   --flow-angle        the flow's direction in the walls' plane, degrees from x (towards z):
 #                       the same shear at an angle to the grid (the fibre's orbit turns with it)
 #   --segments          the fibre's segments; two-way wants them no longer than about half a
@@ -45,6 +47,7 @@ couplings="oneWay corrected uncorrected"
 margin=1.06
 segments=10
 flow_angle=0
+offset=0
 work=""
 while [ $# -gt 0 ]; do
     case "$1" in
@@ -56,6 +59,7 @@ while [ $# -gt 0 ]; do
         --margin) margin=$2; shift 2 ;;
         --segments) segments=$2; shift 2 ;;
         --flow-angle) flow_angle=$2; shift 2 ;;
+        --offset) offset=$2; shift 2 ;;
         --work) work=$2; shift 2 ;;
         *) echo "unknown option $1 (--cells-per-length, --aspect, --step, --box, --segments, --couplings, --margin, --work)" >&2
            exit 2 ;;
@@ -69,7 +73,7 @@ export PYTHONPATH="$ROOT/tools${PYTHONPATH:+:$PYTHONPATH}"
 
 # run R K STEP COUPLING: one case, named after them; appends its row to table
 run() {
-    local r=$1 k=$2 s=$3 coupling=$4 d="r$1_k$2_s$3_b${box}_n${segments}_a${flow_angle}_$4"
+    local r=$1 k=$2 s=$3 coupling=$4 d="r$1_k$2_s$3_b${box}_n${segments}_a${flow_angle}_o${offset}_$4"
     local dt end fibre start direction profile=linear
     # At an angle to the grid the flow starts from rest (the linear profile is along x); the
     # gap's slowest mode decays in (box L)^2/(pi^2 nu), 0.016 s at box 4, long before the first
@@ -106,7 +110,7 @@ from couette_orbit import cox, half_period, jeffery_time
 r_e = cox($r)
 print(repr(jeffery_time(r_e, math.radians(-45), math.radians(-90)) + $margin * half_period(r_e)))")
     read -r fibre <<EOF
-fibers { orbit { centre ($(python3 -c "c = repr($box * 5e-4); print(c, c, c)")); direction ($direction); segments $segments; diameter $(python3 -c "print(repr(1e-3 / $r))"); density 1000; youngsModulus $(python3 -c "print(repr(1e12 * ($r / 20) ** 4))"); } }
+fibers { orbit { centre ($(python3 -c "c = repr($box * 5e-4 + $offset * 1e-3 / $k); print(c, c, c)")); direction ($direction); segments $segments; diameter $(python3 -c "print(repr(1e-3 / $r))"); density 1000; youngsModulus $(python3 -c "print(repr(1e12 * ($r / 20) ** 4))"); } }
 EOF
     start=$SECONDS
     tw_couette_run "$d" "$coupling" "$end" "$dt" "$fibre"
