@@ -244,12 +244,109 @@ static void test_too_many_substeps(void) {
   fiberfoam_cloud_free(cloud);
 }
 
+/* Contacts: two fibres along z in the shear, their axes d/2 apart in y, pass each other. With
+ * frictionless hard contact they leave one diameter apart (docs/contacts.md); bad parameters,
+ * a bad box, NULL and a wrong census length are refused and nothing is written. */
+static double crossing_offset(int contacts_on, double *least_gap) {
+  fiberfoam_cloud_params cp;
+  fiberfoam_cloud *cloud = NULL;
+  STATUS(fiberfoam_cloud_params_default(&cp), FIBERFOAM_OK);
+  STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_OK);
+  if (!cloud) return NAN;
+  const double d = 5e-5, h = 0.5 * d;
+  fiberfoam_fiber_params upper = fibre(0, 0, 1, -3 * d, 0.5 * h, 0);
+  fiberfoam_fiber_params lower = fibre(0, 0, 1, 3 * d, -0.5 * h, 0);
+  size_t a = 9, b = 9;
+  STATUS(fiberfoam_cloud_add_fiber(cloud, &upper, &a), FIBERFOAM_OK);
+  STATUS(fiberfoam_cloud_add_fiber(cloud, &lower, &b), FIBERFOAM_OK);
+  if (contacts_on) {
+    fiberfoam_contact_params p;
+    STATUS(fiberfoam_contact_params_default(&p), FIBERFOAM_OK);
+    p.model = FIBERFOAM_CONTACTS_CONSTRAINT;
+    p.tolerance = 1e-5;
+    STATUS(fiberfoam_cloud_set_contacts(cloud, &p), FIBERFOAM_OK);
+    STATUS(fiberfoam_cloud_set_contact_box(cloud, NULL, 0.0), FIBERFOAM_OK);
+  }
+  double c[24], v[24], g[72];
+  *least_gap = INFINITY;
+  for (int step = 0; step < 1000; ++step) {
+    CHECK(sample_shear(cloud, 10.0, 8, c, v, g));
+    fiberfoam_step_report r;
+    fiberfoam_status st = fiberfoam_cloud_step(cloud, 2e-3, v, 24, g, 72, &r);
+    if (st != FIBERFOAM_OK) {
+      STATUS(st, FIBERFOAM_OK);
+      break;
+    }
+    fiberfoam_fiber_contacts per[2];
+    fiberfoam_contact_totals totals;
+    STATUS(fiberfoam_cloud_contact_census(cloud, per, 2, &totals), FIBERFOAM_OK);
+    if (totals.min_gap < *least_gap) *least_gap = totals.min_gap;
+  }
+  fiberfoam_segment_state s[8];
+  STATUS(fiberfoam_cloud_segment_states(cloud, s, 8), FIBERFOAM_OK);
+  fiberfoam_cloud_free(cloud);
+  CHECK(s[0].position[0] > s[4].position[0] + 2 * d);
+  return (s[0].position[1] - s[4].position[1]) / d;
+}
+
+static void test_contacts(void) {
+  fiberfoam_contact_params p;
+  STATUS(fiberfoam_contact_params_default(NULL), FIBERFOAM_NULL_POINTER);
+  STATUS(fiberfoam_contact_params_default(&p), FIBERFOAM_OK);
+  CHECK(p.model == FIBERFOAM_CONTACTS_NONE && p.tolerance == 1e-4 && p.max_passes == 2000u);
+
+  fiberfoam_cloud_params cp;
+  fiberfoam_cloud *cloud = NULL;
+  STATUS(fiberfoam_cloud_params_default(&cp), FIBERFOAM_OK);
+  STATUS(fiberfoam_cloud_new(&cp, &cloud), FIBERFOAM_OK);
+  if (!cloud) return;
+  fiberfoam_fiber_params fp = fibre(0, 0, 1, 0, 0, 0);
+  size_t f = 9;
+  STATUS(fiberfoam_cloud_add_fiber(cloud, &fp, &f), FIBERFOAM_OK);
+  fiberfoam_contact_params bad = p;
+  bad.model = 7;
+  STATUS(fiberfoam_cloud_set_contacts(cloud, &bad), FIBERFOAM_INVALID_PARAMETER);
+  MESSAGE(cloud, "contact_params.model");
+  bad = p;
+  bad.model = FIBERFOAM_CONTACTS_CONSTRAINT;
+  bad.static_friction = 0.2;
+  bad.kinetic_friction = 0.3;
+  STATUS(fiberfoam_cloud_set_contacts(cloud, &bad), FIBERFOAM_INVALID_PARAMETER);
+  MESSAGE(cloud, "kinetic_friction");
+  STATUS(fiberfoam_cloud_set_contacts(cloud, NULL), FIBERFOAM_NULL_POINTER);
+  const double bad_box[3] = {1e-3, -1.0, 1e-3};
+  STATUS(fiberfoam_cloud_set_contact_box(cloud, bad_box, 0.0), FIBERFOAM_INVALID_PARAMETER);
+  MESSAGE(cloud, "box.size");
+  fiberfoam_fiber_contacts per[2] = {{7u, 7.0}, {7u, 7.0}};
+  fiberfoam_contact_totals totals;
+  totals.passes = 99u;
+  STATUS(fiberfoam_cloud_contact_census(cloud, per, 2, &totals), FIBERFOAM_BUFFER_LENGTH);
+  CHECK(totals.passes == 99u && per[0].contacts == 7u);
+  STATUS(fiberfoam_cloud_contact_census(cloud, NULL, 0, NULL), FIBERFOAM_NULL_POINTER);
+  STATUS(fiberfoam_cloud_contact_census(cloud, per, 1, &totals), FIBERFOAM_OK);
+  CHECK(per[0].contacts == 0u && isinf(per[0].min_gap) && totals.touching == 0u);
+  double limit = -1.0;
+  STATUS(fiberfoam_cloud_contact_step_limit(cloud, &limit), FIBERFOAM_OK);
+  CHECK(limit == 0.0);
+  STATUS(fiberfoam_cloud_contact_step_limit(cloud, NULL), FIBERFOAM_NULL_POINTER);
+  fiberfoam_cloud_free(cloud);
+
+  double least = 0;
+  const double with = crossing_offset(1, &least);
+  printf("contacts: crossing fibres leave %.5f d apart, smallest gap %.3e m\n", with, least);
+  CHECK(fabs(with - 1.0) < 0.01);
+  CHECK(least > -1e-3 * 5e-5);
+  const double without = crossing_offset(0, &least);
+  CHECK(fabs(without - 0.5) < 1e-3);
+}
+
 int main(int argc, char **argv) {
   const char *scratch = argc > 1 ? argv[1] : "/tmp/fiberfoam-fake-solver";
   test_version_and_descriptions();
   test_parameters();
   test_null_handle();
   test_too_many_substeps();
+  test_contacts();
 
   fiberfoam_cloud_params cp;
   fiberfoam_cloud *cloud = NULL;
