@@ -656,7 +656,7 @@ void Foam::fiberFoam::FiberCoupling::write()
     {
         // The core's census is of its active fibres in order: those here
         std::vector<fiberfoam_fiber_contacts>& perFibre = work_.fiberContacts;
-        cloud_.contactCensus(size_t(rows.size()), perFibre);
+        cloud_.contactCensus(size_t(rows.size()), &perFibre);
         forAll(rows, k)
         {
             rows[k].contacts = label(perFibre[k].contacts);

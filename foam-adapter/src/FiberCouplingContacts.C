@@ -104,7 +104,7 @@ void Foam::fiberFoam::FiberCoupling::startContacts(const dictionary& dict)
                 << " geometry" << exit(FatalIOError);
         }
     }
-    const fiberfoam_contact_totals start = cloud_.contactTotals();
+    const fiberfoam_contact_totals start = cloud_.contactCensus();
     Info<< "fiberCloud " << name_ << ": at the start " << start.touching
         << " segment pairs touch and " << start.overlapping << " overlap";
     if (start.overlapping > 0)
@@ -122,7 +122,7 @@ void Foam::fiberFoam::FiberCoupling::logContacts() const
     {
         return;
     }
-    const fiberfoam_contact_totals t = cloud_.contactTotals();
+    const fiberfoam_contact_totals t = cloud_.contactCensus();
     Info<< "fiberCloud " << name_ << ": contacts: " << t.touching
         << " segment pairs touch, " << t.overlapping << " overlap, smallest"
         << " gap ";

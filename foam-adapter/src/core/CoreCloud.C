@@ -341,34 +341,27 @@ void Foam::fiberFoam::CoreCloud::setContactBox(const double* size)
 }
 
 
-fiberfoam_contact_totals Foam::fiberFoam::CoreCloud::contactTotals() const
-{
-    fiberfoam_contact_totals totals = fiberfoam_contact_totals();
-    check
-    (
-        fiberfoam_cloud_contact_census(cloud_.get(), nullptr, 0, &totals),
-        "fiberfoam_cloud_contact_census"
-    );
-    return totals;
-}
-
-
-void Foam::fiberFoam::CoreCloud::contactCensus
+fiberfoam_contact_totals Foam::fiberFoam::CoreCloud::contactCensus
 (
     const size_t active,
-    std::vector<fiberfoam_fiber_contacts>& fibers
+    std::vector<fiberfoam_fiber_contacts>* fibers
 ) const
 {
-    fibers.resize(active);
+    if (fibers)
+    {
+        fibers->resize(active);
+    }
     fiberfoam_contact_totals totals = fiberfoam_contact_totals();
     check
     (
         fiberfoam_cloud_contact_census
         (
-            cloud_.get(), fibers.data(), fibers.size(), &totals
+            cloud_.get(), fibers ? fibers->data() : nullptr,
+            fibers ? fibers->size() : 0, &totals
         ),
         "fiberfoam_cloud_contact_census"
     );
+    return totals;
 }
 
 

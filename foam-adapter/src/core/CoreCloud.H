@@ -176,15 +176,13 @@ public:
         void setContacts(const fiberfoam_contact_params& params);
         void setContactBox(const double* size);
 
-        //- The contacts now in total (a search afresh) and the forces of
-        //  the last step
-        fiberfoam_contact_totals contactTotals() const;
-
-        //- Each of the active fibres' (there are active of them) contacts now
-        void contactCensus
+        //- The contacts now (a search afresh): in total, with the forces of
+        //  the last step, and per active fibre into fibers when it is
+        //  given (active: how many there are)
+        fiberfoam_contact_totals contactCensus
         (
-            const size_t active,
-            std::vector<fiberfoam_fiber_contacts>& fibers
+            const size_t active = 0,
+            std::vector<fiberfoam_fiber_contacts>* fibers = nullptr
         ) const;
 
         //- The repulsive model's largest stable step, s (0: no limit)
