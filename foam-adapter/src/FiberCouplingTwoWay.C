@@ -4,6 +4,7 @@
 -------------------------------------------------------------------------------
     FiberCoupling: coupling twoWay. The core books what each segment gives
     the fluid over a step (its impulse, minus the time integral of the drag,
+    with the fibre's drag torques carried as forces at the segment centres,
     and the time integral of the drag's resistance); after each step these,
     over the step, go with the segments to the processors whose cells hold
     them and are spread into the deposit's fields there
@@ -148,7 +149,12 @@ void Foam::fiberFoam::FiberCoupling::depositForces(const scalar dt)
     // coefficient, averaged over the step
     const auto force = [&](const fiberfoam_segment_reaction& r)
     {
-        return vector(r.impulse[0], r.impulse[1], r.impulse[2])/dt;
+        // The impulse with the fibre's drag torques carried as forces: spread
+        // without them a torque-free fibre gives the fluid a rotlet
+        return vector
+        (
+            r.spread_impulse[0], r.spread_impulse[1], r.spread_impulse[2]
+        )/dt;
     };
     const auto coefficient = [&](const fiberfoam_segment_reaction& r)
     {

@@ -12,7 +12,9 @@ Description
     - <field> (default fiberForce, a volVectorField, N/m3): the force the
       segments gave the fluid in the cloud's last step, per unit volume:
       each segment's impulse (minus the time integral of the drag the
-      fluid exerted on it, summed over its sub-steps) over the step,
+      fluid exerted on it, summed over its sub-steps, plus its share of
+      the fibre's drag torques carried as forces: the core's
+      step/carried_moments.rs) over the step,
       spread to the cells with the exact transpose of the cellPoint
       interpolation the segments sample U with (CellPointSpreading), over
       the cell volume;

@@ -360,6 +360,13 @@ typedef struct fiberfoam_segment_reaction {
   double coefficient[9];
   // Time integral of the rotational resistance, kg m2, row-major 3x3.
   double angular_coefficient[9];
+  // What to spread at the segment centre, N s: `impulse` plus the segment's share of its
+  // fibre's own moments (the segments' angular impulses and axial lines) carried as forces
+  // (the core's `step/carried_moments.rs`). Over a fibre these sum to its `impulse` and
+  // their moment carries its `angular_impulse`, which a host that spreads these must not
+  // spread again. Without it a torque-free fibre gives the fluid a spurious rotlet, which
+  // shortens a two-way Jeffery orbit by a tenth and more.
+  double spread_impulse[3];
 } fiberfoam_segment_reaction;
 
 // One contact of a segment's capsule (a cylinder of the fibre's diameter with hemispherical

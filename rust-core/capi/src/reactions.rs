@@ -21,6 +21,13 @@ pub struct fiberfoam_segment_reaction {
     pub coefficient: [f64; 9],
     /// Time integral of the rotational resistance, kg m2, row-major 3x3.
     pub angular_coefficient: [f64; 9],
+    /// What to spread at the segment centre, N s: `impulse` plus the segment's share of its
+    /// fibre's own moments (the segments' angular impulses and axial lines) carried as forces
+    /// (the core's `step/carried_moments.rs`). Over a fibre these sum to its `impulse` and
+    /// their moment carries its `angular_impulse`, which a host that spreads these must not
+    /// spread again. Without it a torque-free fibre gives the fluid a spurious rotlet, which
+    /// shortens a two-way Jeffery orbit by a tenth and more.
+    pub spread_impulse: [f64; 3],
 }
 
 /// Starts (`on` non-zero) or stops booking what each segment gives the fluid in a step; a
@@ -83,10 +90,11 @@ pub unsafe extern "C" fn fiberfoam_cloud_reactions(
         // SAFETY: forwarded from the caller's contract.
         let out = unsafe { output(reactions, reactions_len, "reactions", n) }?;
         let mut all = Vec::with_capacity(n);
+        let mut spread = Vec::new();
         for f in c.active_fibers() {
             let booked = c.reactions(f)?;
-            let segments = c.segments(f)?.len();
-            for s in 0..segments {
+            c.spread_impulses(f, &mut spread)?;
+            for (s, carried) in spread.iter().enumerate() {
                 all.push(match booked.get(s) {
                     None => fiberfoam_segment_reaction::default(),
                     Some(r) => {
@@ -107,6 +115,7 @@ pub unsafe extern "C" fn fiberfoam_cloud_reactions(
                             ],
                             coefficient: m,
                             angular_coefficient: a,
+                            spread_impulse: [carried.x, carried.y, carried.z],
                         }
                     }
                 });

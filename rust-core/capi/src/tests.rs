@@ -1325,6 +1325,44 @@ fn reactions(cloud: &Owned) -> Vec<fiberfoam_segment_reaction> {
     r
 }
 
+/// A fibre turning in shear: what is spread sums to the segments' impulses and its moment
+/// carries their angular impulses (less the part along the straight fibre), to 1e-12.
+#[test]
+fn spread_impulses_carry_the_angular_impulses() {
+    let c = new_cloud(&cloud_params());
+    add(&c, &fiber_params([1.0, 1.0, 0.0], [0.0; 3]));
+    assert_eq!(
+        unsafe { fiberfoam_cloud_book_reactions(c.0, 1) },
+        FIBERFOAM_OK
+    );
+    let (v, g) = shear_inputs(&c, 10.0);
+    let (st, _) = step(&c, 1e-4, &v, &g);
+    assert_eq!(st, FIBERFOAM_OK);
+    let r = reactions(&c);
+    let x = states(&c);
+    let vec = |a: [f64; 3]| fiberfoam_core::Vec3::new(a[0], a[1], a[2]);
+    let about = fiberfoam_core::Vec3::new(1e-3, -2e-3, 5e-4);
+    let (mut own, mut spread) = (fiberfoam_core::Vec3::zeros(), fiberfoam_core::Vec3::zeros());
+    let (mut own_moment, mut spread_moment, mut angular) = (own, own, own);
+    for (s, state) in r.iter().zip(&x) {
+        let arm = vec(state.position) - about;
+        own += vec(s.impulse);
+        spread += vec(s.spread_impulse);
+        own_moment += arm.cross(&vec(s.impulse));
+        spread_moment += arm.cross(&vec(s.spread_impulse));
+        angular += vec(s.angular_impulse);
+    }
+    assert!(angular.norm() > 0.0);
+    assert!((spread - own).norm() <= 1e-12 * own.norm().max(angular.norm() / 1e-3));
+    let axis = fiberfoam_core::Vec3::new(1.0, 1.0, 0.0).normalize();
+    let transverse = angular - axis * axis.dot(&angular);
+    let carried = spread_moment - own_moment;
+    assert!(
+        (carried - transverse).norm() <= 1e-9 * transverse.norm(),
+        "{carried} {transverse}"
+    );
+}
+
 #[test]
 fn reactions_are_booked_only_when_asked_and_oppose_the_drag() {
     let c = new_cloud(&cloud_params());

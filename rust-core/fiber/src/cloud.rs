@@ -294,6 +294,17 @@ impl Cloud {
         Ok(self.fibers[fiber].reactions())
     }
 
+    /// What a host spreads at each segment centre of fibre `fiber` for the last step, N s: the
+    /// segments' impulses with their own moments (drag torques, axial lines) carried as forces
+    /// ([`impulses_with_carried_moments`]), written into `out`; zeros unless
+    /// [`Cloud::book_reactions`] is on.
+    pub fn spread_impulses(&self, fiber: usize, out: &mut Vec<crate::Vec3>) -> Result<(), Error> {
+        self.check_index(fiber)?;
+        let f = &self.fibers[fiber];
+        crate::impulses_with_carried_moments(f.reactions(), f.states(), out);
+        Ok(())
+    }
+
     /// Sets the size of the cells (m) whose flow fibre `fiber` samples under two-way coupling:
     /// its segments then feel slender-body theory's local drag out to the spreading's radius
     /// on such cells, beyond which that flow carries their own disturbance (`drag_two_way.rs`).

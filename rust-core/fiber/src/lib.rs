@@ -66,6 +66,7 @@ pub use params::{
     Bending, CloudParams, Fluid, Hydrodynamics, InertialDrag, Physics, Substepping, TimeIntegration,
 };
 pub use stability::TimeStepLimits;
+pub use step::carried_moments::impulses_with_carried_moments;
 pub use step::reaction::SegmentReaction;
 pub use step::stepper::CloudStep;
 pub use stresslet::{sum_symm, SymmTensor};

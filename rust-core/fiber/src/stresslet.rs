@@ -50,7 +50,7 @@
 //! segments in shear took 0.46 to 0.52 us of CPU time per segment-sub-step either way, the
 //! difference within the noise of a shared 2-core machine (+-7 %).
 
-use crate::fiber::Fiber;
+use crate::fiber::{Fiber, SegmentProps};
 use crate::step::reaction::DragParts;
 use crate::terms::axisymmetric_times;
 use crate::Vec3;
@@ -79,6 +79,13 @@ pub fn sum_symm<'a>(parts: impl Iterator<Item = &'a SymmTensor>) -> SymmTensor {
         }
         s
     })
+}
+
+/// `k = A_par l^2 / 12` of a segment, kg m2/s: the moment of its own line of axial drag per
+/// unit stretching rate `z . E z` (module docs).
+#[inline]
+pub(crate) fn axial_line(p: &SegmentProps) -> f64 {
+    p.viscous.trans_axial * p.length * p.length / 12.0
 }
 
 impl Fiber {
@@ -121,7 +128,7 @@ impl Fiber {
             let arm = st.position - centre;
             let mut share = sym_outer(&arm, &force);
             let own = sym_outer(&z, &torque.cross(&z));
-            let stretch = p.viscous.trans_axial * p.length * p.length / 12.0 * d.axial_strain;
+            let stretch = axial_line(p) * d.axial_strain;
             let axial = sym_outer(&z, &z);
             for k in 0..6 {
                 share[k] += own[k] + stretch * axial[k];

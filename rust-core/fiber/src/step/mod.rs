@@ -2,9 +2,12 @@
 //! the connectivity forces and the velocities (`joint_system.rs` with explicit bending,
 //! `implicit_bending.rs` with implicit bending), the connectivity forces' time-step limit and
 //! the tension correction (`connectivity.rs`), the extrapolated sub-step (`extrapolated.rs`), and
-//! the booking of what the fluid gave each segment (`reaction.rs`). How many sub-steps a step
+//! the booking of what the fluid gave each segment (`reaction.rs`) and what a host spreads of it,
+//! the segments' own moments (drag torques, axial lines) carried as forces
+//! (`carried_moments.rs`). How many sub-steps a step
 //! takes, and their retries, is the cloud's clock (`clock.rs`).
 
+pub(crate) mod carried_moments;
 pub(crate) mod clock;
 mod connectivity;
 mod extrapolated;

@@ -28,6 +28,12 @@ pub struct SegmentReaction {
     pub coefficient: Mat3,
     /// The time integral of the rotational resistance, kg m2.
     pub angular_coefficient: Mat3,
+    /// Moment of the segment's own line of axial forces the fluid received, N m s: minus the
+    /// time integral of `k (z . E z)`, the axial drag of a rigid segment in a strain, which
+    /// sums to zero along it and has the moment `k z z`, `k = A_par l^2 / 12` (`stresslet.rs`).
+    /// Like `angular_impulse` a moment no force at the centre holds
+    /// (`step/carried_moments.rs`).
+    pub axial_dipole: f64,
 }
 
 impl Default for SegmentReaction {
@@ -37,6 +43,7 @@ impl Default for SegmentReaction {
             angular_impulse: Vec3::zeros(),
             coefficient: Mat3::zeros(),
             angular_coefficient: Mat3::zeros(),
+            axial_dipole: 0.0,
         }
     }
 }
@@ -53,14 +60,23 @@ pub(crate) struct DragParts {
 
 impl SegmentReaction {
     /// Books a sub-step of length `h` of a segment along `z` (its axis at the start of the
-    /// sub-step) that ended at the velocities `v`, `w`.
+    /// sub-step) that ended at the velocities `v`, `w`; `line` is the `k` of its axial line
+    /// (`axial_dipole`), kg m2/s.
     #[inline]
-    pub(crate) fn book(&mut self, h: f64, z: &Vec3, drag: &DragParts, v: &Vec3, w: &Vec3) {
+    pub(crate) fn book(
+        &mut self,
+        h: f64,
+        z: &Vec3,
+        drag: &DragParts,
+        (v, w): (&Vec3, &Vec3),
+        line: f64,
+    ) {
         let r = &drag.resistance;
         let force = drag.explicit.force - axisymmetric_times(r.trans_perp, r.trans_axial, z, v);
         let torque = drag.explicit.torque - axisymmetric_times(r.rot_perp, r.rot_axial, z, w);
         self.impulse -= force * h;
         self.angular_impulse -= torque * h;
+        self.axial_dipole -= line * drag.axial_strain * h;
         let zz = z * z.transpose();
         self.coefficient += Mat3::from_diagonal_element(h * r.trans_perp)
             + zz * (h * (r.trans_axial - r.trans_perp));
@@ -74,5 +90,6 @@ impl SegmentReaction {
         self.angular_impulse = self.angular_impulse * 2.0 - other.angular_impulse;
         self.coefficient = self.coefficient * 2.0 - other.coefficient;
         self.angular_coefficient = self.angular_coefficient * 2.0 - other.angular_coefficient;
+        self.axial_dipole = self.axial_dipole * 2.0 - other.axial_dipole;
     }
 }

@@ -278,7 +278,8 @@ impl Fiber {
             let (v, w) = (work.new_velocity[i], work.new_angular_velocity[i]);
             if !self.props[i].clamped && !self.reactions.is_empty() {
                 let z = self.states[i].axis();
-                self.reactions[i].book(h, &z, &work.drag[i], &v, &w);
+                let line = crate::stresslet::axial_line(&self.props[i]);
+                self.reactions[i].book(h, &z, &work.drag[i], (&v, &w), line);
             }
             let st = &mut self.states[i];
             st.velocity = v;
