@@ -50,3 +50,27 @@ def crossings(t, th, level):
     from -180 to 0 is not one."""
     return [t[i - 1] + (level - th[i - 1]) / (th[i] - th[i - 1]) * (t[i] - t[i - 1])
             for i in range(1, len(t)) if th[i - 1] > level >= th[i]]
+
+
+def mean_shear_stresslet(case, t0, t1, flow_angle=0.0):
+    """The time average over [t0, t1] of the case's first fibre's stresslet component along the
+    flow and the gradient (N m; S_xy for the flow along x), by the trapezoidal rule: the fibre's
+    share of a dilute suspension's extra shear stress per unit number density."""
+    c, s = math.cos(math.radians(flow_angle)), math.sin(math.radians(flow_angle))
+    t, v = [], []
+    columns = None
+    for line in open(case + "/postProcessing/fibers/0/fiber0.dat"):
+        if line.startswith("# Time"):
+            columns = line[1:].split()
+        elif not line.startswith("#"):
+            row = line.split()
+            t.append(float(row[0]))
+            v.append(c * float(row[columns.index("S_xy")]) + s * float(row[columns.index("S_yz")]))
+    total = 0.0
+    for i in range(1, len(t)):
+        a, b = max(t[i - 1], t0), min(t[i], t1)
+        if b > a:
+            slope = (v[i] - v[i - 1]) / (t[i] - t[i - 1])
+            va, vb = v[i - 1] + slope * (a - t[i - 1]), v[i - 1] + slope * (b - t[i - 1])
+            total += 0.5 * (va + vb) * (b - a)
+    return total / (t1 - t0)

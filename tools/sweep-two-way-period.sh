@@ -116,16 +116,18 @@ EOF
     tw_couette_run "$d" "$coupling" "$end" "$dt" "$fibre"
     python3 - "$d" "$r" "$k" "$s" "$box" "$segments" "$coupling" $((SECONDS - start)) "$flow_angle" >> table <<'PY'
 import sys
-from couette_orbit import angles, cox, crossings, half_period
+from couette_orbit import angles, cox, crossings, half_period, mean_shear_stresslet
 d, r, k, s, box, segments, coupling, seconds, flow_angle = sys.argv[1:]
 times = crossings(*angles(d, float(flow_angle)), -90)
 half = times[1] - times[0] if len(times) > 1 else float("nan")
-print(r, k, s, box, segments, coupling, f"{half:.5f}", f"{half / half_period(cox(float(r))):.4f}", seconds)
+stress = mean_shear_stresslet(d, times[0], times[1], float(flow_angle)) if len(times) > 1 else float("nan")
+print(r, k, s, box, segments, coupling, f"{half:.5f}", f"{half / half_period(cox(float(r))):.4f}", seconds,
+      f"{stress:.6e}")
 PY
     tail -n 1 table
 }
 
-echo "# r L/dx nu_dt/dx^2 box/L segments coupling T/2[s] T/2/Jeffery run[s]" > table
+echo "# r L/dx nu_dt/dx^2 box/L segments coupling T/2[s] T/2/Jeffery run[s] <S_shear>[N_m]" > table
 for r in $aspects; do
     for k in $ks; do
         for s in $steps; do
@@ -140,5 +142,22 @@ import sys
 from couette_orbit import cox, half_period
 for r in sys.argv[1:]:
     print(f"Jeffery + Cox, r {r}: r_e {cox(float(r)):.3f}, T/2 {half_period(cox(float(r))):.5f} s")
+PY
+# The fibre's shear stresslet over its half period against the one-way run's, which is the
+# model's dilute stresslet on Jeffery's orbit (one-way the fibre keeps it to 1e-4)
+python3 - table <<'PY'
+import math
+import sys
+rows = [l.split() for l in open(sys.argv[1]) if not l.startswith("#")]
+one = {tuple(r[:5]): float(r[9]) for r in rows if r[5] == "oneWay"}
+for r in rows:
+    key = tuple(r[:5])
+    if r[5] != "oneWay" and key in one:
+        print(f"r {r[0]} L/dx {r[1]} {r[5]}: <S_shear> over T/2 {float(r[9]) / one[key]:.4f} x one-way's")
+for r in rows:
+    if r[5] == "oneWay":
+        log = math.log(2 * float(r[0]))
+        print(f"r {r[0]}: Batchelor's stresslet over the model's, (ln 2r - 0.807) / ln 2r = {(log - 0.807) / log:.4f}")
+        break
 PY
 cat table
