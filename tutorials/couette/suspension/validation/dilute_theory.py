@@ -5,10 +5,14 @@ orbit of Cox's equivalent aspect ratio r_e = 1.24 r / sqrt(ln r),
 
     p' = Omega p + lambda (E p - (p.E p) p),   lambda = (r_e^2 - 1) / (r_e^2 + 1),
 
-and carries the stresslet S = c (p.E p) p p, whose S_xy is c g p_x^2 p_y^2. Two coefficients c:
-Batchelor's leading order in slender-body theory, pi mu L^3 / (6 ln 2r), and the model's own,
-zeta_par L^3 / 12 with zeta_par = 2 pi mu / (ln 2r - 0.807) (docs/fibre-stress.md). The
-suspension's relative viscosity is then 1 + n c <p_x^2 p_y^2> / mu, n the fibres per volume.
+and carries the stresslet S = c (p.E p) p p, whose S_xy is c g p_x^2 p_y^2. Three coefficients c:
+Batchelor's leading order in slender-body theory, pi mu L^3 / (6 ln 2r); Batchelor's (1970) for a
+circular cylinder to higher order, pi mu L^3 / 6 [e (1 + 0.64 e) / (1 - 1.5 e) + 1.659 e^3] with
+e = 1 / ln 2r (the fibre's own stretching disturbance, which shields less than a uniform
+translation's: 2.10, 1.83 and 1.54 x the leading order at r = 20, 40 and 180); and the model's
+own, zeta_par L^3 / 12 with zeta_par = 2 pi mu / (ln 2r - 0.807) (docs/fibre-stress.md), the
+translation's constant applied to the stretching. The suspension's relative viscosity is then
+1 + n c <p_x^2 p_y^2> / mu, n the fibres per volume.
 
 Two averages of <p_x^2 p_y^2>:
 - over a window, each fibre followed on its orbit from its measured direction at the window's
@@ -32,6 +36,9 @@ class Orbits:
         self.mu = mu
         log2r = math.log(2 * self.r)
         self.batchelor = math.pi * mu * length**3 / (6 * log2r)
+        e = 1 / log2r
+        self.batchelor_cylinder = (math.pi * mu * length**3 / 6
+                                   * (e * (1 + 0.64 * e) / (1 - 1.5 * e) + 1.659 * e**3))
         self.model = 2 * math.pi * mu / (log2r - 0.807) * length**3 / 12
         self.period = 2 * math.pi * (self.r_e + 1 / self.r_e) / shear_rate
 

@@ -13,11 +13,14 @@ Prints the suspension's relative viscosity, the wall stress over mu 2U/H, and co
 dilute slender-body theory (validation/dilute_theory.py): over the same window, the fibres on
 their Jeffery orbits in the undisturbed shear from their directions at its start, with
 Batchelor's leading-order stresslet and with the model's; and the long-time value, averaged over
-whole orbits from an isotropic start. These fibres are not dilute (n L^3 = 12.5, the walls 0.6 L
-from the fibres' band): their neighbours' and the walls' disturbances raise the stress above the
-dilute value, so the check asks the measured viscosity to be at least the dilute value with the
-model's stresslet (less 1 %). Counting the fibres' own disturbance twice (selfInteraction
-uncorrected) puts it below. Writes validation/output/balance.txt.
+whole orbits from an isotropic start; also with Batchelor's cylinder stresslet to higher order.
+Two-way, the mesh carries each fibre's non-local interaction with itself, which the model's
+one-way stresslet (the translation's drag constant applied to the stretching) leaves out: an
+isolated fibre's two-way stresslet lies between the model's and Batchelor's cylinder's
+(docs/two-way.md), so the check asks the measured viscosity increase to be at least the dilute
+one with the model's stresslet (less 1 %). Counting the fibres' own disturbance twice
+(selfInteraction uncorrected) puts it below. These fibres are not dilute (n L^3 = 12.5, the
+walls 0.6 L from the fibres' band). Writes validation/output/balance.txt.
 """
 import glob
 import math
@@ -102,7 +105,9 @@ def main():
         f"relative viscosity (wall stress / mu 2U/H): {measured_viscosity:.4f}",
         f"dilute theory over the window, the fibres on Jeffery orbits (r_e {orbits.r_e:.2f}) from"
         f" their directions at t = {times[0]:g} s: {viscosity(orbits.batchelor, on_orbits):.4f}"
-        f" (Batchelor's stresslet), {dilute_model:.4f} (the model's stresslet)",
+        f" (Batchelor's leading-order stresslet), {dilute_model:.4f} (the model's stresslet),"
+        f" {viscosity(orbits.batchelor_cylinder, on_orbits):.4f} (Batchelor's cylinder to higher"
+        f" order)",
         f"sum of p_x^2 p_y^2 over the window: measured {measured:.4f}, on Jeffery orbits"
         f" {on_orbits:.4f}; the model's stresslet at the measured directions in the undisturbed"
         f" shear: {viscosity(orbits.model, measured):.4f}",
@@ -110,7 +115,8 @@ def main():
         f" {(measured_viscosity - 1) / (dilute_model - 1):.4f}",
         f"long-time dilute theory (whole orbits from an isotropic start, period"
         f" {orbits.period:.1f} s): {viscosity(orbits.batchelor, long_time):.4f} (Batchelor's"
-        f" stresslet), {viscosity(orbits.model, long_time):.4f} (the model's)",
+        f" leading-order stresslet), {viscosity(orbits.model, long_time):.4f} (the model's),"
+        f" {viscosity(orbits.batchelor_cylinder, long_time):.4f} (Batchelor's cylinder)",
     ]
     os.makedirs(os.path.join(case, "validation", "output"), exist_ok=True)
     with open(os.path.join(case, "validation", "output", "balance.txt"), "w") as f:
@@ -120,7 +126,9 @@ def main():
         fail(f"the momentum balance is off by {rise / particle - 1:+.4f}")
     if measured_viscosity - 1 < 0.99 * (dilute_model - 1):
         fail(f"the viscosity increase {measured_viscosity - 1:.4f} is below the dilute theory's"
-             f" {dilute_model - 1:.4f}: the neighbours and the walls can only raise it")
+             f" {dilute_model - 1:.4f} with the model's stresslet: two-way the mesh carries the"
+             " fibres' non-local self-interaction, which raises it (is the self-interaction"
+             " counted twice?)")
     if len(files) != 200 or rise < 0.01 * free:
         fail(f"{len(files)} fibres (200 placed) raise the wall stress by {rise / free:.4f} of mu 2U/H"
              " (at least 0.01 expected)")
