@@ -1,15 +1,16 @@
 //! Contacts between fibres (`contacts/`, docs/contacts.md): the pair list against brute
 //! force, contact counts against Onsager's excluded volume, two fibres crossing in shear
-//! against the hard-contact result, Coulomb friction, the repulsive model's step limit, and a
-//! dense sheared box that never overlaps and never tunnels.
+//! against the hard-contact result, Coulomb friction (a fibre pulled along a held one, and the
+//! capstan), the repulsive model's step limit, and a dense sheared box that never overlaps and
+//! never tunnels.
 
 use fiberfoam_core::contacts::{
     find_pairs, find_pairs_brute_force, pair_geometry, Capsule, ContactDomain, PairList,
     PeriodicBox,
 };
 use fiberfoam_core::{
-    AnalyticFlow, Cloud, CloudParams, Constraint, ContactModel, Contacts, Error, FiberSpec,
-    SegmentLoad, Vec3,
+    AnalyticFlow, Cloud, CloudParams, Constraint, ContactModel, Contacts, Error, FiberSpec, Mat3,
+    SegmentLoad, SegmentState, Vec3,
 };
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -582,4 +583,241 @@ fn begin_step_is_refused_with_contacts_on() {
     let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
     cloud.step(1e-3, &flow).unwrap();
     assert!(cloud.time() > 0.0);
+}
+
+/// A belt of free hinges (E = 0, bending resists nothing), diameter d, wrapped half round
+/// (theta = pi) a held fibre of radius 25 d along z, in a fluid at rest: `m` segments
+/// circumscribe the contact circle (radius R = 25.5 d, each touching at its middle, turning
+/// by pi / m at the joints between them and pi / 2m at the tails), with straight tails of 8
+/// segments along -y. The end of the tail at -x is held back with T2 = 1e-6 N along -y, that
+/// at +x pulled with `ratio` T2 along -y. Returns the cloud (the belt fibre 0, the held one
+/// fibre 1), the belt's segments and its segment length.
+fn capstan_belt(m: usize, mu: f64, ratio: f64) -> (Cloud, usize, f64) {
+    let d = CAPSTAN_D;
+    let radius = 25.5 * d;
+    let alpha = PI / m as f64;
+    let l = 2.0 * radius * (0.5 * alpha).tan();
+    let tail = 8;
+    let n = 2 * tail + m;
+    let heading = |psi: f64| Vec3::new(psi.sin(), psi.cos(), 0.0);
+    let mut centres = Vec::with_capacity(n);
+    let mut axes = Vec::with_capacity(n);
+    let first = {
+        let phi = PI - 0.5 * alpha;
+        radius * Vec3::new(phi.cos(), phi.sin(), 0.0) - heading(0.5 * alpha) * (0.5 * l)
+    };
+    for i in 0..tail {
+        centres.push(first - Vec3::y() * ((tail - i) as f64 - 0.5) * l);
+        axes.push(Vec3::y());
+    }
+    for k in 0..m {
+        let phi = PI - (k as f64 + 0.5) * alpha;
+        centres.push(radius * Vec3::new(phi.cos(), phi.sin(), 0.0));
+        axes.push(heading((k as f64 + 0.5) * alpha));
+    }
+    let last = centres[tail + m - 1] + axes[tail + m - 1] * (0.5 * l);
+    for i in 0..tail {
+        centres.push(last - Vec3::y() * (i as f64 + 0.5) * l);
+        axes.push(-Vec3::y());
+    }
+    let states: Vec<SegmentState> = centres
+        .iter()
+        .zip(&axes)
+        .map(|(c, t)| SegmentState {
+            position: *c,
+            frame: Mat3::from_columns(&[Vec3::z(), t.cross(&Vec3::z()), *t]),
+            velocity: Vec3::zeros(),
+            angular_velocity: Vec3::zeros(),
+        })
+        .collect();
+    let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, mu, mu)).unwrap();
+    let mut belt = FiberSpec::straight(n, n as f64 * l, d);
+    belt.youngs_modulus = 0.0;
+    cloud.add_fiber(&belt).unwrap();
+    cloud.restore_fiber(0, &states).unwrap();
+    let mut held = FiberSpec::straight(1, 250.0 * d, 50.0 * d);
+    held.direction = Vec3::z();
+    held.constraint = Constraint::Clamped { segment: 0 };
+    cloud.add_fiber(&held).unwrap();
+    let mut loads = vec![
+        SegmentLoad {
+            force: Vec3::zeros(),
+            torque: Vec3::zeros(),
+        };
+        n
+    ];
+    loads[0].force = -Vec3::y() * CAPSTAN_T2;
+    loads[n - 1].force = -Vec3::y() * (ratio * CAPSTAN_T2);
+    cloud.set_external_loads(0, &loads).unwrap();
+    (cloud, n, l)
+}
+
+const CAPSTAN_D: f64 = 2e-5;
+const CAPSTAN_T2: f64 = 1e-6;
+
+/// Whether the belt of [`capstan_belt`] slips at the pull `ratio` T2. Stepped from rest for
+/// 40 steps, it first settles (the circumscribed polygon is not quite the shape the static
+/// friction holds: up to 0.02 d in the first steps, longer near the limit); it slips if its
+/// pulled end moved more than 0.01 d over the last 20 steps (or 0.5 d in all). The step is
+/// such that a pull above the sticking limit by 1e-3 of the load slides it by about 5e-3 d a
+/// step (its drag along the whole belt, slender body: about 2 pi eta / ln(L/d) per length;
+/// measured 1.4e-3 d at m = 8 and 3.4e-3 d at m = 16), while below the limit the end creeps
+/// by 1e-5 d a step or less. Returns (slipped, the pulled end's displacement over the last 20
+/// steps / d, the smallest gap / d).
+fn capstan_slips(m: usize, mu: f64, ratio: f64) -> (bool, f64, f64) {
+    let d = CAPSTAN_D;
+    let (mut cloud, n, l) = capstan_belt(m, mu, ratio);
+    let (eta, length) = (cloud.params().fluid.viscosity, n as f64 * l);
+    let zeta = 2.0 * PI * eta / (length / d).ln();
+    let speed = 1e-3 * (mu * PI).exp() * CAPSTAN_T2 / (zeta * length);
+    let dt = 0.005 * d / speed;
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    let tip = |c: &Cloud| -c.segments(0).unwrap()[n - 1].position.y / d;
+    let start = tip(&cloud);
+    let (mut half, mut min_gap) = (start, f64::INFINITY);
+    for k in 0..40 {
+        if k == 20 {
+            half = tip(&cloud);
+        }
+        cloud.step(dt, &flow).unwrap();
+        min_gap = min_gap.min(cloud.contact_census().unwrap().min_gap / d);
+        if (tip(&cloud) - start).abs() > 0.5 {
+            return (true, tip(&cloud) - start, min_gap);
+        }
+    }
+    let moved = tip(&cloud) - half;
+    (moved.abs() > 0.01, moved, min_gap)
+}
+
+/// The sticking limit of the pull over T2 by bisection from `lo` (sticks) and `hi` (slips)
+/// to a width of 1e-3 of `lo`. Returns (the limit, the largest |displacement| / d over the
+/// last 20 steps of a run that stuck, the smallest gap / d).
+fn capstan_limit(m: usize, mu: f64, mut lo: f64, mut hi: f64) -> (f64, f64, f64) {
+    let (mut creep, mut min_gap) = (0.0f64, f64::INFINITY);
+    for (ratio, slips) in [(lo, false), (hi, true)] {
+        let (slipped, moved, gap) = capstan_slips(m, mu, ratio);
+        assert_eq!(
+            slipped, slips,
+            "m {m}, mu {mu}: the bracket's end {ratio} ({moved} d)"
+        );
+        min_gap = min_gap.min(gap);
+        if !slipped {
+            creep = creep.max(moved.abs());
+        }
+    }
+    while hi - lo > 1e-3 * lo {
+        let mid = 0.5 * (lo + hi);
+        let (slipped, moved, gap) = capstan_slips(m, mu, mid);
+        min_gap = min_gap.min(gap);
+        if slipped {
+            hi = mid;
+        } else {
+            lo = mid;
+            creep = creep.max(moved.abs());
+        }
+    }
+    (0.5 * (lo + hi), creep, min_gap)
+}
+
+/// The regular polygon's capstan ratio over m turns of pi / m with friction mu (see
+/// `capstan_limit_approaches_exp_mu_theta`).
+fn capstan_polygon_ratio(m: usize, mu: f64) -> f64 {
+    let alpha = PI / m as f64;
+    let h = (-alpha.cos() + (alpha.cos().powi(2) + (1.0 + mu * mu) * alpha.sin().powi(2)).sqrt())
+        / ((1.0 + mu * mu) * alpha.sin());
+    let (c, s) = ((0.5 * alpha).cos(), (0.5 * alpha).sin());
+    let q = ((1.0 + mu * h) * c + h * s) / ((1.0 - mu * h) * c + h * s);
+    q.powi(m as i32)
+}
+
+/// The capstan limits at the given segment counts (mu = 0.3, theta = pi), checked against the
+/// regular polygon's ratio; returns (m, limit, relative error against exp(mu theta)).
+fn capstan_refinement(counts: &[usize]) -> Vec<(usize, f64, f64)> {
+    let mu = 0.3;
+    let e = (mu * PI).exp();
+    counts
+        .iter()
+        .map(|&m| {
+            let (limit, creep, gap) = capstan_limit(m, mu, 0.85 * e, 1.05 * e);
+            let polygon = capstan_polygon_ratio(m, mu);
+            eprintln!(
+                "capstan, m = {m}: sticks up to T1/T2 = {limit:.5} ({:+.3} % against \
+                 exp(mu theta) = {e:.5}; {:+.3} % against the polygon's {polygon:.5}); \
+                 largest creep when stuck {creep:.1e} d over 20 steps, smallest gap {gap:.2e} d",
+                100.0 * (limit / e - 1.0),
+                100.0 * (limit / polygon - 1.0)
+            );
+            assert!((limit / polygon - 1.0).abs() < 3e-3, "m {m}");
+            assert!(gap >= -1e-3, "m {m}: smallest gap {gap} d");
+            (m, limit, limit / e - 1.0)
+        })
+        .collect()
+}
+
+/// Errors against exp(mu theta) fall by more than 3 times at each doubling of the segments (the
+/// polygon's error is second order: 4 times).
+fn assert_converges(levels: &[(usize, f64, f64)]) {
+    for w in levels.windows(2) {
+        assert!(
+            w[0].2.abs() > 3.0 * w[1].2.abs(),
+            "m {} to {}: {} to {}",
+            w[0].0,
+            w[1].0,
+            w[0].2,
+            w[1].2
+        );
+    }
+}
+
+/// Capstan (Euler-Eytelwein): a belt on a held cylinder, on the verge of slipping, holds
+/// T1 / T2 = exp(mu theta) (along it dT/dphi = mu T, the normal force per angle being T).
+///
+/// Here ([`capstan_belt`]) a belt of free hinges wraps half round (theta = pi) a held fibre
+/// (radius 25 d, along z) as m segments circumscribing the contact circle, mu_s = mu_k = 0.3;
+/// one tail is held back with T2, the other pulled with T1, both along -y; the largest T1 / T2
+/// at which it sticks is found by bisection to 1e-3 ([`capstan_slips`]: stepped from rest,
+/// does the pulled end still move after it settles). It sticks: nothing moves, so the fluid's
+/// drag takes no part in the limit.
+///
+/// The discrete belt: segment k touches at its middle (normal force N_k, radial, and friction
+/// mu N_k against the slip) and is loaded otherwise by its joints, J_k at its end towards T1
+/// and -J_(k-1) at the other. Torque about its middle: J_k + J_(k-1) = 2 S_k t_k (t_k along
+/// it, S_k its tension); forces: J_k - J_(k-1) = -N_k n_k + mu N_k t_k (n_k outward). In a
+/// regular polygon (a turn alpha at each joint) the forces grow geometrically from segment to
+/// segment, N_k = 2 h S_k, and a joint's force written from both of its segments (in the frame
+/// of the joint's bisector) gives `(1 + mu^2) h^2 sin(alpha) + 2 h cos(alpha) - sin(alpha) = 0`
+/// and the ratio per joint `q = ((1 + mu h) c + h s) / ((1 - mu h) c + h s)`, c and s the cosine
+/// and sine of alpha / 2 (mu = 0: h = tan(alpha / 2), q = 1). So m turns of pi / m give q^m
+/// ([`capstan_polygon_ratio`]) = exp(mu pi) (1 + O(1/m^2)): -9.53 %, -2.57 %, -0.656 %,
+/// -0.165 % at m = 4, 8, 16, 32. The belt here has m - 1 turns of pi / m and two of pi / 2m at
+/// the tails.
+///
+/// Measured (docs/contacts.md): T1 / T2 = 2.32073, 2.49917, 2.54929 at m = 4, 8, 16 (-9.57 %,
+/// -2.62 %, -0.66 % against exp(0.3 pi) = 2.56633; within 0.05 % of q^m), 2.56332 at m = 32
+/// (-0.12 %, `capstan_limit_at_32_segments`, ignored: two minutes). Asserted: each within 0.3 %
+/// of q^m, the error against exp(mu theta) more than 3 times smaller at each doubling, within
+/// 1 % at m = 16; and without friction the limit is 1 within 2e-3 (the belt slips at any
+/// imbalance).
+#[test]
+fn capstan_limit_approaches_exp_mu_theta() {
+    let levels = capstan_refinement(&[4, 8, 16]);
+    assert_converges(&levels);
+    assert!(levels[2].2.abs() < 0.01);
+    let (limit, creep, gap) = capstan_limit(8, 0.0, 1.0, 1.05);
+    eprintln!(
+        "capstan, mu = 0, m = 8: sticks up to {limit:.5}; creep {creep:.1e} d, gap {gap:.2e} d"
+    );
+    assert!((limit - 1.0).abs() < 2e-3 && gap >= -1e-3);
+}
+
+/// The capstan's next refinement, m = 32 (about two minutes on the shared machine):
+/// `cargo test --release -p fiberfoam-core --test contacts -- --ignored capstan_limit_at_32`.
+#[test]
+#[ignore]
+fn capstan_limit_at_32_segments() {
+    let levels = capstan_refinement(&[16, 32]);
+    assert_converges(&levels);
+    assert!(levels[1].2.abs() < 3e-3);
 }
