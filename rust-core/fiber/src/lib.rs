@@ -43,7 +43,7 @@ mod wall_contact;
 
 pub use cloud::{Cloud, StepReport, MAX_FIBERS};
 pub use constraints::Constraint;
-pub use contacts::{ContactDomain, ContactModel, Contacts, PeriodicBox};
+pub use contacts::{ContactDomain, ContactModel, Contacts, PeriodicBox, RememberedContact};
 pub use diagnostics::FiberDiagnostics;
 pub use drag_slender_body::{
     cylinder_drag_per_length, fiber_shape_factor, MIN_SLENDER_ASPECT_RATIO,

@@ -9,7 +9,7 @@ use fiberfoam_core::contacts::{
 };
 use fiberfoam_core::{
     AnalyticFlow, Cloud, CloudParams, Constraint, ContactModel, Contacts, Error, FiberSpec,
-    SegmentLoad, Vec3,
+    RememberedContact, SegmentLoad, Vec3,
 };
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -582,4 +582,195 @@ fn begin_step_is_refused_with_contacts_on() {
     let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
     cloud.step(1e-3, &flow).unwrap();
     assert!(cloud.time() > 0.0);
+}
+
+/// A restart with friction where the sticking state matters: a fibre pressed (N) on a held one
+/// is pulled with 0.5 N for 10 steps (it breaks loose: 0.5 > mu_s = 0.4) and then with 0.35 N,
+/// between mu_k N and mu_s N, so it slides on only because it is sliding (kinetic bound 0.3);
+/// a contact that is new, or forgotten, sticks (static bound 0.4). 40 steps uninterrupted
+/// against 20, then a fresh cloud with the fibres' states, the time and the exported memory,
+/// 20 more: the positions equal to round-off (the frames are orthonormalised again on restoring
+/// the fibres). Without restoring the memory the fibre sticks after the restart instead.
+#[test]
+fn restart_with_the_memory_equals_the_uninterrupted_run() {
+    let d = 2e-5;
+    let length = 1e-3;
+    let (mu_s, mu_k) = (0.4, 0.3);
+    let press = 1e-6;
+    let dt = 2e-3;
+    let (steps, half) = (40, 20);
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    let loads = |pull: f64| {
+        vec![
+            SegmentLoad {
+                force: Vec3::new(pull / 4.0, -press / 4.0, 0.0),
+                torque: Vec3::zeros(),
+            };
+            4
+        ]
+    };
+    let fresh = || {
+        let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, mu_s, mu_k)).unwrap();
+        let mut top = FiberSpec::straight(4, length, d);
+        top.centre = Vec3::new(0.0, d, 0.0);
+        cloud.add_fiber(&top).unwrap();
+        let mut held = FiberSpec::straight(1, length, d);
+        held.constraint = Constraint::Clamped { segment: 0 };
+        cloud.add_fiber(&held).unwrap();
+        cloud
+    };
+    let step = |cloud: &mut Cloud, k: usize| {
+        let pull = if k < 10 { 0.5 } else { 0.35 } * press;
+        cloud.set_external_loads(0, &loads(pull)).unwrap();
+        cloud.step(dt, &flow).unwrap();
+    };
+    let positions = |cloud: &Cloud| -> Vec<Vec3> {
+        (0..2)
+            .flat_map(|f| cloud.segments(f).unwrap().iter().map(|s| s.position))
+            .collect()
+    };
+    let mut full = fresh();
+    let mut at_half = None;
+    for k in 0..steps {
+        if k == half {
+            at_half = Some((
+                (0..2)
+                    .map(|f| full.segments(f).unwrap().to_vec())
+                    .collect::<Vec<_>>(),
+                full.time(),
+                full.contact_memory(),
+            ));
+        }
+        step(&mut full, k);
+    }
+    let (states, time, memory) = at_half.unwrap();
+    assert!(
+        memory.iter().any(|m| m.sliding),
+        "the contact slides at the restart"
+    );
+    let restarted = |restore: bool| {
+        let mut cloud = fresh();
+        for (f, s) in states.iter().enumerate() {
+            cloud.restore_fiber(f, s).unwrap();
+        }
+        cloud.set_time(time);
+        if restore {
+            cloud.restore_contact_memory(&memory).unwrap();
+            assert_eq!(cloud.contact_memory(), memory);
+        }
+        for k in half..steps {
+            step(&mut cloud, k);
+        }
+        cloud
+    };
+    let difference = |cloud: &Cloud| {
+        positions(&full)
+            .iter()
+            .zip(positions(cloud))
+            .map(|(a, b)| (a - b).norm())
+            .fold(0.0, f64::max)
+            / length
+    };
+    let with = restarted(true);
+    let without = restarted(false);
+    let x = |cloud: &Cloud| cloud.segments(0).unwrap()[0].position.x;
+    let slid = x(&full) - states[0][0].position.x;
+    eprintln!(
+        "restart: with the memory max |dx| / L = {:.3e}; without {:.3e}; slid after the \
+         restart {:.3e} m uninterrupted, {:.3e} m without the memory",
+        difference(&with),
+        difference(&without),
+        slid,
+        x(&without) - states[0][0].position.x
+    );
+    assert!(difference(&with) <= 1e-12);
+    assert!(difference(&without) > 1e3 * difference(&with).max(1e-12));
+}
+
+/// The memory's restore checks each entry, names it, and changes nothing on error.
+#[test]
+fn contact_memory_restore_is_checked() {
+    let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, 0.4, 0.3)).unwrap();
+    cloud
+        .add_fiber(&FiberSpec::straight(4, 1e-3, 2e-5))
+        .unwrap();
+    cloud
+        .add_fiber(&FiberSpec::straight(2, 1e-3, 2e-5))
+        .unwrap();
+    let good = RememberedContact {
+        first: (0, 1),
+        second: (1, 0),
+        point: 0,
+        normal_force: 1e-7,
+        friction: Vec3::new(1e-8, 0.0, 0.0),
+        sliding: true,
+    };
+    cloud.restore_contact_memory(&[good]).unwrap();
+    let other = RememberedContact {
+        first: (0, 0),
+        normal_force: 2e-7,
+        ..good
+    };
+    let bad = [
+        (
+            RememberedContact {
+                first: (2, 0),
+                ..good
+            },
+            "contact_memory[1].first",
+        ),
+        (
+            RememberedContact {
+                second: (1, 2),
+                ..good
+            },
+            "contact_memory[1].second",
+        ),
+        (
+            RememberedContact {
+                first: (1, 0),
+                second: (0, 1),
+                ..good
+            },
+            "contact_memory[1].second",
+        ),
+        (
+            RememberedContact { point: 3, ..good },
+            "contact_memory[1].point",
+        ),
+        (
+            RememberedContact {
+                normal_force: 0.0,
+                ..good
+            },
+            "contact_memory[1].normal_force",
+        ),
+        (
+            RememberedContact {
+                normal_force: f64::NAN,
+                ..good
+            },
+            "contact_memory[1].normal_force",
+        ),
+        (
+            RememberedContact {
+                friction: Vec3::new(0.0, f64::INFINITY, 0.0),
+                ..good
+            },
+            "contact_memory[1].friction",
+        ),
+        (other, "contact_memory[1]"),
+    ];
+    for (entry, name) in bad {
+        let e = cloud.restore_contact_memory(&[other, entry]).unwrap_err();
+        let message = e.to_string();
+        assert!(message.contains(name), "{message} names {name}");
+        assert_eq!(
+            cloud.contact_memory(),
+            vec![good],
+            "unchanged after {message}"
+        );
+    }
 }

@@ -7,7 +7,8 @@
 //! (Lees-Edwards) box, `cells.rs` the cell list that finds the pairs, `params.rs` the
 //! parameters, `constraint.rs` the constraint model and its solve with the fibre step,
 //! `delassus.rs` that solve on the fibres' measured linear responses, `lcp.rs` the direct
-//! solve of a small frictionless group of contacts, `verlet.rs` the pair list kept across
+//! solve of a small frictionless group of contacts, `memory.rs` the contact memory's export and
+//! restore (restarts), `verlet.rs` the pair list kept across
 //! steps, `repulsive.rs` the repulsive model of Schmid, Switzer & Klingenberg, `census.rs` what is
 //! reported (contacts per fibre, smallest gaps, forces). See docs/contacts.md.
 
@@ -19,6 +20,7 @@ mod constraint;
 mod delassus;
 mod domain;
 mod lcp;
+mod memory;
 mod params;
 mod repulsive;
 mod verlet;
@@ -28,6 +30,7 @@ pub use cells::{find_pairs, find_pairs_brute_force, CapsulePair};
 pub use census::{ContactCensus, ContactStepSummary, FiberContacts, TOUCHING_GAP};
 pub use closest::{closest_points, ClosestPoints};
 pub use domain::{ContactDomain, PeriodicBox};
+pub use memory::RememberedContact;
 pub use params::{ContactModel, Contacts};
 pub use verlet::{PairList, DEFAULT_SKIN};
 
