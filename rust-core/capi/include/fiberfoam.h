@@ -346,6 +346,29 @@ typedef struct fiberfoam_contact_totals {
   uint32_t passes;
 } fiberfoam_contact_totals;
 
+// One contact point the cloud remembers from its last step (the constraint model's friction
+// state and warm start): the core's `RememberedContact`. A restart that restores the fibres
+// but not these starts every contact afresh (sticking, no force), and a run with friction then
+// differs from the uninterrupted one.
+typedef struct fiberfoam_remembered_contact {
+  // Fibre and segment of the pair's first segment (the earlier in the cloud's order).
+  size_t first_fiber;
+  size_t first_segment;
+  // Fibre and segment of the second segment (after the first: a larger fibre index, or
+  // the same fibre and a larger segment).
+  size_t second_fiber;
+  size_t second_segment;
+  // Which point of the pair: 0 the closest points, 1 and 2 the ends of a nearly parallel
+  // pair's overlap.
+  uint32_t point;
+  // 1 while it slides (its friction bound is the kinetic one), else 0.
+  int32_t sliding;
+  // The normal force, N (> 0).
+  double normal_force;
+  // The friction force on the second segment, N.
+  double friction[3];
+} fiberfoam_remembered_contact;
+
 // What one segment gave the fluid over the sub-steps of the last step (the sign of
 // OpenFOAM's `dUTrans`: minus the hydrodynamic impulse on the segment). Zero before the first
 // booked step and for a clamped segment.
@@ -683,6 +706,44 @@ enum fiberfoam_status fiberfoam_cloud_contact_census(const struct fiberfoam_clou
 // `cloud` must be NULL or a live handle; `limit_out` writable for one double.
 enum fiberfoam_status fiberfoam_cloud_contact_step_limit(const struct fiberfoam_cloud *cloud,
                                                          double *limit_out);
+
+// The number of contact points the cloud remembers now, in `*len_out` (the length
+// `fiberfoam_cloud_contact_memory` wants; 0 with contacts off or before the first step).
+//
+// Returns FIBERFOAM_NULL_POINTER.
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `len_out` writable for one size_t.
+enum fiberfoam_status fiberfoam_cloud_contact_memory_len(const struct fiberfoam_cloud *cloud,
+                                                         size_t *len_out);
+
+// The contact points the cloud remembers, sorted by pair and point, into `out` (`out_len`
+// structs: exactly `fiberfoam_cloud_contact_memory_len`; NULL with 0). Written only on
+// success.
+//
+// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_BUFFER_LENGTH.
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `out` NULL or writable for `out_len` structs.
+enum fiberfoam_status fiberfoam_cloud_contact_memory(const struct fiberfoam_cloud *cloud,
+                                                     struct fiberfoam_remembered_contact *out,
+                                                     size_t out_len);
+
+// Restart: replaces what the cloud remembers of its contacts by `memory` (`memory_len`
+// structs, as `fiberfoam_cloud_contact_memory` wrote them; NULL with 0 forgets them all).
+// Call it after restoring the fibres and setting the contacts (`fiberfoam_cloud_set_contacts`
+// drops the memory). Each entry is checked (segments of fibres of the cloud, the first before
+// the second, `point` 0 to 2, `sliding` 0 or 1, each pair and point once, the normal force
+// finite and positive, the friction finite), the first bad one named in the message
+// (`memory[k].field`). On error nothing changes.
+//
+// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_INVALID_PARAMETER.
+//
+// # Safety
+// `cloud` must be NULL or a live handle; `memory` NULL or readable for `memory_len` structs.
+enum fiberfoam_status fiberfoam_cloud_restore_contact_memory(struct fiberfoam_cloud *cloud,
+                                                             const struct fiberfoam_remembered_contact *memory,
+                                                             size_t memory_len);
 
 // Fills `*params_out` with the default cloud parameters (those documented on each field).
 // The caller owns the struct.

@@ -1,12 +1,14 @@
 //! The contacts' side of the ABI: switching fibre-fibre contacts on (`fiberfoam_cloud_set_contacts`,
 //! off by default), where they are looked for (`fiberfoam_cloud_set_contact_box`: all of space or
-//! a periodic box), and what they did (`fiberfoam_cloud_contact_census`,
-//! `fiberfoam_cloud_contact_step_limit`). The physics is the core's `contacts/`
-//! (docs/contacts.md).
+//! a periodic box), what they did (`fiberfoam_cloud_contact_census`,
+//! `fiberfoam_cloud_contact_step_limit`), and what the cloud remembers of them between steps,
+//! for a restart (`fiberfoam_cloud_contact_memory`, `fiberfoam_cloud_restore_contact_memory`).
+//! The physics is the core's `contacts/` (docs/contacts.md).
 
+use crate::cloud::output;
 use crate::cloud::{check_out, fiberfoam_cloud, with_cloud, with_cloud_mut};
 use crate::status::{fiberfoam_status, guard, Failure, Sink};
-use fiberfoam_core::{ContactDomain, ContactModel, Contacts, PeriodicBox, Vec3};
+use fiberfoam_core::{ContactDomain, ContactModel, Contacts, PeriodicBox, RememberedContact, Vec3};
 
 /// No contacts: fibres pass through each other (the default).
 pub const FIBERFOAM_CONTACTS_NONE: i32 = 0;
@@ -264,5 +266,160 @@ pub unsafe extern "C" fn fiberfoam_cloud_contact_step_limit(
         // SAFETY: non-NULL; writable for one double by the caller's contract.
         unsafe { limit_out.write(limit) };
         Ok(())
+    })
+}
+
+/// One contact point the cloud remembers from its last step (the constraint model's friction
+/// state and warm start): the core's `RememberedContact`. A restart that restores the fibres
+/// but not these starts every contact afresh (sticking, no force), and a run with friction then
+/// differs from the uninterrupted one.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct fiberfoam_remembered_contact {
+    /// Fibre and segment of the pair's first segment (the earlier in the cloud's order).
+    pub first_fiber: usize,
+    pub first_segment: usize,
+    /// Fibre and segment of the second segment (after the first: a larger fibre index, or
+    /// the same fibre and a larger segment).
+    pub second_fiber: usize,
+    pub second_segment: usize,
+    /// Which point of the pair: 0 the closest points, 1 and 2 the ends of a nearly parallel
+    /// pair's overlap.
+    pub point: u32,
+    /// 1 while it slides (its friction bound is the kinetic one), else 0.
+    pub sliding: i32,
+    /// The normal force, N (> 0).
+    pub normal_force: f64,
+    /// The friction force on the second segment, N.
+    pub friction: [f64; 3],
+}
+
+impl From<&RememberedContact> for fiberfoam_remembered_contact {
+    fn from(m: &RememberedContact) -> Self {
+        fiberfoam_remembered_contact {
+            first_fiber: m.first.0,
+            first_segment: m.first.1,
+            second_fiber: m.second.0,
+            second_segment: m.second.1,
+            point: u32::from(m.point),
+            sliding: i32::from(m.sliding),
+            normal_force: m.normal_force,
+            friction: [m.friction.x, m.friction.y, m.friction.z],
+        }
+    }
+}
+
+/// The number of contact points the cloud remembers now, in `*len_out` (the length
+/// `fiberfoam_cloud_contact_memory` wants; 0 with contacts off or before the first step).
+///
+/// Returns FIBERFOAM_NULL_POINTER.
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle; `len_out` writable for one size_t.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_contact_memory_len(
+    cloud: *const fiberfoam_cloud,
+    len_out: *mut usize,
+) -> fiberfoam_status {
+    with_cloud(cloud, |handle| {
+        check_out(len_out, "len_out")?;
+        let n = handle.cloud().contact_memory().len();
+        // SAFETY: non-NULL; writable for one size_t by the caller's contract.
+        unsafe { len_out.write(n) };
+        Ok(())
+    })
+}
+
+/// The contact points the cloud remembers, sorted by pair and point, into `out` (`out_len`
+/// structs: exactly `fiberfoam_cloud_contact_memory_len`; NULL with 0). Written only on
+/// success.
+///
+/// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_BUFFER_LENGTH.
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle; `out` NULL or writable for `out_len` structs.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_contact_memory(
+    cloud: *const fiberfoam_cloud,
+    out: *mut fiberfoam_remembered_contact,
+    out_len: usize,
+) -> fiberfoam_status {
+    with_cloud(cloud, |handle| {
+        let memory = handle.cloud().contact_memory();
+        // SAFETY: forwarded from the caller's contract.
+        let out = unsafe { output(out, out_len, "out", memory.len()) }?;
+        for (o, m) in out.iter_mut().zip(&memory) {
+            *o = m.into();
+        }
+        Ok(())
+    })
+}
+
+/// Restart: replaces what the cloud remembers of its contacts by `memory` (`memory_len`
+/// structs, as `fiberfoam_cloud_contact_memory` wrote them; NULL with 0 forgets them all).
+/// Call it after restoring the fibres and setting the contacts (`fiberfoam_cloud_set_contacts`
+/// drops the memory). Each entry is checked (segments of fibres of the cloud, the first before
+/// the second, `point` 0 to 2, `sliding` 0 or 1, each pair and point once, the normal force
+/// finite and positive, the friction finite), the first bad one named in the message
+/// (`memory[k].field`). On error nothing changes.
+///
+/// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_INVALID_PARAMETER.
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle; `memory` NULL or readable for `memory_len` structs.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_restore_contact_memory(
+    cloud: *mut fiberfoam_cloud,
+    memory: *const fiberfoam_remembered_contact,
+    memory_len: usize,
+) -> fiberfoam_status {
+    with_cloud_mut(cloud, |cloud, _, _| {
+        if memory.is_null() && memory_len != 0 {
+            return Err(Failure::null("memory"));
+        }
+        let entries = if memory_len == 0 {
+            &[][..]
+        } else {
+            // SAFETY: non-NULL; readable for memory_len structs by the caller's contract.
+            unsafe { std::slice::from_raw_parts(memory, memory_len) }
+        };
+        let mut remembered = Vec::with_capacity(entries.len());
+        for (k, e) in entries.iter().enumerate() {
+            let point = match u8::try_from(e.point) {
+                Ok(p) if p <= 2 => p,
+                _ => {
+                    return Err(Failure::invalid(
+                        &format!("memory[{k}].point"),
+                        e.point,
+                        "0, 1 or 2",
+                    ))
+                }
+            };
+            let sliding = match e.sliding {
+                0 => false,
+                1 => true,
+                other => {
+                    return Err(Failure::invalid(
+                        &format!("memory[{k}].sliding"),
+                        other,
+                        "0 or 1",
+                    ))
+                }
+            };
+            remembered.push(RememberedContact {
+                first: (e.first_fiber, e.first_segment),
+                second: (e.second_fiber, e.second_segment),
+                point,
+                normal_force: e.normal_force,
+                friction: Vec3::from_column_slice(&e.friction),
+                sliding,
+            });
+        }
+        cloud.restore_contact_memory(&remembered).map_err(|e| {
+            // The core names entries as contact_memory[k].field; here the buffer is `memory`.
+            let mut f = Failure::from(e);
+            f.message = f.message.replace("contact_memory[", "memory[");
+            f
+        })
     })
 }

@@ -1648,3 +1648,159 @@ fn contacts_keep_crossing_fibres_apart_and_bad_ones_are_refused() {
     );
     assert!(least < -0.4, "smallest gap without contacts {least} d");
 }
+
+fn contact_memory(c: &Owned) -> Vec<fiberfoam_remembered_contact> {
+    let mut n = usize::MAX;
+    let st = unsafe { fiberfoam_cloud_contact_memory_len(c.0, &mut n) };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(c));
+    let mut m = vec![fiberfoam_remembered_contact::default(); n];
+    let st = unsafe { fiberfoam_cloud_contact_memory(c.0, m.as_mut_ptr(), n) };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(c));
+    m
+}
+
+/// The contact memory through the ABI: exported from fibres in contact with friction, restored
+/// into another cloud (read back the same), and bad calls refused with the buffer or entry
+/// named, nothing written and nothing changed.
+#[test]
+fn contact_memory_round_trips_and_bad_entries_are_refused() {
+    let mut p = std::mem::MaybeUninit::<fiberfoam_contact_params>::uninit();
+    assert_eq!(
+        unsafe { fiberfoam_contact_params_default(p.as_mut_ptr()) },
+        FIBERFOAM_OK
+    );
+    let p = unsafe { p.assume_init() };
+    let on = fiberfoam_contact_params {
+        model: FIBERFOAM_CONTACTS_CONSTRAINT,
+        static_friction: 0.4,
+        kinetic_friction: 0.3,
+        tolerance: 1e-5,
+        ..p
+    };
+    let d = 5e-5;
+    let h = 0.5 * d;
+    let build = || {
+        let c = new_cloud(&cloud_params());
+        add(&c, &fiber_params([0.0, 0.0, 1.0], [-3.0 * d, 0.5 * h, 0.0]));
+        add(&c, &fiber_params([0.0, 0.0, 1.0], [3.0 * d, -0.5 * h, 0.0]));
+        let st = unsafe { fiberfoam_cloud_set_contacts(c.0, &on) };
+        assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+        c
+    };
+    let c = build();
+    assert!(
+        contact_memory(&c).is_empty(),
+        "nothing before the first step"
+    );
+    let mut steps = 0;
+    while contact_memory(&c).is_empty() {
+        let (v, g) = shear_inputs(&c, 10.0);
+        let (st, _) = step(&c, 2e-3, &v, &g);
+        assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&c));
+        steps += 1;
+        assert!(steps < 1000, "the fibres never touched");
+    }
+    let memory = contact_memory(&c);
+    let m = memory[0];
+    assert_eq!((m.first_fiber, m.second_fiber), (0, 1));
+    assert!(m.normal_force > 0.0 && m.sliding <= 1);
+
+    let other = build();
+    let st =
+        unsafe { fiberfoam_cloud_restore_contact_memory(other.0, memory.as_ptr(), memory.len()) };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&other));
+    assert_eq!(contact_memory(&other), memory);
+
+    // Export: NULL and wrong lengths, the buffer untouched.
+    let n = memory.len();
+    assert_eq!(
+        unsafe { fiberfoam_cloud_contact_memory_len(null(), &mut 0) },
+        FIBERFOAM_NULL_POINTER
+    );
+    assert_eq!(
+        unsafe { fiberfoam_cloud_contact_memory_len(c.0, null_mut()) },
+        FIBERFOAM_NULL_POINTER
+    );
+    assert!(last_error(&c).contains("len_out"), "{}", last_error(&c));
+    let marker = fiberfoam_remembered_contact {
+        point: 77,
+        ..Default::default()
+    };
+    let mut out = vec![marker; n + 1];
+    let st = unsafe { fiberfoam_cloud_contact_memory(c.0, out.as_mut_ptr(), n + 1) };
+    assert_eq!(st, FIBERFOAM_BUFFER_LENGTH);
+    assert!(last_error(&c).contains("'out'"), "{}", last_error(&c));
+    assert!(out.iter().all(|o| *o == marker), "written on failure");
+    let st = unsafe { fiberfoam_cloud_contact_memory(c.0, null_mut(), n) };
+    assert_eq!(st, FIBERFOAM_NULL_POINTER);
+
+    // Restore: NULL, and bad entries named; the memory unchanged.
+    let st = unsafe { fiberfoam_cloud_restore_contact_memory(other.0, null(), 1) };
+    assert_eq!(st, FIBERFOAM_NULL_POINTER);
+    assert!(
+        last_error(&other).contains("memory"),
+        "{}",
+        last_error(&other)
+    );
+    let bad = [
+        (
+            fiberfoam_remembered_contact {
+                second_fiber: 5,
+                ..m
+            },
+            "memory[1].second",
+        ),
+        (
+            fiberfoam_remembered_contact {
+                first_segment: 4,
+                ..m
+            },
+            "memory[1].first",
+        ),
+        (
+            fiberfoam_remembered_contact { point: 3, ..m },
+            "memory[1].point",
+        ),
+        (
+            fiberfoam_remembered_contact { sliding: 2, ..m },
+            "memory[1].sliding",
+        ),
+        (
+            fiberfoam_remembered_contact {
+                normal_force: -1.0,
+                ..m
+            },
+            "memory[1].normal_force",
+        ),
+        (
+            fiberfoam_remembered_contact {
+                friction: [0.0, f64::NAN, 0.0],
+                ..m
+            },
+            "memory[1].friction",
+        ),
+    ];
+    let good = fiberfoam_remembered_contact {
+        point: if m.point == 0 { 1 } else { 0 },
+        ..m
+    };
+    for (entry, name) in bad {
+        let both = [good, entry];
+        let st = unsafe { fiberfoam_cloud_restore_contact_memory(other.0, both.as_ptr(), 2) };
+        assert_eq!(st, FIBERFOAM_INVALID_PARAMETER, "{name}");
+        assert!(
+            last_error(&other).contains(name),
+            "{} names {name}",
+            last_error(&other)
+        );
+        assert_eq!(
+            contact_memory(&other),
+            memory,
+            "changed by a refused {name}"
+        );
+    }
+    // NULL with 0 forgets the memory.
+    let st = unsafe { fiberfoam_cloud_restore_contact_memory(other.0, null(), 0) };
+    assert_eq!(st, FIBERFOAM_OK);
+    assert!(contact_memory(&other).is_empty());
+}

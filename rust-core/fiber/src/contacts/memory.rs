@@ -6,7 +6,7 @@
 //! held or was searched again, so a fresh cloud's empty list only costs a search; the measured
 //! responses (`delassus.rs`) live within a step; the step summary is only reported. So a cloud
 //! restored with its fibres' states, its time and this memory takes the uninterrupted cloud's
-//! next step (checked in tests/contacts.rs, `restart_with_the_memory_equals_the_uninterrupted_run`).
+//! next step (tests/contacts.rs: `restart_with_the_memory_equals_the_uninterrupted_run`).
 
 use super::{ContactMemory, Remembered};
 use crate::cloud::Cloud;
@@ -47,7 +47,7 @@ impl Cloud {
                 sliding: m.sliding,
             })
             .collect();
-        out.sort_by(|a, b| (a.first, a.second, a.point).cmp(&(b.first, b.second, b.point)));
+        out.sort_by_key(|m| (m.first, m.second, m.point));
         out
     }
 
