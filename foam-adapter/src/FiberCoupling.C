@@ -149,6 +149,10 @@ Foam::fiberFoam::FiberCoupling::FiberCoupling
 
     const bool restored = build(dict);
     startContacts(dict);
+    if (restored)
+    {
+        restoreContacts(dict);
+    }
     if (config_.twoWay())
     {
         startTwoWay(dict);
@@ -446,6 +450,7 @@ void Foam::fiberFoam::FiberCoupling::writeCloud
         work_.here, work_.hereCells, sampler_->images(), cloud_.time(),
         config_.fibers(), config_.dictionaryFibers(), initial, injectionState
     );
+    writeContactMemory();
     fields_->write(work_.here, work_.hereCells, config_.fibers());
     if (deposit_)
     {

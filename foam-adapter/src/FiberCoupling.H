@@ -274,6 +274,15 @@ class FiberCoupling
             //- The contacts now and the last step's forces, in the log
             void logContacts() const;
 
+            //- At a restart, after startContacts: what the cloud remembered
+            //  of its contacts (uniform/lagrangian/<cloud>/contactMemory)
+            //  restored, so that friction steps on as in the uninterrupted
+            //  run; a missing file is a warning, a bad one a FatalIOError
+            void restoreContacts(const dictionary& dict);
+
+            //- At a write time: that memory, beside the restart properties
+            void writeContactMemory() const;
+
         // Two-way coupling (FiberCouplingTwoWay.C)
 
             //- coupling twoWay: the deposit registered (a fatal error when

@@ -5,11 +5,14 @@
     FiberCoupling: contacts between fibres (a 'contacts' dictionary; the
     core's contacts/, docs/contacts.md). The core finds and resolves them in
     its step; here they are switched on, told where to look (all of space, or
-    a periodic box whose edges are the cyclic patches' translations), and
-    reported at the start and at the write times.
+    a periodic box whose edges are the cyclic patches' translations),
+    reported at the start and at the write times, and what the core
+    remembers of them between steps written with the cloud and restored at
+    a restart.
 \*---------------------------------------------------------------------------*/
 
 #include "FiberCoupling.H"
+#include "CloudRestart.H"
 #include "FlowSampler.H"
 #include "PeriodicImages.H"
 #include "Time.H"
@@ -113,6 +116,85 @@ void Foam::fiberFoam::FiberCoupling::startContacts(const dictionary& dict)
             << " an overlap each step)";
     }
     Info<< nl;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::restoreContacts(const dictionary& dict)
+{
+    if (!config_.contactsOn())
+    {
+        return;
+    }
+    std::vector<fiberfoam_remembered_contact> memory;
+    fileName file;
+    if (!readContactMemory(mesh_, config_.cloudName(), memory, file))
+    {
+        // A warning, not an error: a cloud written by a run without
+        // contacts, or before the memory was written, is a restart that
+        // steps as before (every contact starts afresh)
+        WarningInFunction
+            << "fiberCloud " << name_ << ": restart without " << file
+            << ": the contacts start afresh (no remembered forces, every"
+            << " contact sticking at first). With friction the run then"
+            << " differs from one that was not interrupted." << nl;
+        return;
+    }
+    // The file holds the dictionary's fibre indices; the core's are local
+    const label nFibers = label(config_.fibers().size());
+    for (size_t k = 0; k < memory.size(); ++k)
+    {
+        fiberfoam_remembered_contact& m = memory[k];
+        for (size_t* f : {&m.first_fiber, &m.second_fiber})
+        {
+            const label global = label(*f);
+            const label local =
+                global < nFibers ? ownership_->localOf(global) : label(-1);
+            if (local < 0)
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Restart: " << file << ", contact point " << label(k)
+                    << ": fibre " << global << " is not a fibre of this run ("
+                    << nFibers << " fibres)." << nl << "    Remove " << file
+                    << " to start the contacts afresh."
+                    << exit(FatalIOError);
+            }
+            *f = size_t(local);
+        }
+    }
+    const std::string refused = cloud_.restoreContactMemory(memory);
+    if (!refused.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Restart: " << file << " cannot be restored (memory[k] is"
+            << " its contact point k): " << refused.c_str() << nl
+            << "    Remove " << file << " to start the contacts afresh."
+            << exit(FatalIOError);
+    }
+    label sliding = 0;
+    for (const fiberfoam_remembered_contact& m : memory)
+    {
+        sliding += m.sliding;
+    }
+    Info<< "fiberCloud " << name_ << ": restored " << label(memory.size())
+        << " remembered contact points (" << sliding << " sliding) from "
+        << file << nl;
+}
+
+
+void Foam::fiberFoam::FiberCoupling::writeContactMemory() const
+{
+    if (!config_.contactsOn())
+    {
+        return;
+    }
+    std::vector<fiberfoam_remembered_contact> memory;
+    cloud_.contactMemory(memory);
+    for (fiberfoam_remembered_contact& m : memory)
+    {
+        m.first_fiber = size_t(ownership_->globalOf(label(m.first_fiber)));
+        m.second_fiber = size_t(ownership_->globalOf(label(m.second_fiber)));
+    }
+    Foam::fiberFoam::writeContactMemory(mesh_, config_.cloudName(), memory);
 }
 
 

@@ -377,6 +377,49 @@ double Foam::fiberFoam::CoreCloud::contactStepLimit() const
 }
 
 
+void Foam::fiberFoam::CoreCloud::contactMemory
+(
+    std::vector<fiberfoam_remembered_contact>& memory
+) const
+{
+    size_t n = 0;
+    check
+    (
+        fiberfoam_cloud_contact_memory_len(cloud_.get(), &n),
+        "fiberfoam_cloud_contact_memory_len"
+    );
+    memory.resize(n);
+    check
+    (
+        fiberfoam_cloud_contact_memory(cloud_.get(), memory.data(), n),
+        "fiberfoam_cloud_contact_memory"
+    );
+}
+
+
+std::string Foam::fiberFoam::CoreCloud::restoreContactMemory
+(
+    const std::vector<fiberfoam_remembered_contact>& memory
+)
+{
+    const fiberfoam_status status = fiberfoam_cloud_restore_contact_memory
+    (
+        cloud_.get(), memory.data(), memory.size()
+    );
+    if (status == FIBERFOAM_OK)
+    {
+        return std::string();
+    }
+    char buf[4096];
+    size_t written = 0;
+    const fiberfoam_status got =
+        fiberfoam_cloud_last_error(cloud_.get(), buf, sizeof(buf), &written);
+    return (got == FIBERFOAM_OK && written > 0)
+        ? std::string(buf, std::min(written, sizeof(buf) - 1))
+        : std::string("(no message from the core)");
+}
+
+
 void Foam::fiberFoam::CoreCloud::recordStresslets(const bool on)
 {
     check

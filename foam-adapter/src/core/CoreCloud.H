@@ -34,6 +34,7 @@ SourceFiles
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace Foam
@@ -187,6 +188,21 @@ public:
 
         //- The repulsive model's largest stable step, s (0: no limit)
         double contactStepLimit() const;
+
+        //- What the cloud remembers of its contacts from the last step
+        //  (fiberfoam_cloud_contact_memory; local fibre indices)
+        void contactMemory
+        (
+            std::vector<fiberfoam_remembered_contact>& memory
+        ) const;
+
+        //- Restore it (a restart, after setContacts): empty when done, else
+        //  the core's message (the entry named as memory[k]); on failure
+        //  the cloud is unchanged, and the caller names the file it read
+        std::string restoreContactMemory
+        (
+            const std::vector<fiberfoam_remembered_contact>& memory
+        );
 
         //- Record each fibre's stresslet and its segments' shares (the
         //  diagnostics' and the segment states' stresslet)

@@ -11,10 +11,12 @@
 #include "passiveParticleCloud.H"
 
 #include <algorithm>
+#include <cmath>
 
 // * * * * * * * * * * * * * * * Local helpers * * * * * * * * * * * * * * * //
 
 const Foam::word Foam::fiberFoam::restartPropertiesName("fiberCloudProperties");
+const Foam::word Foam::fiberFoam::contactMemoryName("contactMemory");
 
 namespace
 {
@@ -179,6 +181,141 @@ void Foam::fiberFoam::writeFiberRecord
         }
     }
     record.write();
+}
+
+
+void Foam::fiberFoam::writeContactMemory
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const std::vector<fiberfoam_remembered_contact>& memory
+)
+{
+    IOField<scalar> values
+    (
+        IOobject
+        (
+            contactMemoryName,
+            mesh.time().timeName(),
+            restartPropertiesLocal(cloudName),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        label(contactMemoryValues*memory.size())
+    );
+    label k = 0;
+    for (const fiberfoam_remembered_contact& m : memory)
+    {
+        values[k++] = scalar(m.first_fiber);
+        values[k++] = scalar(m.first_segment);
+        values[k++] = scalar(m.second_fiber);
+        values[k++] = scalar(m.second_segment);
+        values[k++] = scalar(m.point);
+        values[k++] = m.normal_force;
+        for (int c = 0; c < 3; ++c)
+        {
+            values[k++] = m.friction[c];
+        }
+        values[k++] = scalar(m.sliding);
+    }
+    // 17 digits whatever the writePrecision: the friction state and the
+    // solve's warm start read back bit for bit (a restart then steps as the
+    // uninterrupted run)
+    const unsigned int precision = IOstream::defaultPrecision(17);
+    values.regIOobject::writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        IOstream::UNCOMPRESSED,
+        true
+    );
+    IOstream::defaultPrecision(precision);
+}
+
+
+bool Foam::fiberFoam::readContactMemory
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    std::vector<fiberfoam_remembered_contact>& memory,
+    fileName& file
+)
+{
+    memory.clear();
+    IOobject io(propertiesIO(mesh, cloudName, contactMemoryName));
+    file = io.objectPath();
+    if (!io.typeHeaderOk<IOField<scalar>>(true))
+    {
+        if (isFile(file))
+        {
+            FatalRestartErrorIn(file)
+                << "Restart: " << file << " is not a contact memory (a"
+                << " scalarField, " << contactMemoryValues << " numbers per"
+                << " contact point)." << exit(FatalIOError);
+        }
+        return false;
+    }
+    const IOField<scalar> values(io);
+    if (values.size() % contactMemoryValues != 0)
+    {
+        FatalRestartErrorIn(file)
+            << "Restart: " << file << " holds " << values.size()
+            << " numbers, not " << contactMemoryValues << " per contact point"
+            << " (truncated or not written by fiberfoam)." << exit(FatalIOError);
+    }
+    const label n = values.size()/contactMemoryValues;
+    memory.resize(size_t(n));
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar* v = &values[contactMemoryValues*i];
+        for (label c = 0; c < contactMemoryValues; ++c)
+        {
+            if (!std::isfinite(v[c]))
+            {
+                FatalRestartErrorIn(file)
+                    << "Restart: " << file << ", contact point " << i
+                    << ": value " << c << " is " << v[c] << ", not finite."
+                    << exit(FatalIOError);
+            }
+        }
+        // The indices, the point and the sliding flag are whole numbers
+        const char* names[] =
+            {"first fibre", "first segment", "second fibre", "second segment",
+             "point"};
+        for (label c = 0; c < 5; ++c)
+        {
+            if (v[c] < 0 || v[c] > 1e15 || v[c] != std::floor(v[c]))
+            {
+                FatalRestartErrorIn(file)
+                    << "Restart: " << file << ", contact point " << i
+                    << ": the " << names[c] << " is " << v[c] << ", not a"
+                    << " whole number >= 0." << exit(FatalIOError);
+            }
+        }
+        if (v[9] != 0 && v[9] != 1)
+        {
+            FatalRestartErrorIn(file)
+                << "Restart: " << file << ", contact point " << i
+                << ": sliding is " << v[9] << ", not 0 or 1."
+                << exit(FatalIOError);
+        }
+        fiberfoam_remembered_contact& m = memory[size_t(i)];
+        m.first_fiber = size_t(v[0]);
+        m.first_segment = size_t(v[1]);
+        m.second_fiber = size_t(v[2]);
+        m.second_segment = size_t(v[3]);
+        // Out of range is refused by the core, with the entry named
+        m.point = uint32_t(std::min(v[4], scalar(1e9)));
+        m.normal_force = v[5];
+        for (int c = 0; c < 3; ++c)
+        {
+            m.friction[c] = v[6 + c];
+        }
+        m.sliding = int32_t(v[9]);
+    }
+    return true;
 }
 
 

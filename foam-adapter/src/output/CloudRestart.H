@@ -12,6 +12,15 @@ Description
     fibres the dictionary does not define) is a FatalIOError naming the
     file.
 
+    With contacts on, what the cloud remembers of them between steps (each
+    contact point's forces and whether it slides: the constraint model's
+    friction state and warm start) goes beside the properties, in
+    contactMemory: contactMemoryValues numbers per contact point (first
+    fibre, its segment, second fibre, its segment, point, normal force, the
+    friction force's three components, sliding 0 or 1; fibre indices those
+    of the dictionary), ASCII at 17 digits, so that it reads back bit for
+    bit.
+
 SourceFiles
     CloudRestart.C
 
@@ -93,6 +102,34 @@ fileName restartPropertiesLocal(const word& cloudName);
 //- The restart properties of a cloud, relative to a time folder
 //  (uniform/lagrangian/<cloudName>/fiberCloudProperties)
 fileName restartProperties(const word& cloudName);
+
+//- Numbers per contact point in the contactMemory file
+const label contactMemoryValues = 10;
+
+//- The name of the contact memory's file (contactMemory)
+extern const word contactMemoryName;
+
+//- Write the contact memory (fibre indices those of the dictionary) into
+//  the restart properties' folder of the current time
+void writeContactMemory
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const std::vector<fiberfoam_remembered_contact>& memory
+);
+
+//- Read the contact memory of the current time folder into memory (fibre
+//  indices as written); false when there is no file. A file that is not a
+//  list of contactMemoryValues numbers per contact (indices whole and not
+//  negative, point 0 to 2, sliding 0 or 1, forces finite) is a
+//  FatalIOError naming it; file is set to its path either way
+bool readContactMemory
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    std::vector<fiberfoam_remembered_contact>& memory,
+    fileName& file
+);
 
 //- Read a cloud of this name in the current time folder; each processor
 //  ends with the fibres it owns; false when there is none. Segment centres
