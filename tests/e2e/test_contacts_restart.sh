@@ -11,9 +11,9 @@
 #   says how many points): the segments' unwrapped centres at every write time after T/2 equal
 #   to 1e-10 L under the tracker; under pisoFoam to 1e-5 d (5e-7 L), the contact solve's own
 #   tolerance: there the first step after the restart already differs at round-off (about
-#   1e-16 L; not under the tracker, nor under pisoFoam without contacts; the cause is not
-#   found), and where the contact ends a stop of the solve at its tolerance turns that into
-#   7e-10 L (docs/contacts.md, "Restarts");
+#   1e-16 L: the flow sampled after a restart, where the field is not exactly linear; the
+#   tracker given pisoFoam's U shows it too), and where the contact ends a stop of the solve
+#   at its tolerance turns that into 7e-10 L (docs/contacts.md, "Restarts");
 # - the same restart with the written contact memory removed: a warning in the log, and a
 #   difference (printed) above the tolerance (the test fails if the memory makes none);
 # - a malformed memory (not 10 numbers per contact point) stops the run with a message naming
