@@ -49,8 +49,9 @@
 //! axial forces of the stresslet and no transverse force at all, as slender-body theory gives
 //! for a torque-free fibre (its transverse forces are the O(1 / r_e^2) end correction). The fluid
 //! then has no disturbance of the fibre's rotation to give back, and the two-way fibre keeps
-//! the one-way orbit at any mesh: T/2 over Jeffery + Cox 0.9971 at L/dx 4 and 0.9929 at L/dx 8
-//! (r = 20; 0.8714 and 0.7062 with the torques left out), 1.0000 at r = 180. Carried instead by
+//! the one-way orbit: T/2 over Jeffery + Cox 0.9971 at L/dx 4 and 0.9929 at L/dx 8 (r = 20;
+//! 0.8714 and 0.7062 with the torques left out), 1.0000 at r = 180 (docs/two-way.md, where
+//! L/dx 16 at the drag's limits is 2.5 % short). Carried instead by
 //! pairs of forces on each segment's neighbours, the end segments' pairs make end forces that
 //! the line's forces do not cancel: 0.9082 at L/dx 4. The first moment the fluid receives is
 //! then the fibre's stresslet (its symmetric part) for a straight fibre, the segments' own
