@@ -15,6 +15,7 @@
 #   staticFriction, a misspelt entry, the repulsive model without its shearRate, and contacts
 #   in a decomposed run (not yet solved there).
 . "$(dirname "$0")/common.sh"
+. "$(dirname "$0")/contacts_case.sh"
 e2e_init contacts
 e2e_need blockMesh postProcess decomposePar mpirun python3
 e2e_tracker
@@ -34,26 +35,7 @@ case_with() {
     e2e_replace "$c/system/controlDict" "deltaT          0.05;" "deltaT          0.005;" \
         "writeControl    runTime;" "writeControl    timeStep;" \
         "writeInterval   10;" "writeInterval   10;"
-    python3 - "$c/system/fiberCloud" "$contacts" "$d" <<'PY' || e2e_fail "cannot write the fibres of $c"
-import sys
-path, contacts, d = sys.argv[1], sys.argv[2], float(sys.argv[3])
-t = open(path).read()
-i = t.index("    hydrodynamics   segments;")
-h = d / 2
-fibres = f"""    {contacts}
-    fiberProperties
-    {{
-        segments 4; length 1e-3; diameter {d}; density 1000; youngsModulus 2e9;
-    }}
-    fibers
-    {{
-        upper {{ centre ({-3 * d} {h / 2} 0); direction (0 0 1); }}
-        lower {{ centre ({3 * d} {-h / 2} 0); direction (0 0 1); }}
-    }}
-}}
-"""
-open(path, "w").write(t[:i] + fibres)
-PY
+    e2e_crossing_fibres "$c/system/fiberCloud" "$contacts" "$d" 6
     e2e_prepare "$c" "$(basename "$c")"
 }
 

@@ -19,6 +19,7 @@
 # - a malformed memory (not 10 numbers per contact point) stops the run with a message naming
 #   the file.
 . "$(dirname "$0")/common.sh"
+. "$(dirname "$0")/contacts_case.sh"
 e2e_init contacts_restart
 e2e_need pisoFoam blockMesh postProcess foamDictionary python3
 e2e_tracker
@@ -39,26 +40,8 @@ case_with() {
         "writeControl    runTime;" "writeControl    timeStep;" \
         "writeInterval   10;" "writeInterval   20;" \
         "writePrecision  12;" "writePrecision  17;"
-    python3 - "$c/system/fiberCloud" "$d" <<'PY' || e2e_fail "cannot write the fibres of $c"
-import sys
-path, d = sys.argv[1], float(sys.argv[2])
-t = open(path).read()
-i = t.index("    hydrodynamics   segments;")
-h = d / 2
-fibres = f"""    contacts {{ model constraint; staticFriction 0.8; kineticFriction 0.2; tolerance 1e-5; }}
-    fiberProperties
-    {{
-        segments 4; length 1e-3; diameter {d}; density 1000; youngsModulus 2e9;
-    }}
-    fibers
-    {{
-        upper {{ centre ({-1.5 * d} {h / 2} 0); direction (0 0 1); }}
-        lower {{ centre ({1.5 * d} {-h / 2} 0); direction (0 0 1); }}
-    }}
-}}
-"""
-open(path, "w").write(t[:i] + fibres)
-PY
+    e2e_crossing_fibres "$c/system/fiberCloud" \
+        "contacts { model constraint; staticFriction 0.8; kineticFriction 0.2; tolerance 1e-5; }" "$d" 3
     e2e_prepare "$c" "$(basename "$c")"
 }
 

@@ -83,12 +83,14 @@ IOobject cloudFieldIO
     );
 }
 
-//- An IOobject of a file in the cloud's restart properties' folder
+//- An IOobject of a file in the cloud's restart properties' folder (read,
+//  or written with NO_READ)
 IOobject propertiesIO
 (
     const fvMesh& mesh,
     const word& cloudName,
-    const word& name
+    const word& name,
+    const IOobject::readOption read = IOobject::MUST_READ
 )
 {
     return IOobject
@@ -97,7 +99,7 @@ IOobject propertiesIO
         mesh.time().timeName(),
         fiberFoam::restartPropertiesLocal(cloudName),
         mesh,
-        IOobject::MUST_READ,
+        read,
         IOobject::NO_WRITE,
         false
     );
@@ -153,16 +155,7 @@ void Foam::fiberFoam::writeFiberRecord
 {
     IOField<scalar> record
     (
-        IOobject
-        (
-            "fiberRecord",
-            mesh.time().timeName(),
-            restartPropertiesLocal(cloudName),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
+        propertiesIO(mesh, cloudName, "fiberRecord", IOobject::NO_READ),
         label(fiberRecordValues*specs.size())
     );
     label k = 0;
@@ -193,16 +186,7 @@ void Foam::fiberFoam::writeContactMemory
 {
     IOField<scalar> values
     (
-        IOobject
-        (
-            contactMemoryName,
-            mesh.time().timeName(),
-            restartPropertiesLocal(cloudName),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
+        propertiesIO(mesh, cloudName, contactMemoryName, IOobject::NO_READ),
         label(contactMemoryValues*memory.size())
     );
     label k = 0;

@@ -283,6 +283,31 @@ fn crossing_fibres_in_shear_end_one_diameter_apart() {
     assert!(min_gap >= -1e-3 * d);
 }
 
+/// A fibre of 4 segments (fibre 0) lying on a held one of 1 (fibre 1), both along x and
+/// touching: the set-up of the friction and restart tests.
+fn fibre_on_a_held_one(model: ContactModel, mu_s: f64, mu_k: f64, length: f64, d: f64) -> Cloud {
+    let mut cloud = Cloud::new(contact_params(model, mu_s, mu_k)).unwrap();
+    let mut top = FiberSpec::straight(4, length, d);
+    top.centre = Vec3::new(0.0, d, 0.0);
+    cloud.add_fiber(&top).unwrap();
+    let mut held = FiberSpec::straight(1, length, d);
+    held.constraint = Constraint::Clamped { segment: 0 };
+    cloud.add_fiber(&held).unwrap();
+    cloud
+}
+
+/// The loads on the 4 segments of [`fibre_on_a_held_one`]'s upper fibre: pressed down with
+/// `press` and pulled along x with `pull` in all, N.
+fn pressed_and_pulled(press: f64, pull: f64) -> Vec<SegmentLoad> {
+    vec![
+        SegmentLoad {
+            force: Vec3::new(pull / 4.0, -press / 4.0, 0.0),
+            torque: Vec3::zeros(),
+        };
+        4
+    ]
+}
+
 /// A fibre lying on a held one (both along x, touching), pressed down with N and pulled along
 /// its axis with P. Below the static limit (P = 0.35 N < 0.4 N) it stays: its centre moves less
 /// than 1e-3 of what it would slide freely. Above (P = 0.5 N), it slides at the speed of a free
@@ -299,22 +324,11 @@ fn friction_sticks_below_the_static_limit_and_slides_at_the_kinetic_one() {
         velocity: Vec3::zeros(),
     };
     let pulled = |model: ContactModel, pull: f64, pressed: bool| {
-        let mut cloud = Cloud::new(contact_params(model, mu_s, mu_k)).unwrap();
-        let mut top = FiberSpec::straight(4, length, d);
-        top.centre = Vec3::new(0.0, d, 0.0);
-        cloud.add_fiber(&top).unwrap();
-        let mut held = FiberSpec::straight(1, length, d);
-        held.constraint = Constraint::Clamped { segment: 0 };
-        cloud.add_fiber(&held).unwrap();
+        let mut cloud = fibre_on_a_held_one(model, mu_s, mu_k, length, d);
         let n = if pressed { press } else { 0.0 };
-        let loads = vec![
-            SegmentLoad {
-                force: Vec3::new(pull / 4.0, -n / 4.0, 0.0),
-                torque: Vec3::zeros(),
-            };
-            4
-        ];
-        cloud.set_external_loads(0, &loads).unwrap();
+        cloud
+            .set_external_loads(0, &pressed_and_pulled(n, pull))
+            .unwrap();
         let x0 = cloud.segments(0).unwrap()[0].position.x;
         // A transient of 20 steps, then the speed over the rest.
         for _ in 0..20 {
@@ -840,28 +854,12 @@ fn restart_with_the_memory_equals_the_uninterrupted_run() {
     let flow = AnalyticFlow::Uniform {
         velocity: Vec3::zeros(),
     };
-    let loads = |pull: f64| {
-        vec![
-            SegmentLoad {
-                force: Vec3::new(pull / 4.0, -press / 4.0, 0.0),
-                torque: Vec3::zeros(),
-            };
-            4
-        ]
-    };
-    let fresh = || {
-        let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, mu_s, mu_k)).unwrap();
-        let mut top = FiberSpec::straight(4, length, d);
-        top.centre = Vec3::new(0.0, d, 0.0);
-        cloud.add_fiber(&top).unwrap();
-        let mut held = FiberSpec::straight(1, length, d);
-        held.constraint = Constraint::Clamped { segment: 0 };
-        cloud.add_fiber(&held).unwrap();
-        cloud
-    };
+    let fresh = || fibre_on_a_held_one(ContactModel::Constraint, mu_s, mu_k, length, d);
     let step = |cloud: &mut Cloud, k: usize| {
         let pull = if k < 10 { 0.5 } else { 0.35 } * press;
-        cloud.set_external_loads(0, &loads(pull)).unwrap();
+        cloud
+            .set_external_loads(0, &pressed_and_pulled(press, pull))
+            .unwrap();
         cloud.step(dt, &flow).unwrap();
     };
     let positions = |cloud: &Cloud| -> Vec<Vec3> {
