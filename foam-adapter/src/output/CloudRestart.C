@@ -146,6 +146,20 @@ Foam::fileName Foam::fiberFoam::restartProperties(const word& cloudName)
 }
 
 
+void Foam::fiberFoam::writeEveryDigit(const regIOobject& object)
+{
+    const unsigned int precision = IOstream::defaultPrecision(17);
+    object.regIOobject::writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        IOstream::UNCOMPRESSED,
+        true
+    );
+    IOstream::defaultPrecision(precision);
+}
+
+
 void Foam::fiberFoam::writeFiberRecord
 (
     const fvMesh& mesh,
@@ -204,18 +218,9 @@ void Foam::fiberFoam::writeContactMemory
         }
         values[k++] = scalar(m.sliding);
     }
-    // 17 digits whatever the writePrecision: the friction state and the
-    // solve's warm start read back bit for bit (a restart then steps as the
-    // uninterrupted run)
-    const unsigned int precision = IOstream::defaultPrecision(17);
-    values.regIOobject::writeObject
-    (
-        IOstream::ASCII,
-        IOstream::currentVersion,
-        IOstream::UNCOMPRESSED,
-        true
-    );
-    IOstream::defaultPrecision(precision);
+    // The friction state and the solve's warm start read back bit for bit:
+    // a restart then steps as the uninterrupted run
+    writeEveryDigit(values);
 }
 
 

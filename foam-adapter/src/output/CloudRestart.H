@@ -103,6 +103,10 @@ fileName restartPropertiesLocal(const word& cloudName);
 //  (uniform/lagrangian/<cloudName>/fiberCloudProperties)
 fileName restartProperties(const word& cloudName);
 
+//- Writes a restart file in ASCII with 17 digits whatever the case's
+//  writeFormat and writePrecision, so that it reads back bit for bit
+void writeEveryDigit(const regIOobject& object);
+
 //- Numbers per contact point in the contactMemory file
 const label contactMemoryValues = 10;
 

@@ -399,15 +399,7 @@ void Foam::fiberFoam::FiberFieldAverage::write() const
         props.add("timeStart", settings_.timeStart);
     }
     // Every digit of the averaging time (as functionObjectProperties)
-    const unsigned int precision = IOstream::defaultPrecision(17);
-    props.regIOobject::writeObject
-    (
-        IOstream::ASCII,
-        IOstream::currentVersion,
-        IOstream::UNCOMPRESSED,
-        true
-    );
-    IOstream::defaultPrecision(precision);
+    writeEveryDigit(props);
 }
 
 
