@@ -355,11 +355,46 @@ pub unsafe extern "C" fn fiberfoam_cloud_contact_memory(
     })
 }
 
+/// Sets each fibre's key in the contacts' order: `keys[f]` for fibre f, `keys_len` equal to
+/// the fibres added (`fiberfoam_cloud_fiber_count`), distinct among the active fibres. A pair's
+/// first segment is then the one of the smaller key (then the smaller segment index), and the
+/// contacts are solved in the keys' order, so that a caller holding fibres at indices of its
+/// own (a decomposed run: each processor's local indices) solves each pair as any other
+/// holder would (the fibres' global indices as keys). The remembered contacts are turned round
+/// where their order changes; `fiberfoam_cloud_contact_memory` and
+/// `fiberfoam_cloud_restore_contact_memory` use this order. Default: the fibres' indices. A
+/// fibre added later gets a key after every other. On error nothing changes.
+///
+/// Returns FIBERFOAM_NULL_POINTER or FIBERFOAM_INVALID_PARAMETER (the count, or the first
+/// repeated key: `contact_order[f]`).
+///
+/// # Safety
+/// `cloud` must be NULL or a live handle; `keys` NULL or readable for `keys_len` values.
+#[no_mangle]
+pub unsafe extern "C" fn fiberfoam_cloud_set_contact_order(
+    cloud: *mut fiberfoam_cloud,
+    keys: *const u64,
+    keys_len: usize,
+) -> fiberfoam_status {
+    with_cloud_mut(cloud, |cloud, _, _| {
+        if keys.is_null() && keys_len != 0 {
+            return Err(Failure::null("keys"));
+        }
+        let keys = if keys_len == 0 {
+            &[][..]
+        } else {
+            // SAFETY: non-NULL; readable for keys_len values by the caller's contract.
+            unsafe { std::slice::from_raw_parts(keys, keys_len) }
+        };
+        cloud.set_contact_order(keys).map_err(Failure::from)
+    })
+}
+
 /// Restart: replaces what the cloud remembers of its contacts by `memory` (`memory_len`
 /// structs, as `fiberfoam_cloud_contact_memory` wrote them; NULL with 0 forgets them all).
 /// Call it after restoring the fibres and setting the contacts (`fiberfoam_cloud_set_contacts`
 /// drops the memory). Each entry is checked (segments of fibres of the cloud, the first before
-/// the second, `point` 0 to 2, `sliding` 0 or 1, each pair and point once, the normal force
+/// the second in the contacts' order (`fiberfoam_cloud_set_contact_order`), `point` 0 to 2, `sliding` 0 or 1, each pair and point once, the normal force
 /// finite and positive, the friction finite), the first bad one named in the message
 /// (`memory[k].field`). On error nothing changes.
 ///

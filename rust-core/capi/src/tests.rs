@@ -1711,6 +1711,34 @@ fn contact_memory_round_trips_and_bad_entries_are_refused() {
     assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&other));
     assert_eq!(contact_memory(&other), memory);
 
+    // The contacts' order by keys: the second fibre first, the memory turned round (the
+    // friction on the new second segment); bad keys refused, named, nothing changed.
+    let st = unsafe { fiberfoam_cloud_set_contact_order(other.0, [5u64, 2].as_ptr(), 2) };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&other));
+    let turned = contact_memory(&other);
+    assert_eq!((turned[0].first_fiber, turned[0].second_fiber), (1, 0));
+    assert_eq!(turned[0].first_segment, memory[0].second_segment);
+    assert_eq!(turned[0].friction.map(|f| -f), memory[0].friction);
+    for (keys, len, status, named) in [
+        (&[1u64][..], 1, FIBERFOAM_INVALID_PARAMETER, "contact_order"),
+        (
+            &[3u64, 3][..],
+            2,
+            FIBERFOAM_INVALID_PARAMETER,
+            "contact_order[1]",
+        ),
+    ] {
+        let st = unsafe { fiberfoam_cloud_set_contact_order(other.0, keys.as_ptr(), len) };
+        assert_eq!(st, status);
+        assert!(last_error(&other).contains(named), "{}", last_error(&other));
+    }
+    let st = unsafe { fiberfoam_cloud_set_contact_order(other.0, null(), 2) };
+    assert_eq!(st, FIBERFOAM_NULL_POINTER);
+    assert_eq!(contact_memory(&other), turned, "changed by refused keys");
+    let st = unsafe { fiberfoam_cloud_set_contact_order(other.0, [0u64, 1].as_ptr(), 2) };
+    assert_eq!(st, FIBERFOAM_OK, "{}", last_error(&other));
+    assert_eq!(contact_memory(&other), memory, "turned back");
+
     // Export: NULL and wrong lengths, the buffer untouched.
     let n = memory.len();
     assert_eq!(

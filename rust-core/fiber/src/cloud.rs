@@ -49,6 +49,8 @@ pub struct Cloud {
     pub(crate) contact_pairs: crate::contacts::PairList,
     /// What the contacts of the last step did.
     pub(crate) contact_summary: crate::contacts::ContactStepSummary,
+    /// Each fibre's key in the contacts' order (`contacts/order.rs`; None: its index).
+    pub(crate) contact_keys: Option<Vec<u64>>,
 }
 
 impl Cloud {
@@ -69,6 +71,7 @@ impl Cloud {
             contact_memory: Default::default(),
             contact_pairs: Default::default(),
             contact_summary: Default::default(),
+            contact_keys: None,
         })
     }
 
@@ -111,6 +114,7 @@ impl Cloud {
         self.fibers.push(fiber);
         self.active.push(true);
         self.offsets.push(offset);
+        self.key_added_fiber();
         Ok(self.fibers.len() - 1)
     }
 
@@ -129,6 +133,7 @@ impl Cloud {
         self.check_index(fiber)?;
         self.active[fiber] = false;
         self.update_offsets();
+        self.forget_contacts_of(fiber);
         Ok(())
     }
 
@@ -151,6 +156,7 @@ impl Cloud {
         self.fibers[fiber] = built;
         self.active[fiber] = true;
         self.update_offsets();
+        self.forget_contacts_of(fiber);
         Ok(())
     }
 

@@ -432,16 +432,9 @@ fn repulsive_model_is_stable_below_its_limit_and_refused_above() {
 
 /// A dense sheared box: `fibres` fibres of 5 segments, L/d = 50, at the crowding number
 /// N = (2/3) phi (L/d)^2 = 60, in a Lees-Edwards box, placed at random (overlaps and all).
-/// After 20 steps (the start's overlaps halve every step), for `strain` strain units: the
-/// smallest gap, and the pairs that passed through each other (the sign of
-/// (p_i x p_j).(x_j - x_i) at interior closest points, axes at least 0.1 rad from parallel,
-/// flipping between steps). Returns (overlaps at the start, smallest gap / d, pass-throughs).
-fn dense_box(
-    fibres: usize,
-    strain: f64,
-    model: ContactModel,
-    separate: bool,
-) -> (usize, f64, usize) {
+/// The fibres of the dense box (L = 50 d, d = 10 um, 5 segments, N = 60, seed 2024), placed at
+/// random, without overlaps when `separate`; and the box's edges.
+fn dense_box_fibres(fibres: usize, separate: bool) -> (Vec<FiberSpec>, Vec3) {
     let d = 1e-5;
     let length = 50.0 * d;
     let crowding = 60.0;
@@ -449,17 +442,13 @@ fn dense_box(
     let volume = fibres as f64 * PI / 4.0 * d * d * length / phi;
     let edge = volume.cbrt();
     let size = Vec3::new(edge, edge, edge);
-    let g = 1.0;
-    let mut cloud = Cloud::new(contact_params(model, 0.0, 0.0)).unwrap();
-    cloud
-        .set_contact_domain(ContactDomain::Periodic(PeriodicBox {
-            size,
-            shear_rate: g,
-        }))
-        .unwrap();
+    let domain = ContactDomain::Periodic(PeriodicBox {
+        size,
+        shear_rate: 1.0,
+    });
     let mut rng = Rng(2024);
     let mut placed: Vec<Capsule> = Vec::new();
-    let domain0 = *cloud.contact_domain();
+    let mut specs = Vec::with_capacity(fibres);
     for f in 0..fibres {
         loop {
             let mut spec = FiberSpec::straight(5, length, d);
@@ -479,14 +468,41 @@ fn dense_box(
                 || new.iter().all(|a| {
                     placed
                         .iter()
-                        .all(|b| pair_geometry(a, b, &domain0, 0.0).gap > 0.0)
+                        .all(|b| pair_geometry(a, b, &domain, 0.0).gap > 0.0)
                 });
             if clear {
                 placed.extend(new);
-                cloud.add_fiber(&spec).unwrap();
+                specs.push(spec);
                 break;
             }
         }
+    }
+    (specs, size)
+}
+
+/// After 20 steps (the start's overlaps halve every step), for `strain` strain units: the
+/// smallest gap, and the pairs that passed through each other (the sign of
+/// (p_i x p_j).(x_j - x_i) at interior closest points, axes at least 0.1 rad from parallel,
+/// flipping between steps). Returns (overlaps at the start, smallest gap / d, pass-throughs).
+fn dense_box(
+    fibres: usize,
+    strain: f64,
+    model: ContactModel,
+    separate: bool,
+) -> (usize, f64, usize) {
+    let d = 1e-5;
+    let length = 50.0 * d;
+    let g = 1.0;
+    let (specs, size) = dense_box_fibres(fibres, separate);
+    let mut cloud = Cloud::new(contact_params(model, 0.0, 0.0)).unwrap();
+    cloud
+        .set_contact_domain(ContactDomain::Periodic(PeriodicBox {
+            size,
+            shear_rate: g,
+        }))
+        .unwrap();
+    for spec in &specs {
+        cloud.add_fiber(spec).unwrap();
     }
     let start = cloud.contact_census().unwrap().overlapping;
     let flow = AnalyticFlow::Shear { shear_rate: g };
@@ -1009,4 +1025,81 @@ fn contact_memory_restore_is_checked() {
             "unchanged after {message}"
         );
     }
+}
+
+/// The contacts' order follows the fibres' keys, not their indices: 150 fibres of the dense box
+/// with friction (mu_s 0.4, mu_k 0.3), held in a cloud in reverse order with each fibre's
+/// key its index in the other, step exactly as the cloud in order (20 steps, g dt = 0.02,
+/// hundreds of contacts); a decomposed run, whose processors hold fibres at local indices,
+/// relies on it. Without the keys the reversed cloud turns its pairs round and differs at
+/// round-off (2.7e-14 L when written).
+#[test]
+fn contact_order_follows_the_keys_not_the_indices() {
+    let (specs, size) = dense_box_fibres(150, true);
+    let n = specs.len();
+    let run = |reversed: bool, keyed: bool| {
+        let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, 0.4, 0.3)).unwrap();
+        cloud
+            .set_contact_domain(ContactDomain::Periodic(PeriodicBox {
+                size,
+                shear_rate: 1.0,
+            }))
+            .unwrap();
+        let order: Vec<usize> = if reversed {
+            (0..n).rev().collect()
+        } else {
+            (0..n).collect()
+        };
+        for &f in &order {
+            cloud.add_fiber(&specs[f]).unwrap();
+        }
+        if keyed {
+            let keys: Vec<u64> = order.iter().map(|&f| f as u64).collect();
+            cloud.set_contact_order(&keys).unwrap();
+        }
+        let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
+        let mut forced = 0;
+        for _ in 0..20 {
+            cloud.step(0.02, &flow).unwrap();
+            forced += cloud.contact_step_summary().pairs;
+        }
+        // Positions by the fibres' identities.
+        let mut at = vec![Vec::new(); n];
+        for (local, &f) in order.iter().enumerate() {
+            at[f] = cloud
+                .segments(local)
+                .unwrap()
+                .iter()
+                .map(|s| s.position)
+                .collect::<Vec<_>>();
+        }
+        (at, forced)
+    };
+    let (ordered, forced) = run(false, false);
+    let difference = |other: &[Vec<Vec3>]| {
+        ordered
+            .iter()
+            .zip(other)
+            .flat_map(|(a, b)| a.iter().zip(b).map(|(p, q)| (p - q).norm()))
+            .fold(0.0f64, f64::max)
+    };
+    let keyed = difference(&run(true, true).0);
+    let unkeyed = difference(&run(true, false).0);
+    let length = 50e-5;
+    eprintln!(
+        "{forced} contact points with force over 20 steps; reversed with keys {:.3e} L, \
+         without {:.3e} L",
+        keyed / length,
+        unkeyed / length
+    );
+    assert!(
+        forced > 200,
+        "{forced} contact points with force: too few to tell"
+    );
+    assert_eq!(
+        keyed,
+        0.0,
+        "reversed with keys: {:e} L apart",
+        keyed / length
+    );
 }

@@ -280,10 +280,10 @@ fn contact_points(
 }
 
 impl Cloud {
-    /// The capsules of the active fibres, in order.
+    /// The capsules of the active fibres, in the contacts' order (`order.rs`).
     pub(crate) fn capsules(&self, out: &mut Vec<Capsule>) {
         out.clear();
-        for f in self.active_fibers() {
+        for f in self.contact_sequence() {
             let fiber = &self.fibers[f];
             for (i, st) in fiber.states.iter().enumerate() {
                 let p = &fiber.props[i];

@@ -15,7 +15,8 @@ use crate::{Error, Vec3};
 /// One remembered contact point: its forces at the end of the last step and its friction state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RememberedContact {
-    /// (fibre, segment) of the pair's first segment, the one earlier in the cloud's order.
+    /// (fibre, segment) of the pair's first segment, the one earlier in the contacts' order
+    /// (`Cloud::set_contact_order`; by default the fibres' indices).
     pub first: (usize, usize),
     /// (fibre, segment) of the second segment (after the first).
     pub second: (usize, usize),
@@ -32,8 +33,8 @@ pub struct RememberedContact {
 
 impl Cloud {
     /// The contacts remembered from the last step (the constraint model's; empty with another
-    /// model or before the first step), sorted by pair and point so that the export does not
-    /// depend on the memory's hashing.
+    /// model or before the first step), sorted by pair (in the contacts' order) and point so
+    /// that the export does not depend on the memory's hashing.
     pub fn contact_memory(&self) -> Vec<RememberedContact> {
         let mut out: Vec<RememberedContact> = self
             .contact_memory
@@ -47,7 +48,13 @@ impl Cloud {
                 sliding: m.sliding,
             })
             .collect();
-        out.sort_by_key(|m| (m.first, m.second, m.point));
+        out.sort_by_key(|m| {
+            (
+                (self.contact_key(m.first.0), m.first.1),
+                (self.contact_key(m.second.0), m.second.1),
+                m.point,
+            )
+        });
         out
     }
 
@@ -77,11 +84,12 @@ impl Cloud {
                     ));
                 }
             }
-            if m.first >= m.second {
+            if !self.contact_precedes(m.first, m.second) {
                 return Err(Error::invalid(
                     &format!("contact_memory[{k}].second"),
                     format!("{:?} after {:?}", m.second, m.first),
-                    "a segment after the first one (fibre, then segment)",
+                    "a segment after the first one in the contacts' order (fibre, then \
+                     segment; the fibres' keys when set)",
                 ));
             }
             if m.point > 2 {

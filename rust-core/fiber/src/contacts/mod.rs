@@ -8,7 +8,7 @@
 //! parameters, `constraint.rs` the constraint model and its solve with the fibre step,
 //! `delassus.rs` that solve on the fibres' measured linear responses, `lcp.rs` the direct
 //! solve of a small frictionless group of contacts, `memory.rs` the contact memory's export and
-//! restore (restarts), `verlet.rs` the pair list kept across
+//! restore (restarts), `order.rs` the fibres' order in the contacts (their keys), `verlet.rs` the pair list kept across
 //! steps, `repulsive.rs` the repulsive model of Schmid, Switzer & Klingenberg, `census.rs` what is
 //! reported (contacts per fibre, smallest gaps, forces). See docs/contacts.md.
 
@@ -21,6 +21,7 @@ mod delassus;
 mod domain;
 mod lcp;
 mod memory;
+mod order;
 mod params;
 mod repulsive;
 mod verlet;
