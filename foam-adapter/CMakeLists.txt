@@ -50,6 +50,7 @@ set(FIBERFOAM_SOURCES
     src/fvOptions/fiberForceSource.C
     src/core/CoreCloud.C
     src/parallel/FiberOwnership.C
+    src/parallel/ContactClusters.C
     src/dictionary/FiberDictionary.C
     src/dictionary/FiberDictionaryFibers.C
     src/dictionary/FiberDictionaryContacts.C

@@ -12,6 +12,7 @@
 #include "PeriodicImages.H"
 #include "SegmentStateTransfer.H"
 #include "ProcessorLists.H"
+#include "ContactClusters.H"
 #include "Time.H"
 #include "cloud.H"
 #include "OStringStream.H"
@@ -491,6 +492,10 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     {
         const ScopedSeconds timing(bookkeepingSeconds_);
         ownership_->activeSegments(work_.segments);
+        if (clusters_)
+        {
+            cloud_.segmentStates(work_.clusterStates);
+        }
     }
     sampler_->sample
     (
@@ -506,10 +511,17 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     checkFrozenFlow();
     removeOutOfMesh();
     labelList& sampleStart = work_.sampleStart;
-    ownership_->handOver
-    (
-        work_.segments, work_.holder, work_.U, work_.gradU, sampleStart
-    );
+    if (config_.contactsOn())
+    {
+        handOverWithContacts(dt, sampleStart);
+    }
+    else
+    {
+        ownership_->handOver
+        (
+            work_.segments, work_.holder, work_.U, work_.gradU, sampleStart
+        );
+    }
     holdStuck();
     if (dispersion_.active() || deposit_)
     {
@@ -567,6 +579,7 @@ void Foam::fiberFoam::FiberCoupling::execute(const bool log)
     {
         const ScopedSeconds timing(bookkeepingSeconds_);
         touchWalls();
+        checkClustersHeld();
     }
     if (deposit_)
     {

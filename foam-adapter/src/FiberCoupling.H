@@ -82,6 +82,7 @@ namespace fiberFoam
 class FlowSampler;
 class SegmentExchange;
 class FiberForceDeposit;
+class ContactClusters;
 
 class FiberCoupling
 {
@@ -116,6 +117,21 @@ class FiberCoupling
 
         std::unique_ptr<FiberForceDeposit> deposit_;
 
+        //- Contacts in a decomposed run: the processor to step each fibre
+        //  (null serial, or without contacts)
+        std::unique_ptr<ContactClusters> clusters_;
+        //- Read at a restart, restored before the first step (the fibres'
+        //  dictionary indices)
+        std::vector<fiberfoam_remembered_contact> pendingMemory_;
+        fileName pendingMemoryFile_;
+        //- Whether the first step with contacts is still to come (the
+        //  pairs at the start are logged then, when each cluster is on
+        //  one processor)
+        bool contactsStarting_ = true;
+        //- Remembered contact points sent with their fibres to another
+        //  processor since the last write time
+        label carriedSinceWrite_ = 0;
+
         //- Work lists of a step, kept so that their storage is reused
         struct StepLists
         {
@@ -138,6 +154,10 @@ class FiberCoupling
             List<vector> fluctuation;
             //- The states of the fibres here and their wall contacts
             std::vector<fiberfoam_segment_state> wallStates;
+            //- Contacts in a decomposed run: the states of the segments
+            //  here before the step, and the processor to step each fibre
+            std::vector<fiberfoam_segment_state> clusterStates;
+            labelList stepper;
             DynamicList<WallContacts::Contact> wallContacts;
             //- The states of the segments of the fibres here (their
             //  fibres' dictionary indices), and the time index they are of
@@ -267,20 +287,48 @@ class FiberCoupling
         // Contacts between fibres (FiberCouplingContacts.C)
 
             //- A 'contacts' dictionary: the core's contacts on, where they
-            //  are looked for, the pairs touching at the start (serial only:
-            //  a fatal error in a decomposed run)
+            //  are looked for; in a decomposed run the clusters of fibres
+            //  that may touch (ContactClusters)
             void startContacts(const dictionary& dict);
 
             //- The contacts now and the last step's forces, in the log
-            void logContacts() const;
+            //  (summed over the processors). Collective
+            void logContacts();
 
             //- At a restart, after startContacts: what the cloud remembered
             //  of its contacts (uniform/lagrangian/<cloud>/contactMemory)
-            //  restored, so that friction steps on as in the uninterrupted
-            //  run; a missing file is a warning, a bad one a FatalIOError
+            //  read, to be restored before the first step, so that friction
+            //  steps on as in the uninterrupted run; a missing file is a
+            //  warning, a bad one a FatalIOError
             void restoreContacts(const dictionary& dict);
 
-            //- At a write time: that memory, beside the restart properties
+            //- Before each step, with contacts on: in a decomposed run each
+            //  fibre to the processor stepping its cluster, with what the
+            //  contacts remember of it; the contacts' order by the fibres'
+            //  dictionary indices; at the first step the memory read at a
+            //  restart restored and the pairs touching at the start logged.
+            //  Collective
+            void handOverWithContacts(const scalar dt, labelList& sampleStart);
+
+            //- The remembered contacts arrived with fibres from other
+            //  processors, or read at a restart (restart), restored for
+            //  the fibres here (dictionary indices to local). Collective
+            void restoreArrivedMemory
+            (
+                const std::vector<fiberfoam_remembered_contact>& arrived,
+                const bool restart
+            );
+
+            //- The contacts now, summed over the processors. Collective
+            fiberfoam_contact_totals reducedCensus() const;
+
+            //- After each step in a decomposed run: every fibre stayed in
+            //  the box its cluster was found with. Collective
+            void checkClustersHeld();
+
+            //- At a write time: that memory (every processor's, by the
+            //  fibres' dictionary indices), beside the restart properties.
+            //  Collective
             void writeContactMemory() const;
 
         // Two-way coupling (FiberCouplingTwoWay.C)

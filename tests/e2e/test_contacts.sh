@@ -12,12 +12,12 @@
 # - without contacts they pass through each other at their offset h (the test fails if the
 #   contacts do nothing);
 # - bad entries stop the run with a message that names the entry: kineticFriction above
-#   staticFriction, a misspelt entry, the repulsive model without its shearRate, and contacts
-#   in a decomposed run (not yet solved there).
+#   staticFriction, a misspelt entry, the repulsive model without its shearRate.
+# Decomposed runs: test_contacts_parallel.sh.
 . "$(dirname "$0")/common.sh"
 . "$(dirname "$0")/contacts_case.sh"
 e2e_init contacts
-e2e_need blockMesh postProcess decomposePar mpirun python3
+e2e_need blockMesh postProcess python3
 e2e_tracker
 e2e_copy_cases
 . "$E2E_TMP/shearBox/shearBoxFunctions"
@@ -100,17 +100,12 @@ echo "without contacts: final offset $dy0 d in y, upper fibre $dx0 d past the lo
 python3 -c "import sys; sys.exit(0 if abs($dy0 - 0.5) < 1e-3 and $dx0 > 2 else 1)" \
     || e2e_fail "without contacts the fibres ended $dy0 d apart, expected their initial 0.5 d"
 
-# refused DIR CONTACTS PATTERN [ranks]: the run stops and its log says PATTERN
+# refused DIR CONTACTS PATTERN: the run stops and its log says PATTERN
 refused() {
-    local c="$1" contacts="$2" pattern="$3" ranks="${4:-1}"
+    local c="$1" contacts="$2" pattern="$3"
     case_with "$c" "$contacts"
     set +e
-    if [ "$ranks" -gt 1 ]; then
-        (cd "$c" && decomposePar > log.decomposePar 2>&1 \
-            && mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$E2E_TRACKER" -parallel > log.run 2>&1)
-    else
-        (cd "$c" && "$E2E_TRACKER" > log.run 2>&1)
-    fi
+    (cd "$c" && "$E2E_TRACKER" > log.run 2>&1)
     local rc=$?
     set -e
     [ "$rc" -ne 0 ] || e2e_fail "$(basename "$c"): the run did not stop"
@@ -122,5 +117,4 @@ refused "$box/friction" "contacts { staticFriction 0.2; kineticFriction 0.3; }" 
     "Entry 'kineticFriction' = 0.3"
 refused "$box/misspelt" "contacts { model constraint; staticFricton 0.4; }" "staticFricton"
 refused "$box/repulsive" "contacts { model repulsive; }" "shearRate"
-refused "$box/decomposed" "contacts { model constraint; }" "not yet solved in decomposed runs" 2
-e2e_pass "two fibres crossing in shear leave $dy d apart (1 within 1 %), pass through without contacts ($dy0 d); four bad set-ups refused"
+e2e_pass "two fibres crossing in shear leave $dy d apart (1 within 1 %), pass through without contacts ($dy0 d); three bad set-ups refused"

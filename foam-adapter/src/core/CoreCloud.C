@@ -341,6 +341,19 @@ void Foam::fiberFoam::CoreCloud::setContactBox(const double* size)
 }
 
 
+void Foam::fiberFoam::CoreCloud::setContactOrder
+(
+    const std::vector<uint64_t>& keys
+)
+{
+    check
+    (
+        fiberfoam_cloud_set_contact_order(cloud_.get(), keys.data(), keys.size()),
+        "fiberfoam_cloud_set_contact_order"
+    );
+}
+
+
 fiberfoam_contact_totals Foam::fiberFoam::CoreCloud::contactCensus
 (
     const size_t active,

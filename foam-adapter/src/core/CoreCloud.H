@@ -177,6 +177,10 @@ public:
         void setContacts(const fiberfoam_contact_params& params);
         void setContactBox(const double* size);
 
+        //- Each fibre's key in the contacts' order
+        //  (fiberfoam_cloud_set_contact_order): one per fibre added
+        void setContactOrder(const std::vector<uint64_t>& keys);
+
         //- The contacts now (a search afresh): in total, with the forces of
         //  the last step, and per active fibre into fibers when it is
         //  given (active: how many there are)

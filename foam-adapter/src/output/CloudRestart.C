@@ -191,6 +191,53 @@ void Foam::fiberFoam::writeFiberRecord
 }
 
 
+void Foam::fiberFoam::packRememberedContact
+(
+    const fiberfoam_remembered_contact& m,
+    DynamicList<scalar>& out
+)
+{
+    out.append(scalar(m.first_fiber));
+    out.append(scalar(m.first_segment));
+    out.append(scalar(m.second_fiber));
+    out.append(scalar(m.second_segment));
+    out.append(scalar(m.point));
+    out.append(m.normal_force);
+    for (int c = 0; c < 3; ++c)
+    {
+        out.append(m.friction[c]);
+    }
+    out.append(scalar(m.sliding));
+}
+
+
+void Foam::fiberFoam::unpackRememberedContacts
+(
+    const UList<scalar>& values,
+    std::vector<fiberfoam_remembered_contact>& memory
+)
+{
+    for (label k = 0; k + contactMemoryValues <= values.size(); k += contactMemoryValues)
+    {
+        const scalar* v = &values[k];
+        fiberfoam_remembered_contact m = fiberfoam_remembered_contact();
+        m.first_fiber = size_t(v[0]);
+        m.first_segment = size_t(v[1]);
+        m.second_fiber = size_t(v[2]);
+        m.second_segment = size_t(v[3]);
+        // Out of range is refused by the core, with the entry named
+        m.point = uint32_t(std::min(v[4], scalar(1e9)));
+        m.normal_force = v[5];
+        for (int c = 0; c < 3; ++c)
+        {
+            m.friction[c] = v[6 + c];
+        }
+        m.sliding = int32_t(v[9]);
+        memory.push_back(m);
+    }
+}
+
+
 void Foam::fiberFoam::writeContactMemory
 (
     const fvMesh& mesh,
@@ -198,26 +245,16 @@ void Foam::fiberFoam::writeContactMemory
     const std::vector<fiberfoam_remembered_contact>& memory
 )
 {
+    DynamicList<scalar> packed(label(contactMemoryValues*memory.size()));
+    for (const fiberfoam_remembered_contact& m : memory)
+    {
+        packRememberedContact(m, packed);
+    }
     IOField<scalar> values
     (
         propertiesIO(mesh, cloudName, contactMemoryName, IOobject::NO_READ),
-        label(contactMemoryValues*memory.size())
+        scalarList(packed)
     );
-    label k = 0;
-    for (const fiberfoam_remembered_contact& m : memory)
-    {
-        values[k++] = scalar(m.first_fiber);
-        values[k++] = scalar(m.first_segment);
-        values[k++] = scalar(m.second_fiber);
-        values[k++] = scalar(m.second_segment);
-        values[k++] = scalar(m.point);
-        values[k++] = m.normal_force;
-        for (int c = 0; c < 3; ++c)
-        {
-            values[k++] = m.friction[c];
-        }
-        values[k++] = scalar(m.sliding);
-    }
     // The friction state and the solve's warm start read back bit for bit:
     // a restart then steps as the uninterrupted run
     writeEveryDigit(values);
@@ -255,7 +292,6 @@ bool Foam::fiberFoam::readContactMemory
             << " (truncated or not written by fiberfoam)." << exit(FatalIOError);
     }
     const label n = values.size()/contactMemoryValues;
-    memory.resize(size_t(n));
     for (label i = 0; i < n; ++i)
     {
         const scalar* v = &values[contactMemoryValues*i];
@@ -290,20 +326,9 @@ bool Foam::fiberFoam::readContactMemory
                 << ": sliding is " << v[9] << ", not 0 or 1."
                 << exit(FatalIOError);
         }
-        fiberfoam_remembered_contact& m = memory[size_t(i)];
-        m.first_fiber = size_t(v[0]);
-        m.first_segment = size_t(v[1]);
-        m.second_fiber = size_t(v[2]);
-        m.second_segment = size_t(v[3]);
-        // Out of range is refused by the core, with the entry named
-        m.point = uint32_t(std::min(v[4], scalar(1e9)));
-        m.normal_force = v[5];
-        for (int c = 0; c < 3; ++c)
-        {
-            m.friction[c] = v[6 + c];
-        }
-        m.sliding = int32_t(v[9]);
     }
+    memory.clear();
+    unpackRememberedContacts(values, memory);
     return true;
 }
 

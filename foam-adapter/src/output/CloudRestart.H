@@ -115,6 +115,22 @@ extern const word contactMemoryName;
 
 //- Write the contact memory (fibre indices those of the dictionary) into
 //  the restart properties' folder of the current time
+//- One remembered contact point as the file's contactMemoryValues numbers
+//  (also what a decomposed run sends between processors)
+void packRememberedContact
+(
+    const fiberfoam_remembered_contact& m,
+    DynamicList<scalar>& out
+);
+
+//- The contact points of such numbers appended to memory (not checked:
+//  readContactMemory checks a file's)
+void unpackRememberedContacts
+(
+    const UList<scalar>& values,
+    std::vector<fiberfoam_remembered_contact>& memory
+);
+
 void writeContactMemory
 (
     const fvMesh& mesh,

@@ -116,6 +116,18 @@ void Foam::fiberFoam::FiberOwnership::release(const label local)
 }
 
 
+void Foam::fiberFoam::FiberOwnership::orderContacts() const
+{
+    const uint64_t nFibers = uint64_t(localOf_.size());
+    std::vector<uint64_t> keys(globalOf_.size());
+    for (size_t lf = 0; lf < keys.size(); ++lf)
+    {
+        keys[lf] = globalOf_[lf] >= 0 ? uint64_t(globalOf_[lf]) : nFibers + lf;
+    }
+    cloud_.setContactOrder(keys);
+}
+
+
 void Foam::fiberFoam::FiberOwnership::placeOwn
 (
     const fiberfoam_cloud_params& params,
@@ -350,7 +362,8 @@ void Foam::fiberFoam::FiberOwnership::handOver
     const labelUList& holder,
     List<vector>& U,
     List<tensor>& gradU,
-    labelList& sampleStart
+    labelList& sampleStart,
+    const labelList* stepper
 )
 {
     const label nLocal = label(globalOf_.size());
@@ -369,24 +382,35 @@ void Foam::fiberFoam::FiberOwnership::handOver
         return;
     }
 
-    // Fibres whose middle segment another processor holds
+    // Fibres another processor is to step: the one given, else the one
+    // that holds the middle segment
     const label me = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
     List<DynamicList<label>> leaving(nProcs);
     label nLeaving = 0;
-    forAll(segments.localOf, k)
+    auto leave = [&](const label lf, const label q)
     {
-        const label lf = segments.localOf[k];
-        const label q = holder[k];
-        if
-        (
-            sampleStart[lf] >= 0
-         && segments.segmentOf[k] == middleSegment(segments.fiberOf[k])
-         && q >= 0 && q != me
-        )
+        if (sampleStart[lf] >= 0 && q >= 0 && q != me)
         {
             leaving[q].append(lf);
             ++nLeaving;
+        }
+    };
+    if (stepper)
+    {
+        for (label lf = 0; lf < nLocal; ++lf)
+        {
+            leave(lf, (*stepper)[lf]);
+        }
+    }
+    else
+    {
+        forAll(segments.localOf, k)
+        {
+            if (segments.segmentOf[k] == middleSegment(segments.fiberOf[k]))
+            {
+                leave(segments.localOf[k], holder[k]);
+            }
         }
     }
     if (!returnReduce(nLeaving > 0, orOp<bool>()))

@@ -142,18 +142,24 @@ public:
         void activeSegments(ActiveSegments& segments) const;
 
         //- Hand the fibres whose middle segment lies on another processor
-        //  (holder: per active segment the processor holding it) to it, with
-        //  their samples of this step; take the others'. Appends the
-        //  received samples to U and gradU and gives, per local fibre, the
-        //  index of its first sample (-1: none). Collective
+        //  (holder: per active segment the processor holding it) to it, or
+        //  with stepper (per local fibre) to that processor, with their
+        //  samples of this step; take the others'. Appends the received
+        //  samples to U and gradU and gives, per local fibre, the index of
+        //  its first sample (-1: none). Collective
         void handOver
         (
             const ActiveSegments& segments,
             const labelUList& holder,
             List<vector>& U,
             List<tensor>& gradU,
-            labelList& sampleStart
+            labelList& sampleStart,
+            const labelList* stepper = nullptr
         );
+
+        //- The dictionary indices as the contacts' order
+        //  (fiberfoam_cloud_set_contact_order), free places after them
+        void orderContacts() const;
 
 
     // Access

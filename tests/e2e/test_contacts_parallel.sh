@@ -1,0 +1,174 @@
+#!/usr/bin/env bash
+# End-to-end test: contacts between fibres in a decomposed run. uncoupledFiberFoam in the
+# exact steady shear of shearBox/rigid (gamma 4.69/s; cyclic in x and z, walls at y = +-5 mm),
+# split at x = 0 into 2 processors by the tutorial's decomposeParDict (method simple). 64
+# straight fibres (L 1 mm, d 50 um, 4 segments) at random about the split (crowding number
+# about 10; most of them cross x = 0), contacts by the constraint model (tolerance 1e-5 d),
+# deltaT 5 ms to t = 2 s (400 steps, 9.4 strain units), written every 20 steps (binary).
+# - Frictionless, 2 ranks equal the serial run to 1e-10 L: every fibre's centre and
+#   end-to-end vector at every step of the series; the touching pairs the log counts at every
+#   write time are the same; and there were contacts (contact points with force at the write
+#   times, fibres cut by the split at the start).
+# - With friction (mu_s 0.4, mu_k 0.3) the same fibres: 2 ranks follow serial to round-off
+#   until a contact's stick or slip (a threshold) goes the other way on the round-off of the
+#   sampled flow (the processors interpolate at 1e-16 apart); the test holds them within
+#   4e-3 d (2e-4 L), the contact solve's tolerance over the run's 400 steps: a contact missed
+#   across the split moves fibres by about a diameter.
+# - Restarts of the decomposed cases at t = 1 s (the contact memory read back on 2 ranks):
+#   frictionless, equal to the uninterrupted decomposed run to 1e-10 L; with friction
+#   within 2e-4 L as above (bit for bit to the series' 12 digits until the same stick or slip).
+. "$(dirname "$0")/common.sh"
+. "$(dirname "$0")/contacts_case.sh"
+e2e_init contacts_parallel
+e2e_need blockMesh postProcess decomposePar mpirun python3 foamDictionary
+e2e_tracker
+e2e_copy_cases
+. "$E2E_TMP/shearBox/shearBoxFunctions"
+loadFoamEnvironment
+useFiberfoamLibrary
+box="$E2E_TMP/shearBox"
+mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
+
+# pair NAME CONTACTS: the case run serial (NAME/serial) and on 2 ranks (NAME/parallel)
+pair() {
+    local name="$1" contacts="$2" mode c
+    for mode in serial parallel; do
+        c="$box/$name/$mode"
+        mkdir -p "$box/$name"
+        e2e_rigid_case "$c" 2
+        e2e_replace "$c/system/controlDict" "deltaT          0.05;" "deltaT          0.005;" \
+            "writeControl    runTime;" "writeControl    timeStep;" \
+            "writeInterval   10;" "writeInterval   20;"
+        e2e_random_fibres "$c/system/fiberCloud" "$contacts" 64 7 1.2e-3 5e-4 1.2e-3
+        e2e_prepare "$c" "$name/$mode"
+        # Binary clouds: a restart starts from the exact state
+        foamDictionary -entry writeFormat -set binary "$c/system/controlDict" > /dev/null
+    done
+    (cd "$box/$name/serial" && "$E2E_TRACKER" > log.run 2>&1) \
+        || { tail -n 20 "$box/$name/serial/log.run"; e2e_fail "$name: the serial run failed"; }
+    c="$box/$name/parallel"
+    (cd "$c" && decomposePar > log.decomposePar 2>&1) \
+        || { tail -n 20 "$c/log.decomposePar"; e2e_fail "$name: decomposePar failed"; }
+    (cd "$c" && "${mpi[@]}" "$E2E_TRACKER" -parallel > log.run 2>&1) \
+        || { tail -n 20 "$c/log.run"; e2e_fail "$name: the decomposed run failed"; }
+    grep -q "each cluster of fibres that may touch in a step is stepped by one processor" "$c/log.run" \
+        || e2e_fail "$name: the decomposed run's log does not say how its contacts are solved"
+}
+
+# series ROOT A B: the largest difference of the fibres' centres and end-to-end vectors over
+# every row of every fibre's series, over L; the rows compared; the fibres cut by x = 0 at the
+# start (A's first row)
+series() {
+    python3 - "$@" <<'PY'
+import pathlib, sys
+root, a, b = (pathlib.Path(p) for p in sys.argv[1:4])
+names = ("centre_x", "centre_y", "centre_z", "endToEnd_x", "endToEnd_y", "endToEnd_z")
+def rows(case, fibre):
+    files = sorted((case / "postProcessing" / "fibers").glob(f"*/{fibre}"))
+    cols, out = None, []
+    for f in files:
+        for line in open(f):
+            if line.startswith("# Time"):
+                cols = line[1:].split()
+            elif not line.startswith("#") and line.strip():
+                row = line.split()
+                out.append([float(row[cols.index(n)]) for n in names])
+    return out
+fibres = sorted(p.name for p in (root / a / "postProcessing" / "fibers").glob("*/fiber*.dat"))
+assert len(fibres) == 64, f"{len(fibres)} fibre series in {a}"
+worst, count, cut = 0.0, 0, 0
+for name in fibres:
+    ra, rb = rows(root / a, name), rows(root / b, name)
+    assert len(ra) == len(rb) and len(ra) >= 400, f"{name}: {len(ra)} rows against {len(rb)}"
+    for x, y in zip(ra, rb):
+        worst = max(worst, max(abs(p - q) for p, q in zip(x, y)) / 1e-3)
+    count += len(ra)
+    cut += abs(ra[0][0]) < 0.5 * abs(ra[0][3])
+print(f"{worst:.3e} {count} {cut}")
+PY
+}
+# census LOG: the touching pairs at every write time, and the contact points with force summed
+census() {
+    sed -n 's/.*contacts: \([0-9]*\) segment pairs touch.* \([0-9]*\) contact points with force.*/\1 \2/p' "$1"
+}
+# compare NAME: the differences of NAME's two runs (err, rows, cut, touching, forced); the
+# touching pairs at the write times must be the same
+compare() {
+    local name="$1" err rows cut
+    read -r err rows cut <<< "$(series "$box/$name" serial parallel)" || e2e_fail "$name: comparing the series"
+    diff <(census "$box/$name/serial/log.run" | cut -d' ' -f1) <(census "$box/$name/parallel/log.run" | cut -d' ' -f1) > /dev/null \
+        || e2e_fail "$name: the touching pairs at the write times differ: serial $(census "$box/$name/serial/log.run" | cut -d' ' -f1 | tr '\n' ' '), 2 ranks $(census "$box/$name/parallel/log.run" | cut -d' ' -f1 | tr '\n' ' ')"
+    echo "$err $rows $cut $(census "$box/$name/parallel/log.run" | awk '{t += $1; f += $2} END {print t + 0, f + 0}')"
+}
+
+pair frictionless "contacts { model constraint; tolerance 1e-5; }"
+read -r err rows cut touching forced <<< "$(compare frictionless)"
+echo "frictionless, 2 ranks against serial: max |x_par - x_ser| / L = $err over $rows rows; $cut fibres cut by the split at the start; at the 20 write times $touching touching pairs, $forced contact points with force (summed)"
+python3 -c "import sys; sys.exit(0 if $err <= 1e-10 and $cut >= 5 and $forced >= 100 else 1)" \
+    || e2e_fail "frictionless, 2 ranks against serial: $err L (tolerance 1e-10), $cut fibres cut by the split (at least 5), $forced contact points with force at the write times (at least 100)"
+
+clusters="$(grep "clusters of fibres that may touch" "$box/frictionless/parallel/log.run" | tail -n 1)"
+[ -n "$clusters" ] || e2e_fail "the decomposed run's log does not give its clusters at the write times"
+echo "last write time: ${clusters#*: }"
+
+pair friction "contacts { model constraint; staticFriction 0.4; kineticFriction 0.3; tolerance 1e-5; }"
+# Fibres changed processors (clusters forming and breaking up), with what the contacts
+# remembered of them
+handed="$(sed -n 's/.*fibres handed to another processor \([0-9][0-9]*\).*/\1/p' "$box/friction/parallel/log.run" | tail -n 1)"
+carried="$(sed -n 's/.*to another processor since the last write time \([0-9][0-9]*\).*/\1/p' "$box/friction/parallel/log.run" | awk '{s += $1} END {print s + 0}')"
+echo "friction, 2 ranks: fibres handed to the other processor ${handed:-0} times, remembered contact points carried with them $carried"
+[ "${handed:-0}" -gt 0 ] || e2e_fail "no fibre changed processors: the test does not cover clusters moving"
+read -r ferr frows fcut ftouching fforced <<< "$(compare friction)"
+echo "friction, 2 ranks against serial: max |x_par - x_ser| / L = $ferr over $frows rows; $ftouching touching pairs, $fforced contact points with force at the write times"
+python3 -c "import sys; sys.exit(0 if $ferr <= 2e-4 and $fforced >= 100 else 1)" \
+    || e2e_fail "friction, 2 ranks against serial: $ferr L (tolerance 2e-4 L: 4e-3 d), $fforced contact points with force (at least 100)"
+
+# restarted NAME: NAME's decomposed case restarted at t = 1 s on 2 ranks; prints the largest
+# difference from the uninterrupted decomposed run over L, the rows compared, what was restored
+restarted() {
+    local par="$box/$1/parallel" restart="$box/$1/restart" p
+    mkdir -p "$restart"
+    cp -r "$par/constant" "$par/system" "$restart/"
+    for p in "$par"/processor*; do
+        mkdir -p "$restart/$(basename "$p")"
+        cp -r "$p/constant" "$p/1" "$restart/$(basename "$p")/"
+    done
+    foamDictionary -entry startTime -set 1 "$restart/system/controlDict" > /dev/null
+    (cd "$restart" && "${mpi[@]}" "$E2E_TRACKER" -parallel > log.run 2>&1) \
+        || { tail -n 20 "$restart/log.run" >&2; e2e_fail "$1: the restart of the decomposed case failed"; }
+    local restored
+    restored="$(grep -m1 -o "restored [0-9]* remembered contact points ([0-9]* sliding)" "$restart/log.run" | cut -d' ' -f2,6 | tr -d '(')"
+    python3 - "$par" "$restart" "${restored:-0 0}" <<'PY'
+import pathlib, sys
+names = ("centre_x", "centre_y", "centre_z", "endToEnd_x", "endToEnd_y", "endToEnd_z")
+def rows(case, fibre):
+    out = {}
+    for f in sorted((pathlib.Path(case) / "postProcessing" / "fibers").glob(f"*/{fibre}")):
+        cols = None
+        for line in open(f):
+            if line.startswith("# Time"):
+                cols = line[1:].split()
+            elif not line.startswith("#") and line.strip():
+                row = line.split()
+                out[round(float(row[0]), 6)] = [float(row[cols.index(n)]) for n in names]
+    return out
+worst, count = 0.0, 0
+for k in range(64):
+    a, b = rows(sys.argv[1], f"fiber{k}.dat"), rows(sys.argv[2], f"fiber{k}.dat")
+    later = [t for t in b if t > 1.0 + 1e-9]
+    assert len(later) >= 190, f"fiber{k}: {len(later)} rows after the restart"
+    for t in later:
+        worst = max(worst, max(abs(p - q) for p, q in zip(a[t], b[t])) / 1e-3)
+    count += len(later)
+print(f"{worst:.3e} {count} {sys.argv[3]}")
+PY
+}
+read -r rerr rrows remembered _ <<< "$(restarted frictionless)" || e2e_fail "frictionless: comparing the restart"
+echo "frictionless, restart at t = 1 s on 2 ranks ($remembered contact points restored): max |x - x_uninterrupted| / L = $rerr over $rrows rows"
+python3 -c "import sys; sys.exit(0 if $rerr <= 1e-10 and $remembered > 0 else 1)" \
+    || e2e_fail "frictionless: the decomposed restart differs from the uninterrupted run by $rerr L (tolerance 1e-10), $remembered contact points restored"
+read -r ferr2 frows2 fremembered fsliding <<< "$(restarted friction)" || e2e_fail "friction: comparing the restart"
+echo "friction, restart at t = 1 s on 2 ranks ($fremembered contact points restored, $fsliding sliding): max |x - x_uninterrupted| / L = $ferr2 over $frows2 rows"
+python3 -c "import sys; sys.exit(0 if $ferr2 <= 2e-4 and $fremembered > 0 else 1)" \
+    || e2e_fail "friction: the decomposed restart differs from the uninterrupted run by $ferr2 L (tolerance 2e-4 L), $fremembered contact points restored"
+e2e_pass "frictionless: 2 ranks equal serial to $err L ($cut fibres across the split, $forced contact points with force at the write times), the decomposed restart the uninterrupted run to $rerr L; with friction $ferr L and $ferr2 L"
