@@ -59,9 +59,10 @@ e2e_rigid_case() {
     printf 'endTime %s;\n' "$2" > "$1/system/testMode"
 }
 
+# e2e_pass MESSAGE: the test passed; its files are removed (kept with E2E_KEEP=1)
 e2e_pass() {
     echo "PASS: $E2E_NAME: $* ($((SECONDS - E2E_START)) s)"
-    rm -rf "$E2E_TMP" || echo "(could not remove all of $E2E_TMP)"
+    [ -n "${E2E_KEEP:-}" ] || rm -rf "$E2E_TMP" || echo "(could not remove all of $E2E_TMP)"
     exit 0
 }
 

@@ -287,13 +287,20 @@ fn crossing_fibres_in_shear_end_one_diameter_apart() {
 /// touching: the set-up of the friction and restart tests.
 fn fibre_on_a_held_one(model: ContactModel, mu_s: f64, mu_k: f64, length: f64, d: f64) -> Cloud {
     let mut cloud = Cloud::new(contact_params(model, mu_s, mu_k)).unwrap();
-    let mut top = FiberSpec::straight(4, length, d);
-    top.centre = Vec3::new(0.0, d, 0.0);
+    let (top, held) = top_and_held(length, d);
     cloud.add_fiber(&top).unwrap();
-    let mut held = FiberSpec::straight(1, length, d);
-    held.constraint = Constraint::Clamped { segment: 0 };
     cloud.add_fiber(&held).unwrap();
     cloud
+}
+
+/// The two fibres of [`fibre_on_a_held_one`]: a free one (4 segments) one diameter above a
+/// clamped one (1 segment), both along x.
+fn top_and_held(length: f64, d: f64) -> (FiberSpec, FiberSpec) {
+    let mut top = FiberSpec::straight(4, length, d);
+    top.centre = Vec3::new(0.0, d, 0.0);
+    let mut held = FiberSpec::straight(1, length, d);
+    held.constraint = Constraint::Clamped { segment: 0 };
+    (top, held)
 }
 
 /// The loads on the 4 segments of [`fibre_on_a_held_one`]'s upper fibre: pressed down with
@@ -858,7 +865,10 @@ fn capstan_limit_at_32_segments() {
 /// a contact that is new, or forgotten, sticks (static bound 0.4). 40 steps uninterrupted
 /// against 20, then a fresh cloud with the fibres' states, the time and the exported memory,
 /// 20 more: the positions equal to round-off (the frames are orthonormalised again on restoring
-/// the fibres). Without restoring the memory the fibre sticks after the restart instead.
+/// the fibres). Without restoring the memory the fibre sticks after the restart instead. The
+/// same restored into a cloud that holds the two at other indices, after an unrelated fibre,
+/// with their first indices as keys and the memory mapped (a decomposed run's processor taking
+/// them over with what the contacts remember of them) steps as the uninterrupted run too.
 #[test]
 fn restart_with_the_memory_equals_the_uninterrupted_run() {
     let d = 2e-5;
@@ -871,13 +881,15 @@ fn restart_with_the_memory_equals_the_uninterrupted_run() {
         velocity: Vec3::zeros(),
     };
     let fresh = || fibre_on_a_held_one(ContactModel::Constraint, mu_s, mu_k, length, d);
-    let step = |cloud: &mut Cloud, k: usize| {
+    // The top fibre at index `top` pressed and pulled.
+    let step_pulling = |cloud: &mut Cloud, k: usize, top: usize| {
         let pull = if k < 10 { 0.5 } else { 0.35 } * press;
         cloud
-            .set_external_loads(0, &pressed_and_pulled(press, pull))
+            .set_external_loads(top, &pressed_and_pulled(press, pull))
             .unwrap();
         cloud.step(dt, &flow).unwrap();
     };
+    let step = |cloud: &mut Cloud, k: usize| step_pulling(cloud, k, 0);
     let positions = |cloud: &Cloud| -> Vec<Vec3> {
         (0..2)
             .flat_map(|f| cloud.segments(f).unwrap().iter().map(|s| s.position))
@@ -927,6 +939,44 @@ fn restart_with_the_memory_equals_the_uninterrupted_run() {
     };
     let with = restarted(true);
     let without = restarted(false);
+    // The same restored into a cloud that holds the two fibres at other indices after an
+    // unrelated one (held at 1, top at 2), with their first indices as the contacts' keys and
+    // the memory mapped to the new indices: what a processor of a decomposed run does when a
+    // cluster of fibres in contact comes to it.
+    let moved = {
+        let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, mu_s, mu_k)).unwrap();
+        let (top, held) = top_and_held(length, d);
+        let mut far = FiberSpec::straight(2, length, d);
+        far.centre = Vec3::new(0.0, 100.0 * length, 0.0);
+        for spec in [&far, &held, &top] {
+            cloud.add_fiber(spec).unwrap();
+        }
+        let new_index = [2, 1];
+        for (f, s) in states.iter().enumerate() {
+            cloud.restore_fiber(new_index[f], s).unwrap();
+        }
+        cloud.set_time(time);
+        cloud.set_contact_order(&[7, 1, 0]).unwrap();
+        let mapped: Vec<RememberedContact> = memory
+            .iter()
+            .map(|m| RememberedContact {
+                first: (new_index[m.first.0], m.first.1),
+                second: (new_index[m.second.0], m.second.1),
+                ..*m
+            })
+            .collect();
+        cloud.restore_contact_memory(&mapped).unwrap();
+        for k in half..steps {
+            step_pulling(&mut cloud, k, 2);
+        }
+        let at = |f: usize| cloud.segments(f).unwrap().iter().map(|s| s.position);
+        positions(&full)
+            .iter()
+            .zip(at(2).chain(at(1)))
+            .map(|(a, b)| (a - b).norm())
+            .fold(0.0, f64::max)
+            / length
+    };
     let x = |cloud: &Cloud| cloud.segments(0).unwrap()[0].position.x;
     let slid = x(&full) - states[0][0].position.x;
     eprintln!(
@@ -937,8 +987,10 @@ fn restart_with_the_memory_equals_the_uninterrupted_run() {
         slid,
         x(&without) - states[0][0].position.x
     );
+    eprintln!("restored at other indices with keys: max |dx| / L = {moved:.3e}");
     assert!(difference(&with) <= 1e-12);
     assert!(difference(&without) > 1e3 * difference(&with).max(1e-12));
+    assert!(moved <= 1e-12);
 }
 
 /// The memory's restore checks each entry, names it, and changes nothing on error.
