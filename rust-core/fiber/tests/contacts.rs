@@ -681,10 +681,7 @@ const CAPSTAN_T2: f64 = 1e-6;
 fn capstan_slips(m: usize, mu: f64, ratio: f64) -> (bool, f64, f64) {
     let d = CAPSTAN_D;
     let (mut cloud, n, l) = capstan_belt(m, mu, ratio);
-    let (eta, length) = (cloud.params().fluid.viscosity, n as f64 * l);
-    let zeta = 2.0 * PI * eta / (length / d).ln();
-    let speed = 1e-3 * (mu * PI).exp() * CAPSTAN_T2 / (zeta * length);
-    let dt = 0.005 * d / speed;
+    let dt = capstan_step(&cloud, n, l, mu);
     let flow = AnalyticFlow::Uniform {
         velocity: Vec3::zeros(),
     };
@@ -703,6 +700,16 @@ fn capstan_slips(m: usize, mu: f64, ratio: f64) -> (bool, f64, f64) {
     }
     let moved = tip(&cloud) - half;
     (moved.abs() > 0.01, moved, min_gap)
+}
+
+/// The step of [`capstan_slips`] for the belt of [`capstan_belt`] (`n` segments of length
+/// `l`): a pull above the sticking limit by 1e-3 of the load slides it by about 5e-3 d a step.
+fn capstan_step(cloud: &Cloud, n: usize, l: f64, mu: f64) -> f64 {
+    let d = CAPSTAN_D;
+    let (eta, length) = (cloud.params().fluid.viscosity, n as f64 * l);
+    let zeta = 2.0 * PI * eta / (length / d).ln();
+    let speed = 1e-3 * (mu * PI).exp() * CAPSTAN_T2 / (zeta * length);
+    0.005 * d / speed
 }
 
 /// The sticking limit of the pull over T2 by bisection from `lo` (sticks) and `hi` (slips)
@@ -1009,4 +1016,41 @@ fn contact_memory_restore_is_checked() {
             "unchanged after {message}"
         );
     }
+}
+
+/// The belt of [`capstan_belt`] (m = 4) pulled 5 % above its sticking limit with steps 4
+/// times those of [`capstan_slips`]: it slides by about 0.24 d a step at first and faster as
+/// it goes (about 1 d a step by step 20). Stepped 24 times; returns the smallest gap / d over
+/// the steps and the step at which it was first below -1e-3 d (if ever).
+fn capstan_too_long_steps() -> (f64, Option<usize>) {
+    let d = CAPSTAN_D;
+    let mu = 0.3;
+    let (mut cloud, n, l) = capstan_belt(4, mu, 1.05 * 2.32073);
+    let dt = 4.0 * capstan_step(&cloud, n, l, mu);
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    let (mut min_gap, mut first) = (f64::INFINITY, None);
+    for k in 0..24 {
+        cloud.step(dt, &flow).unwrap();
+        let gap = cloud.contact_census().unwrap().min_gap / d;
+        min_gap = min_gap.min(gap);
+        if gap < -1e-3 && first.is_none() {
+            first = Some(k);
+        }
+    }
+    (min_gap, first)
+}
+
+/// Too long steps (issue 25, docs/contacts.md "Limits"): the capstan's belt slid by 0.24 to
+/// 1 d a step ([`capstan_too_long_steps`]). Today the gap corrections run out and the step is
+/// accepted as it is: first below -1e-3 d at step 16 (-4.2e-3 d), -8.5e-2 d at step 17, then
+/// down to -1.5 d, without an error.
+#[test]
+fn too_long_steps_are_accepted_with_deep_overlaps() {
+    let (gap, first) = capstan_too_long_steps();
+    eprintln!(
+        "capstan, too long steps: smallest gap {gap:.3e} d, first below -1e-3 d at {first:?}"
+    );
+    assert!(gap < -0.5, "smallest gap {gap} d");
 }
