@@ -55,6 +55,7 @@ pub(crate) fn reserve_or_fail(what: &'static str, bytes: usize) -> Result<(), Er
         .map_err(|_| Error::OutOfMemory { what, bytes })
 }
 
+#[derive(Clone)]
 pub(crate) struct Fiber {
     spec: FiberSpec,
     lengths: Vec<f64>,

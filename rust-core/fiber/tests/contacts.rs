@@ -1018,39 +1018,135 @@ fn contact_memory_restore_is_checked() {
     }
 }
 
-/// The belt of [`capstan_belt`] (m = 4) pulled 5 % above its sticking limit with steps 4
-/// times those of [`capstan_slips`]: it slides by about 0.24 d a step at first and faster as
-/// it goes (about 1 d a step by step 20). Stepped 24 times; returns the smallest gap / d over
-/// the steps and the step at which it was first below -1e-3 d (if ever).
-fn capstan_too_long_steps() -> (f64, Option<usize>) {
+/// The belt of [`capstan_belt`] (m = 4) pulled 5 % above its sticking limit with steps
+/// `scale` times those of [`capstan_slips`] (at 4 it slides by about 0.24 d a step at first
+/// and faster as it goes, about 1 d a step by step 20), stepped `steps` times or until a step
+/// fails. Returns the smallest gap / d over the steps taken, the most parts a step was taken in
+/// and how many steps were taken in parts, and the failure with the cloud before and after it
+/// (the belt's segments, the time and the contact memory).
+#[allow(clippy::type_complexity)]
+fn capstan_too_long_steps(
+    scale: f64,
+    steps: usize,
+) -> (
+    f64,
+    u32,
+    usize,
+    Option<(Error, [(Vec<SegmentState>, f64, Vec<RememberedContact>); 2])>,
+) {
     let d = CAPSTAN_D;
     let mu = 0.3;
     let (mut cloud, n, l) = capstan_belt(4, mu, 1.05 * 2.32073);
-    let dt = 4.0 * capstan_step(&cloud, n, l, mu);
+    let dt = scale * capstan_step(&cloud, n, l, mu);
     let flow = AnalyticFlow::Uniform {
         velocity: Vec3::zeros(),
     };
-    let (mut min_gap, mut first) = (f64::INFINITY, None);
-    for k in 0..24 {
-        cloud.step(dt, &flow).unwrap();
-        let gap = cloud.contact_census().unwrap().min_gap / d;
-        min_gap = min_gap.min(gap);
-        if gap < -1e-3 && first.is_none() {
-            first = Some(k);
+    let (mut min_gap, mut parts, mut split) = (f64::INFINITY, 0, 0);
+    let state = |c: &Cloud| {
+        (
+            c.segments(0).unwrap().to_vec(),
+            c.time(),
+            c.contact_memory(),
+        )
+    };
+    for _ in 0..steps {
+        let before = state(&cloud);
+        if let Err(e) = cloud.step(dt, &flow) {
+            return (min_gap, parts, split, Some((e, [before, state(&cloud)])));
         }
+        let taken = cloud.contact_step_summary().contact_substeps;
+        parts = parts.max(taken);
+        split += usize::from(taken > 1);
+        min_gap = min_gap.min(cloud.contact_census().unwrap().min_gap / d);
     }
-    (min_gap, first)
+    (min_gap, parts, split, None)
 }
 
 /// Too long steps (issue 25, docs/contacts.md "Limits"): the capstan's belt slid by 0.24 to
-/// 1 d a step ([`capstan_too_long_steps`]). Today the gap corrections run out and the step is
-/// accepted as it is: first below -1e-3 d at step 16 (-4.2e-3 d), -8.5e-2 d at step 17, then
-/// down to -1.5 d, without an error.
+/// 1 d a step ([`capstan_too_long_steps`], 4 times the capstan's step, 24 steps). Before, the
+/// gap corrections ran out and the step was accepted as it was: first below -1e-3 d at step
+/// 16 (-4.2e-3 d), -8.5e-2 d at step 17, then down to -1.436 d, without an error. Now that step
+/// is taken in parts (a contact would have ended it 4.2e-3 d deep, its second half 4.4e-3 d,
+/// that half's quarters do not): 3 parts (a half and two quarters), the smallest gap
+/// -1.64e-4 d.
 #[test]
-fn too_long_steps_are_accepted_with_deep_overlaps() {
-    let (gap, first) = capstan_too_long_steps();
+fn too_long_steps_are_taken_in_parts() {
+    let (gap, parts, split, failed) = capstan_too_long_steps(4.0, 24);
     eprintln!(
-        "capstan, too long steps: smallest gap {gap:.3e} d, first below -1e-3 d at {first:?}"
+        "capstan, too long steps: smallest gap {gap:.3e} d; {split} steps split, into up to \
+         {parts} parts"
     );
-    assert!(gap < -0.5, "smallest gap {gap} d");
+    assert!(failed.is_none(), "{:?}", failed.map(|f| f.0.to_string()));
+    assert!(gap >= -1e-3, "smallest gap {gap} d");
+    assert!(split >= 1 && parts > 1);
+}
+
+/// Steps so long that 32 parts do not help (64 times the capstan's step, 0.4 d a step) are
+/// refused, naming the pair, its gap, the allowed and the advice, and leave the cloud as it
+/// was (the belt, the time, the contact memory).
+#[test]
+fn too_long_steps_that_parts_do_not_help_are_refused() {
+    let (gap, _, _, failed) = capstan_too_long_steps(64.0, 12);
+    let (error, [before, after]) = failed.expect("a step refused");
+    let message = error.to_string();
+    eprintln!("capstan, far too long steps: smallest gap {gap:.3e} d before: {message}");
+    assert!(matches!(error, Error::Contacts { .. }));
+    for part in [
+        "fibre 0 segment 9 and fibre 1 segment 0",
+        "below their bound 0.000e0 d by more than the 1.0e-3 d allowed",
+        "1/32 of it",
+        "take a shorter step",
+    ] {
+        assert!(message.contains(part), "{part:?} not in {message:?}");
+    }
+    assert!(gap >= -1e-3, "smallest gap {gap} d");
+    assert_eq!(before.0, after.0);
+    assert_eq!(before.1, after.1);
+    assert_eq!(before.2, after.2);
+}
+
+/// A step taken in parts is its parts taken one by one: the capstan's belt of
+/// [`too_long_steps_are_taken_in_parts`] to its step 16 (which is split), against the same
+/// belt stepped to step 16 and then by two half steps (the second split again), with the
+/// reactions booked: the belt's segments and the contact memory after it equal bit for bit, the
+/// reactions are the sum of the halves' and the time is the step's.
+#[test]
+fn a_step_in_parts_equals_its_parts_taken_one_by_one() {
+    let mu = 0.3;
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    let belt = || {
+        let (mut cloud, n, l) = capstan_belt(4, mu, 1.05 * 2.32073);
+        cloud.book_reactions(true);
+        let dt = 4.0 * capstan_step(&cloud, n, l, mu);
+        for _ in 0..16 {
+            cloud.step(dt, &flow).unwrap();
+            assert_eq!(cloud.contact_step_summary().contact_substeps, 1);
+        }
+        (cloud, dt)
+    };
+    let (mut whole, dt) = belt();
+    let t0 = whole.time();
+    whole.step(dt, &flow).unwrap();
+    assert_eq!(whole.contact_step_summary().contact_substeps, 3);
+    let (mut parts, _) = belt();
+    parts.step(0.5 * dt, &flow).unwrap();
+    assert_eq!(parts.contact_step_summary().contact_substeps, 1);
+    let first = parts.reactions(0).unwrap().to_vec();
+    parts.step(0.5 * dt, &flow).unwrap();
+    assert_eq!(parts.contact_step_summary().contact_substeps, 2);
+    assert_eq!(whole.segments(0).unwrap(), parts.segments(0).unwrap());
+    assert_eq!(whole.contact_memory(), parts.contact_memory());
+    for (w, (a, b)) in whole
+        .reactions(0)
+        .unwrap()
+        .iter()
+        .zip(first.iter().zip(parts.reactions(0).unwrap()))
+    {
+        assert_eq!(w.impulse, a.impulse + b.impulse);
+        assert_eq!(w.coefficient, a.coefficient + b.coefficient);
+        assert_eq!(w.angular_impulse, a.angular_impulse + b.angular_impulse);
+    }
+    assert_eq!(whole.time(), t0 + dt);
 }

@@ -59,6 +59,9 @@ pub struct ContactStepSummary {
     /// Wall-clock time of the rest of the contacts' part of the step (the solve, the fibres
     /// stepped with the contact forces, the gap corrections), s.
     pub solve_seconds: f64,
+    /// The parts the step was taken in (constraint: 1, or 2^k when a contact would have ended
+    /// the whole step too deep and it was halved k times, `constraint.rs`; repulsive: 1).
+    pub contact_substeps: u32,
 }
 
 impl Cloud {

@@ -93,6 +93,24 @@ pub(crate) struct Solved {
     pub passes: u32,
     /// Wall-clock time of the searches, s.
     pub search_seconds: f64,
+    /// The contact furthest below its target at the end of the step, when it is more than
+    /// [`DEEP_GAP_TOLERANCES`] tolerances below: the step is too long to be taken whole.
+    pub too_deep: Option<TooDeep>,
+}
+
+/// A contact that ends its step too far below its target (`Solved::too_deep`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TooDeep {
+    /// (fibre, segment) of the pair's two segments.
+    pub a: (usize, usize),
+    pub b: (usize, usize),
+    /// Its gap at the start and at the end of the step and the bound it is below, m (its
+    /// target, or for an overlap the gap corrections leave out its gap at the start).
+    pub start_gap: f64,
+    pub gap: f64,
+    pub bound: f64,
+    /// How far below its target it may end, m.
+    pub allowed: f64,
 }
 
 impl Contact {
@@ -210,6 +228,21 @@ const PARALLEL_PAIR_SINE: f64 = 0.2;
 /// Re-linearisations of a step's contacts about its end (`solve_contact_constraints`).
 const MAX_GAP_CORRECTIONS: usize = 6;
 
+/// The gap corrections leave out the pairs whose target is below minus this many diameters
+/// (the smallest): those that overlapped by more than a tenth of a diameter at the start.
+const DEEPEST_CORRECTED_TARGET: f64 = 0.05;
+
+/// A step whose contact ends below its bound by more than this many tolerances is not taken
+/// whole (`Solved::too_deep`); the bound is the target, for a pair the gap corrections leave
+/// out (an overlap deeper than a tenth of a diameter at the start) its gap at the start. 10:
+/// at the default tolerance (1e-4 d) the bound of -1e-3 d on the smallest gap. A step
+/// the gap corrections finish ends within one tolerance; what they left when they ran out on
+/// the tests' steps was at most 2e-4 d (the dense box, the capstan), so the bound sits five
+/// times above that. The deep overlaps of a random start miss their halving by up to 0.07 d
+/// (their closest points and normals are ill-defined, `overlaps_at_the_start_are_pushed_apart`)
+/// and a shorter step does not help them: they only have to get no deeper.
+pub(crate) const DEEP_GAP_TOLERANCES: f64 = 10.0;
+
 /// The linearised gap of contact `c` at the end of the step.
 fn linear_gap(c: &Contact, start: &[Capsule], now: &[Capsule], dt: f64) -> f64 {
     let da = point_displacement(&start[c.a], &now[c.a], c.offset_a);
@@ -230,6 +263,47 @@ fn actual_gap(c: &Contact, now: &[Capsule], domain: &super::ContactDomain, time:
     let zb = b.half_axis / lb;
     let t = (p - r).dot(&zb).clamp(-lb, lb);
     (r + zb * t - p).norm() - a.radius - b.radius
+}
+
+/// The contact furthest below its bound at the end of the step (`now`), if it is below by more
+/// than [`DEEP_GAP_TOLERANCES`] times `tol`. The bound is its target (0, or half its gap for a
+/// pair that overlapped at the start), or for a pair overlapping by more than a tenth of a
+/// diameter at the start (`d_min` the smallest diameter), which the gap corrections leave out,
+/// its gap at the start: it must get no deeper.
+fn too_deep(
+    contacts: &[Contact],
+    start: &[Capsule],
+    now: &[Capsule],
+    domain: &super::ContactDomain,
+    (time, dt): (f64, f64),
+    tol: f64,
+    d_min: f64,
+) -> Option<TooDeep> {
+    let allowed = DEEP_GAP_TOLERANCES * tol;
+    let mut worst: Option<TooDeep> = None;
+    for c in contacts {
+        let gap = actual_gap(c, now, domain, time + dt);
+        if gap >= c.target - allowed {
+            continue;
+        }
+        let start_gap = actual_gap(c, start, domain, time);
+        let bound = if c.target > -DEEPEST_CORRECTED_TARGET * d_min {
+            c.target
+        } else {
+            start_gap
+        };
+        if gap < bound - allowed && worst.is_none_or(|w| gap - bound < w.gap - w.bound) {
+            worst = Some(TooDeep {
+                a: (start[c.a].fiber, start[c.a].segment),
+                b: (start[c.b].fiber, start[c.b].segment),
+                start_gap,
+                gap,
+                bound,
+                allowed,
+            });
+        }
+    }
+    worst
 }
 
 /// The constrained points of a pair (`g` its geometry): its closest points, and for a nearly
@@ -453,6 +527,7 @@ impl Cloud {
                 friction,
                 passes: 0,
                 search_seconds: 0.0,
+                too_deep: None,
             };
             self.solve_pairs(
                 dt,
@@ -477,7 +552,7 @@ impl Cloud {
                     // diameter: their closest points and normal are ill-defined, and they
                     // only have to halve), and at most a twentieth of a diameter per
                     // correction (the error is second order).
-                    if c.target > -0.05 * d_min
+                    if c.target > -DEEPEST_CORRECTED_TARGET * d_min
                         && actual < c.target - tol
                         && k < solved.normal.len()
                     {
@@ -503,6 +578,15 @@ impl Cloud {
             let after = non_affine(&now);
             if needed(after, 0.0) <= cutoff {
                 solved.search_seconds = search_seconds;
+                solved.too_deep = too_deep(
+                    &solved.contacts,
+                    start,
+                    &now,
+                    &domain,
+                    (time, dt),
+                    tol,
+                    d_min,
+                );
                 return Ok(solved);
             }
             moved = after;

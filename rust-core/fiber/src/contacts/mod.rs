@@ -143,65 +143,200 @@ impl Cloud {
                     search_seconds,
                     solve_seconds: 0.0,
                     cell_searches: 1,
+                    contact_substeps: 1,
                 };
                 Ok(report)
             }
-            ContactModel::Constraint => {
-                let memory = std::mem::take(&mut self.contact_memory);
-                let searches = self.contact_pairs.searches();
-                let stepping = std::time::Instant::now();
-                let mut step = self.begin_free_step(dt)?;
-                step.advance_to(dt, flow)?;
-                let free_step_seconds = stepping.elapsed().as_secs_f64();
-                let solving = std::time::Instant::now();
-                let solved = step
-                    .cloud_mut()
-                    .solve_contact_constraints(dt, flow, &start, &memory);
-                let solved = match solved {
-                    Ok(s) => s,
-                    Err(e) => {
-                        drop(step);
-                        self.contact_memory = memory;
-                        return Err(e);
-                    }
-                };
-                let report = step.finish()?;
-                let solve_seconds = solving.elapsed().as_secs_f64() - solved.search_seconds;
-                let mut kept = HashMap::with_capacity(solved.contacts.len());
-                let (mut normal, mut friction, mut pairs) = (0.0, 0.0, 0);
-                for (k, c) in solved.contacts.iter().enumerate() {
-                    let f = solved.normal[k];
-                    if f > 0.0 {
-                        let t = solved.friction[k];
-                        let bound = self.params.contacts.kinetic_friction * f;
-                        // Sliding on: at its bound (it broke loose or kept sliding).
-                        let sliding = c.sliding && t.norm() >= bound * (1.0 - 1e-9) && bound > 0.0;
-                        kept.insert(
-                            (pair_key(&start[c.a], &start[c.b]), c.point),
-                            Remembered {
-                                normal: f,
-                                friction: t,
-                                sliding,
-                            },
-                        );
-                        normal += f;
-                        friction += t.norm();
-                        pairs += 1;
-                    }
-                }
-                self.contact_memory = kept;
-                self.contact_summary = ContactStepSummary {
-                    pairs,
-                    normal_force: normal,
-                    friction_force: friction,
-                    passes: solved.passes,
-                    free_step_seconds,
-                    search_seconds: solved.search_seconds,
-                    solve_seconds,
-                    cell_searches: (self.contact_pairs.searches() - searches) as u32,
-                };
-                Ok(report)
-            }
+            ContactModel::Constraint => self.constraint_step(dt, flow, &start, (time, dt), 0),
         }
     }
+
+    /// A step of `dt` with the constraint model (`constraint.rs`) from the capsules `start`:
+    /// the free step, the solve, and if a contact would end the step more than
+    /// [`constraint::DEEP_GAP_TOLERANCES`] tolerances below its target, the step again in two
+    /// halves (`halved`: how often it was halved already, at most [`MAX_STEP_HALVINGS`]; `whole`
+    /// the time and length of the step asked for). On error every fibre, the contact memory
+    /// and the pair list are as before the step.
+    fn constraint_step(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+        start: &[Capsule],
+        whole: (f64, f64),
+        halved: u32,
+    ) -> Result<StepReport, Error> {
+        let searches = self.contact_pairs.searches();
+        let stepping = std::time::Instant::now();
+        let mut step = self.begin_free_step(dt)?;
+        let memory = std::mem::take(&mut step.cloud_mut().contact_memory);
+        if let Err(e) = step.advance_to(dt, flow) {
+            drop(step);
+            self.contact_memory = memory;
+            return Err(e);
+        }
+        let free_step_seconds = stepping.elapsed().as_secs_f64();
+        let solving = std::time::Instant::now();
+        let solved = step
+            .cloud_mut()
+            .solve_contact_constraints(dt, flow, start, &memory);
+        let solved = match solved {
+            Ok(s) => s,
+            Err(e) => {
+                drop(step);
+                self.contact_memory = memory;
+                return Err(e);
+            }
+        };
+        if let Some(deep) = solved.too_deep {
+            // Dropped unfinished, the step leaves every fibre at its start.
+            drop(step);
+            self.contact_memory = memory;
+            if halved >= MAX_STEP_HALVINGS {
+                let d = self.fibers[deep.a.0].props[deep.a.1].diameter;
+                let d_b = self.fibers[deep.b.0].props[deep.b.1].diameter;
+                let d = d.min(d_b);
+                return Err(Error::Contacts {
+                    time: whole.0,
+                    dt: whole.1,
+                    message: format!(
+                        "fibre {} segment {} and fibre {} segment {} end a part of {:e} s of \
+                         the step at a gap of {:.3e} d (from {:.3e} d at its start), below their \
+                         bound {:.3e} d by more than the {:.1e} d allowed, with the step halved \
+                         {halved} times (this part 1/{} of it; the gap corrections ran out): \
+                         take a shorter step",
+                        deep.a.0,
+                        deep.a.1,
+                        deep.b.0,
+                        deep.b.1,
+                        dt,
+                        deep.gap / d,
+                        deep.start_gap / d,
+                        deep.bound / d,
+                        deep.allowed / d,
+                        1u64 << halved,
+                    ),
+                });
+            }
+            return self.halved_step(dt, flow, whole, halved);
+        }
+        let report = step.finish()?;
+        let solve_seconds = solving.elapsed().as_secs_f64() - solved.search_seconds;
+        let mut kept = HashMap::with_capacity(solved.contacts.len());
+        let (mut normal, mut friction, mut pairs) = (0.0, 0.0, 0);
+        for (k, c) in solved.contacts.iter().enumerate() {
+            let f = solved.normal[k];
+            if f > 0.0 {
+                let t = solved.friction[k];
+                let bound = self.params.contacts.kinetic_friction * f;
+                // Sliding on: at its bound (it broke loose or kept sliding).
+                let sliding = c.sliding && t.norm() >= bound * (1.0 - 1e-9) && bound > 0.0;
+                kept.insert(
+                    (pair_key(&start[c.a], &start[c.b]), c.point),
+                    Remembered {
+                        normal: f,
+                        friction: t,
+                        sliding,
+                    },
+                );
+                normal += f;
+                friction += t.norm();
+                pairs += 1;
+            }
+        }
+        self.contact_memory = kept;
+        self.contact_summary = ContactStepSummary {
+            pairs,
+            normal_force: normal,
+            friction_force: friction,
+            passes: solved.passes,
+            free_step_seconds,
+            search_seconds: solved.search_seconds,
+            solve_seconds,
+            cell_searches: (self.contact_pairs.searches() - searches) as u32,
+            contact_substeps: 1,
+        };
+        Ok(report)
+    }
+
+    /// The step of `dt` (not taken: every fibre at its start) as two halves, each with the
+    /// same flow (`halved` times halved before). The halves add up to the step: the time
+    /// advances by `dt`, the reactions booked are the sum of both halves' (impulses), the
+    /// sub-steps of each fibre are counted over both, the contact memory is the second half's
+    /// and the step summary adds up the passes, searches and times (the forces and the points
+    /// carrying them are the second half's). If either half fails, everything is as before.
+    fn halved_step(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+        whole: (f64, f64),
+        halved: u32,
+    ) -> Result<StepReport, Error> {
+        let time = self.time;
+        let fibers = self.fibers.clone();
+        let memory = self.contact_memory.clone();
+        let pair_list = self.contact_pairs.clone();
+        let summary = self.contact_summary;
+        let half = 0.5 * dt;
+        let mut parts = Vec::with_capacity(2);
+        for _ in 0..2 {
+            let mut start = Vec::new();
+            self.capsules(&mut start);
+            let part = self.constraint_step(half, flow, &start, whole, halved + 1);
+            match part {
+                Ok(_) => parts.push((
+                    self.contact_summary,
+                    self.fibers
+                        .iter()
+                        .map(|f| (f.reactions.clone(), f.last_substeps()))
+                        .collect::<Vec<_>>(),
+                )),
+                Err(e) => {
+                    self.fibers = fibers;
+                    self.contact_memory = memory;
+                    self.contact_pairs = pair_list;
+                    self.contact_summary = summary;
+                    self.time = time;
+                    return Err(e);
+                }
+            }
+        }
+        let (first, booked) = &parts[0];
+        let second = parts[1].0;
+        // Only the active fibres stepped (the others keep what they had).
+        for (f, (reactions, substeps)) in booked.iter().enumerate() {
+            if !self.active[f] {
+                continue;
+            }
+            let fiber = &mut self.fibers[f];
+            for (r, earlier) in fiber.reactions.iter_mut().zip(reactions) {
+                r.add(earlier);
+            }
+            let total = fiber.last_substeps().saturating_add(*substeps);
+            fiber.set_last_substeps(total);
+        }
+        self.time = time + dt;
+        self.contact_summary = ContactStepSummary {
+            passes: first.passes + second.passes,
+            cell_searches: first.cell_searches + second.cell_searches,
+            free_step_seconds: first.free_step_seconds + second.free_step_seconds,
+            search_seconds: first.search_seconds + second.search_seconds,
+            solve_seconds: first.solve_seconds + second.solve_seconds,
+            contact_substeps: first.contact_substeps + second.contact_substeps,
+            ..second
+        };
+        let mut report = StepReport {
+            time: self.time,
+            ..Default::default()
+        };
+        for f in self.active_fibers() {
+            let s = self.fibers[f].last_substeps();
+            report.max_substeps = report.max_substeps.max(s);
+            report.total_substeps += s as u64;
+        }
+        Ok(report)
+    }
 }
+
+/// How often a constraint step may be halved when a contact would end it too deep
+/// (`Cloud::constraint_step`): at most 2^5 = 32 parts, each then its own step of the contacts.
+pub(crate) const MAX_STEP_HALVINGS: u32 = 5;

@@ -84,6 +84,15 @@ impl SegmentReaction {
             Mat3::from_diagonal_element(h * r.rot_perp) + zz * (h * (r.rot_axial - r.rot_perp));
     }
 
+    /// Adds what `other` booked (a later part of the same step).
+    pub(crate) fn add(&mut self, other: &SegmentReaction) {
+        self.impulse += other.impulse;
+        self.angular_impulse += other.angular_impulse;
+        self.coefficient += other.coefficient;
+        self.angular_coefficient += other.angular_coefficient;
+        self.axial_dipole += other.axial_dipole;
+    }
+
     /// `2 self - other`: the extrapolated sub-step's combination (`extrapolated.rs`).
     pub(crate) fn extrapolate(&mut self, other: &SegmentReaction) {
         self.impulse = self.impulse * 2.0 - other.impulse;
