@@ -33,7 +33,11 @@
 //! when no gap is below `target - tol`, every contact carrying force is at its target within
 //! tol, every sticking contact slips less than tol and every sliding one slides against its
 //! friction force within tol (tol = `Contacts::tolerance` times the smallest diameter).
-//! The forces of the step before start the iteration (warm start), by pair.
+//! The forces of the step before start the iteration (warm start), by pair. The gaps'
+//! second-order error is corrected by re-anchoring (at most `MAX_GAP_CORRECTIONS` times);
+//! a contact still below its bound by more than `DEEP_GAP_TOLERANCES` tolerances at the end
+//! is reported (`Solved::too_deep`), and the step is then taken in halves
+//! (`Cloud::constraint_step`, `contacts/mod.rs`) or refused.
 //!
 //! # Static and kinetic friction
 //!
