@@ -3,7 +3,9 @@ makeScenes.py (placing fibres without overlaps) and flocMeasure.py (touching pai
 share. The runner's own definitions (docs/contacts.md): a segment is its axis swept by a
 sphere of the fibre's radius, the gap of two is the distance of their axes less the radii, and
 distances are taken between minimum images in a box whose image one box up in y is shifted by
-g Ly t in x. Python standard library only.
+g Ly t in x. An OpenFOAM case's box (cyclic in x and z, walls in y) is the same box bounded in
+y: no images across y (the adapter looks for contacts in three times the span there).
+Python standard library only.
 """
 import math
 
@@ -31,23 +33,25 @@ def closest_distance(p1, q1, p2, q2):
 
 
 class Box:
-    """The periodic box [0, L) of size L, its image one box up shifted by OFFSET in x."""
+    """The periodic box [0, L) of size L, its image one box up shifted by OFFSET in x; with
+    BOUNDED_Y, periodic in x and z only (walls at y = 0 and Ly)."""
 
-    def __init__(self, size, offset=0.0):
+    def __init__(self, size, offset=0.0, bounded_y=False):
         self.size = size
         self.offset = offset
+        self.bounded_y = bounded_y
 
     def minimum_image(self, d):
         """The separation D (b - a, unbounded coordinates) between the nearest images."""
         lx, ly, lz = self.size
-        ky = round(d[1] / ly)
+        ky = 0 if self.bounded_y else round(d[1] / ly)
         x = d[0] - ky * self.offset
         return [x - round(x / lx) * lx, d[1] - ky * ly, d[2] - round(d[2] / lz) * lz]
 
     def wrap(self, x):
         """The image of the point X in [0, L)."""
         lx, ly, lz = self.size
-        ky = math.floor(x[1] / ly)
+        ky = 0 if self.bounded_y else math.floor(x[1] / ly)
         return [(x[0] - ky * self.offset) % lx, x[1] - ky * ly, x[2] % lz]
 
 
@@ -72,7 +76,8 @@ class Grid:
     """Capsules binned by their wrapped centres in cells at least WIDTH wide, so that two
     capsules whose centres are within WIDTH are in neighbouring cells. Across a y face the
     image is shifted in x by the box's offset: there every x cell of the row is a neighbour
-    (the simple way; the rows at the faces are few)."""
+    (the simple way; the rows at the faces are few); a box bounded in y has no neighbours
+    across its y faces."""
 
     def __init__(self, box, width):
         self.box = box
@@ -81,7 +86,9 @@ class Grid:
 
     def cell(self, centre):
         w = self.box.wrap(centre)
-        return tuple(min(self.n[k] - 1, int(w[k] / self.box.size[k] * self.n[k])) for k in range(3))
+        # Clamped: between walls a centre may lie a radius outside [0, Ly)
+        return tuple(min(self.n[k] - 1, max(0, int(w[k] / self.box.size[k] * self.n[k])))
+                     for k in range(3))
 
     def add(self, key, capsule):
         self.cells.setdefault(self.cell(capsule[0]), []).append((key, capsule))
@@ -94,6 +101,8 @@ class Grid:
         for dy in (-1, 0, 1):
             y = cy + dy
             across = y < 0 or y >= ny
+            if across and self.box.bounded_y:
+                continue
             xs = range(nx) if across else {(cx + dx) % nx for dx in (-1, 0, 1)}
             for dz in {(cz + dz) % nz for dz in (-1, 0, 1)}:
                 for x in xs:

@@ -1,10 +1,11 @@
 """The floc measure of the flocculation tutorial: for each run (a `fiberfoam run` output
-folder) and each written time, from the fibres' polylines (fibers_<k>.vtp, their segments as
-capsules in the run's Lees-Edwards box):
+folder or an OpenFOAM case of pisoFoam/: runs.py) and each written time, from the fibres'
+polylines (their segments as capsules in the run's box: Lees-Edwards, or cyclic in x and z
+between walls in y):
 
   - touching: segment pairs with a gap below 1e-2 d (every pair but chain neighbours, as the
-    runner counts them in contacts.csv; both must agree: a check that the geometry here is
-    the runner's);
+    core counts them in the runner's contacts.csv and the adapter's log; both must agree: a
+    check that the geometry here is the core's);
   - clusters of fibres joined by touching pairs (of different fibres): the fraction of fibres
     in a cluster of two or more, the weight-average cluster size sum(s^2)/sum(s) (the size of
     the cluster a fibre picked at random is in) and the largest;
@@ -20,13 +21,12 @@ Prints a table per run and the mean over the second half of the strain, writes t
 and writes RUN_DIR/flocs_last.vtp: the last time's fibres moved whole into the box (by their
 centre's image), with cell data `cluster_size` and `touching`, for the picture. Checks only
 what must hold whatever the physics: every measure finite, the touching count equal to the
-runner's, and no gap below -1e-3 d at any written time (contacts.csv's min_gap, the runner's
-own). Exits non-zero with FAIL lines otherwise. Python standard library only.
+runner's (or the adapter's), and no gap below -1e-3 d at any written time (the runner's or
+the adapter's smallest gap, and that of the touching pairs found here). Exits non-zero with
+FAIL lines otherwise. Python standard library only.
 """
 import argparse
 import base64
-import csv
-import json
 import math
 import os
 import re
@@ -34,20 +34,11 @@ import struct
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from capsules import Box, Grid, gap  # noqa: E402
+from capsules import Grid, gap  # noqa: E402
+from runs import Run  # noqa: E402
 
 TOUCH = 1e-2          # a touching pair: gap below this many diameters (the runner's)
 OVERLAP_LIMIT = -1e-3  # the contacts' promise (docs/contacts.md): no gap below -1e-3 d
-
-
-def scene_values(path):
-    """shear_rate, the box size and the diameter from the run's copy of its scene (the few
-    keys needed; the scenes are makeScenes.py's, one value a line)."""
-    text = open(path).read()
-    rate = float(re.search(r"^shear_rate\s*=\s*([^\s#]+)", text, re.M).group(1))
-    size = [float(x) for x in re.search(r"^size\s*=\s*\[([^\]]*)\]", text, re.M).group(1).split(",")]
-    diameter = float(re.search(r"^diameter\s*=\s*([^\s#]+)", text, re.M).group(1))
-    return rate, size, diameter
 
 
 def data_arrays(path):
@@ -69,11 +60,11 @@ def data_arrays(path):
     return out
 
 
-def fibres_at(path):
-    """The fibres of one polyline file: a list of point lists."""
+def fibres_at(path, origin):
+    """The fibres of one polyline file, moved by ORIGIN: a list of point lists."""
     a = data_arrays(path)
     xyz = a[("Points", "Points")]
-    points = [xyz[3 * i:3 * i + 3] for i in range(len(xyz) // 3)]
+    points = [[xyz[3 * i + k] + origin[k] for k in range(3)] for i in range(len(xyz) // 3)]
     conn, offsets = a[("Lines", "connectivity")], a[("Lines", "offsets")]
     fibres, start = [], 0
     for end in offsets:
@@ -95,6 +86,7 @@ def measure(fibres, box, diameter, grid_cells):
     for i, (_, _, c) in enumerate(capsules):
         grid.add(i, c)
     touching = 0
+    least = math.inf        # the smallest gap of the touching pairs
     parent = list(range(len(fibres)))
 
     def root(i):
@@ -109,8 +101,10 @@ def measure(fibres, box, diameter, grid_cells):
             fb, sb = capsules[j][0], capsules[j][1]
             if j <= i or (fa == fb and abs(sa - sb) < 2):
                 continue
-            if gap(ca, cb, box, cut) < cut:
+            g = gap(ca, cb, box, cut)
+            if g < cut:
                 touching += 1
+                least = min(least, g)
                 per_fibre[fa] += 1
                 if fb != fa:
                     per_fibre[fb] += 1
@@ -129,12 +123,14 @@ def measure(fibres, box, diameter, grid_cells):
     mean = len(capsules) / len(counts)
     variance = sum((c - mean) ** 2 for c in counts) / len(counts)
     return {
+        "fibres": n,
         "touching": touching,
         "touching_per_fibre": 2.0 * touching / n,
         "in_flocs": sum(1 for s in cluster_size if s > 1) / n,
         "weight_average": sum(s * s for s in sizes.values()) / n,
         "largest": max(sizes.values()),
         "concentration_variance": variance / mean,
+        "least_gap": least,
         "cluster_size": cluster_size,
         "per_fibre": per_fibre,
     }
@@ -172,10 +168,10 @@ def write_last(path, fibres, box, m):
         f.write("</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n")
 
 
-COLUMNS = [("strain", "{:6.2f}"), ("touching_per_fibre", "{:8.3f}"), ("in_flocs", "{:8.3f}"),
+COLUMNS = [("strain", "{:6.2f}"), ("fibres", "{:6d}"), ("touching_per_fibre", "{:8.3f}"), ("in_flocs", "{:8.3f}"),
            ("weight_average", "{:8.2f}"), ("largest", "{:7d}"),
            ("concentration_variance", "{:8.3f}"), ("min_gap_d", "{:+10.2e}")]
-HEADER = "strain  touch/f  in_flocs  <s>_w  largest  var/mean  min_gap/d"
+HEADER = "strain  fibres  touch/f  in_flocs  <s>_w  largest  var/mean  min_gap/d"
 
 
 def main():
@@ -184,42 +180,43 @@ def main():
     parser.add_argument("runs", nargs="+")
     args = parser.parse_args()
     failures, lines, summary = [], [], []
-    for run in args.runs:
-        name = os.path.basename(os.path.normpath(run))
-        rate, size, diameter = scene_values(os.path.join(run, "scene.toml"))
-        with open(os.path.join(run, "contacts.csv")) as f:
-            census = {round(float(r["time"]), 9): r for r in csv.DictReader(f)}
-        with open(os.path.join(run, "fibers.vtp.series")) as f:
-            series = json.load(f)["files"]
+    for folder in args.runs:
+        run = Run(folder)
+        name, size, diameter = run.name, run.size, run.diameter
+        whose = "the adapter's log" if run.foam else "the runner's contacts.csv"
         length = None
         grid_cells = None
         rows = []
-        for entry in series:
-            t = entry["time"]
-            fibres = fibres_at(os.path.join(run, entry["name"]))
+        for t, path in run.frames:
+            fibres = fibres_at(path, run.origin)
             if length is None:
                 length = sum(math.dist(p, q) for p, q in zip(fibres[0], fibres[0][1:]))
                 grid_cells = max(1, round(size[0] / (length / 3)))
-            box = Box(size, rate * size[1] * t)
+            box = run.box(t)
             m = measure(fibres, box, diameter, grid_cells)
-            row = census.get(round(t, 9))
+            row = run.census.get(round(t, 9))
             if row is None:
-                failures.append(f"{name}: no contacts.csv row at t = {t:g} s")
+                failures.append(f"{name}: no count of touching pairs at t = {t:g} s in {whose}")
                 continue
-            m["strain"] = rate * t
-            m["min_gap_d"] = float(row["min_gap"]) / diameter
-            if m["touching"] != int(row["touching"]):
+            touching, min_gap = row
+            m["strain"] = run.shear_rate * t
+            # The smallest gap is the runner's or the adapter's own; at the start, where the
+            # adapter's log gives none, the polylines' (of the touching pairs)
+            m["min_gap_d"] = (m["least_gap"] if min_gap is None else min_gap) / diameter
+            if m["touching"] != touching:
                 failures.append(f"{name}: t = {t:g} s: {m['touching']} touching pairs here, "
-                                f"{row['touching']} by the runner")
+                                f"{touching} in {whose}")
             if not all(math.isfinite(m[k]) for k, _ in COLUMNS if k != "min_gap_d"):
                 failures.append(f"{name}: t = {t:g} s: a measure is not finite")
-            if m["min_gap_d"] < OVERLAP_LIMIT:
-                failures.append(f"{name}: t = {t:g} s: smallest gap {m['min_gap_d']:.3e} d "
+            if min(m["min_gap_d"], m["least_gap"] / diameter) < OVERLAP_LIMIT:
+                failures.append(f"{name}: t = {t:g} s: smallest gap "
+                                f"{min(m['min_gap_d'], m['least_gap'] / diameter):.3e} d "
                                 f"below {OVERLAP_LIMIT:g} d")
             rows.append(m)
             last = (fibres, box, m)
-        write_last(os.path.join(run, "flocs_last.vtp"), *last)
-        lines.append(f"{name}: {len(last[0])} fibres, box {size[0] / diameter:.1f} d, "
+        write_last(os.path.join(folder, "flocs_last.vtp"), *last)
+        kind = "OpenFOAM, walls in y" if run.foam else "the runner, Lees-Edwards"
+        lines.append(f"{name} ({kind}): {len(last[0])} fibres, box {size[0] / diameter:.1f} d, "
                      f"grid {grid_cells}^3 cells of {size[0] / grid_cells / diameter:.1f} d")
         lines.append(HEADER)
         for m in rows:
@@ -248,8 +245,8 @@ def main():
         print(f"FAIL: {message}")
     if failures:
         sys.exit(1)
-    print("PASS: the floc measures are finite, the touching pairs are the runner's, and no gap "
-          f"is below {OVERLAP_LIMIT:g} d")
+    print("PASS: the floc measures are finite, the touching pairs are the runner's (or the "
+          f"adapter's), and no gap is below {OVERLAP_LIMIT:g} d")
 
 
 main()

@@ -3,11 +3,15 @@
 differing only in their [contacts] table.
 
     python3 makeScenes.py --fibres 500 --strain 40 --writes 40 --out DIR [--seed 2024]
+    python3 makeScenes.py --foam CASE [--seed 2024]
 
 Writes DIR/frictionless.toml and DIR/friction.toml: the physics of scenes/NAME.toml, then
 [time] (g dt = 0.02, the docs' dense box; STRAIN strain units; WRITES writes evenly), [box]
 (the cube holding FIBRES fibres at the crowding number N = (2/3) phi (L/d)^2 = 60) and the
-fibres. Isotropic directions, uniform centres; a fibre that overlaps one placed before is
+fibres. With --foam, the fibres of the OpenFOAM case CASE instead (CASE/system/fibres, the
+entries of its fiberCloud's 'fibers' dictionary): as many as fill its cube of side
+2 halfHeight (CASE/system/shearBoxParameters, centred at the origin) at N = 60, placed the
+same way but wholly between its walls in y (cyclic in x and z). Isotropic directions, uniform centres; a fibre that overlaps one placed before is
 drawn again (the runner's constraint model would halve overlaps every step, but hundreds of
 deep ones at once fail to resolve: docs/contacts.md). Python standard library only.
 """
@@ -15,6 +19,7 @@ import argparse
 import math
 import os
 import random
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -36,9 +41,14 @@ def capsules(centre, direction):
               for k in range(3)], half, 0.5 * DIAMETER) for i in range(SEGMENTS)]
 
 
-def place(fibres, edge, seed):
+def inside_walls(new, edge):
+    """Every capsule of NEW clear of the walls at y = 0 and y = EDGE."""
+    return all(r <= c[1] - abs(h[1]) and c[1] + abs(h[1]) <= edge - r for c, h, r in new)
+
+
+def place(fibres, edge, seed, bounded_y=False):
     rng = random.Random(seed)
-    box = Box([edge] * 3)
+    box = Box([edge] * 3, bounded_y=bounded_y)
     reach = 0.5 * LENGTH / SEGMENTS + 0.5 * DIAMETER
     grid = Grid(box, 2 * reach)
     placed = []
@@ -51,6 +61,8 @@ def place(fibres, edge, seed):
         s = math.sqrt(1 - z * z)
         direction = [s * math.cos(a), s * math.sin(a), z]
         new = capsules(centre, direction)
+        if bounded_y and not inside_walls(new, edge):
+            continue
         if all(gap(c, other, box) > 0.0 for c in new for _, other in grid.near(c[0])):
             for c in new:
                 grid.add(len(placed), c)
@@ -62,15 +74,40 @@ def vec(v):
     return "[" + ", ".join(f"{x!r}" for x in v) + "]"
 
 
+def foam_fibres(case, seed, phi):
+    """The fibres of the OpenFOAM case: CASE/system/fibres, centred on the case's box."""
+    path = os.path.join(case, "system", "shearBoxParameters")
+    text = re.sub(r"//.*", "", open(path).read())
+    half = float(re.search(r"^\s*halfHeight\s+([^;\s]+)\s*;", text, re.M).group(1))
+    edge = 2 * half
+    count = round(phi * edge ** 3 / (math.pi / 4 * DIAMETER ** 2 * LENGTH))
+    placed, draws = place(count, edge, seed, bounded_y=True)
+    with open(os.path.join(case, "system", "fibres"), "w") as f:
+        f.write(f"// Written by validation/makeScenes.py --foam: {count} fibres, seed {seed}, "
+                f"N = {CROWDING:g}; included into system/fiberCloud's fibers dictionary.\n")
+        for i, (c, p) in enumerate(placed):
+            centre = " ".join(f"{x - half!r}" for x in c)
+            f.write(f"fibre{i} {{ centre ({centre}); direction ({' '.join(f'{x!r}' for x in p)}); }}\n")
+    print(f"makeScenes: {count} fibres of L/d = {LENGTH / DIAMETER:g} at N = {CROWDING:g} "
+          f"(phi = {phi:.4f}) in the case's box of {edge / DIAMETER:.1f} d, placed without "
+          f"overlaps and clear of the walls in {draws} draws (seed {seed}): {case}/system/fibres")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--fibres", type=int, required=True)
-    parser.add_argument("--strain", type=float, required=True)
-    parser.add_argument("--writes", type=int, required=True)
-    parser.add_argument("--out", required=True)
+    parser.add_argument("--fibres", type=int)
+    parser.add_argument("--strain", type=float)
+    parser.add_argument("--writes", type=int)
+    parser.add_argument("--out")
+    parser.add_argument("--foam", metavar="CASE")
     parser.add_argument("--seed", type=int, default=2024)
     args = parser.parse_args()
     phi = 1.5 * CROWDING / (LENGTH / DIAMETER) ** 2
+    if args.foam:
+        foam_fibres(args.foam, args.seed, phi)
+        return
+    if None in (args.fibres, args.strain, args.writes, args.out):
+        parser.error("--fibres, --strain, --writes and --out are needed (or --foam CASE)")
     edge = (args.fibres * math.pi / 4 * DIAMETER ** 2 * LENGTH / phi) ** (1 / 3)
     placed, draws = place(args.fibres, edge, args.seed)
     end = args.strain / SHEAR_RATE

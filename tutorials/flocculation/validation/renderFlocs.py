@@ -1,7 +1,8 @@
 """Render the flocculation tutorial's two runs side by side at their last written time: the
 fibres moved whole into the box (RUN/flocs_last.vtp, written by flocMeasure.py) as tubes
 coloured by the size of the cluster of touching fibres each is in, the box's edges, seen
-obliquely; the frictionless run on the left, the one with friction on the right.
+obliquely; the frictionless run on the left, the one with friction on the right. The runs are
+the runner's output folders or OpenFOAM cases (runs.py).
 
     xvfb-run -a pvbatch renderFlocs.py --runs LEFT RIGHT --labels "A" "B" --out FILE.png
 
@@ -9,10 +10,11 @@ Exits non-zero with a message when a file is missing.
 """
 import argparse
 import os
-import re
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from runs import Run  # noqa: E402
 from fibreScene import fail, save, scalar_bar, white_view  # noqa: E402
 from paraview import servermanager  # noqa: E402
 from paraview.simple import (  # noqa: E402
@@ -41,10 +43,9 @@ def main():
             fail(SCRIPT, f"{path}: no fibres")
         largest = max(largest, data.GetCellData().GetArray("cluster_size").GetRange()[1])
         if edge is None:
-            # The box's edge and the fibres' diameter from the run's copy of its scene.
-            text = open(os.path.join(os.path.abspath(run), "scene.toml")).read()
-            edge = float(re.search(r"^size\s*=\s*\[([^,\]]*)", text, re.M).group(1))
-            diameter = float(re.search(r"^diameter\s*=\s*([^\s#]+)", text, re.M).group(1))
+            # The box's edge and the fibres' diameter from the run's scene or case (runs.py)
+            about = Run(run)
+            edge, diameter = about.size[0], about.diameter
         shift = [k * 1.6 * edge, 0.0, 0.0]
         tube = Tube(Input=fibres)
         tube.Radius = 0.6 * diameter   # a little thicker than the fibres, to be seen
