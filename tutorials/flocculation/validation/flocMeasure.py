@@ -42,8 +42,8 @@ OVERLAP_LIMIT = -1e-3  # the contacts' promise (docs/contacts.md): no gap below 
 
 
 def data_arrays(path):
-    """The binary DataArrays of a VTK XML file the runner wrote (base64, a UInt64 byte count
-    first), by (section, name)."""
+    """The binary DataArrays of a VTK XML file the core wrote (the runner's and the adapter's
+    alike: base64, a UInt64 byte count first), by (section, name)."""
     text = open(path).read()
     out = {}
     for section in ("PointData", "CellData", "Points", "Lines"):
@@ -168,8 +168,8 @@ def write_last(path, fibres, box, m):
         f.write("</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n")
 
 
-COLUMNS = [("strain", "{:6.2f}"), ("fibres", "{:6d}"), ("touching_per_fibre", "{:8.3f}"), ("in_flocs", "{:8.3f}"),
-           ("weight_average", "{:8.2f}"), ("largest", "{:7d}"),
+COLUMNS = [("strain", "{:6.2f}"), ("fibres", "{:6d}"), ("touching_per_fibre", "{:8.3f}"),
+           ("in_flocs", "{:8.3f}"), ("weight_average", "{:8.2f}"), ("largest", "{:7d}"),
            ("concentration_variance", "{:8.3f}"), ("min_gap_d", "{:+10.2e}")]
 HEADER = "strain  fibres  touch/f  in_flocs  <s>_w  largest  var/mean  min_gap/d"
 
@@ -208,9 +208,9 @@ def main():
                                 f"{touching} in {whose}")
             if not all(math.isfinite(m[k]) for k, _ in COLUMNS if k != "min_gap_d"):
                 failures.append(f"{name}: t = {t:g} s: a measure is not finite")
-            if min(m["min_gap_d"], m["least_gap"] / diameter) < OVERLAP_LIMIT:
-                failures.append(f"{name}: t = {t:g} s: smallest gap "
-                                f"{min(m['min_gap_d'], m['least_gap'] / diameter):.3e} d "
+            deepest = min(m["min_gap_d"], m["least_gap"] / diameter)
+            if deepest < OVERLAP_LIMIT:
+                failures.append(f"{name}: t = {t:g} s: smallest gap {deepest:.3e} d "
                                 f"below {OVERLAP_LIMIT:g} d")
             rows.append(m)
             last = (fibres, box, m)

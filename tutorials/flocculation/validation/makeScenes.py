@@ -11,19 +11,20 @@ Writes DIR/frictionless.toml and DIR/friction.toml: the physics of scenes/NAME.t
 fibres. With --foam, the fibres of the OpenFOAM case CASE instead (CASE/system/fibres, the
 entries of its fiberCloud's 'fibers' dictionary): as many as fill its cube of side
 2 halfHeight (CASE/system/shearBoxParameters, centred at the origin) at N = 60, placed the
-same way but wholly between its walls in y (cyclic in x and z). Isotropic directions, uniform centres; a fibre that overlaps one placed before is
-drawn again (the runner's constraint model would halve overlaps every step, but hundreds of
-deep ones at once fail to resolve: docs/contacts.md). Python standard library only.
+same way but wholly between its walls in y (cyclic in x and z). Isotropic directions,
+uniform centres; a fibre that overlaps one placed before (or reaches a wall) is drawn again
+(the runner's constraint model would halve overlaps every step, but hundreds of deep ones at
+once fail to resolve: docs/contacts.md). Python standard library only.
 """
 import argparse
 import math
 import os
 import random
-import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from capsules import Box, Grid, gap  # noqa: E402
+from runs import number  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SEGMENTS = 5
@@ -77,8 +78,7 @@ def vec(v):
 def foam_fibres(case, seed, phi):
     """The fibres of the OpenFOAM case: CASE/system/fibres, centred on the case's box."""
     path = os.path.join(case, "system", "shearBoxParameters")
-    text = re.sub(r"//.*", "", open(path).read())
-    half = float(re.search(r"^\s*halfHeight\s+([^;\s]+)\s*;", text, re.M).group(1))
+    half = number(open(path).read(), "halfHeight", path)
     edge = 2 * half
     count = round(phi * edge ** 3 / (math.pi / 4 * DIAMETER ** 2 * LENGTH))
     placed, draws = place(count, edge, seed, bounded_y=True)
@@ -87,7 +87,8 @@ def foam_fibres(case, seed, phi):
                 f"N = {CROWDING:g}; included into system/fiberCloud's fibers dictionary.\n")
         for i, (c, p) in enumerate(placed):
             centre = " ".join(f"{x - half!r}" for x in c)
-            f.write(f"fibre{i} {{ centre ({centre}); direction ({' '.join(f'{x!r}' for x in p)}); }}\n")
+            direction = " ".join(f"{x!r}" for x in p)
+            f.write(f"fibre{i} {{ centre ({centre}); direction ({direction}); }}\n")
     print(f"makeScenes: {count} fibres of L/d = {LENGTH / DIAMETER:g} at N = {CROWDING:g} "
           f"(phi = {phi:.4f}) in the case's box of {edge / DIAMETER:.1f} d, placed without "
           f"overlaps and clear of the walls in {draws} draws (seed {seed}): {case}/system/fibres")

@@ -23,9 +23,9 @@ import re
 from capsules import Box
 
 
-def _number(text, key, path):
+def number(text, key, path):
     """The number of KEY in TEXT: 'key = value' (TOML) or 'key value;' (OpenFOAM)."""
-    m = re.search(rf"^\s*{key}\s*=?\s*([^\s#;]+)", re.sub(r"//.*", "", text), re.M)
+    m = re.search(rf"^\s*{key}(?:\s*=\s*|\s+)([^\s#;]+)", re.sub(r"//.*", "", text), re.M)
     if not m:
         raise SystemExit(f"{path}: no entry '{key}'")
     return float(m.group(1))
@@ -48,10 +48,10 @@ class Run:
     def _runner(self):
         path = os.path.join(self.folder, "scene.toml")
         text = open(path).read()
-        self.shear_rate = _number(text, "shear_rate", path)
+        self.shear_rate = number(text, "shear_rate", path)
         self.size = [float(x) for x in
                      re.search(r"^size\s*=\s*\[([^\]]*)\]", text, re.M).group(1).split(",")]
-        self.diameter = _number(text, "diameter", path)
+        self.diameter = number(text, "diameter", path)
         self.origin = [0.0, 0.0, 0.0]
         self.frames = self._series(os.path.join(self.folder, "fibers.vtp.series"))
         with open(os.path.join(self.folder, "contacts.csv")) as f:
@@ -62,12 +62,12 @@ class Run:
         system = os.path.join(self.folder, "system")
         path = os.path.join(system, "shearBoxParameters")
         text = open(path).read()
-        self.shear_rate = _number(text, "shearRate", path)
-        half = _number(text, "halfHeight", path)
+        self.shear_rate = number(text, "shearRate", path)
+        half = number(text, "halfHeight", path)
         self.size = [2 * half] * 3
         self.origin = [half] * 3
         path = os.path.join(system, "fiberCloud")
-        self.diameter = _number(open(path).read(), "diameter", path)
+        self.diameter = number(open(path).read(), "diameter", path)
         series = glob.glob(os.path.join(self.folder, "VTK", "*", "*.vtp.series"))
         if len(series) != 1:
             raise SystemExit(f"{self.folder}: expected one VTK/<cloud>/<cloud>.vtp.series, "
