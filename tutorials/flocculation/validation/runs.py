@@ -8,7 +8,8 @@ census is:
     the census at every write in contacts.csv (touching pairs, the smallest gap);
   - OpenFOAM (pisoFoam/): the cube [-h, h]^3 of system/shearBoxParameters, cyclic in x and z,
     walls in y (no images across y), moved by +h here into [0, 2h)^3; the census from the
-    solver's log (log.<application>): "at the start N segment pairs touch" and, at every write
+    solver's log (log.<application>): "at the start N segment pairs touch" (in the first step's
+    log, counted before it) and, at every write
     time, "contacts: N segment pairs touch, ..., smallest gap G m".
 
 Python standard library only.
@@ -76,15 +77,17 @@ class Run:
         control = open(os.path.join(system, "controlDict")).read()
         app = re.search(r"^application\s+(\w+)\s*;", control, re.M).group(1)
         self.census = {}
-        time = 0.0
+        # The pairs at the start are counted in the first step, after its "Time =" line
+        start = re.search(r"^startTime\s+(\S+)\s*;", control, re.M)
+        time = before = float(start.group(1)) if start else 0.0
         for line in open(os.path.join(self.folder, f"log.{app}")):
             m = re.match(r"Time = (\S+)$", line)
             if m:
-                time = float(m.group(1))
+                before, time = time, float(m.group(1))
                 continue
             m = re.search(r": at the start (\d+) segment pairs touch", line)
             if m:
-                self.census[round(time, 9)] = (int(m.group(1)), None)
+                self.census[round(before, 9)] = (int(m.group(1)), None)
                 continue
             m = re.search(r": contacts: (\d+) segment pairs touch, \d+ overlap, smallest gap "
                           r"(\S+ m|\(no pair within a diameter\))", line)
