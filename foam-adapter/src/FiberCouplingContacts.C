@@ -110,6 +110,18 @@ void Foam::fiberFoam::FiberCoupling::startContacts(const dictionary& dict)
                 << " geometry" << exit(FatalIOError);
         }
     }
+    if (interaction_.anyWalls())
+    {
+        // Not silent: the walls' response comes after the contacts are
+        // solved (docs/contacts.md, Limits)
+        WarningInFunction
+            << "fiberCloud " << name_ << ": walls do not take part in the"
+            << " contact solve. A fibre a wall moves back after the step"
+            << " (rebound, stick) can be pushed into its neighbours, when"
+            << " they press it against the wall: the log counts the"
+            << " overlapping pairs at the write times. Walls of type escape"
+            << " remove the fibre instead." << nl;
+    }
     if (clusters_)
     {
         Info<< "fiberCloud " << name_ << ": decomposed: each cluster of"

@@ -8,7 +8,7 @@
 #   never overlapping by more than 1e-3 d at any step (the series' minGap; its contacts column
 #   counts the steps in contact); the log reports the
 #   periodic box the contacts are looked for in (10 mm in x and z from the cyclic pairs, three
-#   times the span in y);
+#   times the span in y), and warns that the walls (rebound) are left out of the contact solve;
 # - without contacts they pass through each other at their offset h (the test fails if the
 #   contacts do nothing);
 # - bad entries stop the run with a message that names the entry: kineticFriction above
@@ -66,6 +66,8 @@ grep -q "contacts looked for in a periodic box of (0.01 0.03 0.01) m" "$log" \
     || { grep "contacts" "$log" | head -n 5; e2e_fail "the log does not give the contacts' periodic box"; }
 grep -q "at the start 0 segment pairs touch and 0 overlap" "$log" \
     || e2e_fail "the log does not count the pairs touching at the start"
+grep -q "walls do not take part in the contact solve" "$log" \
+    || e2e_fail "the log does not warn that the walls (rebound in y) are left out of the contact solve"
 read -r dy dx <<< "$(offset "$on")"
 echo "with contacts: final offset $dy d in y, upper fibre $dx d past the lower"
 python3 -c "import sys; dy, dx = $dy, $dx; sys.exit(0 if abs(dy - 1) < 0.01 and dx > 2 else 1)" \
