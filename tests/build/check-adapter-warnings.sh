@@ -17,4 +17,18 @@ if grep -E "warning:" "$log" | grep -v "packages contain code that will be rejec
     echo "FAIL: compiler warnings in the function object or tracker build"
     exit 1
 fi
-echo "PASS: libfiberFoam.so and uncoupledFiberFoam build without warnings"
+# wmake's Make/files lists the same sources as the CMake build (a file left out builds
+# with CMake and fails to link with wmake)
+missing="$(python3 - "$ROOT/foam-adapter" <<'PY'
+import re, sys
+root = sys.argv[1]
+cmake = re.search(r"set\(FIBERFOAM_SOURCES\n(.*?)\)", open(f"{root}/CMakeLists.txt").read(), re.S)
+wmake = set(open(f"{root}/Make/files").read().split())
+print(" ".join(s for s in cmake.group(1).split() if s not in wmake))
+PY
+)"
+if [ -n "$missing" ]; then
+    echo "FAIL: foam-adapter/Make/files lacks sources the CMake build has: $missing"
+    exit 1
+fi
+echo "PASS: libfiberFoam.so and uncoupledFiberFoam build without warnings; Make/files lists the CMake build's sources"

@@ -18,9 +18,9 @@
 # - Two fibres crossing with friction (mu_s = mu_k = 0.3) while the upper one's middle crosses
 #   x = 0: their cluster changes processors in contact, with the remembered contact points
 #   (counted); within 2e-4 L of serial, the control printed beside.
-# - Restarts of the decomposed cases at t = 1 s (the contact memory read back on 2 ranks):
-#   frictionless, equal to the uninterrupted decomposed run to 1e-10 L; with friction
-#   within 2e-4 L.
+# - Restarts of the decomposed cases at t = 1 s (the contact memory read back on 2 ranks,
+#   the fibres taken to their clusters' processors in the first step): equal to the
+#   uninterrupted decomposed run to 1e-10 L, frictionless and with friction.
 . "$(dirname "$0")/common.sh"
 . "$(dirname "$0")/contacts_case.sh"
 e2e_init contacts_parallel
@@ -215,6 +215,6 @@ python3 -c "import sys; sys.exit(0 if $rerr <= 1e-10 and $remembered > 0 else 1)
     || e2e_fail "frictionless: the decomposed restart differs from the uninterrupted run by $rerr L (tolerance 1e-10), $remembered contact points restored"
 read -r ferr2 frows2 fremembered fsliding <<< "$(restarted friction)" || e2e_fail "friction: comparing the restart"
 echo "friction, restart at t = 1 s on 2 ranks ($fremembered contact points restored, $fsliding sliding): max |x - x_uninterrupted| / L = $ferr2 over $frows2 rows"
-python3 -c "import sys; sys.exit(0 if $ferr2 <= 2e-4 and $fremembered > 0 else 1)" \
-    || e2e_fail "friction: the decomposed restart differs from the uninterrupted run by $ferr2 L (tolerance 2e-4 L), $fremembered contact points restored"
-e2e_pass "frictionless: 2 ranks equal serial to $err L ($cut fibres across the split, $forced contact points with force at the write times), the decomposed restart the uninterrupted run to $rerr L; with friction $ferr L and $ferr2 L (serial nudged by 1e-13 L: $nerr L)"
+python3 -c "import sys; sys.exit(0 if $ferr2 <= 1e-10 and $fremembered > 0 else 1)" \
+    || e2e_fail "friction: the decomposed restart differs from the uninterrupted run by $ferr2 L (tolerance 1e-10), $fremembered contact points restored"
+e2e_pass "frictionless: 2 ranks equal serial to $err L ($cut fibres across the split, $forced contact points with force at the write times); with friction $ferr L (serial nudged by 1e-13 L: $nerr L); the decomposed restarts equal the uninterrupted runs to $rerr L and $ferr2 L"

@@ -9,11 +9,9 @@
 # - uninterrupted to T = 2 s; again to T/2 = 1 s (in contact: it lasts from about 0.9 to
 #   1.3 s) and restarted from there (startFrom latestTime) to T, the memory restored (the log
 #   says how many points): the segments' unwrapped centres at every write time after T/2 equal
-#   to 1e-10 L under the tracker; under pisoFoam to 1e-5 d (5e-7 L), the contact solve's own
-#   tolerance: there the first step after the restart already differs at round-off (about
-#   1e-16 L: the flow sampled after a restart, where the field is not exactly linear; the
-#   tracker given pisoFoam's U shows it too), and where the contact ends a stop of the solve
-#   at its tolerance turns that into 7e-10 L (docs/contacts.md, "Restarts");
+#   to 1e-10 L under both (a restored fibre keeps the frames the step left: orthonormalising
+#   them again moved a restart by an ulp, which the contact solve under pisoFoam carried to
+#   7e-10 L);
 # - the same restart with the written contact memory removed: a warning in the log, and a
 #   difference (printed) above the tolerance (the test fails if the memory makes none);
 # - a malformed memory (not 10 numbers per contact point) stops the run with a message naming
@@ -137,7 +135,7 @@ PY
 check "$E2E_TRACKER" tracker 1e-10
 tracker="$err L (without the memory $err0 L)"
 points="$remembered points remembered, $sliding sliding"
-check pisoFoam piso 5e-7
+check pisoFoam piso 1e-10
 piso="$err L (without $err0 L)"
 
 bad="$box/malformed"
@@ -157,4 +155,4 @@ set -e
 grep -q "1/$memory\" holds 3 numbers, not 10 per contact point" "$bad/log.run" \
     || { tail -n 15 "$bad/log.run"; e2e_fail "the malformed memory's error does not name the file"; }
 
-e2e_pass "restart at 1 s in contact ($points) follows the uninterrupted run: tracker $tracker (tolerance 1e-10), pisoFoam $piso (tolerance 5e-7: 1e-5 d); a missing memory warned of, a malformed one refused"
+e2e_pass "restart at 1 s in contact ($points) follows the uninterrupted run: tracker $tracker (tolerance 1e-10), pisoFoam $piso (tolerance 1e-10); a missing memory warned of, a malformed one refused"

@@ -243,7 +243,8 @@ impl Cloud {
     }
 
     /// Overwrites the state of one fibre (restart). The chain must be closed within 1e-6 of the
-    /// fibre length and the frames orthonormal within 1e-6; both are then made exact.
+    /// fibre length and the frames orthonormal within 1e-6; both are then made exact (a frame only
+    /// when off by more than round-off, so that the state a step left is restored bit for bit).
     pub fn restore_fiber(&mut self, fiber: usize, states: &[SegmentState]) -> Result<(), Error> {
         self.check_index(fiber)?;
         self.fibers[fiber].restore(states)

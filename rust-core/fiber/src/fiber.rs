@@ -12,6 +12,10 @@ use crate::{
 };
 use std::f64::consts::PI;
 
+/// The orthonormality error of a frame the step left (orthonormalised every sub-step: about
+/// 1e-16) is below this; a restart's frame above it (written with fewer digits) is made exact.
+const FRAME_ROUND_OFF: f64 = 1e-14;
+
 /// Constant properties of one segment.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct SegmentProps {
@@ -585,8 +589,16 @@ impl Fiber {
             }
         }
         let old = std::mem::replace(&mut self.states, states.to_vec());
+        // Only frames off by more than round-off: orthonormalising is not idempotent in the last
+        // bits, and a frame the step left (orthonormalised there) taken again would move a
+        // restart off the uninterrupted run by an ulp.
         for s in &mut self.states {
-            orthonormalize(&mut s.frame);
+            let error = (s.frame.transpose() * s.frame - Mat3::identity())
+                .abs()
+                .max();
+            if error > FRAME_ROUND_OFF {
+                orthonormalize(&mut s.frame);
+            }
         }
         let gaps = self.diagnostics(0.0).length_error;
         if gaps > 1e-6 {

@@ -871,8 +871,8 @@ fn capstan_limit_at_32_segments() {
 /// between mu_k N and mu_s N, so it slides on only because it is sliding (kinetic bound 0.3);
 /// a contact that is new, or forgotten, sticks (static bound 0.4). 40 steps uninterrupted
 /// against 20, then a fresh cloud with the fibres' states, the time and the exported memory,
-/// 20 more: the positions equal to round-off (the frames are orthonormalised again on restoring
-/// the fibres). Without restoring the memory the fibre sticks after the restart instead. The
+/// 20 more: the positions equal bit for bit. Without restoring the memory the fibre sticks
+/// after the restart instead. The
 /// same restored into a cloud that holds the two at other indices, after an unrelated fibre,
 /// with their first indices as keys and the memory mapped (a decomposed run's processor taking
 /// them over with what the contacts remember of them) steps as the uninterrupted run too.
