@@ -1163,6 +1163,75 @@ fn contact_order_follows_the_keys_not_the_indices() {
     );
 }
 
+/// The contacts of a set of fibres that share no candidate pair with the rest of the cloud
+/// depend on them alone: 150 fibres of the dense box with friction (mu_s 0.4, mu_k 0.3) in all
+/// of space (no periodic box), shear 1/s, g dt = 0.02, step alone exactly as beside 120 more
+/// fibres of the dense box 10 of the first box's edges away in z (their own rounds, their
+/// own failures). A decomposed run steps a cluster beside other clusters than serial does and
+/// relies on it. Before the rounds were local (`solve_contact_constraints`) the two parted at
+/// step 120, where a group of the far fibres fell back to the iteration on real steps.
+#[test]
+fn far_fibres_do_not_change_a_cluster() {
+    let (specs, size) = dense_box_fibres(150, true);
+    let (far, _) = dense_box_fibres(120, true);
+    let steps = 150;
+    let run = |with_far: bool| {
+        let mut cloud = Cloud::new(contact_params(ContactModel::Constraint, 0.4, 0.3)).unwrap();
+        for spec in &specs {
+            cloud.add_fiber(spec).unwrap();
+        }
+        if with_far {
+            for spec in &far {
+                let mut spec = spec.clone();
+                spec.centre.z += 10.0 * size.z;
+                cloud.add_fiber(&spec).unwrap();
+            }
+        }
+        let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
+        let (mut forced, mut positions) = (0, Vec::with_capacity(steps));
+        for _ in 0..steps {
+            cloud.step(0.02, &flow).unwrap();
+            forced += cloud.contact_step_summary().pairs;
+            let at: Vec<Vec3> = (0..specs.len())
+                .flat_map(|f| cloud.segments(f).unwrap().iter().map(|s| s.position))
+                .collect();
+            positions.push(at);
+        }
+        (positions, forced)
+    };
+    let (alone, forced_alone) = run(false);
+    let (beside, forced_beside) = run(true);
+    let length = 50e-5;
+    let mut first = None;
+    let mut worst = 0.0f64;
+    for (k, (a, b)) in alone.iter().zip(&beside).enumerate() {
+        let diff = a
+            .iter()
+            .zip(b)
+            .map(|(p, q)| (p - q).norm())
+            .fold(0.0f64, f64::max);
+        if diff > 0.0 && first.is_none() {
+            first = Some(k);
+        }
+        worst = worst.max(diff);
+    }
+    eprintln!(
+        "{forced_alone} contact points with force over {steps} steps alone ({forced_beside} with \
+         the far fibres); largest difference {:.3e} L, first at step {first:?}",
+        worst / length
+    );
+    assert!(
+        forced_alone > 2000,
+        "{forced_alone} contact points with force: too few to tell"
+    );
+    assert_eq!(
+        worst,
+        0.0,
+        "apart by {:e} L from step {first:?}",
+        worst / length
+    );
+}
+
 /// The belt of [`capstan_belt`] (m = 4) pulled 5 % above its sticking limit with steps
 /// `scale` times those of [`capstan_slips`] (at 4 it slides by about 0.24 d a step at first
 /// and faster as it goes, about 1 d a step by step 20), stepped `steps` times or until a step

@@ -49,6 +49,10 @@ pub struct ContactStepSummary {
     /// the passes of its slowest group at every anchoring, plus one real check per anchoring
     /// (and the passes on real steps, should it fall back to them).
     pub passes: u32,
+    /// Constraint: the solves of a pair list (gap corrections and repeats included) that the
+    /// components of the fibre whose components took most went through (the step's rounds are
+    /// per component of fibres that may touch, `constraint.rs`); 0 for the repulsive model.
+    pub solves: u32,
     /// Searches of the cell list in the step (0: the Verlet list held, `verlet.rs`).
     pub cell_searches: u32,
     /// Wall-clock time of the step's fibre steps without contact forces (the free step), s.

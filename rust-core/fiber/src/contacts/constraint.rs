@@ -69,6 +69,114 @@ use crate::step::clock::{advance_fiber, FiberClock};
 use crate::step::workspace::StepContext;
 use crate::{Error, FlowField, SegmentLoad, SegmentRef, Vec3};
 
+/// What the solve of a component's pair list shares: the step, the flow, the capsules at the
+/// start, the caller's loads, the tolerance.
+type Setting<'a> = (
+    f64,
+    &'a dyn FlowField,
+    &'a [Capsule],
+    &'a [Vec<SegmentLoad>],
+    f64,
+);
+
+/// What decides a component's cut-off (`Cloud::solve_contact_constraints`), over its fibres:
+/// the largest non-affine end displacement, flow gradient, reach and diameter.
+#[derive(Clone, Copy, Debug, Default)]
+struct Reach {
+    moved: f64,
+    rate: f64,
+    reach: f64,
+    diameter: f64,
+}
+
+impl Reach {
+    fn join(&self, other: &Reach) -> Reach {
+        Reach {
+            moved: self.moved.max(other.moved),
+            rate: self.rate.max(other.rate),
+            reach: self.reach.max(other.reach),
+            diameter: self.diameter.max(other.diameter),
+        }
+    }
+
+    /// The cut-off that no pair can close in the step: twice the largest non-affine end
+    /// displacement plus what the flow's gradient moves two points within reach apart, plus a
+    /// margin of a quarter diameter (the largest, so that joining never lowers it).
+    fn cutoff(&self, dt: f64) -> f64 {
+        let strain = self.rate * dt;
+        (2.0 * self.moved + 2.0 * strain * self.reach + 0.25 * self.diameter) / (1.0 - strain)
+    }
+}
+
+/// A component solved in the step: its fibres (in the contacts' order), its contacts and
+/// forces, whether its segments stayed within its cut-off, its smallest diameter and tolerance.
+struct Part {
+    fibres: Vec<usize>,
+    solved: Solved,
+    passed: bool,
+    d_min: f64,
+    tol: f64,
+}
+
+/// The finest split of the fibres (`sequence`, in the contacts' order; `own` what decides each
+/// one's cut-off) such that no listed pair (`pairs`, their `geometry` at the start) between
+/// two components has a gap below their joint cut-off: from single fibres, two components
+/// that such a pair joins are merged until none does. Unique: a merge only ever joins what
+/// every such split holds together, whatever the order. Each fibre's component, and the
+/// components' fibres (in order of their first fibre).
+fn components(
+    pairs: &[super::CapsulePair],
+    geometry: &[PairGeometry],
+    start: &[Capsule],
+    sequence: &[usize],
+    own: &[Reach],
+    dt: f64,
+) -> (Vec<usize>, Vec<Vec<usize>>) {
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    let n = own.len();
+    let mut parent: Vec<usize> = (0..n).collect();
+    let mut joint = own.to_vec();
+    loop {
+        let mut merged = false;
+        for (&(a, b), g) in pairs.iter().zip(geometry) {
+            let ra = root(&mut parent, start[a].fiber);
+            let rb = root(&mut parent, start[b].fiber);
+            if ra == rb {
+                continue;
+            }
+            let both = joint[ra].join(&joint[rb]);
+            if g.gap < both.cutoff(dt) {
+                let (lo, hi) = (ra.min(rb), ra.max(rb));
+                parent[hi] = lo;
+                joint[lo] = both;
+                merged = true;
+            }
+        }
+        if !merged {
+            break;
+        }
+    }
+    let mut component_of = vec![usize::MAX; n];
+    let mut of_root = vec![usize::MAX; n];
+    let mut members: Vec<Vec<usize>> = Vec::new();
+    for &f in sequence {
+        let r = root(&mut parent, f);
+        if of_root[r] == usize::MAX {
+            of_root[r] = members.len();
+            members.push(Vec::new());
+        }
+        members[of_root[r]].push(f);
+        component_of[f] = of_root[r];
+    }
+    (component_of, members)
+}
+
 /// One contact of the step.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Contact {
@@ -95,6 +203,9 @@ pub(crate) struct Solved {
     pub normal: Vec<f64>,
     pub friction: Vec<Vec3>,
     pub passes: u32,
+    /// Solves of a pair list (gap corrections and repeats included) of the components of the
+    /// fibre whose components took most.
+    pub solves: u32,
     /// Wall-clock time of the searches, s.
     pub search_seconds: f64,
     /// The contact furthest below its target at the end of the step, when it is more than
@@ -419,6 +530,25 @@ impl Cloud {
     /// The constraint model's part of a step of `dt` (module docs), after the free step of
     /// every fibre: `start` the capsules at the start of the step. Leaves every fibre at the end
     /// of the step with its contact forces.
+    ///
+    /// # Local rounds
+    ///
+    /// The fibres are split into components (`components`): fibres joined, in chains, by the
+    /// pairs whose gap at the start is below the cut-off of the two components together (from
+    /// their own largest non-affine displacement, flow gradient, reach and diameter). Each
+    /// component has its own cut-off, contacts, gap corrections, anchorings, fallback to the
+    /// iteration on real steps and repeat of its solve when its segments moved further than its
+    /// cut-off allowed; the split is the finest one with no pair between two components closer
+    /// than their joint cut-off (merging from single fibres only ever joins what must be
+    /// joined), so a component and its result depend on its own fibres only. Why a pair
+    /// between two components A and B cannot close in the step: its gap at the start is at
+    /// least `c_AB = (2 D_AB + 2 s_AB R_AB + m_AB) / (1 - s_AB)` (D the largest non-affine
+    /// displacement each component's cut-off was computed with, s the flow's strain, R the
+    /// reach, m the margin, each the larger of A's and B's), and each component, after its
+    /// solve, moved by at most what its own cut-off allows (`2 D' <= 2 D + m`, else it is solved
+    /// again with the displacements it had), so the pair's two ends approach by at most
+    /// `(2 max(D'_A, D'_B) + 2 s_AB R_AB) / (1 - s_AB) <= c_AB`. A pair no component lists has
+    /// a gap above the cut-off of the whole cloud, which bounds every joint one.
     pub(crate) fn solve_contact_constraints(
         &mut self,
         dt: f64,
@@ -433,16 +563,28 @@ impl Cloud {
             .iter()
             .map(|c| 2.0 * c.radius)
             .fold(f64::INFINITY, f64::min);
-        let tol = settings.tolerance * d_min;
-        let margin = 0.25 * d_min;
         let skin = super::verlet::DEFAULT_SKIN * d_min;
         let user: Vec<Vec<SegmentLoad>> = self.fibers.iter().map(|f| f.loads.clone()).collect();
         let mut now = Vec::with_capacity(start.len());
         self.capsules(&mut now);
+        let fibres = self.fibers.len();
+        // Each fibre's first capsule (a fibre's capsules are consecutive) and the fibres in
+        // the contacts' order.
+        let mut first = vec![usize::MAX; fibres];
+        let mut sequence = Vec::new();
+        for (i, c) in start.iter().enumerate() {
+            if first[c.fiber] == usize::MAX {
+                first[c.fiber] = i;
+                sequence.push(c.fiber);
+            }
+        }
+        let lengths: Vec<usize> = self.fibers.iter().map(|f| f.len()).collect();
+        let count = |f: usize| lengths[f];
         // The flow at every segment's start: its motion is taken off the displacements, the
-        // relative motion it gives a pair is bounded by its gradient (module docs).
+        // relative motion it gives a pair is bounded by its gradient (module docs). Per fibre:
+        // its largest gradient, reach and diameter.
         let mut affine = Vec::with_capacity(start.len());
-        let mut rate = 0.0f64;
+        let mut own = vec![Reach::default(); fibres];
         for c in start {
             let s = flow.sample(
                 SegmentRef {
@@ -452,11 +594,13 @@ impl Cloud {
                 },
                 &c.centre,
             );
-            rate = rate.max(s.gradient.norm());
+            let r = &mut own[c.fiber];
+            r.rate = r.rate.max(s.gradient.norm());
+            r.reach = r.reach.max(c.reach());
+            r.diameter = r.diameter.max(2.0 * c.radius);
             affine.push(s);
         }
-        let reach_one = start.iter().map(Capsule::reach).fold(0.0, f64::max);
-        let strain = rate * dt;
+        let strain = own.iter().map(|r| r.rate).fold(0.0, f64::max) * dt;
         if strain >= 0.5 {
             return Err(Error::Contacts {
                 time,
@@ -467,12 +611,11 @@ impl Cloud {
                 ),
             });
         }
-        let non_affine = |now: &[Capsule]| {
-            start
-                .iter()
-                .zip(now)
-                .zip(&affine)
-                .map(|((a, b), s)| {
+        // The largest non-affine end displacement of fibre f's segments.
+        let non_affine = |now: &[Capsule], f: usize| {
+            (first[f]..first[f] + count(f))
+                .map(|i| {
+                    let (a, b, s) = (&start[i], &now[i], &affine[i]);
                     let u = s.velocity * dt;
                     let du = s.gradient * a.half_axis * dt;
                     let dc = b.centre - a.centre - u;
@@ -481,119 +624,207 @@ impl Cloud {
                 })
                 .fold(0.0, f64::max)
         };
-        // The cut-off that no pair can close in the step: twice the largest non-affine end
-        // displacement plus what the flow's gradient moves two points within reach apart.
-        let needed = |moved: f64, extra: f64| {
-            (2.0 * moved + 2.0 * strain * reach_one + extra) / (1.0 - strain)
-        };
-        let mut moved = non_affine(&now);
-        let mut pairs = Vec::new();
+        for &f in &sequence {
+            own[f].moved = non_affine(&now, f);
+        }
+        // Each fibre's part: the component it was last solved in (usize::MAX: none yet).
+        let mut part_of = vec![usize::MAX; fibres];
+        let mut parts: Vec<Part> = Vec::new();
+        // The solves and passes each fibre's components took in the step.
+        let mut solves_of = vec![0u32; fibres];
+        let mut passes_of = vec![0u32; fibres];
+        let (mut pairs, mut geometry) = (Vec::new(), Vec::new());
         // The contact loads each fibre was last stepped with in this step (empty: none, the
-        // free step), kept across the searches.
-        let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); self.fibers.len()];
+        // free step), kept across the rounds.
+        let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); fibres];
         let mut search_seconds = 0.0;
-        for _search in 0..8 {
+        let mut moved = 0.0f64;
+        for _round in 0..8 {
             let searching = std::time::Instant::now();
-            let cutoff = needed(moved, margin);
+            // The cut-off of the whole cloud bounds every component's: the pairs below it.
+            let all = own.iter().fold(Reach::default(), |a, b| a.join(b));
+            moved = all.moved;
             self.contact_pairs
-                .find(start, &domain, time, cutoff, skin, &mut pairs)?;
-            let mut contacts = Vec::with_capacity(pairs.len());
-            let mut normal = Vec::with_capacity(pairs.len());
-            let mut friction = Vec::with_capacity(pairs.len());
-            for (&(a, b), &g) in pairs.iter().zip(self.contact_pairs.geometry()) {
-                for (point, g) in contact_points(&start[a], &start[b], g, cutoff) {
-                    let key = (super::pair_key(&start[a], &start[b]), point);
-                    let old = memory.get(&key);
-                    contacts.push(Contact {
-                        a,
-                        b,
-                        normal: g.normal,
-                        offset_a: g.offset_first,
-                        offset_b: g.offset_second,
-                        gap: g.gap,
-                        target: g.gap.min(0.0) * 0.5,
-                        image_velocity: domain.image_velocity(&(start[b].centre - start[a].centre)),
-                        point,
-                        sliding: old.is_some_and(|m| m.sliding),
-                    });
-                    let (f0, t0) = old.map_or((0.0, Vec3::zeros()), |m| (m.normal, m.friction));
-                    // The old friction force projected onto the new tangent plane.
-                    normal.push(f0);
-                    friction.push(t0 - g.normal * t0.dot(&g.normal));
+                .find(start, &domain, time, all.cutoff(dt), skin, &mut pairs)?;
+            geometry.clear();
+            geometry.extend_from_slice(self.contact_pairs.geometry());
+            let (component_of, components) =
+                components(&pairs, &geometry, start, &sequence, &own, dt);
+            // The pairs of each component, in the list's order.
+            let mut listed: Vec<Vec<usize>> = vec![Vec::new(); components.len()];
+            for (k, &(a, b)) in pairs.iter().enumerate() {
+                let c = component_of[start[a].fiber];
+                if c == component_of[start[b].fiber] {
+                    listed[c].push(k);
                 }
             }
             search_seconds += searching.elapsed().as_secs_f64();
-            // The fibres' responses to this search's contacts, measured at the first solve.
-            let mut model = None;
-            let mut solved = Solved {
-                contacts,
-                normal,
-                friction,
-                passes: 0,
-                search_seconds: 0.0,
-                too_deep: None,
-            };
-            self.solve_pairs(
-                dt,
-                flow,
-                start,
-                &user,
-                tol,
-                &mut stepped,
-                &mut solved,
-                &mut model,
-            )?;
-            self.capsules(&mut now);
-            // The gaps are linearised about the start of the step; what the rotations leave
-            // (second order in the step) is corrected by re-anchoring each violated contact's
-            // linear model at the gap it really has now, and solving again (warm).
-            for _correction in 0..MAX_GAP_CORRECTIONS {
-                let mut corrected = false;
-                for (k, c) in solved.contacts.iter_mut().enumerate() {
-                    let actual = actual_gap(c, &now, &domain, time + dt);
-                    let linear = linear_gap(c, start, &now, dt);
-                    // Not pairs that overlapped deeply at the start (more than a tenth of a
-                    // diameter: their closest points and normal are ill-defined, and they
-                    // only have to halve), and at most a twentieth of a diameter per
-                    // correction (the error is second order).
-                    if c.target > -DEEPEST_CORRECTED_TARGET * d_min
-                        && actual < c.target - tol
-                        && k < solved.normal.len()
-                    {
-                        c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
-                        corrected = true;
+            let mut again = false;
+            for (c, members) in components.iter().enumerate() {
+                // A component solved before, unchanged, that met its cut-off keeps its result.
+                let p = part_of[members[0]];
+                if p != usize::MAX
+                    && parts[p].passed
+                    && parts[p].fibres.len() == members.len()
+                    && members.iter().all(|&f| part_of[f] == p)
+                {
+                    continue;
+                }
+                let reach = members
+                    .iter()
+                    .fold(Reach::default(), |a, &f| a.join(&own[f]));
+                let cutoff = reach.cutoff(dt);
+                let d_min = members
+                    .iter()
+                    .flat_map(|&f| &start[first[f]..first[f] + count(f)])
+                    .map(|c| 2.0 * c.radius)
+                    .fold(f64::INFINITY, f64::min);
+                let tol = settings.tolerance * d_min;
+                let searching = std::time::Instant::now();
+                let mut solved = Solved::default();
+                for &k in &listed[c] {
+                    let ((a, b), g) = (pairs[k], geometry[k]);
+                    if g.gap >= cutoff {
+                        continue;
+                    }
+                    for (point, g) in contact_points(&start[a], &start[b], g, cutoff) {
+                        let key = (super::pair_key(&start[a], &start[b]), point);
+                        let old = memory.get(&key);
+                        solved.contacts.push(Contact {
+                            a,
+                            b,
+                            normal: g.normal,
+                            offset_a: g.offset_first,
+                            offset_b: g.offset_second,
+                            gap: g.gap,
+                            target: g.gap.min(0.0) * 0.5,
+                            image_velocity: domain
+                                .image_velocity(&(start[b].centre - start[a].centre)),
+                            point,
+                            sliding: old.is_some_and(|m| m.sliding),
+                        });
+                        let (f0, t0) = old.map_or((0.0, Vec3::zeros()), |m| (m.normal, m.friction));
+                        // The old friction force projected onto the new tangent plane.
+                        solved.normal.push(f0);
+                        solved.friction.push(t0 - g.normal * t0.dot(&g.normal));
                     }
                 }
-                if !corrected {
-                    break;
+                search_seconds += searching.elapsed().as_secs_f64();
+                let mut solves = 0u32;
+                if solved.contacts.is_empty() {
+                    // Fibres stepped with contact loads in an earlier round go back to their
+                    // free step.
+                    for &f in members {
+                        if !stepped[f].is_empty() {
+                            let zero = vec![SegmentLoad::default(); count(f)];
+                            self.restep_fiber(f, &zero, &user[f], dt, flow)?;
+                            stepped[f].clear();
+                        }
+                    }
+                } else {
+                    // The fibres' responses to this component's contacts, measured at the
+                    // first solve.
+                    let mut model = None;
+                    let set = (dt, flow, start, user.as_slice(), tol);
+                    self.solve_pairs(set, members, &mut stepped, &mut solved, &mut model)?;
+                    solves += 1;
+                    self.update_capsules(members, &first, &mut now);
+                    // The gaps are linearised about the start of the step; what the rotations
+                    // leave (second order in the step) is corrected by re-anchoring each
+                    // violated contact's linear model at the gap it really has now, and solving
+                    // again (warm).
+                    for _correction in 0..MAX_GAP_CORRECTIONS {
+                        let mut corrected = false;
+                        for c in solved.contacts.iter_mut() {
+                            let actual = actual_gap(c, &now, &domain, time + dt);
+                            let linear = linear_gap(c, start, &now, dt);
+                            // Not pairs that overlapped deeply at the start (more than a
+                            // tenth of a diameter: their closest points and normal are
+                            // ill-defined, and they only have to halve), and at most a
+                            // twentieth of a diameter per correction (the error is second
+                            // order).
+                            if c.target > -DEEPEST_CORRECTED_TARGET * d_min
+                                && actual < c.target - tol
+                            {
+                                c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
+                                corrected = true;
+                            }
+                        }
+                        if !corrected {
+                            break;
+                        }
+                        self.solve_pairs(set, members, &mut stepped, &mut solved, &mut model)?;
+                        solves += 1;
+                        self.update_capsules(members, &first, &mut now);
+                    }
                 }
-                self.solve_pairs(
-                    dt,
-                    flow,
-                    start,
-                    &user,
+                // Moved further than the cut-off allowed: solved again, from the memory, with
+                // the displacements it had (a larger cut-off, perhaps joined to others).
+                let mut after = reach;
+                after.moved = members
+                    .iter()
+                    .map(|&f| non_affine(&now, f))
+                    .fold(0.0, f64::max);
+                after.diameter = 0.0;
+                let passed = after.cutoff(dt) <= cutoff;
+                if !passed {
+                    again = true;
+                    for &f in members {
+                        own[f].moved = non_affine(&now, f);
+                    }
+                }
+                for &f in members {
+                    solves_of[f] += solves;
+                    passes_of[f] += solved.passes;
+                    part_of[f] = parts.len();
+                }
+                parts.push(Part {
+                    fibres: members.clone(),
+                    solved,
+                    passed,
+                    d_min,
                     tol,
-                    &mut stepped,
-                    &mut solved,
-                    &mut model,
-                )?;
-                self.capsules(&mut now);
+                });
             }
-            let after = non_affine(&now);
-            if needed(after, 0.0) <= cutoff {
-                solved.search_seconds = search_seconds;
-                solved.too_deep = too_deep(
-                    &solved.contacts,
+            if again {
+                continue;
+            }
+            // Every fibre's last part met its cut-off: the step's contacts, part by part in
+            // the order of their first fibre.
+            let mut done: Vec<usize> = sequence.iter().map(|&f| part_of[f]).collect();
+            done.dedup();
+            done.sort_unstable_by_key(|&p| first[parts[p].fibres[0]]);
+            done.dedup();
+            let mut out = Solved {
+                search_seconds,
+                passes: passes_of.iter().copied().max().unwrap_or(0),
+                solves: solves_of.iter().copied().max().unwrap_or(0),
+                ..Solved::default()
+            };
+            for p in done {
+                let part = std::mem::take(&mut parts[p].solved);
+                let deep = too_deep(
+                    &part.contacts,
                     start,
                     &now,
                     &domain,
                     (time, dt),
-                    tol,
-                    d_min,
+                    parts[p].tol,
+                    parts[p].d_min,
                 );
-                return Ok(solved);
+                if let Some(d) = deep {
+                    if out
+                        .too_deep
+                        .is_none_or(|w| d.gap - d.bound < w.gap - w.bound)
+                    {
+                        out.too_deep = Some(d);
+                    }
+                }
+                out.contacts.extend(part.contacts);
+                out.normal.extend(part.normal);
+                out.friction.extend(part.friction);
             }
-            moved = after;
+            return Ok(out);
         }
         Err(Error::Contacts {
             time,
@@ -605,26 +836,32 @@ impl Cloud {
         })
     }
 
-    /// The solve of one pair list: on the fibres' linear responses (`delassus.rs`), and if
-    /// that does not converge on from its forces by the iteration on real steps.
-    #[allow(clippy::too_many_arguments)]
+    /// The capsules of fibres `members` now, into `now` (`first` each fibre's first capsule).
+    fn update_capsules(&self, members: &[usize], first: &[usize], now: &mut [Capsule]) {
+        for &f in members {
+            for i in 0..self.fibers[f].len() {
+                now[first[f] + i] = self.capsule_now(f, i);
+            }
+        }
+    }
+
+    /// The solve of one component's pair list: on the fibres' linear responses
+    /// (`delassus.rs`), and if that does not converge on from its forces by the iteration on
+    /// real steps; `members` the component's fibres.
     fn solve_pairs(
         &mut self,
-        dt: f64,
-        flow: &dyn FlowField,
-        start: &[Capsule],
-        user: &[Vec<SegmentLoad>],
-        tol: f64,
+        (dt, flow, start, user, tol): Setting,
+        members: &[usize],
         stepped: &mut [Vec<SegmentLoad>],
         s: &mut Solved,
         model: &mut Option<Delassus>,
     ) -> Result<(), Error> {
         if !s.contacts.is_empty()
-            && self.iterate_linear(dt, flow, start, user, tol, stepped, s, model)?
+            && self.iterate_linear(dt, flow, start, user, tol, members, stepped, s, model)?
         {
             return Ok(());
         }
-        self.iterate(dt, flow, start, user, tol, stepped, s)
+        self.iterate(dt, flow, start, user, tol, members, stepped, s)
     }
 
     /// The projected gradient iteration of one pair list on real steps: every pass steps again
@@ -638,6 +875,7 @@ impl Cloud {
         start: &[Capsule],
         user: &[Vec<SegmentLoad>],
         tol: f64,
+        members: &[usize],
         stepped: &mut [Vec<SegmentLoad>],
         s: &mut Solved,
     ) -> Result<(), Error> {
@@ -651,9 +889,9 @@ impl Cloud {
             .collect();
         touched.sort_unstable();
         touched.dedup();
-        // A fibre stepped with contact loads in an earlier search that has no contact in this
-        // one goes back to its free step.
-        for f in 0..stepped.len() {
+        // A fibre of the component stepped with contact loads in an earlier solve that has no
+        // contact in this one goes back to its free step.
+        for &f in members {
             if !stepped[f].is_empty() && touched.binary_search(&f).is_err() {
                 let zero = vec![SegmentLoad::default(); self.fibers[f].len()];
                 self.restep_fiber(f, &zero, &user[f], dt, flow)?;
@@ -672,13 +910,12 @@ impl Cloud {
             .map(|&f| vec![SegmentLoad::default(); self.fibers[f].len()])
             .collect();
         let mut residual = vec![(0.0f64, Vec3::zeros()); n];
-        let mut now = Vec::with_capacity(start.len());
         // Evaluate the residual at the current forces: restep what changed.
-        let mut evaluate = |cloud: &mut Cloud,
-                            s: &Solved,
-                            stepped: &mut [Vec<SegmentLoad>],
-                            loads: &mut Vec<Vec<SegmentLoad>>,
-                            residual: &mut Vec<(f64, Vec3)>|
+        let evaluate = |cloud: &mut Cloud,
+                        s: &Solved,
+                        stepped: &mut [Vec<SegmentLoad>],
+                        loads: &mut Vec<Vec<SegmentLoad>>,
+                        residual: &mut Vec<(f64, Vec3)>|
          -> Result<(), Error> {
             for l in loads.iter_mut() {
                 l.fill(SegmentLoad::default());
@@ -708,17 +945,15 @@ impl Cloud {
                     }
                 }
             }
-            cloud.capsules(&mut now);
             for (k, c) in s.contacts.iter().enumerate() {
-                let da = point_displacement(&start[c.a], &now[c.a], c.offset_a);
-                let db = point_displacement(&start[c.b], &now[c.b], c.offset_b);
+                let (ca, cb) = (&start[c.a], &start[c.b]);
+                let da =
+                    point_displacement(ca, &cloud.capsule_now(ca.fiber, ca.segment), c.offset_a);
+                let db =
+                    point_displacement(cb, &cloud.capsule_now(cb.fiber, cb.segment), c.offset_b);
                 let rel = db - da + c.image_velocity * dt;
                 let rn = rel.dot(&c.normal);
                 residual[k] = (c.gap + rn - c.target, rel - c.normal * rn);
-                debug_assert!(
-                    (linear_gap(c, start, &now, dt) - c.gap - rn).abs()
-                        <= 1e-9 * c.gap.abs().max(1e-12)
-                );
             }
             Ok(())
         };

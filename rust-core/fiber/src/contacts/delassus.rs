@@ -396,7 +396,7 @@ impl Delassus {
 
 impl Cloud {
     /// Segment `i` of fibre `f` as a capsule now.
-    fn capsule_now(&self, f: usize, i: usize) -> Capsule {
+    pub(crate) fn capsule_now(&self, f: usize, i: usize) -> Capsule {
         let fiber = &self.fibers[f];
         let (st, p) = (&fiber.states[i], &fiber.props[i]);
         Capsule {
@@ -419,6 +419,7 @@ impl Cloud {
         start: &[Capsule],
         user: &[Vec<SegmentLoad>],
         tol: f64,
+        members: &[usize],
         stepped: &mut [Vec<SegmentLoad>],
         s: &mut Solved,
         cache: &mut Option<Delassus>,
@@ -433,9 +434,9 @@ impl Cloud {
             user,
         };
         let w = cache.get_or_insert_with(|| Delassus::new(s, start, friction_on));
-        // A fibre stepped with contact loads in an earlier search that has no contact in this
-        // one goes back to its free step.
-        for f in 0..stepped.len() {
+        // A fibre of the component stepped with contact loads in an earlier solve that has no
+        // contact in this one goes back to its free step.
+        for &f in members {
             if !stepped[f].is_empty() && w.touched.binary_search(&f).is_err() {
                 let zero = vec![SegmentLoad::default(); self.fibers[f].len()];
                 self.restep_fiber(f, &zero, &user[f], dt, flow)?;

@@ -140,6 +140,7 @@ impl Cloud {
                     normal_force: normal,
                     friction_force: friction,
                     passes: 0,
+                    solves: 0,
                     free_step_seconds,
                     search_seconds,
                     solve_seconds: 0.0,
@@ -250,6 +251,7 @@ impl Cloud {
             normal_force: normal,
             friction_force: friction,
             passes: solved.passes,
+            solves: solved.solves,
             free_step_seconds,
             search_seconds: solved.search_seconds,
             solve_seconds,
@@ -318,6 +320,7 @@ impl Cloud {
         self.time = time + dt;
         self.contact_summary = ContactStepSummary {
             passes: first.passes + second.passes,
+            solves: first.solves + second.solves,
             cell_searches: first.cell_searches + second.cell_searches,
             free_step_seconds: first.free_step_seconds + second.free_step_seconds,
             search_seconds: first.search_seconds + second.search_seconds,
