@@ -112,6 +112,9 @@ struct Figures {
     search: f64,
     solve: f64,
     passes: f64,
+    solves: f64,
+    components: f64,
+    largest: f64,
     forces: f64,
     searches: f64,
     touching: f64,
@@ -153,6 +156,9 @@ fn run(
         search: 0.0,
         solve: 0.0,
         passes: 0.0,
+        solves: 0.0,
+        components: 0.0,
+        largest: 0.0,
         forces: 0.0,
         searches: 0.0,
         touching: 0.0,
@@ -173,6 +179,9 @@ fn run(
         f.search += s.search_seconds;
         f.solve += s.solve_seconds;
         f.passes += s.passes as f64;
+        f.solves += s.solves as f64;
+        f.components += s.components as f64;
+        f.largest = f.largest.max(s.largest_component as f64);
         f.forces += s.pairs as f64;
         f.searches += s.cell_searches as f64;
         if model != ContactModel::None {
@@ -195,6 +204,9 @@ fn run(
         search: f.search * scale / segment_steps,
         solve: f.solve * scale / segment_steps,
         passes: f.passes / steps as f64,
+        solves: f.solves / steps as f64,
+        components: f.components / steps as f64,
+        largest: f.largest,
         forces: 2.0 * f.forces / (steps * start.len()) as f64,
         searches: f.searches / steps as f64,
         touching: 2.0 * f.touching / (steps * start.len()) as f64,
@@ -265,6 +277,11 @@ fn main() {
         (on.search + on.solve) / off.step
     );
     println!("  cell-list searches per step {:.2}", on.searches);
+    println!(
+        "  components with contacts per step {:.1} (the largest {} fibres); solves of a pair \
+         list per step {:.2} (the fibre whose components took most)",
+        on.components, on.largest, on.solves
+    );
     println!(
         "  per fibre: {:.2} touching pairs (gap < 1e-2 d), {:.2} contact points with force; \
          passes per step {:.1}, smallest gap {:.2e} d",

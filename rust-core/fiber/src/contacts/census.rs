@@ -47,12 +47,18 @@ pub struct ContactStepSummary {
     pub friction_force: f64,
     /// Passes of the constraint iteration (0 for the repulsive model): on the linear model
     /// the passes of its slowest group at every anchoring, plus one real check per anchoring
-    /// (and the passes on real steps, should it fall back to them).
+    /// (and the passes on real steps, should it fall back to them), summed over the solves of
+    /// a component and over the components a fibre was solved in during the step (searches
+    /// repeated included), for the fibre where that is most.
     pub passes: u32,
     /// Constraint: the solves of a pair list (gap corrections and repeats included) that the
     /// components of the fibre whose components took most went through (the step's rounds are
     /// per component of fibres that may touch, `constraint.rs`); 0 for the repulsive model.
     pub solves: u32,
+    /// Constraint: the components (of fibres that may touch) with contacts the step ended
+    /// with, and the fibres of the largest; 0 for the repulsive model.
+    pub components: u32,
+    pub largest_component: u32,
     /// Searches of the cell list in the step (0: the Verlet list held, `verlet.rs`).
     pub cell_searches: u32,
     /// Wall-clock time of the step's fibre steps without contact forces (the free step), s.

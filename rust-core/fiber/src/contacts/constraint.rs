@@ -56,7 +56,10 @@
 //! at most twice the largest non-affine displacement D plus `|L| dt r`. The cut-off is
 //! `c = (2 D + 2 |L| dt reach + margin) / (1 - |L| dt)` (margin a quarter diameter), so no pair
 //! beyond it can close its gap in the step; after the solve D is measured again and a search
-//! with the new D follows when c no longer covers it. Every point of a segment moves at most as
+//! with the new D follows when c no longer covers it. D, |L|, the reach and the margin are
+//! those of a component of fibres that may touch (`Cloud::solve_contact_constraints`, "Local
+//! rounds"), not of the whole cloud: each component is solved, corrected and searched again
+//! on its own. Every point of a segment moves at most as
 //! far as one of its ends (to first order in the rotation), so this holds however thin the
 //! fibres. The bound on the flow's part assumes a linear flow between the two points (the
 //! runner's flows are linear); |L| dt must stay below 0.5.
@@ -206,6 +209,9 @@ pub(crate) struct Solved {
     /// Solves of a pair list (gap corrections and repeats included) of the components of the
     /// fibre whose components took most.
     pub solves: u32,
+    /// The components with contacts the step ended with, and the fibres of the largest.
+    pub components: u32,
+    pub largest_component: u32,
     /// Wall-clock time of the searches, s.
     pub search_seconds: f64,
     /// The contact furthest below its target at the end of the step, when it is more than
@@ -803,6 +809,10 @@ impl Cloud {
             };
             for p in done {
                 let part = std::mem::take(&mut parts[p].solved);
+                if !part.contacts.is_empty() {
+                    out.components += 1;
+                    out.largest_component = out.largest_component.max(parts[p].fibres.len() as u32);
+                }
                 let deep = too_deep(
                     &part.contacts,
                     start,
