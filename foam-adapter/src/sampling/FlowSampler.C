@@ -4,8 +4,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "FlowSampler.H"
-#include <cstdio>
-#include <cstdlib>
 #include "DebugSwitch.H"
 #include "fvcGrad.H"
 #include "ops.H"
@@ -317,11 +315,6 @@ void Foam::fiberFoam::FlowSampler::sample
                 gradU[i] = interpGradU_->interpolate(weights_[i], tets_[i]);
             }
             found[i] = 1;
-            if (std::getenv("FFDEBUG_SAMPLES"))
-            {
-                const point q = images_.image(points[i]);
-                std::fprintf(stderr, "SAMPLE p=%.17g %.17g %.17g t=%.9g i=%d cell=%d face=%d pt=%d w=%.17g %.17g %.17g %.17g U=%.17g %.17g %.17g G=%.17g\n", q[0], q[1], q[2], mesh_.time().value(), int(i), int(tets_[i].cell()), int(tets_[i].face()), int(tets_[i].tetPt()), weights_[i][0], weights_[i][1], weights_[i][2], weights_[i][3], U[i][0], U[i][1], U[i][2], gradU[i][3]);
-            }
         }
         else
         {
