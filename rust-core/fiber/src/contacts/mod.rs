@@ -332,16 +332,7 @@ impl Cloud {
             contact_substeps: first.contact_substeps + second.contact_substeps,
             ..second
         };
-        let mut report = StepReport {
-            time: self.time,
-            ..Default::default()
-        };
-        for f in self.active_fibers() {
-            let s = self.fibers[f].last_substeps();
-            report.max_substeps = report.max_substeps.max(s);
-            report.total_substeps += s as u64;
-        }
-        Ok(report)
+        Ok(self.step_report())
     }
 }
 

@@ -153,16 +153,7 @@ impl CloudStep<'_> {
         self.done = true;
         let cloud = &mut *self.cloud;
         cloud.time += self.dt;
-        let mut report = StepReport {
-            time: cloud.time,
-            ..Default::default()
-        };
-        for f in cloud.active_fibers() {
-            let s = cloud.fibers[f].last_substeps();
-            report.max_substeps = report.max_substeps.max(s);
-            report.total_substeps += s as u64;
-        }
-        Ok(report)
+        Ok(cloud.step_report())
     }
 
     fn roll_back(&mut self) {
@@ -255,5 +246,21 @@ impl Cloud {
             }
             first
         })
+    }
+}
+
+impl Cloud {
+    /// The report of the step just taken: the cloud's time and the active fibres' sub-steps.
+    pub(crate) fn step_report(&self) -> StepReport {
+        let mut report = StepReport {
+            time: self.time,
+            ..Default::default()
+        };
+        for f in self.active_fibers() {
+            let s = self.fibers[f].last_substeps();
+            report.max_substeps = report.max_substeps.max(s);
+            report.total_substeps += s as u64;
+        }
+        report
     }
 }
