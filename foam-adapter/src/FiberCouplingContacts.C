@@ -23,6 +23,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+
+namespace
+{
+
+//- A remembered contact's fibres from the core's local indices to the
+//  dictionary's (the memory's file, and between processors)
+void toDictionaryIndices
+(
+    const Foam::fiberFoam::FiberOwnership& ownership,
+    fiberfoam_remembered_contact& m
+)
+{
+    m.first_fiber = size_t(ownership.globalOf(Foam::label(m.first_fiber)));
+    m.second_fiber = size_t(ownership.globalOf(Foam::label(m.second_fiber)));
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -199,8 +218,7 @@ void Foam::fiberFoam::FiberCoupling::handOverWithContacts
             const label q = work_.stepper[label(m.first_fiber)];
             if (q != me)
             {
-                m.first_fiber = size_t(ownership_->globalOf(label(m.first_fiber)));
-                m.second_fiber = size_t(ownership_->globalOf(label(m.second_fiber)));
+                toDictionaryIndices(*ownership_, m);
                 packRememberedContact(m, outgoing[q]);
                 ++carriedSinceWrite_;
             }
@@ -296,11 +314,12 @@ void Foam::fiberFoam::FiberCoupling::restoreArrivedMemory
             << " points (" << returnReduce(sliding, sumOp<label>())
             << " sliding) from " << pendingMemoryFile_ << nl;
     }
-    if (returnReduce(split, sumOp<label>()) > 0)
+    const label splitInAll = returnReduce(split, sumOp<label>());
+    if (splitInAll > 0)
     {
         WarningInFunction
             << "fiberCloud " << name_ << ": "
-            << returnReduce(split, sumOp<label>()) << " remembered contact"
+            << splitInAll << " remembered contact"
             << " points join fibres stepped by different processors; they"
             << " start afresh" << nl;
     }
@@ -342,8 +361,7 @@ void Foam::fiberFoam::FiberCoupling::writeContactMemory() const
     cloud_.contactMemory(memory);
     for (fiberfoam_remembered_contact& m : memory)
     {
-        m.first_fiber = size_t(ownership_->globalOf(label(m.first_fiber)));
-        m.second_fiber = size_t(ownership_->globalOf(label(m.second_fiber)));
+        toDictionaryIndices(*ownership_, m);
     }
     if (Pstream::parRun())
     {
