@@ -70,32 +70,7 @@ pair() {
 # over every row (at least ROWS) of every fibre's series, over L; the rows compared; the fibres
 # cut by x = 0 at the start (A's first row); the fibres
 series() {
-    python3 - "$@" <<'PY'
-import pathlib, sys
-root, a, b = (pathlib.Path(p) for p in sys.argv[1:4])
-names = ("centre_x", "centre_y", "centre_z", "endToEnd_x", "endToEnd_y", "endToEnd_z")
-def rows(case, fibre):
-    files = sorted((case / "postProcessing" / "fibers").glob(f"*/{fibre}"))
-    cols, out = None, []
-    for f in files:
-        for line in open(f):
-            if line.startswith("# Time"):
-                cols = line[1:].split()
-            elif not line.startswith("#") and line.strip():
-                row = line.split()
-                out.append([float(row[cols.index(n)]) for n in names])
-    return out
-fibres = sorted({p.name for p in (root / a / "postProcessing" / "fibers").glob("*/fiber*.dat")})
-worst, count, cut = 0.0, 0, 0
-for name in fibres:
-    ra, rb = rows(root / a, name), rows(root / b, name)
-    assert len(ra) == len(rb) and len(ra) >= int(sys.argv[4]), f"{name}: {len(ra)} rows against {len(rb)}"
-    for x, y in zip(ra, rb):
-        worst = max(worst, max(abs(p - q) for p, q in zip(x, y)) / 1e-3)
-    count += len(ra)
-    cut += abs(ra[0][0]) < 0.5 * abs(ra[0][3])
-print(f"{worst:.3e} {count} {cut} {len(fibres)}")
-PY
+    python3 "$E2E_ROOT/tests/e2e/compare_fibre_series.py" "$1/$2" "$1/$3" --min-rows "$4"
 }
 # census LOG: the touching pairs at every write time, and the contact points with force summed
 census() {
@@ -172,7 +147,7 @@ python3 -c "import sys; sys.exit(0 if $cerr <= 2e-4 and $ccarried > 0 and $cfibr
 # restarted NAME: NAME's decomposed case restarted at t = 1 s on 2 ranks; prints the largest
 # difference from the uninterrupted decomposed run over L, the rows compared, what was restored
 restarted() {
-    local par="$box/$1/parallel" restart="$box/$1/restart" p
+    local par="$box/$1/parallel" restart="$box/$1/restart" p worst rows fibres
     mkdir -p "$restart"
     cp -r "$par/constant" "$par/system" "$restart/"
     for p in "$par"/processor*; do
@@ -184,30 +159,12 @@ restarted() {
         || { tail -n 20 "$restart/log.run" >&2; e2e_fail "$1: the restart of the decomposed case failed"; }
     local restored
     restored="$(grep -m1 -o "restored [0-9]* remembered contact points ([0-9]* sliding)" "$restart/log.run" | cut -d' ' -f2,6 | tr -d '(')"
-    python3 - "$par" "$restart" "${restored:-0 0}" <<'PY'
-import pathlib, sys
-names = ("centre_x", "centre_y", "centre_z", "endToEnd_x", "endToEnd_y", "endToEnd_z")
-def rows(case, fibre):
-    out = {}
-    for f in sorted((pathlib.Path(case) / "postProcessing" / "fibers").glob(f"*/{fibre}")):
-        cols = None
-        for line in open(f):
-            if line.startswith("# Time"):
-                cols = line[1:].split()
-            elif not line.startswith("#") and line.strip():
-                row = line.split()
-                out[round(float(row[0]), 6)] = [float(row[cols.index(n)]) for n in names]
-    return out
-worst, count = 0.0, 0
-for k in range(64):
-    a, b = rows(sys.argv[1], f"fiber{k}.dat"), rows(sys.argv[2], f"fiber{k}.dat")
-    later = [t for t in b if t > 1.0 + 1e-9]
-    assert len(later) >= 190, f"fiber{k}: {len(later)} rows after the restart"
-    for t in later:
-        worst = max(worst, max(abs(p - q) for p, q in zip(a[t], b[t])) / 1e-3)
-    count += len(later)
-print(f"{worst:.3e} {count} {sys.argv[3]}")
-PY
+    local compared
+    compared="$(python3 "$E2E_ROOT/tests/e2e/compare_fibre_series.py" "$par" "$restart" --after 1 --min-rows 190)" \
+        || { echo "$compared" >&2; return 1; }
+    read -r worst rows _ fibres <<< "$compared"
+    [ "$fibres" = 64 ] || { echo "$1: $fibres fibre series, expected 64" >&2; return 1; }
+    echo "$worst $rows ${restored:-0 0}"
 }
 read -r rerr rrows remembered _ <<< "$(restarted frictionless)" || e2e_fail "frictionless: comparing the restart"
 echo "frictionless, restart at t = 1 s on 2 ranks ($remembered contact points restored): max |x - x_uninterrupted| / L = $rerr over $rrows rows"
