@@ -114,6 +114,20 @@ pub fn find_pairs(
     pairs: &mut Vec<CapsulePair>,
 ) -> Result<(), Error> {
     pairs.clear();
+    search(capsules, domain, time, cutoff, |pair, _| pairs.push(pair))?;
+    pairs.sort_unstable();
+    Ok(())
+}
+
+/// The search of [`find_pairs`], each pair found (in capsule order, unsorted) given to `found`
+/// with its gap, m.
+pub(crate) fn search(
+    capsules: &[Capsule],
+    domain: &ContactDomain,
+    time: f64,
+    cutoff: f64,
+    mut found: impl FnMut(CapsulePair, f64),
+) -> Result<(), Error> {
     if capsules.len() < 2 {
         return Ok(());
     }
@@ -208,7 +222,15 @@ pub fn find_pairs(
         .iter()
         .map(|&j| (j, wrapped[j], reaches[j]))
         .collect();
-    let mut neighbours: Vec<usize> = Vec::with_capacity(45);
+    // With at least three cells along every edge (five along x in a Lees-Edwards box), each
+    // neighbour cell is one image of one cell, so a candidate's image is its cell's shift:
+    // the separation is a subtraction, no minimum image per candidate. (Any image within
+    // the reach is the minimum image: the edges are at least twice the reach.) In smaller
+    // boxes one cell can be a neighbour by two images, and each candidate takes its minimum
+    // image.
+    let by_shift = grid.n.iter().all(|&n| n >= 3) && (!sheared || grid.n[0] >= 5);
+    let offset = image.offset;
+    let mut neighbours: Vec<(usize, crate::Vec3)> = Vec::with_capacity(45);
     for here in 0..cells {
         if start[here] == start[here + 1] {
             continue;
@@ -228,20 +250,26 @@ pub fn find_pairs(
                 for dx in x_from..=x_to {
                     let mut at = [c[0] as i64 + dx + x_shift, y, c[2] as i64 + dz];
                     let mut inside = true;
-                    for (a, &n) in at.iter_mut().zip(&grid.n) {
+                    let mut shift = crate::Vec3::zeros();
+                    for (k, (a, &n)) in at.iter_mut().zip(&grid.n).enumerate() {
                         let n = n as i64;
                         if grid.periodic {
-                            *a = a.rem_euclid(n);
+                            let wrapped = a.rem_euclid(n);
+                            shift[k] = ((*a - wrapped) / n) as f64 * image.size[k];
+                            *a = wrapped;
                         } else if *a < 0 || *a >= n {
                             inside = false;
                         }
                     }
+                    // The image below the box is the top one moved back by the offset.
+                    if sheared {
+                        shift.x += (shift.y / image.size[1]) * offset;
+                    }
                     if inside {
-                        neighbours.push(grid.index([
-                            at[0] as usize,
-                            at[1] as usize,
-                            at[2] as usize,
-                        ]));
+                        neighbours.push((
+                            grid.index([at[0] as usize, at[1] as usize, at[2] as usize]),
+                            shift,
+                        ));
                     }
                 }
             }
@@ -249,16 +277,20 @@ pub fn find_pairs(
         // Cells are neighbours both ways (across a Lees-Edwards face too: cell x of the top
         // row sees x - shift +- 2 of the bottom one, which sees x + shift +- 2 of the top), so
         // each pair of cells is visited once, from the lower one, and a cell's own pairs once.
-        neighbours.retain(|&k| k >= here);
-        neighbours.sort_unstable();
-        neighbours.dedup();
+        neighbours.retain(|&(k, _)| k >= here);
+        neighbours.sort_unstable_by_key(|n| n.0);
+        neighbours.dedup_by_key(|n| n.0);
         for at_a in start[here]..start[here + 1] {
             let (i, centre_a, reach_a) = by_cell[at_a];
             let a = &capsules[i];
-            for &k in &neighbours {
+            for &(k, shift) in &neighbours {
                 let from = if k == here { at_a + 1 } else { start[k] };
                 for &(j, centre_b, reach_b) in &by_cell[from..start[k + 1]] {
-                    let r = image.separation(&centre_a, &centre_b);
+                    let r = if by_shift {
+                        centre_b + shift - centre_a
+                    } else {
+                        image.separation(&centre_a, &centre_b)
+                    };
                     // A hair wider than the reach: the exact test is pair_geometry's.
                     let near = (reach_a + reach_b + cutoff) * (1.0 + 1e-9);
                     if r.norm_squared() > near * near {
@@ -270,14 +302,14 @@ pub fn find_pairs(
                     }
                     // The pair in capsule order, its gap as brute force takes it.
                     let (lo, hi) = (i.min(j), i.max(j));
-                    if pair_geometry(&capsules[lo], &capsules[hi], domain, time).gap < cutoff {
-                        pairs.push((lo, hi));
+                    let gap = pair_geometry(&capsules[lo], &capsules[hi], domain, time).gap;
+                    if gap < cutoff {
+                        found((lo, hi), gap);
                     }
                 }
             }
         }
     }
-    pairs.sort_unstable();
     Ok(())
 }
 

@@ -17,9 +17,18 @@
 //! `L - (L + d_max) |g| (t - t0) - 2 P`, and the list is complete for a cut-off c while this
 //! is at least c; [`PairList::covers`] checks it. The list also stops holding when the capsules
 //! are not the same ones (a fibre added, removed, switched on or off).
+//!
+//! # Which listed pairs are looked at
+//!
+//! The same bound holds for a listed pair: its closest points now were at least its gap at the
+//! search `g0` plus the two radii apart then, so its gap now is at least
+//! `g0 (1 - |g| (t - t0)) - d_max |g| (t - t0) - 2 P`. The list is kept in the order of `g0`,
+//! and a step looks only at the pairs before the first for which that bound reaches the
+//! cut-off (their closest points computed again); the others cannot be within it. Early in
+//! the list's life that is the pairs within about the cut-off, not the whole skin's worth.
 
 use super::capsule::{pair_geometry, Capsule, PairGeometry};
-use super::cells::{find_pairs, CapsulePair};
+use super::cells::{search, CapsulePair};
 use super::domain::ContactDomain;
 use crate::Error;
 
@@ -34,8 +43,10 @@ pub const DEFAULT_SKIN: f64 = 2.0;
 /// The pairs within a search distance plus a skin, at the time of their search.
 #[derive(Clone, Debug, Default)]
 pub struct PairList {
-    /// Pairs of capsules closer than `distance` at `time`, sorted.
+    /// Pairs of capsules closer than `distance` at `time`, in the order of their gap then.
     pairs: Vec<CapsulePair>,
+    /// Each pair's gap at the search, m (ascending).
+    gaps: Vec<f64>,
     /// The capsules at the search.
     built: Vec<Capsule>,
     /// Time of the search, s.
@@ -46,6 +57,26 @@ pub struct PairList {
     searches: u64,
     /// The geometry of each pair the last [`PairList::find`] gave, in its order.
     geometry: Vec<PairGeometry>,
+    /// Scratch of [`PairList::find`]: the pairs within the cut-off and their geometry, in the
+    /// list's order.
+    near: Vec<(CapsulePair, PairGeometry)>,
+}
+
+/// How far the capsules may have come closer since the list's search (module docs): the
+/// shear's strain `|g| (t - t0)`, the largest diameter and the largest peculiar displacement
+/// of an end, m.
+#[derive(Clone, Copy, Debug)]
+struct Drift {
+    strain: f64,
+    d_max: f64,
+    peculiar: f64,
+}
+
+impl Drift {
+    /// The smallest gap now of a pair whose gap at the search was `gap`.
+    fn lowest_gap(&self, gap: f64) -> f64 {
+        gap * (1.0 - self.strain) - self.d_max * self.strain - 2.0 * self.peculiar
+    }
 }
 
 impl PairList {
@@ -70,8 +101,18 @@ impl PairList {
         skin: f64,
     ) -> Result<(), Error> {
         let distance = cutoff + skin;
-        find_pairs(capsules, domain, time, distance, &mut self.pairs)?;
-        self.pairs.sort_unstable();
+        let mut found = Vec::new();
+        search(capsules, domain, time, distance, |pair, gap| {
+            found.push((gap, pair))
+        })?;
+        // By gap, ties by pair: the order does not depend on the search's.
+        found.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        self.pairs.clear();
+        self.gaps.clear();
+        for (gap, pair) in found {
+            self.pairs.push(pair);
+            self.gaps.push(gap);
+        }
         self.built.clear();
         self.built.extend_from_slice(capsules);
         self.time = time;
@@ -80,15 +121,9 @@ impl PairList {
         Ok(())
     }
 
-    /// Whether the list holds every pair of `capsules` closer than `cutoff` at `time` (module
-    /// docs).
-    pub fn covers(
-        &self,
-        capsules: &[Capsule],
-        domain: &ContactDomain,
-        time: f64,
-        cutoff: f64,
-    ) -> bool {
+    /// How far `capsules` at `time` may have come closer since the search, or None when they
+    /// are not the capsules searched (or earlier).
+    fn drift(&self, capsules: &[Capsule], domain: &ContactDomain, time: f64) -> Option<Drift> {
         if self.built.len() != capsules.len()
             || self.built.is_empty()
             || time < self.time
@@ -98,7 +133,7 @@ impl PairList {
                 .zip(capsules)
                 .all(|(a, b)| a.fiber == b.fiber && a.segment == b.segment)
         {
-            return false;
+            return None;
         }
         let tau = time - self.time;
         let g = match domain {
@@ -117,8 +152,37 @@ impl PairList {
                 peculiar = peculiar.max(p.norm());
             }
         }
-        let closest = self.distance - (self.distance + d_max) * g.abs() * tau - 2.0 * peculiar;
-        closest.is_finite() && closest >= cutoff
+        Some(Drift {
+            strain: g.abs() * tau,
+            d_max,
+            peculiar,
+        })
+    }
+
+    /// Whether the list holds every pair of `capsules` closer than `cutoff` at `time` (module
+    /// docs).
+    pub fn covers(
+        &self,
+        capsules: &[Capsule],
+        domain: &ContactDomain,
+        time: f64,
+        cutoff: f64,
+    ) -> bool {
+        self.holding(capsules, domain, time, cutoff).is_some()
+    }
+
+    /// How far the capsules may have come closer, when the list covers them.
+    fn holding(
+        &self,
+        capsules: &[Capsule],
+        domain: &ContactDomain,
+        time: f64,
+        cutoff: f64,
+    ) -> Option<Drift> {
+        self.drift(capsules, domain, time).filter(|d| {
+            let closest = d.lowest_gap(self.distance);
+            closest.is_finite() && closest >= cutoff
+        })
     }
 
     /// The pairs of `capsules` closer than `cutoff` at `time`, sorted, in `out` (cleared
@@ -133,12 +197,24 @@ impl PairList {
         skin: f64,
         out: &mut Vec<CapsulePair>,
     ) -> Result<(), Error> {
-        if !self.covers(capsules, domain, time, cutoff) {
-            self.build(capsules, domain, time, cutoff, skin)?;
-        }
-        out.clear();
-        self.geometry.clear();
-        for &(a, b) in &self.pairs {
+        let drift = match self.holding(capsules, domain, time, cutoff) {
+            Some(d) => d,
+            None => {
+                self.build(capsules, domain, time, cutoff, skin)?;
+                Drift {
+                    strain: 0.0,
+                    d_max: 0.0,
+                    peculiar: 0.0,
+                }
+            }
+        };
+        // The pairs that may be within the cut-off: those whose gap at the search, less what
+        // they may have come closer since, is below it (a hair wide: the exact test follows).
+        let looked = self.gaps.partition_point(|&g0| {
+            drift.lowest_gap(g0) < cutoff + 1e-9 * (cutoff.abs() + g0.abs())
+        });
+        self.near.clear();
+        for &(a, b) in &self.pairs[..looked] {
             let (ca, cb) = (&capsules[a], &capsules[b]);
             // Most listed pairs are further apart than the cut-off by more than the skin's
             // worth: they need no closest points.
@@ -148,9 +224,15 @@ impl PairList {
             }
             let g = pair_geometry(ca, cb, domain, time);
             if g.gap < cutoff {
-                out.push((a, b));
-                self.geometry.push(g);
+                self.near.push(((a, b), g));
             }
+        }
+        self.near.sort_unstable_by_key(|n| n.0);
+        out.clear();
+        self.geometry.clear();
+        for &(pair, g) in &self.near {
+            out.push(pair);
+            self.geometry.push(g);
         }
         Ok(())
     }
