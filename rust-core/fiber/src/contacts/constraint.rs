@@ -645,6 +645,8 @@ impl Cloud {
         let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); fibres];
         let mut search_seconds = 0.0;
         let mut moved = 0.0f64;
+        // Whether each fibre's capsules changed at the last update (`update_capsules`).
+        let mut moved_fibres = vec![false; fibres];
         for _round in 0..8 {
             let searching = std::time::Instant::now();
             // The cut-off of the whole cloud bounds every component's: the pairs below it.
@@ -734,14 +736,22 @@ impl Cloud {
                     let set = (dt, flow, start, user.as_slice(), tol);
                     self.solve_pairs(set, members, &mut stepped, &mut solved, &mut model)?;
                     solves += 1;
-                    self.update_capsules(members, &first, &mut now);
+                    self.update_capsules(members, &first, &mut now, &mut moved_fibres);
                     // The gaps are linearised about the start of the step; what the rotations
                     // leave (second order in the step) is corrected by re-anchoring each
                     // violated contact's linear model at the gap it really has now, and solving
-                    // again (warm).
+                    // again (warm). After the first look, only the contacts whose fibres the
+                    // last solve moved, and those violated at the last look, can be violated:
+                    // the others keep the gap they were found to have.
+                    let mut look = vec![true; solved.contacts.len()];
                     for _correction in 0..MAX_GAP_CORRECTIONS {
                         let mut corrected = false;
-                        for c in solved.contacts.iter_mut() {
+                        for (c, look) in solved.contacts.iter_mut().zip(look.iter_mut()) {
+                            let fibres = (start[c.a].fiber, start[c.b].fiber);
+                            if !*look && !moved_fibres[fibres.0] && !moved_fibres[fibres.1] {
+                                continue;
+                            }
+                            *look = false;
                             let actual = actual_gap(c, &now, &domain, time + dt);
                             let linear = linear_gap(c, start, &now, dt);
                             // Not pairs that overlapped deeply at the start (more than a
@@ -754,6 +764,7 @@ impl Cloud {
                             {
                                 c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
                                 corrected = true;
+                                *look = true;
                             }
                         }
                         if !corrected {
@@ -761,7 +772,7 @@ impl Cloud {
                         }
                         self.solve_pairs(set, members, &mut stepped, &mut solved, &mut model)?;
                         solves += 1;
-                        self.update_capsules(members, &first, &mut now);
+                        self.update_capsules(members, &first, &mut now, &mut moved_fibres);
                     }
                 }
                 // Moved further than the cut-off allowed: solved again, from the memory, with
@@ -846,11 +857,24 @@ impl Cloud {
         })
     }
 
-    /// The capsules of fibres `members` now, into `now` (`first` each fibre's first capsule).
-    fn update_capsules(&self, members: &[usize], first: &[usize], now: &mut [Capsule]) {
+    /// The capsules of fibres `members` now, into `now` (`first` each fibre's first capsule);
+    /// `moved` says of each whether they differ from what `now` held.
+    fn update_capsules(
+        &self,
+        members: &[usize],
+        first: &[usize],
+        now: &mut [Capsule],
+        moved: &mut [bool],
+    ) {
         for &f in members {
+            moved[f] = false;
             for i in 0..self.fibers[f].len() {
-                now[first[f] + i] = self.capsule_now(f, i);
+                let c = self.capsule_now(f, i);
+                let held = &mut now[first[f] + i];
+                if *held != c {
+                    *held = c;
+                    moved[f] = true;
+                }
             }
         }
     }

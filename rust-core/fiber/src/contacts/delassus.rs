@@ -67,8 +67,9 @@ pub(crate) struct Delassus {
     touched: Vec<usize>,
     /// Slots 2k (first segment) and 2k + 1 (second) of contact k.
     slots: Vec<Slot>,
-    /// Per touched fibre, its slots.
-    fiber_slots: Vec<Vec<usize>>,
+    /// Per touched fibre t, its slots: `slot_list[slot_start[t]..slot_start[t + 1]]`.
+    slot_start: Vec<usize>,
+    slot_list: Vec<usize>,
     /// Per slot p and direction d, `columns[p * dirs + d]`: the displacement of each slot of
     /// p's fibre (in `fiber_slots` order) per unit force along d at p, m/N; None until needed.
     columns: Vec<Option<Vec<Vec3>>>,
@@ -110,27 +111,38 @@ fn add_point_load(loads: &mut [SegmentLoad], c: &Capsule, offset: f64, force: &V
 
 impl Delassus {
     fn new(s: &Solved, start: &[Capsule], friction: bool) -> Delassus {
-        let mut touched: Vec<usize> = s
+        // Every slot by its fibre (in slot order within a fibre): the touched fibres, each
+        // one's run of slots, without a search or an allocation per fibre.
+        let mut by_fiber: Vec<(usize, usize)> = s
             .contacts
             .iter()
             .flat_map(|c| [start[c.a].fiber, start[c.b].fiber])
+            .enumerate()
+            .map(|(slot, fiber)| (fiber, slot))
             .collect();
-        touched.sort_unstable();
-        touched.dedup();
+        by_fiber.sort_unstable();
+        let mut touched = Vec::new();
+        let mut slot_start = Vec::new();
+        let mut slot_list = Vec::with_capacity(by_fiber.len());
+        let mut fiber_of_slot = vec![0; by_fiber.len()];
+        for &(fiber, slot) in &by_fiber {
+            if touched.last() != Some(&fiber) {
+                touched.push(fiber);
+                slot_start.push(slot_list.len());
+            }
+            fiber_of_slot[slot] = touched.len() - 1;
+            slot_list.push(slot);
+        }
+        slot_start.push(slot_list.len());
         let mut slots = Vec::with_capacity(2 * s.contacts.len());
-        let mut fiber_slots = vec![Vec::new(); touched.len()];
         for c in &s.contacts {
             for (capsule, offset, sign) in [(c.a, c.offset_a, -1.0), (c.b, c.offset_b, 1.0)] {
-                let t = touched
-                    .binary_search(&start[capsule].fiber)
-                    .expect("a touched fibre");
-                fiber_slots[t].push(slots.len());
                 slots.push(Slot {
                     capsule,
                     offset,
                     sign,
                     normal: c.normal,
-                    fiber: t,
+                    fiber: fiber_of_slot[slots.len()],
                 });
             }
         }
@@ -139,10 +151,16 @@ impl Delassus {
             columns: vec![None; slots.len() * dirs],
             touched,
             slots,
-            fiber_slots,
+            slot_start,
+            slot_list,
             dirs,
             held: None,
         }
+    }
+
+    /// The slots on touched fibre t, in slot order.
+    fn fiber_slots(&self, t: usize) -> &[usize] {
+        &self.slot_list[self.slot_start[t]..self.slot_start[t + 1]]
     }
 
     /// The contact loads of touched fibre t for the forces (normal, friction) of every contact.
@@ -155,7 +173,7 @@ impl Delassus {
         friction: &[Vec3],
     ) -> Vec<SegmentLoad> {
         let mut l = vec![SegmentLoad::default(); cloud.fibers[self.touched[t]].len()];
-        for &p in &self.fiber_slots[t] {
+        for &p in self.fiber_slots(t) {
             let k = p / 2;
             let slot = &self.slots[p];
             let force = (slot.normal * normal[k] + friction[k]) * slot.sign;
@@ -188,7 +206,7 @@ impl Delassus {
                 stepped[f].extend_from_slice(loads);
             }
         }
-        for &p in &self.fiber_slots[t] {
+        for &p in self.fiber_slots(t) {
             let slot = &self.slots[p];
             let c0 = &set.start[slot.capsule];
             let now = cloud.capsule_now(f, c0.segment);
@@ -257,7 +275,8 @@ impl Delassus {
         let e = direction(self.dirs, d, &slot.normal);
         add_point_load(&mut l, c0, slot.offset, &(e * probe));
         self.step_to(cloud, set, t, &l, stepped, x)?;
-        let column = self.fiber_slots[t]
+        let column = self
+            .fiber_slots(t)
             .iter()
             .map(|&q| (x[q] - x_ref[q]) / probe)
             .collect();
@@ -278,7 +297,7 @@ impl Delassus {
         group: &[usize],
     ) {
         for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
-            for &q in &self.fiber_slots[self.slots[p].fiber] {
+            for &q in self.fiber_slots(self.slots[p].fiber) {
                 x[q] = x_ref[q];
             }
         }
@@ -291,7 +310,7 @@ impl Delassus {
                 let column = self.columns[p * self.dirs + d]
                     .as_ref()
                     .expect("a measured column");
-                for (&q, r) in self.fiber_slots[self.slots[p].fiber].iter().zip(column) {
+                for (&q, r) in self.fiber_slots(self.slots[p].fiber).iter().zip(column) {
                     x[q] += r * amount;
                 }
             }
@@ -310,7 +329,7 @@ impl Delassus {
                     .as_ref()
                     .expect("a measured column");
                 let sign = self.slots[p].sign;
-                for (&q, r) in self.fiber_slots[self.slots[p].fiber].iter().zip(column) {
+                for (&q, r) in self.fiber_slots(self.slots[p].fiber).iter().zip(column) {
                     if q == 2 * k + 1 {
                         rel += r * sign;
                     } else if q == 2 * k {
@@ -346,7 +365,7 @@ impl Delassus {
             }
             let sign = self.slots[p].sign;
             let column = self.columns[p].as_ref().expect("a measured column");
-            for (&q, r) in self.fiber_slots[self.slots[p].fiber].iter().zip(column) {
+            for (&q, r) in self.fiber_slots(self.slots[p].fiber).iter().zip(column) {
                 let i = local[q / 2];
                 if i == usize::MAX {
                     continue;
