@@ -427,27 +427,29 @@ fn too_deep(
     worst
 }
 
-/// The constrained points of a pair (`g` its geometry): its closest points, and for a nearly
-/// parallel pair the two ends of its overlap (on the first segment, with the nearest points
-/// of the second) when their gaps are within the cut-off.
+/// The constrained points of a pair (`g` its geometry), into `points` (cleared first): its
+/// closest points, and for a nearly parallel pair the two ends of its overlap (on the first
+/// segment, with the nearest points of the second) when their gaps are within the cut-off.
 fn contact_points(
     a: &Capsule,
     b: &Capsule,
     g: PairGeometry,
     cutoff: f64,
-) -> Vec<(u8, PairGeometry)> {
-    let mut points = vec![(0u8, g)];
+    points: &mut Vec<(u8, PairGeometry)>,
+) {
+    points.clear();
+    points.push((0u8, g));
     let (la, lb) = (a.half_axis.norm(), b.half_axis.norm());
     let (za, zb) = (a.half_axis / la, b.half_axis / lb);
     if za.cross(&zb).norm() >= PARALLEL_PAIR_SINE {
-        return points;
+        return;
     }
     let r = g.separation;
     // b's ends projected on a's axis.
     let (s0, s1) = ((r - b.half_axis).dot(&za), (r + b.half_axis).dot(&za));
     let (lo, hi) = (s0.min(s1).max(-la), s0.max(s1).min(la));
     if lo >= hi {
-        return points;
+        return;
     }
     for (k, s) in [(1u8, lo), (2u8, hi)] {
         let p = za * s;
@@ -471,7 +473,6 @@ fn contact_points(
             ));
         }
     }
-    points
 }
 
 impl Cloud {
@@ -645,6 +646,8 @@ impl Cloud {
         let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); fibres];
         let mut search_seconds = 0.0;
         let mut moved = 0.0f64;
+        // Scratch: the constrained points of a pair.
+        let mut points = Vec::with_capacity(3);
         // Whether each fibre's capsules changed at the last update (`update_capsules`).
         let mut moved_fibres = vec![false; fibres];
         for _round in 0..8 {
@@ -695,7 +698,8 @@ impl Cloud {
                     if g.gap >= cutoff {
                         continue;
                     }
-                    for (point, g) in contact_points(&start[a], &start[b], g, cutoff) {
+                    contact_points(&start[a], &start[b], g, cutoff, &mut points);
+                    for &(point, g) in &points {
                         let key = (super::pair_key(&start[a], &start[b]), point);
                         let old = memory.get(&key);
                         solved.contacts.push(Contact {
