@@ -117,6 +117,7 @@ struct Figures {
     largest: f64,
     forces: f64,
     searches: f64,
+    searches_about: f64,
     touching: f64,
     min_gap: f64,
 }
@@ -161,6 +162,7 @@ fn run(
         largest: 0.0,
         forces: 0.0,
         searches: 0.0,
+        searches_about: 0.0,
         touching: 0.0,
         min_gap: f64::INFINITY,
     };
@@ -184,6 +186,7 @@ fn run(
         f.largest = f.largest.max(s.largest_component as f64);
         f.forces += s.pairs as f64;
         f.searches += s.cell_searches as f64;
+        f.searches_about += s.searches_about as f64;
         if model != ContactModel::None {
             let census = cloud.contact_census().expect("the census");
             f.touching += census.touching as f64;
@@ -209,6 +212,7 @@ fn run(
         largest: f.largest,
         forces: 2.0 * f.forces / (steps * start.len()) as f64,
         searches: f.searches / steps as f64,
+        searches_about: f.searches_about / steps as f64,
         touching: 2.0 * f.touching / (steps * start.len()) as f64,
         min_gap: f.min_gap,
     }
@@ -276,7 +280,10 @@ fn main() {
         "  contacts (search + solve) / fibre step alone: {:.2}",
         (on.search + on.solve) / off.step
     );
-    println!("  cell-list searches per step {:.2}", on.searches);
+    println!(
+        "  cell-list searches per step {:.2}, searches about the capsules that moved too far {:.2}",
+        on.searches, on.searches_about
+    );
     println!(
         "  components with contacts per step {:.1} (the largest {} fibres); solves of a pair \
          list per step {:.2} (the fibre whose components took most)",

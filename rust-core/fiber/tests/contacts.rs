@@ -176,6 +176,81 @@ fn verlet_list_stays_complete_without_rebuild() {
     }
 }
 
+/// The search about the capsules that moved too far (`contacts/verlet.rs`): in the box of
+/// `verlet_list_stays_complete_without_rebuild`, 600 capsules of which 3 % (every 33rd) move
+/// by up to 0.4 d a step and the others by up to 0.01 d, for 40 steps. At every step the pairs
+/// within the cut-off equal brute force's exactly; the fast capsules are searched about while
+/// the list holds for the others (fewer whole searches than steps, searches about on steps
+/// the list held), and some pairs of a fast capsule came within the cut-off meanwhile.
+#[test]
+fn verlet_list_searches_about_capsules_that_moved_too_far() {
+    let mut rng = Rng(23);
+    let d = 1.0;
+    let l = 6.0;
+    let size = Vec3::new(31.0, 27.0, 29.0);
+    let (cutoff, skin, g, dt) = (0.5 * d, 1.0 * d, 0.37, 0.01 / 0.37);
+    for (case, domain) in [
+        ContactDomain::Unbounded,
+        ContactDomain::Periodic(PeriodicBox {
+            size,
+            shear_rate: g,
+        }),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let shear = match domain {
+            ContactDomain::Periodic(b) => b.shear_rate,
+            ContactDomain::Unbounded => 0.0,
+        };
+        let mut caps = capsules(&mut rng, 600, &size, l, d, false);
+        let mut time = 1.3;
+        let mut list = PairList::new();
+        let mut pairs = Vec::new();
+        list.find(&caps, domain, time, cutoff, skin, &mut pairs)
+            .unwrap();
+        let first: std::collections::HashSet<_> = pairs.iter().copied().collect();
+        let (mut held_about, mut newcomers) = (0, 0);
+        for step in 0..40 {
+            for (i, c) in caps.iter_mut().enumerate() {
+                let mut ball = || loop {
+                    let v = Vec3::new(rng.next(), rng.next(), rng.next()) * 2.0
+                        - Vec3::new(1.0, 1.0, 1.0);
+                    if v.norm() <= 1.0 {
+                        return v;
+                    }
+                };
+                let step_size = if i % 33 == 0 { 0.4 * d } else { 0.01 * d };
+                c.centre.x += shear * c.centre.y * dt;
+                c.half_axis.x += shear * c.half_axis.y * dt;
+                c.centre += ball() * step_size;
+                c.half_axis = (c.half_axis + ball() * step_size).normalize() * (0.5 * l);
+            }
+            time += dt;
+            let (searches, about) = (list.searches(), list.searches_about());
+            list.find(&caps, domain, time, cutoff, skin, &mut pairs)
+                .unwrap();
+            let brute = find_pairs_brute_force(&caps, domain, time, cutoff);
+            assert_eq!(pairs, brute, "domain {case}, step {step}");
+            if list.searches() == searches && list.searches_about() > about {
+                held_about += 1;
+                newcomers += pairs
+                    .iter()
+                    .filter(|p| !first.contains(p) && (p.0 % 33 == 0 || p.1 % 33 == 0))
+                    .count();
+            }
+        }
+        eprintln!(
+            "search about, domain {case}: {} whole searches in 40 steps, {held_about} steps \
+             held with a search about the fast capsules, {newcomers} of their pairs new",
+            list.searches()
+        );
+        assert!(held_about >= 5, "domain {case}: {held_about} steps");
+        assert!(list.searches() < 40, "domain {case}: searched every step");
+        assert!(newcomers > 0, "domain {case}: no fast capsule came closer");
+    }
+}
+
 /// Onsager: two capsules of length l and diameter D overlap in an excluded volume
 /// `(4 pi / 3) D^3 + 2 pi D^2 l + 2 D l^2 <|sin g|>`, `<|sin g|>` = pi/4 isotropic, 2/pi planar.
 /// M capsules placed at random in a periodic box of volume V give `M (M - 1) / 2 V_ex / V`

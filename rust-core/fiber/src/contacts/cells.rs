@@ -10,7 +10,7 @@
 //! Unbounded, the cells cover the bounding box of the centres, and are made wider if there
 //! would be more than four cells per capsule (so the memory stays linear too).
 
-use super::capsule::{pair_geometry, Capsule};
+use super::capsule::{pair_geometry, Capsule, PairGeometry};
 use super::domain::ContactDomain;
 use crate::Error;
 
@@ -119,131 +119,162 @@ pub fn find_pairs(
     Ok(())
 }
 
-/// The search of [`find_pairs`], each pair found (in capsule order, unsorted) given to `found`
-/// with its gap, m.
-pub(crate) fn search(
-    capsules: &[Capsule],
-    domain: &ContactDomain,
+/// The capsules sorted into the cells of a grid at least the reach wide (module docs).
+struct Binned<'a> {
+    capsules: &'a [Capsule],
+    domain: &'a ContactDomain,
     time: f64,
     cutoff: f64,
-    mut found: impl FnMut(CapsulePair, f64),
-) -> Result<(), Error> {
-    if capsules.len() < 2 {
-        return Ok(());
-    }
-    let reach_one = capsules.iter().map(Capsule::reach).fold(0.0, f64::max);
-    let reach = 2.0 * reach_one + cutoff.max(0.0);
-    if !(reach.is_finite() && reach > 0.0) {
-        return Err(Error::invalid(
-            "contact cut-off",
-            reach,
-            "a finite search distance > 0 m",
-        ));
-    }
-    let wrapped: Vec<crate::Vec3> = capsules
-        .iter()
-        .map(|c| domain.wrap(&c.centre, time))
-        .collect();
-    let grid = match domain {
-        ContactDomain::Periodic(b) => {
-            if domain.shortest_edge() < 2.0 * reach {
-                return Err(Error::invalid(
-                    "box.size",
-                    format!("{:?}", b.size.as_slice()),
-                    &format!(
-                        "edges of at least twice the contact reach, {:e} m (the longest \
-                         segment plus its diameter plus the cut-off, twice)",
-                        2.0 * reach
-                    ),
-                ));
-            }
-            let n = [0, 1, 2].map(|k| cells_along(b.size[k], reach));
-            Grid {
-                n,
-                origin: [0.0; 3],
-                width: [0, 1, 2].map(|k| b.size[k] / n[k] as f64),
-                periodic: true,
-            }
+    grid: Grid,
+    /// Each capsule's cell.
+    cell: Vec<[usize; 3]>,
+    /// Cell k holds `by_cell[start[k]..start[k + 1]]`.
+    start: Vec<usize>,
+    /// What the first test needs of each capsule, in cell order: the capsule, its wrapped
+    /// centre and its reach. The candidates are then read from a few contiguous runs, not
+    /// from all over the capsules (at 10 000 fibres of the benchmark the first read of each
+    /// candidate, missing the cache, was the largest single cost of the contacts' step in a
+    /// profile).
+    by_cell: Vec<(usize, crate::Vec3, f64)>,
+    /// Each capsule's place in `by_cell`.
+    place: Vec<usize>,
+    image: WrappedImage,
+    sheared: bool,
+    /// The Lees-Edwards offset in whole cells.
+    shift_cells: i64,
+    /// With at least three cells along every edge (five along x in a Lees-Edwards box),
+    /// each neighbour cell is one image of one cell, so a candidate's image is its cell's
+    /// shift: the separation is a subtraction, no minimum image per candidate. (Any image
+    /// within the reach is the minimum image: the edges are at least twice the reach.) In
+    /// smaller boxes one cell can be a neighbour by two images, and each candidate takes its
+    /// minimum image.
+    by_shift: bool,
+}
+
+impl<'a> Binned<'a> {
+    /// The capsules binned for pairs closer than `cutoff` at `time` (None: fewer than two).
+    fn new(
+        capsules: &'a [Capsule],
+        domain: &'a ContactDomain,
+        time: f64,
+        cutoff: f64,
+    ) -> Result<Option<Binned<'a>>, Error> {
+        if capsules.len() < 2 {
+            return Ok(None);
         }
-        ContactDomain::Unbounded => {
-            let mut lo = [f64::INFINITY; 3];
-            let mut hi = [f64::NEG_INFINITY; 3];
-            for x in &wrapped {
-                for k in 0..3 {
-                    lo[k] = lo[k].min(x[k]);
-                    hi[k] = hi[k].max(x[k]);
+        let reach_one = capsules.iter().map(Capsule::reach).fold(0.0, f64::max);
+        let reach = 2.0 * reach_one + cutoff.max(0.0);
+        if !(reach.is_finite() && reach > 0.0) {
+            return Err(Error::invalid(
+                "contact cut-off",
+                reach,
+                "a finite search distance > 0 m",
+            ));
+        }
+        let wrapped: Vec<crate::Vec3> = capsules
+            .iter()
+            .map(|c| domain.wrap(&c.centre, time))
+            .collect();
+        let grid = match domain {
+            ContactDomain::Periodic(b) => {
+                if domain.shortest_edge() < 2.0 * reach {
+                    return Err(Error::invalid(
+                        "box.size",
+                        format!("{:?}", b.size.as_slice()),
+                        &format!(
+                            "edges of at least twice the contact reach, {:e} m (the longest \
+                             segment plus its diameter plus the cut-off, twice)",
+                            2.0 * reach
+                        ),
+                    ));
+                }
+                let n = [0, 1, 2].map(|k| cells_along(b.size[k], reach));
+                Grid {
+                    n,
+                    origin: [0.0; 3],
+                    width: [0, 1, 2].map(|k| b.size[k] / n[k] as f64),
+                    periodic: true,
                 }
             }
-            let mut width = reach;
-            let mut n = [0, 1, 2].map(|k| cells_along(hi[k] - lo[k], width));
-            while n.iter().map(|&c| c as f64).product::<f64>() > 4.0 * capsules.len() as f64 {
-                width *= 2.0;
-                n = [0, 1, 2].map(|k| cells_along(hi[k] - lo[k], width));
+            ContactDomain::Unbounded => {
+                let mut lo = [f64::INFINITY; 3];
+                let mut hi = [f64::NEG_INFINITY; 3];
+                for x in &wrapped {
+                    for k in 0..3 {
+                        lo[k] = lo[k].min(x[k]);
+                        hi[k] = hi[k].max(x[k]);
+                    }
+                }
+                let mut width = reach;
+                let mut n = [0, 1, 2].map(|k| cells_along(hi[k] - lo[k], width));
+                while n.iter().map(|&c| c as f64).product::<f64>() > 4.0 * capsules.len() as f64 {
+                    width *= 2.0;
+                    n = [0, 1, 2].map(|k| cells_along(hi[k] - lo[k], width));
+                }
+                Grid {
+                    n,
+                    origin: lo,
+                    width: [0, 1, 2].map(|k| ((hi[k] - lo[k]) / n[k] as f64).max(width)),
+                    periodic: false,
+                }
             }
-            Grid {
-                n,
-                origin: lo,
-                width: [0, 1, 2].map(|k| ((hi[k] - lo[k]) / n[k] as f64).max(width)),
-                periodic: false,
-            }
+        };
+        let cells = grid.n[0] * grid.n[1] * grid.n[2];
+        // Counting sort of the capsules into the cells.
+        let cell: Vec<[usize; 3]> = wrapped.iter().map(|x| grid.cell_of(x)).collect();
+        let mut start = vec![0usize; cells + 1];
+        for c in &cell {
+            start[grid.index(*c) + 1] += 1;
         }
-    };
-    let cells = grid.n[0] * grid.n[1] * grid.n[2];
-    // Counting sort of the capsules into the cells.
-    let cell: Vec<[usize; 3]> = wrapped.iter().map(|x| grid.cell_of(x)).collect();
-    let mut start = vec![0usize; cells + 1];
-    for c in &cell {
-        start[grid.index(*c) + 1] += 1;
-    }
-    for k in 0..cells {
-        start[k + 1] += start[k];
-    }
-    let mut fill = start.clone();
-    let mut sorted = vec![0usize; capsules.len()];
-    for (i, c) in cell.iter().enumerate() {
-        let k = grid.index(*c);
-        sorted[fill[k]] = i;
-        fill[k] += 1;
-    }
-    let shift_cells = match domain {
-        ContactDomain::Periodic(b) if b.shear_rate != 0.0 => {
+        for k in 0..cells {
+            start[k + 1] += start[k];
+        }
+        let mut fill = start.clone();
+        let mut place = vec![0usize; capsules.len()];
+        let mut by_cell = vec![(0, crate::Vec3::zeros(), 0.0); capsules.len()];
+        for (i, c) in cell.iter().enumerate() {
+            let k = grid.index(*c);
+            place[i] = fill[k];
+            by_cell[fill[k]] = (i, wrapped[i], capsules[i].reach());
+            fill[k] += 1;
+        }
+        let sheared = matches!(domain, ContactDomain::Periodic(b) if b.shear_rate != 0.0);
+        let shift_cells = if sheared {
             (domain.shear_offset(time) / grid.width[0]).floor() as i64
-        }
-        _ => 0,
-    };
-    let sheared = matches!(domain, ContactDomain::Periodic(b) if b.shear_rate != 0.0);
-    let reaches: Vec<f64> = capsules.iter().map(Capsule::reach).collect();
-    let image = WrappedImage::new(domain, time);
-    // What the first test needs of each capsule, in cell order: the candidates are then read
-    // from a few contiguous runs, not from all over the capsules (at 10 000 fibres of the
-    // benchmark the first read of each candidate, missing the cache, was the largest single
-    // cost of the contacts' step in a profile).
-    let by_cell: Vec<(usize, crate::Vec3, f64)> = sorted
-        .iter()
-        .map(|&j| (j, wrapped[j], reaches[j]))
-        .collect();
-    // With at least three cells along every edge (five along x in a Lees-Edwards box), each
-    // neighbour cell is one image of one cell, so a candidate's image is its cell's shift:
-    // the separation is a subtraction, no minimum image per candidate. (Any image within
-    // the reach is the minimum image: the edges are at least twice the reach.) In smaller
-    // boxes one cell can be a neighbour by two images, and each candidate takes its minimum
-    // image.
-    let by_shift = grid.n.iter().all(|&n| n >= 3) && (!sheared || grid.n[0] >= 5);
-    let offset = image.offset;
-    let mut neighbours: Vec<(usize, crate::Vec3)> = Vec::with_capacity(45);
-    for here in 0..cells {
-        if start[here] == start[here + 1] {
-            continue;
-        }
-        let c = cell[by_cell[start[here]].0];
-        neighbours.clear();
+        } else {
+            0
+        };
+        let by_shift = grid.n.iter().all(|&n| n >= 3) && (!sheared || grid.n[0] >= 5);
+        Ok(Some(Binned {
+            capsules,
+            domain,
+            time,
+            cutoff,
+            grid,
+            cell,
+            start,
+            by_cell,
+            place,
+            image: WrappedImage::new(domain, time),
+            sheared,
+            shift_cells,
+            by_shift,
+        }))
+    }
+
+    /// The cells next to cell `c` (itself included), each once, with the shift that takes a
+    /// centre in it to its image next to `c`, in `out` (cleared first), by index.
+    fn neighbours(&self, c: [usize; 3], out: &mut Vec<(usize, crate::Vec3)>) {
+        let grid = &self.grid;
+        out.clear();
         for dz in -1i64..=1 {
             for dy in -1i64..=1 {
                 let y = c[1] as i64 + dy;
                 let crosses = y < 0 || y >= grid.n[1] as i64;
                 // Across a Lees-Edwards face: five cells in x about the shifted one.
-                let (x_from, x_to, x_shift) = if crosses && sheared {
-                    (-2i64, 2i64, if y < 0 { shift_cells } else { -shift_cells })
+                let (x_from, x_to, x_shift) = if crosses && self.sheared {
+                    let s = self.shift_cells;
+                    (-2i64, 2i64, if y < 0 { s } else { -s })
                 } else {
                     (-1, 1, 0)
                 };
@@ -255,18 +286,18 @@ pub(crate) fn search(
                         let n = n as i64;
                         if grid.periodic {
                             let wrapped = a.rem_euclid(n);
-                            shift[k] = ((*a - wrapped) / n) as f64 * image.size[k];
+                            shift[k] = ((*a - wrapped) / n) as f64 * self.image.size[k];
                             *a = wrapped;
                         } else if *a < 0 || *a >= n {
                             inside = false;
                         }
                     }
                     // The image below the box is the top one moved back by the offset.
-                    if sheared {
-                        shift.x += (shift.y / image.size[1]) * offset;
+                    if self.sheared {
+                        shift.x += (shift.y / self.image.size[1]) * self.image.offset;
                     }
                     if inside {
-                        neighbours.push((
+                        out.push((
                             grid.index([at[0] as usize, at[1] as usize, at[2] as usize]),
                             shift,
                         ));
@@ -274,40 +305,109 @@ pub(crate) fn search(
                 }
             }
         }
+        out.sort_unstable_by_key(|n| n.0);
+        out.dedup_by_key(|n| n.0);
+    }
+
+    /// Tests the pair of the capsule at `at_a` in cell order against `candidates` (in cell
+    /// order, seen through `shift`) and gives each closer than the cut-off to `found`, in
+    /// capsule order, with its geometry; `skip` leaves a candidate out.
+    fn test(
+        &self,
+        at_a: usize,
+        candidates: std::ops::Range<usize>,
+        shift: &crate::Vec3,
+        skip: impl Fn(usize) -> bool,
+        found: &mut impl FnMut(CapsulePair, PairGeometry),
+    ) {
+        let (i, centre_a, reach_a) = self.by_cell[at_a];
+        let a = &self.capsules[i];
+        let cutoff = self.cutoff;
+        for &(j, centre_b, reach_b) in &self.by_cell[candidates] {
+            let r = if self.by_shift {
+                centre_b + shift - centre_a
+            } else {
+                self.image.separation(&centre_a, &centre_b)
+            };
+            // A hair wider than the reach: the exact test is pair_geometry's.
+            let near = (reach_a + reach_b + cutoff) * (1.0 + 1e-9);
+            if r.norm_squared() > near * near || skip(j) {
+                continue;
+            }
+            let b = &self.capsules[j];
+            if a.excluded(b) || !a.could_touch(b, &r, cutoff) {
+                continue;
+            }
+            // The pair in capsule order, its gap as brute force takes it.
+            let (lo, hi) = (i.min(j), i.max(j));
+            let (c_lo, c_hi) = (&self.capsules[lo], &self.capsules[hi]);
+            let g = pair_geometry(c_lo, c_hi, self.domain, self.time);
+            if g.gap < cutoff {
+                found((lo, hi), g);
+            }
+        }
+    }
+}
+
+/// The search of [`find_pairs`], each pair found (in capsule order, unsorted) given to `found`
+/// with its geometry.
+pub(crate) fn search(
+    capsules: &[Capsule],
+    domain: &ContactDomain,
+    time: f64,
+    cutoff: f64,
+    mut found: impl FnMut(CapsulePair, PairGeometry),
+) -> Result<(), Error> {
+    let Some(binned) = Binned::new(capsules, domain, time, cutoff)? else {
+        return Ok(());
+    };
+    let cells = binned.start.len() - 1;
+    let mut neighbours = Vec::with_capacity(45);
+    for here in 0..cells {
+        let (from, to) = (binned.start[here], binned.start[here + 1]);
+        if from == to {
+            continue;
+        }
+        binned.neighbours(binned.cell[binned.by_cell[from].0], &mut neighbours);
         // Cells are neighbours both ways (across a Lees-Edwards face too: cell x of the top
         // row sees x - shift +- 2 of the bottom one, which sees x + shift +- 2 of the top), so
         // each pair of cells is visited once, from the lower one, and a cell's own pairs once.
         neighbours.retain(|&(k, _)| k >= here);
-        neighbours.sort_unstable_by_key(|n| n.0);
-        neighbours.dedup_by_key(|n| n.0);
-        for at_a in start[here]..start[here + 1] {
-            let (i, centre_a, reach_a) = by_cell[at_a];
-            let a = &capsules[i];
+        for at_a in from..to {
             for &(k, shift) in &neighbours {
-                let from = if k == here { at_a + 1 } else { start[k] };
-                for &(j, centre_b, reach_b) in &by_cell[from..start[k + 1]] {
-                    let r = if by_shift {
-                        centre_b + shift - centre_a
-                    } else {
-                        image.separation(&centre_a, &centre_b)
-                    };
-                    // A hair wider than the reach: the exact test is pair_geometry's.
-                    let near = (reach_a + reach_b + cutoff) * (1.0 + 1e-9);
-                    if r.norm_squared() > near * near {
-                        continue;
-                    }
-                    let b = &capsules[j];
-                    if a.excluded(b) || !a.could_touch(b, &r, cutoff) {
-                        continue;
-                    }
-                    // The pair in capsule order, its gap as brute force takes it.
-                    let (lo, hi) = (i.min(j), i.max(j));
-                    let gap = pair_geometry(&capsules[lo], &capsules[hi], domain, time).gap;
-                    if gap < cutoff {
-                        found((lo, hi), gap);
-                    }
-                }
+                let first = if k == here { at_a + 1 } else { binned.start[k] };
+                let candidates = first..binned.start[k + 1];
+                binned.test(at_a, candidates, &shift, |_| false, &mut found);
             }
+        }
+    }
+    Ok(())
+}
+
+/// The pairs closer than `cutoff` at `time` that have at least one capsule of `about`
+/// (indices, ascending, `is_about` true for them), each once, given to `found` as
+/// [`search`] gives them: the search about a few capsules, for the cost of sorting all into
+/// the cells and of their neighbourhoods.
+pub(crate) fn search_about(
+    capsules: &[Capsule],
+    domain: &ContactDomain,
+    time: f64,
+    cutoff: f64,
+    (about, is_about): (&[usize], &[bool]),
+    mut found: impl FnMut(CapsulePair, PairGeometry),
+) -> Result<(), Error> {
+    let Some(binned) = Binned::new(capsules, domain, time, cutoff)? else {
+        return Ok(());
+    };
+    let mut neighbours = Vec::with_capacity(45);
+    for &h in about {
+        binned.neighbours(binned.cell[h], &mut neighbours);
+        let at_h = binned.place[h];
+        for &(k, shift) in &neighbours {
+            let candidates = binned.start[k]..binned.start[k + 1];
+            // A pair of two such capsules is found from the first of them.
+            let skip = |j: usize| j == h || (is_about[j] && j < h);
+            binned.test(at_h, candidates, &shift, skip, &mut found);
         }
     }
     Ok(())

@@ -61,6 +61,9 @@ pub struct ContactStepSummary {
     pub largest_component: u32,
     /// Searches of the cell list in the step (0: the Verlet list held, `verlet.rs`).
     pub cell_searches: u32,
+    /// Searches about the capsules that moved too far for the Verlet list, in the step
+    /// (`verlet.rs`).
+    pub searches_about: u32,
     /// Wall-clock time of the step's fibre steps without contact forces (the free step), s.
     pub free_step_seconds: f64,
     /// Wall-clock time of the step's pair searches (the Verlet list, the cell list when it is

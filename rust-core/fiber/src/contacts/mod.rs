@@ -147,6 +147,7 @@ impl Cloud {
                     search_seconds,
                     solve_seconds: 0.0,
                     cell_searches: 1,
+                    searches_about: 0,
                     contact_substeps: 1,
                 };
                 Ok(report)
@@ -170,6 +171,7 @@ impl Cloud {
         halved: u32,
     ) -> Result<StepReport, Error> {
         let searches = self.contact_pairs.searches();
+        let searches_about = self.contact_pairs.searches_about();
         let stepping = std::time::Instant::now();
         let mut step = self.begin_free_step(dt)?;
         let memory = std::mem::take(&mut step.cloud_mut().contact_memory);
@@ -260,6 +262,7 @@ impl Cloud {
             search_seconds: solved.search_seconds,
             solve_seconds,
             cell_searches: (self.contact_pairs.searches() - searches) as u32,
+            searches_about: (self.contact_pairs.searches_about() - searches_about) as u32,
             contact_substeps: 1,
         };
         Ok(report)
@@ -326,6 +329,7 @@ impl Cloud {
             passes: first.passes + second.passes,
             solves: first.solves + second.solves,
             cell_searches: first.cell_searches + second.cell_searches,
+            searches_about: first.searches_about + second.searches_about,
             free_step_seconds: first.free_step_seconds + second.free_step_seconds,
             search_seconds: first.search_seconds + second.search_seconds,
             solve_seconds: first.solve_seconds + second.solve_seconds,

@@ -26,9 +26,28 @@
 //! and a step looks only at the pairs before the first for which that bound reaches the
 //! cut-off (their closest points computed again); the others cannot be within it. Early in
 //! the list's life that is the pairs within about the cut-off, not the whole skin's worth.
+//! Then each pair is looked at only if the bound with the two capsules' own peculiar
+//! displacements, `g0 (1 - |g| (t - t0)) - d_max |g| (t - t0) - P_a - P_b`, is below the
+//! cut-off.
+//!
+//! # Searching about the capsules that moved too far
+//!
+//! The bound for an unlisted pair also holds with its two capsules' own peculiar
+//! displacements: its gap is at least `L (1 - |g| (t - t0)) - d_max |g| (t - t0) - P_a - P_b`.
+//! With `Q = L (1 - |g| (t - t0)) - d_max |g| (t - t0) - c`, a pair can be missing only when
+//! `P_a + P_b > Q`, so one of its capsules has `P > Q / 2`. Those capsules ("hot": the ends of
+//! fibres turning against the shear, where the non-affine motion is largest) are searched
+//! about afresh at every step (`cells::search_about`: all capsules sorted into the cells, the
+//! neighbourhoods of the hot ones tested), and their pairs within the cut-off join the listed
+//! ones. The whole list is searched again only when more than [`HOT_FRACTION`] of the capsules
+//! are hot (or `Q < 0`). The pairs found are the same either way (every pair within the
+//! cut-off, its geometry from the same routine): cost, not result. In the benchmark's box
+//! (tools/bench-contacts.sh, 1000 fibres, counted by callgrind over 20 steps) the searches took
+//! 588 million instructions with the whole list searched again whenever `2 P_max > Q`, 444
+//! million with the hot capsules searched about; a tenth did better than 0.05, 0.2 and 0.4.
 
 use super::capsule::{pair_geometry, Capsule, PairGeometry};
-use super::cells::{search, CapsulePair};
+use super::cells::{search, search_about, CapsulePair};
 use super::domain::ContactDomain;
 use crate::Error;
 
@@ -57,10 +76,21 @@ pub struct PairList {
     searches: u64,
     /// The geometry of each pair the last [`PairList::find`] gave, in its order.
     geometry: Vec<PairGeometry>,
-    /// Scratch of [`PairList::find`]: the pairs within the cut-off and their geometry, in the
-    /// list's order.
+    /// Scratch of [`PairList::find`]: the pairs within the cut-off and their geometry.
     near: Vec<(CapsulePair, PairGeometry)>,
+    /// Each capsule's largest peculiar end displacement since the search, m (`drift`).
+    peculiar: Vec<f64>,
+    /// Scratch: the capsules searched about, and which they are.
+    hot: Vec<usize>,
+    is_hot: Vec<bool>,
+    /// Searches about the capsules that moved too far (`find`).
+    searches_about: u64,
 }
+
+/// At most this fraction of the capsules are searched about (`PairList::find`, module docs)
+/// before the whole list is searched again: 0.1, the best of 0.05, 0.1, 0.2 and 0.4 in the
+/// benchmark's box at 1000 fibres (and better than 0.15 at 10 000).
+pub const HOT_FRACTION: f64 = 0.1;
 
 /// How far the capsules may have come closer since the list's search (module docs): the
 /// shear's strain `|g| (t - t0)`, the largest diameter and the largest peculiar displacement
@@ -102,8 +132,8 @@ impl PairList {
     ) -> Result<(), Error> {
         let distance = cutoff + skin;
         let mut found = Vec::new();
-        search(capsules, domain, time, distance, |pair, gap| {
-            found.push((gap, pair))
+        search(capsules, domain, time, distance, |pair, g| {
+            found.push((g.gap, pair))
         })?;
         // By gap, ties by pair: the order does not depend on the search's.
         found.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
@@ -123,7 +153,7 @@ impl PairList {
 
     /// How far `capsules` at `time` may have come closer since the search, or None when they
     /// are not the capsules searched (or earlier).
-    fn drift(&self, capsules: &[Capsule], domain: &ContactDomain, time: f64) -> Option<Drift> {
+    fn drift(&mut self, capsules: &[Capsule], domain: &ContactDomain, time: f64) -> Option<Drift> {
         if self.built.len() != capsules.len()
             || self.built.is_empty()
             || time < self.time
@@ -142,15 +172,19 @@ impl PairList {
         };
         let mut peculiar = 0.0f64;
         let mut d_max = 0.0f64;
+        self.peculiar.clear();
         for (a, b) in self.built.iter().zip(capsules) {
             d_max = d_max.max(2.0 * a.radius.max(b.radius));
+            let mut own = 0.0f64;
             for sign in [-1.0, 1.0] {
                 let e0 = a.centre + a.half_axis * sign;
                 let e = b.centre + b.half_axis * sign;
                 let mut p = e - e0;
                 p.x -= tau * g * e0.y;
-                peculiar = peculiar.max(p.norm());
+                own = own.max(p.norm());
             }
+            self.peculiar.push(own);
+            peculiar = peculiar.max(own);
         }
         Some(Drift {
             strain: g.abs() * tau,
@@ -159,30 +193,24 @@ impl PairList {
         })
     }
 
-    /// Whether the list holds every pair of `capsules` closer than `cutoff` at `time` (module
-    /// docs).
+    /// Whether the list alone holds every pair of `capsules` closer than `cutoff` at `time`
+    /// (module docs).
     pub fn covers(
-        &self,
+        &mut self,
         capsules: &[Capsule],
         domain: &ContactDomain,
         time: f64,
         cutoff: f64,
     ) -> bool {
-        self.holding(capsules, domain, time, cutoff).is_some()
-    }
-
-    /// How far the capsules may have come closer, when the list covers them.
-    fn holding(
-        &self,
-        capsules: &[Capsule],
-        domain: &ContactDomain,
-        time: f64,
-        cutoff: f64,
-    ) -> Option<Drift> {
-        self.drift(capsules, domain, time).filter(|d| {
+        self.drift(capsules, domain, time).is_some_and(|d| {
             let closest = d.lowest_gap(self.distance);
             closest.is_finite() && closest >= cutoff
         })
+    }
+
+    /// How many times the capsules that moved too far were searched about.
+    pub fn searches_about(&self) -> u64 {
+        self.searches_about
     }
 
     /// The pairs of `capsules` closer than `cutoff` at `time`, sorted, in `out` (cleared
@@ -197,10 +225,36 @@ impl PairList {
         skin: f64,
         out: &mut Vec<CapsulePair>,
     ) -> Result<(), Error> {
-        let drift = match self.holding(capsules, domain, time, cutoff) {
+        // The capsules whose peculiar displacement is more than half of what two may add up
+        // to before an unlisted pair of them could be within the cut-off: every such pair has
+        // one of them (module docs, "Searching about the capsules that moved too far").
+        self.hot.clear();
+        let drift = match self.drift(capsules, domain, time) {
+            Some(d) => {
+                let room = d.lowest_gap(self.distance) + 2.0 * d.peculiar - cutoff;
+                if room.is_finite() && room >= 0.0 {
+                    let half = 0.5 * room * (1.0 - 1e-9);
+                    self.hot
+                        .extend((0..capsules.len()).filter(|&i| self.peculiar[i] > half));
+                }
+                if room.is_finite()
+                    && room >= 0.0
+                    && self.hot.len() as f64 <= HOT_FRACTION * capsules.len() as f64
+                {
+                    Some(d)
+                } else {
+                    None
+                }
+            }
+            None => None,
+        };
+        let drift = match drift {
             Some(d) => d,
             None => {
+                self.hot.clear();
                 self.build(capsules, domain, time, cutoff, skin)?;
+                self.peculiar.clear();
+                self.peculiar.resize(capsules.len(), 0.0);
                 Drift {
                     strain: 0.0,
                     d_max: 0.0,
@@ -208,13 +262,20 @@ impl PairList {
                 }
             }
         };
-        // The pairs that may be within the cut-off: those whose gap at the search, less what
-        // they may have come closer since, is below it (a hair wide: the exact test follows).
+        // The listed pairs that may be within the cut-off: those whose gap at the search, less
+        // what they may have come closer since, is below it (a hair wide: the exact test
+        // follows); first by the largest displacement, then by the pair's own.
         let looked = self.gaps.partition_point(|&g0| {
             drift.lowest_gap(g0) < cutoff + 1e-9 * (cutoff.abs() + g0.abs())
         });
         self.near.clear();
-        for &(a, b) in &self.pairs[..looked] {
+        for (k, &(a, b)) in self.pairs[..looked].iter().enumerate() {
+            let g0 = self.gaps[k];
+            let own =
+                drift.lowest_gap(g0) + 2.0 * drift.peculiar - (self.peculiar[a] + self.peculiar[b]);
+            if own >= cutoff + 1e-9 * (cutoff.abs() + g0.abs() + 2.0 * drift.peculiar) {
+                continue;
+            }
             let (ca, cb) = (&capsules[a], &capsules[b]);
             // Most listed pairs are further apart than the cut-off by more than the skin's
             // worth: they need no closest points.
@@ -227,7 +288,27 @@ impl PairList {
                 self.near.push(((a, b), g));
             }
         }
+        if !self.hot.is_empty() {
+            self.is_hot.clear();
+            self.is_hot.resize(capsules.len(), false);
+            for &h in &self.hot {
+                self.is_hot[h] = true;
+            }
+            let near = &mut self.near;
+            search_about(
+                capsules,
+                domain,
+                time,
+                cutoff,
+                (&self.hot, &self.is_hot),
+                |pair, g| near.push((pair, g)),
+            )?;
+            self.searches_about += 1;
+        }
+        // A pair both listed and found about a capsule is the same pair with the same
+        // geometry.
         self.near.sort_unstable_by_key(|n| n.0);
+        self.near.dedup_by_key(|n| n.0);
         out.clear();
         self.geometry.clear();
         for &(pair, g) in &self.near {
