@@ -185,6 +185,8 @@ fn components(
 pub(crate) struct Contact {
     pub a: usize,
     pub b: usize,
+    /// The fibres of capsules a and b (kept here: the capsules are read all over memory).
+    pub fibres: (usize, usize),
     pub normal: Vec3,
     pub offset_a: f64,
     pub offset_b: f64,
@@ -705,6 +707,7 @@ impl Cloud {
                         solved.contacts.push(Contact {
                             a,
                             b,
+                            fibres: (start[a].fiber, start[b].fiber),
                             normal: g.normal,
                             offset_a: g.offset_first,
                             offset_b: g.offset_second,
@@ -751,8 +754,8 @@ impl Cloud {
                     for _correction in 0..MAX_GAP_CORRECTIONS {
                         let mut corrected = false;
                         for (c, look) in solved.contacts.iter_mut().zip(look.iter_mut()) {
-                            let fibres = (start[c.a].fiber, start[c.b].fiber);
-                            if !*look && !moved_fibres[fibres.0] && !moved_fibres[fibres.1] {
+                            let (fa, fb) = c.fibres;
+                            if !*look && !moved_fibres[fa] && !moved_fibres[fb] {
                                 continue;
                             }
                             *look = false;
@@ -923,7 +926,7 @@ impl Cloud {
         let mut touched: Vec<usize> = s
             .contacts
             .iter()
-            .flat_map(|c| [start[c.a].fiber, start[c.b].fiber])
+            .flat_map(|c| [c.fibres.0, c.fibres.1])
             .collect();
         touched.sort_unstable();
         touched.dedup();

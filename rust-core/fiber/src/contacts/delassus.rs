@@ -52,7 +52,8 @@ const INNER_TOLERANCE: f64 = 0.25;
 /// One end of a contact on its fibre.
 #[derive(Clone, Copy, Debug)]
 struct Slot {
-    capsule: usize,
+    /// Its segment as a capsule at the start of the step.
+    capsule: Capsule,
     offset: f64,
     /// -1 on the contact's first segment (the force is -n f - t), +1 on its second.
     sign: f64,
@@ -85,7 +86,6 @@ pub(crate) struct Delassus {
 struct Setting<'a> {
     dt: f64,
     flow: &'a dyn FlowField,
-    start: &'a [Capsule],
     user: &'a [Vec<SegmentLoad>],
 }
 
@@ -111,12 +111,14 @@ fn add_point_load(loads: &mut [SegmentLoad], c: &Capsule, offset: f64, force: &V
 
 impl Delassus {
     fn new(s: &Solved, start: &[Capsule], friction: bool) -> Delassus {
+        // The capsules at the start are read here once, in contact order, and kept with the
+        // slots: later passes do not go all over memory for them.
         // Every slot by its fibre (in slot order within a fibre): the touched fibres, each
         // one's run of slots, without a search or an allocation per fibre.
         let mut by_fiber: Vec<(usize, usize)> = s
             .contacts
             .iter()
-            .flat_map(|c| [start[c.a].fiber, start[c.b].fiber])
+            .flat_map(|c| [c.fibres.0, c.fibres.1])
             .enumerate()
             .map(|(slot, fiber)| (fiber, slot))
             .collect();
@@ -137,6 +139,7 @@ impl Delassus {
         let mut slots = Vec::with_capacity(2 * s.contacts.len());
         for c in &s.contacts {
             for (capsule, offset, sign) in [(c.a, c.offset_a, -1.0), (c.b, c.offset_b, 1.0)] {
+                let capsule = start[capsule];
                 slots.push(Slot {
                     capsule,
                     offset,
@@ -168,7 +171,6 @@ impl Delassus {
         &self,
         cloud: &Cloud,
         t: usize,
-        start: &[Capsule],
         normal: &[f64],
         friction: &[Vec3],
     ) -> Vec<SegmentLoad> {
@@ -177,7 +179,7 @@ impl Delassus {
             let k = p / 2;
             let slot = &self.slots[p];
             let force = (slot.normal * normal[k] + friction[k]) * slot.sign;
-            add_point_load(&mut l, &start[slot.capsule], slot.offset, &force);
+            add_point_load(&mut l, &slot.capsule, slot.offset, &force);
         }
         l
     }
@@ -208,7 +210,7 @@ impl Delassus {
         }
         for &p in self.fiber_slots(t) {
             let slot = &self.slots[p];
-            let c0 = &set.start[slot.capsule];
+            let c0 = &slot.capsule;
             let now = cloud.capsule_now(f, c0.segment);
             x[p] = point_displacement(c0, &now, slot.offset);
         }
@@ -267,11 +269,11 @@ impl Delassus {
     ) -> Result<(), Error> {
         let slot = self.slots[p];
         let t = slot.fiber;
-        let c0 = &set.start[slot.capsule];
+        let c0 = &slot.capsule;
         let props = &cloud.fibers[c0.fiber].props[c0.segment];
         // A probe that moves the segment by about a hundredth of its diameter.
         let probe = 0.01 * props.diameter * props.viscous.trans_perp / set.dt;
-        let mut l = self.loads(cloud, t, set.start, f_ref, t_ref);
+        let mut l = self.loads(cloud, t, f_ref, t_ref);
         let e = direction(self.dirs, d, &slot.normal);
         add_point_load(&mut l, c0, slot.offset, &(e * probe));
         self.step_to(cloud, set, t, &l, stepped, x)?;
@@ -446,12 +448,7 @@ impl Cloud {
         let settings = self.params.contacts;
         let n = s.contacts.len();
         let friction_on = settings.static_friction > 0.0 || settings.kinetic_friction > 0.0;
-        let set = Setting {
-            dt,
-            flow,
-            start,
-            user,
-        };
+        let set = Setting { dt, flow, user };
         let w = cache.get_or_insert_with(|| Delassus::new(s, start, friction_on));
         // A fibre of the component stepped with contact loads in an earlier solve that has no
         // contact in this one goes back to its free step.
@@ -516,7 +513,7 @@ impl Cloud {
                 // `x_ref` is theirs.
                 for (t, dirty) in dirty.iter_mut().enumerate() {
                     if *dirty {
-                        let l = w.loads(self, t, start, &s.normal, &s.friction);
+                        let l = w.loads(self, t, &s.normal, &s.friction);
                         w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
                         *dirty = false;
                     }
@@ -688,7 +685,7 @@ impl Cloud {
             if failed {
                 // The fibres to the forces reached, for the iteration on real steps.
                 for t in 0..w.touched.len() {
-                    let l = w.loads(self, t, start, &s.normal, &s.friction);
+                    let l = w.loads(self, t, &s.normal, &s.friction);
                     w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
                 }
                 break;
