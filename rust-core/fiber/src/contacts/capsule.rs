@@ -67,7 +67,12 @@ pub struct PairGeometry {
 
 /// The closest points of two capsules, the second taken at its image nearest the first.
 pub fn pair_geometry(a: &Capsule, b: &Capsule, domain: &ContactDomain, time: f64) -> PairGeometry {
-    let r = domain.minimum_image(&(b.centre - a.centre), time);
+    pair_geometry_at(a, b, domain.minimum_image(&(b.centre - a.centre), time))
+}
+
+/// [`pair_geometry`] with the minimum image of the separation `r` already taken (the same
+/// result, bit for bit, when `r` is `domain.minimum_image(&(b.centre - a.centre), time)`).
+pub(crate) fn pair_geometry_at(a: &Capsule, b: &Capsule, r: Vec3) -> PairGeometry {
     let c = closest_points(
         &(-a.half_axis),
         &a.half_axis,

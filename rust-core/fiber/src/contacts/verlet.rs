@@ -46,7 +46,7 @@
 //! 588 million instructions with the whole list searched again whenever `2 P_max > Q`, 444
 //! million with the hot capsules searched about; a tenth did better than 0.05, 0.2 and 0.4.
 
-use super::capsule::{pair_geometry, Capsule, PairGeometry};
+use super::capsule::{pair_geometry_at, Capsule, PairGeometry};
 use super::cells::{search, search_about, CapsulePair};
 use super::domain::ContactDomain;
 use crate::Error;
@@ -283,7 +283,7 @@ impl PairList {
             if !ca.could_touch(cb, &r, cutoff) {
                 continue;
             }
-            let g = pair_geometry(ca, cb, domain, time);
+            let g = pair_geometry_at(ca, cb, r);
             if g.gap < cutoff {
                 self.near.push(((a, b), g));
             }
