@@ -116,6 +116,9 @@ impl Reach {
 struct Part {
     fibres: Vec<usize>,
     solved: Solved,
+    /// Each contact's gap at the end of the step when the gap corrections found them all
+    /// within their bounds (None: not looked at after the last solve).
+    end_gaps: Option<Vec<f64>>,
     passed: bool,
     d_min: f64,
     tol: f64,
@@ -388,13 +391,14 @@ fn actual_gap(c: &Contact, now: &[Capsule], domain: &super::ContactDomain, time:
     (r + zb * t - p).norm() - a.radius - b.radius
 }
 
-/// The contact furthest below its bound at the end of the step (`now`), if it is below by more
-/// than [`DEEP_GAP_TOLERANCES`] times `tol`. The bound is its target (0, or half its gap for a
-/// pair that overlapped at the start), or for a pair overlapping by more than a tenth of a
-/// diameter at the start (`d_min` the smallest diameter), which the gap corrections leave out,
-/// its gap at the start: it must get no deeper.
+/// The contact furthest below its bound at the end of the step (`now`; `end_gaps` the
+/// contacts' gaps there when known), if it is below by more than [`DEEP_GAP_TOLERANCES`] times
+/// `tol`. The bound is its target (0, or half its gap for a pair that overlapped at the start),
+/// or for a pair overlapping by more than a tenth of a diameter at the start (`d_min` the
+/// smallest diameter), which the gap corrections leave out, its gap at the start: it must get
+/// no deeper.
 fn too_deep(
-    contacts: &[Contact],
+    (contacts, end_gaps): (&[Contact], Option<&[f64]>),
     start: &[Capsule],
     now: &[Capsule],
     domain: &super::ContactDomain,
@@ -404,8 +408,8 @@ fn too_deep(
 ) -> Option<TooDeep> {
     let allowed = DEEP_GAP_TOLERANCES * tol;
     let mut worst: Option<TooDeep> = None;
-    for c in contacts {
-        let gap = actual_gap(c, now, domain, time + dt);
+    for (k, c) in contacts.iter().enumerate() {
+        let gap = end_gaps.map_or_else(|| actual_gap(c, now, domain, time + dt), |g| g[k]);
         if gap >= c.target - allowed {
             continue;
         }
@@ -726,6 +730,7 @@ impl Cloud {
                 }
                 search_seconds += searching.elapsed().as_secs_f64();
                 let mut solves = 0u32;
+                let mut end_gaps = None;
                 if solved.contacts.is_empty() {
                     // Fibres stepped with contact loads in an earlier round go back to their
                     // free step.
@@ -751,15 +756,19 @@ impl Cloud {
                     // last solve moved, and those violated at the last look, can be violated:
                     // the others keep the gap they were found to have.
                     let mut look = vec![true; solved.contacts.len()];
+                    let mut gaps = vec![f64::NAN; solved.contacts.len()];
                     for _correction in 0..MAX_GAP_CORRECTIONS {
                         let mut corrected = false;
-                        for (c, look) in solved.contacts.iter_mut().zip(look.iter_mut()) {
+                        for ((c, look), gap) in
+                            solved.contacts.iter_mut().zip(&mut look).zip(&mut gaps)
+                        {
                             let (fa, fb) = c.fibres;
                             if !*look && !moved_fibres[fa] && !moved_fibres[fb] {
                                 continue;
                             }
                             *look = false;
                             let actual = actual_gap(c, &now, &domain, time + dt);
+                            *gap = actual;
                             let linear = linear_gap(c, start, &now, dt);
                             // Not pairs that overlapped deeply at the start (more than a
                             // tenth of a diameter: their closest points and normal are
@@ -775,6 +784,8 @@ impl Cloud {
                             }
                         }
                         if !corrected {
+                            // Every contact's gap at the end of the step, as looked at last.
+                            end_gaps = Some(std::mem::take(&mut gaps));
                             break;
                         }
                         self.solve_pairs(set, members, &mut stepped, &mut solved, &mut model)?;
@@ -805,6 +816,7 @@ impl Cloud {
                 parts.push(Part {
                     fibres: members.clone(),
                     solved,
+                    end_gaps,
                     passed,
                     d_min,
                     tol,
@@ -832,7 +844,7 @@ impl Cloud {
                     out.largest_component = out.largest_component.max(parts[p].fibres.len() as u32);
                 }
                 let deep = too_deep(
-                    &part.contacts,
+                    (&part.contacts, parts[p].end_gaps.as_deref()),
                     start,
                     &now,
                     &domain,
