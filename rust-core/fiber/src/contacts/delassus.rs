@@ -115,19 +115,22 @@ impl Delassus {
         // slots: later passes do not go all over memory for them.
         // Every slot by its fibre (in slot order within a fibre): the touched fibres, each
         // one's run of slots, without a search or an allocation per fibre.
-        let mut by_fiber: Vec<(usize, usize)> = s
+        // Sorted as one integer each, fibre above slot (both far below 2^32): one comparison
+        // instead of two, at 10 000 fibres of the benchmark a third of the set-up's cost.
+        let mut by_fiber: Vec<u64> = s
             .contacts
             .iter()
             .flat_map(|c| [c.fibres.0, c.fibres.1])
             .enumerate()
-            .map(|(slot, fiber)| (fiber, slot))
+            .map(|(slot, fiber)| ((fiber as u64) << 32) | slot as u64)
             .collect();
         by_fiber.sort_unstable();
         let mut touched = Vec::new();
         let mut slot_start = Vec::new();
         let mut slot_list = Vec::with_capacity(by_fiber.len());
         let mut fiber_of_slot = vec![0; by_fiber.len()];
-        for &(fiber, slot) in &by_fiber {
+        for &key in &by_fiber {
+            let (fiber, slot) = ((key >> 32) as usize, (key & 0xffff_ffff) as usize);
             if touched.last() != Some(&fiber) {
                 touched.push(fiber);
                 slot_start.push(slot_list.len());
