@@ -100,73 +100,117 @@ fn pair_list_equals_brute_force() {
     }
 }
 
-/// The Verlet list (`contacts/verlet.rs`) stays complete while it says it covers the pairs: 600
-/// capsules (l = 6 d) built into a list at cut-off 0.5 d with a skin of 1 d, then moved for
-/// 40 steps (the shear of the box, g dt = 0.01, plus peculiar moves of up to 0.05 d of the
-/// centre and 0.05 d of each end's rotation a step), unbounded, periodic and Lees-Edwards
-/// (starting at t = 1.3, images shifted). At every step the list's pairs within the cut-off
-/// equal brute force's exactly, whether it held (no search) or searched again; it must hold
-/// for some steps with pairs that came within the cut-off after the build, and search again
-/// before the bound would let a pair through.
+/// One step of the Verlet lists' tests: every capsule carried by the shear `(g y, 0, 0)` over
+/// `dt`, then its centre and each end moved at random within a ball of radius `moves(i)`, its
+/// length `l` kept.
+fn shear_and_move(
+    caps: &mut [Capsule],
+    rng: &mut Rng,
+    (shear, dt): (f64, f64),
+    l: f64,
+    moves: &dyn Fn(usize) -> f64,
+) {
+    for (i, c) in caps.iter_mut().enumerate() {
+        let mut ball = || loop {
+            let v = Vec3::new(rng.next(), rng.next(), rng.next()) * 2.0 - Vec3::new(1.0, 1.0, 1.0);
+            if v.norm() <= 1.0 {
+                return v;
+            }
+        };
+        let step = moves(i);
+        c.centre.x += shear * c.centre.y * dt;
+        c.half_axis.x += shear * c.half_axis.y * dt;
+        c.centre += ball() * step;
+        c.half_axis = (c.half_axis + ball() * step).normalize() * (0.5 * l);
+    }
+}
+
+/// What a run of the Verlet list's tests saw: the whole searches, the steps without one (and of
+/// those, the steps with a search about capsules that moved too far), and the pairs `counted`
+/// that came within the cut-off on those steps.
+struct VerletRun {
+    searches: u64,
+    held: usize,
+    held_about: usize,
+    newcomers: usize,
+}
+
+/// The box of the Verlet lists' tests: 600 capsules (l = 6 d) in a 31 x 27 x 29 d box, a list
+/// at cut-off 0.5 d with a skin of 1 d, 40 steps of `shear_and_move` (g dt = 0.01 in a
+/// Lees-Edwards box, from t = 1.3), the list's pairs within the cut-off equal to brute force's
+/// at every step.
+fn run_verlet_list(
+    rng: &mut Rng,
+    domain: &ContactDomain,
+    moves: &dyn Fn(usize) -> f64,
+    counted: &dyn Fn(&(usize, usize)) -> bool,
+) -> VerletRun {
+    let (d, l) = (1.0, 6.0);
+    let size = Vec3::new(31.0, 27.0, 29.0);
+    let (cutoff, skin, dt) = (0.5 * d, 1.0 * d, 0.01 / VERLET_SHEAR);
+    let shear = match domain {
+        ContactDomain::Periodic(b) => b.shear_rate,
+        ContactDomain::Unbounded => 0.0,
+    };
+    let mut caps = capsules(rng, 600, &size, l, d, false);
+    let mut time = 1.3;
+    let mut list = PairList::new();
+    let mut pairs = Vec::new();
+    list.find(&caps, domain, time, cutoff, skin, &mut pairs)
+        .unwrap();
+    let first: std::collections::HashSet<_> = pairs.iter().copied().collect();
+    let mut run = VerletRun {
+        searches: 0,
+        held: 0,
+        held_about: 0,
+        newcomers: 0,
+    };
+    for step in 0..40 {
+        shear_and_move(&mut caps, rng, (shear, dt), l, moves);
+        time += dt;
+        let (searches, about) = (list.searches(), list.searches_about());
+        list.find(&caps, domain, time, cutoff, skin, &mut pairs)
+            .unwrap();
+        let brute = find_pairs_brute_force(&caps, domain, time, cutoff);
+        assert_eq!(pairs, brute, "{domain:?}, step {step}");
+        if list.searches() == searches {
+            run.held += 1;
+            if list.searches_about() > about {
+                run.held_about += 1;
+            }
+            run.newcomers += pairs
+                .iter()
+                .filter(|p| !first.contains(p) && counted(p))
+                .count();
+        }
+    }
+    run.searches = list.searches();
+    run
+}
+
+/// The shear rate of the Verlet lists' tests' Lees-Edwards box, 1/s.
+const VERLET_SHEAR: f64 = 0.37;
+
+/// The Verlet list (`contacts/verlet.rs`) stays complete while it says it covers the pairs,
+/// in the box of `run_verlet_list` with random moves of up to 0.05 d of the centre and of each
+/// end a step, unbounded, periodic and Lees-Edwards (images shifted). At every step the list's
+/// pairs within the cut-off equal brute force's exactly, whether it held (no whole search) or
+/// searched again; it must hold for some steps with pairs that came within the cut-off after
+/// the build, and search again before the bound would let a pair through.
 #[test]
 fn verlet_list_stays_complete_without_rebuild() {
     let mut rng = Rng(11);
-    let d = 1.0;
-    let l = 6.0;
     let size = Vec3::new(31.0, 27.0, 29.0);
-    let (cutoff, skin, g, dt) = (0.5 * d, 1.0 * d, 0.37, 0.01 / 0.37);
-    for (case, domain) in [
-        ContactDomain::Unbounded,
-        ContactDomain::Periodic(PeriodicBox {
-            size,
-            shear_rate: 0.0,
-        }),
-        ContactDomain::Periodic(PeriodicBox {
-            size,
-            shear_rate: g,
-        }),
-    ]
-    .iter()
-    .enumerate()
+    for (case, shear_rate) in [None, Some(0.0), Some(VERLET_SHEAR)]
+        .into_iter()
+        .enumerate()
     {
-        let shear = match domain {
-            ContactDomain::Periodic(b) => b.shear_rate,
-            ContactDomain::Unbounded => 0.0,
-        };
-        let mut caps = capsules(&mut rng, 600, &size, l, d, false);
-        let mut time = 1.3;
-        let mut list = PairList::new();
-        let mut pairs = Vec::new();
-        list.find(&caps, domain, time, cutoff, skin, &mut pairs)
-            .unwrap();
-        let first: std::collections::HashSet<_> = pairs.iter().copied().collect();
-        let (mut held, mut newcomers) = (0, 0);
-        for step in 0..40 {
-            for c in &mut caps {
-                let mut ball = || loop {
-                    let v = Vec3::new(rng.next(), rng.next(), rng.next()) * 2.0
-                        - Vec3::new(1.0, 1.0, 1.0);
-                    if v.norm() <= 1.0 {
-                        return v;
-                    }
-                };
-                c.centre.x += shear * c.centre.y * dt;
-                c.half_axis.x += shear * c.half_axis.y * dt;
-                c.centre += ball() * (0.05 * d);
-                c.half_axis = (c.half_axis + ball() * (0.05 * d)).normalize() * (0.5 * l);
-            }
-            time += dt;
-            let searches = list.searches();
-            list.find(&caps, domain, time, cutoff, skin, &mut pairs)
-                .unwrap();
-            let brute = find_pairs_brute_force(&caps, domain, time, cutoff);
-            assert_eq!(pairs, brute, "domain {case}, step {step}");
-            if list.searches() == searches {
-                held += 1;
-                newcomers += pairs.iter().filter(|p| !first.contains(p)).count();
-            }
-        }
-        eprintln!("verlet, domain {case}: held {held} of 40 steps, {newcomers} pairs came within the cut-off meanwhile, {} searches", list.searches());
+        let domain = shear_rate.map_or(ContactDomain::Unbounded, |shear_rate| {
+            ContactDomain::Periodic(PeriodicBox { size, shear_rate })
+        });
+        let run = run_verlet_list(&mut rng, &domain, &|_| 0.05, &|_| true);
+        let (held, newcomers) = (run.held, run.newcomers);
+        eprintln!("verlet, domain {case}: held {held} of 40 steps, {newcomers} pairs came within the cut-off meanwhile, {} searches", run.searches);
         assert!(held >= 3, "domain {case}: held {held} steps");
         assert!(
             newcomers > 0,
@@ -177,76 +221,30 @@ fn verlet_list_stays_complete_without_rebuild() {
 }
 
 /// The search about the capsules that moved too far (`contacts/verlet.rs`): in the box of
-/// `verlet_list_stays_complete_without_rebuild`, 600 capsules of which 3 % (every 33rd) move
-/// by up to 0.4 d a step and the others by up to 0.01 d, for 40 steps. At every step the pairs
-/// within the cut-off equal brute force's exactly; the fast capsules are searched about while
-/// the list holds for the others (fewer whole searches than steps, searches about on steps
-/// the list held), and some pairs of a fast capsule came within the cut-off meanwhile.
+/// `run_verlet_list`, 3 % of the capsules (every 33rd) move by up to 0.4 d a step and the
+/// others by up to 0.01 d, unbounded and Lees-Edwards. At every step the pairs within the
+/// cut-off equal brute force's exactly; the fast capsules are searched about while the list
+/// holds for the others (fewer whole searches than steps, searches about on steps the list
+/// held), and some pairs of a fast capsule came within the cut-off meanwhile.
 #[test]
 fn verlet_list_searches_about_capsules_that_moved_too_far() {
     let mut rng = Rng(23);
-    let d = 1.0;
-    let l = 6.0;
     let size = Vec3::new(31.0, 27.0, 29.0);
-    let (cutoff, skin, g, dt) = (0.5 * d, 1.0 * d, 0.37, 0.01 / 0.37);
-    for (case, domain) in [
-        ContactDomain::Unbounded,
-        ContactDomain::Periodic(PeriodicBox {
-            size,
-            shear_rate: g,
-        }),
-    ]
-    .iter()
-    .enumerate()
-    {
-        let shear = match domain {
-            ContactDomain::Periodic(b) => b.shear_rate,
-            ContactDomain::Unbounded => 0.0,
-        };
-        let mut caps = capsules(&mut rng, 600, &size, l, d, false);
-        let mut time = 1.3;
-        let mut list = PairList::new();
-        let mut pairs = Vec::new();
-        list.find(&caps, domain, time, cutoff, skin, &mut pairs)
-            .unwrap();
-        let first: std::collections::HashSet<_> = pairs.iter().copied().collect();
-        let (mut held_about, mut newcomers) = (0, 0);
-        for step in 0..40 {
-            for (i, c) in caps.iter_mut().enumerate() {
-                let mut ball = || loop {
-                    let v = Vec3::new(rng.next(), rng.next(), rng.next()) * 2.0
-                        - Vec3::new(1.0, 1.0, 1.0);
-                    if v.norm() <= 1.0 {
-                        return v;
-                    }
-                };
-                let step_size = if i % 33 == 0 { 0.4 * d } else { 0.01 * d };
-                c.centre.x += shear * c.centre.y * dt;
-                c.half_axis.x += shear * c.half_axis.y * dt;
-                c.centre += ball() * step_size;
-                c.half_axis = (c.half_axis + ball() * step_size).normalize() * (0.5 * l);
-            }
-            time += dt;
-            let (searches, about) = (list.searches(), list.searches_about());
-            list.find(&caps, domain, time, cutoff, skin, &mut pairs)
-                .unwrap();
-            let brute = find_pairs_brute_force(&caps, domain, time, cutoff);
-            assert_eq!(pairs, brute, "domain {case}, step {step}");
-            if list.searches() == searches && list.searches_about() > about {
-                held_about += 1;
-                newcomers += pairs
-                    .iter()
-                    .filter(|p| !first.contains(p) && (p.0 % 33 == 0 || p.1 % 33 == 0))
-                    .count();
-            }
-        }
+    for (case, shear_rate) in [None, Some(VERLET_SHEAR)].into_iter().enumerate() {
+        let domain = shear_rate.map_or(ContactDomain::Unbounded, |shear_rate| {
+            ContactDomain::Periodic(PeriodicBox { size, shear_rate })
+        });
+        let fast = |i: usize| i.is_multiple_of(33);
+        let moves = |i: usize| if fast(i) { 0.4 } else { 0.01 };
+        let run = run_verlet_list(&mut rng, &domain, &moves, &|p| fast(p.0) || fast(p.1));
+        let (held_about, newcomers) = (run.held_about, run.newcomers);
         eprintln!(
             "search about, domain {case}: {} whole searches in 40 steps, {held_about} steps \
              held with a search about the fast capsules, {newcomers} of their pairs new",
-            list.searches()
+            run.searches
         );
         assert!(held_about >= 5, "domain {case}: {held_about} steps");
-        assert!(list.searches() < 40, "domain {case}: searched every step");
+        assert!(run.searches < 40, "domain {case}: searched every step");
         assert!(newcomers > 0, "domain {case}: no fast capsule came closer");
     }
 }
