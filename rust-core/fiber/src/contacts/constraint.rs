@@ -699,6 +699,9 @@ impl Cloud {
                 let tol = settings.tolerance * d_min;
                 let searching = std::time::Instant::now();
                 let mut solved = Solved::default();
+                solved.contacts.reserve(listed[c].len());
+                solved.normal.reserve(listed[c].len());
+                solved.friction.reserve(listed[c].len());
                 for &k in &listed[c] {
                     let ((a, b), g) = (pairs[k], geometry[k]);
                     if g.gap >= cutoff {

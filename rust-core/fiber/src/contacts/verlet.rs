@@ -131,7 +131,8 @@ impl PairList {
         skin: f64,
     ) -> Result<(), Error> {
         let distance = cutoff + skin;
-        let mut found = Vec::new();
+        // About as many pairs as the last search found: no growing by copies.
+        let mut found = Vec::with_capacity(self.pairs.len() + self.pairs.len() / 4);
         search(capsules, domain, time, distance, |pair, g| {
             found.push((g.gap, pair))
         })?;
