@@ -111,12 +111,10 @@ fn add_point_load(loads: &mut [SegmentLoad], c: &Capsule, offset: f64, force: &V
 
 impl Delassus {
     fn new(s: &Solved, start: &[Capsule], friction: bool) -> Delassus {
-        // The capsules at the start are read here once, in contact order, and kept with the
-        // slots: later passes do not go all over memory for them.
         // Every slot by its fibre (in slot order within a fibre): the touched fibres, each
-        // one's run of slots, without a search or an allocation per fibre.
-        // Sorted as one integer each, fibre above slot (both far below 2^32): one comparison
-        // instead of two, at 10 000 fibres of the benchmark a third of the set-up's cost.
+        // one's run of slots, without a search or an allocation per fibre. Sorted as one
+        // integer each, fibre above slot (both far below 2^32): one comparison instead of two,
+        // at 10 000 fibres of the benchmark a third of the set-up's cost.
         let mut by_fiber: Vec<u64> = s
             .contacts
             .iter()
@@ -142,6 +140,8 @@ impl Delassus {
         let mut slots = Vec::with_capacity(2 * s.contacts.len());
         for c in &s.contacts {
             for (capsule, offset, sign) in [(c.a, c.offset_a, -1.0), (c.b, c.offset_b, 1.0)] {
+                // The capsule at the start read once, in contact order, and kept with the
+                // slot: the later passes do not go all over memory for it.
                 let capsule = start[capsule];
                 slots.push(Slot {
                     capsule,
