@@ -755,35 +755,32 @@ impl Cloud {
                     // The gaps are linearised about the start of the step; what the rotations
                     // leave (second order in the step) is corrected by re-anchoring each
                     // violated contact's linear model at the gap it really has now, and solving
-                    // again (warm). After the first look, only the contacts whose fibres the
-                    // last solve moved, and those violated at the last look, can be violated:
-                    // the others keep the gap they were found to have.
-                    let mut look = vec![true; solved.contacts.len()];
+                    // again (warm). Not pairs that overlapped deeply at the start (more than
+                    // a tenth of a diameter: their closest points and normal are ill-defined,
+                    // and they only have to halve), and at most a twentieth of a diameter per
+                    // correction (the error is second order).
+                    let violated = |c: &Contact, actual: f64| {
+                        c.target > -DEEPEST_CORRECTED_TARGET * d_min && actual < c.target - tol
+                    };
+                    // Each contact's gap at its last look (NaN: not looked at yet). After the
+                    // first look, only the contacts whose fibres the last solve moved, and
+                    // those violated at their last look, can be violated: the others keep
+                    // the gap they were found to have.
                     let mut gaps = vec![f64::NAN; solved.contacts.len()];
                     for _correction in 0..MAX_GAP_CORRECTIONS {
                         let mut corrected = false;
-                        for ((c, look), gap) in
-                            solved.contacts.iter_mut().zip(&mut look).zip(&mut gaps)
-                        {
+                        for (c, gap) in solved.contacts.iter_mut().zip(&mut gaps) {
                             let (fa, fb) = c.fibres;
-                            if !*look && !moved_fibres[fa] && !moved_fibres[fb] {
+                            let stale = gap.is_nan() || violated(c, *gap);
+                            if !stale && !moved_fibres[fa] && !moved_fibres[fb] {
                                 continue;
                             }
-                            *look = false;
                             let actual = actual_gap(c, &now, &domain, time + dt);
                             *gap = actual;
-                            let linear = linear_gap(c, start, &now, dt);
-                            // Not pairs that overlapped deeply at the start (more than a
-                            // tenth of a diameter: their closest points and normal are
-                            // ill-defined, and they only have to halve), and at most a
-                            // twentieth of a diameter per correction (the error is second
-                            // order).
-                            if c.target > -DEEPEST_CORRECTED_TARGET * d_min
-                                && actual < c.target - tol
-                            {
+                            if violated(c, actual) {
+                                let linear = linear_gap(c, start, &now, dt);
                                 c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
                                 corrected = true;
-                                *look = true;
                             }
                         }
                         if !corrected {

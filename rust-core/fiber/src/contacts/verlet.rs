@@ -95,7 +95,7 @@ pub const HOT_FRACTION: f64 = 0.1;
 /// How far the capsules may have come closer since the list's search (module docs): the
 /// shear's strain `|g| (t - t0)`, the largest diameter and the largest peculiar displacement
 /// of an end, m.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 struct Drift {
     strain: f64,
     d_max: f64,
@@ -105,7 +105,12 @@ struct Drift {
 impl Drift {
     /// The smallest gap now of a pair whose gap at the search was `gap`.
     fn lowest_gap(&self, gap: f64) -> f64 {
-        gap * (1.0 - self.strain) - self.d_max * self.strain - 2.0 * self.peculiar
+        self.lowest_gap_moved(gap, 2.0 * self.peculiar)
+    }
+
+    /// The same for a pair whose two capsules' peculiar displacements add up to `moved`.
+    fn lowest_gap_moved(&self, gap: f64, moved: f64) -> f64 {
+        gap * (1.0 - self.strain) - self.d_max * self.strain - moved
     }
 }
 
@@ -230,37 +235,26 @@ impl PairList {
         // to before an unlisted pair of them could be within the cut-off: every such pair has
         // one of them (module docs, "Searching about the capsules that moved too far").
         self.hot.clear();
-        let drift = match self.drift(capsules, domain, time) {
-            Some(d) => {
-                let room = d.lowest_gap(self.distance) + 2.0 * d.peculiar - cutoff;
-                if room.is_finite() && room >= 0.0 {
-                    let half = 0.5 * room * (1.0 - 1e-9);
-                    self.hot
-                        .extend((0..capsules.len()).filter(|&i| self.peculiar[i] > half));
-                }
-                if room.is_finite()
-                    && room >= 0.0
-                    && self.hot.len() as f64 <= HOT_FRACTION * capsules.len() as f64
-                {
-                    Some(d)
-                } else {
-                    None
-                }
+        let held = self.drift(capsules, domain, time).filter(|d| {
+            // Q: what two capsules' displacements may add up to (module docs).
+            let room = d.lowest_gap_moved(self.distance, 0.0) - cutoff;
+            if !(room.is_finite() && room >= 0.0) {
+                return false;
             }
-            None => None,
-        };
-        let drift = match drift {
+            let half = 0.5 * room * (1.0 - 1e-9);
+            let peculiar = &self.peculiar;
+            self.hot
+                .extend((0..capsules.len()).filter(|&i| peculiar[i] > half));
+            self.hot.len() as f64 <= HOT_FRACTION * capsules.len() as f64
+        });
+        let drift = match held {
             Some(d) => d,
             None => {
                 self.hot.clear();
                 self.build(capsules, domain, time, cutoff, skin)?;
                 self.peculiar.clear();
                 self.peculiar.resize(capsules.len(), 0.0);
-                Drift {
-                    strain: 0.0,
-                    d_max: 0.0,
-                    peculiar: 0.0,
-                }
+                Drift::default()
             }
         };
         // The listed pairs that may be within the cut-off: those whose gap at the search, less
@@ -272,9 +266,8 @@ impl PairList {
         self.near.clear();
         for (k, &(a, b)) in self.pairs[..looked].iter().enumerate() {
             let g0 = self.gaps[k];
-            let own =
-                drift.lowest_gap(g0) + 2.0 * drift.peculiar - (self.peculiar[a] + self.peculiar[b]);
-            if own >= cutoff + 1e-9 * (cutoff.abs() + g0.abs() + 2.0 * drift.peculiar) {
+            let own = drift.lowest_gap_moved(g0, self.peculiar[a] + self.peculiar[b]);
+            if own >= cutoff + 1e-9 * (cutoff.abs() + g0.abs()) {
                 continue;
             }
             let (ca, cb) = (&capsules[a], &capsules[b]);
