@@ -1437,3 +1437,73 @@ fn a_step_in_parts_equals_its_parts_taken_one_by_one() {
     }
     assert_eq!(whole.time(), t0 + dt);
 }
+
+/// A fibre pushed into a third one that its free step kept clear of. Three crossing fibres
+/// stacked in y at rest: A along x, B along z 0.1 d above it, C along x 0.3 d above B. A is
+/// loaded so that its free step moves it 1.2 d up; B and C have no load. Each pair's cut-off
+/// counts its own fibres' free displacements, so B-C (0.3 d apart, neither moving freely) is
+/// left out of the first solve; A pushes B about 0.55 d, into C. The solve must find that B
+/// moved further than B-C's cut-off allowed and solve again with it: then no gap ends below
+/// -1e-3 d, and C is pushed (by more than 0.1 d). Without that check B and C end 0.25 d deep.
+#[test]
+fn a_fibre_pushed_into_a_third_is_held_off_it() {
+    let d = 2e-5;
+    let length = 20.0 * d;
+    let flow = AnalyticFlow::Uniform {
+        velocity: Vec3::zeros(),
+    };
+    // One segment each, crossing at their middles: each pair touches at one point, and
+    // nothing turns.
+    let fibres = [
+        (Vec3::x(), Vec3::zeros()),
+        (Vec3::z(), Vec3::new(0.0, 1.1 * d, 0.0)),
+        (Vec3::x(), Vec3::new(0.0, 2.4 * d, 0.0)),
+    ];
+    let cloud_with = |model: ContactModel, push: f64| {
+        let mut cloud = Cloud::new(contact_params(model, 0.0, 0.0)).unwrap();
+        for (direction, centre) in fibres {
+            let mut spec = FiberSpec::straight(1, length, d);
+            spec.direction = direction;
+            spec.centre = centre;
+            cloud.add_fiber(&spec).unwrap();
+        }
+        let load = SegmentLoad {
+            force: Vec3::new(0.0, push, 0.0),
+            torque: Vec3::zeros(),
+        };
+        cloud.set_external_loads(0, &[load]).unwrap();
+        cloud
+    };
+    let centre_y = |cloud: &Cloud, f: usize| {
+        let s = cloud.segments(f).unwrap();
+        s.iter().map(|s| s.position.y).sum::<f64>() / s.len() as f64
+    };
+    let dt = 1e-3;
+    // The load that moves A by 1.2 d in a step on its own (the step is linear in it).
+    let probe = 1e-9;
+    let mut free = cloud_with(ContactModel::None, probe);
+    free.step(dt, &flow).unwrap();
+    let push = probe * 1.2 * d / (centre_y(&free, 0) - 0.0);
+    let mut cloud = cloud_with(ContactModel::Constraint, push);
+    cloud.step(dt, &flow).unwrap();
+    let summary = cloud.contact_step_summary();
+    let census = cloud.contact_census().unwrap();
+    let moved = |f: usize| (centre_y(&cloud, f) - fibres[f].1.y) / d;
+    eprintln!(
+        "pushed: A {:.3} d, B {:.3} d, C {:.3} d; smallest gap {:.2e} d, {} contact points with \
+         force, {} solves",
+        moved(0),
+        moved(1),
+        moved(2),
+        census.min_gap / d,
+        summary.pairs,
+        summary.solves
+    );
+    assert!(
+        census.min_gap >= -1e-3 * d,
+        "gap {:e} d",
+        census.min_gap / d
+    );
+    assert!(moved(2) > 0.1, "C moved {} d", moved(2));
+    assert_eq!(summary.pairs, 2);
+}

@@ -52,14 +52,15 @@
 //!
 //! The pairs are searched after the free step (no contact forces). A segment's end moves by the
 //! flow at its start (`u dt` at the centre, `L a dt` for the half axis a) plus a non-affine
-//! part; two points r apart (r at most twice the largest reach plus the cut-off) approach by
-//! at most twice the largest non-affine displacement D plus `|L| dt r`. The cut-off is
-//! `c = (2 D + 2 |L| dt reach + margin) / (1 - |L| dt)` (margin a quarter diameter), so no pair
-//! beyond it can close its gap in the step; after the solve D is measured again and a search
-//! with the new D follows when c no longer covers it. D, |L|, the reach and the margin are
-//! those of a component of fibres that may touch (`Cloud::solve_contact_constraints`, "Local
-//! rounds"), not of the whole cloud: each component is solved, corrected and searched again
-//! on its own. Every point of a segment moves at most as
+//! part; two points r apart (r at most twice the largest reach plus the cut-off), one on fibre
+//! A and one on fibre B, approach by at most the two fibres' largest non-affine end
+//! displacements `D_A + D_B` plus `|L| dt r`. A pair's cut-off is
+//! `c_AB = (D_A + D_B + 2 |L| dt reach + margin) / (1 - |L| dt)` (margin a quarter diameter;
+//! |L|, the reach and the margin the larger of the two fibres'), so no pair beyond it can close
+//! its gap in the step; after the solve the D are measured again, and a pair left out that is
+//! within its cut-off with them is solved again (`Cloud::solve_contact_constraints`, "Local
+//! rounds"). A fast fibre does not widen the cut-off of pairs it is not in. Every point of a
+//! segment moves at most as
 //! far as one of its ends (to first order in the rotation), so this holds however thin the
 //! fibres. The bound on the flow's part assumes a linear flow between the two points (the
 //! runner's flows are linear); |L| dt must stay below 0.5.
@@ -102,12 +103,21 @@ impl Reach {
         }
     }
 
-    /// The cut-off that no pair can close in the step: twice the largest non-affine end
-    /// displacement plus what the flow's gradient moves two points within reach apart, plus a
-    /// margin of a quarter diameter (the largest, so that joining never lowers it).
+    /// The cut-off that no pair of these fibres can close in the step: twice the largest
+    /// non-affine end displacement plus what the flow's gradient moves two points within reach
+    /// apart, plus a margin of a quarter diameter (the largest, so that joining never lowers
+    /// it).
     fn cutoff(&self, dt: f64) -> f64 {
-        let strain = self.rate * dt;
-        (2.0 * self.moved + 2.0 * strain * self.reach + 0.25 * self.diameter) / (1.0 - strain)
+        Reach::pair_cutoff(self, self, dt)
+    }
+
+    /// The cut-off of a pair of a fibre of `a` and one of `b`: the two non-affine
+    /// displacements (not twice the larger), the rest of the two joined.
+    fn pair_cutoff(a: &Reach, b: &Reach, dt: f64) -> f64 {
+        let strain = a.rate.max(b.rate) * dt;
+        let reach = a.reach.max(b.reach);
+        let margin = 0.25 * a.diameter.max(b.diameter);
+        (a.moved + b.moved + 2.0 * strain * reach + margin) / (1.0 - strain)
     }
 }
 
@@ -124,12 +134,10 @@ struct Part {
     tol: f64,
 }
 
-/// The finest split of the fibres (`sequence`, in the contacts' order; `own` what decides each
-/// one's cut-off) such that no listed pair (`pairs`, their `geometry` at the start) between
-/// two components has a gap below their joint cut-off: from single fibres, two components
-/// that such a pair joins are merged until none does. Unique: a merge only ever joins what
-/// every such split holds together, whatever the order. Each fibre's component, and the
-/// components' fibres (in order of their first fibre).
+/// The fibres (`sequence`, in the contacts' order; `own` what decides each one's cut-off)
+/// split into the components that the listed pairs (`pairs`, their `geometry` at the start)
+/// whose gap is below their own cut-off (`Reach::pair_cutoff`) join, in chains. Each fibre's
+/// component, and the components' fibres (in order of their first fibre).
 fn components(
     pairs: &[super::CapsulePair],
     geometry: &[PairGeometry],
@@ -147,25 +155,12 @@ fn components(
     }
     let n = own.len();
     let mut parent: Vec<usize> = (0..n).collect();
-    let mut joint = own.to_vec();
-    loop {
-        let mut merged = false;
-        for (&(a, b), g) in pairs.iter().zip(geometry) {
-            let ra = root(&mut parent, start[a].fiber);
-            let rb = root(&mut parent, start[b].fiber);
-            if ra == rb {
-                continue;
-            }
-            let both = joint[ra].join(&joint[rb]);
-            if g.gap < both.cutoff(dt) {
-                let (lo, hi) = (ra.min(rb), ra.max(rb));
-                parent[hi] = lo;
-                joint[lo] = both;
-                merged = true;
-            }
-        }
-        if !merged {
-            break;
+    for (&(a, b), g) in pairs.iter().zip(geometry) {
+        let (fa, fb) = (start[a].fiber, start[b].fiber);
+        let ra = root(&mut parent, fa);
+        let rb = root(&mut parent, fb);
+        if ra != rb && g.gap < Reach::pair_cutoff(&own[fa], &own[fb], dt) {
+            parent[ra.max(rb)] = ra.min(rb);
         }
     }
     let mut component_of = vec![usize::MAX; n];
@@ -546,22 +541,25 @@ impl Cloud {
     ///
     /// # Local rounds
     ///
-    /// The fibres are split into components (`components`): fibres joined, in chains, by the
-    /// pairs whose gap at the start is below the cut-off of the two components together (from
-    /// their own largest non-affine displacement, flow gradient, reach and diameter). Each
-    /// component has its own cut-off, contacts, gap corrections, anchorings, fallback to the
-    /// iteration on real steps and repeat of its solve when its segments moved further than its
-    /// cut-off allowed; the split is the finest one with no pair between two components closer
-    /// than their joint cut-off (merging from single fibres only ever joins what must be
-    /// joined), so a component and its result depend on its own fibres only. Why a pair
-    /// between two components A and B cannot close in the step: its gap at the start is at
-    /// least `c_AB = (2 D_AB + 2 s_AB R_AB + m_AB) / (1 - s_AB)` (D the largest non-affine
-    /// displacement each component's cut-off was computed with, s the flow's strain, R the
-    /// reach, m the margin, each the larger of A's and B's), and each component, after its
-    /// solve, moved by at most what its own cut-off allows (`2 D' <= 2 D + m`, else it is solved
-    /// again with the displacements it had), so the pair's two ends approach by at most
-    /// `(2 max(D'_A, D'_B) + 2 s_AB R_AB) / (1 - s_AB) <= c_AB`. A pair no component lists has
-    /// a gap above the cut-off of the whole cloud, which bounds every joint one.
+    /// Each pair of fibres A, B has its own cut-off `c_AB = (D_A + D_B + 2 s R + m) / (1 - s)`
+    /// (`Reach::pair_cutoff`: D each fibre's largest non-affine end displacement, s the flow's
+    /// strain, R the reach, m the margin, the last three the larger of A's and B's). The
+    /// fibres are split into components (`components`): fibres joined, in chains, by the pairs
+    /// whose gap at the start is below their cut-off. Each component has its own contacts (its
+    /// pairs below their cut-off), gap corrections, anchorings and fallback to the iteration on
+    /// real steps, so a component and its result depend on its own fibres only.
+    ///
+    /// After every component is solved, each fibre's D' is measured again. A pair left out
+    /// (its gap at least `c_AB`) cannot have closed when its gap is also at least
+    /// `(D'_A + D'_B + 2 s R) / (1 - s)`; one that is not has its fibres' D raised to their D'
+    /// and their components solved again, from the memory (with larger cut-offs, perhaps
+    /// joined to others). A pair not listed at all has a gap above the cut-off of the whole
+    /// cloud (twice the largest D), and cannot have closed while every `D'` stays within what
+    /// that cut-off allows two fibres alike; a fibre beyond it is raised too, and the list is
+    /// searched again with it. Most fibres move about as their free step did, so a pair's
+    /// cut-off follows its own two fibres, not the fastest fibre of its component: in the
+    /// benchmark's box at 1000 fibres 2400 pairs a step were within their own cut-off against
+    /// 3700 within their component's.
     pub(crate) fn solve_contact_constraints(
         &mut self,
         dt: f64,
@@ -656,6 +654,9 @@ impl Cloud {
         let mut points = Vec::with_capacity(3);
         // Whether each fibre's capsules changed at the last update (`update_capsules`).
         let mut moved_fibres = vec![false; fibres];
+        // Each fibre's non-affine end displacement after its last solve (before: its free
+        // step's).
+        let mut moved_now: Vec<f64> = own.iter().map(|r| r.moved).collect();
         for _round in 0..8 {
             let searching = std::time::Instant::now();
             // The cut-off of the whole cloud bounds every component's: the pairs below it.
@@ -676,7 +677,6 @@ impl Cloud {
                 }
             }
             search_seconds += searching.elapsed().as_secs_f64();
-            let mut again = false;
             for (c, members) in components.iter().enumerate() {
                 // A component solved before, unchanged, that met its cut-off keeps its result.
                 let p = part_of[members[0]];
@@ -687,10 +687,6 @@ impl Cloud {
                 {
                     continue;
                 }
-                let reach = members
-                    .iter()
-                    .fold(Reach::default(), |a, &f| a.join(&own[f]));
-                let cutoff = reach.cutoff(dt);
                 let d_min = members
                     .iter()
                     .flat_map(|&f| &start[first[f]..first[f] + count(f)])
@@ -704,6 +700,7 @@ impl Cloud {
                 solved.friction.reserve(listed[c].len());
                 for &k in &listed[c] {
                     let ((a, b), g) = (pairs[k], geometry[k]);
+                    let cutoff = Reach::pair_cutoff(&own[start[a].fiber], &own[start[b].fiber], dt);
                     if g.gap >= cutoff {
                         continue;
                     }
@@ -793,20 +790,8 @@ impl Cloud {
                         self.update_capsules(members, &first, &mut now, &mut moved_fibres);
                     }
                 }
-                // Moved further than the cut-off allowed: solved again, from the memory, with
-                // the displacements it had (a larger cut-off, perhaps joined to others).
-                let mut after = reach;
-                after.moved = members
-                    .iter()
-                    .map(|&f| non_affine(&now, f))
-                    .fold(0.0, f64::max);
-                after.diameter = 0.0;
-                let passed = after.cutoff(dt) <= cutoff;
-                if !passed {
-                    again = true;
-                    for &f in members {
-                        own[f].moved = non_affine(&now, f);
-                    }
+                for &f in members {
+                    moved_now[f] = non_affine(&now, f);
                 }
                 for &f in members {
                     solves_of[f] += solves;
@@ -817,12 +802,45 @@ impl Cloud {
                     fibres: members.clone(),
                     solved,
                     end_gaps,
-                    passed,
+                    passed: true,
                     d_min,
                     tol,
                 });
             }
-            if again {
+            // Moved further than the cut-offs allowed: a pair left out whose gap at the start
+            // is below its cut-off with the displacements its fibres had (no margin), or a
+            // fibre that moved so far that a pair beyond the list's cut-off could have closed.
+            // Their fibres' components are solved again, from the memory, with the
+            // displacements they had (larger cut-offs, perhaps joined to others).
+            let moved_by = |f: usize| Reach {
+                moved: moved_now[f],
+                diameter: 0.0,
+                ..own[f]
+            };
+            let mut raised = Vec::new();
+            for (&(a, b), g) in pairs.iter().zip(&geometry) {
+                let (fa, fb) = (start[a].fiber, start[b].fiber);
+                if g.gap >= Reach::pair_cutoff(&own[fa], &own[fb], dt)
+                    && g.gap < Reach::pair_cutoff(&moved_by(fa), &moved_by(fb), dt)
+                {
+                    raised.extend([fa, fb]);
+                }
+            }
+            let listed_to = all.cutoff(dt);
+            let beyond = sequence
+                .iter()
+                .fold(Reach::default(), |a, &f| a.join(&moved_by(f)));
+            if beyond.cutoff(dt) > listed_to {
+                // The fibres that moved further than the list's cut-off allows two alike.
+                let strain = beyond.rate * dt;
+                let free = 0.5 * listed_to * (1.0 - strain) - strain * beyond.reach;
+                raised.extend(sequence.iter().filter(|&&f| moved_now[f] > free));
+            }
+            if !raised.is_empty() {
+                for f in raised {
+                    own[f].moved = own[f].moved.max(moved_now[f]);
+                    parts[part_of[f]].passed = false;
+                }
                 continue;
             }
             // Every fibre's last part met its cut-off: the step's contacts, part by part in
