@@ -64,7 +64,7 @@ impl Cloud {
     /// not the same, the point 0 to 2, each pair and point once, the normal force finite and
     /// positive, the friction finite. On error nothing changes.
     pub fn restore_contact_memory(&mut self, memory: &[RememberedContact]) -> Result<(), Error> {
-        let mut kept = ContactMemory::with_capacity(memory.len());
+        let mut kept = ContactMemory::with_capacity_and_hasher(memory.len(), Default::default());
         for (k, m) in memory.iter().enumerate() {
             for (name, (f, s)) in [("first", m.first), ("second", m.second)] {
                 let key = format!("contact_memory[{k}].{name}");

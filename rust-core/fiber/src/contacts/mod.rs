@@ -37,7 +37,7 @@ pub use verlet::{PairList, DEFAULT_SKIN};
 
 use crate::cloud::Cloud;
 use crate::{Error, FlowField, StepReport, Vec3};
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 /// A pair by its segments: (fibre, segment) of each, in capsule order.
 pub(crate) type PairKey = (usize, usize, usize, usize);
@@ -55,7 +55,7 @@ pub(crate) struct Remembered {
 }
 
 /// By pair and point (`constraint.rs`).
-pub(crate) type ContactMemory = HashMap<(PairKey, u8), Remembered>;
+pub(crate) type ContactMemory = FxHashMap<(PairKey, u8), Remembered>;
 
 impl Cloud {
     /// Sets the contact model and its coefficients (checked: on error nothing changes). The
@@ -227,7 +227,8 @@ impl Cloud {
         }
         let report = step.finish()?;
         let solve_seconds = solving.elapsed().as_secs_f64() - solved.search_seconds;
-        let mut kept = HashMap::with_capacity(solved.contacts.len());
+        let mut kept =
+            ContactMemory::with_capacity_and_hasher(solved.contacts.len(), Default::default());
         let (mut normal, mut friction, mut pairs) = (0.0, 0.0, 0);
         for (k, c) in solved.contacts.iter().enumerate() {
             let f = solved.normal[k];
