@@ -85,6 +85,40 @@ pub struct PairList {
     is_hot: Vec<bool>,
     /// Searches about the capsules that moved too far (`find`).
     searches_about: u64,
+    /// Scratch of [`PairList::find`]: its pairs' order ([`pair_order_key`]).
+    order: Vec<u128>,
+}
+
+/// A pair and a place (each below 2^32) as one integer that sorts as (pair, place).
+fn pair_order_key((a, b): CapsulePair, place: usize) -> u128 {
+    debug_assert!(a < 1 << 32 && b < 1 << 32 && place < 1 << 32);
+    ((a as u128) << 64) | ((b as u128) << 32) | place as u128
+}
+
+/// A gap and a pair as one integer that sorts as the gap (`f64::total_cmp`) then the pair.
+fn gap_order_key(gap: f64, (a, b): CapsulePair) -> u128 {
+    debug_assert!(a < 1 << 32 && b < 1 << 32);
+    // The bits of a float in the order of total_cmp: negative ones flipped whole, positive
+    // ones with the sign bit set.
+    let bits = gap.to_bits();
+    let ordered = if bits >> 63 == 1 {
+        !bits
+    } else {
+        bits | 1 << 63
+    };
+    ((ordered as u128) << 64) | ((a as u128) << 32) | b as u128
+}
+
+/// The gap and the pair of a [`gap_order_key`].
+fn gap_and_pair(key: u128) -> (f64, CapsulePair) {
+    let ordered = (key >> 64) as u64;
+    let bits = if ordered >> 63 == 1 {
+        ordered & !(1 << 63)
+    } else {
+        !ordered
+    };
+    let pair = ((key >> 32) as u32 as usize, key as u32 as usize);
+    (f64::from_bits(bits), pair)
 }
 
 /// At most this fraction of the capsules are searched about (`PairList::find`, module docs)
@@ -139,13 +173,14 @@ impl PairList {
         // About as many pairs as the last search found: no growing by copies.
         let mut found = Vec::with_capacity(self.pairs.len() + self.pairs.len() / 4);
         search(capsules, domain, time, distance, |pair, g| {
-            found.push((g.gap, pair))
+            found.push(gap_order_key(g.gap, pair))
         })?;
         // By gap, ties by pair: the order does not depend on the search's.
-        found.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        found.sort_unstable();
         self.pairs.clear();
         self.gaps.clear();
-        for (gap, pair) in found {
+        for key in found {
+            let (gap, pair) = gap_and_pair(key);
             self.pairs.push(pair);
             self.gaps.push(gap);
         }
@@ -299,15 +334,26 @@ impl PairList {
             )?;
             self.searches_about += 1;
         }
-        // A pair both listed and found about a capsule is the same pair with the same
-        // geometry.
-        self.near.sort_unstable_by_key(|n| n.0);
-        self.near.dedup_by_key(|n| n.0);
+        // In pair order, by one integer each (pair and place): the geometry is not moved about
+        // in the sort (at 1000 fibres of the benchmark sorting the pairs with it was 4 % of
+        // the contacts' step). A pair both listed and found about a capsule is the same pair
+        // with the same geometry.
+        self.order.clear();
+        self.order.extend(
+            self.near
+                .iter()
+                .enumerate()
+                .map(|(k, &((a, b), _))| pair_order_key((a, b), k)),
+        );
+        self.order.sort_unstable();
         out.clear();
         self.geometry.clear();
-        for &(pair, g) in &self.near {
-            out.push(pair);
-            self.geometry.push(g);
+        for &key in &self.order {
+            let (pair, g) = self.near[(key & u128::from(u32::MAX)) as usize];
+            if out.last() != Some(&pair) {
+                out.push(pair);
+                self.geometry.push(g);
+            }
         }
         Ok(())
     }
@@ -315,5 +361,41 @@ impl PairList {
     /// The geometry of the pairs the last [`PairList::find`] gave, in its order.
     pub fn geometry(&self) -> &[PairGeometry] {
         &self.geometry
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{gap_and_pair, gap_order_key, pair_order_key};
+
+    /// The keys sort as what they stand for: gaps by `total_cmp` then the pair (negative,
+    /// zero of both signs, tiny and huge gaps), pairs then places; and the gap and the pair
+    /// come back.
+    #[test]
+    fn order_keys_sort_as_their_parts() {
+        let gaps = [
+            -1.0, -1e-300, -0.0, 0.0, 1e-300, 2.5e-6, 1.0, 3e300, -3e300, 7.0, -2.5e-6,
+        ];
+        let mut items: Vec<(f64, (usize, usize))> = Vec::new();
+        for (k, &g) in gaps.iter().enumerate() {
+            items.push((g, (k % 3, 7 - k % 4)));
+            items.push((g, (k % 3 + 1, 2)));
+        }
+        let mut by_key = items.clone();
+        by_key.sort_unstable_by_key(|&(g, p)| gap_order_key(g, p));
+        items.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        for (x, y) in by_key.iter().zip(&items) {
+            assert_eq!((x.0.to_bits(), x.1), (y.0.to_bits(), y.1));
+        }
+        for &(g, p) in &items {
+            let (gap, pair) = gap_and_pair(gap_order_key(g, p));
+            assert_eq!((gap.to_bits(), pair), (g.to_bits(), p));
+        }
+        let mut pairs = vec![((3, 9), 0), ((1, 2), 5), ((3, 4), 1), ((1, 2), 2)];
+        pairs.sort_unstable_by_key(|&(p, k)| pair_order_key(p, k));
+        assert_eq!(
+            pairs,
+            vec![((1, 2), 2), ((1, 2), 5), ((3, 4), 1), ((3, 9), 0)]
+        );
     }
 }
