@@ -323,14 +323,19 @@ impl<'a> Binned<'a> {
         let (i, centre_a, reach_a) = self.by_cell[at_a];
         let a = &self.capsules[i];
         let cutoff = self.cutoff;
+        // What every candidate's first test shares, taken out of the loop (the loop runs about
+        // 200 times a capsule in the benchmark's box; the rounding moves by an ulp, within the
+        // hair of the test).
+        let from = centre_a - shift;
+        let reach_a = reach_a + cutoff;
         for &(j, centre_b, reach_b) in &self.by_cell[candidates] {
             let r = if self.by_shift {
-                centre_b + shift - centre_a
+                centre_b - from
             } else {
                 self.image.separation(&centre_a, &centre_b)
             };
             // A hair wider than the reach: the exact test is pair_geometry's.
-            let near = (reach_a + reach_b + cutoff) * (1.0 + 1e-9);
+            let near = (reach_a + reach_b) * (1.0 + 1e-9);
             if r.norm_squared() > near * near || skip(j) {
                 continue;
             }
