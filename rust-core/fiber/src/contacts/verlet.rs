@@ -39,8 +39,10 @@
 //! fibres turning against the shear, where the non-affine motion is largest) are searched
 //! about afresh at every step (`cells::search_about`: all capsules sorted into the cells, the
 //! neighbourhoods of the hot ones tested), and their pairs within the cut-off join the listed
-//! ones. The whole list is searched again only when more than [`HOT_FRACTION`] of the capsules
-//! are hot (or `Q < 0`). The pairs found are the same either way (every pair within the
+//! ones. The listed pairs are then looked at only when both capsules are cold, and the bound
+//! that chooses them takes the largest displacement of the cold capsules for P (at most
+//! `Q / 2`), not the hot ones'. The whole list is searched again only when more than
+//! [`HOT_FRACTION`] of the capsules are hot (or `Q < 0`). The pairs found are the same either way (every pair within the
 //! cut-off, its geometry from the same routine): cost, not result. In the benchmark's box
 //! (tools/bench-contacts.sh, 1000 fibres, counted by callgrind over 20 steps) the searches took
 //! 588 million instructions with the whole list searched again whenever `2 P_max > Q`, 444
@@ -282,7 +284,7 @@ impl PairList {
                 .extend((0..capsules.len()).filter(|&i| peculiar[i] > half));
             self.hot.len() as f64 <= HOT_FRACTION * capsules.len() as f64
         });
-        let drift = match held {
+        let mut drift = match held {
             Some(d) => d,
             None => {
                 self.hot.clear();
@@ -292,6 +294,20 @@ impl PairList {
                 Drift::default()
             }
         };
+        self.is_hot.clear();
+        self.is_hot.resize(capsules.len(), false);
+        for &h in &self.hot {
+            self.is_hot[h] = true;
+        }
+        // Every pair with a hot capsule is found by the search about it (below): the listed
+        // pairs need looking at only when both capsules are cold, which bounds what they may
+        // have come closer by with the cold capsules' largest displacement, not the hot ones'.
+        if !self.hot.is_empty() {
+            drift.peculiar = (0..capsules.len())
+                .filter(|&i| !self.is_hot[i])
+                .map(|i| self.peculiar[i])
+                .fold(0.0, f64::max);
+        }
         // The listed pairs that may be within the cut-off: those whose gap at the search, less
         // what they may have come closer since, is below it (a hair wide: the exact test
         // follows); first by the largest displacement, then by the pair's own.
@@ -300,6 +316,9 @@ impl PairList {
         });
         self.near.clear();
         for (k, &(a, b)) in self.pairs[..looked].iter().enumerate() {
+            if self.is_hot[a] || self.is_hot[b] {
+                continue;
+            }
             let g0 = self.gaps[k];
             let own = drift.lowest_gap_moved(g0, self.peculiar[a] + self.peculiar[b]);
             if own >= cutoff + 1e-9 * (cutoff.abs() + g0.abs()) {
@@ -318,11 +337,6 @@ impl PairList {
             }
         }
         if !self.hot.is_empty() {
-            self.is_hot.clear();
-            self.is_hot.resize(capsules.len(), false);
-            for &h in &self.hot {
-                self.is_hot[h] = true;
-            }
             let near = &mut self.near;
             search_about(
                 capsules,
