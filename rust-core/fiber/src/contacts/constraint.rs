@@ -122,14 +122,13 @@ impl Reach {
 }
 
 /// A component solved in the step: its fibres (in the contacts' order), its contacts and
-/// forces, whether its segments stayed within its cut-off, its smallest diameter and tolerance.
+/// forces, its smallest diameter and tolerance.
 struct Part {
     fibres: Vec<usize>,
     solved: Solved,
     /// Each contact's gap at the end of the step when the gap corrections found them all
     /// within their bounds (None: not looked at after the last solve).
     end_gaps: Option<Vec<f64>>,
-    passed: bool,
     d_min: f64,
     tol: f64,
 }
@@ -552,11 +551,13 @@ impl Cloud {
     /// After every component is solved, each fibre's D' is measured again. A pair left out
     /// (its gap at least `c_AB`) cannot have closed when its gap is also at least
     /// `(D'_A + D'_B + 2 s R) / (1 - s)`; one that is not has its fibres' D raised to their D'
-    /// and their components solved again, from the memory (with larger cut-offs, perhaps
-    /// joined to others). A pair not listed at all has a gap above the cut-off of the whole
-    /// cloud (twice the largest D), and cannot have closed while every `D'` stays within what
-    /// that cut-off allows two fibres alike; a fibre beyond it is raised too, and the list is
-    /// searched again with it. Most fibres move about as their free step did, so a pair's
+    /// (the pair is then within its cut-off), and the next round solves again, from the
+    /// memory, every component whose contacts that changes (with larger cut-offs, perhaps
+    /// joined to others); the others keep their result. A pair not listed at all has a gap
+    /// above the cut-off of the whole cloud (twice the largest D), and cannot have closed while
+    /// every `D'` stays within what that cut-off allows two fibres alike; a fibre beyond it is
+    /// raised too, and the list is searched again with it (in the benchmark's box at 10 000
+    /// fibres this happened in 3 of 10 steps). Most fibres move about as their free step did, so a pair's
     /// cut-off follows its own two fibres, not the fastest fibre of its component: in the
     /// benchmark's box at 1000 fibres 2400 pairs a step were within their own cut-off against
     /// 3700 within their component's.
@@ -678,15 +679,6 @@ impl Cloud {
             }
             search_seconds += searching.elapsed().as_secs_f64();
             for (c, members) in components.iter().enumerate() {
-                // A component solved before, unchanged, that met its cut-off keeps its result.
-                let p = part_of[members[0]];
-                if p != usize::MAX
-                    && parts[p].passed
-                    && parts[p].fibres.len() == members.len()
-                    && members.iter().all(|&f| part_of[f] == p)
-                {
-                    continue;
-                }
                 let d_min = members
                     .iter()
                     .flat_map(|&f| &start[first[f]..first[f] + count(f)])
@@ -729,6 +721,17 @@ impl Cloud {
                     }
                 }
                 search_seconds += searching.elapsed().as_secs_f64();
+                // A component solved before with the same fibres and contacts keeps its result:
+                // the cut-offs only grow within a step, so the same number of contacts is the
+                // same contacts.
+                let p = part_of[members[0]];
+                if p != usize::MAX
+                    && parts[p].fibres.len() == members.len()
+                    && members.iter().all(|&f| part_of[f] == p)
+                    && parts[p].solved.contacts.len() == solved.contacts.len()
+                {
+                    continue;
+                }
                 let mut solves = 0u32;
                 let mut end_gaps = None;
                 if solved.contacts.is_empty() {
@@ -802,7 +805,6 @@ impl Cloud {
                     fibres: members.clone(),
                     solved,
                     end_gaps,
-                    passed: true,
                     d_min,
                     tol,
                 });
@@ -810,8 +812,10 @@ impl Cloud {
             // Moved further than the cut-offs allowed: a pair left out whose gap at the start
             // is below its cut-off with the displacements its fibres had (no margin), or a
             // fibre that moved so far that a pair beyond the list's cut-off could have closed.
-            // Their fibres' components are solved again, from the memory, with the
-            // displacements they had (larger cut-offs, perhaps joined to others).
+            // Their fibres' displacements are raised to what they had, and the next round
+            // solves again, from the memory, each component whose contacts that changes (the
+            // pair left out is within its cut-off then; a fibre that moved far may find no new
+            // pair, and its component keeps its result).
             let moved_by = |f: usize| Reach {
                 moved: moved_now[f],
                 diameter: 0.0,
@@ -839,7 +843,6 @@ impl Cloud {
             if !raised.is_empty() {
                 for f in raised {
                     own[f].moved = own[f].moved.max(moved_now[f]);
-                    parts[part_of[f]].passed = false;
                 }
                 continue;
             }
