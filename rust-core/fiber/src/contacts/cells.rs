@@ -10,7 +10,7 @@
 //! Unbounded, the cells cover the bounding box of the centres, and are made wider if there
 //! would be more than four cells per capsule (so the memory stays linear too).
 
-use super::capsule::{pair_geometry, Capsule, PairGeometry};
+use super::capsule::{pair_geometry, pair_geometry_at, Capsule, PairGeometry};
 use super::domain::ContactDomain;
 use crate::Error;
 
@@ -149,6 +149,10 @@ struct Binned<'a> {
     /// smaller boxes one cell can be a neighbour by two images, and each candidate takes its
     /// minimum image.
     by_shift: bool,
+    /// Whether a pair's geometry is taken with the image its cells give (by shift), not with
+    /// the minimum image of the raw separation as brute force takes it: the same but for
+    /// rounding (about 1e-16 of the box), and a minimum image less per pair found.
+    images_from_cells: bool,
 }
 
 impl<'a> Binned<'a> {
@@ -259,6 +263,7 @@ impl<'a> Binned<'a> {
             sheared,
             shift_cells,
             by_shift,
+            images_from_cells: false,
         }))
     }
 
@@ -343,10 +348,15 @@ impl<'a> Binned<'a> {
             if a.excluded(b) || !a.could_touch(b, &r, cutoff) {
                 continue;
             }
-            // The pair in capsule order, its gap as brute force takes it.
+            // The pair in capsule order, its gap as brute force takes it (or with its cells'
+            // image).
             let (lo, hi) = (i.min(j), i.max(j));
             let (c_lo, c_hi) = (&self.capsules[lo], &self.capsules[hi]);
-            let g = pair_geometry(c_lo, c_hi, self.domain, self.time);
+            let g = if self.images_from_cells && self.by_shift {
+                pair_geometry_at(c_lo, c_hi, if i < j { r } else { -r })
+            } else {
+                pair_geometry(c_lo, c_hi, self.domain, self.time)
+            };
             if g.gap < cutoff {
                 found((lo, hi), g);
             }
@@ -361,11 +371,36 @@ pub(crate) fn search(
     domain: &ContactDomain,
     time: f64,
     cutoff: f64,
+    found: impl FnMut(CapsulePair, PairGeometry),
+) -> Result<(), Error> {
+    search_with(capsules, domain, time, cutoff, false, found)
+}
+
+/// [`search`] with each pair's geometry from the image its cells give (`Binned`,
+/// `images_from_cells`): for a Verlet list, whose gaps only bound and order (with a hair of
+/// 1e-9), not the gaps brute force takes to the last bit.
+pub(crate) fn search_for_list(
+    capsules: &[Capsule],
+    domain: &ContactDomain,
+    time: f64,
+    cutoff: f64,
+    found: impl FnMut(CapsulePair, PairGeometry),
+) -> Result<(), Error> {
+    search_with(capsules, domain, time, cutoff, true, found)
+}
+
+fn search_with(
+    capsules: &[Capsule],
+    domain: &ContactDomain,
+    time: f64,
+    cutoff: f64,
+    images_from_cells: bool,
     mut found: impl FnMut(CapsulePair, PairGeometry),
 ) -> Result<(), Error> {
-    let Some(binned) = Binned::new(capsules, domain, time, cutoff)? else {
+    let Some(mut binned) = Binned::new(capsules, domain, time, cutoff)? else {
         return Ok(());
     };
+    binned.images_from_cells = images_from_cells;
     let cells = binned.start.len() - 1;
     let mut neighbours = Vec::with_capacity(45);
     for here in 0..cells {

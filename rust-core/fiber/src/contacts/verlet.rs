@@ -49,7 +49,7 @@
 //! million with the hot capsules searched about; a tenth did better than 0.05, 0.2 and 0.4.
 
 use super::capsule::{pair_geometry_at, Capsule, PairGeometry};
-use super::cells::{search, search_about, CapsulePair};
+use super::cells::{search_about, search_for_list, CapsulePair};
 use super::domain::ContactDomain;
 use crate::Error;
 
@@ -174,7 +174,7 @@ impl PairList {
         let distance = cutoff + skin;
         // About as many pairs as the last search found: no growing by copies.
         let mut found = Vec::with_capacity(self.pairs.len() + self.pairs.len() / 4);
-        search(capsules, domain, time, distance, |pair, g| {
+        search_for_list(capsules, domain, time, distance, |pair, g| {
             found.push(gap_order_key(g.gap, pair))
         })?;
         // By gap, ties by pair: the order does not depend on the search's.
@@ -237,7 +237,8 @@ impl PairList {
     }
 
     /// Whether the list alone holds every pair of `capsules` closer than `cutoff` at `time`
-    /// (module docs).
+    /// (module docs; a hair of 1e-9 short, as [`PairList::find`]: the list's gaps are its
+    /// cells' images', within rounding of brute force's).
     pub fn covers(
         &mut self,
         capsules: &[Capsule],
@@ -245,9 +246,10 @@ impl PairList {
         time: f64,
         cutoff: f64,
     ) -> bool {
+        let distance = self.distance;
         self.drift(capsules, domain, time).is_some_and(|d| {
-            let closest = d.lowest_gap(self.distance);
-            closest.is_finite() && closest >= cutoff
+            let closest = d.lowest_gap(distance);
+            closest.is_finite() && closest - cutoff >= 1e-9 * (cutoff.abs() + distance.abs())
         })
     }
 
