@@ -111,32 +111,50 @@ fn add_point_load(loads: &mut [SegmentLoad], c: &Capsule, offset: f64, force: &V
 
 impl Delassus {
     fn new(s: &Solved, start: &[Capsule], friction: bool) -> Delassus {
-        // Every slot by its fibre (in slot order within a fibre): the touched fibres, each
-        // one's run of slots, without a search or an allocation per fibre. Sorted as one
-        // integer each, fibre above slot (both far below 2^32): one comparison instead of two,
-        // at 10 000 fibres of the benchmark a third of the set-up's cost.
-        let mut by_fiber: Vec<u64> = s
+        // Every slot by its fibre (in slot order within a fibre): the touched fibres in
+        // ascending order, each one's run of slots, by a counting sort over the fibres (at
+        // 10 000 fibres of the benchmark sorting the slots was 1.2 % of the contacts' step).
+        let fibre_of_slot = |slot: usize| {
+            let c = &s.contacts[slot / 2];
+            if slot.is_multiple_of(2) {
+                c.fibres.0
+            } else {
+                c.fibres.1
+            }
+        };
+        let slot_count = 2 * s.contacts.len();
+        let fibre_count = s
             .contacts
             .iter()
-            .flat_map(|c| [c.fibres.0, c.fibres.1])
-            .enumerate()
-            .map(|(slot, fiber)| ((fiber as u64) << 32) | slot as u64)
-            .collect();
-        by_fiber.sort_unstable();
+            .map(|c| c.fibres.0.max(c.fibres.1) + 1)
+            .max()
+            .unwrap_or(0);
+        // Per fibre its slots, then its place among the touched fibres.
+        let mut per_fibre = vec![0usize; fibre_count];
+        for slot in 0..slot_count {
+            per_fibre[fibre_of_slot(slot)] += 1;
+        }
         let mut touched = Vec::new();
         let mut slot_start = Vec::new();
-        let mut slot_list = Vec::with_capacity(by_fiber.len());
-        let mut fiber_of_slot = vec![0; by_fiber.len()];
-        for &key in &by_fiber {
-            let (fiber, slot) = ((key >> 32) as usize, (key & 0xffff_ffff) as usize);
-            if touched.last() != Some(&fiber) {
-                touched.push(fiber);
-                slot_start.push(slot_list.len());
+        let mut at = 0;
+        for (f, n) in per_fibre.iter_mut().enumerate() {
+            if *n > 0 {
+                touched.push(f);
+                slot_start.push(at);
+                at += *n;
+                *n = touched.len() - 1;
             }
-            fiber_of_slot[slot] = touched.len() - 1;
-            slot_list.push(slot);
         }
-        slot_start.push(slot_list.len());
+        slot_start.push(at);
+        let mut fill = slot_start.clone();
+        let mut slot_list = vec![0; slot_count];
+        let mut fiber_of_slot = vec![0; slot_count];
+        for slot in 0..slot_count {
+            let t = per_fibre[fibre_of_slot(slot)];
+            slot_list[fill[t]] = slot;
+            fill[t] += 1;
+            fiber_of_slot[slot] = t;
+        }
         let mut slots = Vec::with_capacity(2 * s.contacts.len());
         for c in &s.contacts {
             for (capsule, offset, sign) in [(c.a, c.offset_a, -1.0), (c.b, c.offset_b, 1.0)] {
