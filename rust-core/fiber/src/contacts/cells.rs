@@ -114,7 +114,14 @@ pub fn find_pairs(
     pairs: &mut Vec<CapsulePair>,
 ) -> Result<(), Error> {
     pairs.clear();
-    search(capsules, domain, time, cutoff, |pair, _| pairs.push(pair))?;
+    search(
+        capsules,
+        domain,
+        time,
+        cutoff,
+        Images::AsBruteForce,
+        |pair, _| pairs.push(pair),
+    )?;
     pairs.sort_unstable();
     Ok(())
 }
@@ -364,43 +371,30 @@ impl<'a> Binned<'a> {
     }
 }
 
+/// How a pair's geometry is taken (`Binned::images_from_cells`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Images {
+    /// With the minimum image of the raw separation, as brute force takes it (bit for bit).
+    AsBruteForce,
+    /// With the image the pair's cells give: the same but for rounding, for a Verlet list,
+    /// whose gaps only order and bound (with a hair of 1e-9).
+    FromCells,
+}
+
 /// The search of [`find_pairs`], each pair found (in capsule order, unsorted) given to `found`
-/// with its geometry.
+/// with its geometry, taken as `images` says.
 pub(crate) fn search(
     capsules: &[Capsule],
     domain: &ContactDomain,
     time: f64,
     cutoff: f64,
-    found: impl FnMut(CapsulePair, PairGeometry),
-) -> Result<(), Error> {
-    search_with(capsules, domain, time, cutoff, false, found)
-}
-
-/// [`search`] with each pair's geometry from the image its cells give (`Binned`,
-/// `images_from_cells`): for a Verlet list, whose gaps only bound and order (with a hair of
-/// 1e-9), not the gaps brute force takes to the last bit.
-pub(crate) fn search_for_list(
-    capsules: &[Capsule],
-    domain: &ContactDomain,
-    time: f64,
-    cutoff: f64,
-    found: impl FnMut(CapsulePair, PairGeometry),
-) -> Result<(), Error> {
-    search_with(capsules, domain, time, cutoff, true, found)
-}
-
-fn search_with(
-    capsules: &[Capsule],
-    domain: &ContactDomain,
-    time: f64,
-    cutoff: f64,
-    images_from_cells: bool,
+    images: Images,
     mut found: impl FnMut(CapsulePair, PairGeometry),
 ) -> Result<(), Error> {
     let Some(mut binned) = Binned::new(capsules, domain, time, cutoff)? else {
         return Ok(());
     };
-    binned.images_from_cells = images_from_cells;
+    binned.images_from_cells = images == Images::FromCells;
     let cells = binned.start.len() - 1;
     let mut neighbours = Vec::with_capacity(45);
     for here in 0..cells {

@@ -49,7 +49,7 @@
 //! million with the hot capsules searched about; a tenth did better than 0.05, 0.2 and 0.4.
 
 use super::capsule::{pair_geometry_at, Capsule, PairGeometry};
-use super::cells::{search_about, search_for_list, CapsulePair};
+use super::cells::{search, search_about, CapsulePair, Images};
 use super::domain::ContactDomain;
 use crate::Error;
 
@@ -174,9 +174,14 @@ impl PairList {
         let distance = cutoff + skin;
         // About as many pairs as the last search found: no growing by copies.
         let mut found = Vec::with_capacity(self.pairs.len() + self.pairs.len() / 4);
-        search_for_list(capsules, domain, time, distance, |pair, g| {
-            found.push(gap_order_key(g.gap, pair))
-        })?;
+        search(
+            capsules,
+            domain,
+            time,
+            distance,
+            Images::FromCells,
+            |pair, g| found.push(gap_order_key(g.gap, pair)),
+        )?;
         // By gap, ties by pair: the order does not depend on the search's.
         found.sort_unstable();
         self.pairs.clear();
