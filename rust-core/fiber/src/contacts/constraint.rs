@@ -557,10 +557,10 @@ impl Cloud {
     /// above the cut-off of the whole cloud (twice the largest D), and cannot have closed while
     /// every `D'` stays within what that cut-off allows two fibres alike; a fibre beyond it is
     /// raised too, and the list is searched again with it (in the benchmark's box at 10 000
-    /// fibres this happened in 3 of 10 steps). Most fibres move about as their free step did, so a pair's
-    /// cut-off follows its own two fibres, not the fastest fibre of its component: in the
-    /// benchmark's box at 1000 fibres 2400 pairs a step were within their own cut-off against
-    /// 3700 within their component's.
+    /// fibres this happened in 3 of 10 steps). Most fibres move about as their free step did,
+    /// so a pair's cut-off follows its own two fibres, not the fastest fibre of its component:
+    /// in the benchmark's box at 1000 fibres 2400 pairs a step were within their own cut-off
+    /// against 3700 within their component's.
     pub(crate) fn solve_contact_constraints(
         &mut self,
         dt: f64,

@@ -42,8 +42,9 @@
 //! ones. The listed pairs are then looked at only when both capsules are cold, and the bound
 //! that chooses them takes the largest displacement of the cold capsules for P (at most
 //! `Q / 2`), not the hot ones'. The whole list is searched again only when more than
-//! [`HOT_FRACTION`] of the capsules are hot (or `Q < 0`). The pairs found are the same either way (every pair within the
-//! cut-off, its geometry from the same routine): cost, not result. In the benchmark's box
+//! [`HOT_FRACTION`] of the capsules are hot (or `Q < 0`). The pairs found are the same either
+//! way (every pair within the cut-off, its geometry from the same routine): cost, not result.
+//! In the benchmark's box
 //! (tools/bench-contacts.sh, 1000 fibres, counted by callgrind over 20 steps) the searches took
 //! 588 million instructions with the whole list searched again whenever `2 P_max > Q`, 444
 //! million with the hot capsules searched about; a tenth did better than 0.05, 0.2 and 0.4.
@@ -91,7 +92,8 @@ pub struct PairList {
     order: Vec<u128>,
 }
 
-/// A pair and a place (each below 2^32) as one integer that sorts as (pair, place).
+/// A pair and a place (each below 2^32: a cloud of 2^32 capsules would not fit in memory) as
+/// one integer that sorts as (pair, place).
 fn pair_order_key((a, b): CapsulePair, place: usize) -> u128 {
     debug_assert!(a < 1 << 32 && b < 1 << 32 && place < 1 << 32);
     ((a as u128) << 64) | ((b as u128) << 32) | place as u128
