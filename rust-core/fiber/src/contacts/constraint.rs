@@ -554,13 +554,14 @@ impl Cloud {
     /// (the pair is then within its cut-off), and the next round solves again, from the
     /// memory, every component whose contacts that changes (with larger cut-offs, perhaps
     /// joined to others); the others keep their result. A pair not listed at all has a gap
-    /// above the cut-off of the whole cloud (twice the largest D), and cannot have closed while
-    /// every `D'` stays within what that cut-off allows two fibres alike; a fibre beyond it is
-    /// raised too, and the list is searched again with it (in the benchmark's box at 10 000
-    /// fibres this happened in 3 of 10 steps). Most fibres move about as their free step did,
-    /// so a pair's cut-off follows its own two fibres, not the fastest fibre of its component:
-    /// in the benchmark's box at 1000 fibres 2400 pairs a step were within their own cut-off
-    /// against 3700 within their component's.
+    /// above the cut-off of the whole cloud (twice the largest D plus the margin), and cannot
+    /// have closed while every fibre's `D'` stays within the largest D of its component plus
+    /// half the component's margin (the check the cut-offs per component had, local to the
+    /// component); a fibre beyond it is raised too, and the list is searched again with it (in
+    /// the benchmark's box at 10 000 fibres fibres were raised in 3 of 10 steps). Most fibres
+    /// move about as their free step did, so a pair's cut-off follows its own two fibres, not
+    /// the fastest fibre of its component: in the benchmark's box at 1000 fibres 2400 pairs a
+    /// step were within their own cut-off against 3700 within their component's.
     pub(crate) fn solve_contact_constraints(
         &mut self,
         dt: f64,
@@ -830,16 +831,23 @@ impl Cloud {
                     raised.extend([fa, fb]);
                 }
             }
-            let listed_to = all.cutoff(dt);
-            let beyond = sequence
-                .iter()
-                .fold(Reach::default(), |a, &f| a.join(&moved_by(f)));
-            if beyond.cutoff(dt) > listed_to {
-                // The fibres that moved further than the list's cut-off allows two alike.
-                let strain = beyond.rate * dt;
-                let free = 0.5 * listed_to * (1.0 - strain) - strain * beyond.reach;
-                raised.extend(sequence.iter().filter(|&&f| moved_now[f] > free));
+            // A pair beyond the list's cut-off (twice the cloud's largest D plus the margin)
+            // cannot have closed while each fibre moved at most the largest D of its component
+            // plus half its margin: a bound from the component alone, so that whether a fibre
+            // is raised does not depend on fibres far from it (a decomposed run holds other
+            // fibres beside a cluster than serial does).
+            let mut allowed = vec![0.0f64; components.len()];
+            for (c, members) in components.iter().enumerate() {
+                let joint = members
+                    .iter()
+                    .fold(Reach::default(), |a, &f| a.join(&own[f]));
+                allowed[c] = joint.moved + 0.125 * joint.diameter;
             }
+            raised.extend(
+                sequence
+                    .iter()
+                    .filter(|&&f| moved_now[f] > allowed[component_of[f]]),
+            );
             if !raised.is_empty() {
                 for f in raised {
                     own[f].moved = own[f].moved.max(moved_now[f]);
