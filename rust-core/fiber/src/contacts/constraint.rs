@@ -114,10 +114,14 @@ impl Reach {
     /// The cut-off of a pair of a fibre of `a` and one of `b`: the two non-affine
     /// displacements (not twice the larger), the rest of the two joined.
     fn pair_cutoff(a: &Reach, b: &Reach, dt: f64) -> f64 {
-        let strain = a.rate.max(b.rate) * dt;
-        let reach = a.reach.max(b.reach);
-        let margin = 0.25 * a.diameter.max(b.diameter);
-        (a.moved + b.moved + 2.0 * strain * reach + margin) / (1.0 - strain)
+        let both = a.join(b);
+        let strain = both.rate * dt;
+        (a.moved + b.moved + 2.0 * strain * both.reach + both.margin()) / (1.0 - strain)
+    }
+
+    /// The cut-offs' margin: a quarter of the largest diameter, m.
+    fn margin(&self) -> f64 {
+        0.25 * self.diameter
     }
 }
 
@@ -841,7 +845,7 @@ impl Cloud {
                 let joint = members
                     .iter()
                     .fold(Reach::default(), |a, &f| a.join(&own[f]));
-                allowed[c] = joint.moved + 0.125 * joint.diameter;
+                allowed[c] = joint.moved + 0.5 * joint.margin();
             }
             raised.extend(
                 sequence
