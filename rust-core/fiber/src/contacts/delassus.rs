@@ -114,25 +114,14 @@ impl Delassus {
         // Every slot by its fibre (in slot order within a fibre): the touched fibres in
         // ascending order, each one's run of slots, by a counting sort over the fibres (at
         // 10 000 fibres of the benchmark sorting the slots was 1.2 % of the contacts' step).
-        let fibre_of_slot = |slot: usize| {
-            let c = &s.contacts[slot / 2];
-            if slot.is_multiple_of(2) {
-                c.fibres.0
-            } else {
-                c.fibres.1
-            }
-        };
+        // Slot 2k is on contact k's first fibre, 2k + 1 on its second.
+        let slot_fibres = || s.contacts.iter().flat_map(|c| [c.fibres.0, c.fibres.1]);
         let slot_count = 2 * s.contacts.len();
-        let fibre_count = s
-            .contacts
-            .iter()
-            .map(|c| c.fibres.0.max(c.fibres.1) + 1)
-            .max()
-            .unwrap_or(0);
+        let fibre_count = slot_fibres().max().map_or(0, |f| f + 1);
         // Per fibre its slots, then its place among the touched fibres.
         let mut per_fibre = vec![0usize; fibre_count];
-        for slot in 0..slot_count {
-            per_fibre[fibre_of_slot(slot)] += 1;
+        for f in slot_fibres() {
+            per_fibre[f] += 1;
         }
         let mut touched = Vec::new();
         let mut slot_start = Vec::new();
@@ -149,8 +138,8 @@ impl Delassus {
         let mut fill = slot_start.clone();
         let mut slot_list = vec![0; slot_count];
         let mut fiber_of_slot = vec![0; slot_count];
-        for slot in 0..slot_count {
-            let t = per_fibre[fibre_of_slot(slot)];
+        for (slot, f) in slot_fibres().enumerate() {
+            let t = per_fibre[f];
             slot_list[fill[t]] = slot;
             fill[t] += 1;
             fiber_of_slot[slot] = t;
