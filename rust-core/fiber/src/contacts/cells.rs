@@ -156,19 +156,21 @@ struct Binned<'a> {
     /// smaller boxes one cell can be a neighbour by two images, and each candidate takes its
     /// minimum image.
     by_shift: bool,
-    /// Whether a pair's geometry is taken with the image its cells give (by shift), not with
-    /// the minimum image of the raw separation as brute force takes it: the same but for
-    /// rounding (about 1e-16 of the box), and a minimum image less per pair found.
-    images_from_cells: bool,
+    /// How a pair's geometry is taken: with the image its cells give (by shift, when
+    /// `by_shift`), the same as brute force's but for rounding (about 1e-16 of the box) and a
+    /// minimum image less per pair found, or as brute force takes it.
+    images: Images,
 }
 
 impl<'a> Binned<'a> {
-    /// The capsules binned for pairs closer than `cutoff` at `time` (None: fewer than two).
+    /// The capsules binned for pairs closer than `cutoff` at `time`, their geometry taken as
+    /// `images` says (None: fewer than two capsules).
     fn new(
         capsules: &'a [Capsule],
         domain: &'a ContactDomain,
         time: f64,
         cutoff: f64,
+        images: Images,
     ) -> Result<Option<Binned<'a>>, Error> {
         if capsules.len() < 2 {
             return Ok(None);
@@ -270,7 +272,7 @@ impl<'a> Binned<'a> {
             sheared,
             shift_cells,
             by_shift,
-            images_from_cells: false,
+            images,
         }))
     }
 
@@ -359,7 +361,7 @@ impl<'a> Binned<'a> {
             // image).
             let (lo, hi) = (i.min(j), i.max(j));
             let (c_lo, c_hi) = (&self.capsules[lo], &self.capsules[hi]);
-            let g = if self.images_from_cells && self.by_shift {
+            let g = if self.images == Images::FromCells && self.by_shift {
                 pair_geometry_at(c_lo, c_hi, if i < j { r } else { -r })
             } else {
                 pair_geometry(c_lo, c_hi, self.domain, self.time)
@@ -371,7 +373,7 @@ impl<'a> Binned<'a> {
     }
 }
 
-/// How a pair's geometry is taken (`Binned::images_from_cells`).
+/// How a pair's geometry is taken (`Binned::images`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Images {
     /// With the minimum image of the raw separation, as brute force takes it (bit for bit).
@@ -391,10 +393,9 @@ pub(crate) fn search(
     images: Images,
     mut found: impl FnMut(CapsulePair, PairGeometry),
 ) -> Result<(), Error> {
-    let Some(mut binned) = Binned::new(capsules, domain, time, cutoff)? else {
+    let Some(binned) = Binned::new(capsules, domain, time, cutoff, images)? else {
         return Ok(());
     };
-    binned.images_from_cells = images == Images::FromCells;
     let cells = binned.start.len() - 1;
     let mut neighbours = Vec::with_capacity(45);
     for here in 0..cells {
@@ -430,7 +431,7 @@ pub(crate) fn search_about(
     (about, is_about): (&[usize], &[bool]),
     mut found: impl FnMut(CapsulePair, PairGeometry),
 ) -> Result<(), Error> {
-    let Some(binned) = Binned::new(capsules, domain, time, cutoff)? else {
+    let Some(binned) = Binned::new(capsules, domain, time, cutoff, Images::AsBruteForce)? else {
         return Ok(());
     };
     let mut neighbours = Vec::with_capacity(45);
