@@ -98,6 +98,9 @@ pub(crate) struct Fiber {
     /// copy for a rollback; empty while the fibre does not record it.
     pub(crate) stresslets: Vec<crate::SymmTensor>,
     pub(crate) saved_stresslets: Vec<crate::SymmTensor>,
+    /// The step's response to a load, kept from the constraint model's free step
+    /// (`step/linear_response.rs`).
+    pub(crate) response: crate::step::linear_response::LinearResponse,
 }
 
 /// The `(twist, bend)` angles of each joint of a shape.
@@ -293,6 +296,7 @@ impl Fiber {
             saved_reactions: Vec::new(),
             stresslets: Vec::new(),
             saved_stresslets: Vec::new(),
+            response: Default::default(),
         };
         fiber.limits = fiber.compute_limits(params);
         fiber.check_derived()?;
@@ -640,6 +644,11 @@ impl Fiber {
             Anchor::End(p) => Anchor::End(p + t),
         };
         self.saved.copy_from_slice(&self.states);
+    }
+
+    /// The state kept by [`Fiber::save`]: the start of the step being taken.
+    pub(crate) fn saved_states(&self) -> &[SegmentState] {
+        &self.saved
     }
 
     /// Keeps the current state for [`Fiber::rollback`].

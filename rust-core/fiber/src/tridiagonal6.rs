@@ -21,9 +21,45 @@ pub(crate) struct BlockTridiagonal6 {
     pub diag: Vec<Mat6>,
     pub upper: Vec<Coupling>,
     pub rhs: Vec<Vec6>,
+    /// The elimination's inverted pivots and `P_b^-1 U_b`, kept for [`Factors6`].
+    pivot_inv: Vec<Mat6>,
     c_prime: Vec<Mat6>,
     d_prime: Vec<Vec6>,
     pub solution: Vec<Vec6>,
+}
+
+/// The block elimination of a system [`BlockTridiagonal6::solve`] solved, kept to solve it
+/// again for another right-hand side at O(N) without inverting a pivot (the fibre step's
+/// response to a load, `step/linear_response.rs`). Its vectors are reused: copying a system's
+/// factors into them allocates only when a longer fibre comes.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Factors6 {
+    pivot_inv: Vec<Mat6>,
+    c_prime: Vec<Mat6>,
+    upper: Vec<Coupling>,
+}
+
+impl Factors6 {
+    /// The block rows kept.
+    pub(crate) fn rows(&self) -> usize {
+        self.pivot_inv.len()
+    }
+
+    /// Solves the kept system for the right-hand side in `x` (one block per row), in place.
+    pub(crate) fn solve_in_place(&self, x: &mut [Vec6]) {
+        let n = self.rows();
+        for b in 0..n {
+            let reduced = if b > 0 {
+                x[b] - self.upper[b - 1].transpose_mul(&x[b - 1])
+            } else {
+                x[b]
+            };
+            x[b] = self.pivot_inv[b] * reduced;
+        }
+        for b in (0..n.saturating_sub(1)).rev() {
+            x[b] -= self.c_prime[b] * x[b + 1];
+        }
+    }
 }
 
 /// The inverse of a 6x6 matrix `[[P, Q], [R, T]]` with P and its Schur complement
@@ -123,6 +159,7 @@ impl BlockTridiagonal6 {
             diag: vec![Mat6::zeros(); n],
             upper: vec![Coupling::default(); n],
             rhs: vec![Vec6::zeros(); n],
+            pivot_inv: vec![Mat6::zeros(); n],
             c_prime: vec![Mat6::zeros(); n],
             d_prime: vec![Vec6::zeros(); n],
             solution: vec![Vec6::zeros(); n],
@@ -153,6 +190,7 @@ impl BlockTridiagonal6 {
                 self.rhs[b]
             };
             self.d_prime[b] = inv * reduced;
+            self.pivot_inv[b] = inv;
             if b + 1 < n {
                 self.c_prime[b] = self.upper[b].premul_by(&inv);
             }
@@ -164,6 +202,17 @@ impl BlockTridiagonal6 {
         self.solution[..n]
             .iter()
             .all(|x| x.iter().all(|c| c.is_finite()))
+    }
+
+    /// The factors of the first `n` block rows of the last solve, into `out`.
+    pub(crate) fn factors_into(&self, n: usize, out: &mut Factors6) {
+        let m = n.saturating_sub(1);
+        out.pivot_inv.clear();
+        out.pivot_inv.extend_from_slice(&self.pivot_inv[..n]);
+        out.c_prime.clear();
+        out.c_prime.extend_from_slice(&self.c_prime[..m]);
+        out.upper.clear();
+        out.upper.extend_from_slice(&self.upper[..m]);
     }
 }
 
@@ -219,10 +268,25 @@ mod tests {
             sys.rhs[b] = rhs.fixed_rows::<6>(6 * b).into_owned();
         }
         assert!(sys.solve(n));
-        let x = dense.lu().solve(&rhs).unwrap();
+        let lu = dense.lu();
+        let x = lu.solve(&rhs).unwrap();
         for b in 0..n {
             let err = (sys.solution[b] - x.fixed_rows::<6>(6 * b)).amax();
             assert!(err < 1e-12, "block {b}: {err:e}");
+        }
+        // The kept factors solve the same system for another right-hand side.
+        let mut factors = Factors6::default();
+        sys.factors_into(n, &mut factors);
+        assert_eq!(factors.rows(), n);
+        let other = nalgebra::DVector::<f64>::from_fn(dim, |i, _| ((i * 7 % 11) as f64) - 5.0);
+        let mut again: Vec<Vec6> = (0..n)
+            .map(|b| other.fixed_rows::<6>(6 * b).into_owned())
+            .collect();
+        factors.solve_in_place(&mut again);
+        let y = lu.solve(&other).unwrap();
+        for (b, block) in again.iter().enumerate() {
+            let err = (block - y.fixed_rows::<6>(6 * b)).amax();
+            assert!(err < 1e-12, "block {b} again: {err:e}");
         }
     }
 }

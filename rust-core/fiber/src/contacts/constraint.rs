@@ -511,6 +511,19 @@ impl Cloud {
         let params = self.params;
         let fiber = &mut self.fibers[f];
         fiber.rollback();
+        let ctx = StepContext {
+            params: &params,
+            flow,
+            fiber: f,
+            offset: self.offsets[f],
+            keep_response: false,
+        };
+        let time = self.time;
+        // From the response the free step kept, where it can (`step/linear_response.rs`): the
+        // same step without assembling and factorising its system again.
+        if fiber.restep_from_response(&ctx, (time, dt), extra, &mut self.workspaces[0])? {
+            return Ok(());
+        }
         let mut loads: Vec<SegmentLoad> = extra.to_vec();
         if !user.is_empty() {
             for (l, u) in loads.iter_mut().zip(user) {
@@ -520,13 +533,6 @@ impl Cloud {
         }
         fiber.set_loads(&loads);
         let mut clock = FiberClock::start();
-        let ctx = StepContext {
-            params: &params,
-            flow,
-            fiber: f,
-            offset: self.offsets[f],
-        };
-        let time = self.time;
         let result = advance_fiber(
             fiber,
             &mut clock,

@@ -280,11 +280,28 @@ impl Delassus {
         let slot = self.slots[p];
         let t = slot.fiber;
         let c0 = &slot.capsule;
+        let e = direction(self.dirs, d, &slot.normal);
+        // From the response the fibre's free step kept, when it kept one: a solve with its
+        // factors instead of a step.
+        let points = self
+            .fiber_slots(t)
+            .iter()
+            .map(|&q| (self.slots[q].capsule.segment, self.slots[q].offset));
+        let mut column = Vec::new();
+        if cloud.fibers[c0.fiber].point_force_response(
+            (cloud.time, set.dt),
+            (c0.segment, slot.offset),
+            &e,
+            points,
+            &mut column,
+        ) {
+            self.columns[p * self.dirs + d] = Some(column);
+            return Ok(());
+        }
         let props = &cloud.fibers[c0.fiber].props[c0.segment];
         // A probe that moves the segment by about a hundredth of its diameter.
         let probe = 0.01 * props.diameter * props.viscous.trans_perp / set.dt;
         let mut l = self.loads(cloud, t, f_ref, t_ref);
-        let e = direction(self.dirs, d, &slot.normal);
         add_point_load(&mut l, c0, slot.offset, &(e * probe));
         self.step_to(cloud, set, t, &l, stepped, x)?;
         let column = self

@@ -106,6 +106,9 @@ pub(crate) fn advance_fiber(
     let params = ctx.params;
     if !clock.planned {
         fiber.clear_reactions();
+        if ctx.keep_response {
+            fiber.response.start(time);
+        }
         *clock = plan(fiber, ctx.fiber, dt, params)?;
     }
     let stop = until < dt;

@@ -109,7 +109,7 @@ impl Fiber {
     /// `(a/h^2)(r - 1)^2 + (zeta/h)(r^2 - r) + (k_b + k_t) r^2 + (k - k_t) r = 0` has its root
     /// r = -1 at the limit `h = (zeta + sqrt(zeta^2 + 4 a k')) / k'` with `k' = k - k_b - 2 k_t`,
     /// and none when k' <= 0 (a stiff fibre, or a tension met by the correction).
-    fn connectivity_limit(
+    pub(super) fn connectivity_limit(
         &self,
         inertia: bool,
         implicit_bending: bool,

@@ -243,6 +243,7 @@ impl Fiber {
         if !sys.solve(n + 1) {
             return false;
         }
+        work.bending_scales = (sw, sg);
         for b in 0..=n {
             let x = &sys.solution[b];
             work.joint_force[b] = if joint(b) {

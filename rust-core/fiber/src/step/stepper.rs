@@ -197,6 +197,7 @@ impl Cloud {
         }
         let active = &self.active;
         let offsets = &self.offsets;
+        let keep_response = params.contacts.model == crate::ContactModel::Constraint;
         // Contiguous chunks of fibres, one per thread; nothing is allocated on one thread.
         let run = |first: usize,
                    chunk: &mut [Fiber],
@@ -211,6 +212,7 @@ impl Cloud {
                         flow,
                         fiber: f,
                         offset: offsets[f],
+                        keep_response,
                     };
                     advance_fiber(fiber, clock, &ctx, (dt, time, until), work)?;
                 }

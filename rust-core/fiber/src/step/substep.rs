@@ -102,6 +102,10 @@ impl Fiber {
             return Ok(Some(allowed));
         }
 
+        if ctx.keep_response && scheme.implicit_bending {
+            self.response.keep(h, joints, self.len(), work);
+        }
+
         // 6. Update (the tension and the stresslet recorded first: with the axes and positions
         // they were solved with).
         self.record_tension(scheme.implicit_bending, joints, work);
@@ -235,7 +239,7 @@ impl Fiber {
     /// the sub-step is retried shorter (aiming at a quarter radian), else the step is unstable.
     /// This covers what the limits derived for small bends of a straight chain do not (a
     /// coiling fibre).
-    fn check_joint_turn(
+    pub(super) fn check_joint_turn(
         &self,
         automatic: bool,
         h: f64,
@@ -268,7 +272,7 @@ impl Fiber {
 
     /// Stage 6: the new velocities stored, positions and frames advanced, the joints closed
     /// from the anchor; the reactions booked with the start-of-sub-step axes.
-    fn update(
+    pub(super) fn update(
         &mut self,
         h: f64,
         (fiber, time): (usize, f64),

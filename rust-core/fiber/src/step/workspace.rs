@@ -34,6 +34,8 @@ pub(crate) struct Workspace {
     pub joint_force: Vec<Vec3>,
     pub tension_stiffness: Vec<f64>,
     pub bending_system: BlockTridiagonal6,
+    /// The scales of the last implicit-bending solve's unknowns, (w, G) = (sw w', sg G').
+    pub bending_scales: (f64, f64),
     /// Velocities of the sub-step being computed, stored only once it is accepted.
     pub new_velocity: Vec<Vec3>,
     pub new_angular_velocity: Vec<Vec3>,
@@ -56,6 +58,9 @@ pub(crate) struct StepContext<'a> {
     pub fiber: usize,
     /// Global index of its segment 0 among the active segments.
     pub offset: usize,
+    /// Whether the fibre keeps its step's response to a load (`linear_response.rs`): the free
+    /// step of the constraint model's contacts.
+    pub keep_response: bool,
 }
 
 impl Workspace {
@@ -80,6 +85,7 @@ impl Workspace {
             joint_force: vec![Vec3::zeros(); n + 1],
             tension_stiffness: vec![0.0; n],
             bending_system: BlockTridiagonal6::with_rows(n + 1),
+            bending_scales: (1.0, 1.0),
             new_velocity: vec![Vec3::zeros(); n],
             new_angular_velocity: vec![Vec3::zeros(); n],
             step_start: Vec::with_capacity(n),

@@ -1,0 +1,414 @@
+//! The fibre step's response to a change of its loads, kept from its free step: what the
+//! constraint model's contacts measure columns of their Delassus operator with
+//! (`contacts/delassus.rs`).
+//!
+//! With implicit bending a sub-step solves one linear system whose matrix does not depend on
+//! the external loads; a load enters its right-hand side only (`implicit_bending.rs`: a force
+//! F on segment i through the free velocity `M_i F` in the closure rows of joints i and i+1, a
+//! torque T in the rotation rows of segment i). A fibre whose free step was a single sub-step
+//! of the whole step keeps that system's factors (`tridiagonal6::Factors6`), its scales and
+//! its translational mobilities; the change of its velocities by an added load is then one
+//! solve with the kept factors, O(N), and the change of a point's displacement over the step
+//! `dt (dv_i + dw_i x z_i s)` for the point at s along segment i's axis z_i at the start. This
+//! is the step's tangent at the free step. What it leaves out is the step's own small
+//! non-linearity in the loads (the frames' rotation, the joints closed from the anchor, the
+//! tension correction of a tension the loads change), which the constraint model's anchorings
+//! at real steps take in (`contacts/delassus.rs`). A fibre that took more than one sub-step,
+//! or the explicit-bending path (a single segment, `Bending::Explicit`), keeps nothing, and
+//! its columns are measured by stepping it.
+
+use super::joint_system::JointRows;
+use crate::fiber::{Anchor, Fiber};
+use crate::step::workspace::{StepContext, Workspace};
+use crate::tridiagonal6::{cross_matrix, Factors6, Vec6};
+use crate::{Error, Mat3, SegmentLoad, Vec3};
+
+/// A fibre's kept response (module docs): valid for the step from `time` of `h` when its free
+/// step took exactly one sub-step.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct LinearResponse {
+    /// The cloud time of the step kept, its length and the sub-steps the free step took.
+    time: f64,
+    h: f64,
+    substeps: u32,
+    /// The scales of the unknowns, (w, G) = (sw w', sg G').
+    scales: (f64, f64),
+    joints: Option<JointRows>,
+    factors: Factors6,
+    mobility_trans: Vec<Mat3>,
+    /// What the sub-step solved: the velocities, m/s, the angular velocities, rad/s, and the
+    /// connectivity forces at the joints 0..=N, N.
+    velocity: Vec<Vec3>,
+    angular_velocity: Vec<Vec3>,
+    joint_force: Vec<Vec3>,
+    /// The tension correction ran (`connectivity.rs`): its stiffness is in the factors.
+    corrected: bool,
+}
+
+impl LinearResponse {
+    /// Forgets what was kept, at the first sub-step of a free step from `time`.
+    pub(crate) fn start(&mut self, time: f64) {
+        self.time = time;
+        self.substeps = 0;
+    }
+
+    /// Keeps the system of the sub-step of length `h` just solved (`work`).
+    pub(crate) fn keep(&mut self, h: f64, joints: JointRows, segments: usize, work: &Workspace) {
+        self.substeps += 1;
+        self.h = h;
+        self.scales = work.bending_scales;
+        self.joints = Some(joints);
+        work.bending_system
+            .factors_into(segments + 1, &mut self.factors);
+        self.mobility_trans.clear();
+        self.mobility_trans
+            .extend_from_slice(&work.mobility_trans[..segments]);
+        self.velocity.clear();
+        self.velocity
+            .extend_from_slice(&work.new_velocity[..segments]);
+        self.angular_velocity.clear();
+        self.angular_velocity
+            .extend_from_slice(&work.new_angular_velocity[..segments]);
+        self.joint_force.clear();
+        self.joint_force
+            .extend_from_slice(&work.joint_force[..=segments]);
+        self.corrected = work.tension_stiffness[..segments].iter().any(|&k| k != 0.0);
+    }
+
+    /// Forgets what was kept (tests: the step taken again by a sub-step).
+    #[cfg(test)]
+    pub(crate) fn forget(&mut self) {
+        self.substeps = 0;
+    }
+
+    /// Kept for the step from `time` of `dt`, a fibre of `segments`.
+    fn holds(&self, (time, dt): (f64, f64), segments: usize) -> Option<JointRows> {
+        let kept = self.substeps == 1
+            && self.h == dt
+            && self.time == time
+            && self.factors.rows() == segments + 1;
+        self.joints.filter(|_| kept)
+    }
+}
+
+/// The change of a kept sub-step's solution by added loads: per segment the change of its
+/// velocity (m/s) and angular velocity (rad/s), per joint 0..=N of its connectivity force (N).
+struct Change {
+    velocity: Vec<Vec3>,
+    angular_velocity: Vec<Vec3>,
+    joint_force: Vec<Vec3>,
+}
+
+/// The unit vector `z` turned by the rotation vector `phi` (Rodrigues, as `rotate_frame`) and
+/// the left Jacobian of the rotation at `phi`: a change `d phi` turns the result by
+/// `(J d phi) x`, `J = I + (1 - cos t)/t^2 [phi]x + (t - sin t)/t^3 [phi]x^2`.
+fn rotation_and_jacobian(phi: &Vec3, z: &Vec3) -> (Vec3, Mat3) {
+    let t2 = phi.norm_squared();
+    let (a, b, c) = if t2 < 1e-12 {
+        (1.0 - t2 / 6.0, 0.5 - t2 / 24.0, 1.0 / 6.0 - t2 / 120.0)
+    } else {
+        let t = t2.sqrt();
+        let (s, co) = t.sin_cos();
+        (s / t, (1.0 - co) / t2, (t - s) / (t2 * t))
+    };
+    let pz = phi.cross(z);
+    let turned = (z + pz * a + phi.cross(&pz) * b).normalize();
+    let k = cross_matrix(phi);
+    (turned, Mat3::identity() + k * b + k * k * c)
+}
+
+impl Fiber {
+    /// The displacement over the step from `time` of `dt` of each point `(segment, offset)` in
+    /// `points` (the offset along the segment's axis at the start of the step, m) per newton of
+    /// a force along `direction` (a unit vector) at `at` (segment, offset), m/N, into `out`,
+    /// from the response its free step kept (module docs). False when it kept none for this
+    /// step (`out` then untouched).
+    pub(crate) fn point_force_response(
+        &self,
+        (time, dt): (f64, f64),
+        at: (usize, f64),
+        direction: &Vec3,
+        points: impl Iterator<Item = (usize, f64)>,
+        out: &mut Vec<Vec3>,
+    ) -> bool {
+        let n = self.len();
+        if self.response.holds((time, dt), n).is_none() {
+            return false;
+        }
+        let start = self.saved_states();
+        let (i, s) = at;
+        let lever = start[i].axis() * s;
+        let load = |j: usize| {
+            if j == i {
+                (*direction, lever.cross(direction))
+            } else {
+                (Vec3::zeros(), Vec3::zeros())
+            }
+        };
+        let Some(change) = self.response_to(load) else {
+            return false;
+        };
+        let r = &self.response;
+        let free = |i: usize| i < n && !self.props[i].clamped;
+        // The derivative of the update (`substep.rs`, stage 6): each free segment's axis
+        // turned by the rotation vector phi = h w, through the left Jacobian of the rotation
+        // at the free step's phi; the centres moved by h v, then the joints closed from the
+        // anchor along the turned axes (`Fiber::correct_positions`).
+        let mut axis_change = vec![Vec3::zeros(); n];
+        let mut centre_change = vec![Vec3::zeros(); n];
+        for j in (0..n).filter(|&j| free(j)) {
+            let phi = r.angular_velocity[j] * dt;
+            let (turned, jacobian) = rotation_and_jacobian(&phi, &start[j].axis());
+            axis_change[j] =
+                (jacobian * (change.angular_velocity[j] * dt)).cross(&turned) * self.props[j].half;
+            centre_change[j] = change.velocity[j] * dt;
+        }
+        let a = match self.anchor {
+            Anchor::Segment(a) => a,
+            Anchor::Start(_) => {
+                centre_change[0] = axis_change[0];
+                0
+            }
+            Anchor::End(_) => {
+                centre_change[n - 1] = -axis_change[n - 1];
+                n - 1
+            }
+        };
+        for j in a + 1..n {
+            centre_change[j] = centre_change[j - 1] + axis_change[j - 1] + axis_change[j];
+        }
+        for j in (0..a).rev() {
+            centre_change[j] = centre_change[j + 1] - axis_change[j + 1] - axis_change[j];
+        }
+        out.clear();
+        for (j, offset) in points {
+            out.push(centre_change[j] + axis_change[j] * (offset / self.props[j].half));
+        }
+        true
+    }
+
+    /// The change of the kept sub-step's solution by the loads `load(i)` = (force, torque) on
+    /// each segment i, N and N m: one solve with the kept factors (module docs). None when
+    /// nothing is kept.
+    fn response_to(&self, load: impl Fn(usize) -> (Vec3, Vec3)) -> Option<Change> {
+        let r = &self.response;
+        let n = self.len();
+        let joints = r.joints?;
+        let free = |i: usize| i < n && !self.props[i].clamped;
+        let joint = |k: usize| k >= joints.lo && k <= joints.hi;
+        let (sw, sg) = r.scales;
+        // The right-hand side (`implicit_bending.rs`): a torque in the rotation rows of its
+        // segment, a force's free velocity `M_i F` in the closure rows of joints i (with -)
+        // and i + 1 (with +).
+        let mut x = vec![Vec6::zeros(); n + 1];
+        let mut moved = vec![Vec3::zeros(); n];
+        for i in (0..n).filter(|&i| free(i)) {
+            let (force, torque) = load(i);
+            if force == Vec3::zeros() && torque == Vec3::zeros() {
+                continue;
+            }
+            moved[i] = r.mobility_trans[i] * force;
+            let mut rows = x[i].fixed_rows_mut::<3>(0);
+            rows += torque * sw;
+            if joint(i) {
+                let mut rows = x[i].fixed_rows_mut::<3>(3);
+                rows -= moved[i] * sg;
+            }
+            if joint(i + 1) {
+                let mut rows = x[i + 1].fixed_rows_mut::<3>(3);
+                rows += moved[i] * sg;
+            }
+        }
+        r.factors.solve_in_place(&mut x);
+        let joint_force: Vec<Vec3> = (0..=n)
+            .map(|k| {
+                if joint(k) {
+                    Vec3::new(x[k][3], x[k][4], x[k][5]) * sg
+                } else {
+                    Vec3::zeros()
+                }
+            })
+            .collect();
+        let mut change = Change {
+            velocity: vec![Vec3::zeros(); n],
+            angular_velocity: vec![Vec3::zeros(); n],
+            joint_force,
+        };
+        for i in (0..n).filter(|&i| free(i)) {
+            change.angular_velocity[i] = Vec3::new(x[i][0], x[i][1], x[i][2]) * sw;
+            change.velocity[i] = moved[i]
+                + r.mobility_trans[i] * (change.joint_force[i + 1] - change.joint_force[i]);
+        }
+        Some(change)
+    }
+
+    /// Takes the step from `time` of `dt` again from its start (the caller rolled the fibre
+    /// back) with `extra` added to the loads of its free step, from the kept response instead
+    /// of a sub-step: the kept solution plus its change by `extra`, then the connectivity
+    /// limit, the joint turn and the update as the sub-step does them (`substep.rs`, stages
+    /// 4a to 6). The same linear system solved for the same right-hand side, so the same step
+    /// to round-off. False, the fibre untouched, when it cannot: nothing kept for this step,
+    /// the tension correction ran or would run, the sub-step would be rejected, or the fibre
+    /// books reactions or stresslets; the caller then steps it.
+    pub(crate) fn restep_from_response(
+        &mut self,
+        ctx: &StepContext,
+        (time, dt): (f64, f64),
+        extra: &[SegmentLoad],
+        work: &mut Workspace,
+    ) -> Result<bool, Error> {
+        let n = self.len();
+        let Some(joints) = self.response.holds((time, dt), n) else {
+            return Ok(false);
+        };
+        if self.response.corrected || self.books_reactions() || self.records_stresslets() {
+            return Ok(false);
+        }
+        let load = |i: usize| {
+            let l = extra.get(i).copied().unwrap_or_default();
+            (l.force, l.torque)
+        };
+        let Some(change) = self.response_to(load) else {
+            return Ok(false);
+        };
+        let r = &self.response;
+        for i in 0..n {
+            work.new_velocity[i] = r.velocity[i] + change.velocity[i];
+            work.new_angular_velocity[i] = r.angular_velocity[i] + change.angular_velocity[i];
+        }
+        for k in 0..=n {
+            work.joint_force[k] = r.joint_force[k] + change.joint_force[k];
+        }
+        work.tension_stiffness[..n].fill(0.0);
+        let params = ctx.params;
+        let sub = &params.substepping;
+        let limit = self.connectivity_limit(params.physics.inertia, true, work, joints);
+        if dt > 1.5 * (sub.safety * limit) {
+            return Ok(false);
+        }
+        let at = (ctx.fiber, time);
+        if self
+            .check_joint_turn(sub.automatic, dt, at, work)?
+            .is_some()
+        {
+            return Ok(false);
+        }
+        if sub.automatic {
+            self.geometric_limit = limit;
+        }
+        self.record_tension(true, joints, work);
+        self.update(dt, at, work)?;
+        self.check_result(ctx.fiber, time + dt)?;
+        self.set_last_substeps(1);
+        Ok(true)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{
+        AnalyticFlow, Cloud, CloudParams, ContactModel, Contacts, EquilibriumShape, FiberSpec,
+        SegmentLoad, Vec3,
+    };
+
+    /// The kept response of a curved fibre's free step in shear against stepping it again with
+    /// a small force added: the displacements per newton agree to 1e-5 of the largest (the
+    /// secant's non-linearity in its probe), with inertia and without; the step taken again
+    /// from the kept response equals the one a sub-step takes to round-off.
+    #[test]
+    fn the_kept_response_is_the_steps_derivative() {
+        for inertia in [false, true] {
+            let mut params = CloudParams {
+                threads: 1,
+                contacts: Contacts {
+                    model: ContactModel::Constraint,
+                    ..Contacts::default()
+                },
+                ..CloudParams::default()
+            };
+            params.physics.inertia = inertia;
+            let mut cloud = Cloud::new(params).expect("the parameters");
+            let (l, d) = (1e-3, 2e-5);
+            let mut spec = FiberSpec::straight(6, l, d);
+            spec.youngs_modulus = 1e8;
+            spec.shape = EquilibriumShape::Arc { radius: 2.0 * l };
+            spec.direction = Vec3::new(1.0, 0.4, 0.3).normalize();
+            cloud.add_fiber(&spec).expect("a fibre");
+            let flow = AnalyticFlow::Shear { shear_rate: 10.0 };
+            let dt = 2e-3;
+            let mut step = cloud.begin_free_step(dt).expect("a step");
+            step.advance_to(dt, &flow).expect("the free step");
+            let cloud = step.cloud_mut();
+            assert_eq!(cloud.fibers[0].last_substeps(), 1, "one sub-step");
+            let time = cloud.time;
+            let n = cloud.fibers[0].len();
+            let points: Vec<(usize, f64)> = (0..n).map(|i| (i, 0.3 * l / 6.0)).collect();
+            let at = (2, -0.4 * l / 6.0);
+            let e = Vec3::new(0.3, -0.8, 0.5).normalize();
+            let mut tangent = Vec::new();
+            assert!(cloud.fibers[0].point_force_response(
+                (time, dt),
+                at,
+                &e,
+                points.iter().copied(),
+                &mut tangent
+            ));
+            let start = cloud.fibers[0].saved_states().to_vec();
+            let point = |c: &Cloud, (i, s): (usize, f64)| {
+                let st = &c.fibers[0].states[i];
+                st.position + st.axis() * s
+            };
+            let free: Vec<Vec3> = points.iter().map(|&p| point(cloud, p)).collect();
+            // A probe that moves the point by about 1e-5 d: the secant's own non-linearity is
+            // then about 5e-7 of the response (4.5e-6 at 1e-4 d, 4.5e-8 at 1e-6 d: round-off).
+            let scale = tangent[2].norm();
+            assert!(scale > 0.0);
+            let probe = 1e-5 * d / scale;
+            let mut loads = vec![SegmentLoad::default(); n];
+            let z = start[at.0].axis();
+            loads[at.0].force = e * probe;
+            loads[at.0].torque = (z * at.1).cross(&(e * probe));
+            // Again from the kept response, then by a sub-step: the same step to round-off.
+            cloud
+                .restep_fiber(0, &loads, &[], dt, &flow)
+                .expect("the step again");
+            let replayed = cloud.fibers[0].states.clone();
+            cloud.fibers[0].response.forget();
+            cloud
+                .restep_fiber(0, &loads, &[], dt, &flow)
+                .expect("the step again");
+            for (a, b) in replayed.iter().zip(&cloud.fibers[0].states) {
+                let dx = (a.position - b.position).norm() / l;
+                let dz = (a.axis() - b.axis()).norm();
+                let dv = (a.velocity - b.velocity).norm() / b.velocity.norm();
+                assert!(
+                    dx < 1e-14 && dz < 1e-14 && dv < 1e-13,
+                    "inertia {inertia}: replayed against stepped: position {dx:e} L, axis {dz:e}, \
+                     velocity {dv:e}"
+                );
+            }
+            let largest = tangent.iter().map(|t| t.norm()).fold(0.0, f64::max);
+            for (k, &p) in points.iter().enumerate() {
+                let secant = (point(cloud, p) - free[k]) / probe;
+                let err = (secant - tangent[k]).norm() / largest;
+                assert!(
+                    err < 1e-5,
+                    "inertia {inertia}, point {k}: the kept response {:?} against the step's \
+                     {:?} (error {err:e} of the largest)",
+                    tangent[k],
+                    secant
+                );
+            }
+            // Another step's time, or length, has no kept response.
+            let mut out = Vec::new();
+            assert!(!cloud.fibers[0].point_force_response(
+                (time, 0.5 * dt),
+                at,
+                &e,
+                points.iter().copied(),
+                &mut out
+            ));
+            assert!(out.is_empty());
+        }
+    }
+}
