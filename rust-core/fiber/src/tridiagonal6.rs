@@ -30,12 +30,13 @@ pub(crate) struct BlockTridiagonal6 {
 
 /// The block elimination of a system [`BlockTridiagonal6::solve`] solved, kept to solve it
 /// again for another right-hand side at O(N) without inverting a pivot (the fibre step's
-/// response to a load, `step/linear_response.rs`). Its vectors are reused: copying a system's
-/// factors into them allocates only when a longer fibre comes.
+/// response to a load, `step/linear_response.rs`): the inverted pivots and the couplings,
+/// `P_b^-1 U_b` applied as its two factors (kept for every fibre of a cloud with contacts, so
+/// the smaller store). Its vectors are reused: copying a system's factors into them allocates
+/// only when a longer fibre comes.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Factors6 {
     pivot_inv: Vec<Mat6>,
-    c_prime: Vec<Mat6>,
     upper: Vec<Coupling>,
 }
 
@@ -57,7 +58,7 @@ impl Factors6 {
             x[b] = self.pivot_inv[b] * reduced;
         }
         for b in (0..n.saturating_sub(1)).rev() {
-            x[b] -= self.c_prime[b] * x[b + 1];
+            x[b] -= self.pivot_inv[b] * self.upper[b].mul(&x[b + 1]);
         }
     }
 }
@@ -98,6 +99,16 @@ pub(crate) struct Coupling {
 }
 
 impl Coupling {
+    /// `U v` = `[C v1 - hz x v2; M v2]`.
+    #[inline]
+    fn mul(&self, v: &Vec6) -> Vec6 {
+        let v1 = v.fixed_rows::<3>(0).into_owned();
+        let v2 = v.fixed_rows::<3>(3).into_owned();
+        let top = self.rot * v1 - self.lever.cross(&v2);
+        let bottom = self.force * v2;
+        Vec6::new(top.x, top.y, top.z, bottom.x, bottom.y, bottom.z)
+    }
+
     /// `U^T v` = `[C^T v1; hz x v1 + M v2]`.
     #[inline]
     fn transpose_mul(&self, v: &Vec6) -> Vec6 {
@@ -209,8 +220,6 @@ impl BlockTridiagonal6 {
         let m = n.saturating_sub(1);
         out.pivot_inv.clear();
         out.pivot_inv.extend_from_slice(&self.pivot_inv[..n]);
-        out.c_prime.clear();
-        out.c_prime.extend_from_slice(&self.c_prime[..m]);
         out.upper.clear();
         out.upper.extend_from_slice(&self.upper[..m]);
     }
