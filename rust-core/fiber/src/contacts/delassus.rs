@@ -3,12 +3,16 @@
 //! The fibre step is linear in its loads to within its own small non-linearity (the tension
 //! correction, the sub-steps): the end-of-step displacement of a contact point is `x = x_ref +
 //! W (F - F_ref)`, W the block of the fibre's mobility over the step between its contact
-//! points (the Delassus operator's block). Its columns are measured when first needed (a
-//! contact point whose force leaves zero), by stepping the fibre once per such point and force
-//! direction (the normal without friction, the three axes with it), and kept for the search's
-//! solves; the solves run on `x_ref + W (F - F_ref)`: they cost O(contacts), not a fibre step
-//! each, and a contact that never carries force costs no step. When the linear problem has
-//! converged the touched fibres are stepped with its forces, the real residuals checked with
+//! points (the Delassus operator's block). Its columns are found when first needed (a contact
+//! point whose force leaves zero), one per such point and force direction (the normal without
+//! friction, the three axes with it), and kept for the search's solves: from the response the
+//! fibre's free step kept (`step/linear_response.rs`: the step's exact tangent at the free
+//! step, one O(N) solve with its factors), or, for a fibre that kept none (several sub-steps,
+//! explicit bending), measured by stepping it with a probe force added. The solves run on
+//! `x_ref + W (F - F_ref)`: they cost O(contacts), not a fibre step each, and a contact that
+//! never carries force costs nothing. When the linear problem has converged the touched fibres
+//! are stepped with its forces (again from the kept response where it can: the same step to
+//! round-off, without assembling it), the real residuals checked with
 //! the tolerance the iteration on real steps uses (`Cloud::iterate`), and if they miss it the
 //! model is anchored again at the real state (`x_ref`, `F_ref` the present ones, W kept) and
 //! solved again. The first anchoring of a step is at the free step (`F_ref = 0`), which the
@@ -235,9 +239,9 @@ impl Delassus {
         df.dot(&direction(self.dirs, d, &slot.normal))
     }
 
-    /// Measures every column the forces of `s` need (a slot whose force differs from the
-    /// reference) that is not measured yet: a step of its fibre with a probe force added to
-    /// the reference loads. `x_ref` the real displacements at the reference.
+    /// Finds every column the forces of `s` need (a slot whose force differs from the
+    /// reference) that is not known yet (`measure_one`). `x_ref` the real displacements at
+    /// the reference.
     #[allow(clippy::too_many_arguments)]
     fn measure(
         &mut self,
@@ -264,7 +268,9 @@ impl Delassus {
         Ok(())
     }
 
-    /// Measures the column of slot p and direction d (`measure`); `x` scratch.
+    /// The column of slot p and direction d (`measure`): from the response the fibre's free
+    /// step kept, else measured by a step of the fibre with a probe force added to the
+    /// reference loads; `x` scratch.
     #[allow(clippy::too_many_arguments)]
     fn measure_one(
         &mut self,
