@@ -13,9 +13,10 @@
 //! is the step's tangent at the free step. What it leaves out is the step's own small
 //! non-linearity in the loads (the frames' rotation, the joints closed from the anchor, the
 //! tension correction of a tension the loads change), which the constraint model's anchorings
-//! at real steps take in (`contacts/delassus.rs`). A fibre that took more than one sub-step,
-//! or the explicit-bending path (a single segment, `Bending::Explicit`), keeps nothing, and
-//! its columns are measured by stepping it.
+//! at real steps take in (`contacts/delassus.rs`). A fibre of one segment without joints (the
+//! explicit path) keeps its two mobilities, `v = M_t F` and `w = M_r T` being its whole
+//! response. A fibre that took more than one sub-step, or of several segments with explicit
+//! bending, keeps nothing, and its columns are measured by stepping it.
 
 use super::joint_system::JointRows;
 use crate::fiber::{Anchor, Fiber};
@@ -43,6 +44,9 @@ pub(crate) struct LinearResponse {
     joint_force: Vec<Vec3>,
     /// The tension correction ran (`connectivity.rs`): its stiffness is in the factors.
     corrected: bool,
+    /// A fibre of one free segment (the explicit path, no joint): its rotational mobility,
+    /// 1/(N m s), and no factors.
+    rigid: Option<Mat3>,
 }
 
 impl LinearResponse {
@@ -55,6 +59,7 @@ impl LinearResponse {
     /// Keeps the system of the sub-step of length `h` just solved (`work`).
     pub(crate) fn keep(&mut self, h: f64, joints: JointRows, segments: usize, work: &Workspace) {
         self.substeps += 1;
+        self.rigid = None;
         self.h = h;
         self.scales = work.bending_scales;
         self.joints = Some(joints);
@@ -75,6 +80,27 @@ impl LinearResponse {
         self.corrected = work.tension_stiffness[..segments].iter().any(|&k| k != 0.0);
     }
 
+    /// Keeps the sub-step of length `h` just solved (`work`) of a fibre of one segment without
+    /// joints (the explicit path): `v = M_t F`, `w = M_r T`, so its mobilities are the
+    /// response.
+    pub(crate) fn keep_rigid(&mut self, h: f64, joints: JointRows, work: &Workspace) {
+        self.substeps += 1;
+        self.h = h;
+        self.scales = (1.0, 1.0);
+        self.joints = Some(joints);
+        self.factors = Factors6::default();
+        self.rigid = Some(work.mobility_rot[0]);
+        self.mobility_trans.clear();
+        self.mobility_trans.push(work.mobility_trans[0]);
+        self.velocity.clear();
+        self.velocity.push(work.new_velocity[0]);
+        self.angular_velocity.clear();
+        self.angular_velocity.push(work.new_angular_velocity[0]);
+        self.joint_force.clear();
+        self.joint_force.extend([Vec3::zeros(); 2]);
+        self.corrected = false;
+    }
+
     /// Forgets what was kept (tests: the step taken again by a sub-step).
     #[cfg(test)]
     pub(crate) fn forget(&mut self) {
@@ -83,10 +109,11 @@ impl LinearResponse {
 
     /// Kept for the step from `time` of `dt`, a fibre of `segments`.
     fn holds(&self, (time, dt): (f64, f64), segments: usize) -> Option<JointRows> {
-        let kept = self.substeps == 1
-            && self.h == dt
-            && self.time == time
-            && self.factors.rows() == segments + 1;
+        let shape = match self.rigid {
+            Some(_) => segments == 1,
+            None => self.factors.rows() == segments + 1,
+        };
+        let kept = self.substeps == 1 && self.h == dt && self.time == time && shape;
         self.joints.filter(|_| kept)
     }
 }
@@ -195,6 +222,18 @@ impl Fiber {
         let n = self.len();
         let joints = r.joints?;
         let free = |i: usize| i < n && !self.props[i].clamped;
+        if let Some(rotation) = r.rigid {
+            let (force, torque) = if free(0) {
+                load(0)
+            } else {
+                (Vec3::zeros(), Vec3::zeros())
+            };
+            return Some(Change {
+                velocity: vec![r.mobility_trans[0] * force],
+                angular_velocity: vec![rotation * torque],
+                joint_force: vec![Vec3::zeros(); 2],
+            });
+        }
         let joint = |k: usize| k >= joints.lo && k <= joints.hi;
         let (sw, sg) = r.scales;
         // The right-hand side (`implicit_bending.rs`): a torque in the rotation rows of its
@@ -313,11 +352,12 @@ mod tests {
 
     /// The kept response of a curved fibre's free step in shear against stepping it again with
     /// a small force added: the displacements per newton agree to 1e-5 of the largest (the
-    /// secant's non-linearity in its probe), with inertia and without; the step taken again
-    /// from the kept response equals the one a sub-step takes to round-off.
+    /// secant's non-linearity in its probe), with inertia and without, and for a rigid fibre of
+    /// one segment; the step taken again from the kept response equals the one a sub-step
+    /// takes to round-off.
     #[test]
     fn the_kept_response_is_the_steps_derivative() {
-        for inertia in [false, true] {
+        for (segments, inertia) in [(6, false), (6, true), (1, false), (1, true)] {
             let mut params = CloudParams {
                 threads: 1,
                 contacts: Contacts {
@@ -329,9 +369,11 @@ mod tests {
             params.physics.inertia = inertia;
             let mut cloud = Cloud::new(params).expect("the parameters");
             let (l, d) = (1e-3, 2e-5);
-            let mut spec = FiberSpec::straight(6, l, d);
+            let mut spec = FiberSpec::straight(segments, l, d);
             spec.youngs_modulus = 1e8;
-            spec.shape = EquilibriumShape::Arc { radius: 2.0 * l };
+            if segments > 1 {
+                spec.shape = EquilibriumShape::Arc { radius: 2.0 * l };
+            }
             spec.direction = Vec3::new(1.0, 0.4, 0.3).normalize();
             cloud.add_fiber(&spec).expect("a fibre");
             let flow = AnalyticFlow::Shear { shear_rate: 10.0 };
@@ -342,8 +384,9 @@ mod tests {
             assert_eq!(cloud.fibers[0].last_substeps(), 1, "one sub-step");
             let time = cloud.time;
             let n = cloud.fibers[0].len();
-            let points: Vec<(usize, f64)> = (0..n).map(|i| (i, 0.3 * l / 6.0)).collect();
-            let at = (2, -0.4 * l / 6.0);
+            let half = 0.5 * l / segments as f64;
+            let points: Vec<(usize, f64)> = (0..n).map(|i| (i, 0.6 * half)).collect();
+            let at = (2.min(n - 1), -0.8 * half);
             let e = Vec3::new(0.3, -0.8, 0.5).normalize();
             let mut tangent = Vec::new();
             assert!(cloud.fibers[0].point_force_response(
@@ -361,7 +404,7 @@ mod tests {
             let free: Vec<Vec3> = points.iter().map(|&p| point(cloud, p)).collect();
             // A probe that moves the point by about 1e-5 d: the secant's own non-linearity is
             // then about 5e-7 of the response (4.5e-6 at 1e-4 d, 4.5e-8 at 1e-6 d: round-off).
-            let scale = tangent[2].norm();
+            let scale = tangent[at.0].norm();
             assert!(scale > 0.0);
             let probe = 1e-5 * d / scale;
             let mut loads = vec![SegmentLoad::default(); n];
@@ -383,7 +426,7 @@ mod tests {
                 let dv = (a.velocity - b.velocity).norm() / b.velocity.norm();
                 assert!(
                     dx < 1e-14 && dz < 1e-14 && dv < 1e-13,
-                    "inertia {inertia}: replayed against stepped: position {dx:e} L, axis {dz:e}, \
+                    "{segments} segments, inertia {inertia}: replayed against stepped: position {dx:e} L, axis {dz:e}, \
                      velocity {dv:e}"
                 );
             }
@@ -393,7 +436,7 @@ mod tests {
                 let err = (secant - tangent[k]).norm() / largest;
                 assert!(
                     err < 1e-5,
-                    "inertia {inertia}, point {k}: the kept response {:?} against the step's \
+                    "{segments} segments, inertia {inertia}, point {k}: the kept response {:?} against the step's \
                      {:?} (error {err:e} of the largest)",
                     tangent[k],
                     secant

@@ -102,8 +102,12 @@ impl Fiber {
             return Ok(Some(allowed));
         }
 
-        if ctx.keep_response && scheme.implicit_bending {
-            self.response.keep(h, joints, self.len(), work);
+        if ctx.keep_response {
+            if scheme.implicit_bending {
+                self.response.keep(h, joints, self.len(), work);
+            } else if self.len() == 1 && joints.rows == 0 && !scheme.spin_solve() {
+                self.response.keep_rigid(h, joints, work);
+            }
         }
 
         // 6. Update (the tension and the stresslet recorded first: with the axes and positions
