@@ -80,7 +80,7 @@ if plain == 0 or step == 0:
 print(f"{sys.argv[2]} fibres, instructions (millions, all steps): fibre step alone {plain / 1e6:.0f}; "
       f"with contacts {step / 1e6:.0f} (free step {free / 1e6:.0f}, searches "
       f"{of('PairList::find') / 1e6:.0f} of which whole searches {of('PairList::build') / 1e6:.0f}, "
-      f"solves of the pairs {of('::solve_pairs') / 1e6:.0f} of which fibre steps "
+      f"solves of the pairs {of('::solve_pairs') / 1e6:.0f} of which stepping fibres again "
       f"{of('::restep_fiber') / 1e6:.0f})")
 print(f"  contacts' step / fibre step alone: {step / plain:.2f} (without its free step {(step - free) / plain:.2f})")
 PY
