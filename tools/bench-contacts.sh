@@ -16,7 +16,8 @@
 #                  the machine's load does not move: the contacts' step (free step
 #                  included, and without it) over the fibre step alone, and the
 #                  searches and the solve of the pairs, over all the steps (warm-up
-#                  included). About 50 times slower: 1000 fibres take a minute.
+#                  included), each part profiled on its own. About 50 times slower:
+#                  1000 fibres take two minutes.
 #
 # Printed per box: the fibre step alone (contacts off), then with contacts the
 # free step, the pair search, the solve (everything else of the contacts' part
@@ -56,28 +57,41 @@ command -v valgrind >/dev/null && command -v callgrind_annotate >/dev/null || {
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 for n in $fibres; do
-    valgrind --tool=callgrind --callgrind-out-file="$work/cg.$n" \
-        "$bin" "$n" "$steps" "$warmup" "$crowding" >/dev/null 2>&1
-    callgrind_annotate --inclusive=yes --threshold=100 "$work/cg.$n" 2>/dev/null >"$work/cg.$n.txt"
-    python3 - "$work/cg.$n.txt" "$n" <<'PY'
+    # One profile per part, each collecting only it: the fibre step alone (the run with contacts
+    # off) and the contacts' step, so that the free step is the contacts' run's alone. (A step
+    # taken in halves would call the contacts' step again inside it and toggle the collection
+    # off there; the benchmark's steps are taken whole.)
+    for part in step_plain constraint_step; do
+        valgrind --tool=callgrind --callgrind-out-file="$work/cg.$n.$part" \
+            --toggle-collect="*::$part" "$bin" "$n" "$steps" "$warmup" "$crowding" >/dev/null 2>&1
+        callgrind_annotate --inclusive=yes --threshold=100 "$work/cg.$n.$part" 2>/dev/null \
+            >"$work/cg.$n.$part.txt"
+    done
+    python3 - "$work/cg.$n.step_plain.txt" "$work/cg.$n.constraint_step.txt" "$n" <<'PY'
 import re, sys
 # Inclusive instructions per function (the largest entry of a name: inlined copies have
-# their own lines).
-totals = {}
+# their own lines), and the profile's total.
 pattern = re.compile(r"\s*([\d,]+)\s+\(\s*[\d.]+%\)\s+\S+?\.(?:rs|c|h|S):(.*) \[/.*\]$")
-for line in open(sys.argv[1]):
-    m = pattern.match(line)
-    if m:
-        name = re.sub(r"<impl [^>]*>", "", m.group(2))
-        totals[name] = max(totals.get(name, 0), int(m.group(1).replace(",", "")))
+total = re.compile(r"\s*([\d,]+)\s+\(\s*100.0%\)\s+PROGRAM TOTALS")
+def read(path):
+    totals, whole = {}, 0
+    for line in open(path):
+        t = total.match(line)
+        if t:
+            whole = int(t.group(1).replace(",", ""))
+        m = pattern.match(line)
+        if m:
+            name = re.sub(r"<impl [^>]*>", "", m.group(2))
+            totals[name] = max(totals.get(name, 0), int(m.group(1).replace(",", "")))
+    return totals, whole
+_, plain = read(sys.argv[1])
+totals, step = read(sys.argv[2])
 def of(suffix):
     return max([v for k, v in totals.items() if k.endswith(suffix)] + [0])
-plain = of("::step_plain")
-step = of("::constraint_step")
 free = of("CloudStep::advance_to")
 if plain == 0 or step == 0:
     sys.exit("callgrind gave no count of the steps")
-print(f"{sys.argv[2]} fibres, instructions (millions, all steps): fibre step alone {plain / 1e6:.0f}; "
+print(f"{sys.argv[3]} fibres, instructions (millions, all steps): fibre step alone {plain / 1e6:.0f}; "
       f"with contacts {step / 1e6:.0f} (free step {free / 1e6:.0f}, searches "
       f"{of('PairList::find') / 1e6:.0f} of which whole searches {of('PairList::build') / 1e6:.0f}, "
       f"solves of the pairs {of('::solve_pairs') / 1e6:.0f} of which stepping fibres again "

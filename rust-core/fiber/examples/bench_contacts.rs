@@ -120,6 +120,8 @@ struct Figures {
     searches_about: f64,
     touching: f64,
     min_gap: f64,
+    /// Steps taken in parts (warm-up included: the instruction count covers it).
+    split: f64,
 }
 
 fn run(
@@ -165,12 +167,16 @@ fn run(
         searches_about: 0.0,
         touching: 0.0,
         min_gap: f64::INFINITY,
+        split: 0.0,
     };
     for k in 0..warmup + steps {
         let (t, cpu) = (Instant::now(), thread_cpu());
         cloud.step(dt, &flow).expect("a step");
         let elapsed = t.elapsed().as_secs_f64();
         let cpu = thread_cpu() - cpu;
+        if cloud.contact_step_summary().contact_substeps > 1 {
+            f.split += 1.0;
+        }
         if k < warmup {
             continue;
         }
@@ -215,6 +221,7 @@ fn run(
         searches_about: f.searches_about / steps as f64,
         touching: 2.0 * f.touching / (steps * start.len()) as f64,
         min_gap: f.min_gap,
+        split: f.split,
     }
 }
 
@@ -291,10 +298,12 @@ fn main() {
     );
     println!(
         "  per fibre: {:.2} touching pairs (gap < 1e-2 d), {:.2} contact points with force; \
-         passes per step {:.1}, smallest gap {:.2e} d",
+         passes per step {:.1}, smallest gap {:.2e} d; steps taken in parts {} (of {})",
         on.touching,
         on.forces,
         on.passes,
-        on.min_gap / D
+        on.min_gap / D,
+        on.split,
+        warmup + steps
     );
 }
