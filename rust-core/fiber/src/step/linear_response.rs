@@ -346,18 +346,27 @@ impl Fiber {
 #[cfg(test)]
 mod tests {
     use crate::{
-        AnalyticFlow, Cloud, CloudParams, ContactModel, Contacts, EquilibriumShape, FiberSpec,
-        SegmentLoad, Vec3,
+        AnalyticFlow, Cloud, CloudParams, Constraint, ContactModel, Contacts, EquilibriumShape,
+        FiberSpec, SegmentLoad, Vec3,
     };
 
     /// The kept response of a curved fibre's free step in shear against stepping it again with
     /// a small force added: the displacements per newton agree to 1e-5 of the largest (the
-    /// secant's non-linearity in its probe), with inertia and without, and for a rigid fibre of
-    /// one segment; the step taken again from the kept response equals the one a sub-step
+    /// secant's non-linearity in its probe), with inertia and without, free, pinned at either
+    /// end or with a clamped segment, and for a rigid fibre of one segment; the step taken again from the kept response equals the one a sub-step
     /// takes to round-off.
     #[test]
     fn the_kept_response_is_the_steps_derivative() {
-        for (segments, inertia) in [(6, false), (6, true), (1, false), (1, true)] {
+        let cases = [
+            (6, false, Constraint::Free),
+            (6, true, Constraint::Free),
+            (6, false, Constraint::PinnedStart),
+            (6, true, Constraint::PinnedEnd),
+            (6, false, Constraint::Clamped { segment: 4 }),
+            (1, false, Constraint::Free),
+            (1, true, Constraint::Free),
+        ];
+        for (segments, inertia, constraint) in cases {
             let mut params = CloudParams {
                 threads: 1,
                 contacts: Contacts {
@@ -374,6 +383,7 @@ mod tests {
             if segments > 1 {
                 spec.shape = EquilibriumShape::Arc { radius: 2.0 * l };
             }
+            spec.constraint = constraint;
             spec.direction = Vec3::new(1.0, 0.4, 0.3).normalize();
             cloud.add_fiber(&spec).expect("a fibre");
             let flow = AnalyticFlow::Shear { shear_rate: 10.0 };
@@ -420,13 +430,18 @@ mod tests {
             cloud
                 .restep_fiber(0, &loads, &[], dt, &flow)
                 .expect("the step again");
+            let fastest = cloud.fibers[0]
+                .states
+                .iter()
+                .map(|s| s.velocity.norm())
+                .fold(0.0, f64::max);
             for (a, b) in replayed.iter().zip(&cloud.fibers[0].states) {
                 let dx = (a.position - b.position).norm() / l;
                 let dz = (a.axis() - b.axis()).norm();
-                let dv = (a.velocity - b.velocity).norm() / b.velocity.norm();
+                let dv = (a.velocity - b.velocity).norm() / fastest;
                 assert!(
                     dx < 1e-14 && dz < 1e-14 && dv < 1e-13,
-                    "{segments} segments, inertia {inertia}: replayed against stepped: position {dx:e} L, axis {dz:e}, \
+                    "{segments} segments, inertia {inertia}, {constraint:?}: replayed against stepped: position {dx:e} L, axis {dz:e}, \
                      velocity {dv:e}"
                 );
             }
@@ -436,7 +451,7 @@ mod tests {
                 let err = (secant - tangent[k]).norm() / largest;
                 assert!(
                     err < 1e-5,
-                    "{segments} segments, inertia {inertia}, point {k}: the kept response {:?} against the step's \
+                    "{segments} segments, inertia {inertia}, {constraint:?}, point {k}: the kept response {:?} against the step's \
                      {:?} (error {err:e} of the largest)",
                     tangent[k],
                     secant
