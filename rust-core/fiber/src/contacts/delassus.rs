@@ -222,13 +222,19 @@ impl Delassus {
                 stepped[f].extend_from_slice(loads);
             }
         }
+        self.displacements(cloud, t, x);
+        Ok(())
+    }
+
+    /// The displacements of touched fibre t's slots over the step as it stands, into x.
+    fn displacements(&self, cloud: &Cloud, t: usize, x: &mut [Vec3]) {
+        let f = self.touched[t];
         for &p in self.fiber_slots(t) {
             let slot = &self.slots[p];
             let c0 = &slot.capsule;
             let now = cloud.capsule_now(f, c0.segment);
             x[p] = point_displacement(c0, &now, slot.offset);
         }
-        Ok(())
     }
 
     /// The change of the forces at slot p from the reference along each direction.
@@ -533,9 +539,9 @@ impl Cloud {
             // would step every fibre that carried force.
             let free = anchor == 0 && w.touched.iter().all(|&f| stepped[f].is_empty());
             let (f_ref, t_ref) = if free {
+                // Every touched fibre holds its free step already.
                 for t in 0..w.touched.len() {
-                    let l = vec![SegmentLoad::default(); self.fibers[w.touched[t]].len()];
-                    w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
+                    w.displacements(self, t, &mut x_ref);
                 }
                 dirty.fill(false);
                 residual_of(s, &x_ref, &mut residual, &all);
