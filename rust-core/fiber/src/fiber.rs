@@ -100,7 +100,7 @@ pub(crate) struct Fiber {
     pub(crate) saved_stresslets: Vec<crate::SymmTensor>,
     /// The step's response to a load, kept from the constraint model's free step
     /// (`step/linear_response.rs`).
-    pub(crate) response: crate::step::linear_response::LinearResponse,
+    pub(crate) response: crate::step::kept_response::KeptResponse,
 }
 
 /// The `(twist, bend)` angles of each joint of a shape.

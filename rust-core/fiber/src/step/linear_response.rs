@@ -21,102 +21,8 @@
 use super::joint_system::JointRows;
 use crate::fiber::{Anchor, Fiber};
 use crate::step::workspace::{StepContext, Workspace};
-use crate::tridiagonal6::{cross_matrix, Factors6, Vec6};
+use crate::tridiagonal6::{cross_matrix, Vec6};
 use crate::{Error, Mat3, SegmentLoad, Vec3};
-
-/// A fibre's kept response (module docs): valid for the step from `time` of `h` when its free
-/// step took exactly one sub-step.
-#[derive(Clone, Debug, Default)]
-pub(crate) struct LinearResponse {
-    /// The cloud time of the step kept, its length and the sub-steps the free step took.
-    time: f64,
-    h: f64,
-    substeps: u32,
-    /// The scales of the unknowns, (w, G) = (sw w', sg G').
-    scales: (f64, f64),
-    joints: Option<JointRows>,
-    factors: Factors6,
-    mobility_trans: Vec<Mat3>,
-    /// What the sub-step solved: the velocities, m/s, the angular velocities, rad/s, and the
-    /// connectivity forces at the joints 0..=N, N.
-    velocity: Vec<Vec3>,
-    angular_velocity: Vec<Vec3>,
-    joint_force: Vec<Vec3>,
-    /// The tension correction ran (`connectivity.rs`): its stiffness is in the factors.
-    corrected: bool,
-    /// A fibre of one free segment (the explicit path, no joint): its rotational mobility,
-    /// 1/(N m s), and no factors.
-    rigid: Option<Mat3>,
-}
-
-impl LinearResponse {
-    /// Forgets what was kept, at the first sub-step of a free step from `time`.
-    pub(crate) fn start(&mut self, time: f64) {
-        self.time = time;
-        self.substeps = 0;
-    }
-
-    /// Keeps the system of the sub-step of length `h` just solved (`work`).
-    pub(crate) fn keep(&mut self, h: f64, joints: JointRows, segments: usize, work: &Workspace) {
-        self.substeps += 1;
-        self.rigid = None;
-        self.h = h;
-        self.scales = work.bending_scales;
-        self.joints = Some(joints);
-        work.bending_system
-            .factors_into(segments + 1, &mut self.factors);
-        self.mobility_trans.clear();
-        self.mobility_trans
-            .extend_from_slice(&work.mobility_trans[..segments]);
-        self.velocity.clear();
-        self.velocity
-            .extend_from_slice(&work.new_velocity[..segments]);
-        self.angular_velocity.clear();
-        self.angular_velocity
-            .extend_from_slice(&work.new_angular_velocity[..segments]);
-        self.joint_force.clear();
-        self.joint_force
-            .extend_from_slice(&work.joint_force[..=segments]);
-        self.corrected = work.tension_stiffness[..segments].iter().any(|&k| k != 0.0);
-    }
-
-    /// Keeps the sub-step of length `h` just solved (`work`) of a fibre of one segment without
-    /// joints (the explicit path): `v = M_t F`, `w = M_r T`, so its mobilities are the
-    /// response.
-    pub(crate) fn keep_rigid(&mut self, h: f64, joints: JointRows, work: &Workspace) {
-        self.substeps += 1;
-        self.h = h;
-        self.scales = (1.0, 1.0);
-        self.joints = Some(joints);
-        self.factors = Factors6::default();
-        self.rigid = Some(work.mobility_rot[0]);
-        self.mobility_trans.clear();
-        self.mobility_trans.push(work.mobility_trans[0]);
-        self.velocity.clear();
-        self.velocity.push(work.new_velocity[0]);
-        self.angular_velocity.clear();
-        self.angular_velocity.push(work.new_angular_velocity[0]);
-        self.joint_force.clear();
-        self.joint_force.extend([Vec3::zeros(); 2]);
-        self.corrected = false;
-    }
-
-    /// Forgets what was kept (tests: the step taken again by a sub-step).
-    #[cfg(test)]
-    pub(crate) fn forget(&mut self) {
-        self.substeps = 0;
-    }
-
-    /// Kept for the step from `time` of `dt`, a fibre of `segments`.
-    fn holds(&self, (time, dt): (f64, f64), segments: usize) -> Option<JointRows> {
-        let shape = match self.rigid {
-            Some(_) => segments == 1,
-            None => self.factors.rows() == segments + 1,
-        };
-        let kept = self.substeps == 1 && self.h == dt && self.time == time && shape;
-        self.joints.filter(|_| kept)
-    }
-}
 
 /// The change of a kept sub-step's solution by added loads: per segment the change of its
 /// velocity (m/s) and angular velocity (rad/s), per joint 0..=N of its connectivity force (N).
@@ -159,7 +65,7 @@ impl Fiber {
         out: &mut Vec<Vec3>,
     ) -> bool {
         let n = self.len();
-        if self.response.holds((time, dt), n).is_none() {
+        if !self.response.holds((time, dt), n) {
             return false;
         }
         let start = self.saved_states();
@@ -172,9 +78,7 @@ impl Fiber {
                 (Vec3::zeros(), Vec3::zeros())
             }
         };
-        let Some(change) = self.response_to(load) else {
-            return false;
-        };
+        let change = self.response_to(load);
         let r = &self.response;
         let free = |i: usize| i < n && !self.props[i].clamped;
         // The derivative of the update (`substep.rs`, stage 6): each free segment's axis
@@ -215,12 +119,12 @@ impl Fiber {
     }
 
     /// The change of the kept sub-step's solution by the loads `load(i)` = (force, torque) on
-    /// each segment i, N and N m: one solve with the kept factors (module docs). None when
-    /// nothing is kept.
-    fn response_to(&self, load: impl Fn(usize) -> (Vec3, Vec3)) -> Option<Change> {
+    /// each segment i, N and N m: one solve with the kept factors (module docs); the caller
+    /// checked that it holds.
+    fn response_to(&self, load: impl Fn(usize) -> (Vec3, Vec3)) -> Change {
         let r = &self.response;
         let n = self.len();
-        let joints = r.joints?;
+        let joints = JointRows::of(self.anchor, n);
         let free = |i: usize| i < n && !self.props[i].clamped;
         if let Some(rotation) = r.rigid {
             let (force, torque) = if free(0) {
@@ -228,11 +132,11 @@ impl Fiber {
             } else {
                 (Vec3::zeros(), Vec3::zeros())
             };
-            return Some(Change {
+            return Change {
                 velocity: vec![r.mobility_trans[0] * force],
                 angular_velocity: vec![rotation * torque],
                 joint_force: vec![Vec3::zeros(); 2],
-            });
+            };
         }
         let joint = |k: usize| k >= joints.lo && k <= joints.hi;
         let (sw, sg) = r.scales;
@@ -278,7 +182,7 @@ impl Fiber {
             change.velocity[i] = moved[i]
                 + r.mobility_trans[i] * (change.joint_force[i + 1] - change.joint_force[i]);
         }
-        Some(change)
+        change
     }
 
     /// Takes the step from `time` of `dt` again from its start (the caller rolled the fibre
@@ -297,9 +201,10 @@ impl Fiber {
         work: &mut Workspace,
     ) -> Result<bool, Error> {
         let n = self.len();
-        let Some(joints) = self.response.holds((time, dt), n) else {
+        if !self.response.holds((time, dt), n) {
             return Ok(false);
-        };
+        }
+        let joints = JointRows::of(self.anchor, n);
         if self.response.corrected || self.books_reactions() || self.records_stresslets() {
             return Ok(false);
         }
@@ -307,9 +212,7 @@ impl Fiber {
             let l = extra.get(i).copied().unwrap_or_default();
             (l.force, l.torque)
         };
-        let Some(change) = self.response_to(load) else {
-            return Ok(false);
-        };
+        let change = self.response_to(load);
         let r = &self.response;
         for i in 0..n {
             work.new_velocity[i] = r.velocity[i] + change.velocity[i];

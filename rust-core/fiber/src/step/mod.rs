@@ -6,7 +6,7 @@
 //! the segments' own moments (drag torques, axial lines) carried as forces
 //! (`carried_moments.rs`). How many sub-steps a step
 //! takes, and their retries, is the cloud's clock (`clock.rs`). The step's response to a load,
-//! kept from the free step for the contacts, is `linear_response.rs`.
+//! from what the free step keeps for the contacts (`kept_response.rs`), is `linear_response.rs`.
 
 pub(crate) mod carried_moments;
 pub(crate) mod clock;
@@ -14,6 +14,7 @@ mod connectivity;
 mod extrapolated;
 pub(crate) mod implicit_bending;
 mod joint_system;
+pub(crate) mod kept_response;
 pub(crate) mod linear_response;
 pub(crate) mod reaction;
 pub(crate) mod stepper;

@@ -104,9 +104,9 @@ impl Fiber {
 
         if ctx.keep_response {
             if scheme.implicit_bending {
-                self.response.keep(h, joints, self.len(), work);
+                self.response.keep(h, self.len(), work);
             } else if self.len() == 1 && joints.rows == 0 && !scheme.spin_solve() {
-                self.response.keep_rigid(h, joints, work);
+                self.response.keep_rigid(h, work);
             }
         }
 
