@@ -1,22 +1,30 @@
-//! The fibre step's response to a change of its loads, kept from its free step: what the
-//! constraint model's contacts measure columns of their Delassus operator with
-//! (`contacts/delassus.rs`).
+//! The fibre step's response to a change of its loads, from what its free step kept
+//! (`kept_response.rs`): the constraint model's Delassus columns (`contacts/delassus.rs`) and its
+//! steps taken again with contact loads (`Cloud::restep_fiber`).
 //!
 //! With implicit bending a sub-step solves one linear system whose matrix does not depend on
 //! the external loads; a load enters its right-hand side only (`implicit_bending.rs`: a force
 //! F on segment i through the free velocity `M_i F` in the closure rows of joints i and i+1, a
 //! torque T in the rotation rows of segment i). A fibre whose free step was a single sub-step
-//! of the whole step keeps that system's factors (`tridiagonal6::Factors6`), its scales and
-//! its translational mobilities; the change of its velocities by an added load is then one
-//! solve with the kept factors, O(N), and the change of a point's displacement over the step
-//! `dt (dv_i + dw_i x z_i s)` for the point at s along segment i's axis z_i at the start. This
-//! is the step's tangent at the free step. What it leaves out is the step's own small
-//! non-linearity in the loads (the frames' rotation, the joints closed from the anchor, the
-//! tension correction of a tension the loads change), which the constraint model's anchorings
-//! at real steps take in (`contacts/delassus.rs`). A fibre of one segment without joints (the
-//! explicit path) keeps its two mobilities, `v = M_t F` and `w = M_r T` being its whole
-//! response. A fibre that took more than one sub-step, or of several segments with explicit
-//! bending, keeps nothing, and its columns are measured by stepping it.
+//! of the whole step keeps that system's factors (`tridiagonal6::Factors6`), its scales, its
+//! translational mobilities and its solution; the change of its velocities by added loads is
+//! then one solve with the kept factors, O(N).
+//!
+//! - A column ([`Fiber::point_force_response`]): the change of a point's displacement per
+//!   newton of a point force, through the derivative of the update (the frames turned through
+//!   the rotation's left Jacobian, the joints closed from the anchor): the step's exact
+//!   tangent at the free step. What it leaves out is the step's second-order non-linearity in
+//!   the loads (and a tension correction the loads would start), which the constraint model's
+//!   anchorings at real steps take in.
+//! - A step again ([`Fiber::restep_from_response`]): the kept solution plus its change by the
+//!   contact loads, then the sub-step's own checks and update: the same linear system for the
+//!   same right-hand side, so the same step to round-off, without assembling and factorising
+//!   it again.
+//!
+//! A fibre of one segment without joints (the explicit path) keeps its two mobilities,
+//! `v = M_t F` and `w = M_r T` being its whole response. A fibre that took more than one
+//! sub-step, or of several segments with explicit bending, keeps nothing: its columns are
+//! measured by stepping it, and it is stepped again by a sub-step.
 
 use super::joint_system::JointRows;
 use crate::fiber::{Anchor, Fiber};
