@@ -101,19 +101,25 @@ pub(crate) fn angle_over_sine(s: f64, d: f64) -> f64 {
     }
 }
 
-/// Rotates the frame by the rotation vector `phi` (axis * angle) with Rodrigues' formula applied
-/// to its x and z axes (y follows from them in [`orthonormalize`]), then re-orthonormalises.
+/// The coefficients of Rodrigues' formula for a rotation vector `phi` with `theta2 = |phi|^2`:
+/// `v' = v + a (phi x v) + b phi x (phi x v)`, `a = sin(t)/t`, `b = (1 - cos(t))/t^2` (their
+/// series for a tiny angle).
 #[inline]
-pub(crate) fn rotate_frame(frame: &mut Mat3, phi: &Vec3) {
-    let theta2 = phi.norm_squared();
-    // v' = v + a (phi x v) + b phi x (phi x v), a = sin(t)/t, b = (1 - cos(t))/t^2.
-    let (a, b) = if theta2 < 1e-16 {
+pub(crate) fn rodrigues_coefficients(theta2: f64) -> (f64, f64) {
+    if theta2 < 1e-16 {
         (1.0 - theta2 / 6.0, 0.5 - theta2 / 24.0)
     } else {
         let theta = theta2.sqrt();
         let (s, c) = theta.sin_cos();
         (s / theta, (1.0 - c) / theta2)
-    };
+    }
+}
+
+/// Rotates the frame by the rotation vector `phi` (axis * angle) with Rodrigues' formula applied
+/// to its x and z axes (y follows from them in [`orthonormalize`]), then re-orthonormalises.
+#[inline]
+pub(crate) fn rotate_frame(frame: &mut Mat3, phi: &Vec3) {
+    let (a, b) = rodrigues_coefficients(phi.norm_squared());
     let turn = |v: Vec3| {
         let pv = phi.cross(&v);
         v + pv * a + phi.cross(&pv) * b

@@ -36,6 +36,13 @@ use crate::{CloudParams, Error};
 /// first changes.
 const MAX_TENSION_CORRECTIONS: usize = 2;
 
+/// Whether a sub-step of length `h` is too long for the connectivity forces' limit `limit` at
+/// the sub-stepping's `safety`: with some slack, so that slowly growing forces do not make every
+/// step a retry.
+pub(super) fn too_long_for_limit(h: f64, limit: f64, safety: f64) -> bool {
+    h > 1.5 * (safety * limit)
+}
+
 pub(crate) fn singular_bending(fiber: usize, time: f64) -> Error {
     Error::NonFinite {
         fiber,
@@ -64,8 +71,7 @@ impl Fiber {
             return Ok(None);
         }
         let inertia = params.physics.inertia;
-        // Some slack, so that slowly growing forces do not make every step a retry.
-        let too_long = |limit: f64| h > 1.5 * (sub.safety * limit);
+        let too_long = |limit: f64| too_long_for_limit(h, limit, sub.safety);
         let mut limit = self.connectivity_limit(inertia, implicit_bending, work, joints);
         let mut corrections = 0;
         while implicit_bending && too_long(limit) && corrections < MAX_TENSION_CORRECTIONS {

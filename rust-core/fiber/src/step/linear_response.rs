@@ -26,8 +26,10 @@
 //! sub-step, or of several segments with explicit bending, keeps nothing: its columns are
 //! measured by stepping it, and it is stepped again by a sub-step.
 
+use super::connectivity::too_long_for_limit;
 use super::joint_system::JointRows;
 use crate::fiber::{Anchor, Fiber};
+use crate::frame::rodrigues_coefficients;
 use crate::step::workspace::{StepContext, Workspace};
 use crate::tridiagonal6::{cross_matrix, Vec6};
 use crate::{Error, Mat3, SegmentLoad, Vec3};
@@ -45,12 +47,13 @@ struct Change {
 /// `(J d phi) x`, `J = I + (1 - cos t)/t^2 [phi]x + (t - sin t)/t^3 [phi]x^2`.
 fn rotation_and_jacobian(phi: &Vec3, z: &Vec3) -> (Vec3, Mat3) {
     let t2 = phi.norm_squared();
-    let (a, b, c) = if t2 < 1e-12 {
-        (1.0 - t2 / 6.0, 0.5 - t2 / 24.0, 1.0 / 6.0 - t2 / 120.0)
+    let (a, b) = rodrigues_coefficients(t2);
+    // (t - sin t)/t^3 by its series below t = 1e-6, where the difference loses every digit.
+    let c = if t2 < 1e-12 {
+        1.0 / 6.0 - t2 / 120.0
     } else {
         let t = t2.sqrt();
-        let (s, co) = t.sin_cos();
-        (s / t, (1.0 - co) / t2, (t - s) / (t2 * t))
+        (t - t.sin()) / (t2 * t)
     };
     let pz = phi.cross(z);
     let turned = (z + pz * a + phi.cross(&pz) * b).normalize();
@@ -233,7 +236,7 @@ impl Fiber {
         let params = ctx.params;
         let sub = &params.substepping;
         let limit = self.connectivity_limit(params.physics.inertia, true, work, joints);
-        if dt > 1.5 * (sub.safety * limit) {
+        if too_long_for_limit(dt, limit, sub.safety) {
             return Ok(false);
         }
         let at = (ctx.fiber, time);

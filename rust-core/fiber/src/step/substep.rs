@@ -105,7 +105,7 @@ impl Fiber {
         if ctx.keep_response {
             if scheme.implicit_bending {
                 self.response.keep(h, self.len(), work);
-            } else if self.len() == 1 && joints.rows == 0 && !scheme.spin_solve() {
+            } else if self.len() == 1 && joints.rows == 0 {
                 self.response.keep_rigid(h, work);
             }
         }
