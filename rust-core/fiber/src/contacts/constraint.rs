@@ -72,6 +72,7 @@ use crate::cloud::Cloud;
 use crate::step::clock::{advance_fiber, FiberClock};
 use crate::step::workspace::StepContext;
 use crate::{Error, FlowField, SegmentLoad, SegmentRef, Vec3};
+use rustc_hash::FxHashMap;
 
 /// What the solve of a component's pair list shares: the step, the flow, the capsules at the
 /// start, the caller's loads, the tolerance.
@@ -743,6 +744,40 @@ impl Cloud {
                 {
                     continue;
                 }
+                // Fibres solved in an earlier round of the step (every fibre after the first
+                // round) go on from there: a contact solved before keeps its state (forces,
+                // corrected gap, sliding, its gap at the last look), which its fibres hold,
+                // and a contact new to the step's solves starts without force. The cut-offs
+                // only grow within a step, so every contact solved before is among these.
+                let warm = p != usize::MAX;
+                let mut carried_gaps = vec![f64::NAN; solved.contacts.len()];
+                if warm {
+                    let mut earlier: Vec<usize> = members.iter().map(|&f| part_of[f]).collect();
+                    earlier.sort_unstable();
+                    earlier.dedup();
+                    let mut solved_before = FxHashMap::default();
+                    for &q in &earlier {
+                        for (k, c) in parts[q].solved.contacts.iter().enumerate() {
+                            let key = (super::pair_key(&start[c.a], &start[c.b]), c.point);
+                            solved_before.insert(key, (q, k));
+                        }
+                    }
+                    for (k, c) in solved.contacts.iter_mut().enumerate() {
+                        let key = (super::pair_key(&start[c.a], &start[c.b]), c.point);
+                        if let Some(&(q, j)) = solved_before.get(&key) {
+                            let old = &parts[q];
+                            *c = old.solved.contacts[j];
+                            solved.normal[k] = old.solved.normal[j];
+                            solved.friction[k] = old.solved.friction[j];
+                            if let Some(g) = &old.end_gaps {
+                                carried_gaps[k] = g[j];
+                            }
+                        } else {
+                            solved.normal[k] = 0.0;
+                            solved.friction[k] = Vec3::zeros();
+                        }
+                    }
+                }
                 let mut solves = 0u32;
                 let mut end_gaps = None;
                 if solved.contacts.is_empty() {
@@ -760,7 +795,7 @@ impl Cloud {
                     // first solve.
                     let mut model = None;
                     let set = (dt, flow, start, user.as_slice(), tol);
-                    self.solve_pairs(set, members, &mut stepped, &mut solved, &mut model)?;
+                    self.solve_pairs(set, members, &mut stepped, &mut solved, (&mut model, warm))?;
                     solves += 1;
                     self.update_capsules(members, &first, &mut now, &mut moved_fibres);
                     // The gaps are linearised about the start of the step; what the rotations
@@ -777,7 +812,7 @@ impl Cloud {
                     // first look, only the contacts whose fibres the last solve moved, and
                     // those violated at their last look, can be violated: the others keep
                     // the gap they were found to have.
-                    let mut gaps = vec![f64::NAN; solved.contacts.len()];
+                    let mut gaps = carried_gaps;
                     for _correction in 0..MAX_GAP_CORRECTIONS {
                         let mut corrected = false;
                         for (c, gap) in solved.contacts.iter_mut().zip(&mut gaps) {
@@ -799,7 +834,13 @@ impl Cloud {
                             end_gaps = Some(std::mem::take(&mut gaps));
                             break;
                         }
-                        self.solve_pairs(set, members, &mut stepped, &mut solved, &mut model)?;
+                        self.solve_pairs(
+                            set,
+                            members,
+                            &mut stepped,
+                            &mut solved,
+                            (&mut model, false),
+                        )?;
                         solves += 1;
                         self.update_capsules(members, &first, &mut now, &mut moved_fibres);
                     }
@@ -824,9 +865,9 @@ impl Cloud {
             // is below its cut-off with the displacements its fibres had (no margin), or a
             // fibre that moved so far that a pair beyond the list's cut-off could have closed.
             // Their fibres' displacements are raised to what they had, and the next round
-            // solves again, from the memory, each component whose contacts that changes (the
-            // pair left out is within its cut-off then; a fibre that moved far may find no new
-            // pair, and its component keeps its result).
+            // solves again, from where this round left it, each component whose contacts that
+            // changes (the pair left out is within its cut-off then; a fibre that moved far may
+            // find no new pair, and its component keeps its result).
             let moved_by = |f: usize| Reach {
                 moved: moved_now[f],
                 diameter: 0.0,
@@ -939,17 +980,28 @@ impl Cloud {
 
     /// The solve of one component's pair list: on the fibres' linear responses
     /// (`delassus.rs`), and if that does not converge on from its forces by the iteration on
-    /// real steps; `members` the component's fibres.
+    /// real steps; `members` the component's fibres, `warm` whether its touched fibres hold
+    /// the forces `s` starts with (an earlier round's, `Delassus::iterate_linear`).
     fn solve_pairs(
         &mut self,
         (dt, flow, start, user, tol): Setting,
         members: &[usize],
         stepped: &mut [Vec<SegmentLoad>],
         s: &mut Solved,
-        model: &mut Option<Delassus>,
+        (model, warm): (&mut Option<Delassus>, bool),
     ) -> Result<(), Error> {
         if !s.contacts.is_empty()
-            && self.iterate_linear(dt, flow, start, user, tol, members, stepped, s, model)?
+            && self.iterate_linear(
+                dt,
+                flow,
+                start,
+                user,
+                tol,
+                members,
+                stepped,
+                s,
+                (model, warm),
+            )?
         {
             return Ok(());
         }

@@ -482,13 +482,22 @@ impl Cloud {
         members: &[usize],
         stepped: &mut [Vec<SegmentLoad>],
         s: &mut Solved,
-        cache: &mut Option<Delassus>,
+        (cache, warm): (&mut Option<Delassus>, bool),
     ) -> Result<bool, Error> {
         let settings = self.params.contacts;
         let n = s.contacts.len();
         let friction_on = settings.static_friction > 0.0 || settings.kinetic_friction > 0.0;
         let set = Setting { dt, flow, user };
         let w = cache.get_or_insert_with(|| Delassus::new(s, start, friction_on));
+        // Touched fibres that hold the forces the solve starts with (an earlier round's): the
+        // real state at them is where they are, and no fibre needs a step to find it.
+        if warm && w.held.is_none() {
+            let mut held = vec![Vec3::zeros(); 2 * n];
+            for t in 0..w.touched.len() {
+                w.displacements(self, t, &mut held);
+            }
+            w.held = Some(held);
+        }
         // A fibre of the component stepped with contact loads in an earlier solve that has no
         // contact in this one goes back to its free step.
         for &f in members {
