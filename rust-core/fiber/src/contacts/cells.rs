@@ -5,10 +5,13 @@
 //! capsules whose surfaces are closer than the cut-off have centres in the same or adjacent
 //! cells. The capsules are sorted into the cells by a counting sort (O(M)); each cell then
 //! looks at its own pairs and at the capsules of its neighbours (27, fewer distinct ones in a
-//! box of fewer than 3 cells) that come after it, each pair of cells once. In a periodic box the cells wrap; in a Lees-Edwards box a cell next to the y faces looks at five
-//! cells in x, shifted by the offset, on the other side (a superset of the three it touches).
-//! Unbounded, the cells cover the bounding box of the centres, and are made wider if there
-//! would be more than four cells per capsule (so the memory stays linear too).
+//! box of fewer than 3 cells) that come after it, each pair of cells once. Within a cell the
+//! capsules are in the order of their x, so that a capsule tests only the run of a
+//! neighbour's capsules within its reach along x, and none of a neighbour further than that.
+//! In a periodic box the cells wrap; in a Lees-Edwards box a cell next to the y faces looks at
+//! five cells in x, shifted by the offset, on the other side (a superset of the three it
+//! touches). Unbounded, the cells cover the bounding box of the centres, and are made wider if
+//! there would be more than four cells per capsule (so the memory stays linear too).
 
 use super::capsule::{pair_geometry, pair_geometry_at, Capsule, PairGeometry};
 use super::domain::ContactDomain;
@@ -145,6 +148,8 @@ struct Binned<'a> {
     by_cell: Vec<(usize, crate::Vec3, f64)>,
     /// Each capsule's place in `by_cell`.
     place: Vec<usize>,
+    /// The largest reach of a capsule, m.
+    reach_max: f64,
     image: WrappedImage,
     sheared: bool,
     /// The Lees-Edwards offset in whole cells.
@@ -160,6 +165,15 @@ struct Binned<'a> {
     /// `by_shift`), the same as brute force's but for rounding (about 1e-16 of the box) and a
     /// minimum image less per pair found, or as brute force takes it.
     images: Images,
+}
+
+/// A cell next to another: its index, the shift that takes a centre in it to its image next to
+/// the other, and its lower corner (unshifted).
+#[derive(Clone, Copy, Debug)]
+struct Neighbour {
+    index: usize,
+    shift: crate::Vec3,
+    lower: crate::Vec3,
 }
 
 impl<'a> Binned<'a> {
@@ -247,9 +261,16 @@ impl<'a> Binned<'a> {
         let mut by_cell = vec![(0, crate::Vec3::zeros(), 0.0); capsules.len()];
         for (i, c) in cell.iter().enumerate() {
             let k = grid.index(*c);
-            place[i] = fill[k];
             by_cell[fill[k]] = (i, wrapped[i], capsules[i].reach());
             fill[k] += 1;
+        }
+        // Each cell's capsules by their x, so that a capsule's candidates in a cell are the
+        // run within its reach along x (`Binned::test`).
+        for k in 0..cells {
+            by_cell[start[k]..start[k + 1]].sort_unstable_by(|a, b| a.1.x.total_cmp(&b.1.x));
+        }
+        for (at, &(i, _, _)) in by_cell.iter().enumerate() {
+            place[i] = at;
         }
         let sheared = matches!(domain, ContactDomain::Periodic(b) if b.shear_rate != 0.0);
         let shift_cells = if sheared {
@@ -268,6 +289,7 @@ impl<'a> Binned<'a> {
             start,
             by_cell,
             place,
+            reach_max: reach_one,
             image: WrappedImage::new(domain, time),
             sheared,
             shift_cells,
@@ -278,7 +300,7 @@ impl<'a> Binned<'a> {
 
     /// The cells next to cell `c` (itself included), each once, with the shift that takes a
     /// centre in it to its image next to `c`, in `out` (cleared first), by index.
-    fn neighbours(&self, c: [usize; 3], out: &mut Vec<(usize, crate::Vec3)>) {
+    fn neighbours(&self, c: [usize; 3], out: &mut Vec<Neighbour>) {
         let grid = &self.grid;
         out.clear();
         for dz in -1i64..=1 {
@@ -311,26 +333,31 @@ impl<'a> Binned<'a> {
                         shift.x += (shift.y / self.image.size[1]) * self.image.offset;
                     }
                     if inside {
-                        out.push((
-                            grid.index([at[0] as usize, at[1] as usize, at[2] as usize]),
+                        let at = at.map(|a| a as usize);
+                        out.push(Neighbour {
+                            index: grid.index(at),
                             shift,
-                        ));
+                            lower: crate::Vec3::from_fn(|k, _| {
+                                grid.origin[k] + at[k] as f64 * grid.width[k]
+                            }),
+                        });
                     }
                 }
             }
         }
-        out.sort_unstable_by_key(|n| n.0);
-        out.dedup_by_key(|n| n.0);
+        out.sort_unstable_by_key(|n| n.index);
+        out.dedup_by_key(|n| n.index);
     }
 
-    /// Tests the pair of the capsule at `at_a` in cell order against `candidates` (in cell
-    /// order, seen through `shift`) and gives each closer than the cut-off to `found`, in
-    /// capsule order, with its geometry; `skip` leaves a candidate out.
+    /// Tests the pair of the capsule at `at_a` in cell order against the capsules of cell
+    /// `cell` from place `first` on (in cell order, seen through its shift) and gives each
+    /// closer than the cut-off to `found`, in capsule order, with its geometry; `skip` leaves
+    /// a candidate out.
     fn test(
         &self,
         at_a: usize,
-        candidates: std::ops::Range<usize>,
-        shift: &crate::Vec3,
+        cell: &Neighbour,
+        first: usize,
         skip: impl Fn(usize) -> bool,
         found: &mut impl FnMut(CapsulePair, PairGeometry),
     ) {
@@ -340,8 +367,32 @@ impl<'a> Binned<'a> {
         // What every candidate's first test shares, taken out of the loop (the loop runs about
         // 200 times a capsule in the benchmark's box; the rounding moves by an ulp, within the
         // hair of the test).
-        let from = centre_a - shift;
+        let from = centre_a - cell.shift;
         let reach_a = reach_a + cutoff;
+        let mut candidates = first.max(self.start[cell.index])..self.start[cell.index + 1];
+        if self.by_shift {
+            // The candidates' centres are in the cell, in the order of their x: a cell further
+            // than the largest first-test distance is passed over, and of the others only the
+            // run within it along x is tested (twice the hair of the test: what is left out
+            // fails it after rounding too). In the benchmark's box (tools/bench-contacts.sh,
+            // 1000 fibres, 30 steps) 9.7 of 20.6 million candidates were left to test: the
+            // contacts' step 1210 -> 1191 million instructions (20 steps).
+            let reach = (reach_a + self.reach_max) * (1.0 + 2e-9);
+            let mut outside = 0.0;
+            for k in 0..3 {
+                let (lo, x) = (cell.lower[k], from[k]);
+                let hi = lo + self.grid.width[k];
+                let e = (lo - x).max(x - hi).max(0.0);
+                outside += e * e;
+            }
+            if outside > reach * reach {
+                return;
+            }
+            let run = &self.by_cell[candidates.clone()];
+            let lo = run.partition_point(|c| c.1.x - from.x < -reach);
+            let hi = run.partition_point(|c| c.1.x - from.x <= reach);
+            candidates = candidates.start + lo..candidates.start + hi.max(lo);
+        }
         for &(j, centre_b, reach_b) in &self.by_cell[candidates] {
             let r = if self.by_shift {
                 centre_b - from
@@ -407,12 +458,11 @@ pub(crate) fn search(
         // Cells are neighbours both ways (across a Lees-Edwards face too: cell x of the top
         // row sees x - shift +- 2 of the bottom one, which sees x + shift +- 2 of the top), so
         // each pair of cells is visited once, from the lower one, and a cell's own pairs once.
-        neighbours.retain(|&(k, _)| k >= here);
+        neighbours.retain(|n| n.index >= here);
         for at_a in from..to {
-            for &(k, shift) in &neighbours {
-                let first = if k == here { at_a + 1 } else { binned.start[k] };
-                let candidates = first..binned.start[k + 1];
-                binned.test(at_a, candidates, &shift, |_| false, &mut found);
+            for n in &neighbours {
+                let first = if n.index == here { at_a + 1 } else { 0 };
+                binned.test(at_a, n, first, |_| false, &mut found);
             }
         }
     }
@@ -438,11 +488,10 @@ pub(crate) fn search_about(
     for &h in about {
         binned.neighbours(binned.cell[h], &mut neighbours);
         let at_h = binned.place[h];
-        for &(k, shift) in &neighbours {
-            let candidates = binned.start[k]..binned.start[k + 1];
+        for n in &neighbours {
             // A pair of two such capsules is found from the first of them.
             let skip = |j: usize| j == h || (is_about[j] && j < h);
-            binned.test(at_h, candidates, &shift, skip, &mut found);
+            binned.test(at_h, n, 0, skip, &mut found);
         }
     }
     Ok(())
