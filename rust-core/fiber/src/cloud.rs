@@ -51,6 +51,9 @@ pub struct Cloud {
     pub(crate) contact_summary: crate::contacts::ContactStepSummary,
     /// Each fibre's key in the contacts' order (`contacts/order.rs`; None: its index).
     pub(crate) contact_keys: Option<Vec<u64>>,
+    /// The fibres the constraint model stepped again since it last read their capsules
+    /// (`contacts/constraint.rs`), scratch of a step.
+    pub(crate) contact_restepped: Vec<usize>,
 }
 
 impl Cloud {
@@ -72,6 +75,7 @@ impl Cloud {
             contact_pairs: Default::default(),
             contact_summary: Default::default(),
             contact_keys: None,
+            contact_restepped: Vec::new(),
         })
     }
 

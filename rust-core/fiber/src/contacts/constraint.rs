@@ -510,6 +510,7 @@ impl Cloud {
         flow: &dyn FlowField,
     ) -> Result<(), Error> {
         let params = self.params;
+        self.contact_restepped.push(f);
         let fiber = &mut self.fibers[f];
         fiber.rollback();
         let ctx = StepContext {
@@ -562,9 +563,9 @@ impl Cloud {
     /// After every component is solved, each fibre's D' is measured again. A pair left out
     /// (its gap at least `c_AB`) cannot have closed when its gap is also at least
     /// `(D'_A + D'_B + 2 s R) / (1 - s)`; one that is not has its fibres' D raised to their D'
-    /// (the pair is then within its cut-off), and the next round solves again, from the
-    /// memory, every component whose contacts that changes (with larger cut-offs, perhaps
-    /// joined to others); the others keep their result. A pair not listed at all has a gap
+    /// (the pair is then within its cut-off), and the next round solves again, from where
+    /// the round before left its fibres, every component whose contacts that changes (with
+    /// larger cut-offs, perhaps joined to others); the others keep their result. A pair not listed at all has a gap
     /// above the cut-off of the whole cloud (twice the largest D plus the margin), and cannot
     /// have closed while every fibre's `D'` stays within the largest D of its component plus
     /// half the component's margin (the check the cut-offs per component had, local to the
@@ -591,6 +592,7 @@ impl Cloud {
         let user: Vec<Vec<SegmentLoad>> = self.fibers.iter().map(|f| f.loads.clone()).collect();
         let mut now = Vec::with_capacity(start.len());
         self.capsules(&mut now);
+        self.contact_restepped.clear();
         let fibres = self.fibers.len();
         // Each fibre's first capsule (a fibre's capsules are consecutive) and the fibres in
         // the contacts' order.
@@ -657,7 +659,16 @@ impl Cloud {
         // The solves and passes each fibre's components took in the step.
         let mut solves_of = vec![0u32; fibres];
         let mut passes_of = vec![0u32; fibres];
+        // The listed pairs below the cut-off `found_at`, at least every round's so far: a
+        // round whose cut-off is within it takes them as they are (a pair beyond the cut-off
+        // of its own fibres is left out of the components and the contacts, and beyond the
+        // round's, also out of the check for fibres that moved too far: the same as the list at
+        // the round's cut-off gives). The list is looked at again only for a larger cut-off,
+        // then at the growth the rounds of the step before had (`PairList::round_growth`), so
+        // that the step's later rounds mostly find theirs here.
         let (mut pairs, mut geometry) = (Vec::new(), Vec::new());
+        let mut found_at = f64::NEG_INFINITY;
+        let mut first_cutoff = f64::NAN;
         // The contact loads each fibre was last stepped with in this step (empty: none, the
         // free step), kept across the rounds.
         let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); fibres];
@@ -675,10 +686,17 @@ impl Cloud {
             // The cut-off of the whole cloud bounds every component's: the pairs below it.
             let all = own.iter().fold(Reach::default(), |a, b| a.join(b));
             moved = all.moved;
-            self.contact_pairs
-                .find(start, &domain, time, all.cutoff(dt), skin, &mut pairs)?;
-            geometry.clear();
-            geometry.extend_from_slice(self.contact_pairs.geometry());
+            let cutoff = all.cutoff(dt);
+            if first_cutoff.is_nan() {
+                first_cutoff = cutoff;
+            }
+            if cutoff > found_at || cutoff.is_nan() {
+                found_at = cutoff * self.contact_pairs.round_growth();
+                self.contact_pairs
+                    .find(start, &domain, time, found_at, skin, &mut pairs)?;
+                geometry.clear();
+                geometry.extend_from_slice(self.contact_pairs.geometry());
+            }
             let (component_of, components) =
                 components(&pairs, &geometry, start, &sequence, &own, dt);
             // The pairs of each component, in the list's order.
@@ -876,7 +894,8 @@ impl Cloud {
             let mut raised = Vec::new();
             for (&(a, b), g) in pairs.iter().zip(&geometry) {
                 let (fa, fb) = (start[a].fiber, start[b].fiber);
-                if g.gap >= Reach::pair_cutoff(&own[fa], &own[fb], dt)
+                if g.gap < cutoff
+                    && g.gap >= Reach::pair_cutoff(&own[fa], &own[fb], dt)
                     && g.gap < Reach::pair_cutoff(&moved_by(fa), &moved_by(fb), dt)
                 {
                     raised.extend([fa, fb]);
@@ -944,6 +963,7 @@ impl Cloud {
                 out.normal.extend(part.normal);
                 out.friction.extend(part.friction);
             }
+            self.contact_pairs.set_round_growth(cutoff / first_cutoff);
             return Ok(out);
         }
         Err(Error::Contacts {
@@ -957,9 +977,11 @@ impl Cloud {
     }
 
     /// The capsules of fibres `members` now, into `now` (`first` each fibre's first capsule);
-    /// `moved` says of each whether they differ from what `now` held.
+    /// `moved` says of each whether they differ from what `now` held. Only the fibres stepped
+    /// again since the last update are read (`contact_restepped`): the others are where `now`
+    /// has them, and a large component's solve steps few of its fibres again.
     fn update_capsules(
-        &self,
+        &mut self,
         members: &[usize],
         first: &[usize],
         now: &mut [Capsule],
@@ -967,6 +989,9 @@ impl Cloud {
     ) {
         for &f in members {
             moved[f] = false;
+        }
+        let mut restepped = std::mem::take(&mut self.contact_restepped);
+        for &f in &restepped {
             for i in 0..self.fibers[f].len() {
                 let c = self.capsule_now(f, i);
                 let held = &mut now[first[f] + i];
@@ -976,6 +1001,8 @@ impl Cloud {
                 }
             }
         }
+        restepped.clear();
+        self.contact_restepped = restepped;
     }
 
     /// The solve of one component's pair list: on the fibres' linear responses

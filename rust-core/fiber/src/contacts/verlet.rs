@@ -90,6 +90,9 @@ pub struct PairList {
     searches_about: u64,
     /// Scratch of [`PairList::find`]: its pairs' order ([`pair_order_key`]).
     order: Vec<u128>,
+    /// How much the cut-off of the last step's contacts grew over its rounds (at least 1;
+    /// `round_growth`).
+    round_growth: f64,
 }
 
 /// A pair and a place (each below 2^32: a cloud of 2^32 capsules would not fit in memory) as
@@ -125,6 +128,10 @@ fn gap_and_pair(key: u128) -> (f64, CapsulePair) {
     (f64::from_bits(bits), pair)
 }
 
+/// The most a step's contacts look beyond their first cut-off ([`PairList::round_growth`]):
+/// twice it.
+pub const MAX_ROUND_GROWTH: f64 = 2.0;
+
 /// At most this fraction of the capsules are searched about (`PairList::find`, module docs)
 /// before the whole list is searched again: 0.1, the best of 0.05, 0.1, 0.2 and 0.4 in the
 /// benchmark's box at 1000 fibres (and better than 0.15 at 10 000).
@@ -156,6 +163,19 @@ impl PairList {
     /// An empty list (the first [`PairList::find`] searches).
     pub fn new() -> PairList {
         PairList::default()
+    }
+
+    /// How far beyond its first cut-off a step's contacts should look for pairs: the growth
+    /// of the cut-off over the rounds of the step before (`Cloud::solve_contact_constraints`),
+    /// between 1 and [`MAX_ROUND_GROWTH`]. A hint for the cost alone: the pairs a round takes
+    /// are those below its own cut-off whatever was looked for.
+    pub fn round_growth(&self) -> f64 {
+        self.round_growth.clamp(1.0, MAX_ROUND_GROWTH)
+    }
+
+    /// Sets [`PairList::round_growth`] (not a number, or below 1: 1).
+    pub fn set_round_growth(&mut self, growth: f64) {
+        self.round_growth = if growth >= 1.0 { growth } else { 1.0 };
     }
 
     /// How many times the cell list was searched.
