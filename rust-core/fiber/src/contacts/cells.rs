@@ -36,9 +36,10 @@ impl Grid {
     fn cell_of(&self, x: &crate::Vec3) -> [usize; 3] {
         let mut c = [0; 3];
         for k in 0..3 {
-            let i = ((x[k] - self.origin[k]) / self.width[k]).floor();
-            c[k] = if i.is_finite() && i > 0.0 {
-                (i as usize).min(self.n[k] - 1)
+            // At 1 and above the cast truncates, which is the floor there: no library call.
+            let q = (x[k] - self.origin[k]) / self.width[k];
+            c[k] = if q.is_finite() && q >= 1.0 {
+                (q as usize).min(self.n[k] - 1)
             } else {
                 0
             };
@@ -198,9 +199,10 @@ impl<'a> Binned<'a> {
                 "a finite search distance > 0 m",
             ));
         }
+        let offset = domain.shear_offset(time);
         let wrapped: Vec<crate::Vec3> = capsules
             .iter()
-            .map(|c| domain.wrap(&c.centre, time))
+            .map(|c| domain.wrap(&c.centre, offset))
             .collect();
         let grid = match domain {
             ContactDomain::Periodic(b) => {

@@ -31,6 +31,22 @@ pub(crate) fn round(x: f64) -> f64 {
     }
 }
 
+/// `x.floor()` without the library call `f64::floor` is on the default x86-64 target (as
+/// [`round`]): the cell search wraps every centre into the box with three.
+#[inline]
+pub(crate) fn floor(x: f64) -> f64 {
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let t = x as i64 as f64;
+        if t > x {
+            t - 1.0
+        } else {
+            t.copysign(x)
+        }
+    } else {
+        x.floor()
+    }
+}
+
 /// A periodic box for contacts.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PeriodicBox {
@@ -121,21 +137,28 @@ impl ContactDomain {
         }
     }
 
-    /// A point wrapped into the box [0, L) (its image there), m.
-    pub(crate) fn wrap(&self, x: &Vec3, time: f64) -> Vec3 {
+    /// A point wrapped into the box [0, L) along every edge (its image there), m, `offset`
+    /// the shear offset at its time (`shear_offset`: the same for every point, taken once for
+    /// all of them). By floors without library calls; a tiny negative remainder that rounds
+    /// to L is taken as 0.
+    pub(crate) fn wrap(&self, x: &Vec3, offset: f64) -> Vec3 {
         match self {
             ContactDomain::Unbounded => *x,
             ContactDomain::Periodic(b) => {
                 let mut x = *x;
-                let ky = (x.y / b.size.y).floor();
+                let ky = floor(x.y / b.size.y);
                 x.y -= ky * b.size.y;
-                x.x -= ky * self.shear_offset(time);
+                x.x -= ky * offset;
                 for k in 0..3 {
-                    x[k] = x[k].rem_euclid(b.size[k]);
-                    // rem_euclid of a tiny negative number can round to L itself.
-                    if x[k] >= b.size[k] {
-                        x[k] = 0.0;
+                    let l = b.size[k];
+                    let mut r = x[k] - floor(x[k] / l) * l;
+                    if r < 0.0 {
+                        r += l;
                     }
+                    if r >= l {
+                        r = 0.0;
+                    }
+                    x[k] = r;
                 }
                 x
             }
@@ -145,10 +168,11 @@ impl ContactDomain {
 
 #[cfg(test)]
 mod tests {
-    use super::round;
+    use super::{floor, round, ContactDomain, PeriodicBox};
+    use crate::Vec3;
 
-    #[test]
-    fn round_is_f64_round() {
+    /// A spread of magnitudes and fractions, both signs, and the edge cases of both.
+    fn values() -> Vec<f64> {
         let mut values = vec![
             0.0,
             -0.0,
@@ -170,7 +194,6 @@ mod tests {
             f64::INFINITY,
             f64::NEG_INFINITY,
         ];
-        // A spread of magnitudes and fractions.
         let mut x = 1.234_567e-3;
         while x < 1e17 {
             for f in [0.0, 0.25, 0.5, 0.75, 0.999_999_999_999] {
@@ -179,7 +202,45 @@ mod tests {
             }
             x *= 1.37;
         }
-        for v in values {
+        values
+    }
+
+    #[test]
+    fn floor_is_f64_floor() {
+        for v in values() {
+            assert_eq!(floor(v).to_bits(), v.floor().to_bits(), "{v:e}");
+        }
+        assert!(floor(f64::NAN).is_nan());
+    }
+
+    /// Wrapped points are within [0, L) along every edge and are images of the point: the
+    /// point less whole boxes, an image across y shifted by the offset.
+    #[test]
+    fn wrapped_points_are_images_in_the_box() {
+        let size = Vec3::new(3.0, 2.0, 5.0);
+        let domain = ContactDomain::Periodic(PeriodicBox {
+            size,
+            shear_rate: 0.7,
+        });
+        let offset = domain.shear_offset(1.9);
+        for (i, &v) in values().iter().filter(|v| v.abs() < 1e6).enumerate() {
+            let x = Vec3::new(v, -0.37 * v + 1e-17 * i as f64, 1.1 * v - 5.0);
+            let w = domain.wrap(&x, offset);
+            for k in 0..3 {
+                assert!((0.0..size[k]).contains(&w[k]), "{x:?} -> {w:?}");
+            }
+            let ky = ((x.y - w.y) / size.y).round();
+            let dx = (x.x - ky * offset - w.x) / size.x;
+            let dz = (x.z - w.z) / size.z;
+            let tol = 1e-9 * (1.0 + v.abs());
+            assert!((dx - dx.round()).abs() < tol, "{x:?} -> {w:?}");
+            assert!((dz - dz.round()).abs() < tol, "{x:?} -> {w:?}");
+        }
+    }
+
+    #[test]
+    fn round_is_f64_round() {
+        for v in values() {
             assert_eq!(round(v).to_bits(), v.round().to_bits(), "{v:e}");
         }
         assert!(round(f64::NAN).is_nan());
