@@ -678,6 +678,9 @@ impl Cloud {
         let mut points = Vec::with_capacity(3);
         // Whether each fibre's capsules changed at the last update (`update_capsules`).
         let mut moved_fibres = vec![false; fibres];
+        // Whether each fibre's capsules changed since its non-affine displacement was last
+        // measured (`moved_now`): the others keep theirs.
+        let mut unmeasured = vec![false; fibres];
         // Each fibre's non-affine end displacement after its last solve (before: its free
         // step's).
         let mut moved_now: Vec<f64> = own.iter().map(|r| r.moved).collect();
@@ -815,7 +818,12 @@ impl Cloud {
                     let set = (dt, flow, start, user.as_slice(), tol);
                     self.solve_pairs(set, members, &mut stepped, &mut solved, (&mut model, warm))?;
                     solves += 1;
-                    self.update_capsules(members, &first, &mut now, &mut moved_fibres);
+                    self.update_capsules(
+                        members,
+                        &first,
+                        &mut now,
+                        (&mut moved_fibres, &mut unmeasured),
+                    );
                     // The gaps are linearised about the start of the step; what the rotations
                     // leave (second order in the step) is corrected by re-anchoring each
                     // violated contact's linear model at the gap it really has now, and solving
@@ -860,11 +868,19 @@ impl Cloud {
                             (&mut model, false),
                         )?;
                         solves += 1;
-                        self.update_capsules(members, &first, &mut now, &mut moved_fibres);
+                        self.update_capsules(
+                            members,
+                            &first,
+                            &mut now,
+                            (&mut moved_fibres, &mut unmeasured),
+                        );
                     }
                 }
                 for &f in members {
-                    moved_now[f] = non_affine(&now, f);
+                    if unmeasured[f] {
+                        moved_now[f] = non_affine(&now, f);
+                        unmeasured[f] = false;
+                    }
                 }
                 for &f in members {
                     solves_of[f] += solves;
@@ -977,15 +993,16 @@ impl Cloud {
     }
 
     /// The capsules of fibres `members` now, into `now` (`first` each fibre's first capsule);
-    /// `moved` says of each whether they differ from what `now` held. Only the fibres stepped
-    /// again since the last update are read (`contact_restepped`): the others are where `now`
-    /// has them, and a large component's solve steps few of its fibres again.
+    /// `moved` says of each whether they differ from what `now` held, and `changed` is set
+    /// for those that do. Only the fibres stepped again since the last update are read
+    /// (`contact_restepped`): the others are where `now` has them, and a large component's
+    /// solve steps few of its fibres again.
     fn update_capsules(
         &mut self,
         members: &[usize],
         first: &[usize],
         now: &mut [Capsule],
-        moved: &mut [bool],
+        (moved, changed): (&mut [bool], &mut [bool]),
     ) {
         for &f in members {
             moved[f] = false;
@@ -998,6 +1015,7 @@ impl Cloud {
                 if *held != c {
                     *held = c;
                     moved[f] = true;
+                    changed[f] = true;
                 }
             }
         }
