@@ -565,12 +565,13 @@ impl Cloud {
     /// `(D'_A + D'_B + 2 s R) / (1 - s)`; one that is not has its fibres' D raised to their D'
     /// (the pair is then within its cut-off), and the next round solves again, from where
     /// the round before left its fibres, every component whose contacts that changes (with
-    /// larger cut-offs, perhaps joined to others); the others keep their result. A pair not listed at all has a gap
-    /// above the cut-off of the whole cloud (twice the largest D plus the margin), and cannot
-    /// have closed while every fibre's `D'` stays within the largest D of its component plus
-    /// half the component's margin (the check the cut-offs per component had, local to the
-    /// component); a fibre beyond it is raised too, and the list is searched again with it (in
-    /// the benchmark's box at 10 000 fibres fibres were raised in 3 of 10 steps). Most fibres
+    /// larger cut-offs, perhaps joined to others); the others keep their result. A pair not
+    /// listed at all has a gap above the cut-off of the whole cloud (twice the largest D plus
+    /// the margin), and cannot have closed while every fibre's `D'` stays within the largest D
+    /// of its component plus half the component's margin (the check the cut-offs per component
+    /// had, local to the component); a fibre beyond it is raised too, and the list is looked at
+    /// again with it unless the step's first look went far enough (`PairList::round_growth`;
+    /// in the benchmark's box at 10 000 fibres fibres were raised in 3 of 10 steps). Most fibres
     /// move about as their free step did, so a pair's cut-off follows its own two fibres, not
     /// the fastest fibre of its component: in the benchmark's box at 1000 fibres 2400 pairs a
     /// step were within their own cut-off against 3700 within their component's.
