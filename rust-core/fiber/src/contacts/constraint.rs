@@ -182,6 +182,42 @@ fn components(
     (component_of, members)
 }
 
+/// Carries into `solved` (a component's contacts and the forces they start from) what the
+/// parts `earlier` of the step's earlier rounds left: a contact one of them solved keeps its
+/// state (forces, corrected gap, sliding), which its fibres hold; a contact none solved starts
+/// without force (its fibres hold none). Each contact's gap at its last look (NaN: not looked
+/// at, or a part whose gap corrections ran out).
+fn carry_earlier_rounds(
+    solved: &mut Solved,
+    parts: &[Part],
+    earlier: &[usize],
+    start: &[Capsule],
+) -> Vec<f64> {
+    let key = |c: &Contact| (super::pair_key(&start[c.a], &start[c.b]), c.point);
+    let mut solved_before = FxHashMap::default();
+    for &q in earlier {
+        for (k, c) in parts[q].solved.contacts.iter().enumerate() {
+            solved_before.insert(key(c), (q, k));
+        }
+    }
+    let mut gaps = vec![f64::NAN; solved.contacts.len()];
+    for (k, c) in solved.contacts.iter_mut().enumerate() {
+        if let Some(&(q, j)) = solved_before.get(&key(c)) {
+            let old = &parts[q];
+            *c = old.solved.contacts[j];
+            solved.normal[k] = old.solved.normal[j];
+            solved.friction[k] = old.solved.friction[j];
+            if let Some(g) = &old.end_gaps {
+                gaps[k] = g[j];
+            }
+        } else {
+            solved.normal[k] = 0.0;
+            solved.friction[k] = Vec3::zeros();
+        }
+    }
+    gaps
+}
+
 /// One contact of the step.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Contact {
@@ -767,39 +803,17 @@ impl Cloud {
                     continue;
                 }
                 // Fibres solved in an earlier round of the step (every fibre after the first
-                // round) go on from there: a contact solved before keeps its state (forces,
-                // corrected gap, sliding, its gap at the last look), which its fibres hold,
-                // and a contact new to the step's solves starts without force. The cut-offs
-                // only grow within a step, so every contact solved before is among these.
+                // round) go on from there (`carry_earlier_rounds`). The cut-offs only grow
+                // within a step, so every contact solved before is among these.
                 let warm = p != usize::MAX;
-                let mut carried_gaps = vec![f64::NAN; solved.contacts.len()];
-                if warm {
+                let carried_gaps = if warm {
                     let mut earlier: Vec<usize> = members.iter().map(|&f| part_of[f]).collect();
                     earlier.sort_unstable();
                     earlier.dedup();
-                    let mut solved_before = FxHashMap::default();
-                    for &q in &earlier {
-                        for (k, c) in parts[q].solved.contacts.iter().enumerate() {
-                            let key = (super::pair_key(&start[c.a], &start[c.b]), c.point);
-                            solved_before.insert(key, (q, k));
-                        }
-                    }
-                    for (k, c) in solved.contacts.iter_mut().enumerate() {
-                        let key = (super::pair_key(&start[c.a], &start[c.b]), c.point);
-                        if let Some(&(q, j)) = solved_before.get(&key) {
-                            let old = &parts[q];
-                            *c = old.solved.contacts[j];
-                            solved.normal[k] = old.solved.normal[j];
-                            solved.friction[k] = old.solved.friction[j];
-                            if let Some(g) = &old.end_gaps {
-                                carried_gaps[k] = g[j];
-                            }
-                        } else {
-                            solved.normal[k] = 0.0;
-                            solved.friction[k] = Vec3::zeros();
-                        }
-                    }
-                }
+                    carry_earlier_rounds(&mut solved, &parts, &earlier, start)
+                } else {
+                    vec![f64::NAN; solved.contacts.len()]
+                };
                 let mut solves = 0u32;
                 let mut end_gaps = None;
                 if solved.contacts.is_empty() {
