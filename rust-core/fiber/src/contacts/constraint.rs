@@ -1213,3 +1213,85 @@ impl Cloud {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::contacts::{ContactDomain, PeriodicBox};
+    use crate::{AnalyticFlow, Cloud, CloudParams, ContactModel, Contacts, FiberSpec, Vec3};
+
+    /// How far the step's first look at the pair list goes (`PairList::round_growth`) is a
+    /// hint for the cost alone: a dense sheared box placed at random (overlaps pushed apart,
+    /// fibres raised, rounds repeated) steps bit for bit the same with the hint at its most
+    /// every step as with the hint the steps leave, while the list's work differs.
+    #[test]
+    fn the_lists_first_look_changes_the_work_not_the_result() {
+        let d = 1e-5;
+        let length = 50.0 * d;
+        let fibres = 150;
+        let phi = 1.5 * 60.0 / 2500.0;
+        let edge = (fibres as f64 * std::f64::consts::PI / 4.0 * d * d * length / phi).cbrt();
+        let size = Vec3::new(edge, edge, edge);
+        let mut seed = 2024u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut specs = Vec::new();
+        for _ in 0..fibres {
+            let mut spec = FiberSpec::straight(5, length, d);
+            spec.centre = Vec3::new(next() * edge, next() * edge, next() * edge);
+            let z = 2.0 * next() - 1.0;
+            let a = 2.0 * std::f64::consts::PI * next();
+            let s = (1.0 - z * z).sqrt();
+            spec.direction = Vec3::new(s * a.cos(), s * a.sin(), z);
+            specs.push(spec);
+        }
+        let cloud = || {
+            let params = CloudParams {
+                contacts: Contacts {
+                    model: ContactModel::Constraint,
+                    ..Contacts::default()
+                },
+                ..CloudParams::default()
+            };
+            let mut cloud = Cloud::new(params).unwrap();
+            cloud
+                .set_contact_domain(ContactDomain::Periodic(PeriodicBox {
+                    size,
+                    shear_rate: 1.0,
+                }))
+                .unwrap();
+            for spec in &specs {
+                cloud.add_fiber(spec).unwrap();
+            }
+            cloud
+        };
+        let (mut left, mut widest) = (cloud(), cloud());
+        let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
+        let mut grown = 0;
+        for _ in 0..30 {
+            widest
+                .contact_pairs
+                .set_round_growth(super::super::verlet::MAX_ROUND_GROWTH);
+            left.step(0.02, &flow).unwrap();
+            widest.step(0.02, &flow).unwrap();
+            if left.contact_pairs.round_growth() > 1.0 {
+                grown += 1;
+            }
+            for f in 0..fibres {
+                assert_eq!(left.segments(f).unwrap(), widest.segments(f).unwrap());
+            }
+        }
+        let work = |c: &Cloud| (c.contact_pairs.searches(), c.contact_pairs.searches_about());
+        println!(
+            "steps whose cut-off grew over their rounds {grown} of 30; searches (whole, about \
+             hot capsules) {:?} against {:?} with the widest first look",
+            work(&left),
+            work(&widest)
+        );
+        assert!(grown > 0, "no step repeated a round with a larger cut-off");
+        assert_ne!(work(&left), work(&widest));
+    }
+}
