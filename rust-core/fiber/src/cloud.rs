@@ -54,6 +54,8 @@ pub struct Cloud {
     /// The fibres the constraint model stepped again since it last read their capsules
     /// (`contacts/constraint.rs`), scratch of a step.
     pub(crate) contact_restepped: Vec<usize>,
+    /// The largest buffers of a step with contacts, kept for the next.
+    pub(crate) contact_scratch: crate::contacts::ContactScratch,
 }
 
 impl Cloud {
@@ -76,6 +78,7 @@ impl Cloud {
             contact_summary: Default::default(),
             contact_keys: None,
             contact_restepped: Vec::new(),
+            contact_scratch: Default::default(),
         })
     }
 

@@ -618,6 +618,26 @@ impl Cloud {
         start: &[Capsule],
         memory: &ContactMemory,
     ) -> Result<Solved, Error> {
+        // Into the buffers of the step before (`ContactScratch`).
+        let mut now = std::mem::take(&mut self.contact_scratch.now);
+        let mut affine = std::mem::take(&mut self.contact_scratch.affine);
+        let result =
+            self.solve_contact_constraints_in(dt, flow, start, memory, (&mut now, &mut affine));
+        self.contact_scratch.now = now;
+        self.contact_scratch.affine = affine;
+        result
+    }
+
+    /// [`Cloud::solve_contact_constraints`] with the buffers for the capsules now and the flow
+    /// at the start.
+    fn solve_contact_constraints_in(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+        start: &[Capsule],
+        memory: &ContactMemory,
+        (now, affine): (&mut Vec<Capsule>, &mut Vec<crate::FlowSample>),
+    ) -> Result<Solved, Error> {
         let settings = self.params.contacts;
         let time = self.time;
         let domain = self.contact_domain;
@@ -627,8 +647,7 @@ impl Cloud {
             .fold(f64::INFINITY, f64::min);
         let skin = super::verlet::DEFAULT_SKIN * d_min;
         let user: Vec<Vec<SegmentLoad>> = self.fibers.iter().map(|f| f.loads.clone()).collect();
-        let mut now = Vec::with_capacity(start.len());
-        self.capsules(&mut now);
+        self.capsules(now);
         self.contact_restepped.clear();
         let fibres = self.fibers.len();
         // Each fibre's first capsule (a fibre's capsules are consecutive) and the fibres in
@@ -646,7 +665,7 @@ impl Cloud {
         // The flow at every segment's start: its motion is taken off the displacements, the
         // relative motion it gives a pair is bounded by its gradient (module docs). Per fibre:
         // its largest gradient, reach and diameter.
-        let mut affine = Vec::with_capacity(start.len());
+        affine.clear();
         let mut own = vec![Reach::default(); fibres];
         for c in start {
             let s = flow.sample(
@@ -688,7 +707,7 @@ impl Cloud {
                 .fold(0.0, f64::max)
         };
         for &f in &sequence {
-            own[f].moved = non_affine(&now, f);
+            own[f].moved = non_affine(now, f);
         }
         // Each fibre's part: the component it was last solved in (usize::MAX: none yet).
         let mut part_of = vec![usize::MAX; fibres];
@@ -836,7 +855,7 @@ impl Cloud {
                     self.update_capsules(
                         members,
                         &first,
-                        &mut now,
+                        now,
                         (&mut moved_fibres, &mut unmeasured),
                     );
                     // The gaps are linearised about the start of the step; what the rotations
@@ -862,10 +881,10 @@ impl Cloud {
                             if !stale && !moved_fibres[fa] && !moved_fibres[fb] {
                                 continue;
                             }
-                            let actual = actual_gap(c, &now, &domain, time + dt);
+                            let actual = actual_gap(c, now, &domain, time + dt);
                             *gap = actual;
                             if violated(c, actual) {
-                                let linear = linear_gap(c, start, &now, dt);
+                                let linear = linear_gap(c, start, now, dt);
                                 c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
                                 corrected = true;
                             }
@@ -886,14 +905,14 @@ impl Cloud {
                         self.update_capsules(
                             members,
                             &first,
-                            &mut now,
+                            now,
                             (&mut moved_fibres, &mut unmeasured),
                         );
                     }
                 }
                 for &f in members {
                     if unmeasured[f] {
-                        moved_now[f] = non_affine(&now, f);
+                        moved_now[f] = non_affine(now, f);
                         unmeasured[f] = false;
                     }
                 }
@@ -976,7 +995,7 @@ impl Cloud {
                 let deep = too_deep(
                     (&part.contacts, parts[p].end_gaps.as_deref()),
                     start,
-                    &now,
+                    now,
                     &domain,
                     (time, dt),
                     parts[p].tol,

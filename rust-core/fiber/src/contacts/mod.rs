@@ -57,6 +57,19 @@ pub(crate) struct Remembered {
 /// By pair and point (`constraint.rs`).
 pub(crate) type ContactMemory = FxHashMap<(PairKey, u8), Remembered>;
 
+/// The largest buffers of a step with contacts, kept for the next (their contents are a
+/// step's alone): at 100 000 fibres each is tens of megabytes, which the allocator maps
+/// afresh, and the kernel clears, every time it is allocated again.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ContactScratch {
+    /// The capsules at the start of the step (`Cloud::step_with_contacts`).
+    pub start: Vec<Capsule>,
+    /// The capsules as the solve leaves them (`Cloud::solve_contact_constraints`).
+    pub now: Vec<Capsule>,
+    /// The flow at every segment at the start of the step (the same).
+    pub affine: Vec<crate::FlowSample>,
+}
+
 impl Cloud {
     /// Sets the contact model and its coefficients (checked: on error nothing changes). The
     /// contacts remembered from earlier steps (forces, sticking) and the pair list are dropped:
@@ -94,8 +107,21 @@ impl Cloud {
         dt: f64,
         flow: &dyn FlowField,
     ) -> Result<StepReport, Error> {
-        let mut start = Vec::new();
+        // The capsules at the start into the buffer of the step before (`ContactScratch`).
+        let mut start = std::mem::take(&mut self.contact_scratch.start);
         self.capsules(&mut start);
+        let result = self.step_with_contacts_from(dt, flow, &start);
+        self.contact_scratch.start = start;
+        result
+    }
+
+    /// [`Cloud::step_with_contacts`] from the capsules at the start of the step.
+    fn step_with_contacts_from(
+        &mut self,
+        dt: f64,
+        flow: &dyn FlowField,
+        start: &[Capsule],
+    ) -> Result<StepReport, Error> {
         let time = self.time;
         match self.params.contacts.model {
             ContactModel::None => unreachable!("contacts are on"),
@@ -114,7 +140,7 @@ impl Cloud {
                     }
                 }
                 let searching = std::time::Instant::now();
-                let (loads, normal, friction, contacts) = self.repulsive_loads(&start, dt)?;
+                let (loads, normal, friction, contacts) = self.repulsive_loads(start, dt)?;
                 let search_seconds = searching.elapsed().as_secs_f64();
                 let user: Vec<_> = self.fibers.iter().map(|f| f.loads.clone()).collect();
                 for (f, extra) in loads.iter().enumerate() {
@@ -152,7 +178,7 @@ impl Cloud {
                 };
                 Ok(report)
             }
-            ContactModel::Constraint => self.constraint_step(dt, flow, &start, (time, dt), 0),
+            ContactModel::Constraint => self.constraint_step(dt, flow, start, (time, dt), 0),
         }
     }
 
