@@ -226,6 +226,13 @@ impl Delassus {
         Ok(())
     }
 
+    /// The displacements of every touched fibre's slots over the step as it stands, into x.
+    fn all_displacements(&self, cloud: &Cloud, x: &mut [Vec3]) {
+        for t in 0..self.touched.len() {
+            self.displacements(cloud, t, x);
+        }
+    }
+
     /// The displacements of touched fibre t's slots over the step as it stands, into x.
     fn displacements(&self, cloud: &Cloud, t: usize, x: &mut [Vec3]) {
         let f = self.touched[t];
@@ -493,9 +500,7 @@ impl Cloud {
         // real state at them is where they are, and no fibre needs a step to find it.
         if warm && w.held.is_none() {
             let mut held = vec![Vec3::zeros(); 2 * n];
-            for t in 0..w.touched.len() {
-                w.displacements(self, t, &mut held);
-            }
+            w.all_displacements(self, &mut held);
             w.held = Some(held);
         }
         // A fibre of the component stepped with contact loads in an earlier solve that has no
@@ -549,9 +554,7 @@ impl Cloud {
             let free = anchor == 0 && w.touched.iter().all(|&f| stepped[f].is_empty());
             let (f_ref, t_ref) = if free {
                 // Every touched fibre holds its free step already.
-                for t in 0..w.touched.len() {
-                    w.displacements(self, t, &mut x_ref);
-                }
+                w.all_displacements(self, &mut x_ref);
                 dirty.fill(false);
                 residual_of(s, &x_ref, &mut residual, &all);
                 (vec![0.0; n], vec![Vec3::zeros(); n])
