@@ -837,7 +837,7 @@ impl Cloud {
                 let mut end_gaps = None;
                 if solved.contacts.is_empty() {
                     // Fibres stepped with contact loads in an earlier round go back to their
-                    // free step.
+                    // free step, and their capsules with them.
                     for &f in members {
                         if !stepped[f].is_empty() {
                             let zero = vec![SegmentLoad::default(); count(f)];
@@ -845,6 +845,12 @@ impl Cloud {
                             stepped[f].clear();
                         }
                     }
+                    self.update_capsules(
+                        members,
+                        &first,
+                        now,
+                        (&mut moved_fibres, &mut unmeasured),
+                    );
                 } else {
                     // The fibres' responses to this component's contacts, measured at the
                     // first solve.
