@@ -249,6 +249,97 @@ fn verlet_list_searches_about_capsules_that_moved_too_far() {
     }
 }
 
+/// The pairs brute force finds whose gap is below the sum of the two capsules' shares.
+fn brute_force_with_shares(
+    caps: &[Capsule],
+    domain: &ContactDomain,
+    time: f64,
+    shares: &[f64],
+) -> Vec<(usize, usize)> {
+    let widest = 2.0 * shares.iter().fold(0.0, |a: f64, &b| a.max(b));
+    find_pairs_brute_force(caps, domain, time, widest)
+        .into_iter()
+        .filter(|&(a, b)| {
+            pair_geometry(&caps[a], &caps[b], domain, time).gap < shares[a] + shares[b]
+        })
+        .collect()
+}
+
+/// Shares of the cut-off (`PairList::find_each`, `PairList::widen`): in the box of
+/// `run_verlet_list` with random moves of up to 0.1 d a step, each capsule with its own share
+/// of 0.05 to 0.45 d, drawn again every step, unbounded and Lees-Edwards. At every step the
+/// pairs found equal brute force's with the same shares exactly, their geometry is the
+/// closest points' of the pair, and after every 7th capsule's share grows by up to 0.5 d
+/// (a later round of the contacts) the widened pairs equal brute force's with the new shares.
+/// The list must hold (no whole search) on some steps, and the widening find pairs.
+#[test]
+fn verlet_list_with_shares_equals_brute_force() {
+    let mut rng = Rng(31);
+    let (d, l) = (1.0, 6.0);
+    let size = Vec3::new(31.0, 27.0, 29.0);
+    let (skin, dt) = (1.0 * d, 0.01 / VERLET_SHEAR);
+    for (case, shear_rate) in [None, Some(VERLET_SHEAR)].into_iter().enumerate() {
+        let domain = shear_rate.map_or(ContactDomain::Unbounded, |shear_rate| {
+            ContactDomain::Periodic(PeriodicBox { size, shear_rate })
+        });
+        let mut caps = capsules(&mut rng, 600, &size, l, d, false);
+        let mut list = PairList::new();
+        let mut pairs = Vec::new();
+        let (mut time, mut held, mut gained) = (1.3, 0, 0);
+        for step in 0..30 {
+            if step > 0 {
+                shear_and_move(
+                    &mut caps,
+                    &mut rng,
+                    (shear_rate.unwrap_or(0.0), dt),
+                    l,
+                    &|_| 0.1,
+                );
+                time += dt;
+            }
+            let mut shares: Vec<f64> = (0..caps.len())
+                .map(|_| (0.05 + 0.4 * rng.next()) * d)
+                .collect();
+            let searches = list.searches();
+            list.find_each(&caps, &domain, time, &shares, skin, &mut pairs)
+                .unwrap();
+            if step > 0 && list.searches() == searches {
+                held += 1;
+            }
+            assert_eq!(
+                pairs,
+                brute_force_with_shares(&caps, &domain, time, &shares),
+                "domain {case}, step {step}"
+            );
+            for (&(a, b), g) in pairs.iter().zip(list.geometry()) {
+                assert_eq!(*g, pair_geometry(&caps[a], &caps[b], &domain, time));
+            }
+            let before = pairs.len();
+            let about: Vec<usize> = (0..caps.len()).step_by(7).collect();
+            for &h in &about {
+                shares[h] += 0.5 * d * rng.next();
+            }
+            list.widen(&caps, &domain, time, &shares, &about, &mut pairs)
+                .unwrap();
+            assert_eq!(
+                pairs,
+                brute_force_with_shares(&caps, &domain, time, &shares),
+                "domain {case}, step {step}, widened"
+            );
+            for (&(a, b), g) in pairs.iter().zip(list.geometry()) {
+                assert_eq!(*g, pair_geometry(&caps[a], &caps[b], &domain, time));
+            }
+            gained += pairs.len() - before;
+        }
+        eprintln!(
+            "shares, domain {case}: held {held} of 29 steps, {gained} pairs gained by widening"
+        );
+        assert!(held >= 3, "domain {case}: held {held} steps");
+        assert!(held < 29, "domain {case}: never searched again");
+        assert!(gained > 0, "domain {case}: widening found no pair");
+    }
+}
+
 /// Onsager: two capsules of length l and diameter D overlap in an excluded volume
 /// `(4 pi / 3) D^3 + 2 pi D^2 l + 2 D l^2 <|sin g|>`, `<|sin g|>` = pi/4 isotropic, 2/pi planar.
 /// M capsules placed at random in a periodic box of volume V give `M (M - 1) / 2 V_ex / V`

@@ -104,12 +104,18 @@ impl Reach {
         }
     }
 
-    /// The cut-off that no pair of these fibres can close in the step: twice the largest
-    /// non-affine end displacement plus what the flow's gradient moves two points within reach
-    /// apart, plus a margin of a quarter diameter (the largest, so that joining never lowers
-    /// it).
-    fn cutoff(&self, dt: f64) -> f64 {
-        Reach::pair_cutoff(self, self, dt)
+    /// This fibre's share of the cut-offs its pairs are looked for at (`PairList::find_each`),
+    /// `all` the cloud's reach: `(D + m + s R) / (1 - s)`, D its non-affine displacement, m
+    /// its margin, s and R the cloud's largest strain and reach. Two fibres' shares add up to
+    /// at least their pair's cut-off (`pair_cutoff`: the strain, reach and margin of the pair
+    /// at most the cloud's, and the two margins at least the larger), and to at least the
+    /// cut-off with the displacements after the solve (`D'`, no margin) while each fibre has
+    /// `D' <= D + m`: the pairs the check after a solve looks at are then all found. Only the
+    /// fibre's own D and margin decide which fibres are raised; the cloud's strain and reach
+    /// only widen the search.
+    fn share(&self, all: &Reach, dt: f64) -> f64 {
+        let strain = all.rate * dt;
+        (self.moved + self.margin() + strain * all.reach) / (1.0 - strain)
     }
 
     /// The cut-off of a pair of a fibre of `a` and one of `b`: the two non-affine
@@ -601,13 +607,13 @@ impl Cloud {
     /// `(D'_A + D'_B + 2 s R) / (1 - s)`; one that is not has its fibres' D raised to their D'
     /// (the pair is then within its cut-off), and the next round solves again, from where
     /// the round before left its fibres, every component whose contacts that changes (with
-    /// larger cut-offs, perhaps joined to others); the others keep their result. A pair not
-    /// listed at all has a gap above the cut-off of the whole cloud (twice the largest D plus
-    /// the margin), and cannot have closed while every fibre's `D'` stays within the largest D
-    /// of its component plus half the component's margin (the check the cut-offs per component
-    /// had, local to the component); a fibre beyond it is raised too, and the list is looked at
-    /// again with it unless the step's first look went far enough (`PairList::round_growth`;
-    /// in the benchmark's box at 10 000 fibres fibres were raised in 3 of 10 steps). Most fibres
+    /// larger cut-offs, perhaps joined to others); the others keep their result. The pairs
+    /// are looked for below the sum of their fibres' shares (`Reach::share`,
+    /// `PairList::find_each`: `(D + m + s R) / (1 - s)` each), so that one fast fibre widens
+    /// the search of its own pairs only. A pair not listed at all cannot have closed while
+    /// each of its fibres has `D' <= D + m`; a fibre beyond that is raised too, from its own
+    /// displacements alone, and the next round searches again about the fibres whose shares
+    /// grew (`PairList::widen`), the other pairs kept. Most fibres
     /// move about as their free step did, so a pair's cut-off follows its own two fibres, not
     /// the fastest fibre of its component: in the benchmark's box at 1000 fibres 2400 pairs a
     /// step were within their own cut-off against 3700 within their component's.
@@ -715,16 +721,16 @@ impl Cloud {
         // The solves and passes each fibre's components took in the step.
         let mut solves_of = vec![0u32; fibres];
         let mut passes_of = vec![0u32; fibres];
-        // The listed pairs below the cut-off `found_at`, at least every round's so far: a
-        // round whose cut-off is within it takes them as they are (a pair beyond the cut-off
-        // of its own fibres is left out of the components and the contacts, and beyond the
-        // round's, also out of the check for fibres that moved too far: the same as the list at
-        // the round's cut-off gives). The list is looked at again only for a larger cut-off,
-        // then at the growth the rounds of the step before had (`PairList::round_growth`), so
-        // that the step's later rounds mostly find theirs here.
+        // The pairs whose gap is below the sum of their fibres' shares (`Reach::share`), as
+        // they were last looked for (`found_share`, per fibre; NaN: not yet): a round takes
+        // those below their own cut-off from them, and the check after its solve those in
+        // their window. The list is looked at once a step; a later round whose fibres' shares
+        // grew searches again about those fibres alone (`PairList::widen`).
         let (mut pairs, mut geometry) = (Vec::new(), Vec::new());
-        let mut found_at = f64::NEG_INFINITY;
-        let mut first_cutoff = f64::NAN;
+        let mut found_share = vec![f64::NAN; fibres];
+        let mut shares = vec![0.0; start.len()];
+        let mut looked = false;
+        let mut about = Vec::new();
         // The contact loads each fibre was last stepped with in this step (empty: none, the
         // free step), kept across the rounds.
         let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); fibres];
@@ -742,17 +748,29 @@ impl Cloud {
         let mut moved_now: Vec<f64> = own.iter().map(|r| r.moved).collect();
         for _round in 0..8 {
             let searching = std::time::Instant::now();
-            // The cut-off of the whole cloud bounds every component's: the pairs below it.
+            // The pairs below the sums of their fibres' shares, those of the fibres whose share
+            // grew (all at the first round) looked for again.
             let all = own.iter().fold(Reach::default(), |a, b| a.join(b));
             moved = all.moved;
-            let cutoff = all.cutoff(dt);
-            if first_cutoff.is_nan() {
-                first_cutoff = cutoff;
+            about.clear();
+            for &f in &sequence {
+                let share = own[f].share(&all, dt);
+                // Not a number (a fibre's displacement was not) is looked for, and refused.
+                if share > found_share[f] || share.is_nan() || found_share[f].is_nan() {
+                    found_share[f] = share;
+                    shares[first[f]..first[f] + count(f)].fill(share);
+                    about.extend(first[f]..first[f] + count(f));
+                }
             }
-            if cutoff > found_at || cutoff.is_nan() {
-                found_at = cutoff * self.contact_pairs.round_growth();
+            if !looked {
                 self.contact_pairs
-                    .find(start, &domain, time, found_at, skin, &mut pairs)?;
+                    .find_each(start, &domain, time, &shares, skin, &mut pairs)?;
+                looked = true;
+            } else if !about.is_empty() {
+                self.contact_pairs
+                    .widen(start, &domain, time, &shares, &about, &mut pairs)?;
+            }
+            if !about.is_empty() {
                 geometry.clear();
                 geometry.extend_from_slice(self.contact_pairs.geometry());
             }
@@ -950,29 +968,21 @@ impl Cloud {
             let mut raised = Vec::new();
             for (&(a, b), g) in pairs.iter().zip(&geometry) {
                 let (fa, fb) = (start[a].fiber, start[b].fiber);
-                if g.gap < cutoff
-                    && g.gap >= Reach::pair_cutoff(&own[fa], &own[fb], dt)
+                if g.gap >= Reach::pair_cutoff(&own[fa], &own[fb], dt)
                     && g.gap < Reach::pair_cutoff(&moved_by(fa), &moved_by(fb), dt)
                 {
                     raised.extend([fa, fb]);
                 }
             }
-            // A pair beyond the list's cut-off (twice the cloud's largest D plus the margin)
-            // cannot have closed while each fibre moved at most the largest D of its component
-            // plus half its margin: a bound from the component alone, so that whether a fibre
-            // is raised does not depend on fibres far from it (a decomposed run holds other
+            // A pair not listed (its gap at least the sum of its fibres' shares) cannot have
+            // closed while each of its fibres moved at most its own D plus its margin
+            // (`Reach::share`): a bound from the fibre alone, so that whether a fibre is
+            // raised does not depend on fibres far from it (a decomposed run holds other
             // fibres beside a cluster than serial does).
-            let mut allowed = vec![0.0f64; components.len()];
-            for (c, members) in components.iter().enumerate() {
-                let joint = members
-                    .iter()
-                    .fold(Reach::default(), |a, &f| a.join(&own[f]));
-                allowed[c] = joint.moved + 0.5 * joint.margin();
-            }
             raised.extend(
                 sequence
                     .iter()
-                    .filter(|&&f| moved_now[f] > allowed[component_of[f]]),
+                    .filter(|&&f| moved_now[f] > own[f].moved + own[f].margin()),
             );
             if !raised.is_empty() {
                 for f in raised {
@@ -1019,7 +1029,6 @@ impl Cloud {
                 out.normal.extend(part.normal);
                 out.friction.extend(part.friction);
             }
-            self.contact_pairs.set_round_growth(cutoff / first_cutoff);
             return Ok(out);
         }
         Err(Error::Contacts {
@@ -1244,12 +1253,13 @@ mod tests {
     use crate::contacts::{ContactDomain, PeriodicBox};
     use crate::{AnalyticFlow, Cloud, CloudParams, ContactModel, Contacts, FiberSpec, Vec3};
 
-    /// How far the step's first look at the pair list goes (`PairList::round_growth`) is a
-    /// hint for the cost alone: a dense sheared box placed at random (overlaps pushed apart,
-    /// fibres raised, rounds repeated) steps bit for bit the same with the hint at its most
-    /// every step as with the hint the steps leave, while the list's work differs.
+    /// The pair list kept across steps (`verlet.rs`) and widened about the fibres a round
+    /// raises changes the work, not the result: a dense sheared box placed at random
+    /// (overlaps pushed apart, fibres raised, rounds repeated) steps bit for bit the same as
+    /// the same box whose list is dropped before every step (every step's first look a whole
+    /// search), while the whole searches differ, and some rounds widened the search.
     #[test]
-    fn the_lists_first_look_changes_the_work_not_the_result() {
+    fn the_pair_list_changes_the_work_not_the_result() {
         let d = 1e-5;
         let length = 50.0 * d;
         let fibres = 150;
@@ -1293,30 +1303,27 @@ mod tests {
             }
             cloud
         };
-        let (mut left, mut widest) = (cloud(), cloud());
+        let (mut kept, mut dropped) = (cloud(), cloud());
         let flow = AnalyticFlow::Shear { shear_rate: 1.0 };
-        let mut grown = 0;
+        let mut dropped_searches = 0;
         for _ in 0..30 {
-            widest
-                .contact_pairs
-                .set_round_growth(super::super::verlet::MAX_ROUND_GROWTH);
-            left.step(0.02, &flow).unwrap();
-            widest.step(0.02, &flow).unwrap();
-            if left.contact_pairs.round_growth() > 1.0 {
-                grown += 1;
-            }
+            dropped.contact_pairs = super::super::PairList::new();
+            kept.step(0.02, &flow).unwrap();
+            dropped.step(0.02, &flow).unwrap();
+            dropped_searches += dropped.contact_pairs.searches();
             for f in 0..fibres {
-                assert_eq!(left.segments(f).unwrap(), widest.segments(f).unwrap());
+                assert_eq!(kept.segments(f).unwrap(), dropped.segments(f).unwrap());
             }
         }
-        let work = |c: &Cloud| (c.contact_pairs.searches(), c.contact_pairs.searches_about());
-        println!(
-            "steps whose cut-off grew over their rounds {grown} of 30; searches (whole, about \
-             hot capsules) {:?} against {:?} with the widest first look",
-            work(&left),
-            work(&widest)
+        let (searches, widened) = (
+            kept.contact_pairs.searches(),
+            kept.contact_pairs.widenings(),
         );
-        assert!(grown > 0, "no step repeated a round with a larger cut-off");
-        assert_ne!(work(&left), work(&widest));
+        println!(
+            "whole searches {searches} in 30 steps with the list kept, {dropped_searches} with it \
+             dropped; rounds that widened the search {widened}"
+        );
+        assert!(searches < dropped_searches);
+        assert!(widened > 0, "no round widened the search");
     }
 }

@@ -48,6 +48,19 @@
 //! (tools/bench-contacts.sh, 1000 fibres, counted by callgrind over 20 steps) the searches took
 //! 588 million instructions with the whole list searched again whenever `2 P_max > Q`, 444
 //! million with the hot capsules searched about; a tenth did better than 0.05, 0.2 and 0.4.
+//!
+//! # Shares of the cut-off
+//!
+//! A pair's cut-off need not be the same for every pair: [`PairList::find_each`] gives each
+//! capsule a share `c_a` and finds the pairs whose gap is below `c_a + c_b` (the contacts give
+//! a fibre that moved little a small share, so that one fast fibre does not widen the search
+//! of every pair). The bounds above hold pair by pair with `c_a + c_b` for c: an unlisted pair
+//! can be within its cut-off only when `(P_a + c_a) + (P_b + c_b) > L (1 - |g| (t - t0)) -
+//! d_max |g| (t - t0)`, so one of its capsules has `P + c` above half of that, and the hot
+//! capsules are those. The list is searched at twice the largest share plus the skin, its
+//! pairs looked at as above with their own `c_a + c_b`. When a few capsules' shares grow
+//! between two looks at the same capsules (a later round of a step's contacts), only their
+//! pairs are searched again ([`PairList::widen`]): the others' cut-offs did not change.
 
 use super::capsule::{pair_geometry_at, Capsule, PairGeometry};
 use super::cells::{search, search_about, CapsulePair, Images};
@@ -88,11 +101,34 @@ pub struct PairList {
     is_hot: Vec<bool>,
     /// Searches about the capsules that moved too far (`find`).
     searches_about: u64,
+    /// Searches about capsules whose shares grew (`widen`).
+    widenings: u64,
     /// Scratch of [`PairList::find`]: its pairs' order ([`pair_order_key`]).
     order: Vec<u128>,
-    /// How much the cut-off of the last step's contacts grew over its rounds (at least 1;
-    /// `round_growth`).
-    round_growth: f64,
+}
+
+/// The largest of the capsules' shares of the cut-off (`PairList::find_each`), m, or an error
+/// naming the first that is not finite and >= 0 (or a list of another length).
+fn largest_share(capsules: &[Capsule], shares: &[f64]) -> Result<f64, Error> {
+    if shares.len() != capsules.len() {
+        return Err(Error::invalid(
+            "contact cut-off shares",
+            shares.len(),
+            &format!("one per capsule, {}", capsules.len()),
+        ));
+    }
+    let mut largest = 0.0f64;
+    for &c in shares {
+        if !(c.is_finite() && c >= 0.0) {
+            return Err(Error::invalid(
+                "contact cut-off share",
+                c,
+                "a finite distance >= 0 m",
+            ));
+        }
+        largest = largest.max(c);
+    }
+    Ok(largest)
 }
 
 /// A pair and a place (each below 2^32: a cloud of 2^32 capsules would not fit in memory) as
@@ -128,10 +164,6 @@ fn gap_and_pair(key: u128) -> (f64, CapsulePair) {
     (f64::from_bits(bits), pair)
 }
 
-/// The most a step's contacts look beyond their first cut-off ([`PairList::round_growth`]):
-/// twice it.
-pub const MAX_ROUND_GROWTH: f64 = 2.0;
-
 /// At most this fraction of the capsules are searched about (`PairList::find`, module docs)
 /// before the whole list is searched again: 0.1, the best of 0.05, 0.1, 0.2 and 0.4 in the
 /// benchmark's box at 1000 fibres (and better than 0.15 at 10 000).
@@ -163,19 +195,6 @@ impl PairList {
     /// An empty list (the first [`PairList::find`] searches).
     pub fn new() -> PairList {
         PairList::default()
-    }
-
-    /// How far beyond its first cut-off a step's contacts should look for pairs: the growth
-    /// of the cut-off over the rounds of the step before (`Cloud::solve_contact_constraints`),
-    /// between 1 and [`MAX_ROUND_GROWTH`]. A hint for the cost alone: the pairs a round takes
-    /// are those below its own cut-off whatever was looked for.
-    pub fn round_growth(&self) -> f64 {
-        self.round_growth.clamp(1.0, MAX_ROUND_GROWTH)
-    }
-
-    /// Sets [`PairList::round_growth`] (not a number, or below 1: 1).
-    pub fn set_round_growth(&mut self, growth: f64) {
-        self.round_growth = if growth >= 1.0 { growth } else { 1.0 };
     }
 
     /// How many times the cell list was searched.
@@ -280,6 +299,12 @@ impl PairList {
         })
     }
 
+    /// How many times the pairs were searched again about capsules whose shares grew
+    /// ([`PairList::widen`]).
+    pub fn widenings(&self) -> u64 {
+        self.widenings
+    }
+
     /// How many times the capsules that moved too far were searched about.
     pub fn searches_about(&self) -> u64 {
         self.searches_about
@@ -287,7 +312,8 @@ impl PairList {
 
     /// The pairs of `capsules` closer than `cutoff` at `time`, sorted, in `out` (cleared
     /// first): from the list when it covers them, else after a search at `cutoff + skin`.
-    /// Their geometry at `time` is then [`PairList::geometry`].
+    /// Their geometry at `time` is then [`PairList::geometry`]. [`PairList::find_each`] with
+    /// every capsule's share half the cut-off.
     pub fn find(
         &mut self,
         capsules: &[Capsule],
@@ -297,27 +323,46 @@ impl PairList {
         skin: f64,
         out: &mut Vec<CapsulePair>,
     ) -> Result<(), Error> {
-        // The capsules whose peculiar displacement is more than half of what two may add up
-        // to before an unlisted pair of them could be within the cut-off: every such pair has
-        // one of them (module docs, "Searching about the capsules that moved too far").
+        let shares = vec![0.5 * cutoff; capsules.len()];
+        self.find_each(capsules, domain, time, &shares, skin, out)
+    }
+
+    /// The pairs (a, b) of `capsules` whose gap at `time` is below `shares[a] + shares[b]`
+    /// (each capsule's share of the pair's cut-off, m), sorted, in `out` (cleared first): from
+    /// the list where it covers them (module docs, "Shares of the cut-off"), else after a
+    /// search at twice the largest share plus `skin`. Their geometry at `time` is then
+    /// [`PairList::geometry`].
+    pub fn find_each(
+        &mut self,
+        capsules: &[Capsule],
+        domain: &ContactDomain,
+        time: f64,
+        shares: &[f64],
+        skin: f64,
+        out: &mut Vec<CapsulePair>,
+    ) -> Result<(), Error> {
+        let largest = largest_share(capsules, shares)?;
+        // The capsules whose peculiar displacement and share add up to more than half of what
+        // an unlisted pair's two may before it could be within its cut-off: every such pair
+        // has one of them (module docs, "Searching about the capsules that moved too far").
         self.hot.clear();
         let held = self.drift(capsules, domain, time).filter(|d| {
-            // Q: what two capsules' displacements may add up to (module docs).
-            let room = d.lowest_gap_moved(self.distance, 0.0) - cutoff;
-            if !(room.is_finite() && room >= 0.0) {
+            // What two capsules' displacements and shares may add up to (module docs).
+            let room = d.lowest_gap_moved(self.distance, 0.0);
+            if !room.is_finite() {
                 return false;
             }
             let half = 0.5 * room * (1.0 - 1e-9);
             let peculiar = &self.peculiar;
             self.hot
-                .extend((0..capsules.len()).filter(|&i| peculiar[i] > half));
+                .extend((0..capsules.len()).filter(|&i| peculiar[i] + shares[i] > half));
             self.hot.len() as f64 <= HOT_FRACTION * capsules.len() as f64
         });
         let mut drift = match held {
             Some(d) => d,
             None => {
                 self.hot.clear();
-                self.build(capsules, domain, time, cutoff, skin)?;
+                self.build(capsules, domain, time, 2.0 * largest, skin)?;
                 self.peculiar.clear();
                 self.peculiar.resize(capsules.len(), 0.0);
                 Drift::default()
@@ -337,11 +382,13 @@ impl PairList {
                 .map(|i| self.peculiar[i])
                 .fold(0.0, f64::max);
         }
-        // The listed pairs that may be within the cut-off: those whose gap at the search, less
-        // what they may have come closer since, is below it (a hair wide: the exact test
-        // follows); first by the largest displacement, then by the pair's own.
+        // The listed pairs that may be within their cut-off: those whose gap at the search,
+        // less what they may have come closer since, is below twice the largest share (a hair
+        // wide: the exact test follows); first by the largest displacement, then by the
+        // pair's own displacements and shares.
+        let widest = 2.0 * largest;
         let looked = self.gaps.partition_point(|&g0| {
-            drift.lowest_gap(g0) < cutoff + 1e-9 * (cutoff.abs() + g0.abs())
+            drift.lowest_gap(g0) < widest + 1e-9 * (widest.abs() + g0.abs())
         });
         self.near.clear();
         for (k, &(a, b)) in self.pairs[..looked].iter().enumerate() {
@@ -349,6 +396,7 @@ impl PairList {
                 continue;
             }
             let g0 = self.gaps[k];
+            let cutoff = shares[a] + shares[b];
             let own = drift.lowest_gap_moved(g0, self.peculiar[a] + self.peculiar[b]);
             if own >= cutoff + 1e-9 * (cutoff.abs() + g0.abs()) {
                 continue;
@@ -366,21 +414,87 @@ impl PairList {
             }
         }
         if !self.hot.is_empty() {
+            let hottest = self.hot.iter().map(|&h| shares[h]).fold(0.0, f64::max);
             let near = &mut self.near;
             search_about(
                 capsules,
                 domain,
                 time,
-                cutoff,
+                hottest + largest,
                 (&self.hot, &self.is_hot),
-                |pair, g| near.push((pair, g)),
+                |(a, b), g| {
+                    if g.gap < shares[a] + shares[b] {
+                        near.push(((a, b), g));
+                    }
+                },
             )?;
             self.searches_about += 1;
         }
-        // In pair order, by one integer each (pair and place): the geometry is not moved about
-        // in the sort (at 1000 fibres of the benchmark sorting the pairs with it was 4 % of
-        // the contacts' step). A pair both listed and found about a capsule is the same pair
-        // with the same geometry.
+        self.collect(out);
+        Ok(())
+    }
+
+    /// After the shares of the capsules `about` (ascending) grew: the pairs in `out` and
+    /// [`PairList::geometry`], as the last [`PairList::find_each`] (or `widen`) with the
+    /// same capsules at the same `time` left them, become those of the new `shares`. The pairs
+    /// without a capsule of `about` are kept as they were (their cut-offs did not change);
+    /// those with one are searched afresh about them.
+    pub fn widen(
+        &mut self,
+        capsules: &[Capsule],
+        domain: &ContactDomain,
+        time: f64,
+        shares: &[f64],
+        about: &[usize],
+        out: &mut Vec<CapsulePair>,
+    ) -> Result<(), Error> {
+        let largest = largest_share(capsules, shares)?;
+        if about.is_empty() {
+            return Ok(());
+        }
+        if out.len() != self.geometry.len() || about.iter().any(|&h| h >= capsules.len()) {
+            return Err(Error::invalid(
+                "contact pairs to widen",
+                out.len(),
+                "the pairs of the last search of the same capsules",
+            ));
+        }
+        self.is_hot.clear();
+        self.is_hot.resize(capsules.len(), false);
+        for &h in about {
+            self.is_hot[h] = true;
+        }
+        self.near.clear();
+        for (&(a, b), &g) in out.iter().zip(&self.geometry) {
+            if !self.is_hot[a] && !self.is_hot[b] {
+                self.near.push(((a, b), g));
+            }
+        }
+        let widest = about.iter().map(|&h| shares[h]).fold(0.0, f64::max);
+        let near = &mut self.near;
+        search_about(
+            capsules,
+            domain,
+            time,
+            widest + largest,
+            (about, &self.is_hot),
+            |(a, b), g| {
+                if g.gap < shares[a] + shares[b] {
+                    near.push(((a, b), g));
+                }
+            },
+        )?;
+        self.widenings += 1;
+        self.collect(out);
+        Ok(())
+    }
+
+    /// The pairs found (`near`) in pair order into `out` (cleared first) and their geometry:
+    /// by one integer each (pair and place), so that the geometry is not moved about in the
+    /// sort (at 1000 fibres of the benchmark sorting the pairs with it was 4 % of the
+    /// contacts' step). A pair both listed and found about a capsule is the same pair with
+    /// the same geometry.
+    fn collect(&mut self, out: &mut Vec<CapsulePair>) {
         self.order.clear();
         self.order.extend(
             self.near
@@ -398,7 +512,6 @@ impl PairList {
                 self.geometry.push(g);
             }
         }
-        Ok(())
     }
 
     /// The geometry of the pairs the last [`PairList::find`] gave, in its order.
