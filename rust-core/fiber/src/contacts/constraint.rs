@@ -105,17 +105,26 @@ impl Reach {
     }
 
     /// This fibre's share of the cut-offs its pairs are looked for at (`PairList::find_each`),
-    /// `all` the cloud's reach: `(D + m + s R) / (1 - s)`, D its non-affine displacement, m
-    /// its margin, s and R the cloud's largest strain and reach. Two fibres' shares add up to
-    /// at least their pair's cut-off (`pair_cutoff`: the strain, reach and margin of the pair
-    /// at most the cloud's, and the two margins at least the larger), and to at least the
-    /// cut-off with the displacements after the solve (`D'`, no margin) while each fibre has
-    /// `D' <= D + m`: the pairs the check after a solve looks at are then all found. Only the
-    /// fibre's own D and margin decide which fibres are raised; the cloud's strain and reach
-    /// only widen the search.
+    /// `all` the cloud's reach: `(D + m + s R) / (1 - s)`, D its non-affine displacement, m,
+    /// s and R the cloud's largest margin, strain and reach. Two fibres' shares add up to at
+    /// least their pair's cut-off (`pair_cutoff`: the pair's strain, reach and margin at most
+    /// the cloud's) and half a margin each beyond it, so that the check after a solve finds
+    /// its pairs among them unless a fibre moved more than that further (`share_needed`;
+    /// in the benchmark's box at 10 000 fibres 0 or 1 fibre a round, against 4 to 9 beyond
+    /// `D + m / 2`). The shares decide what is looked at, not what is found: that is every
+    /// pair below its own cut-off.
     fn share(&self, all: &Reach, dt: f64) -> f64 {
         let strain = all.rate * dt;
-        (self.moved + self.margin() + strain * all.reach) / (1.0 - strain)
+        (self.moved + all.margin() + strain * all.reach) / (1.0 - strain)
+    }
+
+    /// The share the check after a solve needs of a fibre whose displacement is now
+    /// `moved_now` (D'): `(D' + s R) / (1 - s)`, so that two such add up to at least the
+    /// pair's cut-off with the displacements after the solve (no margin). A fibre's share from
+    /// its D covers it while `D' <= D + m`.
+    fn share_needed(moved_now: f64, all: &Reach, dt: f64) -> f64 {
+        let strain = all.rate * dt;
+        (moved_now + strain * all.reach) / (1.0 - strain)
     }
 
     /// The cut-off of a pair of a fibre of `a` and one of `b`: the two non-affine
@@ -609,11 +618,12 @@ impl Cloud {
     /// the round before left its fibres, every component whose contacts that changes (with
     /// larger cut-offs, perhaps joined to others); the others keep their result. The pairs
     /// are looked for below the sum of their fibres' shares (`Reach::share`,
-    /// `PairList::find_each`: `(D + m + s R) / (1 - s)` each), so that one fast fibre widens
-    /// the search of its own pairs only. A pair not listed at all cannot have closed while
-    /// each of its fibres has `D' <= D + m`; a fibre beyond that is raised too, from its own
-    /// displacements alone, and the next round searches again about the fibres whose shares
-    /// grew (`PairList::widen`), the other pairs kept. Most fibres
+    /// `PairList::find_each`: `(D + m + s R) / (1 - s)` each, s, R and m the cloud's
+    /// largest), so that one fast fibre widens the search of its own pairs only. Before the
+    /// check the pairs of each fibre with `D' > D + m` are searched again with its D'
+    /// (`PairList::widen`, the other pairs kept), so that every pair the check needs is
+    /// there: a fibre is raised only for a pair of its own, and what is found does not
+    /// depend on the list, its shares or the cloud's other fibres. Most fibres
     /// move about as their free step did, so a pair's cut-off follows its own two fibres, not
     /// the fastest fibre of its component: in the benchmark's box at 1000 fibres 2400 pairs a
     /// step were within their own cut-off against 3700 within their component's.
@@ -954,17 +964,41 @@ impl Cloud {
                 });
             }
             // Moved further than the cut-offs allowed: a pair left out whose gap at the start
-            // is below its cut-off with the displacements its fibres had (no margin), or a
-            // fibre that moved so far that a pair beyond the list's cut-off could have closed.
-            // Their fibres' displacements are raised to what they had, and the next round
-            // solves again, from where this round left it, each component whose contacts that
-            // changes (the pair left out is within its cut-off then; a fibre that moved far may
-            // find no new pair, and its component keeps its result).
+            // is below its cut-off with the displacements its fibres had (no margin). Its
+            // fibres' displacements are raised to what they had, and the next round solves
+            // again, from where this round left it, each component whose contacts that
+            // changes (the pair left out is within its cut-off then). The pairs looked at
+            // hold every such pair once each fibre's share is at least the one its D' gives
+            // (`Reach::share`): the fibres that moved further than their share covers are
+            // searched about again first (`PairList::widen`; most find no pair to raise).
             let moved_by = |f: usize| Reach {
                 moved: moved_now[f],
                 diameter: 0.0,
                 ..own[f]
             };
+            about.clear();
+            for &f in &sequence {
+                if Reach::share_needed(moved_now[f], &all, dt) > found_share[f]
+                    || moved_now[f].is_nan()
+                {
+                    let share = Reach {
+                        moved: moved_now[f],
+                        ..own[f]
+                    }
+                    .share(&all, dt);
+                    found_share[f] = share;
+                    shares[first[f]..first[f] + count(f)].fill(share);
+                    about.extend(first[f]..first[f] + count(f));
+                }
+            }
+            if !about.is_empty() {
+                let searching = std::time::Instant::now();
+                self.contact_pairs
+                    .widen(start, &domain, time, &shares, &about, &mut pairs)?;
+                geometry.clear();
+                geometry.extend_from_slice(self.contact_pairs.geometry());
+                search_seconds += searching.elapsed().as_secs_f64();
+            }
             let mut raised = Vec::new();
             for (&(a, b), g) in pairs.iter().zip(&geometry) {
                 let (fa, fb) = (start[a].fiber, start[b].fiber);
@@ -974,16 +1008,6 @@ impl Cloud {
                     raised.extend([fa, fb]);
                 }
             }
-            // A pair not listed (its gap at least the sum of its fibres' shares) cannot have
-            // closed while each of its fibres moved at most its own D plus its margin
-            // (`Reach::share`): a bound from the fibre alone, so that whether a fibre is
-            // raised does not depend on fibres far from it (a decomposed run holds other
-            // fibres beside a cluster than serial does).
-            raised.extend(
-                sequence
-                    .iter()
-                    .filter(|&&f| moved_now[f] > own[f].moved + own[f].margin()),
-            );
             if !raised.is_empty() {
                 for f in raised {
                     own[f].moved = own[f].moved.max(moved_now[f]);

@@ -470,20 +470,81 @@ impl PairList {
                 self.near.push(((a, b), g));
             }
         }
-        let widest = about.iter().map(|&h| shares[h]).fold(0.0, f64::max);
-        let near = &mut self.near;
-        search_about(
-            capsules,
-            domain,
-            time,
-            widest + largest,
-            (about, &self.is_hot),
-            |(a, b), g| {
-                if g.gap < shares[a] + shares[b] {
-                    near.push(((a, b), g));
+        // A capsule of `about` whose displacement and share, with the largest of any capsule,
+        // stay within what an unlisted pair's two may add up to (module docs) has all its
+        // pairs in the list: they are looked at there, as `find_each` looks at the listed
+        // ones. The others (or all, when the list is not of these capsules) are searched
+        // about in the cells.
+        let mut searched = Vec::new();
+        match self.drift(capsules, domain, time) {
+            Some(drift) => {
+                let room = drift.lowest_gap_moved(self.distance, 0.0) * (1.0 - 1e-9);
+                let widest = (0..capsules.len())
+                    .map(|i| self.peculiar[i] + shares[i])
+                    .fold(0.0, f64::max);
+                let mut listed_only = true;
+                for &h in about {
+                    let reach = self.peculiar[h] + shares[h] + widest;
+                    // Not a number (room or reach) is searched about.
+                    if reach > room || reach.is_nan() || room.is_nan() {
+                        self.is_hot[h] = false;
+                        searched.push(h);
+                        listed_only = false;
+                    }
                 }
-            },
-        )?;
+                for (k, &(a, b)) in self.pairs.iter().enumerate() {
+                    if !self.is_hot[a] && !self.is_hot[b] {
+                        continue;
+                    }
+                    let g0 = self.gaps[k];
+                    let cutoff = shares[a] + shares[b];
+                    let own = drift.lowest_gap_moved(g0, self.peculiar[a] + self.peculiar[b]);
+                    if own >= cutoff + 1e-9 * (cutoff.abs() + g0.abs()) {
+                        continue;
+                    }
+                    let (ca, cb) = (&capsules[a], &capsules[b]);
+                    let r = domain.minimum_image(&(cb.centre - ca.centre), time);
+                    if !ca.could_touch(cb, &r, cutoff) {
+                        continue;
+                    }
+                    let g = pair_geometry_at(ca, cb, r);
+                    if g.gap < cutoff {
+                        self.near.push(((a, b), g));
+                    }
+                }
+                if !listed_only {
+                    // The pairs of two capsules searched about are found from the search.
+                    for &h in &searched {
+                        self.is_hot[h] = true;
+                    }
+                    self.near.retain(|&((a, b), _)| {
+                        !(searched.binary_search(&a).is_ok() || searched.binary_search(&b).is_ok())
+                    });
+                }
+            }
+            None => searched.extend_from_slice(about),
+        }
+        if !searched.is_empty() {
+            self.is_hot.clear();
+            self.is_hot.resize(capsules.len(), false);
+            for &h in &searched {
+                self.is_hot[h] = true;
+            }
+            let widest = searched.iter().map(|&h| shares[h]).fold(0.0, f64::max);
+            let near = &mut self.near;
+            search_about(
+                capsules,
+                domain,
+                time,
+                widest + largest,
+                (&searched, &self.is_hot),
+                |(a, b), g| {
+                    if g.gap < shares[a] + shares[b] {
+                        near.push(((a, b), g));
+                    }
+                },
+            )?;
+        }
         self.widenings += 1;
         self.collect(out);
         Ok(())
