@@ -105,6 +105,27 @@ pub struct PairList {
     widenings: u64,
     /// Scratch of [`PairList::find`]: its pairs' order ([`pair_order_key`]).
     order: Vec<u128>,
+    /// What the last [`PairList::find_each`] saw, for [`PairList::widen`] ([`Looked`]).
+    looked: Option<Looked>,
+    /// The pairs the last [`PairList::find_each`] found about its hot capsules, with their
+    /// geometry: every pair of a hot capsule within the hottest share plus the largest.
+    hot_found: Vec<(CapsulePair, PairGeometry)>,
+    /// Scratch of [`PairList::widen`]: which capsules' pairs it looks for.
+    is_about: Vec<bool>,
+}
+
+/// What a look at the list ([`PairList::find_each`]) saw, for [`PairList::widen`] to go on
+/// from: the time and the number of capsules, how far they may have come closer since the
+/// search (its peculiar displacements are `PairList::peculiar`), the largest share, the
+/// largest share of a hot capsule, and the largest `P + c` of a cold one.
+#[derive(Clone, Copy, Debug)]
+struct Looked {
+    time: f64,
+    capsules: usize,
+    drift: Drift,
+    largest: f64,
+    hottest: f64,
+    widest_cold: f64,
 }
 
 /// The largest of the capsules' shares of the cut-off (`PairList::find_each`), m, or an error
@@ -376,11 +397,24 @@ impl PairList {
         // Every pair with a hot capsule is found by the search about it (below): the listed
         // pairs need looking at only when both capsules are cold, which bounds what they may
         // have come closer by with the cold capsules' largest displacement, not the hot ones'.
+        let (mut cold_moved, mut widest_cold) = (0.0f64, 0.0f64);
+        for ((&hot, &moved), &share) in self.is_hot.iter().zip(&self.peculiar).zip(shares) {
+            if !hot {
+                cold_moved = cold_moved.max(moved);
+                widest_cold = widest_cold.max(moved + share);
+            }
+        }
+        let hottest = self.hot.iter().map(|&h| shares[h]).fold(0.0, f64::max);
+        self.looked = Some(Looked {
+            time,
+            capsules: capsules.len(),
+            drift,
+            largest,
+            hottest,
+            widest_cold,
+        });
         if !self.hot.is_empty() {
-            drift.peculiar = (0..capsules.len())
-                .filter(|&i| !self.is_hot[i])
-                .map(|i| self.peculiar[i])
-                .fold(0.0, f64::max);
+            drift.peculiar = cold_moved;
         }
         // The listed pairs that may be within their cut-off: those whose gap at the search,
         // less what they may have come closer since, is below twice the largest share (a hair
@@ -413,9 +447,9 @@ impl PairList {
                 self.near.push(((a, b), g));
             }
         }
+        self.hot_found.clear();
         if !self.hot.is_empty() {
-            let hottest = self.hot.iter().map(|&h| shares[h]).fold(0.0, f64::max);
-            let near = &mut self.near;
+            let (near, hot_found) = (&mut self.near, &mut self.hot_found);
             search_about(
                 capsules,
                 domain,
@@ -423,6 +457,7 @@ impl PairList {
                 hottest + largest,
                 (&self.hot, &self.is_hot),
                 |(a, b), g| {
+                    hot_found.push(((a, b), g));
                     if g.gap < shares[a] + shares[b] {
                         near.push(((a, b), g));
                     }
@@ -459,46 +494,55 @@ impl PairList {
                 "the pairs of the last search of the same capsules",
             ));
         }
-        self.is_hot.clear();
-        self.is_hot.resize(capsules.len(), false);
+        self.is_about.clear();
+        self.is_about.resize(capsules.len(), false);
         for &h in about {
-            self.is_hot[h] = true;
+            self.is_about[h] = true;
         }
         self.near.clear();
         for (&(a, b), &g) in out.iter().zip(&self.geometry) {
-            if !self.is_hot[a] && !self.is_hot[b] {
+            if !self.is_about[a] && !self.is_about[b] {
                 self.near.push(((a, b), g));
             }
         }
-        // A capsule of `about` whose displacement and share, with the largest of any capsule,
-        // stay within what an unlisted pair's two may add up to (module docs) has all its
-        // pairs in the list: they are looked at there, as `find_each` looks at the listed
-        // ones. The others (or all, when the list is not of these capsules) are searched
-        // about in the cells.
+        let kept = self.near.len();
+        // Where a capsule of `about` finds its pairs without a search (module docs, "Shares of
+        // the cut-off"): a cold one with a cold partner in the list, while its displacement
+        // and share with the largest of a cold capsule stay within what an unlisted pair's two
+        // may add up to; with a hot partner among the pairs found about the hot capsules,
+        // while its share is at most the largest then. A hot one finds all its pairs there
+        // while its share is at most the hottest then. The others (or all, when the last look
+        // was not at these capsules) are searched about in the cells.
         let mut searched = Vec::new();
-        match self.drift(capsules, domain, time) {
-            Some(drift) => {
-                let room = drift.lowest_gap_moved(self.distance, 0.0) * (1.0 - 1e-9);
-                let widest = (0..capsules.len())
-                    .map(|i| self.peculiar[i] + shares[i])
-                    .fold(0.0, f64::max);
-                let mut listed_only = true;
+        let looked = self
+            .looked
+            .filter(|l| l.time == time && l.capsules == capsules.len());
+        match looked {
+            Some(l) => {
+                let room = l.drift.lowest_gap_moved(self.distance, 0.0) * (1.0 - 1e-9);
                 for &h in about {
-                    let reach = self.peculiar[h] + shares[h] + widest;
-                    // Not a number (room or reach) is searched about.
-                    if reach > room || reach.is_nan() || room.is_nan() {
-                        self.is_hot[h] = false;
+                    let covered = if self.is_hot[h] {
+                        shares[h] <= l.hottest
+                    } else {
+                        self.peculiar[h] + shares[h] + l.widest_cold <= room
+                            && shares[h] <= l.largest
+                    };
+                    if !covered {
                         searched.push(h);
-                        listed_only = false;
                     }
                 }
-                for (k, &(a, b)) in self.pairs.iter().enumerate() {
-                    if !self.is_hot[a] && !self.is_hot[b] {
+                // Nothing to look at when every capsule is searched about.
+                let look = searched.len() < about.len();
+                let pairs = if look { &self.pairs[..] } else { &[] };
+                for (k, &(a, b)) in pairs.iter().enumerate() {
+                    if !(self.is_about[a] || self.is_about[b]) || self.is_hot[a] || self.is_hot[b] {
                         continue;
                     }
                     let g0 = self.gaps[k];
                     let cutoff = shares[a] + shares[b];
-                    let own = drift.lowest_gap_moved(g0, self.peculiar[a] + self.peculiar[b]);
+                    let own = l
+                        .drift
+                        .lowest_gap_moved(g0, self.peculiar[a] + self.peculiar[b]);
                     if own >= cutoff + 1e-9 * (cutoff.abs() + g0.abs()) {
                         continue;
                     }
@@ -512,24 +556,31 @@ impl PairList {
                         self.near.push(((a, b), g));
                     }
                 }
-                if !listed_only {
-                    // The pairs of two capsules searched about are found from the search.
-                    for &h in &searched {
-                        self.is_hot[h] = true;
+                let hot_found = if look { &self.hot_found[..] } else { &[] };
+                for &((a, b), g) in hot_found {
+                    if (self.is_about[a] || self.is_about[b]) && g.gap < shares[a] + shares[b] {
+                        self.near.push(((a, b), g));
                     }
-                    self.near.retain(|&((a, b), _)| {
-                        !(searched.binary_search(&a).is_ok() || searched.binary_search(&b).is_ok())
-                    });
                 }
             }
             None => searched.extend_from_slice(about),
         }
         if !searched.is_empty() {
-            self.is_hot.clear();
-            self.is_hot.resize(capsules.len(), false);
+            // Their pairs from the search alone.
+            self.is_about.fill(false);
             for &h in &searched {
-                self.is_hot[h] = true;
+                self.is_about[h] = true;
             }
+            let is_about = &self.is_about;
+            let mut k = kept;
+            for j in kept..self.near.len() {
+                let ((a, b), _) = self.near[j];
+                if !is_about[a] && !is_about[b] {
+                    self.near.swap(k, j);
+                    k += 1;
+                }
+            }
+            self.near.truncate(k);
             let widest = searched.iter().map(|&h| shares[h]).fold(0.0, f64::max);
             let near = &mut self.near;
             search_about(
@@ -537,7 +588,7 @@ impl PairList {
                 domain,
                 time,
                 widest + largest,
-                (&searched, &self.is_hot),
+                (&searched, &self.is_about),
                 |(a, b), g| {
                     if g.gap < shares[a] + shares[b] {
                         near.push(((a, b), g));
@@ -545,8 +596,11 @@ impl PairList {
                 },
             )?;
         }
+        // The looks' hot capsules and what a widening may take from them are those of the
+        // shares before: a second widening searches about every capsule.
+        self.looked = None;
         self.widenings += 1;
-        self.collect(out);
+        self.merge(kept, out);
         Ok(())
     }
 
@@ -568,6 +622,39 @@ impl PairList {
         self.geometry.clear();
         for &key in &self.order {
             let (pair, g) = self.near[(key & u128::from(u32::MAX)) as usize];
+            if out.last() != Some(&pair) {
+                out.push(pair);
+                self.geometry.push(g);
+            }
+        }
+    }
+
+    /// [`PairList::collect`] when the first `kept` pairs found are in pair order already and
+    /// none of the others is among them: the others sorted, then the two merged.
+    fn merge(&mut self, kept: usize, out: &mut Vec<CapsulePair>) {
+        self.order.clear();
+        self.order.extend(
+            self.near[kept..]
+                .iter()
+                .enumerate()
+                .map(|(k, &((a, b), _))| pair_order_key((a, b), kept + k)),
+        );
+        self.order.sort_unstable();
+        out.clear();
+        self.geometry.clear();
+        let (mut i, mut j) = (0, 0);
+        while i < kept || j < self.order.len() {
+            let take_kept = j == self.order.len()
+                || (i < kept
+                    && self.near[i].0
+                        < self.near[(self.order[j] & u128::from(u32::MAX)) as usize].0);
+            let (pair, g) = if take_kept {
+                i += 1;
+                self.near[i - 1]
+            } else {
+                j += 1;
+                self.near[(self.order[j - 1] & u128::from(u32::MAX)) as usize]
+            };
             if out.last() != Some(&pair) {
                 out.push(pair);
                 self.geometry.push(g);
