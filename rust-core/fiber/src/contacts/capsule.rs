@@ -33,14 +33,29 @@ impl Capsule {
     /// radii; the same the other way round. Much tighter than the centres' distance for long
     /// segments, and no closest points. A hair wide: the exact test is [`pair_geometry`]'s.
     pub fn could_touch(&self, other: &Capsule, r: &Vec3, cutoff: f64) -> bool {
+        self.could_touch_reaching(other, r, cutoff, (self.reach(), other.reach()))
+    }
+
+    /// [`Capsule::could_touch`] with the two capsules' reaches ([`Capsule::reach`]) known
+    /// already (the cell search keeps them): the same answer.
+    pub(crate) fn could_touch_reaching(
+        &self,
+        other: &Capsule,
+        r: &Vec3,
+        cutoff: f64,
+        (reach, other_reach): (f64, f64),
+    ) -> bool {
         // The distance squared of the point `p` from the axis `h` (both from its centre).
         let from_axis = |h: &Vec3, p: &Vec3| {
             let t = (p.dot(h) / h.norm_squared()).clamp(-1.0, 1.0);
             (p - h * t).norm_squared()
         };
-        let near = |c: &Capsule, o: &Capsule| (o.reach() + c.radius + cutoff) * (1.0 + 1e-9);
-        let (na, nb) = (near(self, other), near(other, self));
-        from_axis(&self.half_axis, r) <= na * na && from_axis(&other.half_axis, &-r) <= nb * nb
+        let na = (other_reach + self.radius + cutoff) * (1.0 + 1e-9);
+        if from_axis(&self.half_axis, r) > na * na {
+            return false;
+        }
+        let nb = (reach + other.radius + cutoff) * (1.0 + 1e-9);
+        from_axis(&other.half_axis, &-r) <= nb * nb
     }
 
     /// Neighbours along a chain never touch (their joint is shared): the same fibre and

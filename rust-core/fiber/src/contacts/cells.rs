@@ -363,14 +363,14 @@ impl<'a> Binned<'a> {
         skip: impl Fn(usize) -> bool,
         found: &mut impl FnMut(CapsulePair, PairGeometry),
     ) {
-        let (i, centre_a, reach_a) = self.by_cell[at_a];
+        let (i, centre_a, own_reach) = self.by_cell[at_a];
         let a = &self.capsules[i];
         let cutoff = self.cutoff;
         // What every candidate's first test shares, taken out of the loop (the loop runs about
         // 200 times a capsule in the benchmark's box; the rounding moves by an ulp, within the
         // hair of the test).
         let from = centre_a - cell.shift;
-        let reach_a = reach_a + cutoff;
+        let reach_a = own_reach + cutoff;
         let mut candidates = first.max(self.start[cell.index])..self.start[cell.index + 1];
         if self.by_shift {
             // The candidates' centres are in the cell, in the order of their x: a cell further
@@ -407,7 +407,7 @@ impl<'a> Binned<'a> {
                 continue;
             }
             let b = &self.capsules[j];
-            if a.excluded(b) || !a.could_touch(b, &r, cutoff) {
+            if a.excluded(b) || !a.could_touch_reaching(b, &r, cutoff, (own_reach, reach_b)) {
                 continue;
             }
             // The pair in capsule order, its gap as brute force takes it (or with its cells'
