@@ -198,27 +198,33 @@ fn components(
 }
 
 /// Carries into `solved` (a component's contacts and the forces they start from) what the
-/// parts `earlier` of the step's earlier rounds left: a contact one of them solved keeps its
-/// state (forces, corrected gap, sliding), which its fibres hold; a contact none solved starts
-/// without force (its fibres hold none). Each contact's gap at its last look (NaN: not looked
-/// at, or a part whose gap corrections ran out).
-fn carry_earlier_rounds(
-    solved: &mut Solved,
-    parts: &[Part],
-    earlier: &[usize],
-    start: &[Capsule],
-) -> Vec<f64> {
-    let key = |c: &Contact| (super::pair_key(&start[c.a], &start[c.b]), c.point);
-    let mut solved_before = FxHashMap::default();
-    for &q in earlier {
-        for (k, c) in parts[q].solved.contacts.iter().enumerate() {
-            solved_before.insert(key(c), (q, k));
-        }
-    }
+/// parts of the step's earlier rounds left (`part_of` each fibre's last part): a contact one of
+/// them solved keeps its state (forces, corrected gap, sliding), which its fibres hold; a
+/// contact none solved starts without force (its fibres hold none). Each contact's gap at its
+/// last look (NaN: not looked at, or a part whose gap corrections ran out).
+///
+/// A contact solved before is in the last part of its first fibre (the cut-offs only grow
+/// within a step, so a later part holds every contact of the earlier ones among its fibres),
+/// and every part lists its contacts in the order of their capsules and point, as `solved`
+/// does: one cursor per part finds them, no table.
+fn carry_earlier_rounds(solved: &mut Solved, parts: &[Part], part_of: &[usize]) -> Vec<f64> {
+    let key = |c: &Contact| (c.a, c.b, c.point);
+    let mut cursor: FxHashMap<usize, usize> = FxHashMap::default();
     let mut gaps = vec![f64::NAN; solved.contacts.len()];
     for (k, c) in solved.contacts.iter_mut().enumerate() {
-        if let Some(&(q, j)) = solved_before.get(&key(c)) {
-            let old = &parts[q];
+        let q = part_of[c.fibres.0];
+        if q == usize::MAX {
+            solved.normal[k] = 0.0;
+            solved.friction[k] = Vec3::zeros();
+            continue;
+        }
+        let old = &parts[q];
+        let at = cursor.entry(q).or_insert(0);
+        while *at < old.solved.contacts.len() && key(&old.solved.contacts[*at]) < key(c) {
+            *at += 1;
+        }
+        if *at < old.solved.contacts.len() && key(&old.solved.contacts[*at]) == key(c) {
+            let j = *at;
             *c = old.solved.contacts[j];
             solved.normal[k] = old.solved.normal[j];
             solved.friction[k] = old.solved.friction[j];
@@ -854,10 +860,7 @@ impl Cloud {
                 // within a step, so every contact solved before is among these.
                 let warm = p != usize::MAX;
                 let carried_gaps = if warm {
-                    let mut earlier: Vec<usize> = members.iter().map(|&f| part_of[f]).collect();
-                    earlier.sort_unstable();
-                    earlier.dedup();
-                    carry_earlier_rounds(&mut solved, &parts, &earlier, start)
+                    carry_earlier_rounds(&mut solved, &parts, &part_of)
                 } else {
                     vec![f64::NAN; solved.contacts.len()]
                 };
