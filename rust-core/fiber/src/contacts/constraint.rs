@@ -105,23 +105,25 @@ impl Reach {
     }
 
     /// This fibre's share of the cut-offs its pairs are looked for at (`PairList::find_each`),
-    /// `all` the cloud's reach: `(D + m + s R) / (1 - s)`, D its non-affine displacement, m,
-    /// s and R the cloud's largest margin, strain and reach. Two fibres' shares add up to at
-    /// least their pair's cut-off (`pair_cutoff`: the pair's strain, reach and margin at most
-    /// the cloud's) and half a margin each beyond it, so that the check after a solve finds
-    /// its pairs among them unless a fibre moved more than that further (`share_needed`;
-    /// in the benchmark's box at 10 000 fibres 0 or 1 fibre a round, against 4 to 9 beyond
-    /// `D + m / 2`). The shares decide what is looked at, not what is found: that is every
-    /// pair below its own cut-off.
+    /// `all` the cloud's reach: `(D + 3 m / 4 + s R) / (1 - s)`, D its non-affine
+    /// displacement, m, s and R the cloud's largest margin, strain and reach. Two fibres'
+    /// shares add up to at least their pair's cut-off (`pair_cutoff`: the pair's strain, reach
+    /// and margin at most the cloud's) and a quarter margin each beyond it, so that the check
+    /// after a solve finds its pairs among them unless a fibre moved further than that
+    /// (`share_needed`). The look-ahead trades the pairs looked at against the fibres searched
+    /// again: in the benchmark's box (tools/bench-contacts.sh, callgrind, the contacts' step)
+    /// none, a quarter and half a margin took 1177, 1187 and 1207 million instructions at 1000
+    /// fibres (10 steps after 10), 5988, 5872 and 5997 at 10 000 (5 after 5). The shares
+    /// decide what is looked at, not what is found: that is every pair below its own cut-off.
     fn share(&self, all: &Reach, dt: f64) -> f64 {
         let strain = all.rate * dt;
-        (self.moved + all.margin() + strain * all.reach) / (1.0 - strain)
+        (self.moved + 0.75 * all.margin() + strain * all.reach) / (1.0 - strain)
     }
 
     /// The share the check after a solve needs of a fibre whose displacement is now
     /// `moved_now` (D'): `(D' + s R) / (1 - s)`, so that two such add up to at least the
     /// pair's cut-off with the displacements after the solve (no margin). A fibre's share from
-    /// its D covers it while `D' <= D + m`.
+    /// its D covers it while `D' <= D + 3 m / 4`.
     fn share_needed(moved_now: f64, all: &Reach, dt: f64) -> f64 {
         let strain = all.rate * dt;
         (moved_now + strain * all.reach) / (1.0 - strain)
@@ -624,9 +626,9 @@ impl Cloud {
     /// the round before left its fibres, every component whose contacts that changes (with
     /// larger cut-offs, perhaps joined to others); the others keep their result. The pairs
     /// are looked for below the sum of their fibres' shares (`Reach::share`,
-    /// `PairList::find_each`: `(D + m + s R) / (1 - s)` each, s, R and m the cloud's
+    /// `PairList::find_each`: `(D + 3 m / 4 + s R) / (1 - s)` each, s, R and m the cloud's
     /// largest), so that one fast fibre widens the search of its own pairs only. Before the
-    /// check the pairs of each fibre with `D' > D + m` are searched again with its D'
+    /// check the pairs of each fibre with `D' > D + 3 m / 4` are searched again with its D'
     /// (`PairList::widen`, the other pairs kept), so that every pair the check needs is
     /// there: a fibre is raised only for a pair of its own, and what is found does not
     /// depend on the list, its shares or the cloud's other fibres. Most fibres
