@@ -15,7 +15,7 @@
 #   --instructions also count the instructions under callgrind (valgrind), which
 #                  the machine's load does not move: the contacts' step (free step
 #                  included, and without it) over the fibre step alone, and the
-#                  searches and the solve of the pairs, over all the steps (warm-up
+#                  searches (widenings included) and the solve of the pairs, over all the steps (warm-up
 #                  included), each part profiled on its own. About 50 times slower:
 #                  1000 fibres take two minutes.
 #
@@ -93,7 +93,8 @@ if plain == 0 or step == 0:
     sys.exit("callgrind gave no count of the steps")
 print(f"{sys.argv[3]} fibres, instructions (millions, all steps): fibre step alone {plain / 1e6:.0f}; "
       f"with contacts {step / 1e6:.0f} (free step {free / 1e6:.0f}, searches "
-      f"{of('PairList::find') / 1e6:.0f} of which whole searches {of('PairList::build') / 1e6:.0f}, "
+      f"{(of('PairList::find_each') + of('PairList::widen')) / 1e6:.0f} of which whole searches "
+      f"{of('PairList::build') / 1e6:.0f} and widenings {of('PairList::widen') / 1e6:.0f}, "
       f"solves of the pairs {of('::solve_pairs') / 1e6:.0f} of which stepping fibres again "
       f"{of('::restep_fiber') / 1e6:.0f})")
 print(f"  contacts' step / fibre step alone: {step / plain:.2f} (without its free step {(step - free) / plain:.2f})")
