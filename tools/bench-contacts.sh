@@ -15,8 +15,9 @@
 #   --instructions also count the instructions under callgrind (valgrind), which
 #                  the machine's load does not move: the contacts' step (free step
 #                  included, and without it) over the fibre step alone, and the
-#                  searches (widenings included) and the solve of the pairs, over all the steps (warm-up
-#                  included), each part profiled on its own. About 50 times slower:
+#                  searches (widenings included) and the solve of the pairs, over all
+#                  the steps (warm-up included), each part profiled on its own. About 50
+#                  times slower:
 #                  1000 fibres take two minutes.
 #
 # Printed per box: the fibre step alone (contacts off), then with contacts the
