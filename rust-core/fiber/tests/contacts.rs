@@ -306,14 +306,18 @@ fn verlet_list_with_shares_equals_brute_force() {
             if step > 0 && list.searches() == searches {
                 held += 1;
             }
-            assert_eq!(
-                pairs,
-                brute_force_with_shares(&caps, &domain, time, &shares),
-                "domain {case}, step {step}"
-            );
-            for (&(a, b), g) in pairs.iter().zip(list.geometry()) {
-                assert_eq!(*g, pair_geometry(&caps[a], &caps[b], &domain, time));
-            }
+            let same_as_brute_force =
+                |pairs: &[(usize, usize)], list: &PairList, shares: &[f64]| {
+                    assert_eq!(
+                        pairs,
+                        brute_force_with_shares(&caps, &domain, time, shares),
+                        "domain {case}, step {step}"
+                    );
+                    for (&(a, b), g) in pairs.iter().zip(list.geometry()) {
+                        assert_eq!(*g, pair_geometry(&caps[a], &caps[b], &domain, time));
+                    }
+                };
+            same_as_brute_force(&pairs, &list, &shares);
             let before = pairs.len();
             let about: Vec<usize> = (0..caps.len()).step_by(7).collect();
             for &h in &about {
@@ -321,14 +325,7 @@ fn verlet_list_with_shares_equals_brute_force() {
             }
             list.widen(&caps, &domain, time, &shares, &about, &mut pairs)
                 .unwrap();
-            assert_eq!(
-                pairs,
-                brute_force_with_shares(&caps, &domain, time, &shares),
-                "domain {case}, step {step}, widened"
-            );
-            for (&(a, b), g) in pairs.iter().zip(list.geometry()) {
-                assert_eq!(*g, pair_geometry(&caps[a], &caps[b], &domain, time));
-            }
+            same_as_brute_force(&pairs, &list, &shares);
             gained += pairs.len() - before;
         }
         eprintln!(

@@ -128,6 +128,29 @@ struct Looked {
     widest_cold: f64,
 }
 
+/// The geometry now of a listed pair of capsules whose gap at the search was `g0` and whose
+/// peculiar displacements add up to `moved`, when its gap is below `cutoff`: None when it is
+/// not, or when the bound (module docs, "Which listed pairs are looked at") or the first test
+/// rules it out before the closest points.
+fn listed_within(
+    (a, b): (&Capsule, &Capsule),
+    g0: f64,
+    moved: f64,
+    (cutoff, drift, (domain, time)): (f64, &Drift, (&ContactDomain, f64)),
+) -> Option<PairGeometry> {
+    if drift.lowest_gap_moved(g0, moved) >= cutoff + 1e-9 * (cutoff.abs() + g0.abs()) {
+        return None;
+    }
+    // Most listed pairs are further apart than the cut-off by more than the skin's worth: they
+    // need no closest points.
+    let r = domain.minimum_image(&(b.centre - a.centre), time);
+    if !a.could_touch(b, &r, cutoff) {
+        return None;
+    }
+    let g = pair_geometry_at(a, b, r);
+    (g.gap < cutoff).then_some(g)
+}
+
 /// The largest of the capsules' shares of the cut-off (`PairList::find_each`), m, or an error
 /// naming the first that is not finite and >= 0 (or a list of another length).
 fn largest_share(capsules: &[Capsule], shares: &[f64]) -> Result<f64, Error> {
@@ -429,21 +452,11 @@ impl PairList {
             if self.is_hot[a] || self.is_hot[b] {
                 continue;
             }
-            let g0 = self.gaps[k];
-            let cutoff = shares[a] + shares[b];
-            let own = drift.lowest_gap_moved(g0, self.peculiar[a] + self.peculiar[b]);
-            if own >= cutoff + 1e-9 * (cutoff.abs() + g0.abs()) {
-                continue;
-            }
-            let (ca, cb) = (&capsules[a], &capsules[b]);
-            // Most listed pairs are further apart than the cut-off by more than the skin's
-            // worth: they need no closest points.
-            let r = domain.minimum_image(&(cb.centre - ca.centre), time);
-            if !ca.could_touch(cb, &r, cutoff) {
-                continue;
-            }
-            let g = pair_geometry_at(ca, cb, r);
-            if g.gap < cutoff {
+            let moved = self.peculiar[a] + self.peculiar[b];
+            let within = (shares[a] + shares[b], &drift, (domain, time));
+            if let Some(g) =
+                listed_within((&capsules[a], &capsules[b]), self.gaps[k], moved, within)
+            {
                 self.near.push(((a, b), g));
             }
         }
@@ -538,21 +551,10 @@ impl PairList {
                     if !(self.is_about[a] || self.is_about[b]) || self.is_hot[a] || self.is_hot[b] {
                         continue;
                     }
-                    let g0 = self.gaps[k];
-                    let cutoff = shares[a] + shares[b];
-                    let own = l
-                        .drift
-                        .lowest_gap_moved(g0, self.peculiar[a] + self.peculiar[b]);
-                    if own >= cutoff + 1e-9 * (cutoff.abs() + g0.abs()) {
-                        continue;
-                    }
-                    let (ca, cb) = (&capsules[a], &capsules[b]);
-                    let r = domain.minimum_image(&(cb.centre - ca.centre), time);
-                    if !ca.could_touch(cb, &r, cutoff) {
-                        continue;
-                    }
-                    let g = pair_geometry_at(ca, cb, r);
-                    if g.gap < cutoff {
+                    let moved = self.peculiar[a] + self.peculiar[b];
+                    let within = (shares[a] + shares[b], &l.drift, (domain, time));
+                    let pair = (&capsules[a], &capsules[b]);
+                    if let Some(g) = listed_within(pair, self.gaps[k], moved, within) {
                         self.near.push(((a, b), g));
                     }
                 }
