@@ -199,6 +199,53 @@ fn components(
     (component_of, members)
 }
 
+/// The contacts of a component: of its listed pairs (`listed`, indices into `pairs` and their
+/// `geometry` at the start), those below their own cut-off (`Reach::pair_cutoff` with `own`),
+/// one for each point of the pair (`contact_points`), in the list's order, with the forces of
+/// the step before (`memory`, by pair and point; the friction projected onto the new tangent
+/// plane) and whether they slid.
+fn component_contacts(
+    listed: &[usize],
+    (pairs, geometry): (&[super::CapsulePair], &[PairGeometry]),
+    (start, own, dt): (&[Capsule], &[Reach], f64),
+    (domain, memory): (&super::ContactDomain, &ContactMemory),
+    points: &mut Vec<(u8, PairGeometry)>,
+) -> Solved {
+    let mut solved = Solved::default();
+    solved.contacts.reserve(listed.len());
+    solved.normal.reserve(listed.len());
+    solved.friction.reserve(listed.len());
+    for &k in listed {
+        let ((a, b), g) = (pairs[k], geometry[k]);
+        let cutoff = Reach::pair_cutoff(&own[start[a].fiber], &own[start[b].fiber], dt);
+        if g.gap >= cutoff {
+            continue;
+        }
+        contact_points(&start[a], &start[b], g, cutoff, points);
+        for &(point, g) in points.iter() {
+            let key = (super::pair_key(&start[a], &start[b]), point);
+            let old = memory.get(&key);
+            solved.contacts.push(Contact {
+                a,
+                b,
+                fibres: (start[a].fiber, start[b].fiber),
+                normal: g.normal,
+                offset_a: g.offset_first,
+                offset_b: g.offset_second,
+                gap: g.gap,
+                target: g.gap.min(0.0) * 0.5,
+                image_velocity: domain.image_velocity(&(start[b].centre - start[a].centre)),
+                point,
+                sliding: old.is_some_and(|m| m.sliding),
+            });
+            let (f0, t0) = old.map_or((0.0, Vec3::zeros()), |m| (m.normal, m.friction));
+            solved.normal.push(f0);
+            solved.friction.push(t0 - g.normal * t0.dot(&g.normal));
+        }
+    }
+    solved
+}
+
 /// Carries into `solved` (a component's contacts and the forces they start from) what the
 /// parts of the step's earlier rounds left (`part_of` each fibre's last part): a contact one of
 /// them solved keeps its state (forces, corrected gap, sliding), which its fibres hold; a
@@ -811,40 +858,13 @@ impl Cloud {
                     .fold(f64::INFINITY, f64::min);
                 let tol = settings.tolerance * d_min;
                 let searching = std::time::Instant::now();
-                let mut solved = Solved::default();
-                solved.contacts.reserve(listed[c].len());
-                solved.normal.reserve(listed[c].len());
-                solved.friction.reserve(listed[c].len());
-                for &k in &listed[c] {
-                    let ((a, b), g) = (pairs[k], geometry[k]);
-                    let cutoff = Reach::pair_cutoff(&own[start[a].fiber], &own[start[b].fiber], dt);
-                    if g.gap >= cutoff {
-                        continue;
-                    }
-                    contact_points(&start[a], &start[b], g, cutoff, &mut points);
-                    for &(point, g) in &points {
-                        let key = (super::pair_key(&start[a], &start[b]), point);
-                        let old = memory.get(&key);
-                        solved.contacts.push(Contact {
-                            a,
-                            b,
-                            fibres: (start[a].fiber, start[b].fiber),
-                            normal: g.normal,
-                            offset_a: g.offset_first,
-                            offset_b: g.offset_second,
-                            gap: g.gap,
-                            target: g.gap.min(0.0) * 0.5,
-                            image_velocity: domain
-                                .image_velocity(&(start[b].centre - start[a].centre)),
-                            point,
-                            sliding: old.is_some_and(|m| m.sliding),
-                        });
-                        let (f0, t0) = old.map_or((0.0, Vec3::zeros()), |m| (m.normal, m.friction));
-                        // The old friction force projected onto the new tangent plane.
-                        solved.normal.push(f0);
-                        solved.friction.push(t0 - g.normal * t0.dot(&g.normal));
-                    }
-                }
+                let mut solved = component_contacts(
+                    &listed[c],
+                    (&pairs, &geometry),
+                    (start, &own, dt),
+                    (&domain, memory),
+                    &mut points,
+                );
                 search_seconds += searching.elapsed().as_secs_f64();
                 // A component solved before with the same fibres and contacts keeps its result:
                 // the cut-offs only grow within a step, so the same number of contacts is the
