@@ -266,7 +266,8 @@ fn brute_force_with_shares(
 }
 
 /// Shares of the cut-off (`PairList::find_each`, `PairList::widen`): in the box of
-/// `run_verlet_list` with random moves of up to 0.1 d a step, each capsule with its own share
+/// `run_verlet_list` with random moves of up to 0.1 d a step (0.4 d for every 33rd capsule, which
+/// turn hot: searched about, and widened against), each capsule with its own share
 /// of 0.05 to 0.45 d, drawn again every step, unbounded and Lees-Edwards. At every step the
 /// pairs found equal brute force's with the same shares exactly, their geometry is the
 /// closest points' of the pair, and after every 7th capsule's share grows by up to 0.5 d
@@ -293,7 +294,7 @@ fn verlet_list_with_shares_equals_brute_force() {
                     &mut rng,
                     (shear_rate.unwrap_or(0.0), dt),
                     l,
-                    &|_| 0.1,
+                    &|i| if i % 33 == 0 { 0.4 } else { 0.1 },
                 );
                 time += dt;
             }

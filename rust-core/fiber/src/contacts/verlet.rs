@@ -132,6 +132,7 @@ struct Looked {
 /// peculiar displacements add up to `moved`, when its gap is below `cutoff`: None when it is
 /// not, or when the bound (module docs, "Which listed pairs are looked at") or the first test
 /// rules it out before the closest points.
+#[inline]
 fn listed_within(
     (a, b): (&Capsule, &Capsule),
     g0: f64,
@@ -143,6 +144,17 @@ fn listed_within(
     }
     // Most listed pairs are further apart than the cut-off by more than the skin's worth: they
     // need no closest points.
+    pair_within((a, b), cutoff, (domain, time))
+}
+
+/// The geometry now of two capsules (the first lower in the list), when their gap is below
+/// `cutoff`: the closest points only for a pair the first test (`could_touch`) leaves.
+#[inline]
+fn pair_within(
+    (a, b): (&Capsule, &Capsule),
+    cutoff: f64,
+    (domain, time): (&ContactDomain, f64),
+) -> Option<PairGeometry> {
     let r = domain.minimum_image(&(b.centre - a.centre), time);
     if !a.could_touch(b, &r, cutoff) {
         return None;
@@ -533,15 +545,35 @@ impl PairList {
         match looked {
             Some(l) => {
                 let room = l.drift.lowest_gap_moved(self.distance, 0.0) * (1.0 - 1e-9);
+                // A cold capsule whose share outgrew the largest then has its pairs with the
+                // hot capsules tested one by one (a few capsules against the hot ones, where a
+                // search in the cells sorts every capsule).
+                let mut against_hot = Vec::new();
                 for &h in about {
                     let covered = if self.is_hot[h] {
                         shares[h] <= l.hottest
+                    } else if self.peculiar[h] + shares[h] + l.widest_cold <= room {
+                        if shares[h] > l.largest {
+                            against_hot.push(h);
+                        }
+                        true
                     } else {
-                        self.peculiar[h] + shares[h] + l.widest_cold <= room
-                            && shares[h] <= l.largest
+                        false
                     };
                     if !covered {
                         searched.push(h);
+                    }
+                }
+                for &h in &against_hot {
+                    for &j in &self.hot {
+                        let (a, b) = (h.min(j), h.max(j));
+                        let pair = (&capsules[a], &capsules[b]);
+                        if pair.0.excluded(pair.1) {
+                            continue;
+                        }
+                        if let Some(g) = pair_within(pair, shares[a] + shares[b], (domain, time)) {
+                            self.near.push(((a, b), g));
+                        }
                     }
                 }
                 // Nothing to look at when every capsule is searched about.
