@@ -490,7 +490,7 @@ impl PairList {
             )?;
             self.searches_about += 1;
         }
-        self.collect(out);
+        self.collect(0, out);
         Ok(())
     }
 
@@ -634,38 +634,17 @@ impl PairList {
         // shares before: a second widening searches about every capsule.
         self.looked = None;
         self.widenings += 1;
-        self.merge(kept, out);
+        self.collect(kept, out);
         Ok(())
     }
 
-    /// The pairs found (`near`) in pair order into `out` (cleared first) and their geometry:
-    /// by one integer each (pair and place), so that the geometry is not moved about in the
-    /// sort (at 1000 fibres of the benchmark sorting the pairs with it was 4 % of the
-    /// contacts' step). A pair both listed and found about a capsule is the same pair with
-    /// the same geometry.
-    fn collect(&mut self, out: &mut Vec<CapsulePair>) {
-        self.order.clear();
-        self.order.extend(
-            self.near
-                .iter()
-                .enumerate()
-                .map(|(k, &((a, b), _))| pair_order_key((a, b), k)),
-        );
-        self.order.sort_unstable();
-        out.clear();
-        self.geometry.clear();
-        for &key in &self.order {
-            let (pair, g) = self.near[(key & u128::from(u32::MAX)) as usize];
-            if out.last() != Some(&pair) {
-                out.push(pair);
-                self.geometry.push(g);
-            }
-        }
-    }
-
-    /// [`PairList::collect`] when the first `kept` pairs found are in pair order already and
-    /// none of the others is among them: the others sorted, then the two merged.
-    fn merge(&mut self, kept: usize, out: &mut Vec<CapsulePair>) {
+    /// The pairs found (`near`) in pair order into `out` (cleared first) and their geometry,
+    /// the first `kept` of them in pair order already and none of the others among them (0:
+    /// none): the others sorted by one integer each (pair and place), so that the geometry is
+    /// not moved about in the sort (at 1000 fibres of the benchmark sorting the pairs with it
+    /// was 4 % of the contacts' step), then the two merged. A pair both listed and found about
+    /// a capsule is the same pair with the same geometry.
+    fn collect(&mut self, kept: usize, out: &mut Vec<CapsulePair>) {
         self.order.clear();
         self.order.extend(
             self.near[kept..]
@@ -678,16 +657,20 @@ impl PairList {
         self.geometry.clear();
         let (mut i, mut j) = (0, 0);
         while i < kept || j < self.order.len() {
-            let take_kept = j == self.order.len()
-                || (i < kept
-                    && self.near[i].0
-                        < self.near[(self.order[j] & u128::from(u32::MAX)) as usize].0);
-            let (pair, g) = if take_kept {
-                i += 1;
-                self.near[i - 1]
-            } else {
-                j += 1;
-                self.near[(self.order[j - 1] & u128::from(u32::MAX)) as usize]
+            // The place in `near` of the next of the others.
+            let next = self
+                .order
+                .get(j)
+                .map(|&key| (key & u128::from(u32::MAX)) as usize);
+            let (pair, g) = match next {
+                Some(at) if i == kept || self.near[at].0 <= self.near[i].0 => {
+                    j += 1;
+                    self.near[at]
+                }
+                _ => {
+                    i += 1;
+                    self.near[i - 1]
+                }
             };
             if out.last() != Some(&pair) {
                 out.push(pair);
