@@ -1,7 +1,7 @@
 //! A segment as a capsule: the segment's axis (centre +- half its length along z) swept by a
 //! sphere of the fibre's radius, and the geometry of two capsules that may touch.
 
-use super::closest::closest_points;
+use super::closest::{closest_points, ClosestPoints};
 use super::domain::ContactDomain;
 use crate::Vec3;
 
@@ -58,6 +58,19 @@ impl Capsule {
         from_axis(&other.half_axis, &-r) <= nb * nb
     }
 
+    /// Whether the boxes about the two capsules' centres that hold them (half edges `|half
+    /// axis| + radius` along each axis), `other`'s centre at `r` from this one's, come closer
+    /// than `cutoff` along every axis: false only when the capsules cannot. Three comparisons
+    /// that rule out most pairs [`Capsule::could_touch`] would, for less. A hair wide, as it.
+    #[inline]
+    pub fn boxes_may_touch(&self, other: &Capsule, r: &Vec3, cutoff: f64) -> bool {
+        let wide = 1.0 + 1e-9;
+        (0..3).all(|k| {
+            let reach = self.half_axis[k].abs() + other.half_axis[k].abs();
+            r[k].abs() <= (reach + self.radius + other.radius + cutoff) * wide
+        })
+    }
+
     /// Neighbours along a chain never touch (their joint is shared): the same fibre and
     /// segments at most one apart.
     pub fn excluded(&self, other: &Capsule) -> bool {
@@ -88,38 +101,76 @@ pub fn pair_geometry(a: &Capsule, b: &Capsule, domain: &ContactDomain, time: f64
 /// [`pair_geometry`] with the minimum image of the separation `r` already taken (the same
 /// result, bit for bit, when `r` is `domain.minimum_image(&(b.centre - a.centre), time)`).
 pub(crate) fn pair_geometry_at(a: &Capsule, b: &Capsule, r: Vec3) -> PairGeometry {
-    let c = closest_points(
-        &(-a.half_axis),
-        &a.half_axis,
-        &(r - b.half_axis),
-        &(r + b.half_axis),
-    );
-    let d = c.on_second - c.on_first;
-    let normal = if c.distance > 1e-300 {
-        d / c.distance
-    } else {
-        // The axes cross: push apart across both (or along the separation when parallel).
-        let n = a.half_axis.cross(&b.half_axis);
-        if n.norm() > 0.0 {
-            let n = n.normalize();
-            if n.dot(&r) < 0.0 {
-                -n
-            } else {
-                n
-            }
-        } else if r.norm() > 0.0 {
-            r.normalize()
-        } else {
-            Vec3::x()
+    Closest::of(a, b, r).geometry()
+}
+
+/// Two capsules' closest points, the second's centre at `separation` from the first's: the gap
+/// at once, the rest of [`PairGeometry`] (a normal and two lengths, a division and three square
+/// roots) only for the pairs that need it ([`Closest::geometry`]). The pair searches look at
+/// many more pairs than they keep: at 10 000 fibres of the benchmark's box
+/// (tools/bench-contacts.sh) a search of the cells took the closest points of 9.4 candidates a
+/// capsule and kept 3.8, and the geometry of the others was a third of their cost.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Closest<'a> {
+    first: &'a Capsule,
+    second: &'a Capsule,
+    separation: Vec3,
+    points: ClosestPoints,
+}
+
+impl<'a> Closest<'a> {
+    /// The closest points of `a` and `b`, b's centre at `r` from a's (its image nearest a).
+    #[inline]
+    pub(crate) fn of(a: &'a Capsule, b: &'a Capsule, r: Vec3) -> Closest<'a> {
+        Closest {
+            first: a,
+            second: b,
+            separation: r,
+            points: closest_points(
+                &(-a.half_axis),
+                &a.half_axis,
+                &(r - b.half_axis),
+                &(r + b.half_axis),
+            ),
         }
-    };
-    let la = a.half_axis.norm();
-    let lb = b.half_axis.norm();
-    PairGeometry {
-        gap: c.distance - a.radius - b.radius,
-        normal,
-        offset_first: (2.0 * c.s - 1.0) * la,
-        offset_second: (2.0 * c.t - 1.0) * lb,
-        separation: r,
+    }
+
+    /// The surface gap, m: [`PairGeometry::gap`], bit for bit.
+    #[inline]
+    pub(crate) fn gap(&self) -> f64 {
+        self.points.distance - self.first.radius - self.second.radius
+    }
+
+    /// The pair's whole geometry.
+    pub(crate) fn geometry(&self) -> PairGeometry {
+        let (a, b, r, c) = (self.first, self.second, self.separation, &self.points);
+        let d = c.on_second - c.on_first;
+        let normal = if c.distance > 1e-300 {
+            d / c.distance
+        } else {
+            // The axes cross: push apart across both (or along the separation when parallel).
+            let n = a.half_axis.cross(&b.half_axis);
+            if n.norm() > 0.0 {
+                let n = n.normalize();
+                if n.dot(&r) < 0.0 {
+                    -n
+                } else {
+                    n
+                }
+            } else if r.norm() > 0.0 {
+                r.normalize()
+            } else {
+                Vec3::x()
+            }
+        };
+        let la = a.half_axis.norm();
+        let lb = b.half_axis.norm();
+        PairGeometry {
+            gap: self.gap(),
+            normal,
+            offset_first: (2.0 * c.s - 1.0) * la,
+            offset_second: (2.0 * c.t - 1.0) * lb,
+            separation: r,
+        }
     }
 }

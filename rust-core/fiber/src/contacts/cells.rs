@@ -13,7 +13,7 @@
 //! touches). Unbounded, the cells cover the bounding box of the centres, and are made wider if
 //! there would be more than four cells per capsule (so the memory stays linear too).
 
-use super::capsule::{pair_geometry, pair_geometry_at, Capsule, PairGeometry};
+use super::capsule::{pair_geometry, Capsule, Closest};
 use super::domain::ContactDomain;
 use crate::Error;
 
@@ -141,16 +141,17 @@ struct Binned<'a> {
     cell: Vec<[usize; 3]>,
     /// Cell k holds `by_cell[start[k]..start[k + 1]]`.
     start: Vec<usize>,
-    /// What the first test needs of each capsule, in cell order: the capsule, its wrapped
-    /// centre and its reach. The candidates are then read from a few contiguous runs, not
-    /// from all over the capsules (at 10 000 fibres of the benchmark the first read of each
-    /// candidate, missing the cache, was the largest single cost of the contacts' step in a
-    /// profile).
-    by_cell: Vec<(usize, crate::Vec3, f64)>,
+    /// What the first tests need of each capsule, in cell order ([`Entry`]). The candidates
+    /// are then read from a few contiguous runs, not from all over the capsules (at 10 000
+    /// fibres of the benchmark the first read of each candidate, missing the cache, was the
+    /// largest single cost of the contacts' step in a profile).
+    by_cell: Vec<Entry>,
     /// Each capsule's place in `by_cell`.
     place: Vec<usize>,
     /// The largest reach of a capsule, m.
     reach_max: f64,
+    /// The largest extent of a capsule along each axis ([`Entry::extent`]), m.
+    extent_max: crate::Vec3,
     image: WrappedImage,
     sheared: bool,
     /// The Lees-Edwards offset in whole cells.
@@ -166,6 +167,17 @@ struct Binned<'a> {
     /// `by_shift`), the same as brute force's but for rounding (about 1e-16 of the box) and a
     /// minimum image less per pair found, or as brute force takes it.
     images: Images,
+}
+
+/// What the first tests need of a capsule: its index, its centre wrapped into the box, its
+/// reach ([`Capsule::reach`]) and its extent along each axis (`|half axis| + radius` per
+/// component: the half edges of the box about its centre that holds it).
+#[derive(Clone, Copy, Debug)]
+struct Entry {
+    index: usize,
+    centre: crate::Vec3,
+    reach: f64,
+    extent: crate::Vec3,
 }
 
 /// A cell next to another: its index, the shift that takes a centre in it to its image next to
@@ -260,19 +272,37 @@ impl<'a> Binned<'a> {
         }
         let mut fill = start.clone();
         let mut place = vec![0usize; capsules.len()];
-        let mut by_cell = vec![(0, crate::Vec3::zeros(), 0.0); capsules.len()];
+        let mut by_cell = vec![
+            Entry {
+                index: 0,
+                centre: crate::Vec3::zeros(),
+                reach: 0.0,
+                extent: crate::Vec3::zeros(),
+            };
+            capsules.len()
+        ];
+        let mut extent_max = crate::Vec3::zeros();
         for (i, c) in cell.iter().enumerate() {
             let k = grid.index(*c);
-            by_cell[fill[k]] = (i, wrapped[i], capsules[i].reach());
+            let capsule = &capsules[i];
+            let extent = capsule.half_axis.abs().add_scalar(capsule.radius);
+            extent_max = extent_max.sup(&extent);
+            by_cell[fill[k]] = Entry {
+                index: i,
+                centre: wrapped[i],
+                reach: capsule.reach(),
+                extent,
+            };
             fill[k] += 1;
         }
         // Each cell's capsules by their x, so that a capsule's candidates in a cell are the
         // run within its reach along x (`Binned::test`).
         for k in 0..cells {
-            by_cell[start[k]..start[k + 1]].sort_unstable_by(|a, b| a.1.x.total_cmp(&b.1.x));
+            by_cell[start[k]..start[k + 1]]
+                .sort_unstable_by(|a, b| a.centre.x.total_cmp(&b.centre.x));
         }
-        for (at, &(i, _, _)) in by_cell.iter().enumerate() {
-            place[i] = at;
+        for (at, e) in by_cell.iter().enumerate() {
+            place[e.index] = at;
         }
         let sheared = matches!(domain, ContactDomain::Periodic(b) if b.shear_rate != 0.0);
         let shift_cells = if sheared {
@@ -292,6 +322,7 @@ impl<'a> Binned<'a> {
             by_cell,
             place,
             reach_max: reach_one,
+            extent_max,
             image: WrappedImage::new(domain, time),
             sheared,
             shift_cells,
@@ -322,11 +353,17 @@ impl<'a> Binned<'a> {
                     let mut shift = crate::Vec3::zeros();
                     for (k, (a, &n)) in at.iter_mut().zip(&grid.n).enumerate() {
                         let n = n as i64;
+                        if (0..n).contains(a) {
+                            continue;
+                        }
                         if grid.periodic {
+                            // Off the grid by a cell or by the Lees-Edwards shift: the integer
+                            // division only then (three a neighbour were most of the cost of
+                            // finding the neighbours).
                             let wrapped = a.rem_euclid(n);
                             shift[k] = ((*a - wrapped) / n) as f64 * self.image.size[k];
                             *a = wrapped;
-                        } else if *a < 0 || *a >= n {
+                        } else {
                             inside = false;
                         }
                     }
@@ -347,62 +384,86 @@ impl<'a> Binned<'a> {
                 }
             }
         }
-        out.sort_unstable_by_key(|n| n.index);
-        out.dedup_by_key(|n| n.index);
+        // With three cells or more along every edge (five along x in a Lees-Edwards box) the
+        // cells are distinct already; in smaller boxes one cell can come twice.
+        if !self.by_shift {
+            out.sort_unstable_by_key(|n| n.index);
+            out.dedup_by_key(|n| n.index);
+        }
     }
 
     /// Tests the pair of the capsule at `at_a` in cell order against the capsules of cell
     /// `cell` from place `first` on (in cell order, seen through its shift) and gives each
-    /// closer than the cut-off to `found`, in capsule order, with its geometry; `skip` leaves
-    /// a candidate out.
+    /// closer than the cut-off to `found`, in capsule order, with its closest points; `skip`
+    /// leaves a candidate out.
     fn test(
         &self,
         at_a: usize,
         cell: &Neighbour,
         first: usize,
         skip: impl Fn(usize) -> bool,
-        found: &mut impl FnMut(CapsulePair, PairGeometry),
+        found: &mut impl FnMut(CapsulePair, &Closest),
     ) {
-        let (i, centre_a, own_reach) = self.by_cell[at_a];
+        let own = self.by_cell[at_a];
+        let (i, centre_a, own_reach) = (own.index, own.centre, own.reach);
         let a = &self.capsules[i];
         let cutoff = self.cutoff;
-        // What every candidate's first test shares, taken out of the loop (the loop runs about
-        // 200 times a capsule in the benchmark's box; the rounding moves by an ulp, within the
-        // hair of the test).
+        // What every candidate's first tests share, taken out of the loop (the loop runs about
+        // 100 times a capsule in the benchmark's box; the rounding moves by an ulp, within the
+        // hair of the tests).
         let from = centre_a - cell.shift;
         let reach_a = own_reach + cutoff;
+        // The half edges of the box about a's centre that holds every point closer than the
+        // cut-off to it: a candidate whose box ([`Entry::extent`]) misses it is further.
+        let box_a = own.extent.add_scalar(cutoff);
         let mut candidates = first.max(self.start[cell.index])..self.start[cell.index + 1];
         if self.by_shift {
             // The candidates' centres are in the cell, in the order of their x: a cell further
             // than the largest first-test distance is passed over, and of the others only the
             // run within it along x is tested (twice the hair of the test: what is left out
             // fails it after rounding too). In the benchmark's box (tools/bench-contacts.sh,
-            // 1000 fibres, 30 steps) 9.7 of 20.6 million candidates were left to test: the
-            // contacts' step 1210 -> 1191 million instructions (20 steps).
+            // 1000 fibres, 30 steps) 9.7 of 20.6 million candidates were left to test with
+            // the reaches alone: the contacts' step 1210 -> 1191 million instructions (20
+            // steps). Along each axis the boxes bound it more tightly than the reaches.
             let reach = (reach_a + self.reach_max) * (1.0 + 2e-9);
+            let bound = (box_a + self.extent_max) * (1.0 + 2e-9);
             let mut outside = 0.0;
             for k in 0..3 {
                 let (lo, x) = (cell.lower[k], from[k]);
                 let hi = lo + self.grid.width[k];
                 let e = (lo - x).max(x - hi).max(0.0);
+                if e > bound[k] {
+                    return;
+                }
                 outside += e * e;
             }
             if outside > reach * reach {
                 return;
             }
             let run = &self.by_cell[candidates.clone()];
-            let lo = run.partition_point(|c| c.1.x - from.x < -reach);
-            let hi = run.partition_point(|c| c.1.x - from.x <= reach);
+            let lo = run.partition_point(|c| c.centre.x - from.x < -bound.x);
+            let hi = run.partition_point(|c| c.centre.x - from.x <= bound.x);
             candidates = candidates.start + lo..candidates.start + hi.max(lo);
         }
-        for &(j, centre_b, reach_b) in &self.by_cell[candidates] {
+        for candidate in &self.by_cell[candidates] {
+            let (j, reach_b) = (candidate.index, candidate.reach);
             let r = if self.by_shift {
-                centre_b - from
+                candidate.centre - from
             } else {
-                self.image.separation(&centre_a, &centre_b)
+                self.image.separation(&centre_a, &candidate.centre)
             };
-            // A hair wider than the reach: the exact test is pair_geometry's.
-            let near = (reach_a + reach_b) * (1.0 + 1e-9);
+            // A hair wider than the boxes and the reaches: the exact test is the closest
+            // points'. The boxes first: in the benchmark's box they leave about half of what
+            // the reaches leave, for three comparisons.
+            let wide = 1.0 + 1e-9;
+            let e = &candidate.extent;
+            if r.x.abs() > (box_a.x + e.x) * wide
+                || r.y.abs() > (box_a.y + e.y) * wide
+                || r.z.abs() > (box_a.z + e.z) * wide
+            {
+                continue;
+            }
+            let near = (reach_a + reach_b) * wide;
             if r.norm_squared() > near * near || skip(j) {
                 continue;
             }
@@ -414,13 +475,19 @@ impl<'a> Binned<'a> {
             // image).
             let (lo, hi) = (i.min(j), i.max(j));
             let (c_lo, c_hi) = (&self.capsules[lo], &self.capsules[hi]);
-            let g = if self.images == Images::FromCells && self.by_shift {
-                pair_geometry_at(c_lo, c_hi, if i < j { r } else { -r })
+            let separation = if self.images == Images::FromCells && self.by_shift {
+                if i < j {
+                    r
+                } else {
+                    -r
+                }
             } else {
-                pair_geometry(c_lo, c_hi, self.domain, self.time)
+                self.domain
+                    .minimum_image(&(c_hi.centre - c_lo.centre), self.time)
             };
-            if g.gap < cutoff {
-                found((lo, hi), g);
+            let closest = Closest::of(c_lo, c_hi, separation);
+            if closest.gap() < cutoff {
+                found((lo, hi), &closest);
             }
         }
     }
@@ -437,14 +504,14 @@ pub(crate) enum Images {
 }
 
 /// The search of [`find_pairs`], each pair found (in capsule order, unsorted) given to `found`
-/// with its geometry, taken as `images` says.
+/// with its closest points, taken as `images` says.
 pub(crate) fn search(
     capsules: &[Capsule],
     domain: &ContactDomain,
     time: f64,
     cutoff: f64,
     images: Images,
-    mut found: impl FnMut(CapsulePair, PairGeometry),
+    mut found: impl FnMut(CapsulePair, &Closest),
 ) -> Result<(), Error> {
     let Some(binned) = Binned::new(capsules, domain, time, cutoff, images)? else {
         return Ok(());
@@ -456,7 +523,7 @@ pub(crate) fn search(
         if from == to {
             continue;
         }
-        binned.neighbours(binned.cell[binned.by_cell[from].0], &mut neighbours);
+        binned.neighbours(binned.cell[binned.by_cell[from].index], &mut neighbours);
         // Cells are neighbours both ways (across a Lees-Edwards face too: cell x of the top
         // row sees x - shift +- 2 of the bottom one, which sees x + shift +- 2 of the top), so
         // each pair of cells is visited once, from the lower one, and a cell's own pairs once.
@@ -481,7 +548,7 @@ pub(crate) fn search_about(
     time: f64,
     cutoff: f64,
     (about, is_about): (&[usize], &[bool]),
-    mut found: impl FnMut(CapsulePair, PairGeometry),
+    mut found: impl FnMut(CapsulePair, &Closest),
 ) -> Result<(), Error> {
     let Some(binned) = Binned::new(capsules, domain, time, cutoff, Images::AsBruteForce)? else {
         return Ok(());

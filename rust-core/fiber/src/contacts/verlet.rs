@@ -62,7 +62,7 @@
 //! between two looks at the same capsules (a later round of a step's contacts), only their
 //! pairs are searched again ([`PairList::widen`]): the others' cut-offs did not change.
 
-use super::capsule::{pair_geometry_at, Capsule, PairGeometry};
+use super::capsule::{Capsule, Closest, PairGeometry};
 use super::cells::{search, search_about, CapsulePair, Images};
 use super::domain::ContactDomain;
 use crate::Error;
@@ -156,11 +156,11 @@ fn pair_within(
     (domain, time): (&ContactDomain, f64),
 ) -> Option<PairGeometry> {
     let r = domain.minimum_image(&(b.centre - a.centre), time);
-    if !a.could_touch(b, &r, cutoff) {
+    if !a.boxes_may_touch(b, &r, cutoff) || !a.could_touch(b, &r, cutoff) {
         return None;
     }
-    let g = pair_geometry_at(a, b, r);
-    (g.gap < cutoff).then_some(g)
+    let closest = Closest::of(a, b, r);
+    (closest.gap() < cutoff).then(|| closest.geometry())
 }
 
 /// The largest of the capsules' shares of the cut-off (`PairList::find_each`), m, or an error
@@ -277,7 +277,7 @@ impl PairList {
             time,
             distance,
             Images::FromCells,
-            |pair, g| found.push(gap_order_key(g.gap, pair)),
+            |pair, g| found.push(gap_order_key(g.gap(), pair)),
         )?;
         // By gap, ties by pair: the order does not depend on the search's.
         found.sort_unstable();
@@ -482,6 +482,7 @@ impl PairList {
                 hottest + largest,
                 (&self.hot, &self.is_hot),
                 |(a, b), g| {
+                    let g = g.geometry();
                     hot_found.push(((a, b), g));
                     if g.gap < shares[a] + shares[b] {
                         near.push(((a, b), g));
@@ -624,8 +625,8 @@ impl PairList {
                 widest + largest,
                 (&searched, &self.is_about),
                 |(a, b), g| {
-                    if g.gap < shares[a] + shares[b] {
-                        near.push(((a, b), g));
+                    if g.gap() < shares[a] + shares[b] {
+                        near.push(((a, b), g.geometry()));
                     }
                 },
             )?;
