@@ -909,7 +909,14 @@ impl Cloud {
                     // first solve.
                     let mut model = None;
                     let set = (dt, flow, start, user.as_slice(), tol);
-                    self.solve_pairs(set, members, &mut stepped, &mut solved, (&mut model, warm))?;
+                    self.solve_pairs(
+                        set,
+                        now,
+                        members,
+                        &mut stepped,
+                        &mut solved,
+                        (&mut model, warm),
+                    )?;
                     solves += 1;
                     self.update_capsules(
                         members,
@@ -955,6 +962,7 @@ impl Cloud {
                         }
                         self.solve_pairs(
                             set,
+                            now,
                             members,
                             &mut stepped,
                             &mut solved,
@@ -1123,11 +1131,12 @@ impl Cloud {
 
     /// The solve of one component's pair list: on the fibres' linear responses
     /// (`delassus.rs`), and if that does not converge on from its forces by the iteration on
-    /// real steps; `members` the component's fibres, `warm` whether its touched fibres hold
+    /// real steps; `now` the capsules as the fibres hold them, `members` the component's fibres, `warm` whether its touched fibres hold
     /// the forces `s` starts with (an earlier round's, `Delassus::iterate_linear`).
     fn solve_pairs(
         &mut self,
         (dt, flow, start, user, tol): Setting,
+        now: &[Capsule],
         members: &[usize],
         stepped: &mut [Vec<SegmentLoad>],
         s: &mut Solved,
@@ -1137,7 +1146,7 @@ impl Cloud {
             && self.iterate_linear(
                 dt,
                 flow,
-                start,
+                (start, now),
                 user,
                 tol,
                 members,

@@ -58,6 +58,8 @@ const INNER_TOLERANCE: f64 = 0.25;
 struct Slot {
     /// Its segment as a capsule at the start of the step.
     capsule: Capsule,
+    /// Its index among the step's capsules.
+    index: usize,
     offset: f64,
     /// -1 on the contact's first segment (the force is -n f - t), +1 on its second.
     sign: f64,
@@ -150,12 +152,13 @@ impl Delassus {
         }
         let mut slots = Vec::with_capacity(2 * s.contacts.len());
         for c in &s.contacts {
-            for (capsule, offset, sign) in [(c.a, c.offset_a, -1.0), (c.b, c.offset_b, 1.0)] {
+            for (index, offset, sign) in [(c.a, c.offset_a, -1.0), (c.b, c.offset_b, 1.0)] {
                 // The capsule at the start read once, in contact order, and kept with the
                 // slot: the later passes do not go all over memory for it.
-                let capsule = start[capsule];
+                let capsule = start[index];
                 slots.push(Slot {
                     capsule,
+                    index,
                     offset,
                     sign,
                     normal: c.normal,
@@ -226,10 +229,13 @@ impl Delassus {
         Ok(())
     }
 
-    /// The displacements of every touched fibre's slots over the step as it stands, into x.
-    fn all_displacements(&self, cloud: &Cloud, x: &mut [Vec3]) {
-        for t in 0..self.touched.len() {
-            self.displacements(cloud, t, x);
+    /// The displacements of every slot over the step as it stands, into x, from `now` (the
+    /// step's capsules as the fibres hold them: one read each from one array, where reading
+    /// them from the fibres was a sixth of the linear solve's time at 10 000 fibres of the
+    /// benchmark's box).
+    fn all_displacements(&self, now: &[Capsule], x: &mut [Vec3]) {
+        for (p, slot) in self.slots.iter().enumerate() {
+            x[p] = point_displacement(&slot.capsule, &now[slot.index], slot.offset);
         }
     }
 
@@ -475,15 +481,16 @@ impl Cloud {
         }
     }
 
-    /// The projected-gradient iteration on the fibres' linear responses (module docs).
-    /// Returns false when the linear model did not converge (the forces in `s` are then those
+    /// The projected-gradient iteration on the fibres' linear responses (module docs), `start`
+    /// the step's capsules at its start and `now` as the fibres hold them (none stepped again
+    /// since `now` was read). Returns false when the linear model did not converge (the forces in `s` are then those
     /// it reached, the fibres stepped with them, for the iteration on real steps to go on).
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn iterate_linear(
         &mut self,
         dt: f64,
         flow: &dyn FlowField,
-        start: &[Capsule],
+        (start, now): (&[Capsule], &[Capsule]),
         user: &[Vec<SegmentLoad>],
         tol: f64,
         members: &[usize],
@@ -500,7 +507,7 @@ impl Cloud {
         // real state at them is where they are, and no fibre needs a step to find it.
         if warm && w.held.is_none() {
             let mut held = vec![Vec3::zeros(); 2 * n];
-            w.all_displacements(self, &mut held);
+            w.all_displacements(now, &mut held);
             w.held = Some(held);
         }
         // A fibre of the component stepped with contact loads in an earlier solve that has no
@@ -554,7 +561,7 @@ impl Cloud {
             let free = anchor == 0 && w.touched.iter().all(|&f| stepped[f].is_empty());
             let (f_ref, t_ref) = if free {
                 // Every touched fibre holds its free step already.
-                w.all_displacements(self, &mut x_ref);
+                w.all_displacements(now, &mut x_ref);
                 dirty.fill(false);
                 residual_of(s, &x_ref, &mut residual, &all);
                 (vec![0.0; n], vec![Vec3::zeros(); n])
