@@ -22,13 +22,13 @@
 //!
 //! The same bound holds for a listed pair: its closest points now were at least its gap at the
 //! search `g0` plus the two radii apart then, so its gap now is at least
-//! `g0 (1 - |g| (t - t0)) - d_max |g| (t - t0) - 2 P`. The list is kept in the order of `g0`,
-//! and a step looks only at the pairs before the first for which that bound reaches the
-//! cut-off (their closest points computed again); the others cannot be within it. Early in
-//! the list's life that is the pairs within about the cut-off, not the whole skin's worth.
-//! Then each pair is looked at only if the bound with the two capsules' own peculiar
-//! displacements, `g0 (1 - |g| (t - t0)) - d_max |g| (t - t0) - P_a - P_b`, is below the
-//! cut-off.
+//! `g0 (1 - |g| (t - t0)) - d_max |g| (t - t0) - 2 P`. A step looks only at the pairs for
+//! which that bound is below the cut-off (their closest points computed again); the others
+//! cannot be within it. Early in the list's life that is the pairs within about the cut-off,
+//! not the whole skin's worth. Then each pair is looked at only if the bound with the two
+//! capsules' own peculiar displacements, `g0 (1 - |g| (t - t0)) - d_max |g| (t - t0) - P_a -
+//! P_b`, is below the cut-off. The list is kept in pair order, so that the look reads the
+//! first capsules of its pairs in their order and gives its pairs sorted.
 //!
 //! # Searching about the capsules that moved too far
 //!
@@ -78,9 +78,9 @@ pub const DEFAULT_SKIN: f64 = 2.0;
 /// The pairs within a search distance plus a skin, at the time of their search.
 #[derive(Clone, Debug, Default)]
 pub struct PairList {
-    /// Pairs of capsules closer than `distance` at `time`, in the order of their gap then.
+    /// Pairs of capsules closer than `distance` at `time`, sorted.
     pairs: Vec<CapsulePair>,
-    /// Each pair's gap at the search, m (ascending).
+    /// Each pair's gap at the search, m.
     gaps: Vec<f64>,
     /// The capsules at the search.
     built: Vec<Capsule>,
@@ -194,30 +194,10 @@ fn pair_order_key((a, b): CapsulePair, place: usize) -> u128 {
     ((a as u128) << 64) | ((b as u128) << 32) | place as u128
 }
 
-/// A gap and a pair as one integer that sorts as the gap (`f64::total_cmp`) then the pair.
-fn gap_order_key(gap: f64, (a, b): CapsulePair) -> u128 {
+/// A pair (each index below 2^32) as one integer that sorts as the pair.
+fn pair_key((a, b): CapsulePair) -> u64 {
     debug_assert!(a < 1 << 32 && b < 1 << 32);
-    // The bits of a float in the order of total_cmp: negative ones flipped whole, positive
-    // ones with the sign bit set.
-    let bits = gap.to_bits();
-    let ordered = if bits >> 63 == 1 {
-        !bits
-    } else {
-        bits | 1 << 63
-    };
-    ((ordered as u128) << 64) | ((a as u128) << 32) | b as u128
-}
-
-/// The gap and the pair of a [`gap_order_key`].
-fn gap_and_pair(key: u128) -> (f64, CapsulePair) {
-    let ordered = (key >> 64) as u64;
-    let bits = if ordered >> 63 == 1 {
-        ordered & !(1 << 63)
-    } else {
-        !ordered
-    };
-    let pair = ((key >> 32) as u32 as usize, key as u32 as usize);
-    (f64::from_bits(bits), pair)
+    ((a as u64) << 32) | b as u64
 }
 
 /// At most this fraction of the capsules are searched about (`PairList::find`, module docs)
@@ -277,15 +257,15 @@ impl PairList {
             time,
             distance,
             Images::FromCells,
-            |pair, g| found.push(gap_order_key(g.gap(), pair)),
+            |(a, b), g| found.push((pair_key((a, b)), g.gap())),
         )?;
-        // By gap, ties by pair: the order does not depend on the search's.
-        found.sort_unstable();
+        // By pair: the order does not depend on the search's, and a look reads the first
+        // capsules of the pairs in their order.
+        found.sort_unstable_by_key(|&(key, _)| key);
         self.pairs.clear();
         self.gaps.clear();
-        for key in found {
-            let (gap, pair) = gap_and_pair(key);
-            self.pairs.push(pair);
+        for (key, gap) in found {
+            self.pairs.push(((key >> 32) as usize, key as u32 as usize));
             self.gaps.push(gap);
         }
         self.built.clear();
@@ -453,25 +433,26 @@ impl PairList {
         }
         // The listed pairs that may be within their cut-off: those whose gap at the search,
         // less what they may have come closer since, is below twice the largest share (a hair
-        // wide: the exact test follows); first by the largest displacement, then by the
+        // wide: the exact test follows); first by the largest displacement (from the gaps
+        // alone, read in order: early in the list's life most pairs stop there), then by the
         // pair's own displacements and shares.
         let widest = 2.0 * largest;
-        let looked = self.gaps.partition_point(|&g0| {
-            drift.lowest_gap(g0) < widest + 1e-9 * (widest.abs() + g0.abs())
-        });
         self.near.clear();
-        for (k, &(a, b)) in self.pairs[..looked].iter().enumerate() {
-            if self.is_hot[a] || self.is_hot[b] {
+        for (&(a, b), &g0) in self.pairs.iter().zip(&self.gaps) {
+            if drift.lowest_gap(g0) >= widest + 1e-9 * (widest.abs() + g0.abs())
+                || self.is_hot[a]
+                || self.is_hot[b]
+            {
                 continue;
             }
             let moved = self.peculiar[a] + self.peculiar[b];
             let within = (shares[a] + shares[b], &drift, (domain, time));
-            if let Some(g) =
-                listed_within((&capsules[a], &capsules[b]), self.gaps[k], moved, within)
-            {
+            if let Some(g) = listed_within((&capsules[a], &capsules[b]), g0, moved, within) {
                 self.near.push(((a, b), g));
             }
         }
+        // Those in pair order already, the list's.
+        let listed = self.near.len();
         self.hot_found.clear();
         if !self.hot.is_empty() {
             let (near, hot_found) = (&mut self.near, &mut self.hot_found);
@@ -491,7 +472,7 @@ impl PairList {
             )?;
             self.searches_about += 1;
         }
-        self.collect(0, out);
+        self.collect(listed, out);
         Ok(())
     }
 
@@ -688,31 +669,14 @@ impl PairList {
 
 #[cfg(test)]
 mod tests {
-    use super::{gap_and_pair, gap_order_key, pair_order_key};
+    use super::{pair_key, pair_order_key};
 
-    /// The keys sort as what they stand for: gaps by `total_cmp` then the pair (negative,
-    /// zero of both signs, tiny and huge gaps), pairs then places; and the gap and the pair
-    /// come back.
+    /// The keys sort as the pairs (and places) they stand for.
     #[test]
     fn order_keys_sort_as_their_parts() {
-        let gaps = [
-            -1.0, -1e-300, -0.0, 0.0, 1e-300, 2.5e-6, 1.0, 3e300, -3e300, 7.0, -2.5e-6,
-        ];
-        let mut items: Vec<(f64, (usize, usize))> = Vec::new();
-        for (k, &g) in gaps.iter().enumerate() {
-            items.push((g, (k % 3, 7 - k % 4)));
-            items.push((g, (k % 3 + 1, 2)));
-        }
-        let mut by_key = items.clone();
-        by_key.sort_unstable_by_key(|&(g, p)| gap_order_key(g, p));
-        items.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        for (x, y) in by_key.iter().zip(&items) {
-            assert_eq!((x.0.to_bits(), x.1), (y.0.to_bits(), y.1));
-        }
-        for &(g, p) in &items {
-            let (gap, pair) = gap_and_pair(gap_order_key(g, p));
-            assert_eq!((gap.to_bits(), pair), (g.to_bits(), p));
-        }
+        let mut keyed = vec![(7, 2), (1, 9), (7, 1), (0, 1 << 31), (1, 8)];
+        keyed.sort_unstable_by_key(|&p| pair_key(p));
+        assert_eq!(keyed, vec![(0, 1 << 31), (1, 8), (1, 9), (7, 1), (7, 2)]);
         let mut pairs = vec![((3, 9), 0), ((1, 2), 5), ((3, 4), 1), ((1, 2), 2)];
         pairs.sort_unstable_by_key(|&(p, k)| pair_order_key(p, k));
         assert_eq!(
