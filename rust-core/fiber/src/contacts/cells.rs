@@ -405,8 +405,7 @@ impl<'a> Binned<'a> {
         found: &mut impl FnMut(CapsulePair, &Closest),
     ) {
         let own = self.by_cell[at_a];
-        let (i, centre_a, own_reach) = (own.index, own.centre, own.reach);
-        let a = &self.capsules[i];
+        let (centre_a, own_reach) = (own.centre, own.reach);
         let cutoff = self.cutoff;
         // What every candidate's first tests share, taken out of the loop (the loop runs about
         // 100 times a capsule in the benchmark's box; the rounding moves by an ulp, within the
@@ -445,52 +444,79 @@ impl<'a> Binned<'a> {
             let hi = run.partition_point(|c| c.centre.x - from.x <= bound.x);
             candidates = candidates.start + lo..candidates.start + hi.max(lo);
         }
-        for candidate in &self.by_cell[candidates] {
-            let (j, reach_b) = (candidate.index, candidate.reach);
-            let r = if self.by_shift {
-                candidate.centre - from
-            } else {
-                self.image.separation(&centre_a, &candidate.centre)
-            };
-            // A hair wider than the boxes and the reaches: the exact test is the closest
-            // points'. The boxes first: in the benchmark's box they leave about half of what
-            // the reaches leave, for three comparisons.
-            let wide = 1.0 + 1e-9;
-            let e = &candidate.extent;
-            if r.x.abs() > (box_a.x + e.x) * wide
-                || r.y.abs() > (box_a.y + e.y) * wide
-                || r.z.abs() > (box_a.z + e.z) * wide
-            {
-                continue;
-            }
-            let near = (reach_a + reach_b) * wide;
-            if r.norm_squared() > near * near || skip(j) {
-                continue;
-            }
-            let b = &self.capsules[j];
-            if a.excluded(b) || !a.could_touch_reaching(b, &r, cutoff, (own_reach, reach_b)) {
-                continue;
-            }
-            // The pair in capsule order, its gap as brute force takes it (or with its cells'
-            // image).
-            let (lo, hi) = (i.min(j), i.max(j));
-            let (c_lo, c_hi) = (&self.capsules[lo], &self.capsules[hi]);
-            let separation = if self.images == Images::FromCells && self.by_shift {
-                if i < j {
-                    r
-                } else {
-                    -r
+        // A hair wider than the boxes: the exact test is the closest points'. The boxes first,
+        // in a loop of their own: in the benchmark's box they leave about half of what the
+        // reaches leave, for three comparisons, and most candidates stop there.
+        let wide = 1.0 + 1e-9;
+        let run = &self.by_cell[candidates];
+        if self.by_shift {
+            for candidate in run {
+                let r = candidate.centre - from;
+                if !boxes_apart(&r, &box_a, &candidate.extent, wide) {
+                    self.close(&own, candidate, r, &skip, found);
                 }
-            } else {
-                self.domain
-                    .minimum_image(&(c_hi.centre - c_lo.centre), self.time)
-            };
-            let closest = Closest::of(c_lo, c_hi, separation);
-            if closest.gap() < cutoff {
-                found((lo, hi), &closest);
+            }
+        } else {
+            for candidate in run {
+                let r = self.image.separation(&centre_a, &candidate.centre);
+                if !boxes_apart(&r, &box_a, &candidate.extent, wide) {
+                    self.close(&own, candidate, r, &skip, found);
+                }
             }
         }
     }
+
+    /// The rest of [`Binned::test`] for a candidate whose box meets the capsule's (`r` the
+    /// candidate's centre from the capsule's, seen through the cell's shift): the reaches,
+    /// `skip`, the chain's neighbours, `could_touch`, then the closest points. Kept out of the
+    /// boxes' loop, which then holds its values in registers.
+    #[inline(never)]
+    fn close(
+        &self,
+        own: &Entry,
+        candidate: &Entry,
+        r: crate::Vec3,
+        skip: &impl Fn(usize) -> bool,
+        found: &mut impl FnMut(CapsulePair, &Closest),
+    ) {
+        let cutoff = self.cutoff;
+        let (i, j) = (own.index, candidate.index);
+        let near = (own.reach + cutoff + candidate.reach) * (1.0 + 1e-9);
+        if r.norm_squared() > near * near || skip(j) {
+            return;
+        }
+        let (a, b) = (&self.capsules[i], &self.capsules[j]);
+        if a.excluded(b) || !a.could_touch_reaching(b, &r, cutoff, (own.reach, candidate.reach)) {
+            return;
+        }
+        // The pair in capsule order, its gap as brute force takes it (or with its cells'
+        // image).
+        let (lo, hi) = (i.min(j), i.max(j));
+        let (c_lo, c_hi) = (&self.capsules[lo], &self.capsules[hi]);
+        let separation = if self.images == Images::FromCells && self.by_shift {
+            if i < j {
+                r
+            } else {
+                -r
+            }
+        } else {
+            self.domain
+                .minimum_image(&(c_hi.centre - c_lo.centre), self.time)
+        };
+        let closest = Closest::of(c_lo, c_hi, separation);
+        if closest.gap() < cutoff {
+            found((lo, hi), &closest);
+        }
+    }
+}
+
+/// Whether the boxes about two centres `r` apart, of half edges `box_a` and `extent`, miss each
+/// other along some axis by more than the hair `wide` (all three compared, one branch).
+#[inline(always)]
+fn boxes_apart(r: &crate::Vec3, box_a: &crate::Vec3, extent: &crate::Vec3, wide: f64) -> bool {
+    (r.x.abs() > (box_a.x + extent.x) * wide)
+        | (r.y.abs() > (box_a.y + extent.y) * wide)
+        | (r.z.abs() > (box_a.z + extent.z) * wide)
 }
 
 /// How a pair's geometry is taken (`Binned::images`).
