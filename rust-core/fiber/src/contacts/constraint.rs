@@ -65,7 +65,7 @@
 //! fibres. The bound on the flow's part assumes a linear flow between the two points (the
 //! runner's flows are linear); |L| dt must stay below 0.5.
 
-use super::capsule::{pair_geometry, Capsule, PairGeometry};
+use super::capsule::{Capsule, Closest, PairGeometry};
 use super::delassus::Delassus;
 use super::ContactMemory;
 use crate::cloud::Cloud;
@@ -486,7 +486,8 @@ fn linear_gap(c: &Contact, start: &[Capsule], now: &[Capsule], dt: f64) -> f64 {
 fn actual_gap(c: &Contact, now: &[Capsule], domain: &super::ContactDomain, time: f64) -> f64 {
     let (a, b) = (&now[c.a], &now[c.b]);
     if c.point == 0 {
-        return pair_geometry(a, b, domain, time).gap;
+        // The gap alone: `pair_geometry(a, b, domain, time).gap`, bit for bit.
+        return Closest::of(a, b, domain.minimum_image(&(b.centre - a.centre), time)).gap();
     }
     let r = domain.minimum_image(&(b.centre - a.centre), time);
     let p = a.half_axis * (c.offset_a / a.half_axis.norm());

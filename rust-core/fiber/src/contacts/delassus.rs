@@ -539,10 +539,17 @@ impl Cloud {
             let p = &self.fibers[start[c.a].fiber].props[start[c.a].segment];
             0.5 * p.viscous.trans_perp / dt
         });
-        let mut residual = vec![(0.0f64, Vec3::zeros()); n];
+        // The per-contact buffers of the solves before (`ContactScratch::linear`): a large
+        // component's are megabytes, mapped afresh and cleared by the kernel when allocated
+        // anew (at 10 000 fibres of the benchmark's box a twentieth of the linear solve).
+        let (mut residual, mut x, mut scratch) = std::mem::take(&mut self.contact_scratch.linear);
+        residual.clear();
+        residual.resize(n, (0.0, Vec3::zeros()));
+        for v in [&mut x, &mut scratch] {
+            v.clear();
+            v.resize(2 * n, Vec3::zeros());
+        }
         let mut x_ref = vec![Vec3::zeros(); 2 * n];
-        let mut x = vec![Vec3::zeros(); 2 * n];
-        let mut scratch = vec![Vec3::zeros(); 2 * n];
         let mut passes = 0u32;
         let inner_tol = INNER_TOLERANCE * tol;
         let all: Vec<usize> = (0..n).collect();
@@ -753,6 +760,7 @@ impl Cloud {
         if converged_real {
             w.held = Some(x_ref);
         }
+        self.contact_scratch.linear = (residual, x, scratch);
         Ok(converged_real)
     }
 }

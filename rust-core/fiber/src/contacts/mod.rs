@@ -68,7 +68,13 @@ pub(crate) struct ContactScratch {
     pub now: Vec<Capsule>,
     /// The flow at every segment at the start of the step (the same).
     pub affine: Vec<crate::FlowSample>,
+    /// The linear solve's residual per contact and two displacements per slot
+    /// (`Cloud::iterate_linear`).
+    pub linear: LinearScratch,
 }
+
+/// The linear solve's buffers (`ContactScratch::linear`).
+pub(crate) type LinearScratch = (Vec<(f64, Vec3)>, Vec<Vec3>, Vec<Vec3>);
 
 impl Cloud {
     /// Sets the contact model and its coefficients (checked: on error nothing changes). The
