@@ -116,29 +116,38 @@ fn add_point_load(loads: &mut [SegmentLoad], c: &Capsule, offset: f64, force: &V
 }
 
 impl Delassus {
-    fn new(s: &Solved, start: &[Capsule], friction: bool) -> Delassus {
+    /// The model of the contacts of `s` (`start` the capsules at the start of the step);
+    /// `per_fibre` scratch of one zero per fibre of the cloud or more (left so).
+    fn new(s: &Solved, start: &[Capsule], friction: bool, per_fibre: &mut Vec<usize>) -> Delassus {
         // Every slot by its fibre (in slot order within a fibre): the touched fibres in
-        // ascending order, each one's run of slots, by a counting sort over the fibres (at
-        // 10 000 fibres of the benchmark sorting the slots was 1.2 % of the contacts' step).
-        // Slot 2k is on contact k's first fibre, 2k + 1 on its second.
+        // ascending order, each one's run of slots, by a counting sort over the touched fibres
+        // (at 10 000 fibres of the benchmark sorting the slots was 1.2 % of the contacts'
+        // step). The counts are kept in the cloud's scratch, so that a component costs its
+        // own fibres, not the cloud's: at 100 000 fibres of the benchmark's box, 170
+        // components a step each cleared and scanned a count for every fibre, and that was
+        // almost half of the linear solve's time. Slot 2k is on contact k's first fibre,
+        // 2k + 1 on its second.
         let slot_fibres = || s.contacts.iter().flat_map(|c| [c.fibres.0, c.fibres.1]);
         let slot_count = 2 * s.contacts.len();
         let fibre_count = slot_fibres().max().map_or(0, |f| f + 1);
+        if per_fibre.len() < fibre_count {
+            per_fibre.resize(fibre_count, 0);
+        }
         // Per fibre its slots, then its place among the touched fibres.
-        let mut per_fibre = vec![0usize; fibre_count];
+        let mut touched = Vec::new();
         for f in slot_fibres() {
+            if per_fibre[f] == 0 {
+                touched.push(f);
+            }
             per_fibre[f] += 1;
         }
-        let mut touched = Vec::new();
-        let mut slot_start = Vec::new();
+        touched.sort_unstable();
+        let mut slot_start = Vec::with_capacity(touched.len() + 1);
         let mut at = 0;
-        for (f, n) in per_fibre.iter_mut().enumerate() {
-            if *n > 0 {
-                touched.push(f);
-                slot_start.push(at);
-                at += *n;
-                *n = touched.len() - 1;
-            }
+        for (t, &f) in touched.iter().enumerate() {
+            slot_start.push(at);
+            at += per_fibre[f];
+            per_fibre[f] = t;
         }
         slot_start.push(at);
         let mut fill = slot_start.clone();
@@ -149,6 +158,9 @@ impl Delassus {
             slot_list[fill[t]] = slot;
             fill[t] += 1;
             fiber_of_slot[slot] = t;
+        }
+        for &f in &touched {
+            per_fibre[f] = 0;
         }
         let mut slots = Vec::with_capacity(2 * s.contacts.len());
         for c in &s.contacts {
@@ -502,7 +514,13 @@ impl Cloud {
         let n = s.contacts.len();
         let friction_on = settings.static_friction > 0.0 || settings.kinetic_friction > 0.0;
         let set = Setting { dt, flow, user };
-        let w = cache.get_or_insert_with(|| Delassus::new(s, start, friction_on));
+        let w = match cache {
+            Some(w) => w,
+            None => {
+                let per_fibre = &mut self.contact_scratch.per_fibre;
+                cache.insert(Delassus::new(s, start, friction_on, per_fibre))
+            }
+        };
         // Touched fibres that hold the forces the solve starts with (an earlier round's): the
         // real state at them is where they are, and no fibre needs a step to find it.
         if warm && w.held.is_none() {

@@ -71,6 +71,8 @@ pub(crate) struct ContactScratch {
     /// The linear solve's residual per contact and two displacements per slot
     /// (`Cloud::iterate_linear`).
     pub linear: LinearScratch,
+    /// A zero per fibre, for counting a component's slots by fibre (`Delassus::new`).
+    pub per_fibre: Vec<usize>,
 }
 
 /// The linear solve's buffers (`ContactScratch::linear`).
