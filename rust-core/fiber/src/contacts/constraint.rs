@@ -153,6 +153,8 @@ struct Part {
     end_gaps: Option<Vec<f64>>,
     d_min: f64,
     tol: f64,
+    /// The round it was solved in.
+    round: usize,
 }
 
 /// The fibres (`sequence`, in the contacts' order; `own` what decides each one's cut-off)
@@ -812,7 +814,10 @@ impl Cloud {
         // Each fibre's non-affine end displacement after its last solve (before: its free
         // step's).
         let mut moved_now: Vec<f64> = own.iter().map(|r| r.moved).collect();
-        for _round in 0..8 {
+        // The round after which each fibre's displacement was last raised (0: never): a
+        // component solved in a later round whose fibres are the same has the same contacts.
+        let mut raised_after = vec![0usize; fibres];
+        for round in 0..8 {
             let searching = std::time::Instant::now();
             // The pairs below the sums of their fibres' shares, those of the fibres whose share
             // grew (all at the first round) looked for again.
@@ -852,6 +857,32 @@ impl Cloud {
             }
             search_seconds += searching.elapsed().as_secs_f64();
             for (c, members) in components.iter().enumerate() {
+                // A component solved before with the same fibres, none raised since, keeps its
+                // result without its contacts listed again: their cut-offs are the same, and a
+                // pair found since (a fibre's share grew without a raise) is beyond the sum of
+                // the shares before, which its cut-off is not (at 100 000 fibres of the
+                // benchmark's box listing the contacts again was most of the rounds' cost
+                // outside the solves).
+                let p = part_of[members[0]];
+                let same_fibres = p != usize::MAX
+                    && parts[p].fibres.len() == members.len()
+                    && members.iter().all(|&f| part_of[f] == p);
+                if same_fibres && members.iter().all(|&f| raised_after[f] <= parts[p].round) {
+                    debug_assert_eq!(
+                        component_contacts(
+                            &listed[c],
+                            (&pairs, &geometry),
+                            (start, &own, dt),
+                            (&domain, memory),
+                            &mut points,
+                        )
+                        .contacts
+                        .len(),
+                        parts[p].solved.contacts.len(),
+                        "a component none of whose fibres was raised keeps its contacts"
+                    );
+                    continue;
+                }
                 let d_min = members
                     .iter()
                     .flat_map(|&f| &start[first[f]..first[f] + count(f)])
@@ -867,15 +898,9 @@ impl Cloud {
                     &mut points,
                 );
                 search_seconds += searching.elapsed().as_secs_f64();
-                // A component solved before with the same fibres and contacts keeps its result:
-                // the cut-offs only grow within a step, so the same number of contacts is the
-                // same contacts.
-                let p = part_of[members[0]];
-                if p != usize::MAX
-                    && parts[p].fibres.len() == members.len()
-                    && members.iter().all(|&f| part_of[f] == p)
-                    && parts[p].solved.contacts.len() == solved.contacts.len()
-                {
+                // Or with the same fibres and contacts: the cut-offs only grow within a step, so
+                // the same number of contacts is the same contacts.
+                if same_fibres && parts[p].solved.contacts.len() == solved.contacts.len() {
                     continue;
                 }
                 // Fibres solved in an earlier round of the step (every fibre after the first
@@ -995,6 +1020,7 @@ impl Cloud {
                     end_gaps,
                     d_min,
                     tol,
+                    round,
                 });
             }
             // Moved further than the cut-offs allowed: a pair left out whose gap at the start
@@ -1045,6 +1071,7 @@ impl Cloud {
             if !raised.is_empty() {
                 for f in raised {
                     own[f].moved = own[f].moved.max(moved_now[f]);
+                    raised_after[f] = round + 1;
                 }
                 continue;
             }
