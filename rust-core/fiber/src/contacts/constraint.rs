@@ -1002,6 +1002,10 @@ impl Cloud {
                             (&mut moved_fibres, &mut unmeasured),
                         );
                     }
+                    // Its vectors for the next component's model.
+                    if let Some(m) = model {
+                        self.contact_scratch.model = m.into_buffers();
+                    }
                 }
                 for &f in members {
                     if unmeasured[f] {

@@ -86,6 +86,28 @@ pub(crate) struct Delassus {
     /// with (None: not known), where the next solve of the search (after a correction of the
     /// gaps, which moves nothing) starts without looking at every fibre again.
     held: Option<Vec<Vec3>>,
+    /// A buffer of one displacement per slot, when `held` is not using it.
+    spare: Vec<Vec3>,
+    /// Scratch of `new`, kept with the rest ([`ModelBuffers`]).
+    fill: Vec<usize>,
+    fiber_of_slot: Vec<usize>,
+}
+
+/// The vectors of a model, kept from one component's solves to the next and from step to step
+/// (`ContactScratch::model`): a large component's are tens of megabytes, which the allocator
+/// maps afresh and the kernel clears every time they are allocated again (at 100 000 fibres of
+/// the benchmark's box writing a new model's slots was a third of the linear solve's time).
+/// Their contents are a model's alone.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ModelBuffers {
+    touched: Vec<usize>,
+    slots: Vec<Slot>,
+    slot_start: Vec<usize>,
+    slot_list: Vec<usize>,
+    columns: Vec<Option<Vec<Vec3>>>,
+    fill: Vec<usize>,
+    fiber_of_slot: Vec<usize>,
+    displacements: Vec<Vec3>,
 }
 
 /// What the steps of one solve share.
@@ -116,9 +138,26 @@ fn add_point_load(loads: &mut [SegmentLoad], c: &Capsule, offset: f64, force: &V
 }
 
 impl Delassus {
-    /// The model of the contacts of `s` (`start` the capsules at the start of the step);
-    /// `per_fibre` scratch of one zero per fibre of the cloud or more (left so).
-    fn new(s: &Solved, start: &[Capsule], friction: bool, per_fibre: &mut Vec<usize>) -> Delassus {
+    /// The model of the contacts of `s` (`start` the capsules at the start of the step), in
+    /// `buffers` (an earlier model's, or new); `per_fibre` scratch of one zero per fibre of the
+    /// cloud or more (left so).
+    fn new(
+        s: &Solved,
+        start: &[Capsule],
+        friction: bool,
+        per_fibre: &mut Vec<usize>,
+        buffers: ModelBuffers,
+    ) -> Delassus {
+        let ModelBuffers {
+            mut touched,
+            mut slots,
+            mut slot_start,
+            mut slot_list,
+            mut columns,
+            mut fill,
+            mut fiber_of_slot,
+            displacements,
+        } = buffers;
         // Every slot by its fibre (in slot order within a fibre): the touched fibres in
         // ascending order, each one's run of slots, by a counting sort over the touched fibres
         // (at 10 000 fibres of the benchmark sorting the slots was 1.2 % of the contacts'
@@ -134,7 +173,7 @@ impl Delassus {
             per_fibre.resize(fibre_count, 0);
         }
         // Per fibre its slots, then its place among the touched fibres.
-        let mut touched = Vec::new();
+        touched.clear();
         for f in slot_fibres() {
             if per_fibre[f] == 0 {
                 touched.push(f);
@@ -142,7 +181,7 @@ impl Delassus {
             per_fibre[f] += 1;
         }
         touched.sort_unstable();
-        let mut slot_start = Vec::with_capacity(touched.len() + 1);
+        slot_start.clear();
         let mut at = 0;
         for (t, &f) in touched.iter().enumerate() {
             slot_start.push(at);
@@ -150,9 +189,12 @@ impl Delassus {
             per_fibre[f] = t;
         }
         slot_start.push(at);
-        let mut fill = slot_start.clone();
-        let mut slot_list = vec![0; slot_count];
-        let mut fiber_of_slot = vec![0; slot_count];
+        fill.clear();
+        fill.extend_from_slice(&slot_start);
+        slot_list.clear();
+        slot_list.resize(slot_count, 0);
+        fiber_of_slot.clear();
+        fiber_of_slot.resize(slot_count, 0);
         for (slot, f) in slot_fibres().enumerate() {
             let t = per_fibre[f];
             slot_list[fill[t]] = slot;
@@ -162,7 +204,7 @@ impl Delassus {
         for &f in &touched {
             per_fibre[f] = 0;
         }
-        let mut slots = Vec::with_capacity(2 * s.contacts.len());
+        slots.clear();
         for c in &s.contacts {
             for (index, offset, sign) in [(c.a, c.offset_a, -1.0), (c.b, c.offset_b, 1.0)] {
                 // The capsule at the start read once, in contact order, and kept with the
@@ -179,15 +221,42 @@ impl Delassus {
             }
         }
         let dirs = if friction { 3 } else { 1 };
+        columns.clear();
+        columns.resize(slots.len() * dirs, None);
         Delassus {
-            columns: vec![None; slots.len() * dirs],
+            columns,
             touched,
             slots,
             slot_start,
             slot_list,
             dirs,
             held: None,
+            spare: displacements,
+            fill,
+            fiber_of_slot,
         }
+    }
+
+    /// Its vectors, for the next model ([`ModelBuffers`]).
+    pub(crate) fn into_buffers(self) -> ModelBuffers {
+        ModelBuffers {
+            touched: self.touched,
+            slots: self.slots,
+            slot_start: self.slot_start,
+            slot_list: self.slot_list,
+            columns: self.columns,
+            fill: self.fill,
+            fiber_of_slot: self.fiber_of_slot,
+            displacements: self.held.unwrap_or(self.spare),
+        }
+    }
+
+    /// A buffer of one displacement per slot (its contents left over: every use writes each
+    /// slot's before reading it).
+    fn displacement_buffer(&mut self) -> Vec<Vec3> {
+        let mut v = std::mem::take(&mut self.spare);
+        v.resize(self.slots.len(), Vec3::zeros());
+        v
     }
 
     /// The slots on touched fibre t, in slot order.
@@ -517,14 +586,21 @@ impl Cloud {
         let w = match cache {
             Some(w) => w,
             None => {
-                let per_fibre = &mut self.contact_scratch.per_fibre;
-                cache.insert(Delassus::new(s, start, friction_on, per_fibre))
+                let scratch = &mut self.contact_scratch;
+                let buffers = std::mem::take(&mut scratch.model);
+                cache.insert(Delassus::new(
+                    s,
+                    start,
+                    friction_on,
+                    &mut scratch.per_fibre,
+                    buffers,
+                ))
             }
         };
         // Touched fibres that hold the forces the solve starts with (an earlier round's): the
         // real state at them is where they are, and no fibre needs a step to find it.
         if warm && w.held.is_none() {
-            let mut held = vec![Vec3::zeros(); 2 * n];
+            let mut held = w.displacement_buffer();
             w.all_displacements(now, &mut held);
             w.held = Some(held);
         }
@@ -559,25 +635,31 @@ impl Cloud {
         });
         // The per-contact buffers of the solves before (`ContactScratch::linear`): a large
         // component's are megabytes, mapped afresh and cleared by the kernel when allocated
-        // anew (at 10 000 fibres of the benchmark's box a twentieth of the linear solve).
+        // anew (at 10 000 fibres of the benchmark's box a twentieth of the linear solve). Their
+        // contents are left over, not cleared (at 100 000 fibres clearing them was a tenth):
+        // every residual is written at each anchoring before one is read, and every
+        // displacement of a fibre's slots by the model or a step of the fibre before they are
+        // read.
         let (mut residual, mut x, mut scratch) = std::mem::take(&mut self.contact_scratch.linear);
-        residual.clear();
         residual.resize(n, (0.0, Vec3::zeros()));
         for v in [&mut x, &mut scratch] {
-            v.clear();
             v.resize(2 * n, Vec3::zeros());
         }
-        let mut x_ref = vec![Vec3::zeros(); 2 * n];
         let mut passes = 0u32;
         let inner_tol = INNER_TOLERANCE * tol;
         let all: Vec<usize> = (0..n).collect();
         let mut converged_real = false;
         // The touched fibres whose forces may have changed since they were last stepped.
         let mut dirty = vec![true; w.touched.len()];
-        if let Some(held) = w.held.take() {
-            x_ref = held;
-            dirty.fill(false);
-        }
+        // Held, or written whole at the first anchoring: the free step's displacements of every
+        // slot, or every touched fibre stepped.
+        let mut x_ref = match w.held.take() {
+            Some(held) => {
+                dirty.fill(false);
+                held
+            }
+            None => w.displacement_buffer(),
+        };
         for anchor in 0..=MAX_ANCHORS {
             // The first linear problem of a step is anchored at the free step (no contact
             // forces), which every touched fibre then holds already: that costs no step, where
@@ -777,6 +859,8 @@ impl Cloud {
         s.passes += passes;
         if converged_real {
             w.held = Some(x_ref);
+        } else {
+            w.spare = x_ref;
         }
         self.contact_scratch.linear = (residual, x, scratch);
         Ok(converged_real)

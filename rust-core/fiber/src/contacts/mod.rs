@@ -73,6 +73,8 @@ pub(crate) struct ContactScratch {
     pub linear: LinearScratch,
     /// A zero per fibre, for counting a component's slots by fibre (`Delassus::new`).
     pub per_fibre: Vec<usize>,
+    /// The vectors of the last linear model (`delassus::ModelBuffers`).
+    pub model: delassus::ModelBuffers,
 }
 
 /// The linear solve's buffers (`ContactScratch::linear`).
