@@ -695,22 +695,33 @@ impl Cloud {
         // Into the buffers of the step before (`ContactScratch`).
         let mut now = std::mem::take(&mut self.contact_scratch.now);
         let mut affine = std::mem::take(&mut self.contact_scratch.affine);
-        let result =
-            self.solve_contact_constraints_in(dt, flow, start, memory, (&mut now, &mut affine));
+        let mut lists = std::mem::take(&mut self.contact_scratch.lists);
+        let result = self.solve_contact_constraints_in(
+            dt,
+            flow,
+            start,
+            memory,
+            (&mut now, &mut affine, &mut lists),
+        );
         self.contact_scratch.now = now;
         self.contact_scratch.affine = affine;
+        self.contact_scratch.lists = lists;
         result
     }
 
-    /// [`Cloud::solve_contact_constraints`] with the buffers for the capsules now and the flow
-    /// at the start.
+    /// [`Cloud::solve_contact_constraints`] with the buffers for the capsules now, the flow
+    /// at the start and the pairs looked at (`super::ContactLists`).
     fn solve_contact_constraints_in(
         &mut self,
         dt: f64,
         flow: &dyn FlowField,
         start: &[Capsule],
         memory: &ContactMemory,
-        (now, affine): (&mut Vec<Capsule>, &mut Vec<crate::FlowSample>),
+        (now, affine, lists): (
+            &mut Vec<Capsule>,
+            &mut Vec<crate::FlowSample>,
+            &mut super::ContactLists,
+        ),
     ) -> Result<Solved, Error> {
         let settings = self.params.contacts;
         let time = self.time;
@@ -794,11 +805,17 @@ impl Cloud {
         // those below their own cut-off from them, and the check after its solve those in
         // their window. The list is looked at once a step; a later round whose fibres' shares
         // grew searches again about those fibres alone (`PairList::widen`).
-        let (mut pairs, mut geometry) = (Vec::new(), Vec::new());
+        let super::ContactLists {
+            pairs,
+            geometry,
+            about,
+        } = lists;
+        pairs.clear();
+        geometry.clear();
         let mut found_share = vec![f64::NAN; fibres];
         let mut shares = vec![0.0; start.len()];
         let mut looked = false;
-        let mut about = Vec::new();
+        about.clear();
         // The contact loads each fibre was last stepped with in this step (empty: none, the
         // free step), kept across the rounds.
         let mut stepped: Vec<Vec<SegmentLoad>> = vec![Vec::new(); fibres];
@@ -835,18 +852,18 @@ impl Cloud {
             }
             if !looked {
                 self.contact_pairs
-                    .find_each(start, &domain, time, &shares, skin, &mut pairs)?;
+                    .find_each(start, &domain, time, &shares, skin, pairs)?;
                 looked = true;
             } else if !about.is_empty() {
                 self.contact_pairs
-                    .widen(start, &domain, time, &shares, &about, &mut pairs)?;
+                    .widen(start, &domain, time, &shares, about, pairs)?;
             }
             if !about.is_empty() {
                 geometry.clear();
                 geometry.extend_from_slice(self.contact_pairs.geometry());
             }
             let (component_of, components) =
-                components(&pairs, &geometry, start, &sequence, &own, dt);
+                components(pairs, geometry, start, &sequence, &own, dt);
             // The pairs of each component, in the list's order.
             let mut listed: Vec<Vec<usize>> = vec![Vec::new(); components.len()];
             for (k, &(a, b)) in pairs.iter().enumerate() {
@@ -871,7 +888,7 @@ impl Cloud {
                     debug_assert_eq!(
                         component_contacts(
                             &listed[c],
-                            (&pairs, &geometry),
+                            (pairs, geometry),
                             (start, &own, dt),
                             (&domain, memory),
                             &mut points,
@@ -892,7 +909,7 @@ impl Cloud {
                 let searching = std::time::Instant::now();
                 let mut solved = component_contacts(
                     &listed[c],
-                    (&pairs, &geometry),
+                    (pairs, geometry),
                     (start, &own, dt),
                     (&domain, memory),
                     &mut points,
@@ -1058,13 +1075,13 @@ impl Cloud {
             if !about.is_empty() {
                 let searching = std::time::Instant::now();
                 self.contact_pairs
-                    .widen(start, &domain, time, &shares, &about, &mut pairs)?;
+                    .widen(start, &domain, time, &shares, about, pairs)?;
                 geometry.clear();
                 geometry.extend_from_slice(self.contact_pairs.geometry());
                 search_seconds += searching.elapsed().as_secs_f64();
             }
             let mut raised = Vec::new();
-            for (&(a, b), g) in pairs.iter().zip(&geometry) {
+            for (&(a, b), g) in pairs.iter().zip(geometry.iter()) {
                 let (fa, fb) = (start[a].fiber, start[b].fiber);
                 if g.gap >= Reach::pair_cutoff(&own[fa], &own[fb], dt)
                     && g.gap < Reach::pair_cutoff(&moved_by(fa), &moved_by(fb), dt)

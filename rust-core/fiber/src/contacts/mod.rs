@@ -75,6 +75,18 @@ pub(crate) struct ContactScratch {
     pub per_fibre: Vec<usize>,
     /// The vectors of the last linear model (`delassus::ModelBuffers`).
     pub model: delassus::ModelBuffers,
+    /// The pairs a step's rounds look at.
+    pub lists: ContactLists,
+}
+
+/// The pairs a step's rounds look at (`Cloud::solve_contact_constraints`): the pairs, their
+/// geometry, and the capsules searched about again. At 100 000 fibres of the benchmark's box,
+/// growing these afresh every step was a third of the page faults of the contacts' solve.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ContactLists {
+    pub pairs: Vec<CapsulePair>,
+    pub geometry: Vec<PairGeometry>,
+    pub about: Vec<usize>,
 }
 
 /// The linear solve's buffers (`ContactScratch::linear`).
