@@ -1102,12 +1102,26 @@ impl Cloud {
             done.dedup();
             done.sort_unstable_by_key(|&p| first[parts[p].fibres[0]]);
             done.dedup();
+            // Into the vectors of the step before, as large as all the parts: grown from
+            // nothing, a large component's were copied as they grew into fresh pages (a
+            // quarter of the contacts' page faults at 100 000 fibres of the benchmark's box).
+            let kept = std::mem::take(&mut self.contact_scratch.solved);
             let mut out = Solved {
                 search_seconds,
                 passes: passes_of.iter().copied().max().unwrap_or(0),
                 solves: solves_of.iter().copied().max().unwrap_or(0),
+                contacts: kept.contacts,
+                normal: kept.normal,
+                friction: kept.friction,
                 ..Solved::default()
             };
+            let all: usize = done.iter().map(|&p| parts[p].solved.contacts.len()).sum();
+            out.contacts.clear();
+            out.normal.clear();
+            out.friction.clear();
+            out.contacts.reserve(all);
+            out.normal.reserve(all);
+            out.friction.reserve(all);
             for p in done {
                 let part = std::mem::take(&mut parts[p].solved);
                 if !part.contacts.is_empty() {

@@ -77,6 +77,8 @@ pub(crate) struct ContactScratch {
     pub model: delassus::ModelBuffers,
     /// The pairs a step's rounds look at.
     pub lists: ContactLists,
+    /// The step's contacts and forces as the last step left them (their vectors reused).
+    pub solved: constraint::Solved,
 }
 
 /// The pairs a step's rounds look at (`Cloud::solve_contact_constraints`): the pairs, their
@@ -275,8 +277,10 @@ impl Cloud {
         }
         let report = step.finish()?;
         let solve_seconds = solving.elapsed().as_secs_f64() - solved.search_seconds;
-        let mut kept =
-            ContactMemory::with_capacity_and_hasher(solved.contacts.len(), Default::default());
+        // As large as what it keeps (the contacts with force, a tenth of all in the benchmark's
+        // box): a table for every contact was a fresh megabyte per 10 000 of them.
+        let with_force = solved.normal.iter().filter(|&&f| f > 0.0).count();
+        let mut kept = ContactMemory::with_capacity_and_hasher(with_force, Default::default());
         let (mut normal, mut friction, mut pairs) = (0.0, 0.0, 0);
         for (k, c) in solved.contacts.iter().enumerate() {
             let f = solved.normal[k];
@@ -314,6 +318,8 @@ impl Cloud {
             searches_about: (self.contact_pairs.searches_about() - searches_about) as u32,
             contact_substeps: 1,
         };
+        // Its vectors for the next step's (`ContactScratch::solved`).
+        self.contact_scratch.solved = solved;
         Ok(report)
     }
 
