@@ -580,7 +580,16 @@ pub(crate) fn search_about(
         return Ok(());
     };
     let mut neighbours = Vec::with_capacity(45);
-    for &h in about {
+    // In the order of their cells, so that capsules about the same cells find them in the
+    // cache (at 100 000 fibres of the benchmark's box, in the order of the capsules, the first
+    // reads of the neighbour cells were a third of the search about the hot capsules). The
+    // pairs found are the same in any order.
+    let mut in_cells: Vec<(usize, usize)> = about
+        .iter()
+        .map(|&h| (binned.grid.index(binned.cell[h]), h))
+        .collect();
+    in_cells.sort_unstable();
+    for &(_, h) in &in_cells {
         binned.neighbours(binned.cell[h], &mut neighbours);
         let at_h = binned.place[h];
         for n in &neighbours {
