@@ -952,21 +952,6 @@ impl Cloud {
                     // first solve.
                     let mut model = None;
                     let set = (dt, flow, start, user.as_slice(), tol);
-                    self.solve_pairs(
-                        set,
-                        now,
-                        members,
-                        &mut stepped,
-                        &mut solved,
-                        (&mut model, warm),
-                    )?;
-                    solves += 1;
-                    self.update_capsules(
-                        members,
-                        &first,
-                        now,
-                        (&mut moved_fibres, &mut unmeasured),
-                    );
                     // The gaps are linearised about the start of the step; what the rotations
                     // leave (second order in the step) is corrected by re-anchoring each
                     // violated contact's linear model at the gap it really has now, and solving
@@ -982,7 +967,28 @@ impl Cloud {
                     // those violated at their last look, can be violated: the others keep
                     // the gap they were found to have.
                     let mut gaps = carried_gaps;
-                    for _correction in 0..MAX_GAP_CORRECTIONS {
+                    // The first solve (from the earlier rounds' forces when `warm`), then one
+                    // after each correction.
+                    for correction in 0..=MAX_GAP_CORRECTIONS {
+                        let warm = warm && correction == 0;
+                        self.solve_pairs(
+                            set,
+                            now,
+                            members,
+                            &mut stepped,
+                            &mut solved,
+                            (&mut model, warm),
+                        )?;
+                        solves += 1;
+                        self.update_capsules(
+                            members,
+                            &first,
+                            now,
+                            (&mut moved_fibres, &mut unmeasured),
+                        );
+                        if correction == MAX_GAP_CORRECTIONS {
+                            break;
+                        }
                         let mut corrected = false;
                         for (c, gap) in solved.contacts.iter_mut().zip(&mut gaps) {
                             let (fa, fb) = c.fibres;
@@ -1003,21 +1009,6 @@ impl Cloud {
                             end_gaps = Some(std::mem::take(&mut gaps));
                             break;
                         }
-                        self.solve_pairs(
-                            set,
-                            now,
-                            members,
-                            &mut stepped,
-                            &mut solved,
-                            (&mut model, false),
-                        )?;
-                        solves += 1;
-                        self.update_capsules(
-                            members,
-                            &first,
-                            now,
-                            (&mut moved_fibres, &mut unmeasured),
-                        );
                     }
                     // Its vectors for the next component's model.
                     if let Some(m) = model {
