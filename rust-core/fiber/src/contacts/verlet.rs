@@ -112,6 +112,17 @@ pub struct PairList {
     hot_found: Vec<(CapsulePair, PairGeometry)>,
     /// Scratch of [`PairList::widen`]: which capsules' pairs it looks for.
     is_about: Vec<bool>,
+    /// Scratch of [`PairList::find_each`]: each capsule's peculiar displacement, share and
+    /// whether it is hot ([`LookedAt`]).
+    looked_at: Vec<LookedAt>,
+}
+
+/// What a look at the list needs of a capsule (`PairList::find_each`).
+#[derive(Clone, Copy, Debug, Default)]
+struct LookedAt {
+    peculiar: f64,
+    share: f64,
+    hot: bool,
 }
 
 /// What a look at the list ([`PairList::find_each`]) saw, for [`PairList::widen`] to go on
@@ -437,16 +448,28 @@ impl PairList {
         // alone, read in order: early in the list's life most pairs stop there), then by the
         // pair's own displacements and shares.
         let widest = 2.0 * largest;
+        // What the look needs of each capsule side by side: one read of a pair's second
+        // capsule (all over memory in a large box) instead of three.
+        self.looked_at.clear();
+        self.looked_at
+            .extend(self.peculiar.iter().zip(shares).zip(&self.is_hot).map(
+                |((&peculiar, &share), &hot)| LookedAt {
+                    peculiar,
+                    share,
+                    hot,
+                },
+            ));
         self.near.clear();
         for (&(a, b), &g0) in self.pairs.iter().zip(&self.gaps) {
-            if drift.lowest_gap(g0) >= widest + 1e-9 * (widest.abs() + g0.abs())
-                || self.is_hot[a]
-                || self.is_hot[b]
-            {
+            if drift.lowest_gap(g0) >= widest + 1e-9 * (widest.abs() + g0.abs()) {
                 continue;
             }
-            let moved = self.peculiar[a] + self.peculiar[b];
-            let within = (shares[a] + shares[b], &drift, (domain, time));
+            let (own_a, own_b) = (self.looked_at[a], self.looked_at[b]);
+            if own_a.hot || own_b.hot {
+                continue;
+            }
+            let moved = own_a.peculiar + own_b.peculiar;
+            let within = (own_a.share + own_b.share, &drift, (domain, time));
             if let Some(g) = listed_within((&capsules[a], &capsules[b]), g0, moved, within) {
                 self.near.push(((a, b), g));
             }
