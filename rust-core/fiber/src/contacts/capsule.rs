@@ -58,17 +58,20 @@ impl Capsule {
         from_axis(&other.half_axis, &-r) <= nb * nb
     }
 
-    /// Whether the boxes about the two capsules' centres that hold them (half edges `|half
-    /// axis| + radius` along each axis), `other`'s centre at `r` from this one's, come closer
-    /// than `cutoff` along every axis: false only when the capsules cannot. Three comparisons
-    /// that rule out most pairs [`Capsule::could_touch`] would, for less. A hair wide, as it.
+    /// The half edges of the box about its centre that holds it: `|half axis| + radius` along
+    /// each axis, m.
+    #[inline]
+    pub(crate) fn extent(&self) -> Vec3 {
+        self.half_axis.abs().add_scalar(self.radius)
+    }
+
+    /// Whether the boxes about the two capsules' centres that hold them ([`Capsule::extent`]),
+    /// `other`'s centre at `r` from this one's, come closer than `cutoff` along every axis:
+    /// false only when the capsules cannot. Three comparisons that rule out most pairs
+    /// [`Capsule::could_touch`] would, for less. A hair wide, as it.
     #[inline]
     pub fn boxes_may_touch(&self, other: &Capsule, r: &Vec3, cutoff: f64) -> bool {
-        let wide = 1.0 + 1e-9;
-        (0..3).all(|k| {
-            let reach = self.half_axis[k].abs() + other.half_axis[k].abs();
-            r[k].abs() <= (reach + self.radius + other.radius + cutoff) * wide
-        })
+        !boxes_apart(r, &self.extent().add_scalar(cutoff), &other.extent())
     }
 
     /// Neighbours along a chain never touch (their joint is shared): the same fibre and
@@ -76,6 +79,17 @@ impl Capsule {
     pub fn excluded(&self, other: &Capsule) -> bool {
         self.fiber == other.fiber && self.segment.abs_diff(other.segment) <= 1
     }
+}
+
+/// Whether the boxes about two centres `r` apart, of half edges `first` and `second`, miss
+/// each other along some axis by more than a hair (1e-9 of their reach; all three compared,
+/// one branch).
+#[inline(always)]
+pub(crate) fn boxes_apart(r: &Vec3, first: &Vec3, second: &Vec3) -> bool {
+    let wide = 1.0 + 1e-9;
+    (r.x.abs() > (first.x + second.x) * wide)
+        | (r.y.abs() > (first.y + second.y) * wide)
+        | (r.z.abs() > (first.z + second.z) * wide)
 }
 
 /// Two capsules at their closest points.

@@ -13,7 +13,7 @@
 //! touches). Unbounded, the cells cover the bounding box of the centres, and are made wider if
 //! there would be more than four cells per capsule (so the memory stays linear too).
 
-use super::capsule::{pair_geometry, Capsule, Closest};
+use super::capsule::{boxes_apart, pair_geometry, Capsule, Closest};
 use super::domain::ContactDomain;
 use crate::Error;
 
@@ -170,8 +170,7 @@ struct Binned<'a> {
 }
 
 /// What the first tests need of a capsule: its index, its centre wrapped into the box, its
-/// reach ([`Capsule::reach`]) and its extent along each axis (`|half axis| + radius` per
-/// component: the half edges of the box about its centre that holds it).
+/// reach ([`Capsule::reach`]) and its extent along each axis ([`Capsule::extent`]).
 #[derive(Clone, Copy, Debug)]
 struct Entry {
     index: usize,
@@ -285,7 +284,7 @@ impl<'a> Binned<'a> {
         for (i, c) in cell.iter().enumerate() {
             let k = grid.index(*c);
             let capsule = &capsules[i];
-            let extent = capsule.half_axis.abs().add_scalar(capsule.radius);
+            let extent = capsule.extent();
             extent_max = extent_max.sup(&extent);
             by_cell[fill[k]] = Entry {
                 index: i,
@@ -447,19 +446,18 @@ impl<'a> Binned<'a> {
         // A hair wider than the boxes: the exact test is the closest points'. The boxes first,
         // in a loop of their own: in the benchmark's box they leave about half of what the
         // reaches leave, for three comparisons, and most candidates stop there.
-        let wide = 1.0 + 1e-9;
         let run = &self.by_cell[candidates];
         if self.by_shift {
             for candidate in run {
                 let r = candidate.centre - from;
-                if !boxes_apart(&r, &box_a, &candidate.extent, wide) {
+                if !boxes_apart(&r, &box_a, &candidate.extent) {
                     self.close(&own, candidate, r, &skip, found);
                 }
             }
         } else {
             for candidate in run {
                 let r = self.image.separation(&centre_a, &candidate.centre);
-                if !boxes_apart(&r, &box_a, &candidate.extent, wide) {
+                if !boxes_apart(&r, &box_a, &candidate.extent) {
                     self.close(&own, candidate, r, &skip, found);
                 }
             }
@@ -508,15 +506,6 @@ impl<'a> Binned<'a> {
             found((lo, hi), &closest);
         }
     }
-}
-
-/// Whether the boxes about two centres `r` apart, of half edges `box_a` and `extent`, miss each
-/// other along some axis by more than the hair `wide` (all three compared, one branch).
-#[inline(always)]
-fn boxes_apart(r: &crate::Vec3, box_a: &crate::Vec3, extent: &crate::Vec3, wide: f64) -> bool {
-    (r.x.abs() > (box_a.x + extent.x) * wide)
-        | (r.y.abs() > (box_a.y + extent.y) * wide)
-        | (r.z.abs() > (box_a.z + extent.z) * wide)
 }
 
 /// How a pair's geometry is taken (`Binned::images`).
