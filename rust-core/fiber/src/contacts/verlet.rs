@@ -200,9 +200,9 @@ fn largest_share(capsules: &[Capsule], shares: &[f64]) -> Result<f64, Error> {
 
 /// A pair and a place (each below 2^32: a cloud of 2^32 capsules would not fit in memory) as
 /// one integer that sorts as (pair, place).
-fn pair_order_key((a, b): CapsulePair, place: usize) -> u128 {
-    debug_assert!(a < 1 << 32 && b < 1 << 32 && place < 1 << 32);
-    ((a as u128) << 64) | ((b as u128) << 32) | place as u128
+fn pair_order_key(pair: CapsulePair, place: usize) -> u128 {
+    debug_assert!(place < 1 << 32);
+    ((pair_key(pair) as u128) << 32) | place as u128
 }
 
 /// A pair (each index below 2^32) as one integer that sorts as the pair.
@@ -268,15 +268,15 @@ impl PairList {
             time,
             distance,
             Images::FromCells,
-            |(a, b), g| found.push((pair_key((a, b)), g.gap())),
+            |pair, g| found.push((pair, g.gap())),
         )?;
         // By pair: the order does not depend on the search's, and a look reads the first
         // capsules of the pairs in their order.
-        found.sort_unstable_by_key(|&(key, _)| key);
+        found.sort_unstable_by_key(|&(pair, _)| pair_key(pair));
         self.pairs.clear();
         self.gaps.clear();
-        for (key, gap) in found {
-            self.pairs.push(((key >> 32) as usize, key as u32 as usize));
+        for (pair, gap) in found {
+            self.pairs.push(pair);
             self.gaps.push(gap);
         }
         self.built.clear();
