@@ -487,11 +487,11 @@ fn linear_gap(c: &Contact, start: &[Capsule], now: &[Capsule], dt: f64) -> f64 {
 /// for an overlap end the distance of that point of a to b's axis.
 fn actual_gap(c: &Contact, now: &[Capsule], domain: &super::ContactDomain, time: f64) -> f64 {
     let (a, b) = (&now[c.a], &now[c.b]);
+    let r = domain.minimum_image(&(b.centre - a.centre), time);
     if c.point == 0 {
         // The gap alone: `pair_geometry(a, b, domain, time).gap`, bit for bit.
-        return Closest::of(a, b, domain.minimum_image(&(b.centre - a.centre), time)).gap();
+        return Closest::of(a, b, r).gap();
     }
-    let r = domain.minimum_image(&(b.centre - a.centre), time);
     let p = a.half_axis * (c.offset_a / a.half_axis.norm());
     let lb = b.half_axis.norm();
     let zb = b.half_axis / lb;
@@ -1185,8 +1185,9 @@ impl Cloud {
 
     /// The solve of one component's pair list: on the fibres' linear responses
     /// (`delassus.rs`), and if that does not converge on from its forces by the iteration on
-    /// real steps; `now` the capsules as the fibres hold them, `members` the component's fibres, `warm` whether its touched fibres hold
-    /// the forces `s` starts with (an earlier round's, `Delassus::iterate_linear`).
+    /// real steps; `now` the capsules as the fibres hold them, `members` the component's
+    /// fibres, `warm` whether its touched fibres hold the forces `s` starts with (an earlier
+    /// round's, `Delassus::iterate_linear`).
     fn solve_pairs(
         &mut self,
         (dt, flow, start, user, tol): Setting,
