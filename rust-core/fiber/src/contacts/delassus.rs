@@ -88,9 +88,6 @@ pub(crate) struct Delassus {
     held: Option<Vec<Vec3>>,
     /// A buffer of one displacement per slot, when `held` is not using it.
     spare: Vec<Vec3>,
-    /// Scratch of `new`, kept with the rest ([`ModelBuffers`]).
-    fill: Vec<usize>,
-    fiber_of_slot: Vec<usize>,
 }
 
 /// The vectors of a model, kept from one component's solves to the next and from step to step
@@ -105,9 +102,18 @@ pub(crate) struct ModelBuffers {
     slot_start: Vec<usize>,
     slot_list: Vec<usize>,
     columns: Vec<Option<Vec<Vec3>>>,
+    displacements: Vec<Vec3>,
+}
+
+/// The scratch of [`Delassus::new`]'s counting sort of the slots by fibre, kept by the cloud
+/// (`ContactScratch::slot_counts`): a count per fibre of the cloud, zero between models, so
+/// that a component costs its own fibres, not the cloud's; each touched fibre's next place;
+/// each slot's touched fibre.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct SlotCounts {
+    per_fibre: Vec<usize>,
     fill: Vec<usize>,
     fiber_of_slot: Vec<usize>,
-    displacements: Vec<Vec3>,
 }
 
 /// What the steps of one solve share.
@@ -139,13 +145,13 @@ fn add_point_load(loads: &mut [SegmentLoad], c: &Capsule, offset: f64, force: &V
 
 impl Delassus {
     /// The model of the contacts of `s` (`start` the capsules at the start of the step), in
-    /// `buffers` (an earlier model's, or new); `per_fibre` scratch of one zero per fibre of the
-    /// cloud or more (left so).
+    /// `buffers` (an earlier model's, or new), with the scratch `counts` (its counts left
+    /// zero).
     fn new(
         s: &Solved,
         start: &[Capsule],
         friction: bool,
-        per_fibre: &mut Vec<usize>,
+        counts: &mut SlotCounts,
         buffers: ModelBuffers,
     ) -> Delassus {
         let ModelBuffers {
@@ -154,10 +160,13 @@ impl Delassus {
             mut slot_start,
             mut slot_list,
             mut columns,
-            mut fill,
-            mut fiber_of_slot,
             displacements,
         } = buffers;
+        let SlotCounts {
+            per_fibre,
+            fill,
+            fiber_of_slot,
+        } = counts;
         // Every slot by its fibre (in slot order within a fibre): the touched fibres in
         // ascending order, each one's run of slots, by a counting sort over the touched fibres
         // (at 10 000 fibres of the benchmark sorting the slots was 1.2 % of the contacts'
@@ -232,8 +241,6 @@ impl Delassus {
             dirs,
             held: None,
             spare: displacements,
-            fill,
-            fiber_of_slot,
         }
     }
 
@@ -245,8 +252,6 @@ impl Delassus {
             slot_start: self.slot_start,
             slot_list: self.slot_list,
             columns: self.columns,
-            fill: self.fill,
-            fiber_of_slot: self.fiber_of_slot,
             displacements: self.held.unwrap_or(self.spare),
         }
     }
@@ -564,8 +569,9 @@ impl Cloud {
 
     /// The projected-gradient iteration on the fibres' linear responses (module docs), `start`
     /// the step's capsules at its start and `now` as the fibres hold them (none stepped again
-    /// since `now` was read). Returns false when the linear model did not converge (the forces in `s` are then those
-    /// it reached, the fibres stepped with them, for the iteration on real steps to go on).
+    /// since `now` was read). Returns false when the linear model did not converge (the
+    /// forces in `s` are then those it reached, the fibres stepped with them, for the
+    /// iteration on real steps to go on).
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn iterate_linear(
         &mut self,
@@ -592,7 +598,7 @@ impl Cloud {
                     s,
                     start,
                     friction_on,
-                    &mut scratch.per_fibre,
+                    &mut scratch.slot_counts,
                     buffers,
                 ))
             }

@@ -71,8 +71,8 @@ pub(crate) struct ContactScratch {
     /// The linear solve's residual per contact and two displacements per slot
     /// (`Cloud::iterate_linear`).
     pub linear: LinearScratch,
-    /// A zero per fibre, for counting a component's slots by fibre (`Delassus::new`).
-    pub per_fibre: Vec<usize>,
+    /// The counting sort's scratch of a component's slots by fibre (`delassus::SlotCounts`).
+    pub slot_counts: delassus::SlotCounts,
     /// The vectors of the last linear model (`delassus::ModelBuffers`).
     pub model: delassus::ModelBuffers,
     /// The pairs a step's rounds look at.
