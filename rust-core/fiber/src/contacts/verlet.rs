@@ -268,15 +268,17 @@ impl PairList {
             time,
             distance,
             Images::FromCells,
-            |pair, g| found.push((pair, g.gap())),
+            |pair, g| found.push((pair_key(pair), g.gap())),
         )?;
         // By pair: the order does not depend on the search's, and a look reads the first
-        // capsules of the pairs in their order.
-        found.sort_unstable_by_key(|&(pair, _)| pair_key(pair));
+        // capsules of the pairs in their order. Sorted as one integer each (a pair and its gap
+        // take 24 bytes, a key and its gap 16: the sort of the pairs themselves took 5 % more
+        // of a whole search at 1000 fibres of the benchmark's box).
+        found.sort_unstable_by_key(|&(key, _)| key);
         self.pairs.clear();
         self.gaps.clear();
-        for (pair, gap) in found {
-            self.pairs.push(pair);
+        for (key, gap) in found {
+            self.pairs.push(((key >> 32) as usize, key as u32 as usize));
             self.gaps.push(gap);
         }
         self.built.clear();
