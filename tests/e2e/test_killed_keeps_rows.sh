@@ -26,7 +26,14 @@ e2e_prepare "$dir"
 (cd "$dir" && exec pisoFoam > log.pisoFoam 2>&1) &
 pid=$!
 deadline=$((SECONDS + 300))
-while [ "$(grep -c '^Time = ' "$dir/log.pisoFoam" 2>/dev/null)" -lt 4 ]; do
+# (Until the solver's shell has made the log, grep prints no count: take that as 0, not as a
+# failed comparison that would end the wait before the solver started.)
+started() {
+    local n
+    n="$(grep -c '^Time = ' "$dir/log.pisoFoam" 2>/dev/null || true)"
+    echo "${n:-0}"
+}
+while [ "$(started)" -lt 4 ]; do
     if ! kill -0 "$pid" 2>/dev/null; then
         tail -n 20 "$dir/log.pisoFoam"
         e2e_fail "pisoFoam ended before its fourth step"
