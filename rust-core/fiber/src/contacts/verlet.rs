@@ -12,9 +12,11 @@
 //! minimum-image separation of two points changes by `(t - t0) G r0` plus the difference of
 //! their peculiar parts, G the shear's gradient, |G| = |g|), and `v = 0` elsewhere. With P the
 //! largest `|p|` of all ends, two points r0 apart at `t0` are at t at least
-//! `|r0| (1 - |g| (t - t0)) - 2 P` apart. So a pair that was not listed (its gap at least L,
+//! `sigma |r0| - 2 P` apart, sigma the smallest singular value of `I + (t - t0) G`:
+//! `(sqrt(s^2 + 4) - s) / 2` with `s = |g| (t - t0)`, about `1 - s / 2` (the shear turns a
+//! separation as much as it stretches it). So a pair that was not listed (its gap at least L,
 //! the sum of its radii at most `d_max`, the largest diameter) has at t a gap of at least
-//! `L - (L + d_max) |g| (t - t0) - 2 P`, and the list is complete for a cut-off c while this
+//! `L - (L + d_max) (1 - sigma) - 2 P`, and the list is complete for a cut-off c while this
 //! is at least c; [`PairList::covers`] checks it. The list also stops holding when the capsules
 //! are not the same ones (a fibre added, removed, switched on or off).
 //!
@@ -22,19 +24,19 @@
 //!
 //! The same bound holds for a listed pair: its closest points now were at least its gap at the
 //! search `g0` plus the two radii apart then, so its gap now is at least
-//! `g0 (1 - |g| (t - t0)) - d_max |g| (t - t0) - 2 P`. A step looks only at the pairs for
+//! `g0 sigma - d_max (1 - sigma) - 2 P`. A step looks only at the pairs for
 //! which that bound is below the cut-off (their closest points computed again); the others
 //! cannot be within it. Early in the list's life that is the pairs within about the cut-off,
 //! not the whole skin's worth. Then each pair is looked at only if the bound with the two
-//! capsules' own peculiar displacements, `g0 (1 - |g| (t - t0)) - d_max |g| (t - t0) - P_a -
-//! P_b`, is below the cut-off. The list is kept in pair order, so that the look reads the
-//! first capsules of its pairs in their order and gives its pairs sorted.
+//! capsules' own peculiar displacements, `g0 sigma - d_max (1 - sigma) - P_a - P_b`, is
+//! below the cut-off. The list is kept in pair order, so that the look reads the first
+//! capsules of its pairs in their order and gives its pairs sorted.
 //!
 //! # Searching about the capsules that moved too far
 //!
 //! The bound for an unlisted pair also holds with its two capsules' own peculiar
-//! displacements: its gap is at least `L (1 - |g| (t - t0)) - d_max |g| (t - t0) - P_a - P_b`.
-//! With `Q = L (1 - |g| (t - t0)) - d_max |g| (t - t0) - c`, a pair can be missing only when
+//! displacements: its gap is at least `L sigma - d_max (1 - sigma) - P_a - P_b`.
+//! With `Q = L sigma - d_max (1 - sigma) - c`, a pair can be missing only when
 //! `P_a + P_b > Q`, so one of its capsules has `P > Q / 2`. Those capsules ("hot": the ends of
 //! fibres turning against the shear, where the non-affine motion is largest) are searched
 //! about afresh at every step (`cells::search_about`: all capsules sorted into the cells, the
@@ -55,8 +57,8 @@
 //! capsule a share `c_a` and finds the pairs whose gap is below `c_a + c_b` (the contacts give
 //! a fibre that moved little a small share, so that one fast fibre does not widen the search
 //! of every pair). The bounds above hold pair by pair with `c_a + c_b` for c: an unlisted pair
-//! can be within its cut-off only when `(P_a + c_a) + (P_b + c_b) > L (1 - |g| (t - t0)) -
-//! d_max |g| (t - t0)`, so one of its capsules has `P + c` above half of that, and the hot
+//! can be within its cut-off only when `(P_a + c_a) + (P_b + c_b) > L sigma - d_max (1 -
+//! sigma)`, so one of its capsules has `P + c` above half of that, and the hot
 //! capsules are those. The list is searched at twice the largest share plus the skin, its
 //! pairs looked at as above with their own `c_a + c_b`. When a few capsules' shares grow
 //! between two looks at the same capsules (a later round of a step's contacts), only their
@@ -216,12 +218,14 @@ fn pair_key((a, b): CapsulePair) -> u64 {
 /// benchmark's box at 1000 fibres (and better than 0.15 at 10 000).
 pub const HOT_FRACTION: f64 = 0.1;
 
-/// How far the capsules may have come closer since the list's search (module docs): the
-/// shear's strain `|g| (t - t0)`, the largest diameter and the largest peculiar displacement
-/// of an end, m.
+/// How far the capsules may have come closer since the list's search (module docs): how much
+/// the shear can shorten a separation, the largest diameter and the largest peculiar
+/// displacement of an end, m.
 #[derive(Clone, Copy, Debug, Default)]
 struct Drift {
-    strain: f64,
+    /// `1 - sigma`, sigma the smallest factor by which the shear since the search shortens a
+    /// separation ([`shear_shortening`]).
+    shrink: f64,
     d_max: f64,
     peculiar: f64,
 }
@@ -234,8 +238,19 @@ impl Drift {
 
     /// The same for a pair whose two capsules' peculiar displacements add up to `moved`.
     fn lowest_gap_moved(&self, gap: f64, moved: f64) -> f64 {
-        gap * (1.0 - self.strain) - self.d_max * self.strain - moved
+        gap * (1.0 - self.shrink) - self.d_max * self.shrink - moved
     }
+}
+
+/// `1 - sigma` for a simple shear of strain `s = |g| (t - t0)`: sigma, the smallest singular
+/// value of `I + s e_x e_y^T`, is `(sqrt(s^2 + 4) - s) / 2`, the least factor by which the
+/// shear shortens a separation (about `1 - s / 2`). The bound `1 - s` of any gradient of norm
+/// |g| took twice that off the room: in the benchmark's box (1000 fibres, 40 steps after 10,
+/// callgrind) the whole searches went from 8 to 7 and the contacts' part of the step from 1804
+/// to 1763 million instructions with sigma.
+fn shear_shortening(strain: f64) -> f64 {
+    let s = strain.abs();
+    1.0 - 0.5 * ((s * s + 4.0).sqrt() - s)
 }
 
 impl PairList {
@@ -325,7 +340,7 @@ impl PairList {
             peculiar = peculiar.max(own);
         }
         Some(Drift {
-            strain: g.abs() * tau,
+            shrink: shear_shortening(g * tau),
             d_max,
             peculiar,
         })
@@ -694,7 +709,8 @@ impl PairList {
 
 #[cfg(test)]
 mod tests {
-    use super::{pair_key, pair_order_key};
+    use super::{pair_key, pair_order_key, shear_shortening};
+    use crate::Vec3;
 
     /// The keys sort as the pairs (and places) they stand for.
     #[test]
@@ -708,5 +724,41 @@ mod tests {
             pairs,
             vec![((1, 2), 2), ((1, 2), 5), ((3, 4), 1), ((3, 9), 0)]
         );
+    }
+
+    /// No separation shortens by more than `1 - sigma` under a simple shear of strain s, and
+    /// the directions in the x-y plane come within 1e-7 of it (the grid's step): over
+    /// strains from 0 to 0.5 of either sign, 20 000 directions each (every 1/10 000 turn in
+    /// the plane, the rest at random in space).
+    #[test]
+    fn shear_shortening_is_the_least_stretch() {
+        let mut seed = 7u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for k in -10..=10 {
+            let s = 0.05 * k as f64;
+            let sigma = 1.0 - shear_shortening(s);
+            let stretched = |r: Vec3| Vec3::new(r.x + s * r.y, r.y, r.z).norm() / r.norm();
+            let mut least = f64::INFINITY;
+            for i in 0..10_000 {
+                let t = std::f64::consts::TAU * i as f64 / 10_000.0;
+                least = least.min(stretched(Vec3::new(t.cos(), t.sin(), 0.0)));
+            }
+            assert!(
+                (least - sigma).abs() < 1e-7,
+                "s = {s}: {least} against {sigma}"
+            );
+            for _ in 0..10_000 {
+                let r = Vec3::new(next(), next(), next());
+                if r.norm() > 1e-3 {
+                    least = least.min(stretched(r));
+                }
+            }
+            assert!(least >= sigma - 1e-12, "s = {s}: {least} below {sigma}");
+        }
     }
 }
