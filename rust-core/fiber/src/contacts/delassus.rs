@@ -77,9 +77,12 @@ pub(crate) struct Delassus {
     /// Per touched fibre t, its slots: `slot_list[slot_start[t]..slot_start[t + 1]]`.
     slot_start: Vec<usize>,
     slot_list: Vec<usize>,
-    /// Per slot p and direction d, `columns[p * dirs + d]`: the displacement of each slot of
-    /// p's fibre (in `fiber_slots` order) per unit force along d at p, m/N; None until needed.
-    columns: Vec<Option<Vec<Vec3>>>,
+    /// Per slot p and direction d, where `column_data` holds its column (`NOT_MEASURED` until
+    /// needed, [`Delassus::column`]): the displacement of each slot of p's fibre (in
+    /// `fiber_slots` order) per unit force along d at p, m/N. One vector for all the columns:
+    /// a vector each was an allocation per column measured.
+    column_at: Vec<usize>,
+    column_data: Vec<Vec3>,
     /// Force directions per slot: 1 (the contact's normal) or 3 (x, y, z).
     dirs: usize,
     /// Every slot's displacement at the forces the last solve that converged left the fibres
@@ -101,9 +104,13 @@ pub(crate) struct ModelBuffers {
     slots: Vec<Slot>,
     slot_start: Vec<usize>,
     slot_list: Vec<usize>,
-    columns: Vec<Option<Vec<Vec3>>>,
+    column_at: Vec<usize>,
+    column_data: Vec<Vec3>,
     displacements: Vec<Vec3>,
 }
+
+/// A column not measured yet (`Delassus::column_at`).
+const NOT_MEASURED: usize = usize::MAX;
 
 /// The scratch of [`Delassus::new`]'s counting sort of the slots by fibre, kept by the cloud
 /// (`ContactScratch::slot_counts`): a count per fibre of the cloud, zero between models, so
@@ -159,7 +166,8 @@ impl Delassus {
             mut slots,
             mut slot_start,
             mut slot_list,
-            mut columns,
+            mut column_at,
+            mut column_data,
             displacements,
         } = buffers;
         let SlotCounts {
@@ -230,10 +238,12 @@ impl Delassus {
             }
         }
         let dirs = if friction { 3 } else { 1 };
-        columns.clear();
-        columns.resize(slots.len() * dirs, None);
+        column_at.clear();
+        column_at.resize(slots.len() * dirs, NOT_MEASURED);
+        column_data.clear();
         Delassus {
-            columns,
+            column_at,
+            column_data,
             touched,
             slots,
             slot_start,
@@ -251,7 +261,8 @@ impl Delassus {
             slots: self.slots,
             slot_start: self.slot_start,
             slot_list: self.slot_list,
-            columns: self.columns,
+            column_at: self.column_at,
+            column_data: self.column_data,
             displacements: self.held.unwrap_or(self.spare),
         }
     }
@@ -264,27 +275,36 @@ impl Delassus {
         v
     }
 
+    /// The column of slot p and direction d (`column_at`), if measured.
+    fn column(&self, p: usize, d: usize) -> Option<&[Vec3]> {
+        let at = self.column_at[p * self.dirs + d];
+        (at != NOT_MEASURED)
+            .then(|| &self.column_data[at..at + self.fiber_slots(self.slots[p].fiber).len()])
+    }
+
     /// The slots on touched fibre t, in slot order.
     fn fiber_slots(&self, t: usize) -> &[usize] {
         &self.slot_list[self.slot_start[t]..self.slot_start[t + 1]]
     }
 
-    /// The contact loads of touched fibre t for the forces (normal, friction) of every contact.
+    /// The contact loads of touched fibre t for the forces (normal, friction) of every contact,
+    /// in `l` (its earlier contents dropped, its allocation kept: a new vector each was an
+    /// allocation per fibre stepped).
     fn loads(
         &self,
         cloud: &Cloud,
         t: usize,
-        normal: &[f64],
-        friction: &[Vec3],
-    ) -> Vec<SegmentLoad> {
-        let mut l = vec![SegmentLoad::default(); cloud.fibers[self.touched[t]].len()];
+        (normal, friction): (&[f64], &[Vec3]),
+        l: &mut Vec<SegmentLoad>,
+    ) {
+        l.clear();
+        l.resize(cloud.fibers[self.touched[t]].len(), SegmentLoad::default());
         for &p in self.fiber_slots(t) {
             let k = p / 2;
             let slot = &self.slots[p];
             let force = (slot.normal * normal[k] + friction[k]) * slot.sign;
-            add_point_load(&mut l, &slot.capsule, slot.offset, &force);
+            add_point_load(l, &slot.capsule, slot.offset, &force);
         }
-        l
     }
 
     /// Steps touched fibre t with `loads` unless it holds them; its slots' displacements in x.
@@ -362,9 +382,7 @@ impl Delassus {
     ) -> Result<(), Error> {
         for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
             for d in 0..self.dirs {
-                if self.columns[p * self.dirs + d].is_some()
-                    || self.amount(p, d, s, f_ref, t_ref) == 0.0
-                {
+                if self.column(p, d).is_some() || self.amount(p, d, s, f_ref, t_ref) == 0.0 {
                     continue;
                 }
                 self.measure_one(cloud, set, (p, d), f_ref, t_ref, x_ref, stepped, x)?;
@@ -394,33 +412,37 @@ impl Delassus {
         let e = direction(self.dirs, d, &slot.normal);
         // From the response the fibre's free step kept, when it kept one: a solve with its
         // factors instead of a step.
+        let mut data = std::mem::take(&mut self.column_data);
+        let at = data.len();
         let points = self
             .fiber_slots(t)
             .iter()
             .map(|&q| (self.slots[q].capsule.segment, self.slots[q].offset));
-        let mut column = Vec::new();
-        if cloud.fibers[c0.fiber].point_force_response(
+        let kept = cloud.fibers[c0.fiber].point_force_response(
             (cloud.time, set.dt),
             (c0.segment, slot.offset),
             &e,
             points,
-            &mut column,
-        ) {
-            self.columns[p * self.dirs + d] = Some(column);
+            &mut cloud.workspaces[0].response,
+            &mut data,
+        );
+        self.column_data = data;
+        if kept {
+            self.column_at[p * self.dirs + d] = at;
             return Ok(());
         }
         let props = &cloud.fibers[c0.fiber].props[c0.segment];
         // A probe that moves the segment by about a hundredth of its diameter.
         let probe = 0.01 * props.diameter * props.viscous.trans_perp / set.dt;
-        let mut l = self.loads(cloud, t, f_ref, t_ref);
+        let mut l = Vec::new();
+        self.loads(cloud, t, (f_ref, t_ref), &mut l);
         add_point_load(&mut l, c0, slot.offset, &(e * probe));
         self.step_to(cloud, set, t, &l, stepped, x)?;
-        let column = self
-            .fiber_slots(t)
-            .iter()
-            .map(|&q| (x[q] - x_ref[q]) / probe)
-            .collect();
-        self.columns[p * self.dirs + d] = Some(column);
+        for i in self.slot_start[t]..self.slot_start[t + 1] {
+            let q = self.slot_list[i];
+            self.column_data.push((x[q] - x_ref[q]) / probe);
+        }
+        self.column_at[p * self.dirs + d] = at;
         Ok(())
     }
 
@@ -447,9 +469,7 @@ impl Delassus {
                 if amount == 0.0 {
                     continue;
                 }
-                let column = self.columns[p * self.dirs + d]
-                    .as_ref()
-                    .expect("a measured column");
+                let column = self.column(p, d).expect("a measured column");
                 for (&q, r) in self.fiber_slots(self.slots[p].fiber).iter().zip(column) {
                     x[q] += r * amount;
                 }
@@ -465,9 +485,7 @@ impl Delassus {
             let e = direction(self.dirs, d, &self.slots[2 * k].normal);
             let mut rel = Vec3::zeros();
             for p in [2 * k, 2 * k + 1] {
-                let column = self.columns[p * self.dirs + d]
-                    .as_ref()
-                    .expect("a measured column");
+                let column = self.column(p, d).expect("a measured column");
                 let sign = self.slots[p].sign;
                 for (&q, r) in self.fiber_slots(self.slots[p].fiber).iter().zip(column) {
                     if q == 2 * k + 1 {
@@ -500,11 +518,11 @@ impl Delassus {
         debug_assert_eq!(self.dirs, 1);
         out.fill(0.0);
         for p in [2 * j, 2 * j + 1] {
-            if self.columns[p].is_none() {
+            if self.column(p, 0).is_none() {
                 self.measure_one(cloud, set, (p, 0), f_ref, t_ref, x_ref, stepped, scratch)?;
             }
             let sign = self.slots[p].sign;
-            let column = self.columns[p].as_ref().expect("a measured column");
+            let column = self.column(p, 0).expect("a measured column");
             for (&q, r) in self.fiber_slots(self.slots[p].fiber).iter().zip(column) {
                 let i = local[q / 2];
                 if i == usize::MAX {
@@ -657,6 +675,8 @@ impl Cloud {
         let mut converged_real = false;
         // The touched fibres whose forces may have changed since they were last stepped.
         let mut dirty = vec![true; w.touched.len()];
+        // A fibre's contact loads, for each step of one.
+        let mut l = Vec::new();
         // Held, or written whole at the first anchoring: the free step's displacements of every
         // slot, or every touched fibre stepped.
         let mut x_ref = match w.held.take() {
@@ -684,7 +704,7 @@ impl Cloud {
                 // `x_ref` is theirs.
                 for (t, dirty) in dirty.iter_mut().enumerate() {
                     if *dirty {
-                        let l = w.loads(self, t, &s.normal, &s.friction);
+                        w.loads(self, t, (&s.normal, &s.friction), &mut l);
                         w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
                         *dirty = false;
                     }
@@ -781,7 +801,7 @@ impl Cloud {
                     if count == BB_PASSES && !fixed {
                         for p in group.iter().flat_map(|&k| [2 * k, 2 * k + 1]) {
                             for d in 0..w.dirs {
-                                if w.columns[p * w.dirs + d].is_none() {
+                                if w.column(p, d).is_none() {
                                     w.measure_one(
                                         self,
                                         &set,
@@ -856,7 +876,7 @@ impl Cloud {
             if failed {
                 // The fibres to the forces reached, for the iteration on real steps.
                 for t in 0..w.touched.len() {
-                    let l = w.loads(self, t, &s.normal, &s.friction);
+                    w.loads(self, t, (&s.normal, &s.friction), &mut l);
                     w.step_to(self, &set, t, &l, stepped, &mut x_ref)?;
                 }
                 break;

@@ -34,12 +34,28 @@ use crate::step::workspace::{StepContext, Workspace};
 use crate::tridiagonal6::{cross_matrix, Vec6};
 use crate::{Error, Mat3, SegmentLoad, Vec3};
 
-/// The change of a kept sub-step's solution by added loads: per segment the change of its
-/// velocity (m/s) and angular velocity (rad/s), per joint 0..=N of its connectivity force (N).
-struct Change {
+/// The buffers of the kept response's solves, kept by the caller (`Workspace::response`) and
+/// reused: a column and a step again each allocated nine small vectors, a seventh of their
+/// instructions in the benchmark's box (tools/bench-contacts.sh). Their contents are the last
+/// solve's: the change of the kept sub-step's solution by added loads, per segment of its
+/// velocity (m/s) and angular velocity (rad/s), per joint 0..=N of its connectivity force
+/// (N); the right-hand side and each segment's free velocity; a column's axis and centre
+/// changes.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct ResponseScratch {
     velocity: Vec<Vec3>,
     angular_velocity: Vec<Vec3>,
     joint_force: Vec<Vec3>,
+    rhs: Vec<Vec6>,
+    moved: Vec<Vec3>,
+    axis_change: Vec<Vec3>,
+    centre_change: Vec<Vec3>,
+}
+
+/// `v` holding `len` zeros (its allocation kept).
+fn zeroed<T: Clone>(v: &mut Vec<T>, len: usize, zero: T) {
+    v.clear();
+    v.resize(len, zero);
 }
 
 /// The unit vector `z` turned by the rotation vector `phi` (Rodrigues, as `rotate_frame`) and
@@ -64,15 +80,16 @@ fn rotation_and_jacobian(phi: &Vec3, z: &Vec3) -> (Vec3, Mat3) {
 impl Fiber {
     /// The displacement over the step from `time` of `dt` of each point `(segment, offset)` in
     /// `points` (the offset along the segment's axis at the start of the step, m) per newton of
-    /// a force along `direction` (a unit vector) at `at` (segment, offset), m/N, into `out`,
-    /// from the response its free step kept (module docs). False when it kept none for this
-    /// step (`out` then untouched).
+    /// a force along `direction` (a unit vector) at `at` (segment, offset), m/N, appended to
+    /// `out`, from the response its free step kept (module docs), with the buffers `scratch`.
+    /// False when it kept none for this step (`out` then untouched).
     pub(crate) fn point_force_response(
         &self,
         (time, dt): (f64, f64),
         at: (usize, f64),
         direction: &Vec3,
         points: impl Iterator<Item = (usize, f64)>,
+        scratch: &mut ResponseScratch,
         out: &mut Vec<Vec3>,
     ) -> bool {
         let n = self.len();
@@ -89,21 +106,28 @@ impl Fiber {
                 (Vec3::zeros(), Vec3::zeros())
             }
         };
-        let change = self.response_to(load);
+        self.response_to(load, scratch);
         let r = &self.response;
         let free = |i: usize| i < n && !self.props[i].clamped;
         // The derivative of the update (`substep.rs`, stage 6): each free segment's axis
         // turned by the rotation vector phi = h w, through the left Jacobian of the rotation
         // at the free step's phi; the centres moved by h v, then the joints closed from the
         // anchor along the turned axes (`Fiber::correct_positions`).
-        let mut axis_change = vec![Vec3::zeros(); n];
-        let mut centre_change = vec![Vec3::zeros(); n];
+        let ResponseScratch {
+            velocity,
+            angular_velocity,
+            axis_change,
+            centre_change,
+            ..
+        } = scratch;
+        zeroed(axis_change, n, Vec3::zeros());
+        zeroed(centre_change, n, Vec3::zeros());
         for j in (0..n).filter(|&j| free(j)) {
             let phi = r.angular_velocity[j] * dt;
             let (turned, jacobian) = rotation_and_jacobian(&phi, &start[j].axis());
             axis_change[j] =
-                (jacobian * (change.angular_velocity[j] * dt)).cross(&turned) * self.props[j].half;
-            centre_change[j] = change.velocity[j] * dt;
+                (jacobian * (angular_velocity[j] * dt)).cross(&turned) * self.props[j].half;
+            centre_change[j] = velocity[j] * dt;
         }
         let a = match self.anchor {
             Anchor::Segment(a) => a,
@@ -122,7 +146,6 @@ impl Fiber {
         for j in (0..a).rev() {
             centre_change[j] = centre_change[j + 1] - axis_change[j + 1] - axis_change[j];
         }
-        out.clear();
         for (j, offset) in points {
             out.push(centre_change[j] + axis_change[j] * (offset / self.props[j].half));
         }
@@ -130,32 +153,40 @@ impl Fiber {
     }
 
     /// The change of the kept sub-step's solution by the loads `load(i)` = (force, torque) on
-    /// each segment i, N and N m: one solve with the kept factors (module docs); the caller
-    /// checked that it holds.
-    fn response_to(&self, load: impl Fn(usize) -> (Vec3, Vec3)) -> Change {
+    /// each segment i, N and N m, into `scratch` (its velocity, angular velocity and joint
+    /// force): one solve with the kept factors (module docs); the caller checked that it
+    /// holds.
+    fn response_to(&self, load: impl Fn(usize) -> (Vec3, Vec3), scratch: &mut ResponseScratch) {
         let r = &self.response;
         let n = self.len();
         let joints = JointRows::of(self.anchor, n);
         let free = |i: usize| i < n && !self.props[i].clamped;
+        let ResponseScratch {
+            velocity,
+            angular_velocity,
+            joint_force,
+            rhs: x,
+            moved,
+            ..
+        } = scratch;
         if let Some(rotation) = r.rigid {
             let (force, torque) = if free(0) {
                 load(0)
             } else {
                 (Vec3::zeros(), Vec3::zeros())
             };
-            return Change {
-                velocity: vec![r.mobility_trans[0] * force],
-                angular_velocity: vec![rotation * torque],
-                joint_force: vec![Vec3::zeros(); 2],
-            };
+            zeroed(velocity, 1, r.mobility_trans[0] * force);
+            zeroed(angular_velocity, 1, rotation * torque);
+            zeroed(joint_force, 2, Vec3::zeros());
+            return;
         }
         let joint = |k: usize| k >= joints.lo && k <= joints.hi;
         let (sw, sg) = r.scales;
         // The right-hand side (`implicit_bending.rs`): a torque in the rotation rows of its
         // segment, a force's free velocity `M_i F` in the closure rows of joints i (with -)
         // and i + 1 (with +).
-        let mut x = vec![Vec6::zeros(); n + 1];
-        let mut moved = vec![Vec3::zeros(); n];
+        zeroed(x, n + 1, Vec6::zeros());
+        zeroed(moved, n, Vec3::zeros());
         for i in (0..n).filter(|&i| free(i)) {
             let (force, torque) = load(i);
             if force == Vec3::zeros() && torque == Vec3::zeros() {
@@ -173,27 +204,21 @@ impl Fiber {
                 rows += moved[i] * sg;
             }
         }
-        r.factors.solve_in_place(&mut x);
-        let joint_force: Vec<Vec3> = (0..=n)
-            .map(|k| {
-                if joint(k) {
-                    Vec3::new(x[k][3], x[k][4], x[k][5]) * sg
-                } else {
-                    Vec3::zeros()
-                }
-            })
-            .collect();
-        let mut change = Change {
-            velocity: vec![Vec3::zeros(); n],
-            angular_velocity: vec![Vec3::zeros(); n],
-            joint_force,
-        };
+        r.factors.solve_in_place(x);
+        joint_force.clear();
+        joint_force.extend((0..=n).map(|k| {
+            if joint(k) {
+                Vec3::new(x[k][3], x[k][4], x[k][5]) * sg
+            } else {
+                Vec3::zeros()
+            }
+        }));
+        zeroed(velocity, n, Vec3::zeros());
+        zeroed(angular_velocity, n, Vec3::zeros());
         for i in (0..n).filter(|&i| free(i)) {
-            change.angular_velocity[i] = Vec3::new(x[i][0], x[i][1], x[i][2]) * sw;
-            change.velocity[i] = moved[i]
-                + r.mobility_trans[i] * (change.joint_force[i + 1] - change.joint_force[i]);
+            angular_velocity[i] = Vec3::new(x[i][0], x[i][1], x[i][2]) * sw;
+            velocity[i] = moved[i] + r.mobility_trans[i] * (joint_force[i + 1] - joint_force[i]);
         }
-        change
     }
 
     /// Takes the step from `time` of `dt` again from its start (the caller rolled the fibre
@@ -223,7 +248,8 @@ impl Fiber {
             let l = extra.get(i).copied().unwrap_or_default();
             (l.force, l.torque)
         };
-        let change = self.response_to(load);
+        let mut change = std::mem::take(&mut work.response);
+        self.response_to(load, &mut change);
         let r = &self.response;
         for i in 0..n {
             work.new_velocity[i] = r.velocity[i] + change.velocity[i];
@@ -232,6 +258,7 @@ impl Fiber {
         for k in 0..=n {
             work.joint_force[k] = r.joint_force[k] + change.joint_force[k];
         }
+        work.response = change;
         work.tension_stiffness[..n].fill(0.0);
         let params = ctx.params;
         let sub = &params.substepping;
@@ -318,6 +345,7 @@ mod tests {
                 at,
                 &e,
                 points.iter().copied(),
+                &mut crate::step::linear_response::ResponseScratch::default(),
                 &mut tangent
             ));
             let start = cloud.fibers[0].saved_states().to_vec();
@@ -378,6 +406,7 @@ mod tests {
                 at,
                 &e,
                 points.iter().copied(),
+                &mut crate::step::linear_response::ResponseScratch::default(),
                 &mut out
             ));
             assert!(out.is_empty());

@@ -48,6 +48,8 @@ pub(crate) struct Workspace {
     pub drag: Vec<DragParts>,
     pub reaction_start: Vec<SegmentReaction>,
     pub reaction_single: Vec<SegmentReaction>,
+    /// The kept response's solves (`linear_response.rs`), for the constraint model's contacts.
+    pub response: crate::step::linear_response::ResponseScratch,
 }
 
 /// What a fibre's step needs from the cloud.
@@ -93,6 +95,7 @@ impl Workspace {
             drag: Vec::new(),
             reaction_start: Vec::new(),
             reaction_single: Vec::new(),
+            response: Default::default(),
         }
     }
 
