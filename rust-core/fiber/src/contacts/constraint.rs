@@ -724,6 +724,7 @@ impl Cloud {
         ),
     ) -> Result<Solved, Error> {
         let settings = self.params.contacts;
+        let frictionless = settings.static_friction == 0.0 && settings.kinetic_friction == 0.0;
         let time = self.time;
         let domain = self.contact_domain;
         let d_min = start
@@ -967,6 +968,24 @@ impl Cloud {
                     // those violated at their last look, can be violated: the others keep
                     // the gap they were found to have.
                     let mut gaps = carried_gaps;
+                    // Without friction, a component none of whose fibres was solved before is
+                    // still at its free step, where no contact force acts yet: its first
+                    // correction is taken there, before the first solve, from the gaps the
+                    // free step really left. What the rotations leave of a linear gap comes
+                    // mostly from the segments sliding along each other, which a normal force
+                    // does not stop (a sticking one does). In the benchmark's box at 1000
+                    // fibres about 110 of 2800 contacts were violated after the first solve,
+                    // about 8 with this (docs/contacts.md).
+                    if !warm && frictionless {
+                        for (c, gap) in solved.contacts.iter_mut().zip(&mut gaps) {
+                            let actual = actual_gap(c, now, &domain, time + dt);
+                            *gap = actual;
+                            if violated(c, actual) {
+                                let linear = linear_gap(c, start, now, dt);
+                                c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
+                            }
+                        }
+                    }
                     // The first solve (from the earlier rounds' forces when `warm`), then one
                     // after each correction.
                     for correction in 0..=MAX_GAP_CORRECTIONS {
