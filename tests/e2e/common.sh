@@ -121,19 +121,23 @@ e2e_prepare() {
 
 # e2e_pvbatch LOG SCRIPT [ARGS...]: xvfb-run -a pvbatch, output to LOG, exit code as
 # pvbatch's. Two xvfb-run started at the same moment can pick the same display; the
-# loser stops with "bad X server connection": that case is retried (3 tries).
+# loser stops with "bad X server connection". On a loaded machine the same display
+# (:99, the first -a tries) was refused three times in a row, 2 s apart: so a retry
+# takes a display of its own at random (100 to 999) and waits longer each time
+# (5 tries).
 e2e_pvbatch() {
     local log="$1"
     shift
-    local try rc=1
-    for try in 1 2 3; do
+    local try rc=1 display=(-a)
+    for try in 1 2 3 4 5; do
         set +e
-        xvfb-run -a pvbatch "$@" > "$log" 2>&1
+        xvfb-run "${display[@]}" pvbatch "$@" > "$log" 2>&1
         rc=$?
         set -e
-        [ "$rc" -ne 0 ] && grep -q "bad X server connection" "$log" || break
+        [ "$rc" -ne 0 ] && grep -qE "bad X server connection|Server is already active|Xvfb failed to start" "$log" || break
         echo "(X display taken by another process: retrying pvbatch)"
-        sleep 2
+        sleep $((2 * try))
+        display=(-n $((100 + RANDOM % 900)))
     done
     return "$rc"
 }
