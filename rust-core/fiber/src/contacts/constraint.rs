@@ -1112,9 +1112,10 @@ impl Cloud {
             done.dedup();
             done.sort_unstable_by_key(|&p| first[parts[p].fibres[0]]);
             done.dedup();
-            // Into the vectors of the step before, as large as all the parts: grown from
-            // nothing, a large component's were copied as they grew into fresh pages (a
-            // quarter of the contacts' page faults at 100 000 fibres of the benchmark's box).
+            // Into the vectors of the step before, as large as all the parts (or of the first
+            // part, below): grown from nothing, a large component's were copied as they grew
+            // into fresh pages (a quarter of the contacts' page faults at 100 000 fibres of
+            // the benchmark's box).
             let kept = std::mem::take(&mut self.contact_scratch.solved);
             let mut out = Solved {
                 search_seconds,
@@ -1129,23 +1130,20 @@ impl Cloud {
             out.contacts.clear();
             out.normal.clear();
             out.friction.clear();
-            out.contacts.reserve(all);
-            out.normal.reserve(all);
-            out.friction.reserve(all);
-            for p in done {
-                let part = std::mem::take(&mut parts[p].solved);
-                if !part.contacts.is_empty() {
+            // Each part counted and checked for contacts that end too deep.
+            let account = |out: &mut Solved, part: &Part, solved: &Solved| {
+                if !solved.contacts.is_empty() {
                     out.components += 1;
-                    out.largest_component = out.largest_component.max(parts[p].fibres.len() as u32);
+                    out.largest_component = out.largest_component.max(part.fibres.len() as u32);
                 }
                 let deep = too_deep(
-                    (&part.contacts, parts[p].end_gaps.as_deref()),
+                    (&solved.contacts, part.end_gaps.as_deref()),
                     start,
                     now,
                     &domain,
                     (time, dt),
-                    parts[p].tol,
-                    parts[p].d_min,
+                    part.tol,
+                    part.d_min,
                 );
                 if let Some(d) = deep {
                     if out
@@ -1155,9 +1153,31 @@ impl Cloud {
                         out.too_deep = Some(d);
                     }
                 }
-                out.contacts.extend(part.contacts);
-                out.normal.extend(part.normal);
-                out.friction.extend(part.friction);
+            };
+            let mut order = done.into_iter().peekable();
+            // A first part with most of the contacts (in the benchmark's box one component
+            // holds nearly every fibre) lends its vectors, and the others follow it: copying
+            // its contacts was 2 % of the contacts' part at 1000 fibres.
+            if let Some(&p) = order.peek() {
+                if all > 0 && 2 * parts[p].solved.contacts.len() >= all {
+                    order.next();
+                    let solved = std::mem::take(&mut parts[p].solved);
+                    account(&mut out, &parts[p], &solved);
+                    out.contacts = solved.contacts;
+                    out.normal = solved.normal;
+                    out.friction = solved.friction;
+                }
+            }
+            let lent = out.contacts.len();
+            out.contacts.reserve(all - lent);
+            out.normal.reserve(all - lent);
+            out.friction.reserve(all - lent);
+            for p in order {
+                let solved = std::mem::take(&mut parts[p].solved);
+                account(&mut out, &parts[p], &solved);
+                out.contacts.extend(solved.contacts);
+                out.normal.extend(solved.normal);
+                out.friction.extend(solved.friction);
             }
             return Ok(out);
         }
