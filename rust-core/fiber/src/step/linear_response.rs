@@ -35,12 +35,13 @@ use crate::tridiagonal6::{cross_matrix, Vec6};
 use crate::{Error, Mat3, SegmentLoad, Vec3};
 
 /// The buffers of the kept response's solves, kept by the caller (`Workspace::response`) and
-/// reused: a column and a step again each allocated nine small vectors, a seventh of their
-/// instructions in the benchmark's box (tools/bench-contacts.sh). Their contents are the last
-/// solve's: the change of the kept sub-step's solution by added loads, per segment of its
-/// velocity (m/s) and angular velocity (rad/s), per joint 0..=N of its connectivity force
-/// (N); the right-hand side and each segment's free velocity; a column's axis and centre
-/// changes.
+/// reused: a column and a step again each allocated nine small vectors (in the benchmark's
+/// box, tools/bench-contacts.sh at 1000 fibres, the columns took a fifth fewer instructions
+/// without them and the steps again 8 % fewer, with the loads' buffer of `delassus.rs`). Their
+/// contents are the last solve's: the change of the kept sub-step's solution by added loads,
+/// per segment of its velocity (m/s) and angular velocity (rad/s), per joint 0..=N of its
+/// connectivity force (N); the right-hand side and each segment's free velocity; a column's
+/// axis and centre changes.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct ResponseScratch {
     velocity: Vec<Vec3>,
@@ -52,10 +53,10 @@ pub(crate) struct ResponseScratch {
     centre_change: Vec<Vec3>,
 }
 
-/// `v` holding `len` zeros (its allocation kept).
-fn zeroed<T: Clone>(v: &mut Vec<T>, len: usize, zero: T) {
+/// `v` holding `len` copies of `value` (its allocation kept).
+fn filled<T: Clone>(v: &mut Vec<T>, len: usize, value: T) {
     v.clear();
-    v.resize(len, zero);
+    v.resize(len, value);
 }
 
 /// The unit vector `z` turned by the rotation vector `phi` (Rodrigues, as `rotate_frame`) and
@@ -120,8 +121,8 @@ impl Fiber {
             centre_change,
             ..
         } = scratch;
-        zeroed(axis_change, n, Vec3::zeros());
-        zeroed(centre_change, n, Vec3::zeros());
+        filled(axis_change, n, Vec3::zeros());
+        filled(centre_change, n, Vec3::zeros());
         for j in (0..n).filter(|&j| free(j)) {
             let phi = r.angular_velocity[j] * dt;
             let (turned, jacobian) = rotation_and_jacobian(&phi, &start[j].axis());
@@ -175,9 +176,9 @@ impl Fiber {
             } else {
                 (Vec3::zeros(), Vec3::zeros())
             };
-            zeroed(velocity, 1, r.mobility_trans[0] * force);
-            zeroed(angular_velocity, 1, rotation * torque);
-            zeroed(joint_force, 2, Vec3::zeros());
+            filled(velocity, 1, r.mobility_trans[0] * force);
+            filled(angular_velocity, 1, rotation * torque);
+            filled(joint_force, 2, Vec3::zeros());
             return;
         }
         let joint = |k: usize| k >= joints.lo && k <= joints.hi;
@@ -185,8 +186,8 @@ impl Fiber {
         // The right-hand side (`implicit_bending.rs`): a torque in the rotation rows of its
         // segment, a force's free velocity `M_i F` in the closure rows of joints i (with -)
         // and i + 1 (with +).
-        zeroed(x, n + 1, Vec6::zeros());
-        zeroed(moved, n, Vec3::zeros());
+        filled(x, n + 1, Vec6::zeros());
+        filled(moved, n, Vec3::zeros());
         for i in (0..n).filter(|&i| free(i)) {
             let (force, torque) = load(i);
             if force == Vec3::zeros() && torque == Vec3::zeros() {
@@ -213,8 +214,8 @@ impl Fiber {
                 Vec3::zeros()
             }
         }));
-        zeroed(velocity, n, Vec3::zeros());
-        zeroed(angular_velocity, n, Vec3::zeros());
+        filled(velocity, n, Vec3::zeros());
+        filled(angular_velocity, n, Vec3::zeros());
         for i in (0..n).filter(|&i| free(i)) {
             angular_velocity[i] = Vec3::new(x[i][0], x[i][1], x[i][2]) * sw;
             velocity[i] = moved[i] + r.mobility_trans[i] * (joint_force[i + 1] - joint_force[i]);
