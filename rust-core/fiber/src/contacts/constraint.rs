@@ -963,6 +963,18 @@ impl Cloud {
                     let violated = |c: &Contact, actual: f64| {
                         c.target > -DEEPEST_CORRECTED_TARGET * d_min && actual < c.target - tol
                     };
+                    // Looks at contact c's gap as the fibres now stand, into `gap`, and if it
+                    // is violated re-anchors its linear model there: whether it was.
+                    let correct = |c: &mut Contact, gap: &mut f64, now: &[Capsule]| {
+                        let actual = actual_gap(c, now, &domain, time + dt);
+                        *gap = actual;
+                        let violated = violated(c, actual);
+                        if violated {
+                            let linear = linear_gap(c, start, now, dt);
+                            c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
+                        }
+                        violated
+                    };
                     // Each contact's gap at its last look (NaN: not looked at yet). After the
                     // first look, only the contacts whose fibres the last solve moved, and
                     // those violated at their last look, can be violated: the others keep
@@ -978,12 +990,7 @@ impl Cloud {
                     // about 8 with this (docs/contacts.md).
                     if !warm && frictionless {
                         for (c, gap) in solved.contacts.iter_mut().zip(&mut gaps) {
-                            let actual = actual_gap(c, now, &domain, time + dt);
-                            *gap = actual;
-                            if violated(c, actual) {
-                                let linear = linear_gap(c, start, now, dt);
-                                c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
-                            }
+                            correct(c, gap, now);
                         }
                     }
                     // The first solve (from the earlier rounds' forces when `warm`), then one
@@ -1015,13 +1022,7 @@ impl Cloud {
                             if !stale && !moved_fibres[fa] && !moved_fibres[fb] {
                                 continue;
                             }
-                            let actual = actual_gap(c, now, &domain, time + dt);
-                            *gap = actual;
-                            if violated(c, actual) {
-                                let linear = linear_gap(c, start, now, dt);
-                                c.gap += (actual - linear).clamp(-0.05 * d_min, 0.0);
-                                corrected = true;
-                            }
+                            corrected |= correct(c, gap, now);
                         }
                         if !corrected {
                             // Every contact's gap at the end of the step, as looked at last.
