@@ -426,22 +426,27 @@ impl Delassus {
             &mut cloud.workspaces[0].response,
             &mut data,
         );
+        let measured = if kept {
+            Ok(())
+        } else {
+            let props = &cloud.fibers[c0.fiber].props[c0.segment];
+            // A probe that moves the segment by about a hundredth of its diameter.
+            let probe = 0.01 * props.diameter * props.viscous.trans_perp / set.dt;
+            let mut l = Vec::new();
+            self.loads(cloud, t, (f_ref, t_ref), &mut l);
+            add_point_load(&mut l, c0, slot.offset, &(e * probe));
+            let stepped = self.step_to(cloud, set, t, &l, stepped, x);
+            if stepped.is_ok() {
+                data.extend(
+                    self.fiber_slots(t)
+                        .iter()
+                        .map(|&q| (x[q] - x_ref[q]) / probe),
+                );
+            }
+            stepped
+        };
         self.column_data = data;
-        if kept {
-            self.column_at[p * self.dirs + d] = at;
-            return Ok(());
-        }
-        let props = &cloud.fibers[c0.fiber].props[c0.segment];
-        // A probe that moves the segment by about a hundredth of its diameter.
-        let probe = 0.01 * props.diameter * props.viscous.trans_perp / set.dt;
-        let mut l = Vec::new();
-        self.loads(cloud, t, (f_ref, t_ref), &mut l);
-        add_point_load(&mut l, c0, slot.offset, &(e * probe));
-        self.step_to(cloud, set, t, &l, stepped, x)?;
-        for i in self.slot_start[t]..self.slot_start[t + 1] {
-            let q = self.slot_list[i];
-            self.column_data.push((x[q] - x_ref[q]) / probe);
-        }
+        measured?;
         self.column_at[p * self.dirs + d] = at;
         Ok(())
     }
